@@ -1,1 +1,38 @@
+//! wrl-syntax: a lossless, error-tolerant, incremental parser for VRML97 and the X3D classic
+//! encoding.
+//!
+//! * [`parse`] turns bytes into a [`Tree`] that prints back to exactly those bytes.
+//! * Numeric `[ ... ]` arrays are single tokens; [`numbers`] parses them on demand.
+//! * [`reparse`] applies an edit by re-parsing only the smallest balanced region around it.
+//! * [`LineIndex`] maps byte offsets to lines and columns for any mix of line ends.
 
+mod array_scan;
+mod lexer;
+pub mod line_index;
+pub mod numbers;
+mod parser;
+mod reparse;
+pub mod strings;
+mod token;
+mod tree;
+
+use std::sync::Arc;
+
+pub use array_scan::scan_number_array;
+pub use lexer::{is_ident_first, is_ident_rest, number_len};
+pub use line_index::LineIndex;
+pub use reparse::{reparse, Edit, ReparseOutcome};
+pub use token::{ArrayInfo, TokenKind};
+pub use tree::{
+    GreenChild, GreenNode, GreenToken, NodeKind, SyntaxElement, SyntaxError, SyntaxNode, SyntaxToken, Tree,
+};
+
+/// Parses a whole file.
+pub fn parse(text: impl Into<Arc<[u8]>>) -> Tree {
+    let text: Arc<[u8]> = text.into();
+    let toks = lexer::lex(&text);
+    let (children, done) = parser::Parser::new(&text, &toks, Vec::new()).run(parser::Entry::Root);
+    debug_assert!(done);
+    let root = GreenNode::new(NodeKind::Root, children, None);
+    Tree::from_parts(text, Arc::new(root))
+}

@@ -1,0 +1,106 @@
+//! Numbers parsed on demand from the text of a number token, an unbracketed run or a
+//! [`crate::TokenKind::NumArray`] token.
+
+use crate::lexer::number_len;
+
+/// A word that is not a valid number, with its byte offset in the scanned text.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct BadNumber {
+    pub offset: usize,
+    pub text: String,
+}
+
+/// Each whitespace-separated word with its offset, skipping brackets, commas and comments.
+pub fn words(text: &[u8]) -> impl Iterator<Item = (usize, &[u8])> {
+    let mut i = 0;
+    std::iter::from_fn(move || {
+        while i < text.len() {
+            match text[i] {
+                b' ' | b'\t' | b'\r' | b'\n' | b',' | b'[' | b']' => i += 1,
+                b'#' => {
+                    while i < text.len() && text[i] != b'\n' && text[i] != b'\r' {
+                        i += 1;
+                    }
+                }
+                _ => {
+                    let start = i;
+                    while i < text.len()
+                        && !matches!(text[i], b' ' | b'\t' | b'\r' | b'\n' | b',' | b'[' | b']' | b'#')
+                    {
+                        i += 1;
+                    }
+                    return Some((start, &text[start..i]));
+                }
+            }
+        }
+        None
+    })
+}
+
+/// Parses one word as a float (decimal or hexadecimal integer).
+pub fn parse_float(word: &[u8]) -> Option<f64> {
+    if number_len(word)? != word.len() {
+        return None;
+    }
+    if let Some(v) = parse_hex(word) {
+        return Some(v as f64);
+    }
+    std::str::from_utf8(word).ok()?.parse::<f64>().ok()
+}
+
+/// Parses one word as an integer (decimal or `0x` hexadecimal). Values outside i32 (other than
+/// hex bit patterns up to 0xFFFFFFFF, which SFImage pixels use) are rejected.
+pub fn parse_int(word: &[u8]) -> Option<i64> {
+    if number_len(word)? != word.len() {
+        return None;
+    }
+    if let Some(v) = parse_hex(word) {
+        return (v >= i32::MIN as i64 && v <= u32::MAX as i64).then_some(v);
+    }
+    let v = std::str::from_utf8(word).ok()?.parse::<i64>().ok()?;
+    (v >= i32::MIN as i64 && v <= i32::MAX as i64).then_some(v)
+}
+
+fn parse_hex(word: &[u8]) -> Option<i64> {
+    let (neg, rest) = match word.first() {
+        Some(b'-') => (true, &word[1..]),
+        Some(b'+') => (false, &word[1..]),
+        _ => (false, word),
+    };
+    let digits = rest.strip_prefix(b"0x").or_else(|| rest.strip_prefix(b"0X"))?;
+    let v = i64::from_str_radix(std::str::from_utf8(digits).ok()?, 16).ok()?;
+    Some(if neg { -v } else { v })
+}
+
+/// All numbers of `text` as floats.
+pub fn floats(text: &[u8]) -> Result<Vec<f64>, BadNumber> {
+    words(text)
+        .map(|(offset, w)| parse_float(w).ok_or_else(|| bad(offset, w)))
+        .collect()
+}
+
+/// All numbers of `text` as integers.
+pub fn ints(text: &[u8]) -> Result<Vec<i64>, BadNumber> {
+    words(text)
+        .map(|(offset, w)| parse_int(w).ok_or_else(|| bad(offset, w)))
+        .collect()
+}
+
+fn bad(offset: usize, w: &[u8]) -> BadNumber {
+    BadNumber { offset, text: String::from_utf8_lossy(w).into_owned() }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_all_notations() {
+        assert_eq!(floats(b"[1, -2.5e1 .5 0x10 # c 9\n +3]").unwrap(), vec![1.0, -25.0, 0.5, 16.0, 3.0]);
+        assert_eq!(ints(b"0 -1 0xFF 2147483647").unwrap(), vec![0, -1, 255, 2147483647]);
+        assert_eq!(ints(b"1 2.5").unwrap_err(), BadNumber { offset: 2, text: "2.5".into() });
+        assert!(parse_int(b"2147483648").is_none());
+        assert!(parse_float(b"1.2.3").is_none());
+        assert!(parse_float(b"1e").is_none());
+    }
+}
