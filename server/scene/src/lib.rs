@@ -1,3 +1,10 @@
-//! Scene layer: the VRML97 node table, the scene model and validation.
+//! Scene layer: the VRML97 node table, typed views of the syntax tree, and validation.
+pub mod check;
+pub mod diagnostic;
 pub mod field_type;
+pub mod header;
 pub mod node_table;
+pub mod syntax_view;
+
+pub use check::{check, has_errors};
+pub use diagnostic::{Diagnostic, Severity};

@@ -387,6 +387,12 @@ impl<'t> Parser<'t> {
                         self.bump();
                     }
                 }
+                // `size 8 8 asd }`: a word that has no value after it is a bad number of
+                // this value, not the name of the next field.
+                if self.at(T::Ident) && !self.starts_value(1) && !self.at_x3d_decl() {
+                    let what = self.describe_next();
+                    self.error_token(format!("expected a number, found {what}"));
+                }
                 self.finish();
             }
             Some(T::String) | Some(T::KwTrue) | Some(T::KwFalse) | Some(T::KwNull) => {
@@ -405,6 +411,17 @@ impl<'t> Parser<'t> {
                 self.missing(format!("expected a value, found {what}"));
             }
         }
+    }
+
+    /// Whether the n-th significant token ahead can start a field value.
+    fn starts_value(&self, n: usize) -> bool {
+        matches!(
+            self.nth(n),
+            Some(
+                T::Number | T::BadNumber | T::String | T::UnterminatedString | T::NumArray | T::LBracket
+                    | T::KwTrue | T::KwFalse | T::KwNull | T::KwDef | T::KwUse | T::KwIs
+            )
+        ) || (self.nth(n) == Some(T::Ident) && self.nth(n + 1) == Some(T::LBrace))
     }
 
     fn mf_value(&mut self) {

@@ -225,16 +225,17 @@ fn rescan_words(old_text: &[u8], tok: &GreenToken, at: usize, edit: &Edit, new_t
     while we < token_end && is_number_byte(old_text[we]) {
         we += 1;
     }
-    let (old_count, old_fraction) = scan_words(&old_text[ws..we])?;
-    if old_fraction {
-        return None;
+    let (old_count, old_fraction, old_bad) = scan_words(&old_text[ws..we])?;
+    if old_fraction || old_bad {
+        return None; // the flag may have come from these words alone
     }
     let new_we = (we as i64 + edit.delta()) as usize;
-    let (new_count, new_fraction) = scan_words(&new_text[ws..new_we])?;
+    let (new_count, new_fraction, new_bad) = scan_words(&new_text[ws..new_we])?;
     Some(ArrayInfo {
         count: tok.info.count - old_count + new_count,
         has_fraction: tok.info.has_fraction || new_fraction,
         has_comment: false,
+        has_bad: tok.info.has_bad || new_bad,
     })
 }
 

@@ -122,4 +122,6 @@ pub struct ArrayInfo {
     pub has_fraction: bool,
     /// The brackets hold a `#` comment (the incremental rescan must then look at whole lines).
     pub has_comment: bool,
+    /// Some word is made of number characters but is not a number (`1.5f`, `1.2.3`).
+    pub has_bad: bool,
 }

@@ -1,0 +1,525 @@
+//! Validation: walks the tree once with the node table, the PROTO and DEF scopes, and reports
+//! what a VRML97 browser would reject or silently get wrong.
+//!
+//! X3D classic files are checked for syntax, DEF/USE and header only: this project carries
+//! the VRML97 node table, not X3D's, and guessing would give false errors.
+
+mod geometry;
+mod interpolators;
+mod members;
+mod suggest;
+mod values;
+
+use std::collections::HashMap;
+use std::rc::Rc;
+
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::field_type::{Access, FieldType, NodeClasses};
+use crate::header::{read_header, Dialect};
+use crate::node_table::{self, NodeDef};
+use crate::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
+use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
+
+pub use members::{Decl, Member, NodeType, ProtoType};
+pub use suggest::{one_edit_apart, suggest};
+
+/// Everything `wrlc check` reports for a parsed file, sorted by position.
+pub fn check(tree: &Tree) -> Vec<Diagnostic> {
+    let (dialect, header) = read_header(tree);
+    let mut out: Vec<Diagnostic> = header.into_iter().collect();
+    if dialect == Dialect::Unsupported {
+        return out; // another language: its syntax errors would be noise
+    }
+    for e in tree.errors() {
+        out.push(Diagnostic::error("syntax", e.start, e.end, e.message));
+    }
+    let mut checker = Checker {
+        dialect,
+        out: Vec::new(),
+        protos: vec![HashMap::new()],
+        defs: vec![HashMap::new()],
+        proto_stack: Vec::new(),
+    };
+    let root = tree.root();
+    for stmt in root.child_nodes() {
+        checker.statement(stmt, NodeClasses::CHILD, "the top level of the scene");
+    }
+    out.extend(checker.out);
+    out.sort_by_key(|d| (d.start, d.end, d.severity));
+    out
+}
+
+/// Whether any diagnostic is an error.
+pub fn has_errors(diags: &[Diagnostic]) -> bool {
+    diags.iter().any(|d| d.severity == Severity::Error)
+}
+
+#[derive(Clone)]
+struct Def<'a> {
+    node: SyntaxNode<'a>,
+    ty: NodeType,
+}
+
+struct Checker<'a> {
+    dialect: Dialect,
+    out: Vec<Diagnostic>,
+    /// PROTO names in scope, innermost last.
+    protos: Vec<HashMap<String, Rc<ProtoType>>>,
+    /// DEF names, innermost name space last (the file, a PROTO body, a PROTO default value).
+    defs: Vec<HashMap<String, Def<'a>>>,
+    /// PROTOs whose body is being walked, innermost last.
+    proto_stack: Vec<Rc<ProtoType>>,
+}
+
+fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
+    (t.start(), t.end())
+}
+
+impl<'a> Checker<'a> {
+    fn strict(&self) -> bool {
+        self.dialect != Dialect::X3d
+    }
+
+    fn error(&mut self, code: &'static str, at: (u32, u32), message: String) {
+        self.out.push(Diagnostic::error(code, at.0, at.1, message));
+    }
+
+    fn statement(&mut self, stmt: SyntaxNode<'a>, accepts: NodeClasses, place: &str) {
+        match stmt.kind() {
+            NodeKind::Node => {
+                self.node(stmt, accepts, place);
+            }
+            NodeKind::Use => self.use_node(stmt, accepts, place),
+            NodeKind::Proto => self.proto(stmt),
+            NodeKind::ExternProto => self.extern_proto(stmt),
+            NodeKind::Route => self.route(stmt),
+            NodeKind::X3dStatement if self.dialect != Dialect::X3d => {
+                let word = stmt.significant_tokens().next().map(|t| text_of(&t)).unwrap_or_default();
+                self.error("x3d-statement", (stmt.start(), stmt.end()), format!("{word} is an X3D statement; it is not allowed in a VRML97 file"));
+            }
+            _ => {}
+        }
+    }
+
+    fn lookup_proto(&self, name: &str) -> Option<Rc<ProtoType>> {
+        self.protos.iter().rev().find_map(|s| s.get(name).cloned())
+    }
+
+    fn resolve_type(&mut self, tok: &SyntaxToken<'a>) -> NodeType {
+        let name = text_of(tok);
+        if let Some(p) = self.lookup_proto(&name) {
+            return NodeType::Proto(p);
+        }
+        if self.proto_stack.iter().any(|p| p.name == name) {
+            self.error("proto-recursive", span(tok), format!("PROTO {name} instantiates itself in its own body"));
+            return NodeType::Unknown;
+        }
+        if let Some(def) = node_table::node_def(&name) {
+            return NodeType::Builtin(def);
+        }
+        if self.strict() {
+            let protos: Vec<String> = self.protos.iter().flat_map(|s| s.keys().cloned()).collect();
+            let mut candidates: Vec<&str> = node_table::node_names().collect();
+            candidates.extend(protos.iter().map(String::as_str));
+            let hint = suggest(&name, candidates).map(str::to_string);
+            let mut message = format!("unknown node type '{name}'");
+            if let Some(h) = &hint {
+                message.push_str(&format!("; did you mean '{h}'?"));
+            } else {
+                message.push_str(" (not a VRML97 node, and no PROTO or EXTERNPROTO declares it)");
+            }
+            self.out.push(Diagnostic::error("unknown-node", tok.start(), tok.end(), message).with_suggestion(hint));
+        }
+        NodeType::Unknown
+    }
+
+    fn check_context(&mut self, ty: &NodeType, at: (u32, u32), accepts: NodeClasses, place: &str) {
+        if !self.strict() {
+            return;
+        }
+        let classes = ty.classes();
+        if !classes.is_empty() && !classes.intersects(accepts) {
+            self.error(
+                "node-context",
+                at,
+                format!("{} node cannot stand in {place}, which holds {}", ty.name(), accepts.describe()),
+            );
+        }
+    }
+
+    /// Checks a node and everything in it; returns its type.
+    fn node(&mut self, n: SyntaxNode<'a>, accepts: NodeClasses, place: &str) -> NodeType {
+        let view = NodeView(n);
+        let Some(type_tok) = view.type_name() else { return NodeType::Unknown };
+        let mut ty = self.resolve_type(&type_tok);
+        self.check_context(&ty, span(&type_tok), accepts, place);
+        // Registered before the body, so a node's own fields and ROUTEs can refer to it.
+        let def_key = view.def_name().map(|name| {
+            let key = text_of(&name);
+            let scope = self.defs.last_mut().expect("a DEF scope");
+            if scope.contains_key(&key) {
+                self.out.push(Diagnostic::warning("def-duplicate", name.start(), name.end(), format!("'{key}' is defined again; later USEs refer to this node")));
+            }
+            self.defs.last_mut().expect("a DEF scope").insert(key.clone(), Def { node: n, ty: ty.clone() });
+            key
+        });
+        if let NodeType::Builtin(def) = ty {
+            if def.name == "Script" {
+                let decls = self.script_decls(&view);
+                ty = NodeType::Script(Rc::new(decls));
+                if let Some(key) = &def_key {
+                    self.defs.last_mut().expect("a DEF scope").insert(key.clone(), Def { node: n, ty: ty.clone() });
+                }
+            }
+        }
+        for item in view.items() {
+            match item.kind() {
+                NodeKind::Field => self.field(FieldView(item), &ty),
+                NodeKind::InterfaceDecl => {
+                    if !matches!(ty, NodeType::Script(_)) && self.strict() {
+                        self.error("unknown-field", (item.start(), item.end()), format!("only Script nodes and PROTOs declare fields; {} does not", ty.name()));
+                    }
+                }
+                NodeKind::Route => self.route(item),
+                NodeKind::Proto => self.proto(item),
+                NodeKind::ExternProto => self.extern_proto(item),
+                _ => {}
+            }
+        }
+        if self.strict() {
+            if let NodeType::Builtin(def) = ty {
+                let resolve = |v: &Value<'a>| self.resolve_node(v);
+                let mut found = Vec::new();
+                geometry::check(def, &view, &resolve, &mut found);
+                interpolators::check(def, &view, &mut found);
+                self.out.extend(found);
+            }
+        }
+        ty
+    }
+
+    /// The node a value stands for: the node itself, or the node its USE names.
+    fn resolve_node(&self, v: &Value<'a>) -> Option<NodeView<'a>> {
+        match v {
+            Value::Node(n) => Some(NodeView(*n)),
+            Value::Use(u) => {
+                let name = text_of(&use_name(*u)?);
+                self.defs.last()?.get(&name).map(|d| NodeView(d.node))
+            }
+            _ => None,
+        }
+    }
+
+    fn script_decls(&mut self, view: &NodeView<'a>) -> Vec<Decl> {
+        let mut decls = Vec::new();
+        for item in view.items().filter(|i| i.kind() == NodeKind::InterfaceDecl) {
+            if let Some(decl) = self.decl(DeclView(item), true, false) {
+                if decl.access == Access::ExposedField && self.strict() {
+                    self.error("exposedfield-in-script", (item.start(), item.end()), format!("a Script cannot declare an exposedField ('{}'); use a field with an eventIn and eventOut", decl.name));
+                }
+                if let Some(builtin) = node_table::node_def("Script").and_then(|d| d.field(&decl.name)) {
+                    self.error("interface-conflict", decl.span, format!("'{}' is already a field of Script ({})", decl.name, builtin.name));
+                }
+                decls.push(decl);
+            }
+        }
+        self.check_conflicts(&decls);
+        // Script's own exposedField url implies set_url and url_changed.
+        for d in &decls {
+            if d.name == "set_url" || d.name == "url_changed" {
+                self.error("interface-conflict", d.span, format!("'{}' clashes with the events of Script's exposedField url", d.name));
+            }
+        }
+        decls
+    }
+
+    /// Reads one interface declaration; checks its type name and its value.
+    fn decl(&mut self, d: DeclView<'a>, values: bool, own_scope: bool) -> Option<Decl> {
+        let access_tok = d.access_token()?;
+        let access = Access::from_keyword(&text_of(&access_tok))?;
+        if self.dialect != Dialect::X3d && access_tok.kind() == wrl_syntax::TokenKind::Ident {
+            self.error("x3d-statement", span(&access_tok), format!("'{}' is X3D; VRML97 says {}", text_of(&access_tok), access.keyword()));
+        }
+        let type_tok = d.type_token()?;
+        let name_tok = d.name()?;
+        let ty = FieldType::from_name(&text_of(&type_tok));
+        if ty.is_none() {
+            let names = FieldType::ALL.map(|t| t.name());
+            let hint = suggest(&text_of(&type_tok), names).map(str::to_string);
+            let msg = format!("unknown field type '{}'{}", text_of(&type_tok), hint.as_ref().map(|h| format!("; did you mean '{h}'?")).unwrap_or_default());
+            self.out.push(Diagnostic::error("field-type", type_tok.start(), type_tok.end(), msg).with_suggestion(hint));
+        }
+        self.bad_numbers(&d.value());
+        if let (Some(ty), Some(value), true) = (ty, d.value(), values) {
+            match value {
+                Value::Is(is) => self.is_ref(is, ty, access, &name_tok, NodeClasses::ANY),
+                _ => {
+                    // Each PROTO default value is a DEF name space of its own; a Script's
+                    // field values belong to the scene around the Script.
+                    if own_scope {
+                        self.defs.push(HashMap::new());
+                    }
+                    self.value(&value, ty, NodeClasses::ANY, &format!("field {}", text_of(&name_tok)));
+                    if own_scope {
+                        self.defs.pop();
+                    }
+                }
+            }
+        }
+        Some(Decl::new(text_of(&name_tok), ty, access, span(&name_tok)))
+    }
+
+    fn check_conflicts(&mut self, decls: &[Decl]) {
+        let mut seen: HashMap<&str, &Decl> = HashMap::new();
+        for d in decls {
+            if seen.insert(&d.name, d).is_some() {
+                self.error("interface-conflict", d.span, format!("'{}' is declared twice", d.name));
+            }
+        }
+        for d in decls {
+            let implied = d
+                .name
+                .strip_prefix("set_")
+                .filter(|_| d.access == Access::EventIn)
+                .or_else(|| d.name.strip_suffix("_changed").filter(|_| d.access == Access::EventOut));
+            if let Some(base) = implied {
+                if seen.get(base).is_some_and(|b| b.access == Access::ExposedField) {
+                    self.error("interface-conflict", d.span, format!("'{}' clashes with the implicit event of exposedField '{base}'", d.name));
+                }
+            }
+        }
+    }
+
+    /// Words inside a number array that are not numbers: a lexical error, whatever the field.
+    fn bad_numbers(&mut self, value: &Option<Value<'a>>) {
+        let Some(Value::NumArray(t)) = value else { return };
+        if !t.array_info().has_bad {
+            return;
+        }
+        if let Some((at, word)) = wrl_syntax::numbers::words(t.text()).find(|(_, w)| wrl_syntax::numbers::parse_float(w).is_none()) {
+            let at = t.start() + at as u32;
+            self.error("syntax", (at, at + word.len() as u32), format!("'{}' is not a number", String::from_utf8_lossy(word)));
+        }
+    }
+
+    fn field(&mut self, f: FieldView<'a>, ty: &NodeType) {
+        let Some(name_tok) = f.name() else { return };
+        let name = text_of(&name_tok);
+        let value = f.value();
+        self.bad_numbers(&value);
+        let member = ty.member(&name);
+        let Some(member) = member else {
+            if !ty.is_unknown() && self.strict() {
+                let names = ty.member_names();
+                let hint = suggest(&name, names.iter().map(String::as_str)).map(str::to_string);
+                let mut message = format!("{} has no field '{name}'", ty.name());
+                if let Some(h) = &hint {
+                    message.push_str(&format!("; did you mean '{h}'?"));
+                }
+                self.out.push(Diagnostic::error("unknown-field", name_tok.start(), name_tok.end(), message).with_suggestion(hint));
+            }
+            if let Some(v) = value {
+                self.walk_nodes(&v, NodeClasses::ANY, &name);
+            }
+            return;
+        };
+        let Some(value) = value else { return };
+        if let Value::Is(is) = value {
+            if let Some(ty) = member.ty {
+                self.is_ref(is, ty, member.role, &name_tok, member.accepts);
+            }
+            return;
+        }
+        if !member.role.has_value() && self.strict() {
+            let role = if member.role == Access::EventIn { "an eventIn" } else { "an eventOut" };
+            self.error("event-value", span(&name_tok), format!("'{name}' is {role} of {}; it cannot be given a value (only IS, inside a PROTO)", ty.name()));
+            self.walk_nodes(&value, NodeClasses::ANY, &name);
+            return;
+        }
+        match member.ty {
+            Some(fty) => self.value(&value, fty, member.accepts, &format!("{}.{name}", ty.name())),
+            None => self.walk_nodes(&value, NodeClasses::ANY, &name),
+        }
+    }
+
+    /// Checks a value against its type and walks the nodes inside it.
+    fn value(&mut self, value: &Value<'a>, ty: FieldType, accepts: NodeClasses, place: &str) {
+        if self.strict() {
+            if let Some(d) = values::check_value(value, ty, b"") {
+                self.out.push(d);
+            }
+        }
+        if ty.is_node() {
+            self.walk_nodes(value, accepts, place);
+        }
+    }
+
+    fn walk_nodes(&mut self, value: &Value<'a>, accepts: NodeClasses, place: &str) {
+        match *value {
+            Value::Node(n) => {
+                self.node(n, accepts, place);
+            }
+            Value::Use(u) => self.use_node(u, accepts, place),
+            Value::Mf(list) => {
+                for child in list.child_nodes() {
+                    match child.kind() {
+                        NodeKind::Node => {
+                            self.node(child, accepts, place);
+                        }
+                        NodeKind::Use => self.use_node(child, accepts, place),
+                        _ => {}
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn use_node(&mut self, u: SyntaxNode<'a>, accepts: NodeClasses, place: &str) {
+        let Some(name_tok) = use_name(u) else { return };
+        let name = text_of(&name_tok);
+        let found = self.defs.last().and_then(|s| s.get(&name)).cloned();
+        match found {
+            Some(def) => self.check_context(&def.ty, span(&name_tok), accepts, place),
+            None => {
+                let elsewhere = self.defs.iter().rev().skip(1).any(|s| s.contains_key(&name));
+                let why = if elsewhere {
+                    "; it is defined outside, but a PROTO body or default value is a name space of its own"
+                } else {
+                    ""
+                };
+                self.error("use-undefined", span(&name_tok), format!("USE of '{name}', which no DEF before it defines{why}"));
+            }
+        }
+    }
+
+    fn is_ref(&mut self, is: SyntaxNode<'a>, inner_ty: FieldType, inner_access: Access, inner_name: &SyntaxToken<'a>, inner_accepts: NodeClasses) {
+        let Some(target) = is_target(is) else { return };
+        let Some(proto) = self.proto_stack.last().cloned() else {
+            self.error("is-outside-proto", (is.start(), is.end()), "IS can only be used inside a PROTO body".to_string());
+            return;
+        };
+        let tname = text_of(&target);
+        let Some(decl) = proto.decls.iter().find(|d| d.name == tname) else {
+            let hint = suggest(&tname, proto.decls.iter().map(|d| d.name.as_str())).map(str::to_string);
+            self.out.push(
+                Diagnostic::error("is-mismatch", target.start(), target.end(), format!("PROTO {} declares no '{tname}'", proto.name))
+                    .with_suggestion(hint),
+            );
+            return;
+        };
+        if let Some(dty) = decl.ty {
+            if dty != inner_ty {
+                self.error("is-mismatch", span(&target), format!("'{}' is {} but '{tname}' of PROTO {} is {}", text_of(inner_name), inner_ty.name(), proto.name, dty.name()));
+                return;
+            }
+        }
+        if inner_ty.is_node() && !inner_accepts.is_empty() {
+            // A node given to the PROTO ends up in this field: it must fit it.
+            decl.narrow_accepts(inner_accepts);
+        }
+        let compatible = match decl.access {
+            Access::Field => matches!(inner_access, Access::Field | Access::ExposedField),
+            Access::EventIn => matches!(inner_access, Access::EventIn | Access::ExposedField),
+            Access::EventOut => matches!(inner_access, Access::EventOut | Access::ExposedField),
+            Access::ExposedField => inner_access == Access::ExposedField,
+        };
+        if !compatible {
+            self.error(
+                "is-mismatch",
+                span(&target),
+                format!("{} '{tname}' cannot be bound to {} '{}'", decl.access.keyword(), inner_access.keyword(), text_of(inner_name)),
+            );
+        }
+    }
+
+    fn proto(&mut self, p: SyntaxNode<'a>) {
+        let view = ProtoView(p);
+        let Some(name_tok) = view.name() else { return };
+        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, true, true)).collect();
+        self.check_conflicts(&decls);
+        let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, false));
+        if let Some(body) = view.body() {
+            self.proto_stack.push(proto.clone());
+            self.defs.push(HashMap::new());
+            self.protos.push(HashMap::new());
+            let mut first = true;
+            for stmt in body.child_nodes() {
+                if stmt.kind() == NodeKind::Node && first {
+                    first = false;
+                    let ty = self.node(stmt, NodeClasses::ANY, "a PROTO body");
+                    proto.set_classes(ty.classes());
+                } else {
+                    self.statement(stmt, NodeClasses::ANY, "a PROTO body");
+                }
+            }
+            self.protos.pop();
+            self.defs.pop();
+            self.proto_stack.pop();
+        }
+        self.protos.last_mut().expect("a PROTO scope").insert(proto.name.clone(), proto);
+    }
+
+    fn extern_proto(&mut self, p: SyntaxNode<'a>) {
+        let view = ProtoView(p);
+        let Some(name_tok) = view.name() else { return };
+        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, false, true)).collect();
+        self.check_conflicts(&decls);
+        let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, true));
+        self.protos.last_mut().expect("a PROTO scope").insert(proto.name.clone(), proto);
+    }
+
+    fn route(&mut self, r: SyntaxNode<'a>) {
+        let Some([from_node, from_event, to_node, to_event]) = RouteView(r).parts() else { return };
+        let from = self.route_end(&from_node, &from_event, true);
+        let to = self.route_end(&to_node, &to_event, false);
+        if let (Some(a), Some(b)) = (from, to) {
+            if a != b && self.strict() {
+                self.error(
+                    "route-type",
+                    (r.start(), r.end()),
+                    format!("ROUTE from {} ({}) to {} ({}): the types differ", text_of(&from_event), a.name(), text_of(&to_event), b.name()),
+                );
+            }
+        }
+    }
+
+    /// Resolves one end of a ROUTE; returns its type when known.
+    fn route_end(&mut self, node_tok: &SyntaxToken<'a>, event_tok: &SyntaxToken<'a>, sending: bool) -> Option<FieldType> {
+        let node_name = text_of(node_tok);
+        let Some(def) = self.defs.last().and_then(|s| s.get(&node_name)).cloned() else {
+            self.error("route-unknown-node", span(node_tok), format!("ROUTE names '{node_name}', which no DEF before it defines"));
+            return None;
+        };
+        if def.ty.is_unknown() || !self.strict() {
+            return None;
+        }
+        let event = text_of(event_tok);
+        let found = if sending { def.ty.event_out(&event) } else { def.ty.event_in(&event) };
+        if let Some(m) = found {
+            return m.ty;
+        }
+        let (dir, want) = if sending { ("from", "an eventOut or exposedField") } else { ("to", "an eventIn or exposedField") };
+        if let Some(m) = def.ty.member(&event) {
+            self.error(
+                "route-direction",
+                span(event_tok),
+                format!("ROUTE {dir} '{event}' of {} ({}), but a ROUTE {dir} needs {want}", def.ty.name(), m.role.keyword()),
+            );
+            return None;
+        }
+        let names = def.ty.member_names();
+        let hint = suggest(&event, names.iter().map(String::as_str)).map(str::to_string);
+        let mut message = format!("{} '{node_name}' has no event '{event}'", def.ty.name());
+        if let Some(h) = &hint {
+            message.push_str(&format!("; did you mean '{h}'?"));
+        }
+        self.out.push(Diagnostic::error("route-unknown-event", event_tok.start(), event_tok.end(), message).with_suggestion(hint));
+        None
+    }
+}
+
+/// The built-in node definition for a type name (re-exported for the features that hover).
+pub fn builtin(name: &str) -> Option<&'static NodeDef> {
+    node_table::node_def(name)
+}
