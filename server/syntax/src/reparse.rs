@@ -180,14 +180,20 @@ fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<Green
         Entry::Body | Entry::ProtoBody => TokenKind::RBrace,
         _ => TokenKind::RBracket,
     };
-    if last.kind != closer {
+    let opener = if closer == TokenKind::RBrace { TokenKind::LBrace } else { TokenKind::LBracket };
+    if last.kind != closer || toks[0].kind != opener {
         return None;
     }
     let (mut children, done) = Parser::new(text, &toks, open).run(entry);
     if !done || children.len() != 1 || children[0].len() as usize != text.len() {
         return None;
     }
-    children.pop()
+    // The group must close with its own bracket: one that ran out of region text would have
+    // gone on past the region in a full parse.
+    match children.pop()? {
+        GreenChild::Node(n) if is_closed(&n) => Some(GreenChild::Node(n)),
+        _ => None,
+    }
 }
 
 fn rescan_array(

@@ -1,0 +1,100 @@
+//! `wrlc check` on every corpus file against `tests/corpus-check.tsv`: files whose point is
+//! an error report that error (at that line when the table gives one), correct files report
+//! no error, and the exit code says which.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn corpus_dir() -> Option<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    assert!(std::env::var_os("CI").is_none(), "the corpus is missing at {} (CI is set, so this fails)", dir.display());
+    eprintln!("skipping: no corpus at {}", dir.display());
+    None
+}
+
+struct Expectation {
+    path: String,
+    /// (code, line) pairs; empty means the file is correct.
+    errors: Vec<(String, Option<u64>)>,
+}
+
+fn expectations() -> Vec<Expectation> {
+    let table = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/corpus-check.tsv");
+    let text = std::fs::read_to_string(table).expect("tests/corpus-check.tsv");
+    text.lines()
+        .skip(1)
+        .map(|line| {
+            let mut cols = line.split('\t');
+            let path = cols.next().unwrap().to_string();
+            let expect = cols.next().unwrap();
+            let errors = if expect == "ok" {
+                Vec::new()
+            } else {
+                expect
+                    .split(',')
+                    .map(|item| match item.split_once('@') {
+                        Some((code, line)) => (code.to_string(), Some(line.parse().unwrap())),
+                        None => (item.to_string(), None),
+                    })
+                    .collect()
+            };
+            Expectation { path, errors }
+        })
+        .collect()
+}
+
+#[test]
+fn check_reports_exactly_the_expected_errors_on_the_corpus() {
+    let Some(corpus) = corpus_dir() else { return };
+    let table = expectations();
+    assert!(table.len() > 400, "the table covers the whole corpus");
+    let mut failures = Vec::new();
+    for exp in &table {
+        let path = corpus.join(&exp.path);
+        let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
+            .args(["check", "--format", "json"])
+            .arg(&path)
+            .output()
+            .expect("wrlc runs");
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        let errors: Vec<serde_json::Value> = stdout
+            .lines()
+            .map(|l| serde_json::from_str::<serde_json::Value>(l).expect("one JSON object per line"))
+            .filter(|d| d["severity"] == "error")
+            .collect();
+        let code = out.status.code();
+        if exp.errors.is_empty() {
+            if !errors.is_empty() || code != Some(0) {
+                failures.push(format!("{}: expected no errors (exit 0), got exit {code:?}: {errors:?}", exp.path));
+            }
+            continue;
+        }
+        if code != Some(1) {
+            failures.push(format!("{}: expected exit code 1, got {code:?}", exp.path));
+        }
+        for (want, line) in &exp.errors {
+            let found = errors.iter().any(|d| d["code"] == want.as_str() && line.is_none_or(|l| d["line"] == l));
+            if !found {
+                failures.push(format!("{}: expected {want}{}, got {errors:?}", exp.path, line.map(|l| format!(" at line {l}")).unwrap_or_default()));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn corrupt_gzip_is_one_clear_error() {
+    let Some(corpus) = corpus_dir() else { return };
+    let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
+        .args(["check"])
+        .arg(corpus.join("malformed/FreeWRL-HEAD_sarge.wrl"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(stdout.lines().count(), 1, "{stdout}");
+    assert!(stdout.contains("error: cannot decompress the gzip data") && stdout.ends_with("[read-error]\n"), "{stdout}");
+}
