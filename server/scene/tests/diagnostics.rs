@@ -1,0 +1,142 @@
+//! Each diagnostic code on the smallest scene that shows it, with its position; and the
+//! same scenes corrected report nothing.
+
+use wrl_scene::{check, Severity};
+use wrl_syntax::{parse, LineIndex};
+
+/// (code, line, column) of every error and warning of `body` under a VRML97 header.
+fn diags(body: &str) -> Vec<(&'static str, u32, u32)> {
+    let text = format!("#VRML V2.0 utf8\n{body}");
+    let tree = parse(text.into_bytes());
+    let index = LineIndex::new(tree.text());
+    check(&tree)
+        .into_iter()
+        .filter(|d| d.severity != Severity::Info)
+        .map(|d| {
+            let (l, c) = index.line_col(tree.text(), d.start);
+            (d.code, l, c)
+        })
+        .collect()
+}
+
+#[track_caller]
+fn expect(body: &str, want: &[(&'static str, u32, u32)]) {
+    assert_eq!(diags(body), want, "for {body:?}");
+}
+
+#[test]
+fn node_and_field_names() {
+    expect("Tranform { }\n", &[("unknown-node", 2, 1)]);
+    expect("Transform { trnaslation 1 2 3 }\n", &[("unknown-field", 2, 13)]);
+    expect("Transform { translation 1 2 3 }\n", &[]);
+    let d = check(&parse(b"#VRML V2.0 utf8\nShape { apperance Appearance {} }\n".to_vec()));
+    assert_eq!(d[0].suggestion.as_deref(), Some("appearance"));
+    assert!(d[0].message.contains("did you mean 'appearance'?"), "{}", d[0].message);
+}
+
+#[test]
+fn value_types_and_counts() {
+    expect("Transform { translation 1 2 }\n", &[("value-count", 2, 25)]);
+    expect("Switch { whichChoice 1 2 3 }\n", &[("value-count", 2, 22)]);
+    expect("Switch { whichChoice 1.5 }\n", &[("field-type", 2, 22)]);
+    expect("Shape { geometry Box { size \"big\" } }\n", &[("field-type", 2, 29)]);
+    expect("Coordinate { point [ 1 2 3 4 ] }\n", &[("node-context", 2, 1), ("value-count", 2, 20)]);
+    expect("Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2.5 ] } }\n", &[("field-type", 2, 52)]);
+    expect("Coordinate { point [ 1 2 3.0f ] }\n", &[("node-context", 2, 1), ("syntax", 2, 26)]);
+    expect("Shape { geometry Box { solid TRUE } }\n", &[("unknown-field", 2, 24)]);
+    expect("Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 0 0 } } }\n", &[("value-count", 2, 62)]);
+    expect("Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 255 } } }\n", &[]);
+}
+
+#[test]
+fn events_given_values() {
+    expect("Group { addChildren [ Group {} ] }\n", &[("event-value", 2, 9)]);
+    expect("TimeSensor { isActive TRUE }\n", &[("event-value", 2, 14)]);
+}
+
+#[test]
+fn def_use_and_scopes() {
+    expect("Group { children USE A }\n", &[("use-undefined", 2, 22)]);
+    expect("DEF A Group { }\nGroup { children USE A }\n", &[]);
+    expect(
+        "DEF A Group { }\nPROTO P [ ] { Group { children USE A } }\n",
+        &[("use-undefined", 3, 36)],
+    );
+    expect("DEF A Group { }\nDEF A Group { }\n", &[("def-duplicate", 3, 5)]);
+}
+
+#[test]
+fn routes() {
+    let scene = "DEF T TimeSensor { }\nDEF P PositionInterpolator { }\nDEF X Transform { }\n";
+    expect(&format!("{scene}ROUTE T.fraction_changed TO P.set_fraction\nROUTE P.value_changed TO X.set_translation\n"), &[]);
+    expect(&format!("{scene}ROUTE Q.fraction_changed TO P.set_fraction\n"), &[("route-unknown-node", 5, 7)]);
+    expect(&format!("{scene}ROUTE T.fractoin_changed TO P.set_fraction\n"), &[("route-unknown-event", 5, 9)]);
+    expect(&format!("{scene}ROUTE T.fraction_changed TO X.set_translation\n"), &[("route-type", 5, 1)]);
+    expect(&format!("{scene}ROUTE P.set_fraction TO X.set_translation\n"), &[("route-direction", 5, 9)]);
+}
+
+#[test]
+fn node_context() {
+    expect("Appearance { }\n", &[("node-context", 2, 1)]);
+    expect("Shape { geometry Material { } }\n", &[("node-context", 2, 18)]);
+    expect("DEF M Material { }\nShape { appearance Appearance { material USE M } }\n", &[("node-context", 2, 7)]);
+    expect("PROTO G [ ] { Box { } }\nShape { geometry G { } }\n", &[]);
+    expect("PROTO G [ ] { Box { } }\nG { }\n", &[("node-context", 3, 1)]);
+}
+
+#[test]
+fn indexed_face_sets() {
+    let coord = "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }";
+    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 3 -1 ] }} }}\n"), &[]);
+    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 4 -1 ] }} }}\n"), &[("index-range", 2, 110)]);
+    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 1 -1 0 1 2 ] }} }}\n"), &[("face-degenerate", 2, 106)]);
+    expect(
+        &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 -1 ] texCoord TextureCoordinate {{ point [ 0 0 1 0 1 1 ] }} texCoordIndex [ 0 1 -1 ] }} }}\n"),
+        &[("index-structure", 2, 170)],
+    );
+    expect(
+        &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 -1 ] color Color {{ color [ 1 0 0 ] }} colorPerVertex FALSE colorIndex [ 1 ] }} }}\n"),
+        &[("index-range", 2, 183)],
+    );
+    expect(
+        &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 -1 ] normal Normal {{ vector [ 0 0 1 ] }} }} }}\n"),
+        &[("index-range", 2, 117)],
+    );
+}
+
+#[test]
+fn interpolators() {
+    expect("PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n", &[("key-count", 2, 45)]);
+    expect("OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 0 1 0 0, 0 1 0 1, 0 1 0 2 ] }\n", &[]);
+    expect("ScalarInterpolator { key [ 0 0.6 0.5 ] keyValue [ 1 2 3 ] }\n", &[("key-order", 2, 34)]);
+    expect("CoordinateInterpolator { key [ 0 1 ] keyValue [ 0 0 0 1 1 1 2 2 2 3 3 3 ] }\n", &[]);
+}
+
+#[test]
+fn protos_and_is() {
+    expect("Group { children IS x }\n", &[("is-outside-proto", 2, 18)]);
+    expect("PROTO P [ field SFBool b TRUE ] { Group { children IS b } }\n", &[("is-mismatch", 2, 55)]);
+    expect("PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Group {} ] }\n", &[]);
+    expect("PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Material {} ] }\n", &[("node-context", 3, 9)]);
+    expect("PROTO P [ field SFBool b TRUE field SFBool b FALSE ] { Group { } }\n", &[("interface-conflict", 2, 44)]);
+    expect("PROTO P [ ] { P { } }\n", &[("proto-recursive", 2, 15)]);
+    expect("DEF S Script { exposedField SFBool x TRUE }\n", &[("exposedfield-in-script", 2, 16)]);
+    expect("DEF S Script { field SFNode me USE S eventIn SFBool go eventOut SFBool done }\nROUTE S.done TO S.go\n", &[]);
+}
+
+#[test]
+fn headers() {
+    let header = |text: &str| {
+        let tree = parse(text.as_bytes().to_vec());
+        check(&tree).into_iter().map(|d| (d.code, d.severity)).collect::<Vec<_>>()
+    };
+    assert_eq!(header("#VRML V2.0 utf8 made by hand\n"), vec![]);
+    assert_eq!(header("\u{feff}#VRML V2.0 utf8\n"), vec![]);
+    assert_eq!(header("#X3D V3.2 utf8\nPROFILE Immersive\n"), vec![]);
+    assert_eq!(header("#VRML V2.0 utf8\nPROFILE Immersive\n"), vec![("x3d-statement", Severity::Error)]);
+    assert_eq!(header("# VRML V2.0 utf8\n"), vec![("header-bad", Severity::Error)]);
+    assert_eq!(header("#VRML V2.0 latin1\n"), vec![("header-bad", Severity::Error)]);
+    assert_eq!(header("#VRML V2.0\n"), vec![("header-bad", Severity::Warning)]);
+    assert_eq!(header("#VRML V1.0 ascii\nSeparator { }\n"), vec![("unsupported-version", Severity::Error)]);
+    assert_eq!(header("Shape { }\n"), vec![("header-missing", Severity::Error)]);
+}
