@@ -140,3 +140,17 @@ fn headers() {
     assert_eq!(header("#VRML V1.0 ascii\nSeparator { }\n"), vec![("unsupported-version", Severity::Error)]);
     assert_eq!(header("Shape { }\n"), vec![("header-missing", Severity::Error)]);
 }
+
+#[test]
+fn deep_nesting_is_checked_without_overflowing_the_stack() {
+    let depth = 5_000;
+    let mut body = String::new();
+    for _ in 0..depth {
+        body.push_str("Transform { children [ ");
+    }
+    for _ in 0..depth {
+        body.push_str("] } ");
+    }
+    let found = diags(&body);
+    assert_eq!(found.iter().filter(|d| d.0 == "syntax").count(), 1, "one error at the nesting limit");
+}

@@ -32,6 +32,11 @@ pub(crate) struct Parser<'t> {
     open: Vec<T>,
 }
 
+/// Deeper nesting than this is an error: it keeps every recursive walk of the tree (parsing,
+/// checking, printing, dropping) far from the end of the stack. Real scenes nest a few dozen
+/// levels.
+pub(crate) const MAX_DEPTH: usize = 400;
+
 const X3D_STATEMENTS: [&[u8]; 6] = [b"PROFILE", b"COMPONENT", b"META", b"UNIT", b"IMPORT", b"EXPORT"];
 const X3D_ACCESS: [&[u8]; 4] = [b"initializeOnly", b"inputOutput", b"inputOnly", b"outputOnly"];
 
@@ -203,6 +208,17 @@ impl<'t> Parser<'t> {
         }
     }
 
+    /// At the nesting limit, takes the group that starts here as one error and returns true.
+    fn too_deep(&mut self) -> bool {
+        if self.open.len() < MAX_DEPTH {
+            return false;
+        }
+        self.start(N::Error);
+        self.skip_balanced();
+        self.finish_with(Some(format!("brackets nest deeper than {MAX_DEPTH} levels")));
+        true
+    }
+
     /// Whether a closer of this kind belongs to a construct that is open around us.
     fn closes_outer(&self, closer: T) -> bool {
         let opener = if closer == T::RBrace { T::LBrace } else { T::LBracket };
@@ -308,6 +324,9 @@ impl<'t> Parser<'t> {
     }
 
     fn body(&mut self) {
+        if self.too_deep() {
+            return;
+        }
         self.start(N::Body);
         self.bump(); // {
         self.open.push(T::LBrace);
@@ -425,6 +444,9 @@ impl<'t> Parser<'t> {
     }
 
     fn mf_value(&mut self) {
+        if self.too_deep() {
+            return;
+        }
         self.start(N::MfValue);
         self.bump(); // [
         self.open.push(T::LBracket);
@@ -499,6 +521,9 @@ impl<'t> Parser<'t> {
     }
 
     fn proto_body(&mut self) {
+        if self.too_deep() {
+            return;
+        }
         self.start(N::ProtoBody);
         self.bump(); // {
         self.open.push(T::LBrace);
@@ -525,6 +550,9 @@ impl<'t> Parser<'t> {
     }
 
     fn interface(&mut self, values: bool) {
+        if self.too_deep() {
+            return;
+        }
         self.start(N::Interface);
         self.bump(); // [
         self.open.push(T::LBracket);

@@ -72,3 +72,23 @@ fn unterminated_string_stops_at_its_line() {
     assert_eq!(errs[0], (2, 19, "string has no closing '\"'".to_string()));
     assert_eq!(top_level_nodes(src), 2);
 }
+
+#[test]
+fn absurd_nesting_is_one_error_not_a_stack_overflow() {
+    let depth = 100_000;
+    let mut src = String::from("#VRML V2.0 utf8\n");
+    for _ in 0..depth {
+        src.push_str("Group { children [ ");
+    }
+    for _ in 0..depth {
+        src.push_str("] } ");
+    }
+    let tree = parse(src.clone().into_bytes());
+    assert!(tree.print() == src.as_bytes());
+    let errs = tree.errors();
+    assert_eq!(errs.len(), 1, "{:?}", &errs[..errs.len().min(3)]);
+    assert!(errs[0].message.contains("deeper than"));
+    let (edit, new) = wrl_syntax::Edit::apply(src.as_bytes(), 20, 20, b" ");
+    let (re, _) = wrl_syntax::reparse(&tree, &edit, new.clone().into());
+    assert!(re.green() == parse(new).green());
+}
