@@ -49,106 +49,101 @@ static CLASS: [u8; 256] = {
     t
 };
 
-/// The state of the word being scanned.
-#[derive(Default)]
-struct Word {
-    in_word: bool,
-    digits: u32,
-    dot: bool,
-    exp: bool,
-    hex: bool,
-    /// The previous byte of the word (to check signs after exponents and `0x`).
-    prev: u8,
+/// Scans one word that starts at `i` with a digit, sign or dot: an optional sign, then a hex
+/// integer or a decimal with optional fraction and exponent. Number bytes glued after it make
+/// it bad. Returns (end, bad, has_fraction). Digit runs are the hot path.
+#[inline(always)]
+fn scan_word(b: &[u8], mut i: usize) -> (usize, bool, bool) {
+    let n = b.len();
+    let mut bad = false;
+    let mut fraction = false;
+    if b[i] == b'+' || b[i] == b'-' {
+        i += 1;
+    }
+    if i + 1 < n && b[i] == b'0' && (b[i + 1] == b'x' || b[i + 1] == b'X') {
+        i += 2;
+        let digits = i;
+        while i < n && b[i].is_ascii_hexdigit() {
+            i += 1;
+        }
+        bad |= i == digits;
+    } else {
+        let int = i;
+        while i < n && b[i].is_ascii_digit() {
+            i += 1;
+        }
+        let mut digits = i - int;
+        if i < n && b[i] == b'.' {
+            fraction = true;
+            i += 1;
+            let frac = i;
+            while i < n && b[i].is_ascii_digit() {
+                i += 1;
+            }
+            digits += i - frac;
+        }
+        bad |= digits == 0;
+        if i < n && (b[i] == b'e' || b[i] == b'E') {
+            fraction = true;
+            i += 1;
+            if i < n && (b[i] == b'+' || b[i] == b'-') {
+                i += 1;
+            }
+            let exp = i;
+            while i < n && b[i].is_ascii_digit() {
+                i += 1;
+            }
+            bad |= i == exp;
+        }
+    }
+    if i < n && is_number_byte(b[i]) {
+        bad = true;
+        while i < n && is_number_byte(b[i]) {
+            i += 1;
+        }
+    }
+    (i, bad, fraction)
 }
 
+/// What a pass over array content found.
 #[derive(Default)]
 struct Counts {
     count: u32,
     has_fraction: bool,
     has_bad: bool,
+    has_comment: bool,
 }
 
-impl Counts {
-    /// Feeds one byte of class `class`; returns false when the byte cannot be in an array.
-    #[inline(always)]
-    fn byte(&mut self, w: &mut Word, b: u8, class: u8) -> bool {
-        match class {
-            DIGIT => {
-                if !w.in_word {
-                    self.start(w);
-                }
-                w.digits += 1;
-            }
-            SEP => self.end(w),
-            SIGN => {
-                if !w.in_word {
-                    self.start(w);
-                } else if !(w.exp && matches!(w.prev, b'e' | b'E')) {
-                    self.has_bad = true;
-                }
-            }
-            DOT => {
-                if !w.in_word {
-                    self.start(w);
-                }
-                if w.dot || w.exp || w.hex {
-                    self.has_bad = true;
-                }
-                w.dot = true;
-                self.has_fraction = true;
-            }
-            EXP => {
-                if !w.in_word {
-                    return false;
-                }
-                if !w.hex {
-                    if w.exp || w.digits == 0 {
-                        self.has_bad = true;
-                    }
-                    w.exp = true;
-                    w.digits = 0;
-                    self.has_fraction = true;
-                } else {
-                    w.digits += 1;
-                }
-            }
-            HEX => {
-                if !w.in_word {
-                    return false;
-                }
-                if !w.hex {
-                    self.has_bad = true;
-                }
-                w.digits += 1;
-            }
-            X => {
-                if !w.in_word {
-                    return false;
-                }
-                if w.prev != b'0' || w.digits != 1 || w.dot || w.hex {
-                    self.has_bad = true;
-                }
-                w.hex = true;
-                w.digits = 0;
-            }
-            _ => return false,
+/// Scans array content from `i` up to a `]` (returns its index) or, when `to_end`, to the end
+/// of `b`. `None` when the content is not numbers only (or, with `to_end`, holds a comment or
+/// bracket).
+#[inline(always)]
+fn scan_content(b: &[u8], mut i: usize, to_end: bool, c: &mut Counts) -> Option<usize> {
+    let n = b.len();
+    loop {
+        while i < n && CLASS[b[i] as usize] == SEP {
+            i += 1;
         }
-        w.prev = b;
-        true
-    }
-
-    #[inline(always)]
-    fn start(&mut self, w: &mut Word) {
-        *w = Word { in_word: true, ..Word::default() };
-        self.count += 1;
-    }
-
-    #[inline(always)]
-    fn end(&mut self, w: &mut Word) {
-        if w.in_word && w.digits == 0 {
-            self.has_bad = true; // "-", ".", "1e", "0x"
+        if i >= n {
+            return if to_end { Some(n) } else { None };
         }
-        w.in_word = false;
+        match CLASS[b[i] as usize] {
+            DIGIT | SIGN | DOT => {
+                let (end, bad, fraction) = scan_word(b, i);
+                c.count += 1;
+                c.has_bad |= bad;
+                c.has_fraction |= fraction;
+                i = end;
+            }
+            HASH if !to_end => {
+                c.has_comment = true;
+                while i < n && b[i] != b'\n' && b[i] != b'\r' {
+                    i += 1;
+                }
+            }
+            CLOSE if !to_end => return Some(i),
+            _ => return None,
+        }
     }
 }
 
@@ -156,57 +151,19 @@ impl Counts {
 /// what was found, or `None` when the brackets do not hold only numbers.
 pub fn scan_number_array(bytes: &[u8]) -> Option<(usize, ArrayInfo)> {
     debug_assert_eq!(bytes.first(), Some(&b'['));
-    let mut counts = Counts::default();
-    let mut word = Word::default();
-    let mut has_comment = false;
-    let mut i = 1;
-    let n = bytes.len();
-    while i < n {
-        let b = bytes[i];
-        let class = CLASS[b as usize];
-        match class {
-            HASH => {
-                counts.end(&mut word);
-                has_comment = true;
-                while i < n && bytes[i] != b'\n' && bytes[i] != b'\r' {
-                    i += 1;
-                }
-                continue;
-            }
-            CLOSE => {
-                counts.end(&mut word);
-                let info = ArrayInfo {
-                    count: counts.count,
-                    has_fraction: counts.has_fraction,
-                    has_comment,
-                    has_bad: counts.has_bad,
-                };
-                return Some((i + 1, info));
-            }
-            _ => {
-                if !counts.byte(&mut word, b, class) {
-                    return None;
-                }
-            }
-        }
-        i += 1;
-    }
-    None
+    let mut c = Counts::default();
+    let close = scan_content(bytes, 1, false, &mut c)?;
+    let info = ArrayInfo { count: c.count, has_fraction: c.has_fraction, has_comment: c.has_comment, has_bad: c.has_bad };
+    Some((close + 1, info))
 }
 
 /// Counts the numbers in a piece of array content that holds no comment and no bracket.
 /// Returns `None` when the piece holds anything but number characters and separators.
 /// The result is (count, has_fraction, has_bad).
 pub fn scan_words(bytes: &[u8]) -> Option<(u32, bool, bool)> {
-    let mut counts = Counts::default();
-    let mut word = Word::default();
-    for &b in bytes {
-        if !counts.byte(&mut word, b, CLASS[b as usize]) {
-            return None;
-        }
-    }
-    counts.end(&mut word);
-    Some((counts.count, counts.has_fraction, counts.has_bad))
+    let mut c = Counts::default();
+    scan_content(bytes, 0, true, &mut c)?;
+    Some((c.count, c.has_fraction, c.has_bad))
 }
 
 /// Whether `b` can be part of a number word in an array.

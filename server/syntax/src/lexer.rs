@@ -32,7 +32,8 @@ fn is_space(b: u8) -> bool {
 /// Lexes `text` from its start. `text` is a whole file or a region of one beginning at a
 /// token boundary; offsets are relative to `text`.
 pub fn lex(text: &[u8]) -> Vec<LexToken> {
-    let mut out = Vec::with_capacity(text.len() / 8 + 4);
+    // Number arrays are one token each, so bytes per token vary from 1 to millions: start small.
+    let mut out = Vec::with_capacity(text.len() / 64 + 16);
     let mut i = 0usize;
     if text.starts_with(b"\xEF\xBB\xBF") {
         out.push(tok(TokenKind::Bom, 0, 3));
