@@ -97,7 +97,10 @@ fn try_regions(old: &Tree, edit: &Edit, new_text: &Arc<[u8]>) -> Option<(Arc<Gre
     }
 
     if let Some((tok, at, _)) = token {
-        if tok.kind == TokenKind::NumArray {
+        // Only a field's value may hold any count; elsewhere (an empty PROTO interface, an
+        // error) the count decides the tree's shape, so the region must be re-parsed.
+        let is_value = path.last().is_some_and(|s| matches!(s.node.kind, NodeKind::Field | NodeKind::InterfaceDecl));
+        if tok.kind == TokenKind::NumArray && is_value {
             if let Some((new_tok, outcome)) = rescan_array(old.text(), tok, at, edit, new_text) {
                 let depth = path.len() - 1;
                 return Some((splice(&path, depth, GreenChild::Token(new_tok)), outcome));

@@ -94,6 +94,64 @@ fn the_generated_sample_scene_survives_edits_around_its_brackets() {
     assert!(checked > 100);
 }
 
+// ---- Minimised reparse bugs found by the edit sweep below (first version of reparse.rs,
+// commit 0f4141b; fixed in b84277f "require the re-parsed group to open and close with its
+// own brackets"). Each is `old text`, `start..end` replaced by `insert`. The re-parsed
+// region no longer ended with its own closing bracket, but was accepted anyway.
+
+#[test]
+fn regression_body_gains_an_opening_brace() {
+    // `P{}W` -> `P{{}W`: the Body `{}` re-parsed as `{{}` (Region(Body)).
+    check_reparse(b"P{}W", 2, 2, b"{");
+    check_reparse(b"a{}E", 2, 2, b"{");
+}
+
+#[test]
+fn regression_proto_body_gains_an_opening_brace() {
+    // `PROTO[]{}E` -> `PROTO[]{{}E` (Region(ProtoBody)).
+    check_reparse(b"PROTO[]{}E", 8, 8, b"{");
+}
+
+#[test]
+fn regression_interface_gains_a_closing_bracket() {
+    // `PROTO[f]` -> `PROTO[]]` and `PROTO[}]` -> `PROTO[]}]` (Region(Interface)).
+    check_reparse(b"PROTO[f]", 6, 7, b"]");
+    check_reparse(b"PROTO[}]", 6, 6, b"]");
+    check_reparse(b"EXTERNPROTO[n][", 12, 12, b"[");
+}
+
+#[test]
+fn regression_mf_value_gains_a_closing_bracket() {
+    // `m{n[S]` -> `m{n[]]` (Region(MfValue)).
+    check_reparse(b"m{n[S]", 4, 5, b"]");
+    check_reparse(b"m{n[{]", 4, 4, b"]");
+    check_reparse(b"EXTERNPROTO[][}]", 14, 14, b"]");
+}
+
+// ---- Fixed bug (found by the edit sweep over the corpus, against commit 0cb8638): an edit
+// inside an empty `[ ]` PROTO/EXTERNPROTO interface takes the number-array fast path
+// (ArrayWords) and splices a non-empty NumArray token where the full parse wraps it in an
+// Error node ("expected interface declarations, found numbers"); the reverse edit leaves
+// the empty array inside the old Error node. Fixed: reparse.rs takes the number-array fast path only for a
+// field's value.
+
+#[test]
+
+fn open_bug_number_typed_into_an_empty_proto_interface() {
+    // `PROTO[]` -> `PROTO[1]` reparses as ArrayWords, a full parse has an Error node.
+    check_reparse(b"PROTO[]", 6, 6, b"1");
+    check_reparse(b"PROTO P [ ] { Group { } }\n", 9, 9, b"1");
+    check_reparse(b"EXTERNPROTO E [ ] \"e.wrl\"\n", 15, 15, b"-");
+}
+
+#[test]
+
+fn open_bug_number_deleted_from_a_proto_interface() {
+    // `PROTO[1]` -> `PROTO[]`: the empty array stays inside the old Error node.
+    check_reparse(b"PROTO[1]", 6, 7, b"");
+    check_reparse(b"EXTERNPROTO E [ 1 ] \"e.wrl\"\n", 16, 17, b"");
+}
+
 #[test]
 fn small_scene_round_trips() {
     check_parse(SCENE);

@@ -509,7 +509,7 @@ fn pixel_texture(out: &mut String, level: usize, w: usize, h: usize, pixel: impl
         out.push('\n');
         indent(out, level + 2);
         for x in 0..w {
-            let _ = write!(out, " 0x{:06X}", pixel(x, y) & 0xFF_FFFF);
+            let _ = write!(out, " 0x{:06X}", pixel(x, y) & 0xFFFFFF);
         }
     }
     out.push('\n');
@@ -605,7 +605,7 @@ PROTO Marker [
     out.push_str("# Terrain: a 16 x 16 grid of quads and triangles with a checker texture.\n");
     out.push_str("DEF Ground Transform {\n  translation 0 -1 0\n  children Shape {\n    appearance Appearance {\n");
     out.push_str("      material DEF Matte Material {\n        diffuseColor 0.55 0.75 0.45\n        specularColor 0 0 0\n        shininess 0\n      }\n");
-    pixel_texture(&mut out, 3, 8, 8, |x, y| if (x + y) % 2 == 0 { 0x4C_A0_3C } else { 0x8C_C8_64 });
+    pixel_texture(&mut out, 3, 8, 8, |x, y| if (x + y) % 2 == 0 { 0x4CA03C } else { 0x8CC864 });
     out.push_str("      textureTransform TextureTransform { scale 4 4 }\n");
     out.push_str("    }\n");
     write_ifs(&mut out, 2, &ground, IfsOptions { tex: true, crease_angle: Some(1.0), ..Default::default() });
@@ -616,7 +616,7 @@ PROTO Marker [
     out.push_str("# Torus: stripes texture; its rotation is animated.\n");
     out.push_str("DEF TorusSpin Transform {\n  translation 0 2 0\n  children Shape {\n    appearance Appearance {\n");
     out.push_str("      material DEF Shiny Material {\n        diffuseColor 0.9 0.85 0.8\n        specularColor 0.8 0.8 0.8\n        shininess 0.7\n      }\n");
-    pixel_texture(&mut out, 3, 4, 4, |x, _| [0xD9_3B_2B, 0xF2_C1_2E, 0x2B_6C_D9, 0xF0_F0_F0][x]);
+    pixel_texture(&mut out, 3, 4, 4, |x, _| [0xD93B2B, 0xF2C12E, 0x2B6CD9, 0xF0F0F0][x]);
     out.push_str("    }\n");
     write_ifs(&mut out, 2, &ring, IfsOptions { tex: true, solid: true, crease_angle: Some(0.9), ..Default::default() });
     out.push_str("  }\n}\n\n");

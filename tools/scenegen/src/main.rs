@@ -16,7 +16,7 @@ fn parse_size(s: &str) -> Option<usize> {
         _ => (upper, 1),
     };
     let value: f64 = digits.parse().ok()?;
-    (value >= 0.0).then(|| (value * mult as f64) as usize)
+    (value >= 0.0).then_some((value * mult as f64) as usize)
 }
 
 fn run(args: &[String]) -> Result<(), String> {
