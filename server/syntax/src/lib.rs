@@ -34,5 +34,6 @@ pub fn parse(text: impl Into<Arc<[u8]>>) -> Tree {
     let (children, done) = parser::Parser::new(&text, &toks, Vec::new()).run(parser::Entry::Root);
     debug_assert!(done);
     let root = GreenNode::new(NodeKind::Root, children, None);
-    Tree::from_parts(text, Arc::new(root))
+    let unterminated = toks.iter().any(|t| t.kind == TokenKind::UnterminatedString);
+    Tree::from_parts(text, Arc::new(root), unterminated)
 }

@@ -90,12 +90,19 @@ impl GreenNode {
 pub struct Tree {
     text: Arc<[u8]>,
     root: Arc<GreenNode>,
+    /// Some string has no closing quote. Such a string looks ahead for any later `"`, so an
+    /// edit that adds or removes one can change tokens before it (the reparser must know).
+    unterminated_string: bool,
 }
 
 impl Tree {
-    pub(crate) fn from_parts(text: Arc<[u8]>, root: Arc<GreenNode>) -> Tree {
+    pub(crate) fn from_parts(text: Arc<[u8]>, root: Arc<GreenNode>, unterminated_string: bool) -> Tree {
         debug_assert_eq!(root.len as usize, text.len());
-        Tree { text, root }
+        Tree { text, root, unterminated_string }
+    }
+
+    pub(crate) fn has_unterminated_string(&self) -> bool {
+        self.unterminated_string
     }
 
     pub fn text(&self) -> &[u8] {

@@ -132,12 +132,11 @@ fn regression_mf_value_gains_a_closing_bracket() {
 // inside an empty `[ ]` PROTO/EXTERNPROTO interface takes the number-array fast path
 // (ArrayWords) and splices a non-empty NumArray token where the full parse wraps it in an
 // Error node ("expected interface declarations, found numbers"); the reverse edit leaves
-// the empty array inside the old Error node. Fixed: reparse.rs takes the number-array fast path only for a
-// field's value.
+// the empty array inside the old Error node. Fixed in 8a331ae: reparse.rs takes the
+// number-array fast path only for a field's value.
 
 #[test]
-
-fn open_bug_number_typed_into_an_empty_proto_interface() {
+fn regression_number_typed_into_an_empty_proto_interface() {
     // `PROTO[]` -> `PROTO[1]` reparses as ArrayWords, a full parse has an Error node.
     check_reparse(b"PROTO[]", 6, 6, b"1");
     check_reparse(b"PROTO P [ ] { Group { } }\n", 9, 9, b"1");
@@ -145,11 +144,28 @@ fn open_bug_number_typed_into_an_empty_proto_interface() {
 }
 
 #[test]
-
-fn open_bug_number_deleted_from_a_proto_interface() {
+fn regression_number_deleted_from_a_proto_interface() {
     // `PROTO[1]` -> `PROTO[]`: the empty array stays inside the old Error node.
     check_reparse(b"PROTO[1]", 6, 7, b"");
     check_reparse(b"EXTERNPROTO E [ 1 ] \"e.wrl\"\n", 16, 17, b"");
+}
+
+// ---- Open bug found by the `reparse` fuzz target (10 min run against commit 0cb8638,
+// artifact crash-03eb9c18..., minimised by hand): lexing is not local. A string with no
+// closing quote anywhere after it is an UnterminatedString that stops at its line end; a `"`
+// typed later in the file, even inside a comment, terminates it instead, so the tokens
+// before the re-parsed region change. Reparse re-lexes only the region (where the new `"`
+// is comment text) and keeps the old UnterminatedString. Ignored until reparse.rs falls back
+// when an edit inserts a `"` after an UnterminatedString token.
+
+#[test]
+fn regression_quote_typed_after_an_unterminated_string() {
+    // `"\na{#\n}` -> `"\na{#"\n}`: Region(Body); a full parse lexes `"\na{#"` as one string.
+    check_reparse(b"\"\na{#\n}", 5, 5, b"\"");
+    // The same in a file shape: an unterminated title, a quote typed into a later comment.
+    check_reparse(b"#VRML V2.0 utf8\nWorldInfo { title \"oops\n}\nGroup { # note\n}\n", 52, 52, b"\"");
+    // Second fuzz find (crash-719f82c9...): nine quotes, then `""` typed into a body.
+    check_reparse(b"\"\"\"\"\"\"\"\"\"\na{}", 12, 12, b"\"\"");
 }
 
 #[test]
