@@ -1,0 +1,1 @@
+//! Interpolator coding: key-scale recovery, predicted keys, quantized positions and rotations.

@@ -1,0 +1,1 @@
+//! Mesh coding: input preparation, Face Fixer, texture mapping, quantization, prediction.
