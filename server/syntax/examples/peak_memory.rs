@@ -66,6 +66,17 @@ fn mb(n: usize) -> String {
     format!("{:.1} MB", n as f64 / 1e6)
 }
 
+/// Peak heap during a parse, text included, as a multiple of the file size.
+fn peak_ratio(bytes: Vec<u8>) -> f64 {
+    let text: Arc<[u8]> = bytes.into();
+    let before = CURRENT.load(Relaxed);
+    PEAK.store(before, Relaxed);
+    let tree = wrl_syntax::parse(text.clone());
+    let ratio = (PEAK.load(Relaxed) - before + text.len()) as f64 / text.len() as f64;
+    drop(tree);
+    ratio
+}
+
 fn measure(name: &str, bytes: Vec<u8>) {
     let text: Arc<[u8]> = bytes.into(); // the copy into an Arc happens before measuring
     let len = text.len();
@@ -90,5 +101,21 @@ fn main() {
     match support::largest_corpus_files(1).pop() {
         Some((name, bytes)) => measure(&format!("largest corpus file {name}"), bytes),
         None => println!("corpus missing: skipped the corpus file"),
+    }
+    if let Some(path) = std::env::args().nth(1) {
+        let bytes = std::fs::read(&path).expect("a readable file");
+        measure(&path, bytes);
+        return;
+    }
+    let mut worst: Option<(f64, String)> = None;
+    let files = support::largest_corpus_files(30);
+    for (name, bytes) in files.iter().cloned() {
+        let r = peak_ratio(bytes);
+        if worst.as_ref().is_none_or(|w| r > w.0) {
+            worst = Some((r, name));
+        }
+    }
+    if let Some((r, name)) = worst {
+        println!("worst of the {} largest corpus files: {name}, peak {r:.2}x the file size (text included)", files.len());
     }
 }

@@ -7,12 +7,19 @@
 use crate::array_scan::scan_number_array;
 use crate::token::{ArrayInfo, TokenKind};
 
+/// One token: 8 bytes, since a file of small nodes has a token every few bytes. Tokens are
+/// contiguous, so offsets are running sums; number-array facts live in [`Lexed::arrays`].
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub struct LexToken {
     pub kind: TokenKind,
-    pub start: u32,
     pub len: u32,
-    pub info: ArrayInfo,
+}
+
+/// The tokens of a text, and the scan results of its number arrays in token order.
+#[derive(Clone, Debug, Default)]
+pub struct Lexed {
+    pub tokens: Vec<LexToken>,
+    pub arrays: Vec<ArrayInfo>,
 }
 
 /// Bytes that may not appear in an identifier at all (VRML97 Annex A, IdRestChars).
@@ -31,24 +38,23 @@ fn is_space(b: u8) -> bool {
 
 /// Lexes `text` from its start. `text` is a whole file or a region of one beginning at a
 /// token boundary; offsets are relative to `text`.
-pub fn lex(text: &[u8]) -> Vec<LexToken> {
+pub fn lex(text: &[u8]) -> Lexed {
     // Number arrays are one token each, so bytes per token vary from 1 to millions: start small.
-    let mut out = Vec::with_capacity(text.len() / 64 + 16);
+    let mut out = Lexed { tokens: Vec::with_capacity(text.len() / 64 + 16), arrays: Vec::new() };
     let mut i = 0usize;
     if text.starts_with(b"\xEF\xBB\xBF") {
-        out.push(tok(TokenKind::Bom, 0, 3));
+        out.tokens.push(LexToken { kind: TokenKind::Bom, len: 3 });
         i = 3;
     }
     while i < text.len() {
         let (kind, len, info) = lex_one(text, i);
-        out.push(LexToken { kind, start: i as u32, len: len as u32, info });
+        out.tokens.push(LexToken { kind, len: len as u32 });
+        if kind == TokenKind::NumArray {
+            out.arrays.push(info);
+        }
         i += len;
     }
     out
-}
-
-fn tok(kind: TokenKind, start: usize, len: usize) -> LexToken {
-    LexToken { kind, start: start as u32, len: len as u32, info: ArrayInfo::default() }
 }
 
 fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
@@ -156,11 +162,16 @@ mod tests {
     use TokenKind::*;
 
     fn kinds(s: &str) -> Vec<(TokenKind, &str)> {
-        lex(s.as_bytes())
-            .into_iter()
-            .filter(|t| t.kind != Whitespace)
-            .map(|t| (t.kind, &s[t.start as usize..(t.start + t.len) as usize]))
-            .collect()
+        let mut at = 0usize;
+        let mut out = Vec::new();
+        for t in lex(s.as_bytes()).tokens {
+            let text = &s[at..at + t.len as usize];
+            at += t.len as usize;
+            if t.kind != Whitespace {
+                out.push((t.kind, text));
+            }
+        }
+        out
     }
 
     #[test]
@@ -192,13 +203,9 @@ mod tests {
     #[test]
     fn tokens_tile_the_input() {
         let s = "\u{feff}#VRML V2.0 utf8\r\nShape{}\r# c\n";
-        let toks = lex(s.as_bytes());
-        let mut at = 0;
-        for t in &toks {
-            assert_eq!(t.start, at);
-            at += t.len;
-        }
-        assert_eq!(at as usize, s.len());
+        let toks = lex(s.as_bytes()).tokens;
+        let total: u32 = toks.iter().map(|t| t.len).sum();
+        assert_eq!(total as usize, s.len());
         assert_eq!(toks[0].kind, Bom);
     }
 }

@@ -30,10 +30,10 @@ pub use tree::{
 /// Parses a whole file.
 pub fn parse(text: impl Into<Arc<[u8]>>) -> Tree {
     let text: Arc<[u8]> = text.into();
-    let toks = lexer::lex(&text);
-    let (children, done) = parser::Parser::new(&text, &toks, Vec::new()).run(parser::Entry::Root);
+    let lexed = lexer::lex(&text);
+    let (children, done) = parser::Parser::new(&text, &lexed, Vec::new()).run(parser::Entry::Root);
     debug_assert!(done);
     let root = GreenNode::new(NodeKind::Root, children, None);
-    let unterminated = toks.iter().any(|t| t.kind == TokenKind::UnterminatedString);
+    let unterminated = lexed.tokens.iter().any(|t| t.kind == TokenKind::UnterminatedString);
     Tree::from_parts(text, Arc::new(root), unterminated)
 }

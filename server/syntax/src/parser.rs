@@ -9,7 +9,8 @@
 
 use std::sync::Arc;
 
-use crate::lexer::LexToken;
+use crate::lexer::{LexToken, Lexed};
+use crate::token::ArrayInfo;
 use crate::token::TokenKind as T;
 use crate::tree::{GreenChild, GreenNode, GreenToken, NodeKind as N};
 
@@ -26,7 +27,11 @@ pub(crate) enum Entry {
 pub(crate) struct Parser<'t> {
     text: &'t [u8],
     toks: &'t [LexToken],
+    arrays: &'t [ArrayInfo],
     pos: usize,
+    /// Byte offset of `toks[pos]`, and index in `arrays` of the next number array.
+    offset: usize,
+    array: usize,
     stack: Vec<(N, Vec<GreenChild>)>,
     /// Open delimiters around the current position (`{` or `[`), outermost first.
     open: Vec<T>,
@@ -41,8 +46,17 @@ const X3D_STATEMENTS: [&[u8]; 6] = [b"PROFILE", b"COMPONENT", b"META", b"UNIT", 
 const X3D_ACCESS: [&[u8]; 4] = [b"initializeOnly", b"inputOutput", b"inputOnly", b"outputOnly"];
 
 impl<'t> Parser<'t> {
-    pub(crate) fn new(text: &'t [u8], toks: &'t [LexToken], open: Vec<T>) -> Parser<'t> {
-        Parser { text, toks, pos: 0, stack: vec![(N::Root, Vec::new())], open }
+    pub(crate) fn new(text: &'t [u8], lexed: &'t Lexed, open: Vec<T>) -> Parser<'t> {
+        Parser {
+            text,
+            toks: &lexed.tokens,
+            arrays: &lexed.arrays,
+            pos: 0,
+            offset: 0,
+            array: 0,
+            stack: vec![(N::Root, Vec::new())],
+            open,
+        }
     }
 
     /// Parses the whole token list as `entry` and returns the children built at top level
@@ -90,8 +104,8 @@ impl<'t> Parser<'t> {
     fn nth_text(&self, n: usize) -> &'t [u8] {
         match self.nth_index(n) {
             Some(i) => {
-                let t = self.toks[i];
-                &self.text[t.start as usize..(t.start + t.len) as usize]
+                let start = self.offset + self.toks[self.pos..i].iter().map(|t| t.len as usize).sum::<usize>();
+                &self.text[start..start + self.toks[i].len as usize]
             }
             None => b"",
         }
@@ -99,23 +113,37 @@ impl<'t> Parser<'t> {
 
     fn flush_trivia(&mut self) {
         while self.pos < self.toks.len() && self.toks[self.pos].kind.is_trivia() {
-            self.push_token(self.pos);
-            self.pos += 1;
+            self.take();
         }
     }
 
-    fn push_token(&mut self, i: usize) {
-        let t = self.toks[i];
-        let green = GreenToken { kind: t.kind, len: t.len, info: t.info };
+    /// Moves `toks[pos]` into the current node.
+    fn take(&mut self) {
+        let t = self.toks[self.pos];
+        let info = if t.kind == T::NumArray {
+            self.array += 1;
+            self.arrays[self.array - 1]
+        } else {
+            ArrayInfo::default()
+        };
+        let green = GreenToken { kind: t.kind, len: t.len, info };
         self.stack.last_mut().expect("open frame").1.push(GreenChild::Token(green));
+        self.pos += 1;
+        self.offset += t.len as usize;
+    }
+
+    /// Scan facts of the number array that is the n-th significant token ahead.
+    fn nth_array(&self, n: usize) -> ArrayInfo {
+        let i = self.nth_index(n).expect("a token ahead");
+        let before = self.toks[self.pos..i].iter().filter(|t| t.kind == T::NumArray).count();
+        self.arrays[self.array + before]
     }
 
     /// Moves the next significant token (and the trivia before it) into the current node.
     fn bump(&mut self) {
         self.flush_trivia();
         if self.pos < self.toks.len() {
-            self.push_token(self.pos);
-            self.pos += 1;
+            self.take();
         }
     }
 
@@ -259,8 +287,7 @@ impl<'t> Parser<'t> {
     }
 
     fn bump_trivia_one(&mut self) {
-        self.push_token(self.pos);
-        self.pos += 1;
+        self.take();
     }
 
     fn is_statement_start(kind: T) -> bool {
@@ -511,7 +538,7 @@ impl<'t> Parser<'t> {
     fn interface_or_empty(&mut self, values: bool) {
         match self.peek() {
             Some(T::LBracket) => self.interface(values),
-            Some(T::NumArray) if self.toks[self.nth_index(0).unwrap()].info.count == 0 => self.bump(),
+            Some(T::NumArray) if self.nth_array(0).count == 0 => self.bump(),
             Some(T::NumArray) => self.error_token("expected interface declarations, found numbers"),
             _ => {
                 let what = self.describe_next();

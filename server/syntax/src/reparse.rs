@@ -168,22 +168,23 @@ fn open_delimiters(ancestors: &[Step<'_>]) -> Vec<TokenKind> {
 }
 
 fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<GreenChild> {
-    let toks = lex(text);
+    let lexed = lex(text);
+    let toks = &lexed.tokens;
     let last = toks.last()?;
     // The region must still be one closed group, lexed the same way a full lex would.
-    if toks.iter().any(|t| t.kind == TokenKind::UnterminatedString) || (last.start + last.len) as usize != text.len() {
+    if toks.iter().any(|t| t.kind == TokenKind::UnterminatedString) {
         return None;
     }
     if toks.len() == 1 && toks[0].kind == TokenKind::NumArray {
         // `[...]` turned into plain numbers: fine where a value list stood, and where an
         // interface stood only when it is empty.
-        let t = toks[0];
+        let (t, info) = (toks[0], lexed.arrays[0]);
         let ok = match entry {
             Entry::MfValue => true,
-            Entry::Interface { .. } => t.info.count == 0,
+            Entry::Interface { .. } => info.count == 0,
             _ => false,
         };
-        return ok.then(|| GreenChild::Token(GreenToken { kind: t.kind, len: t.len, info: t.info }));
+        return ok.then(|| GreenChild::Token(GreenToken { kind: t.kind, len: t.len, info }));
     }
     let closer = match entry {
         Entry::Body | Entry::ProtoBody => TokenKind::RBrace,
@@ -193,7 +194,7 @@ fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<Green
     if last.kind != closer || toks[0].kind != opener {
         return None;
     }
-    let (mut children, done) = Parser::new(text, &toks, open).run(entry);
+    let (mut children, done) = Parser::new(text, &lexed, open).run(entry);
     if !done || children.len() != 1 || children[0].len() as usize != text.len() {
         return None;
     }
