@@ -1,10 +1,12 @@
 //! Scene layer: the VRML97 node table, typed views of the syntax tree, and validation.
 pub mod check;
 pub mod diagnostic;
+pub mod extract;
 pub mod field_type;
 pub mod header;
 pub mod node_table;
 pub mod syntax_view;
+pub mod usage;
 
 pub use check::{check, has_errors};
 pub use diagnostic::{Diagnostic, Severity};

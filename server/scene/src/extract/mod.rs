@@ -1,0 +1,51 @@
+//! Extraction of the arrays of data-heavy nodes from the syntax tree, for the coders. What
+//! cannot be coded safely comes back as a [`Refusal`] with the reason (coding-spec §8.6).
+
+mod ifs;
+mod numbers;
+
+pub use ifs::{extract_ifs, IfsArrays};
+pub use numbers::{Numbers, NumbersError};
+
+use crate::syntax_view::NodeView;
+use wrl_syntax::{NodeKind, SyntaxNode, Tree};
+
+/// Why a node is left as it is.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct Refusal {
+    pub reason: String,
+}
+
+impl Refusal {
+    pub fn new(reason: impl Into<String>) -> Refusal {
+        Refusal { reason: reason.into() }
+    }
+}
+
+/// A node of a given type found in the tree, and whether it lies in a PROTO body.
+#[derive(Clone, Copy, Debug)]
+pub struct Found<'a> {
+    pub node: NodeView<'a>,
+    pub in_proto: bool,
+}
+
+/// Every node whose type is `type_name`, in text order (inside PROTO bodies and default
+/// values too).
+pub fn find_nodes<'a>(tree: &'a Tree, type_name: &str) -> Vec<Found<'a>> {
+    let mut out = Vec::new();
+    walk(tree.root(), type_name.as_bytes(), false, &mut out);
+    out
+}
+
+fn walk<'a>(n: SyntaxNode<'a>, type_name: &[u8], in_proto: bool, out: &mut Vec<Found<'a>>) {
+    for child in n.child_nodes() {
+        let inside = in_proto || matches!(child.kind(), NodeKind::ProtoBody | NodeKind::Interface);
+        if child.kind() == NodeKind::Node {
+            let view = NodeView(child);
+            if view.type_name().is_some_and(|t| t.text() == type_name) {
+                out.push(Found { node: view, in_proto: inside });
+            }
+        }
+        walk(child, type_name, inside, out);
+    }
+}
