@@ -2,18 +2,8 @@
 //! an error report that error (at that line when the table gives one), correct files report
 //! no error, and the exit code says which.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
-
-fn corpus_dir() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    if dir.is_dir() {
-        return Some(dir);
-    }
-    assert!(std::env::var_os("CI").is_none(), "the corpus is missing at {} (CI is set, so this fails)", dir.display());
-    eprintln!("skipping: no corpus at {}", dir.display());
-    None
-}
 
 struct Expectation {
     path: String,
@@ -48,7 +38,7 @@ fn expectations() -> Vec<Expectation> {
 
 #[test]
 fn check_reports_exactly_the_expected_errors_on_the_corpus() {
-    let Some(corpus) = corpus_dir() else { return };
+    let Some(corpus) = wrl_corpus::corpus_for_test() else { return };
     let table = expectations();
     assert!(table.len() > 400, "the table covers the whole corpus");
     let mut failures = Vec::new();
@@ -87,7 +77,7 @@ fn check_reports_exactly_the_expected_errors_on_the_corpus() {
 
 #[test]
 fn corrupt_gzip_is_one_clear_error() {
-    let Some(corpus) = corpus_dir() else { return };
+    let Some(corpus) = wrl_corpus::corpus_for_test() else { return };
     let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
         .args(["check"])
         .arg(corpus.join("malformed/FreeWRL-HEAD_sarge.wrl"))

@@ -1,14 +1,12 @@
 //! Property test: random edits on corpus files reparse to exactly the tree a full parse of
 //! the new text gives.
 
-mod corpus_support;
-
 use proptest::prelude::*;
 use wrl_syntax::{parse, reparse, Edit, ReparseOutcome};
 
 /// Corpus files small enough to parse thousands of times in a debug build.
 fn sample_files() -> Vec<(String, Vec<u8>)> {
-    corpus_support::corpus_files()
+    wrl_corpus::corpus_files()
         .into_iter()
         .filter_map(|(name, content)| content.ok().map(|c| (name, c)))
         .filter(|(_, c)| !c.is_empty() && c.len() < 60_000)

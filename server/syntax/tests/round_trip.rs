@@ -1,7 +1,5 @@
 //! The tree prints back byte for byte on every corpus file, and its tokens tile the input.
 
-mod corpus_support;
-
 use wrl_syntax::{parse, SyntaxElement, SyntaxNode};
 
 fn check_tiling(node: SyntaxNode<'_>, at: &mut u32) {
@@ -17,7 +15,7 @@ fn check_tiling(node: SyntaxNode<'_>, at: &mut u32) {
 #[test]
 fn every_corpus_file_prints_back_byte_for_byte() {
     let mut checked = 0;
-    for (name, content) in corpus_support::corpus_files() {
+    for (name, content) in wrl_corpus::corpus_files() {
         let Ok(bytes) = content else { continue };
         let tree = parse(bytes.clone());
         assert!(tree.print() == bytes, "{name}: printed tree differs from the input");

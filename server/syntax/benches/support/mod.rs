@@ -2,8 +2,6 @@
 //! IndexedFaceSet scene, the largest corpus files, and the one-character edits.
 #![allow(dead_code)]
 
-use std::io::Read;
-use std::path::{Path, PathBuf};
 
 /// Size of the generated benchmark scene.
 pub const IFS_BYTES: usize = 50_000_000;
@@ -15,54 +13,7 @@ pub fn ifs_scene() -> Vec<u8> {
     wrl_scenegen::ifs_scene(IFS_BYTES, IFS_SEED)
 }
 
-/// The shared corpus, when it is there.
-pub fn corpus_dir() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    dir.is_dir().then_some(dir)
-}
-
-/// Reads a file, decompressing it when it starts with the gzip magic bytes.
-pub fn read_maybe_gzip(path: &Path) -> Option<Vec<u8>> {
-    let bytes = std::fs::read(path).ok()?;
-    if bytes.starts_with(&[0x1f, 0x8b]) {
-        let mut out = Vec::new();
-        flate2::read::MultiGzDecoder::new(&bytes[..]).read_to_end(&mut out).ok()?;
-        Some(out)
-    } else {
-        Some(bytes)
-    }
-}
-
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            walk(&path, out);
-        } else if !matches!(path.extension().and_then(|e| e.to_str()), Some("md" | "tsv")) {
-            out.push(path);
-        }
-    }
-}
-
-/// The `n` largest corpus files by decompressed size, largest first, with their paths
-/// relative to the corpus. Empty when the corpus is missing.
-pub fn largest_corpus_files(n: usize) -> Vec<(String, Vec<u8>)> {
-    let Some(dir) = corpus_dir() else { return Vec::new() };
-    let mut paths = Vec::new();
-    walk(&dir, &mut paths);
-    // Sizes on disk first (gzip files are usually the largest when decompressed, so read
-    // every gzip file but only the biggest plain ones).
-    let mut sized: Vec<(String, usize, PathBuf)> = Vec::new();
-    for path in paths {
-        let Some(bytes) = read_maybe_gzip(&path) else { continue };
-        let rel = path.strip_prefix(&dir).unwrap_or(&path).to_string_lossy().replace('\\', "/");
-        sized.push((rel, bytes.len(), path));
-    }
-    sized.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
-    sized.truncate(n);
-    sized.into_iter().filter_map(|(rel, _, path)| Some((rel, read_maybe_gzip(&path)?))).collect()
-}
+pub use wrl_corpus::largest_corpus_files;
 
 fn find(hay: &[u8], needle: &[u8], from: usize) -> Option<usize> {
     hay[from..].windows(needle.len()).position(|w| w == needle).map(|i| i + from)
