@@ -1,0 +1,50 @@
+//! Every IndexedFaceSet of the corpus (animated, meshes, cad, features) is either read for
+//! coding or refused with one of the reasons of coding-spec §8.6.
+
+use std::collections::BTreeMap;
+
+use wrl_scene::extract::{extract_ifs, find_nodes};
+use wrl_scene::usage::Usage;
+
+/// Reasons the extraction gives, by their start (the rest names the field or node).
+const REASONS: [&str; 6] = [
+    "its coord node",
+    "its texCoord node",
+    "its color node",
+    "its normal node",
+    "a field is bound with IS inside a PROTO body",
+    "a ROUTE sends to its",
+];
+
+#[test]
+fn every_corpus_ifs_is_read_or_refused_for_a_known_reason() {
+    let mut read = 0;
+    let mut refused: BTreeMap<String, usize> = BTreeMap::new();
+    for (name, content) in wrl_corpus::corpus_files() {
+        let category = name.split('/').next().unwrap();
+        if !matches!(category, "animated" | "meshes" | "cad" | "features") {
+            continue;
+        }
+        let Ok(bytes) = content else { continue };
+        let tree = wrl_syntax::parse(bytes);
+        let usage = Usage::of_tree(&tree);
+        for found in find_nodes(&tree, "IndexedFaceSet") {
+            match extract_ifs(&found, &usage) {
+                Ok(ifs) => {
+                    read += 1;
+                    assert!(ifs.coord_index.iter().all(|&i| i >= -1), "{name}: negative index other than -1");
+                }
+                Err(r) => {
+                    let known = REASONS.iter().any(|k| r.reason.starts_with(k)) || r.reason == "it has no Coordinate node";
+                    assert!(known, "{name}: unexpected refusal '{}'", r.reason);
+                    *refused.entry(r.reason).or_insert(0) += 1;
+                }
+            }
+        }
+    }
+    let total_refused: usize = refused.values().sum();
+    eprintln!("IndexedFaceSets read: {read}, refused: {total_refused}: {refused:#?}");
+    if read + total_refused > 0 {
+        assert!(read * 100 >= (read + total_refused) * 95, "at least 95% can be read for coding");
+    }
+}
