@@ -1,6 +1,8 @@
 //! Scene layer: the VRML97 node table, typed views of the syntax tree, and validation.
 pub mod check;
+pub mod coded;
 pub mod diagnostic;
+pub mod edit;
 pub mod extract;
 pub mod field_type;
 pub mod header;

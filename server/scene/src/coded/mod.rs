@@ -1,0 +1,5 @@
+//! Writing and recognising coded nodes in the text: their PROTO declarations and how their
+//! fields are formatted.
+
+pub mod format;
+pub mod protos;
