@@ -154,3 +154,11 @@ fn deep_nesting_is_checked_without_overflowing_the_stack() {
     let found = diags(&body);
     assert_eq!(found.iter().filter(|d| d.0 == "syntax").count(), 1, "one error at the nesting limit");
 }
+
+#[test]
+fn coded_nodes_are_known_without_their_declarations() {
+    expect("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 0 0 1.0 0.0 1.0 ] } coordIndex [ 3 1 ] pos 1.0 } }\n", &[]);
+    expect("DEF P CodedPositionInterpolator { key [ 0.0 1.0 ] ks 1 keyValue [ 0 0 0 1 1 1 ] pos 0.5 }\nDEF T Transform { }\nROUTE P.value_changed TO T.set_translation\n", &[]);
+    expect("Shape { geometry CodedIndexedFaceSet { coordIndx [ 3 1 ] } }\n", &[("unknown-field", 2, 40)]);
+    expect("CodedIndexedFaceSet { }\n", &[("node-context", 2, 1)]);
+}

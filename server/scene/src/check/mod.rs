@@ -36,7 +36,7 @@ pub fn check(tree: &Tree) -> Vec<Diagnostic> {
     let mut checker = Checker {
         dialect,
         out: Vec::new(),
-        protos: vec![HashMap::new()],
+        protos: vec![coded_node_types(), HashMap::new()],
         defs: vec![HashMap::new()],
         proto_stack: Vec::new(),
     };
@@ -47,6 +47,25 @@ pub fn check(tree: &Tree) -> Vec<Diagnostic> {
     out.extend(checker.out);
     out.sort_by_key(|d| (d.start, d.end, d.severity));
     out
+}
+
+/// The coded node types with their normative interfaces: known in every file, so coded nodes
+/// check cleanly whether or not their PROTO declarations are present (coding-spec §8.5). A
+/// file's own declarations of them take precedence.
+fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
+    let prelude = wrl_syntax::parse(crate::coded::protos::all_declarations().into_bytes());
+    let mut checker = Checker {
+        dialect: Dialect::Vrml97,
+        out: Vec::new(),
+        protos: vec![HashMap::new()],
+        defs: vec![HashMap::new()],
+        proto_stack: Vec::new(),
+    };
+    for stmt in prelude.root().child_nodes() {
+        checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
+    }
+    debug_assert!(checker.out.is_empty(), "the declarations check cleanly: {:?}", checker.out);
+    checker.protos.pop().unwrap_or_default()
 }
 
 /// Whether any diagnostic is an error.

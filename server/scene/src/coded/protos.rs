@@ -62,6 +62,11 @@ pub fn declaration(type_name: &str, line_end: &str) -> Option<String> {
     Some(DECLARATIONS[i].replace('\n', line_end))
 }
 
+/// All three declarations as one VRML text (for readers that meet coded nodes without them).
+pub fn all_declarations() -> String {
+    DECLARATIONS.join("\n")
+}
+
 /// Names of the coded types that a top-level PROTO or EXTERNPROTO of the file declares.
 pub fn declared(tree: &Tree) -> Vec<String> {
     tree.root()
