@@ -48,3 +48,32 @@ fn every_corpus_ifs_is_read_or_refused_for_a_known_reason() {
         assert!(read * 100 >= (read + total_refused) * 95, "at least 95% can be read for coding");
     }
 }
+
+#[test]
+fn every_corpus_interpolator_is_read_or_refused_for_a_known_reason() {
+    use wrl_scene::extract::extract_interpolator;
+    let mut read = [0usize; 2];
+    let mut refused: BTreeMap<String, usize> = BTreeMap::new();
+    for (name, content) in wrl_corpus::corpus_files() {
+        if !(name.starts_with("animated/") || name.starts_with("features/")) {
+            continue;
+        }
+        let Ok(bytes) = content else { continue };
+        let tree = wrl_syntax::parse(bytes);
+        let usage = Usage::of_tree(&tree);
+        for (i, (ty, per)) in [("PositionInterpolator", 3), ("OrientationInterpolator", 4)].into_iter().enumerate() {
+            for found in find_nodes(&tree, ty) {
+                match extract_interpolator(&found, &usage, per) {
+                    Ok(_) => read[i] += 1,
+                    Err(r) => {
+                        let known = r.reason.contains("bound with IS") || r.reason.starts_with("a ROUTE sends to its") || r.reason.contains("numbers of keyValue");
+                        assert!(known, "{name}: unexpected refusal '{}'", r.reason);
+                        *refused.entry(r.reason).or_insert(0) += 1;
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("Position/Orientation interpolators read: {read:?}; refused: {refused:#?}");
+    assert!(read[0] + read[1] > 600, "the corpus has hundreds of interpolators");
+}

@@ -2,9 +2,11 @@
 //! cannot be coded safely comes back as a [`Refusal`] with the reason (coding-spec §8.6).
 
 mod ifs;
+mod interpolator;
 mod numbers;
 
 pub use ifs::{extract_ifs, IfsArrays};
+pub use interpolator::{extract_interpolator, InterpolatorArrays, PrintedKey};
 pub use numbers::{Numbers, NumbersError};
 
 use crate::syntax_view::NodeView;
