@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the independent parsers used by the end-to-end tests into tests/e2e/.tools and
+# tests/e2e/node_modules (both git-ignored): Castle's tovrmlx3d from Debian's view3dscene
+# package (unpacked, not installed), and three.js for its VRMLLoader.
+set -euo pipefail
+cd "$(dirname "$0")"
+if [ ! -x .tools/usr/bin/tovrmlx3d ]; then
+  mkdir -p .tools/deb
+  (cd .tools/deb && apt-get download view3dscene >/dev/null 2>&1 || { apt-get update >/dev/null && apt-get download view3dscene >/dev/null; })
+  dpkg -x .tools/deb/view3dscene_*.deb .tools
+fi
+if [ ! -d node_modules/three ]; then
+  npm install --no-audit --no-fund >/dev/null
+fi
+echo "tovrmlx3d: $(.tools/usr/bin/tovrmlx3d --version 2>&1 | head -1); three: $(node -p "require('./node_modules/three/package.json').version")"
