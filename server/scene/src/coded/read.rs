@@ -1,0 +1,364 @@
+//! Reading the fields of coded nodes from the tree (coding-spec §8.3, §8.5): any field order,
+//! defaults for missing fields, and an error with a position for anything malformed, before
+//! the codec sees the numbers. Steps and raw anchors are read as f32 from their text (§6.7).
+
+use crate::syntax_view::{FieldView, NodeView, Value};
+use wrl_syntax::{numbers, NodeKind, SyntaxToken, TokenKind};
+
+/// A malformed coded field: where, and what is wrong.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ReadError {
+    pub start: u32,
+    pub end: u32,
+    pub message: String,
+}
+
+fn err(start: u32, end: u32, message: impl Into<String>) -> ReadError {
+    ReadError { start, end, message: message.into() }
+}
+
+/// Numbers of a coded array: integers, then (when the array is quantized) `anchor_len` raw
+/// floats at the end.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct CodedArray {
+    pub ints: Vec<i64>,
+    pub anchor: Vec<f32>,
+    /// Raw values when the step is 0.
+    pub raw: Vec<f32>,
+}
+
+/// A property node of a coded node (Coordinate, TextureCoordinate, Color, Normal) with its
+/// place, so its DEF name and text can be kept.
+#[derive(Clone, Copy, Debug)]
+pub struct PropertyNode<'a> {
+    pub node: NodeView<'a>,
+}
+
+impl<'a> PropertyNode<'a> {
+    pub fn def_name(&self) -> Option<String> {
+        self.node.def_name().map(|t| t.text_lossy().into_owned())
+    }
+}
+
+/// The fields of a CodedIndexedFaceSet as written.
+#[derive(Clone, Debug)]
+pub struct CodedIfsFields<'a> {
+    pub version: i64,
+    pub coord: Option<PropertyNode<'a>>,
+    pub points: CodedArray,
+    pub coord_index: Vec<i64>,
+    pub pos: f32,
+    pub pred: i64,
+    pub tex_coord: Option<PropertyNode<'a>>,
+    pub tex_points: CodedArray,
+    pub tex_coord_index: Vec<i64>,
+    pub tex: f32,
+    pub iso: i64,
+    pub dup: Vec<i64>,
+    pub color: Option<PropertyNode<'a>>,
+    pub color_index: Vec<i64>,
+    pub color_per_vertex: bool,
+    pub normal: Option<PropertyNode<'a>>,
+    pub normal_index: Vec<i64>,
+    pub normal_per_vertex: bool,
+}
+
+/// The fields of a CodedPositionInterpolator or CodedOrientationInterpolator as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CodedInterpolatorFields {
+    pub version: i64,
+    /// `key`: raw first and last keys around integer residuals (when `ks` > 0), each as written.
+    pub key: Vec<String>,
+    pub ks: i64,
+    /// `keyValue`: the raw first value, then integers; each number as written.
+    pub key_value: Vec<String>,
+    /// `pos` (positions) or `axs` and `ang` (orientations); 0 means raw values.
+    pub steps: Vec<f32>,
+}
+
+/// The versions this reader knows.
+pub const KNOWN_VERSIONS: [i64; 1] = [1];
+
+fn words_of<'a>(value: &Value<'a>) -> Option<(u32, &'a [u8])> {
+    match value {
+        Value::NumArray(t) => Some((t.start(), t.text())),
+        Value::Sf(n) | Value::Mf(n) => Some((n.start(), n.text())),
+        _ => None,
+    }
+}
+
+fn field_value<'a>(f: &FieldView<'a>, name: &str) -> Result<Value<'a>, ReadError> {
+    let at = f.0;
+    f.value().ok_or_else(|| err(at.start(), at.end(), format!("{name} has no value")))
+}
+
+fn int_list(f: &FieldView<'_>, name: &str) -> Result<Vec<i64>, ReadError> {
+    let value = field_value(f, name)?;
+    let (start, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{name} must hold integers")))?;
+    numbers::words(text)
+        .map(|(at, w)| {
+            numbers::parse_int(w).ok_or_else(|| {
+                let s = start + at as u32;
+                err(s, s + w.len() as u32, format!("{name}: '{}' is not an integer", String::from_utf8_lossy(w)))
+            })
+        })
+        .collect()
+}
+
+fn single_word<'a>(f: &FieldView<'a>, name: &str) -> Result<(SyntaxToken<'a>, &'a [u8]), ReadError> {
+    let value = field_value(f, name)?;
+    let tokens: Vec<_> = match value {
+        Value::Sf(n) => n.significant_tokens().collect(),
+        _ => Vec::new(),
+    };
+    match tokens.as_slice() {
+        [t] => Ok((*t, t.text())),
+        _ => Err(err(value.start(), value.end(), format!("{name} must hold one value"))),
+    }
+}
+
+fn int_field(f: &FieldView<'_>, name: &str) -> Result<i64, ReadError> {
+    let (t, w) = single_word(f, name)?;
+    numbers::parse_int(w).ok_or_else(|| err(t.start(), t.end(), format!("{name} must be an integer, found '{}'", t.text_lossy())))
+}
+
+/// A step or raw float, read as f32 from its text.
+fn f32_field(f: &FieldView<'_>, name: &str) -> Result<f32, ReadError> {
+    let (t, w) = single_word(f, name)?;
+    let v = std::str::from_utf8(w).ok().and_then(|s| s.parse::<f32>().ok()).filter(|v| v.is_finite());
+    let v = v.ok_or_else(|| err(t.start(), t.end(), format!("{name} must be a number, found '{}'", t.text_lossy())))?;
+    if v < 0.0 {
+        return Err(err(t.start(), t.end(), format!("{name} is a step and cannot be negative")));
+    }
+    Ok(v)
+}
+
+fn bool_field(f: &FieldView<'_>, name: &str) -> Result<bool, ReadError> {
+    let (t, _) = single_word(f, name)?;
+    match t.kind() {
+        TokenKind::KwTrue => Ok(true),
+        TokenKind::KwFalse => Ok(false),
+        _ => Err(err(t.start(), t.end(), format!("{name} must be TRUE or FALSE"))),
+    }
+}
+
+fn node_field<'a>(f: &FieldView<'a>, name: &str, type_name: &str) -> Result<Option<PropertyNode<'a>>, ReadError> {
+    match field_value(f, name)? {
+        Value::Node(n) => {
+            let view = NodeView(n);
+            if view.type_name().is_some_and(|t| t.text() == type_name.as_bytes()) {
+                Ok(Some(PropertyNode { node: view }))
+            } else {
+                Err(err(n.start(), n.end(), format!("{name} must hold a {type_name} node")))
+            }
+        }
+        Value::Sf(n) if n.significant_tokens().any(|t| t.kind() == TokenKind::KwNull) => Ok(None),
+        other => Err(err(other.start(), other.end(), format!("{name} must hold a {type_name} node (USE is not allowed in a coded node)"))),
+    }
+}
+
+/// The numbers of `array` of a property node: integers then `anchor` raw floats when `step`
+/// is positive, else raw floats.
+fn coded_array(prop: &PropertyNode<'_>, array: &str, step: f32, anchor: usize) -> Result<CodedArray, ReadError> {
+    let Some(f) = prop.node.field(array) else { return Ok(CodedArray::default()) };
+    let value = field_value(&f, array)?;
+    let (start, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{array} must hold numbers")))?;
+    let words: Vec<(usize, &[u8])> = numbers::words(text).collect();
+    let bad = |at: usize, w: &[u8], what: &str| {
+        let s = start + at as u32;
+        err(s, s + w.len() as u32, format!("{array}: '{}' is not {what}", String::from_utf8_lossy(w)))
+    };
+    let parse_f32 = |at: usize, w: &[u8]| {
+        std::str::from_utf8(w).ok().and_then(|s| s.parse::<f32>().ok()).filter(|v| v.is_finite()).ok_or_else(|| bad(at, w, "a number"))
+    };
+    if step == 0.0 {
+        let raw = words.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
+        return Ok(CodedArray { raw, ..CodedArray::default() });
+    }
+    if words.len() < anchor {
+        return Err(err(value.start(), value.end(), format!("{array} must end with a raw anchor of {anchor} numbers")));
+    }
+    let (residuals, tail) = words.split_at(words.len() - anchor);
+    let ints = residuals.iter().map(|&(at, w)| numbers::parse_int(w).ok_or_else(|| bad(at, w, "an integer residual"))).collect::<Result<_, _>>()?;
+    let anchor = tail.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
+    Ok(CodedArray { ints, anchor, raw: Vec::new() })
+}
+
+fn check_version(f: &FieldView<'_>) -> Result<i64, ReadError> {
+    let v = int_field(f, "version")?;
+    if !KNOWN_VERSIONS.contains(&v) {
+        let t = f.0;
+        return Err(err(t.start(), t.end(), format!("coded format version {v} is not known to this decoder (it reads version 1)")));
+    }
+    Ok(v)
+}
+
+fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
+    for f in view.fields() {
+        if let Some(Value::Is(is)) = f.value() {
+            return Err(err(is.start(), is.end(), "a coded field bound with IS cannot be decoded here"));
+        }
+    }
+    if let Some(e) = view.body().and_then(|b| first_error(b)) {
+        return Err(err(e.0, e.1, "the coded node has a syntax error"));
+    }
+    Ok(())
+}
+
+fn first_error(n: wrl_syntax::SyntaxNode<'_>) -> Option<(u32, u32)> {
+    if n.kind() == NodeKind::Error {
+        return Some((n.start(), n.end()));
+    }
+    n.child_nodes().find_map(first_error)
+}
+
+/// Reads a CodedIndexedFaceSet.
+pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, ReadError> {
+    reject_is(view)?;
+    let mut out = CodedIfsFields {
+        version: 1,
+        coord: None,
+        points: CodedArray::default(),
+        coord_index: Vec::new(),
+        pos: 0.0,
+        pred: 0,
+        tex_coord: None,
+        tex_points: CodedArray::default(),
+        tex_coord_index: Vec::new(),
+        tex: 0.0,
+        iso: 0,
+        dup: Vec::new(),
+        color: None,
+        color_index: Vec::new(),
+        color_per_vertex: true,
+        normal: None,
+        normal_index: Vec::new(),
+        normal_per_vertex: true,
+    };
+    for f in view.fields() {
+        let Some(name) = f.name() else { continue };
+        match name.text() {
+            b"version" => out.version = check_version(&f)?,
+            b"coord" => out.coord = node_field(&f, "coord", "Coordinate")?,
+            b"coordIndex" => out.coord_index = int_list(&f, "coordIndex")?,
+            b"pos" => out.pos = f32_field(&f, "pos")?,
+            b"pred" => out.pred = int_field(&f, "pred")?,
+            b"texCoord" => out.tex_coord = node_field(&f, "texCoord", "TextureCoordinate")?,
+            b"texCoordIndex" => out.tex_coord_index = int_list(&f, "texCoordIndex")?,
+            b"tex" => out.tex = f32_field(&f, "tex")?,
+            b"iso" => out.iso = int_field(&f, "iso")?,
+            b"dup" => out.dup = int_list(&f, "dup")?,
+            b"color" => out.color = node_field(&f, "color", "Color")?,
+            b"colorIndex" => out.color_index = int_list(&f, "colorIndex")?,
+            b"colorPerVertex" => out.color_per_vertex = bool_field(&f, "colorPerVertex")?,
+            b"normal" => out.normal = node_field(&f, "normal", "Normal")?,
+            b"normalIndex" => out.normal_index = int_list(&f, "normalIndex")?,
+            b"normalPerVertex" => out.normal_per_vertex = bool_field(&f, "normalPerVertex")?,
+            // Passed through unchanged by the decoder.
+            b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
+            other => {
+                return Err(err(name.start(), name.end(), format!("CodedIndexedFaceSet has no field '{}'", String::from_utf8_lossy(other))));
+            }
+        }
+    }
+    if let Some(c) = &out.coord {
+        out.points = coded_array(c, "point", out.pos, 3)?;
+    }
+    if let Some(t) = &out.tex_coord {
+        out.tex_points = coded_array(t, "point", out.tex, 2)?;
+    }
+    Ok(out)
+}
+
+/// Reads a CodedPositionInterpolator (`steps` = [pos]) or CodedOrientationInterpolator
+/// (`steps` = [axs, ang]).
+pub fn read_coded_interpolator(view: &NodeView<'_>, orientation: bool) -> Result<CodedInterpolatorFields, ReadError> {
+    reject_is(view)?;
+    let step_names: &[&str] = if orientation { &["axs", "ang"] } else { &["pos"] };
+    let mut out = CodedInterpolatorFields { version: 1, key: Vec::new(), ks: 0, key_value: Vec::new(), steps: vec![0.0; step_names.len()] };
+    let texts = |f: &FieldView<'_>, name: &str| -> Result<Vec<String>, ReadError> {
+        let value = field_value(f, name)?;
+        let (_, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{name} must hold numbers")))?;
+        Ok(numbers::words(text).map(|(_, w)| String::from_utf8_lossy(w).into_owned()).collect())
+    };
+    for f in view.fields() {
+        let Some(name) = f.name() else { continue };
+        let n = name.text_lossy();
+        match n.as_ref() {
+            "version" => out.version = check_version(&f)?,
+            "key" => out.key = texts(&f, "key")?,
+            "ks" => out.ks = int_field(&f, "ks")?,
+            "keyValue" => out.key_value = texts(&f, "keyValue")?,
+            other if step_names.contains(&other) => {
+                let i = step_names.iter().position(|s| *s == other).expect("a step name");
+                out.steps[i] = f32_field(&f, other)?;
+            }
+            // Events are routed, not given values; nothing else belongs here.
+            other => return Err(err(name.start(), name.end(), format!("this coded interpolator has no field '{other}'"))),
+        }
+    }
+    if out.ks < 0 {
+        return Err(err(view.0.start(), view.0.end(), "ks cannot be negative"));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::extract::find_nodes;
+
+    fn with_ifs<R>(body: &str, f: impl FnOnce(Result<CodedIfsFields<'_>, ReadError>) -> R) -> R {
+        let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\nShape {{ geometry {body} }}\n").into_bytes());
+        let found = find_nodes(&tree, "CodedIndexedFaceSet");
+        f(read_coded_ifs(&found[0].node))
+    }
+
+    #[test]
+    fn reads_the_cube_of_the_spec() {
+        // coding-spec §8.7
+        let cube = "DEF Box-FACES CodedIndexedFaceSet {
+  coord DEF Box-COORD Coordinate {
+    point [0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0]
+  }
+  coordIndex [2 1 1 4 1 1 4 1 4 1 4 4 4]
+  pos 1.0
+}";
+        with_ifs(cube, |r| {
+            let f = r.unwrap();
+            assert_eq!(f.version, 1);
+            assert_eq!(f.coord_index, vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
+            assert_eq!(f.pos, 1.0);
+            assert_eq!(f.points.ints.len(), 21);
+            assert_eq!(f.points.anchor, vec![1.0, 0.0, 1.0]);
+            assert_eq!(f.coord.unwrap().def_name().as_deref(), Some("Box-COORD"));
+            assert!(f.color_per_vertex && f.tex_coord.is_none());
+        });
+    }
+
+    #[test]
+    fn malformed_fields_say_what_and_where() {
+        let message = |body: &str| with_ifs(body, |r| r.unwrap_err().message);
+        assert_eq!(message("CodedIndexedFaceSet { version 2 }"), "coded format version 2 is not known to this decoder (it reads version 1)");
+        assert_eq!(message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"), "coordIndex: '1.5' is not an integer");
+        assert_eq!(message("CodedIndexedFaceSet { pos -1 }"), "pos is a step and cannot be negative");
+        assert_eq!(
+            message("CodedIndexedFaceSet { coord Coordinate { point [ 0 0.5 0 1 2 3 ] } pos 0.1 }"),
+            "point: '0.5' is not an integer residual"
+        );
+        assert_eq!(message("CodedIndexedFaceSet { coord Coordinate { point [ 1 2 ] } pos 0.1 }"), "point must end with a raw anchor of 3 numbers");
+        assert_eq!(message("CodedIndexedFaceSet { coord USE C }"), "coord must hold a Coordinate node (USE is not allowed in a coded node)");
+        assert_eq!(message("CodedIndexedFaceSet { points [ 1 ] }"), "CodedIndexedFaceSet has no field 'points'");
+    }
+
+    #[test]
+    fn reads_interpolators_with_texts_as_written() {
+        let tree = wrl_syntax::parse(b"#VRML V2.0 utf8\nCodedOrientationInterpolator { ks 4 key [0.0 0 0 1.0] axs 0.014250553 ang 0.034906585 keyValue [1.0 0.0 0.0 0.0 0 0 0 14] }\n".to_vec());
+        let found = find_nodes(&tree, "CodedOrientationInterpolator");
+        let f = read_coded_interpolator(&found[0].node, true).unwrap();
+        assert_eq!(f.ks, 4);
+        assert_eq!(f.key, ["0.0", "0", "0", "1.0"]);
+        assert_eq!(f.steps, vec![0.014250553f32, 0.034906585f32]);
+        assert_eq!(f.key_value.len(), 8);
+    }
+}
