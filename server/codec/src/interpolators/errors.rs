@@ -1,0 +1,123 @@
+//! Why an interpolator was not coded (encoder) or could not be decoded (decoder).
+
+use std::fmt;
+
+/// The encoder's reasons to leave an interpolator uncoded. The caller keeps the node as it is.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Refusal {
+    /// `key` is empty: there is nothing to code.
+    NoKeys,
+    /// `key` and `keyValue` do not have the same number of entries.
+    LengthMismatch { keys: usize, values: usize },
+    /// A key or value is NaN or infinite.
+    NotFinite { what: &'static str, index: usize },
+    /// A key's text reads as a different number than the value passed with it (a caller bug).
+    KeyTextMismatch {
+        index: usize,
+        text: String,
+        value: f64,
+    },
+    /// An option is out of range.
+    BadOption(String),
+    /// No step within the limits keeps the error under the requested tolerance.
+    ToleranceUnreachable { what: &'static str, tolerance: f64 },
+    /// The values are too large for the integer grid (more than 2^53 steps from the anchor).
+    OutOfRange { what: &'static str, index: usize },
+}
+
+impl fmt::Display for Refusal {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Refusal::NoKeys => write!(f, "the interpolator has no keys"),
+            Refusal::LengthMismatch { keys, values } => {
+                write!(f, "{keys} keys but {values} key values; the counts must be equal to code the node")
+            }
+            Refusal::NotFinite { what, index } => {
+                write!(f, "{what} {index} is not a finite number")
+            }
+            Refusal::KeyTextMismatch { index, text, value } => {
+                write!(
+                    f,
+                    "key {index}: the text {text:?} does not read as the value {value}"
+                )
+            }
+            Refusal::BadOption(msg) => write!(f, "bad option: {msg}"),
+            Refusal::ToleranceUnreachable { what, tolerance } => {
+                write!(
+                    f,
+                    "{what}: no quantization step keeps the error within {tolerance}"
+                )
+            }
+            Refusal::OutOfRange { what, index } => {
+                write!(
+                    f,
+                    "{what} {index} is too far from the anchor for the integer grid"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for Refusal {}
+
+/// Why a coded interpolator does not decode.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DecodeError {
+    /// `version` is not 1.
+    UnknownVersion(i32),
+    /// An array has the wrong number of entries.
+    BadLength {
+        field: &'static str,
+        expected: String,
+        found: usize,
+    },
+    /// An entry that must be an integer is not one.
+    NotAnInteger { field: &'static str, index: usize },
+    /// An entry has a value that cannot be right (NaN, infinite, projection code outside 0..5, ...).
+    BadValue {
+        field: &'static str,
+        index: usize,
+        reason: &'static str,
+    },
+    /// A step or scale field holds an impossible value.
+    BadStep { field: &'static str, value: f64 },
+    /// Integer arithmetic would overflow: the residuals cannot come from a real encoder.
+    Overflow { field: &'static str, index: usize },
+}
+
+impl fmt::Display for DecodeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DecodeError::UnknownVersion(v) => write!(
+                f,
+                "unknown coded interpolator version {v} (this decoder knows version 1)"
+            ),
+            DecodeError::BadLength {
+                field,
+                expected,
+                found,
+            } => {
+                write!(f, "field {field} has {found} entries, expected {expected}")
+            }
+            DecodeError::NotAnInteger { field, index } => {
+                write!(f, "field {field}, entry {index}: expected an integer")
+            }
+            DecodeError::BadValue {
+                field,
+                index,
+                reason,
+            } => write!(f, "field {field}, entry {index}: {reason}"),
+            DecodeError::BadStep { field, value } => {
+                write!(f, "field {field} = {value} is not a valid step or scale")
+            }
+            DecodeError::Overflow { field, index } => {
+                write!(
+                    f,
+                    "field {field}, entry {index}: the decoded integer overflows"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for DecodeError {}
