@@ -1,5 +1,6 @@
-//! wrlc: check VRML97 scenes (encode, decode, stats and the language server follow).
+//! wrlc: check VRML97 scenes and serve them to editors (encode, decode and stats follow).
 
+mod batch;
 mod check_cmd;
 mod input;
 
@@ -23,12 +24,18 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: check_cmd::Format,
     },
+    /// Run the language server on standard input and output.
+    Lsp,
 }
 
 fn main() {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Check { files, format } => check_cmd::run(&files, format),
+        Command::Lsp => {
+            wrl_lsp::run_stdio();
+            0
+        }
     };
     std::process::exit(code);
 }

@@ -1,0 +1,42 @@
+//! Rough timings, not a benchmark suite: open (parse + check) and one-character edits
+//! (reparse + check) on a scene file, through the same `Document` the server uses.
+//!
+//! cargo run --release -p wrl-lsp --example edit_latency -- SCENE.wrl [EDITS]
+
+use std::time::Instant;
+
+use wrl_lsp::convert::{Encoding, LinePos};
+use wrl_lsp::{Change, Document};
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let path = args.next().expect("a scene file");
+    let edits: usize = args.next().map_or(200, |n| n.parse().expect("a number of edits"));
+    let text = String::from_utf8_lossy(&std::fs::read(&path).expect("readable")).into_owned();
+    let t = Instant::now();
+    let mut doc = Document::new(&text, 1);
+    let n = doc.diagnostics().len();
+    println!("{path}: {} bytes, open to diagnostics {:.1} ms ({n} diagnostics)", text.len(), t.elapsed().as_secs_f64() * 1e3);
+    let lines = doc.lines().line_count() as u64;
+    let mut seed = 0x9e3779b97f4a7c15u64;
+    let mut times = Vec::with_capacity(edits);
+    let mut reparse = Vec::with_capacity(edits);
+    for v in 0..edits {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        let line = (seed % lines) as u32;
+        let p = LinePos { line, col: 0 };
+        let t = Instant::now();
+        let next = doc.apply(&[Change { range: Some((p, p)), text: " ".into() }], v as i32 + 2, Encoding::Utf16);
+        reparse.push(t.elapsed().as_secs_f64() * 1e3);
+        let _ = next.diagnostics();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+        doc = next;
+    }
+    times.sort_by(|a, b| a.total_cmp(b));
+    reparse.sort_by(|a, b| a.total_cmp(b));
+    let q = |v: &[f64], f: f64| v[((v.len() - 1) as f64 * f) as usize];
+    println!("{edits} one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms", q(&times, 0.5), q(&times, 0.95));
+    println!("  of which text + reparse: p50 {:.2} ms, p95 {:.2} ms", q(&reparse, 0.5), q(&reparse, 0.95));
+}

@@ -1,0 +1,142 @@
+//! One version of an open document: its lines, its syntax tree, and what is computed from
+//! them on demand (the name index, the diagnostics), each at most once per version.
+//!
+//! A `Document` never changes; [`Document::apply`] makes the next version, re-parsing only
+//! the region an edit touched (`wrl_syntax::reparse`).
+
+use std::sync::{Arc, OnceLock};
+
+use wrl_scene::Diagnostic;
+use wrl_syntax::{Edit, ReparseOutcome, Tree};
+
+use crate::convert::{Encoding, LineMap, LinePos};
+use crate::index::Index;
+
+/// A change as the client sends it: a range in the current text (none: the whole text) and
+/// what replaces it.
+#[derive(Clone, Debug)]
+pub struct Change {
+    pub range: Option<(LinePos, LinePos)>,
+    pub text: String,
+}
+
+#[derive(Debug)]
+pub struct Document {
+    version: i32,
+    lines: LineMap,
+    tree: Tree,
+    /// What the last reparse had to redo (none for a document parsed whole).
+    outcome: Option<ReparseOutcome>,
+    index: OnceLock<Index>,
+    diagnostics: OnceLock<Arc<[Diagnostic]>>,
+}
+
+impl Document {
+    pub fn new(text: &str, version: i32) -> Document {
+        let lines = LineMap::new(text);
+        let tree = wrl_syntax::parse(text.as_bytes().to_vec());
+        Document::from_parts(version, lines, tree, None)
+    }
+
+    fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>) -> Document {
+        Document { version, lines, tree, outcome, index: OnceLock::new(), diagnostics: OnceLock::new() }
+    }
+
+    pub fn version(&self) -> i32 {
+        self.version
+    }
+
+    pub fn text(&self) -> &[u8] {
+        self.tree.text()
+    }
+
+    pub fn tree(&self) -> &Tree {
+        &self.tree
+    }
+
+    pub fn lines(&self) -> &LineMap {
+        &self.lines
+    }
+
+    pub fn last_outcome(&self) -> Option<ReparseOutcome> {
+        self.outcome
+    }
+
+    /// DEF, PROTO and declaration names and every reference to them.
+    pub fn index(&self) -> &Index {
+        self.index.get_or_init(|| Index::build(&self.tree))
+    }
+
+    /// What `wrlc check` reports for this text: the same function, `wrl_scene::check`.
+    pub fn diagnostics(&self) -> Arc<[Diagnostic]> {
+        self.diagnostics.get_or_init(|| wrl_scene::check(&self.tree).into()).clone()
+    }
+
+    /// The 1-based line of a byte offset, for messages meant for people.
+    pub fn line_number(&self, offset: u32) -> usize {
+        self.lines.line_of(offset as usize) + 1
+    }
+
+    /// The next version: `changes` applied one after the other, each re-parsed incrementally.
+    pub fn apply(&self, changes: &[Change], version: i32, enc: Encoding) -> Document {
+        let mut lines = self.lines.clone();
+        let mut tree = self.tree.clone();
+        let mut outcome = None;
+        for change in changes {
+            let Some((from, to)) = change.range else {
+                lines = LineMap::new(&change.text);
+                tree = wrl_syntax::parse(change.text.as_bytes().to_vec());
+                outcome = Some(ReparseOutcome::Full);
+                continue;
+            };
+            let start = lines.offset(from, enc);
+            let end = lines.offset(to, enc).max(start);
+            lines.replace(start, end, &change.text);
+            let edit = Edit { start, old_end: end, new_end: start + change.text.len() };
+            let text: Arc<[u8]> = lines.bytes().into();
+            let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
+            tree = next;
+            outcome = Some(how);
+        }
+        Document::from_parts(version, lines, tree, outcome)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pos(line: u32, col: u32) -> LinePos {
+        LinePos { line, col }
+    }
+
+    #[test]
+    fn incremental_changes_equal_a_fresh_parse() {
+        let text = "#VRML V2.0 utf8\r\nShape { geometry Box { size 1 2 3 } }\rDEF C Coordinate { point [ 0 0 0, 1 1 1 ] }\n";
+        let doc = Document::new(text, 1);
+        let changes = [
+            Change { range: Some((pos(1, 30), pos(1, 31))), text: "5".into() },
+            Change { range: Some((pos(2, 39), pos(2, 39))), text: " 2 2 2".into() },
+        ];
+        let next = doc.apply(&changes, 2, Encoding::Utf16);
+        let expected = "#VRML V2.0 utf8\r\nShape { geometry Box { size 1 5 3 } }\rDEF C Coordinate { point [ 0 0 0, 1 1 1 2 2 2 ] }\n";
+        assert_eq!(std::str::from_utf8(next.text()).unwrap(), expected);
+        assert_eq!(next.tree().green(), wrl_syntax::parse(expected.as_bytes().to_vec()).green());
+        assert_eq!(next.version(), 2);
+        assert!(matches!(next.last_outcome(), Some(ReparseOutcome::ArrayWords | ReparseOutcome::Array)));
+        let codes: Vec<&str> = next.diagnostics().iter().map(|d| d.code).collect();
+        assert_eq!(codes, ["node-context"], "a Coordinate at the top level");
+        let full = next.apply(&[Change { range: None, text: "#VRML V2.0 utf8\nShape { geometry Box { size 1 } }\n".into() }], 3, Encoding::Utf8);
+        assert_eq!(full.diagnostics().iter().map(|d| d.code).collect::<Vec<_>>(), ["value-count"]);
+    }
+
+    #[test]
+    fn utf16_ranges_after_non_ascii_text() {
+        let doc = Document::new("#VRML V2.0 utf8\nWorldInfo { title \"é𝄞\" info [ ] }\n", 1);
+        // After `"é𝄞"` (UTF-16 columns: é = 1, 𝄞 = 2): replace `info` with `xnfo`.
+        let col = "WorldInfo { title \"é𝄞\" ".encode_utf16().count() as u32;
+        let next = doc.apply(&[Change { range: Some((pos(1, col), pos(1, col + 1))), text: "x".into() }], 2, Encoding::Utf16);
+        assert!(std::str::from_utf8(next.text()).unwrap().contains("\" xnfo ["));
+        assert_eq!(next.diagnostics().iter().map(|d| d.code).collect::<Vec<_>>(), ["unknown-field"]);
+    }
+}

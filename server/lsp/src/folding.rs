@@ -1,0 +1,148 @@
+//! Folding ranges: nodes, PROTO interfaces and bodies, value lists and number arrays. A number
+//! array folds to a summary such as `⟨2,048 points⟩`, counted from the array token's scan
+//! (its numbers are never read) and the field's numbers per value.
+
+use wrl_scene::field_type::FieldType;
+use wrl_scene::syntax_view::{text_of, DeclView, FieldView};
+use wrl_syntax::{NodeKind, SyntaxElement, SyntaxNode, SyntaxToken, TokenKind};
+
+use crate::document::Document;
+use crate::locate;
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum FoldKind {
+    /// A node body, a PROTO body or interface, a list of values.
+    Region,
+    /// A number array.
+    Array,
+    Comment,
+}
+
+/// A foldable byte range; `collapsed_text` is what to show in its place, when it says more
+/// than the brackets.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct Fold {
+    pub start: u32,
+    pub end: u32,
+    pub kind: FoldKind,
+    pub collapsed_text: Option<String>,
+}
+
+pub fn folding_ranges(doc: &Document) -> Vec<Fold> {
+    let mut out = Vec::new();
+    walk(doc, doc.tree().root(), None, &mut out);
+    out
+}
+
+/// `owner` is the node whose body `n` is in, when `n` is a body item.
+fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, out: &mut Vec<Fold>) {
+    match n.kind() {
+        NodeKind::Node | NodeKind::Proto | NodeKind::ExternProto => {
+            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+        }
+        NodeKind::MfValue | NodeKind::Interface => {
+            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+        }
+        NodeKind::ProtoBody => {
+            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+        }
+        NodeKind::Field | NodeKind::InterfaceDecl => {
+            for c in n.children() {
+                if let SyntaxElement::Token(t) = c {
+                    if t.kind() == TokenKind::NumArray {
+                        let ty = if n.kind() == NodeKind::Field {
+                            let name = FieldView(n).name().map(|t| text_of(&t));
+                            owner.zip(name).and_then(|(o, name)| locate::member(doc, o, &name)).and_then(|m| m.ty)
+                        } else {
+                            DeclView(n).type_token().and_then(|t| FieldType::from_name(&text_of(&t)))
+                        };
+                        let field = if n.kind() == NodeKind::Field { FieldView(n).name() } else { DeclView(n).name() };
+                        let field = field.map(|t| text_of(&t));
+                        out.push(array_fold(&t, ty, field.as_deref().unwrap_or("")));
+                    }
+                }
+            }
+        }
+        _ => {}
+    }
+    let child_owner = match n.kind() {
+        NodeKind::Node => Some(n),
+        NodeKind::Body => owner,
+        _ => None,
+    };
+    for c in n.child_nodes() {
+        walk(doc, c, child_owner, out);
+    }
+}
+
+fn array_fold(t: &SyntaxToken<'_>, ty: Option<FieldType>, field: &str) -> Fold {
+    let count = t.array_info().count as u64;
+    Fold { start: t.start(), end: t.end(), kind: FoldKind::Array, collapsed_text: Some(summary(count, ty, field)) }
+}
+
+/// `⟨2,048 points⟩`: values of the field's type, or plain numbers when the count does not
+/// divide (or the type is not known).
+pub fn summary(count: u64, ty: Option<FieldType>, field: &str) -> String {
+    let per = ty.map_or(0, |t| t.numbers_per_value() as u64);
+    let (n, unit) = match ty {
+        Some(t) if per > 0 && count.is_multiple_of(per) => (count / per, unit_name(t, field)),
+        _ => (count, "numbers"),
+    };
+    let unit = if n == 1 { singular(unit) } else { unit.to_string() };
+    format!("⟨{} {unit}⟩", locate::thousands(n))
+}
+
+fn unit_name(ty: FieldType, field: &str) -> &'static str {
+    match (field, ty.single()) {
+        ("key", _) => "keys",
+        (f, _) if f.ends_with("Index") => "indices",
+        ("vector", _) => "normals",
+        ("color", _) | (_, FieldType::SFColor) => "colors",
+        ("height", _) => "heights",
+        (_, FieldType::SFVec3f) | (_, FieldType::SFVec2f) => "points",
+        (_, FieldType::SFRotation) => "rotations",
+        (_, FieldType::SFInt32) => "integers",
+        (_, FieldType::SFTime) => "times",
+        _ => "values",
+    }
+}
+
+fn singular(unit: &str) -> String {
+    match unit {
+        "indices" => "index".to_string(),
+        u => u.strip_suffix('s').unwrap_or(u).to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn folds_nodes_lists_and_arrays_with_summaries() {
+        let mut src = String::from("#VRML V2.0 utf8\nPROTO P [\n  field MFVec2f pts [ 0 0\n 1 1 ]\n] {\n  Group { }\n}\nShape {\n  geometry IndexedFaceSet {\n    coord Coordinate { point [\n");
+        for i in 0..2048 {
+            src.push_str(&format!("      {i} 0 1,\n"));
+        }
+        src.push_str("    ] }\n    coordIndex [ 0 1 2 -1\n 2 3 4 -1 ]\n  }\n}\nGroup { children [\n Shape { } ] }\n");
+        let doc = Document::new(&src, 1);
+        let folds = folding_ranges(&doc);
+        let texts: Vec<&str> = folds.iter().filter_map(|f| f.collapsed_text.as_deref()).collect();
+        assert_eq!(texts, ["⟨2 points⟩", "⟨2,048 points⟩", "⟨8 indices⟩"]);
+        let regions = folds.iter().filter(|f| f.kind == FoldKind::Region).count();
+        // PROTO, its interface, its body, Group, Shape, IFS, Coordinate, Group, MF list, Shape.
+        assert_eq!(regions, 10, "{folds:#?}");
+        let point = folds.iter().find(|f| f.collapsed_text.as_deref() == Some("⟨2,048 points⟩")).unwrap();
+        assert!(src[point.start as usize..point.end as usize].starts_with('[') && src[..point.end as usize].ends_with(']'));
+    }
+
+    #[test]
+    fn summaries() {
+        assert_eq!(summary(7, Some(FieldType::MFVec3f), "point"), "⟨7 numbers⟩");
+        assert_eq!(summary(8, Some(FieldType::MFRotation), "keyValue"), "⟨2 rotations⟩");
+        assert_eq!(summary(3, Some(FieldType::MFFloat), "key"), "⟨3 keys⟩");
+        assert_eq!(summary(1, Some(FieldType::MFInt32), "coordIndex"), "⟨1 index⟩");
+        assert_eq!(summary(3, Some(FieldType::MFColor), "color"), "⟨1 color⟩");
+        assert_eq!(summary(5, None, "x"), "⟨5 numbers⟩");
+    }
+}

@@ -1,0 +1,229 @@
+//! Hover: what a node type, a field, a DEF/USE name, a PROTO or an IS target is.
+
+use wrl_scene::node_table::NodeDef;
+use wrl_scene::syntax_view::{text_of, FieldView, NodeView};
+use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken};
+
+use crate::document::Document;
+use crate::index::{ProtoEntry, Role, Symbol, TypeRef};
+use crate::locate::{self, MemberInfo};
+
+/// A hover: the range of the name it is about and Markdown text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct HoverInfo {
+    pub range: (u32, u32),
+    pub markdown: String,
+}
+
+pub fn hover(doc: &Document, offset: u32) -> Option<HoverInfo> {
+    let root = doc.tree().root();
+    let tok = locate::name_at(root, offset)?;
+    let range = (tok.start(), tok.end());
+    let markdown = from_index(doc, &tok).or_else(|| from_tree(doc, root, &tok))?;
+    Some(HoverInfo { range, markdown })
+}
+
+/// DEF/USE/ROUTE names, PROTO names and instances, declarations and IS targets.
+fn from_index(doc: &Document, tok: &SyntaxToken<'_>) -> Option<String> {
+    let index = doc.index();
+    let o = index.occurrence_at(tok.start()).filter(|o| o.span == (tok.start(), tok.end()))?;
+    match o.symbol {
+        Symbol::Def(i) => {
+            let d = &index.defs[i];
+            let what = match o.role {
+                Role::Definition => "DEF",
+                Role::Route => "ROUTE end",
+                _ => "USE",
+            };
+            let mut s = format!("{what} **{}**: `{}` node, defined at line {}", d.name, d.type_name, doc.line_number(d.name_span.0));
+            if let TypeRef::Builtin(def) = d.ty {
+                s.push_str(&format!("\n\n{}", def.doc));
+            }
+            Some(s)
+        }
+        Symbol::Proto(p) => {
+            // On an instance the type name reads like a node type; either way show the interface.
+            Some(proto_markdown(doc, &index.protos[p]))
+        }
+        Symbol::Decl(p, d) => {
+            let proto = &index.protos[p];
+            let decl = &proto.decls[d];
+            let default = decl.value.map(|(a, b)| String::from_utf8_lossy(&doc.text()[a as usize..b as usize]).into_owned());
+            let m = MemberInfo {
+                name: decl.name.clone(),
+                ty: decl.ty,
+                type_name: decl.type_name.clone(),
+                access: decl.access,
+                default: locate::summary(&default.unwrap_or_default(), 60),
+                doc: None,
+                accepts: wrl_scene::field_type::NodeClasses::NONE,
+                declared_at: Some(decl.name_span),
+            };
+            Some(member_markdown(doc, &m, &format!("PROTO {}", proto.name)))
+        }
+    }
+}
+
+/// Node type names and field names, read from the tree and the node table.
+fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Option<String> {
+    let path = root.ancestors_at(tok.start());
+    let parent = *path.last()?;
+    match parent.kind() {
+        NodeKind::Node if NodeView(parent).type_name().is_some_and(|t| t.start() == tok.start()) => match locate::type_of(doc, parent) {
+            TypeRef::Builtin(def) => Some(builtin_markdown(def)),
+            TypeRef::Proto(p) => Some(proto_markdown(doc, &doc.index().protos[p])),
+            TypeRef::Unknown => None,
+        },
+        NodeKind::Field if FieldView(parent).name().is_some_and(|t| t.start() == tok.start()) => {
+            let body = path.len().checked_sub(2)?;
+            let node = locate::owner_of_body(&path, body)?;
+            let m = locate::member(doc, node, &text_of(tok))?;
+            Some(member_markdown(doc, &m, &locate::type_of_name(doc, node)))
+        }
+        NodeKind::InterfaceDecl => {
+            let d = wrl_scene::syntax_view::DeclView(parent);
+            if d.name().is_some_and(|t| t.start() == tok.start()) {
+                let m = locate::decl_member(doc, d)?;
+                return Some(member_markdown(doc, &m, "this node's interface"));
+            }
+            None
+        }
+        NodeKind::Route => {
+            // An event name: the member of the DEF'd node before the dot.
+            let node_tok = locate::prev_significant(parent, tok.start()).and_then(|dot| locate::prev_significant(parent, dot.start()))?;
+            let o = doc.index().occurrence_at(node_tok.start())?;
+            let Symbol::Def(i) = o.symbol else { return None };
+            let def = &doc.index().defs[i];
+            let node = doc.tree().root().ancestors_at(def.node_span.0).into_iter().rev().find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0)?;
+            let m = locate::member(doc, node, &text_of(tok))?;
+            Some(member_markdown(doc, &m, &def.type_name))
+        }
+        _ => None,
+    }
+}
+
+fn access_word(a: wrl_scene::field_type::Access) -> &'static str {
+    a.keyword()
+}
+
+fn member_markdown(doc: &Document, m: &MemberInfo, owner: &str) -> String {
+    let mut s = format!("**{}** `{}` · {}", m.name, m.type_name, access_word(m.access));
+    if !m.default.is_empty() {
+        s.push_str(&format!(" · default `{}`", m.default));
+    }
+    s.push_str(&format!("\n\nof {owner}"));
+    if let Some(at) = m.declared_at {
+        s.push_str(&format!(", declared at line {}", doc.line_number(at.0)));
+    }
+    if let Some(d) = m.doc {
+        s.push_str(&format!("\n\n{d}"));
+    }
+    s
+}
+
+fn builtin_markdown(def: &NodeDef) -> String {
+    let mut s = format!("**{}** (VRML97 node)\n\n{}\n\n```vrml\n{} {{\n", def.name, def.doc, def.name);
+    let width_ty = def.fields.iter().map(|f| f.ty.name().len()).max().unwrap_or(0);
+    let width_name = def.fields.iter().map(|f| f.name.len()).max().unwrap_or(0);
+    for f in def.fields {
+        let line = format!("  {:<12} {:<width_ty$} {:<width_name$} {}", f.access.keyword(), f.ty.name(), f.name, f.default);
+        s.push_str(line.trim_end());
+        s.push('\n');
+    }
+    s.push_str("}\n```");
+    s
+}
+
+fn proto_markdown(doc: &Document, p: &ProtoEntry) -> String {
+    let word = if p.external { "EXTERNPROTO" } else { "PROTO" };
+    let mut s = format!("**{}** ({word}, declared at line {})\n\n```vrml\n{word} {} [\n", p.name, doc.line_number(p.name_span.0), p.name);
+    let width_ty = p.decls.iter().map(|d| d.type_name.len()).max().unwrap_or(0);
+    let width_name = p.decls.iter().map(|d| d.name.len()).max().unwrap_or(0);
+    for d in &p.decls {
+        let default = d.value.map(|(a, b)| locate::summary(&String::from_utf8_lossy(&doc.text()[a as usize..b as usize]), 40)).unwrap_or_default();
+        let line = format!("  {:<12} {:<width_ty$} {:<width_name$} {}", d.access.keyword(), d.type_name, d.name, default);
+        s.push_str(line.trim_end());
+        s.push('\n');
+    }
+    s.push_str("]\n```");
+    if let TypeRef::Builtin(def) = p.first_node {
+        s.push_str(&format!("\n\nStands for a {} node.", def.name));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SRC: &str = "#VRML V2.0 utf8
+PROTO Wheel [ field SFFloat radius 0.5  exposedField SFColor tint 1 0 0 ] {
+  Shape { geometry Cylinder { radius IS radius } }
+}
+DEF Car Transform {
+  translation 1 2 3
+  children [ Wheel { radius 2 } ]
+}
+Group { children USE Car }
+ROUTE Car.translation_changed TO Car.set_scale
+";
+
+    fn hover_at(needle: &str, nth: usize) -> String {
+        let doc = Document::new(SRC, 1);
+        let at = SRC.match_indices(needle).nth(nth).unwrap().0 as u32;
+        hover(&doc, at + 1).map(|h| h.markdown).unwrap_or_default()
+    }
+
+    #[test]
+    fn node_type_shows_doc_and_interface() {
+        let h = hover_at("Transform", 0);
+        assert!(h.starts_with("**Transform** (VRML97 node)"), "{h}");
+        assert!(h.contains("exposedField SFVec3f"), "{h}");
+        assert!(h.contains("translation") && h.contains("0 0 0"), "{h}");
+    }
+
+    #[test]
+    fn field_shows_type_access_default_and_doc() {
+        let h = hover_at("translation", 0);
+        let def = wrl_scene::node_table::node_def("Transform").unwrap().field("translation").unwrap();
+        assert!(h.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"), "{h}");
+        assert!(h.contains(def.doc), "{h}");
+    }
+
+    #[test]
+    fn proto_instance_and_its_fields() {
+        let h = hover_at("Wheel {", 0);
+        assert!(h.starts_with("**Wheel** (PROTO, declared at line 2)"), "{h}");
+        assert!(h.contains("field        SFFloat radius 0.5"), "{h}");
+        assert!(h.contains("exposedField SFColor tint   1 0 0"), "{h}");
+        let f = hover_at("radius 2", 0);
+        assert!(f.starts_with("**radius** `SFFloat` · field · default `0.5`"), "{f}");
+        assert!(f.contains("PROTO Wheel, declared at line 2"), "{f}");
+        let is = hover_at("radius }", 0);
+        assert!(is.starts_with("**radius** `SFFloat`"), "{is}");
+    }
+
+    #[test]
+    fn def_and_use_names() {
+        let h = hover_at("Car", 1);
+        assert!(h.starts_with("USE **Car**: `Transform` node, defined at line 5"), "{h}");
+        let d = hover_at("Car", 0);
+        assert!(d.starts_with("DEF **Car**"), "{d}");
+    }
+
+    #[test]
+    fn route_event_names() {
+        let h = hover_at("translation_changed", 0);
+        assert!(h.starts_with("**translation** `SFVec3f` · exposedField"), "{h}");
+        assert!(h.contains("of Transform"), "{h}");
+        let node = hover_at("Car.set", 0);
+        assert!(node.starts_with("ROUTE end **Car**: `Transform` node, defined at line 5"), "{node}");
+    }
+
+    #[test]
+    fn nothing_on_numbers_or_whitespace() {
+        let doc = Document::new(SRC, 1);
+        let at = SRC.find("1 2 3").unwrap() as u32;
+        assert_eq!(hover(&doc, at), None);
+    }
+}

@@ -1,0 +1,21 @@
+//! wrl-lsp: the VRML97 language server (`wrlc lsp`).
+//!
+//! Features are plain functions of a [`Document`] and a byte offset that return this crate's
+//! own types, one file per feature: [`hover`], [`folding`], [`symbols`], [`navigation`],
+//! [`completion`]; diagnostics are `wrl_scene::check`, as in `wrlc check`. Protocol types
+//! appear only in [`server`] (the tower-lsp-server glue) and [`convert`] (positions and the
+//! conversion of results).
+
+pub mod completion;
+pub mod convert;
+pub mod document;
+pub mod folding;
+pub mod hover;
+pub mod index;
+pub mod locate;
+pub mod navigation;
+pub mod server;
+pub mod symbols;
+
+pub use document::{Change, Document};
+pub use server::{run_stdio, serve};

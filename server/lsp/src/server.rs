@@ -1,0 +1,359 @@
+//! The protocol glue: tower-lsp-server handlers that turn requests into calls of the feature
+//! functions and their results into protocol types (through [`crate::convert`]).
+//!
+//! Each open document has one owner task, fed by a channel. A `didChange` handler queues its
+//! changes before it awaits anything, so the owner applies them in the order they came; the
+//! owner publishes every new version on a `watch` channel. A request waits until the version
+//! it must see (the last one queued) is there, then runs its feature on that immutable
+//! version on the blocking pool, where a panic becomes an error response instead of taking
+//! the server down. Diagnostics are published once on open and then 200 ms after the last
+//! change, only if no newer version has arrived meanwhile.
+
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Duration;
+
+use tokio::sync::{mpsc, watch};
+use tower_lsp_server::jsonrpc::{Error, Result};
+use tower_lsp_server::ls_types::*;
+use tower_lsp_server::{Client, LanguageServer, LspService, Server};
+
+use crate::convert::{self, Encoding};
+use crate::document::{Change, Document};
+
+/// How long diagnostics wait after the last change.
+pub const DEBOUNCE: Duration = Duration::from_millis(200);
+
+/// Runs the server on standard input and output until the client says `exit`.
+pub fn run_stdio() {
+    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("a tokio runtime");
+    runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
+}
+
+/// Serves one client over any pair of byte streams (stdio, or a duplex pipe in tests).
+pub async fn serve<I, O>(input: I, output: O)
+where
+    I: tokio::io::AsyncRead + Unpin,
+    O: tokio::io::AsyncWrite,
+{
+    let (service, socket) = LspService::new(|client| Backend { client, state: Arc::new(State::default()) });
+    Server::new(input, output, socket).serve(service).await;
+}
+
+#[derive(Default)]
+struct State {
+    encoding: OnceLock<Encoding>,
+    /// The client pulls diagnostics (`textDocument/diagnostic`), so they are not pushed.
+    pull: AtomicBool,
+    docs: Mutex<HashMap<String, DocHandle>>,
+}
+
+impl State {
+    fn encoding(&self) -> Encoding {
+        self.encoding.get().copied().unwrap_or_default()
+    }
+}
+
+#[derive(Clone)]
+struct DocHandle {
+    changes: mpsc::UnboundedSender<(i32, Vec<Change>)>,
+    latest: watch::Receiver<Arc<Document>>,
+    /// The last version queued for the owner.
+    queued: Arc<AtomicI32>,
+}
+
+struct Backend {
+    client: Client,
+    state: Arc<State>,
+}
+
+fn key(uri: &Uri) -> String {
+    uri.as_str().to_string()
+}
+
+impl Backend {
+    fn handle(&self, uri: &Uri) -> Result<DocHandle> {
+        let docs = self.state.docs.lock().expect("documents lock");
+        docs.get(&key(uri)).cloned().ok_or_else(|| Error::invalid_params(format!("the document {} is not open", uri.as_str())))
+    }
+
+    /// The document with every change received so far applied.
+    async fn document(&self, uri: &Uri) -> Result<Arc<Document>> {
+        let handle = self.handle(uri)?;
+        let target = handle.queued.load(Ordering::SeqCst);
+        let mut latest = handle.latest.clone();
+        let doc = latest.wait_for(|d| d.version() >= target).await.map_err(|_| Error::invalid_params("the document was closed"))?;
+        Ok(doc.clone())
+    }
+
+    /// Runs a feature on the document off the async threads; a panic becomes an error.
+    async fn run<T, F>(&self, uri: &Uri, f: F) -> Result<T>
+    where
+        T: Send + 'static,
+        F: FnOnce(&Document, Encoding) -> T + Send + 'static,
+    {
+        let doc = self.document(uri).await?;
+        let enc = self.state.encoding();
+        tokio::task::spawn_blocking(move || f(&doc, enc)).await.map_err(|e| {
+            let mut err = Error::internal_error();
+            err.message = format!("the request failed inside the server: {e}").into();
+            err
+        })
+    }
+
+    async fn offset_and_run<T, F>(&self, pos: &TextDocumentPositionParams, f: F) -> Result<T>
+    where
+        T: Send + 'static,
+        F: FnOnce(&Document, Encoding, u32) -> T + Send + 'static,
+    {
+        let p = pos.position;
+        self.run(&pos.text_document.uri, move |doc, enc| {
+            let offset = convert::offset(doc.lines(), enc, p) as u32;
+            f(doc, enc, offset)
+        })
+        .await
+    }
+}
+
+/// The owner of one document: applies changes in order, publishes versions and diagnostics.
+async fn own_document(
+    uri: Uri,
+    mut doc: Arc<Document>,
+    mut changes: mpsc::UnboundedReceiver<(i32, Vec<Change>)>,
+    versions: watch::Sender<Arc<Document>>,
+    client: Client,
+    state: Arc<State>,
+) {
+    let enc = state.encoding();
+    let publish = |doc: Arc<Document>| {
+        let (client, uri, state, latest) = (client.clone(), uri.clone(), state.clone(), versions.subscribe());
+        tokio::spawn(async move {
+            if state.pull.load(Ordering::SeqCst) {
+                return;
+            }
+            let checked = doc.clone();
+            let Ok(diags) = tokio::task::spawn_blocking(move || {
+                let enc = state.encoding();
+                checked.diagnostics().iter().map(|d| convert::diagnostic(checked.lines(), enc, d)).collect::<Vec<_>>()
+            })
+            .await
+            else {
+                return;
+            };
+            // Stale: a newer version will publish its own.
+            if latest.borrow().version() == doc.version() {
+                client.publish_diagnostics(uri, diags, Some(doc.version())).await;
+            }
+        });
+    };
+    publish(doc.clone());
+    let mut dirty = false;
+    loop {
+        let next = if dirty {
+            tokio::select! {
+                m = changes.recv() => m,
+                () = tokio::time::sleep(DEBOUNCE) => {
+                    dirty = false;
+                    publish(doc.clone());
+                    continue;
+                }
+            }
+        } else {
+            changes.recv().await
+        };
+        let Some((version, batch)) = next else { break };
+        doc = Arc::new(doc.apply(&batch, version, enc));
+        versions.send_replace(doc.clone());
+        dirty = true;
+    }
+    // Closed: clear what was published, unless the document was opened again meanwhile.
+    let reopened = state.docs.lock().expect("documents lock").contains_key(&key(&uri));
+    if !state.pull.load(Ordering::SeqCst) && !reopened {
+        client.publish_diagnostics(uri, Vec::new(), None).await;
+    }
+}
+
+impl LanguageServer for Backend {
+    async fn initialize(&self, params: InitializeParams) -> Result<InitializeResult> {
+        let caps = &params.capabilities;
+        let offered = caps.general.as_ref().and_then(|g| g.position_encodings.as_deref());
+        let enc = Encoding::negotiate(offered);
+        let _ = self.state.encoding.set(enc);
+        let pull = caps.text_document.as_ref().is_some_and(|t| t.diagnostic.is_some());
+        self.state.pull.store(pull, Ordering::SeqCst);
+        let capabilities = ServerCapabilities {
+            position_encoding: Some(enc.to_lsp()),
+            text_document_sync: Some(TextDocumentSyncCapability::Options(TextDocumentSyncOptions {
+                open_close: Some(true),
+                change: Some(TextDocumentSyncKind::INCREMENTAL),
+                ..Default::default()
+            })),
+            hover_provider: Some(HoverProviderCapability::Simple(true)),
+            folding_range_provider: Some(FoldingRangeProviderCapability::Simple(true)),
+            document_symbol_provider: Some(OneOf::Left(true)),
+            definition_provider: Some(OneOf::Left(true)),
+            references_provider: Some(OneOf::Left(true)),
+            document_highlight_provider: Some(OneOf::Left(true)),
+            rename_provider: Some(OneOf::Right(RenameOptions { prepare_provider: Some(true), work_done_progress_options: Default::default() })),
+            completion_provider: Some(CompletionOptions { trigger_characters: Some(vec![".".to_string()]), ..Default::default() }),
+            diagnostic_provider: pull.then(|| {
+                DiagnosticServerCapabilities::Options(DiagnosticOptions {
+                    identifier: Some("wrlc".to_string()),
+                    inter_file_dependencies: false,
+                    workspace_diagnostics: false,
+                    work_done_progress_options: Default::default(),
+                })
+            }),
+            ..Default::default()
+        };
+        Ok(InitializeResult {
+            capabilities,
+            server_info: Some(ServerInfo { name: "wrlc".to_string(), version: Some(env!("CARGO_PKG_VERSION").to_string()) }),
+            ..Default::default()
+        })
+    }
+
+    async fn shutdown(&self) -> Result<()> {
+        Ok(())
+    }
+
+    async fn did_open(&self, params: DidOpenTextDocumentParams) {
+        let item = params.text_document;
+        let version = item.version;
+        let (tx, rx) = mpsc::unbounded_channel();
+        // Parsing happens before anything awaits, so changes queued next find the handle.
+        let doc = Arc::new(Document::new(&item.text, version));
+        let (versions, latest) = watch::channel(doc.clone());
+        let handle = DocHandle { changes: tx, latest, queued: Arc::new(AtomicI32::new(version)) };
+        self.state.docs.lock().expect("documents lock").insert(key(&item.uri), handle);
+        tokio::spawn(own_document(item.uri, doc, rx, versions, self.client.clone(), self.state.clone()));
+    }
+
+    async fn did_change(&self, params: DidChangeTextDocumentParams) {
+        let batch: Vec<Change> = params
+            .content_changes
+            .into_iter()
+            .map(|c| Change { range: c.range.map(|r| (convert::line_pos(r.start), convert::line_pos(r.end))), text: c.text })
+            .collect();
+        let version = params.text_document.version;
+        // Queued before any await: the owner sees changes in the order they came.
+        let docs = self.state.docs.lock().expect("documents lock");
+        if let Some(h) = docs.get(&key(&params.text_document.uri)) {
+            h.queued.store(version, Ordering::SeqCst);
+            let _ = h.changes.send((version, batch));
+        }
+    }
+
+    async fn did_close(&self, params: DidCloseTextDocumentParams) {
+        // Dropping the handle closes the channel; the owner clears the diagnostics and ends.
+        self.state.docs.lock().expect("documents lock").remove(&key(&params.text_document.uri));
+    }
+
+    async fn diagnostic(&self, params: DocumentDiagnosticParams) -> Result<DocumentDiagnosticReportResult> {
+        let items = self
+            .run(&params.text_document.uri, |doc, enc| {
+                doc.diagnostics().iter().map(|d| convert::diagnostic(doc.lines(), enc, d)).collect::<Vec<_>>()
+            })
+            .await?;
+        Ok(DocumentDiagnosticReportResult::Report(DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
+            related_documents: None,
+            full_document_diagnostic_report: FullDocumentDiagnosticReport { result_id: None, items },
+        })))
+    }
+
+    async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
+        self.offset_and_run(&params.text_document_position_params, |doc, enc, offset| {
+            let h = crate::hover::hover(doc, offset)?;
+            Some(Hover {
+                contents: HoverContents::Markup(MarkupContent { kind: MarkupKind::Markdown, value: h.markdown }),
+                range: Some(convert::range(doc.lines(), enc, h.range.0, h.range.1)),
+            })
+        })
+        .await
+    }
+
+    async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {
+        self.run(&params.text_document.uri, |doc, _| {
+            let folds = crate::folding::folding_ranges(doc);
+            Some(folds.iter().filter_map(|f| convert::folding_range(doc.lines(), f)).collect())
+        })
+        .await
+    }
+
+    async fn document_symbol(&self, params: DocumentSymbolParams) -> Result<Option<DocumentSymbolResponse>> {
+        self.run(&params.text_document.uri, |doc, enc| {
+            let syms = crate::symbols::document_symbols(doc);
+            Some(DocumentSymbolResponse::Nested(syms.iter().map(|s| convert::document_symbol(doc.lines(), enc, s)).collect()))
+        })
+        .await
+    }
+
+    async fn goto_definition(&self, params: GotoDefinitionParams) -> Result<Option<GotoDefinitionResponse>> {
+        let uri = params.text_document_position_params.text_document.uri.clone();
+        self.offset_and_run(&params.text_document_position_params, move |doc, enc, offset| {
+            let (a, b) = crate::navigation::definition(doc, offset)?;
+            Some(GotoDefinitionResponse::Scalar(Location { uri, range: convert::range(doc.lines(), enc, a, b) }))
+        })
+        .await
+    }
+
+    async fn references(&self, params: ReferenceParams) -> Result<Option<Vec<Location>>> {
+        let uri = params.text_document_position.text_document.uri.clone();
+        let include = params.context.include_declaration;
+        self.offset_and_run(&params.text_document_position, move |doc, enc, offset| {
+            let refs = crate::navigation::references(doc, offset, include);
+            Some(refs.iter().map(|r| Location { uri: uri.clone(), range: convert::range(doc.lines(), enc, r.span.0, r.span.1) }).collect())
+        })
+        .await
+    }
+
+    async fn document_highlight(&self, params: DocumentHighlightParams) -> Result<Option<Vec<DocumentHighlight>>> {
+        self.offset_and_run(&params.text_document_position_params, |doc, enc, offset| {
+            let refs = crate::navigation::highlights(doc, offset);
+            Some(
+                refs.iter()
+                    .map(|r| DocumentHighlight {
+                        range: convert::range(doc.lines(), enc, r.span.0, r.span.1),
+                        kind: Some(if r.is_definition { DocumentHighlightKind::WRITE } else { DocumentHighlightKind::READ }),
+                    })
+                    .collect(),
+            )
+        })
+        .await
+    }
+
+    async fn prepare_rename(&self, params: TextDocumentPositionParams) -> Result<Option<PrepareRenameResponse>> {
+        self.offset_and_run(&params, |doc, enc, offset| {
+            let (a, b) = crate::navigation::prepare_rename(doc, offset)?;
+            Some(PrepareRenameResponse::Range(convert::range(doc.lines(), enc, a, b)))
+        })
+        .await
+    }
+
+    async fn rename(&self, params: RenameParams) -> Result<Option<WorkspaceEdit>> {
+        let uri = params.text_document_position.text_document.uri.clone();
+        let new_name = params.new_name.clone();
+        let edits = self
+            .offset_and_run(&params.text_document_position, move |doc, enc, offset| {
+                crate::navigation::rename(doc, offset, &new_name).map(|edits| {
+                    edits
+                        .into_iter()
+                        .map(|((a, b), text)| TextEdit { range: convert::range(doc.lines(), enc, a, b), new_text: text })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .await?
+            .map_err(|e| Error::invalid_params(e.to_string()))?;
+        Ok(Some(WorkspaceEdit::new(HashMap::from([(uri, edits)]))))
+    }
+
+    async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
+        self.offset_and_run(&params.text_document_position, |doc, enc, offset| {
+            let c = crate::completion::completions(doc, offset);
+            let items = c.entries.iter().map(|e| convert::completion_item(doc.lines(), enc, c.replace, e)).collect();
+            Some(CompletionResponse::Array(items))
+        })
+        .await
+    }
+}

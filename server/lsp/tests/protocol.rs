@@ -1,0 +1,223 @@
+//! The server over an in-process pipe, spoken to in JSON-RPC as a client would: no editor.
+
+use std::time::Duration;
+
+use serde_json::{json, Value};
+use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream, ReadHalf, WriteHalf};
+
+struct TestClient {
+    write: WriteHalf<DuplexStream>,
+    read: BufReader<ReadHalf<DuplexStream>>,
+    next_id: i64,
+    /// Notifications received while waiting for a response.
+    notifications: Vec<Value>,
+}
+
+impl TestClient {
+    fn start() -> TestClient {
+        let (client_end, server_end) = tokio::io::duplex(1 << 20);
+        let (server_read, server_write) = tokio::io::split(server_end);
+        tokio::spawn(wrl_lsp::serve(server_read, server_write));
+        let (read, write) = tokio::io::split(client_end);
+        TestClient { write, read: BufReader::new(read), next_id: 1, notifications: Vec::new() }
+    }
+
+    async fn send(&mut self, msg: Value) {
+        let body = msg.to_string();
+        let framed = format!("Content-Length: {}\r\n\r\n{body}", body.len());
+        self.write.write_all(framed.as_bytes()).await.unwrap();
+    }
+
+    async fn receive(&mut self) -> Value {
+        let mut len = 0usize;
+        loop {
+            let mut line = String::new();
+            self.read.read_line(&mut line).await.unwrap();
+            let line = line.trim_end();
+            if line.is_empty() {
+                break;
+            }
+            if let Some(v) = line.strip_prefix("Content-Length: ") {
+                len = v.parse().unwrap();
+            }
+        }
+        let mut body = vec![0; len];
+        self.read.read_exact(&mut body).await.unwrap();
+        serde_json::from_slice(&body).unwrap()
+    }
+
+    async fn request(&mut self, method: &str, params: Value) -> Value {
+        let id = self.next_id;
+        self.next_id += 1;
+        self.send(json!({"jsonrpc": "2.0", "id": id, "method": method, "params": params})).await;
+        loop {
+            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("a response in time");
+            if msg.get("id") == Some(&json!(id)) && msg.get("method").is_none() {
+                return msg;
+            }
+            self.notifications.push(msg);
+        }
+    }
+
+    async fn notify(&mut self, method: &str, params: Value) {
+        self.send(json!({"jsonrpc": "2.0", "method": method, "params": params})).await;
+    }
+
+    /// The next `publishDiagnostics` for `uri`.
+    async fn diagnostics(&mut self, uri: &str) -> Value {
+        if let Some(i) = self.notifications.iter().position(|n| n["method"] == "textDocument/publishDiagnostics" && n["params"]["uri"] == uri) {
+            return self.notifications.remove(i)["params"].clone();
+        }
+        loop {
+            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("diagnostics in time");
+            if msg["method"] == "textDocument/publishDiagnostics" && msg["params"]["uri"] == uri {
+                return msg["params"].clone();
+            }
+        }
+    }
+
+    async fn initialize(&mut self, capabilities: Value) -> Value {
+        let r = self.request("initialize", json!({"processId": null, "rootUri": null, "capabilities": capabilities})).await;
+        self.notify("initialized", json!({})).await;
+        r["result"].clone()
+    }
+
+    async fn open(&mut self, uri: &str, text: &str) {
+        self.notify("textDocument/didOpen", json!({"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}})).await;
+    }
+}
+
+const URI: &str = "file:///scene.wrl";
+
+/// Line and UTF-16 column of the `nth` occurrence of `needle`.
+fn pos_of(text: &str, needle: &str, nth: usize) -> Value {
+    let at = text.match_indices(needle).nth(nth).unwrap().0;
+    let line = text[..at].matches('\n').count();
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    json!({"line": line, "character": text[start..at].encode_utf16().count()})
+}
+
+const SCENE: &str = "#VRML V2.0 utf8
+# A scene with one mistake: Box size has two numbers.
+DEF Wheel Transform {
+  translation 1 2 3
+  children [
+    Shape { geometry Box { size 1 2 } }
+  ]
+}
+Group { children USE Wheel }
+";
+
+#[tokio::test]
+async fn diagnostics_hover_folding_and_navigation() {
+    let mut c = TestClient::start();
+    let init = c.initialize(json!({})).await;
+    assert_eq!(init["capabilities"]["positionEncoding"], "utf-16");
+    assert_eq!(init["capabilities"]["textDocumentSync"]["change"], 2, "incremental sync");
+    c.open(URI, SCENE).await;
+    let d = c.diagnostics(URI).await;
+    assert_eq!(d["version"], 1);
+    let diags = d["diagnostics"].as_array().unwrap();
+    assert_eq!(diags.len(), 1, "{diags:?}");
+    assert_eq!(diags[0]["code"], "value-count");
+    assert_eq!(diags[0]["severity"], 1);
+    assert_eq!(diags[0]["range"]["start"], pos_of(SCENE, "1 2 }", 0));
+
+    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "translation", 0)})).await;
+    let md = hover["result"]["contents"]["value"].as_str().unwrap();
+    assert!(md.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"), "{md}");
+    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)})).await;
+    let md = hover["result"]["contents"]["value"].as_str().unwrap();
+    assert!(md.starts_with("USE **Wheel**: `Transform` node, defined at line 3"), "{md}");
+
+    let folds = c.request("textDocument/foldingRange", json!({"textDocument": {"uri": URI}})).await;
+    let folds: Vec<(u64, u64)> = folds["result"].as_array().unwrap().iter().map(|f| (f["startLine"].as_u64().unwrap(), f["endLine"].as_u64().unwrap())).collect();
+    assert!(folds.contains(&(2, 6)), "the Transform folds up to the line before its brace: {folds:?}");
+    assert!(folds.contains(&(4, 5)), "the children list: {folds:?}");
+
+    let def = c.request("textDocument/definition", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)})).await;
+    assert_eq!(def["result"]["range"]["start"], pos_of(SCENE, "Wheel", 0));
+    let refs = c.request("textDocument/references", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "context": {"includeDeclaration": true}})).await;
+    assert_eq!(refs["result"].as_array().unwrap().len(), 2);
+    let ren = c.request("textDocument/rename", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "newName": "Axle"})).await;
+    assert_eq!(ren["result"]["changes"][URI].as_array().unwrap().len(), 2);
+    let bad = c.request("textDocument/rename", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "newName": "1x"})).await;
+    assert!(bad["error"]["message"].as_str().unwrap().contains("not a valid VRML name"), "{bad}");
+    let syms = c.request("textDocument/documentSymbol", json!({"textDocument": {"uri": URI}})).await;
+    assert_eq!(syms["result"][0]["name"], "Wheel");
+    assert_eq!(syms["result"][0]["detail"], "Transform");
+
+    let comp = c.request("textDocument/completion", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "}\nGroup", 0)})).await;
+    let labels: Vec<&str> = comp["result"].as_array().unwrap().iter().map(|i| i["label"].as_str().unwrap()).collect();
+    assert!(labels.contains(&"rotation") && !labels.contains(&"translation"), "{labels:?}");
+
+    // Fix the mistake with an incremental change; diagnostics follow after the debounce.
+    let at = pos_of(SCENE, "1 2 }", 0);
+    let end = json!({"line": at["line"], "character": at["character"].as_u64().unwrap() + 3});
+    c.notify(
+        "textDocument/didChange",
+        json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"range": {"start": at, "end": end}, "text": "1 2 3"}]}),
+    )
+    .await;
+    // A request right after the change sees it.
+    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Box {", 0)})).await;
+    assert!(hover["result"]["contents"]["value"].as_str().unwrap().starts_with("**Box**"));
+    let d = c.diagnostics(URI).await;
+    assert_eq!(d["version"], 2);
+    assert_eq!(d["diagnostics"], json!([]));
+}
+
+#[tokio::test]
+async fn errors_for_unknown_documents_and_bad_positions() {
+    let mut c = TestClient::start();
+    c.initialize(json!({})).await;
+    let r = c.request("textDocument/hover", json!({"textDocument": {"uri": "file:///nowhere.wrl"}, "position": {"line": 0, "character": 0}})).await;
+    assert!(r["error"]["message"].as_str().unwrap().contains("not open"), "{r}");
+    c.open(URI, SCENE).await;
+    let r = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": {"line": 999, "character": 999}})).await;
+    assert_eq!(r["result"], Value::Null);
+    let r = c.request("textDocument/completion", json!({"textDocument": {"uri": URI}, "position": {"line": 2, "character": 9999}})).await;
+    assert!(r["result"].is_array(), "{r}");
+}
+
+#[tokio::test]
+async fn utf8_positions_and_pull_diagnostics_when_offered() {
+    let mut c = TestClient::start();
+    let caps = json!({"general": {"positionEncodings": ["utf-8", "utf-16"]}, "textDocument": {"diagnostic": {"dynamicRegistration": false}}});
+    let init = c.initialize(caps).await;
+    assert_eq!(init["capabilities"]["positionEncoding"], "utf-8");
+    assert_eq!(init["capabilities"]["diagnosticProvider"]["identifier"], "wrlc");
+    let text = "#VRML V2.0 utf8\nWorldInfo { title \"é𝄞\" infx [ ] }\n";
+    c.open(URI, text).await;
+    let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": URI}})).await;
+    let items = r["result"]["items"].as_array().unwrap();
+    assert_eq!(items.len(), 1);
+    assert_eq!(items[0]["code"], "unknown-field");
+    // UTF-8 columns count bytes: é is 2, 𝄞 is 4.
+    let line = "WorldInfo { title \"é𝄞\" ";
+    assert_eq!(items[0]["range"]["start"], json!({"line": 1, "character": line.len()}));
+    // Nothing is pushed to a client that pulls.
+    let _ = c.request("shutdown", Value::Null).await;
+    assert!(!c.notifications.iter().any(|n| n["method"] == "textDocument/publishDiagnostics"), "{:?}", c.notifications);
+}
+
+#[tokio::test]
+async fn many_quick_changes_apply_in_order() {
+    let mut c = TestClient::start();
+    c.initialize(json!({})).await;
+    c.open(URI, "#VRML V2.0 utf8\nWorldInfo { info [ ] }\n").await;
+    let _ = c.diagnostics(URI).await;
+    // Type `"abc…"` one character at a time inside the brackets.
+    let word = "\"hello world\" ";
+    for (i, ch) in word.chars().enumerate() {
+        let col = "WorldInfo { info [ ".len() + i;
+        let p = json!({"line": 1, "character": col});
+        c.notify("textDocument/didChange", json!({"textDocument": {"uri": URI, "version": 2 + i}, "contentChanges": [{"range": {"start": p, "end": p}, "text": ch.to_string()}]})).await;
+    }
+    let last = 1 + word.len();
+    let d = c.diagnostics(URI).await;
+    assert_eq!(d["version"], last, "only the last version is published after the debounce");
+    assert_eq!(d["diagnostics"], json!([]));
+    let syms = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": {"line": 1, "character": 13}})).await;
+    assert!(syms["result"]["contents"]["value"].as_str().unwrap().starts_with("**info** `MFString`"), "{syms}");
+}
