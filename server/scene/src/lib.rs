@@ -1,8 +1,10 @@
 //! Scene layer: the VRML97 node table, typed views of the syntax tree, and validation.
 pub mod check;
 pub mod coded;
+pub mod decode;
 pub mod diagnostic;
 pub mod edit;
+pub mod encode;
 pub mod extract;
 pub mod field_type;
 pub mod header;

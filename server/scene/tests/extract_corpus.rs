@@ -66,7 +66,7 @@ fn every_corpus_interpolator_is_read_or_refused_for_a_known_reason() {
                 match extract_interpolator(&found, &usage, per) {
                     Ok(_) => read[i] += 1,
                     Err(r) => {
-                        let known = r.reason.contains("bound with IS") || r.reason.starts_with("a ROUTE sends to its") || r.reason.contains("numbers of keyValue");
+                        let known = r.reason.contains("bound with IS") || r.reason.starts_with("it has a field the coded node cannot hold") || r.reason.starts_with("a ROUTE sends to its") || r.reason.contains("numbers of keyValue");
                         assert!(known, "{name}: unexpected refusal '{}'", r.reason);
                         *refused.entry(r.reason).or_insert(0) += 1;
                     }

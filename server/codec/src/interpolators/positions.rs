@@ -199,11 +199,12 @@ pub(crate) fn decode_values(
     Ok(out)
 }
 
-/// Largest per-coordinate error.
+/// Largest distance between a value and its decoded value (the same measure as the mesh
+/// coder's tolerance: a point may not move further than the tolerance).
 pub(crate) fn max_error(a: &[[f32; 3]], b: &[[f32; 3]]) -> f64 {
     a.iter()
         .zip(b)
-        .flat_map(|(x, y)| (0..3).map(move |c| (x[c] as f64 - y[c] as f64).abs()))
+        .map(|(x, y)| (0..3).map(|c| (x[c] as f64 - y[c] as f64).powi(2)).sum::<f64>().sqrt())
         .fold(0.0, f64::max)
 }
 
@@ -224,7 +225,8 @@ pub(crate) fn choose_for_tolerance(
             .fold(f64::NEG_INFINITY, f64::max);
         range = range.max(hi - lo);
     }
-    // step/2 ≤ tol ⇔ 2^k − 1 ≥ R/(2 tol).
+    // The distance error is at most sqrt(3)·step/2, and at least step/2 on some axis: start
+    // at the bits where step/2 ≤ tol, and measure.
     let first = ((range / (2.0 * tol) + 1.0).log2().ceil() as i64).clamp(1, 24) as u32;
     for bits in first..=24 {
         let step = step_for_bits(vals, bits);

@@ -1,1 +1,670 @@
-//! Mesh coding: input preparation, Face Fixer, texture mapping, quantization, prediction.
+//! Mesh coding (coding-spec §2–§6, §8; project rules in docs/coded-format.md): input
+//! preparation, Face Fixer connectivity, texture mapping, quantization, prediction and
+//! attribute permutation, on plain arrays.
+//!
+//! Entry points: [`encode_mesh`] and [`decode_mesh`]. A [`CodedMesh`] holds exactly the values
+//! of the fields of a `CodedIndexedFaceSet` (§8.2); the caller turns them into text. Floats
+//! that the format stores raw (anchors, steps) are kept as f32, which is what a reader gets
+//! back from their shortest round-trip decimal text.
+
+pub mod attributes;
+pub mod error;
+pub mod facefixer_decode;
+pub mod facefixer_encode;
+pub mod labels;
+pub mod numbering;
+pub mod predict;
+pub mod prepare;
+pub mod quantize;
+pub mod rings;
+pub mod texmap;
+
+pub use attributes::Attribute;
+pub use error::{DecodeError, Refusal, RefusalKind};
+pub use facefixer_decode::{decode_connectivity, Connectivity};
+pub use prepare::PrepareStats;
+pub use quantize::Grid;
+
+use predict::{Delta, Parallelogram, Predictor};
+use prepare::face_runs;
+
+/// The data of one IndexedFaceSet, as plain arrays.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshInput {
+    /// `coord.point`.
+    pub points: Vec<[f32; 3]>,
+    /// `coordIndex`, with `-1` after each face (a missing final `-1` is allowed).
+    pub coord_index: Vec<i32>,
+    /// `texCoord.point`, if the IFS has a TextureCoordinate node.
+    pub tex_coords: Option<Vec<[f32; 2]>>,
+    /// `texCoordIndex`; empty means texture coordinates are per vertex.
+    pub tex_coord_index: Vec<i32>,
+    pub color: Option<Attribute>,
+    pub normal: Option<Attribute>,
+}
+
+/// How to code an array of positions or texture coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GeometryCoding {
+    /// Raw floats in the new order (`pos 0` / `tex 0`).
+    Raw,
+    /// Uniform quantization with this many bits (clamped to 1..=24).
+    Bits(u32),
+    /// The fewest bits (1..=24) whose largest Euclidean error is at most `tolerance`
+    /// (an absolute distance; 24 bits if none is good enough).
+    AutoBits { tolerance: f64 },
+    /// The caller guarantees that every value has at most `decimals` digits after the point
+    /// (0..=9): code on the 10^-d grid so that each value decodes to exactly the same f32.
+    /// Falls back to raw floats if that fails for any value.
+    Lossless { decimals: u32 },
+    /// Lossless on the 10^-d grid when its residuals are estimated to cost at most
+    /// `1 + max_growth` times those of `Bits(bits)`; otherwise `Bits(bits)`.
+    PreferLossless { decimals: u32, bits: u32, max_growth: f64 },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PredictorChoice {
+    /// `pred 0`.
+    Delta,
+    /// `pred 1`.
+    Parallelogram,
+    /// Whichever gives the smaller residual entropy estimate (delta on a tie).
+    Auto,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshOptions {
+    pub positions: GeometryCoding,
+    pub tex_coords: GeometryCoding,
+    pub predictor: PredictorChoice,
+    /// Keep unreferenced points (field `iso`) instead of dropping them.
+    pub keep_isolated: bool,
+    /// Merge texture coordinates with bit-identical (u, v) before finding seams.
+    pub merge_equal_uv: bool,
+}
+
+impl Default for MeshOptions {
+    fn default() -> Self {
+        MeshOptions {
+            positions: GeometryCoding::Bits(12),
+            tex_coords: GeometryCoding::Bits(10),
+            predictor: PredictorChoice::Auto,
+            keep_isolated: false,
+            merge_equal_uv: false,
+        }
+    }
+}
+
+/// The `point` array of a coded Coordinate / TextureCoordinate with its step field.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CodedPoints<const D: usize> {
+    /// Step field 0: raw values in the new order.
+    Raw(Vec<[f32; D]>),
+    /// `point [r_0 … r_{N−2} anchor]`; the step field holds `grid.field_value()`.
+    Grid { grid: Grid, residuals: Vec<[i32; D]>, anchor: [f32; D] },
+}
+
+impl<const D: usize> CodedPoints<D> {
+    /// The number of points N.
+    pub fn len(&self) -> usize {
+        match self {
+            CodedPoints::Raw(v) => v.len(),
+            CodedPoints::Grid { residuals, .. } => residuals.len() + 1,
+        }
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// The value of the `pos` / `tex` field.
+    pub fn step_field(&self) -> f32 {
+        match self {
+            CodedPoints::Raw(_) => 0.0,
+            CodedPoints::Grid { grid, .. } => grid.field_value(),
+        }
+    }
+    /// Builds the value from the field contents: the step field and the point array split into
+    /// its integer residual part and its raw floats. With step 0, `raw` holds every point and
+    /// `residuals` must be empty; otherwise `raw` holds exactly the anchor.
+    pub fn from_fields(step: f32, residuals: Vec<[i32; D]>, raw: Vec<[f32; D]>, field: &'static str) -> Result<Self, DecodeError> {
+        match Grid::from_field(step).map_err(|m| DecodeError::whole(field, m))? {
+            None => {
+                if !residuals.is_empty() {
+                    return Err(DecodeError::whole(field, "integer residuals given with a step of 0 (raw values)"));
+                }
+                Ok(CodedPoints::Raw(raw))
+            }
+            Some(grid) => {
+                if raw.len() != 1 {
+                    return Err(DecodeError::whole(field, format!("expected exactly one raw anchor point, found {}", raw.len())));
+                }
+                Ok(CodedPoints::Grid { grid, residuals, anchor: raw[0] })
+            }
+        }
+    }
+}
+
+/// The fields of a `CodedIndexedFaceSet` (spec §8.2, §8.3). Pass-through fields (`ccw`,
+/// `convex`, `solid`, `creaseAngle`, `…PerVertex`) are the caller's business, except that the
+/// per-vertex flags are repeated in the attributes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CodedMesh {
+    pub version: i32,
+    /// The reversed label stream (§4).
+    pub coord_index: Vec<i32>,
+    /// `coord.point` and `pos`.
+    pub coord: CodedPoints<3>,
+    /// 0 delta, 1 multi-parallelogram.
+    pub pred: i32,
+    /// `texCoord.point` and `tex`.
+    pub tex_coord: Option<CodedPoints<2>>,
+    /// Vertex and corner bits (§5.2); empty for per-vertex texture coordinates.
+    pub tex_coord_index: Vec<i32>,
+    pub iso: i32,
+    /// `copy original` pairs of vertex ids.
+    pub dup: Vec<i32>,
+    pub color: Option<Attribute>,
+    pub normal: Option<Attribute>,
+}
+
+/// A plain IndexedFaceSet.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DecodedMesh {
+    pub points: Vec<[f32; 3]>,
+    /// `-1` after every face.
+    pub coord_index: Vec<i32>,
+    pub tex_coords: Option<Vec<[f32; 2]>>,
+    /// Per corner with `-1` after every face, or empty (per-vertex texture coordinates).
+    pub tex_coord_index: Vec<i32>,
+    pub color: Option<Attribute>,
+    pub normal: Option<Attribute>,
+}
+
+impl DecodedMesh {
+    pub fn faces(&self) -> Vec<Vec<u32>> {
+        self.coord_index
+            .split(|&v| v == -1)
+            .filter(|f| !f.is_empty())
+            .map(|f| f.iter().map(|&v| v as u32).collect())
+            .collect()
+    }
+}
+
+/// What the encoder did, for reports and for callers that permute data of their own.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EncodeReport {
+    /// New vertex id → input vertex (before `dup` is applied; copies repeat their original).
+    pub vertex_source: Vec<u32>,
+    /// Decoded face → input face (counting the non-empty runs of `coordIndex`).
+    pub face_source: Vec<u32>,
+    /// Decoded corner (in decoded face order) → its position in the input `coordIndex`.
+    pub corner_source: Vec<u32>,
+    pub connected_vertices: u32,
+    pub components: u32,
+    /// Number of labels of each kind.
+    pub labels: LabelCounts,
+    pub stats: PrepareStats,
+    /// Bits used for positions / texture coordinates (`None`: raw or decimal grid).
+    pub position_bits: Option<u32>,
+    pub tex_bits: Option<u32>,
+    /// Largest Euclidean error of a decoded position / texture coordinate.
+    pub position_error: f64,
+    pub tex_error: f64,
+    /// A lossless request that had to fall back to raw floats.
+    pub position_lossless_fallback: bool,
+    pub tex_lossless_fallback: bool,
+}
+
+/// How many labels of each kind a stream has (F and H count faces and holes of any size).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LabelCounts {
+    pub f: u32,
+    pub h: u32,
+    pub r: u32,
+    pub l: u32,
+    pub s: u32,
+    pub e: u32,
+    pub m: u32,
+}
+
+impl LabelCounts {
+    pub fn of(labels: &[labels::Label]) -> Self {
+        use labels::Label::*;
+        let mut c = LabelCounts::default();
+        for l in labels {
+            match l {
+                F(_) => c.f += 1,
+                H(_) => c.h += 1,
+                R => c.r += 1,
+                L => c.l += 1,
+                S => c.s += 1,
+                E => c.e += 1,
+                M { .. } => c.m += 1,
+            }
+        }
+        c
+    }
+    pub fn total(&self) -> u32 {
+        self.f + self.h + self.r + self.l + self.s + self.e + self.m
+    }
+}
+
+pub fn encode_mesh(input: &MeshInput, options: &MeshOptions) -> Result<CodedMesh, Refusal> {
+    encode_mesh_report(input, options).map(|(c, _)| c)
+}
+
+/// Connectivity only: prepares the faces, runs Face Fixer and returns the stored label stream
+/// with the correspondences.
+pub fn encode_connectivity(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> Result<ConnectivityCode, Refusal> {
+    let prepared = prepare::prepare(num_points, coord_index, keep_isolated)?;
+    let ff = facefixer_encode::encode(&prepared)?;
+    let stream = labels::write_stream(&ff.labels);
+    let conn = facefixer_decode::decode_connectivity(&stream).map_err(|e| {
+        Refusal::new(RefusalKind::Internal, format!("the encoder's own stream does not decode: {e}"))
+    })?;
+    let numbering = numbering::number(&prepared, &ff, &conn)?;
+    Ok(ConnectivityCode { stream, prepared, ff, conn, numbering })
+}
+
+/// Everything the connectivity stage produces.
+pub struct ConnectivityCode {
+    /// The stored stream (field `coordIndex` of the coded node).
+    pub stream: Vec<i32>,
+    pub prepared: prepare::Prepared,
+    pub ff: facefixer_encode::FfEncoded,
+    /// The decoded connectivity (what the decoder will see).
+    pub conn: Connectivity,
+    pub numbering: numbering::Numbering,
+}
+
+struct PointsOut<const D: usize> {
+    coded: CodedPoints<D>,
+    pred: i32,
+    bits: Option<u32>,
+    error: f64,
+    fallback: bool,
+}
+
+fn internal(e: DecodeError) -> Refusal {
+    Refusal::new(RefusalKind::Internal, format!("the decoded mesh is inconsistent: {e}"))
+}
+
+/// Quantizes and predicts one point array. `preds` are the candidate predictors with their
+/// `pred` values; the one with the lowest cost estimate wins (the first on a tie).
+fn encode_points<const D: usize>(
+    values: &[[f32; D]],
+    coding: GeometryCoding,
+    preds: &[(i32, &dyn Predictor<D>)],
+    what: &str,
+) -> Result<PointsOut<D>, Refusal> {
+    let raw = |fallback| PointsOut { coded: CodedPoints::Raw(values.to_vec()), pred: 0, bits: None, error: 0.0, fallback };
+    if let GeometryCoding::PreferLossless { decimals, bits, max_growth } = coding {
+        let lossless = encode_points(values, GeometryCoding::Lossless { decimals }, preds, what)?;
+        let lossy = encode_points(values, GeometryCoding::Bits(bits), preds, what)?;
+        let cost = |p: &PointsOut<D>| match &p.coded {
+            CodedPoints::Grid { residuals, .. } => predict::cost(residuals),
+            CodedPoints::Raw(_) => f64::INFINITY,
+        };
+        return Ok(if !lossless.fallback && cost(&lossless) <= cost(&lossy) * (1.0 + max_growth) { lossless } else { lossy });
+    }
+    if coding == GeometryCoding::Raw || values.is_empty() {
+        return Ok(raw(false));
+    }
+    if values.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(Refusal::new(RefusalKind::NonFinite, format!("a {what} value is not finite")));
+    }
+    let anchor = values[values.len() - 1];
+    let (grid, q, bits) = match coding {
+        GeometryCoding::Raw | GeometryCoding::PreferLossless { .. } => return Ok(raw(false)),
+        GeometryCoding::Bits(k) => {
+            let k = k.clamp(1, 24);
+            let grid = Grid::Step(quantize::step_for_bits(values, k));
+            match quantize::to_grid(values, anchor, grid) {
+                Some(q) => (grid, q, Some(k)),
+                None => return Ok(raw(false)),
+            }
+        }
+        GeometryCoding::AutoBits { tolerance } => {
+            let mut best = None;
+            for k in 1..=24 {
+                let grid = Grid::Step(quantize::step_for_bits(values, k));
+                if let Some(q) = quantize::to_grid(values, anchor, grid) {
+                    let ok = quantize::max_error(values, &q, anchor, grid) <= tolerance;
+                    if ok || k == 24 {
+                        best = Some((grid, q, Some(k)));
+                        break;
+                    }
+                }
+            }
+            match best {
+                Some(b) => b,
+                None => return Ok(raw(false)),
+            }
+        }
+        GeometryCoding::Lossless { decimals } => {
+            let grid = match decimals {
+                0 => Grid::Step(1.0),
+                1..=9 => Grid::Decimal(decimals),
+                _ => return Ok(raw(true)),
+            };
+            match quantize::to_grid(values, anchor, grid) {
+                Some(q) if quantize::exact(values, &q, anchor, grid) => (grid, q, None),
+                _ => return Ok(raw(true)),
+            }
+        }
+    };
+    let mut best: Option<(f64, i32, Vec<[i32; D]>)> = None;
+    for &(id, p) in preds {
+        if let Some(r) = predict::residuals(&q, p) {
+            let c = if preds.len() > 1 { predict::cost(&r) } else { 0.0 };
+            if best.as_ref().is_none_or(|b| c < b.0) {
+                best = Some((c, id, r));
+            }
+        }
+    }
+    let Some((_, pred, residuals)) = best else { return Ok(raw(false)) };
+    let error = quantize::max_error(values, &q, anchor, grid);
+    Ok(PointsOut { coded: CodedPoints::Grid { grid, residuals, anchor }, pred, bits, error, fallback: false })
+}
+
+pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(CodedMesh, EncodeReport), Refusal> {
+    let has_tex = input.tex_coords.is_some();
+    if !has_tex && !input.tex_coord_index.is_empty() {
+        return Err(Refusal::new(RefusalKind::IndexStructure, "texCoordIndex is given without a texCoord node"));
+    }
+    let cc = encode_connectivity(input.points.len(), &input.coord_index, options.keep_isolated)?;
+    let (p, num, conn) = (&cc.prepared, &cc.numbering, &cc.conn);
+    let n = num.source_of_new.len();
+    let positions: Vec<[f32; 3]> = num.source_of_new.iter().map(|&v| input.points[v as usize]).collect();
+    let needs_runs = !input.tex_coord_index.is_empty()
+        || [&input.color, &input.normal].iter().any(|a| a.as_ref().is_some_and(|a| a.per_vertex && !a.index.is_empty()));
+    let coord_runs = if needs_runs { face_runs(&input.coord_index) } else { Vec::new() };
+
+    let need_adj = (has_tex && !input.tex_coord_index.is_empty()) || options.predictor != PredictorChoice::Delta;
+    let tex_bits = has_tex && !input.tex_coord_index.is_empty();
+    let adj = if need_adj { Some(rings::Adjacency::build(conn, tex_bits).map_err(internal)?) } else { None };
+
+    // Texture coordinates (§5).
+    let mut tex_values: Option<Vec<[f32; 2]>> = None;
+    let mut tex_bits_stream = Vec::new();
+    if let Some(tc) = &input.tex_coords {
+        if input.tex_coord_index.is_empty() {
+            let need = num.source_of_new.iter().map(|&v| v as usize + 1).max().unwrap_or(0);
+            if tc.len() < need {
+                return Err(Refusal::new(
+                    RefusalKind::TooFewValues,
+                    format!("the TextureCoordinate node has {} points but per-vertex texture coordinates need {need}", tc.len()),
+                ));
+            }
+            tex_values = Some(num.source_of_new.iter().map(|&v| tc[v as usize]).collect());
+        } else {
+            let aligned = attributes::align_to_coord_index(&coord_runs, input.coord_index.len(), &input.tex_coord_index, "texCoordIndex")?;
+            // Optional merge of identical (u, v).
+            let mut canon: Vec<u32> = (0..tc.len() as u32).collect();
+            if options.merge_equal_uv {
+                let mut first = std::collections::HashMap::new();
+                for (i, uv) in tc.iter().enumerate() {
+                    let key = (uv[0].to_bits(), uv[1].to_bits());
+                    canon[i] = *first.entry(key).or_insert(i as u32);
+                }
+            }
+            let mut corner_tex = Vec::with_capacity(conn.face_verts.len());
+            for &h in &num.corner_he {
+                let pos = p.corner_source[h as usize] as usize;
+                let t = aligned[pos];
+                if t < 0 || t as usize >= tc.len() {
+                    return Err(Refusal::new(
+                        RefusalKind::BadIndex,
+                        format!("texCoordIndex entry {t} for coordIndex[{pos}] is not an index into the {} texture coordinates", tc.len()),
+                    ));
+                }
+                corner_tex.push(canon[t as usize]);
+            }
+            let adj = adj.as_ref().expect("adjacency built for texture bits");
+            let twins = adj.twins();
+            let rg = rings::rings(adj, &twins).map_err(internal)?;
+            let (bits, order) = texmap::encode_bits(&rg, &corner_tex);
+            tex_bits_stream = bits;
+            tex_values = Some(order.iter().map(|&t| tc[t as usize]).collect());
+        }
+    }
+
+    // Positions (§6).
+    let par = adj.as_ref().map(|a| Parallelogram { adj: a, connected: num.connected });
+    let mut preds: Vec<(i32, &dyn Predictor<3>)> = Vec::new();
+    match options.predictor {
+        PredictorChoice::Delta => preds.push((0, &Delta)),
+        PredictorChoice::Parallelogram => preds.push((1, par.as_ref().unwrap())),
+        PredictorChoice::Auto => {
+            preds.push((0, &Delta));
+            preds.push((1, par.as_ref().unwrap()));
+        }
+    }
+    let pos = encode_points(&positions, options.positions, &preds, "position")?;
+    let tex = match &tex_values {
+        Some(t) => Some(encode_points(t, options.tex_coords, &[(0, &Delta)], "texture coordinate")?),
+        None => None,
+    };
+
+    let color = match &input.color {
+        Some(a) => Some(attributes::encode(a, "color", &input.coord_index, &coord_runs, p, num, conn)?),
+        None => None,
+    };
+    let normal = match &input.normal {
+        Some(a) => Some(attributes::encode(a, "normal", &input.coord_index, &coord_runs, p, num, conn)?),
+        None => None,
+    };
+
+    let mut dup = Vec::with_capacity(num.dup.len() * 2);
+    for &(c, o) in &num.dup {
+        dup.push(c as i32);
+        dup.push(o as i32);
+    }
+    let report = EncodeReport {
+        vertex_source: num.source_of_new.clone(),
+        face_source: num.face_internal.iter().map(|&f| p.face_source[f as usize]).collect(),
+        corner_source: num.corner_he.iter().map(|&h| p.corner_source[h as usize]).collect(),
+        connected_vertices: num.connected,
+        components: cc.ff.components,
+        labels: LabelCounts::of(&cc.ff.labels),
+        stats: p.stats.clone(),
+        position_bits: pos.bits,
+        tex_bits: tex.as_ref().and_then(|t| t.bits),
+        position_error: pos.error,
+        tex_error: tex.as_ref().map_or(0.0, |t| t.error),
+        position_lossless_fallback: pos.fallback,
+        tex_lossless_fallback: tex.as_ref().is_some_and(|t| t.fallback),
+    };
+    let coded = CodedMesh {
+        version: 1,
+        coord_index: cc.stream,
+        coord: pos.coded,
+        pred: pos.pred,
+        tex_coord: tex.map(|t| t.coded),
+        tex_coord_index: tex_bits_stream,
+        iso: (n - num.connected as usize) as i32,
+        dup,
+        color,
+        normal,
+    };
+    Ok((coded, report))
+}
+
+fn decode_points<const D: usize>(
+    c: &CodedPoints<D>,
+    n: usize,
+    pred: &dyn Predictor<D>,
+    field: &'static str,
+) -> Result<Vec<[f32; D]>, DecodeError> {
+    if c.len() != n {
+        return Err(DecodeError::whole(field, format!("holds {} points, expected {n}", c.len())));
+    }
+    match c {
+        CodedPoints::Raw(v) => Ok(v.clone()),
+        CodedPoints::Grid { grid, residuals, anchor } => {
+            if let Grid::Step(s) = grid {
+                if !(s.is_finite() && *s > 0.0) {
+                    return Err(DecodeError::whole(field, format!("the step {s} is not a positive number")));
+                }
+            }
+            if let Grid::Decimal(d) = grid {
+                if !(1..=9).contains(d) {
+                    return Err(DecodeError::whole(field, format!("decimal grid 10^-{d} is not supported")));
+                }
+            }
+            if anchor.iter().any(|x| !x.is_finite()) {
+                return Err(DecodeError::at(field, n - 1, "the anchor is not finite"));
+            }
+            let q = predict::reconstruct(residuals, pred, field)?;
+            let mut out = Vec::with_capacity(q.len());
+            for (i, qq) in q.into_iter().enumerate() {
+                let x = quantize::from_grid(qq, *anchor, *grid);
+                if x.iter().any(|v| !v.is_finite()) {
+                    return Err(DecodeError::at(field, i, "the decoded value overflows f32"));
+                }
+                out.push(x);
+            }
+            Ok(out)
+        }
+    }
+}
+
+/// Decodes a coded mesh and applies `dup`.
+pub fn decode_mesh(c: &CodedMesh) -> Result<DecodedMesh, DecodeError> {
+    decode_mesh_with(c, true)
+}
+
+/// Decodes a coded mesh; with `apply_dup` false the copy vertices stay in the output.
+pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, DecodeError> {
+    if c.version != 1 {
+        return Err(DecodeError::whole("version", format!("version {} is not supported (only 1)", c.version)));
+    }
+    let conn = decode_connectivity(&c.coord_index)?;
+    if c.iso < 0 {
+        return Err(DecodeError::whole("iso", format!("{} is negative", c.iso)));
+    }
+    let vc = conn.vertex_count as usize;
+    let n = vc + c.iso as usize;
+    if c.coord.len() != n {
+        return Err(DecodeError::whole(
+            "coord.point",
+            format!("holds {} points, but the connectivity has {vc} vertices and iso is {}", c.coord.len(), c.iso),
+        ));
+    }
+    let has_bits = !c.tex_coord_index.is_empty();
+    if has_bits && c.tex_coord.is_none() {
+        return Err(DecodeError::whole("texCoordIndex", "bits are given but there is no texCoord"));
+    }
+    if !(c.pred == 0 || c.pred == 1) {
+        return Err(DecodeError::whole("pred", format!("{} is not a known predictor (0 or 1)", c.pred)));
+    }
+    let need_adj = has_bits || (c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }));
+    let adj = if need_adj { Some(rings::Adjacency::build(&conn, has_bits)?) } else { None };
+
+    let points = if c.pred == 1 && need_adj {
+        let par = Parallelogram { adj: adj.as_ref().unwrap(), connected: conn.vertex_count };
+        decode_points(&c.coord, n, &par, "coord.point")?
+    } else {
+        decode_points(&c.coord, n, &Delta, "coord.point")?
+    };
+
+    let mut tex_coords = None;
+    let mut corner_t: Vec<u32> = Vec::new();
+    if let Some(tc) = &c.tex_coord {
+        if has_bits {
+            let adj = adj.as_ref().unwrap();
+            let twins = adj.twins();
+            let rg = rings::rings(adj, &twins)?;
+            let (ct, t) = texmap::decode_bits(&rg, &c.tex_coord_index, conn.face_verts.len())?;
+            corner_t = ct;
+            tex_coords = Some(decode_points(tc, t as usize, &Delta, "texCoord.point")?);
+        } else {
+            tex_coords = Some(decode_points(tc, n, &Delta, "texCoord.point")?);
+        }
+    }
+    if let Some(a) = &c.color {
+        attributes::check(a, "color", n, &conn)?;
+    }
+    if let Some(a) = &c.normal {
+        attributes::check(a, "normal", n, &conn)?;
+    }
+
+    // dup (§8.3): validate, then map copies to their originals.
+    if !c.dup.len().is_multiple_of(2) {
+        return Err(DecodeError::whole("dup", "has an odd number of entries"));
+    }
+    let mut is_copy = vec![false; n];
+    for (k, pair) in c.dup.chunks(2).enumerate() {
+        for (j, &v) in pair.iter().enumerate() {
+            if v < 0 || v as usize >= n {
+                return Err(DecodeError::at("dup", 2 * k + j, format!("{v} is not a vertex id (there are {n})")));
+            }
+        }
+        if pair[0] == pair[1] {
+            return Err(DecodeError::at("dup", 2 * k, "a vertex is listed as its own copy"));
+        }
+        if is_copy[pair[0] as usize] {
+            return Err(DecodeError::at("dup", 2 * k, format!("vertex {} is listed as a copy twice", pair[0])));
+        }
+        is_copy[pair[0] as usize] = true;
+    }
+    for (k, pair) in c.dup.chunks(2).enumerate() {
+        if is_copy[pair[1] as usize] {
+            return Err(DecodeError::at("dup", 2 * k + 1, format!("the original {} is itself a copy", pair[1])));
+        }
+    }
+    let apply = apply_dup && !c.dup.is_empty();
+    let mut remap: Vec<u32> = (0..n as u32).collect();
+    if apply {
+        let mut next = 0u32;
+        for v in 0..n {
+            if !is_copy[v] {
+                remap[v] = next;
+                next += 1;
+            }
+        }
+        for pair in c.dup.chunks(2) {
+            remap[pair[0] as usize] = remap[pair[1] as usize];
+        }
+    }
+    let keep = |v: usize| !apply || !is_copy[v];
+    let filter3 = |vals: &[[f32; 3]]| -> Vec<[f32; 3]> {
+        vals.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()
+    };
+
+    let mut coord_index = Vec::with_capacity(conn.face_verts.len() + conn.num_faces());
+    let mut tex_coord_index = Vec::new();
+    for j in 0..conn.num_faces() {
+        let s = conn.face_start[j] as usize;
+        for (k, &v) in conn.face(j).iter().enumerate() {
+            coord_index.push(remap[v as usize] as i32);
+            if has_bits {
+                tex_coord_index.push(corner_t[s + k] as i32);
+            }
+        }
+        coord_index.push(-1);
+        if has_bits {
+            tex_coord_index.push(-1);
+        }
+    }
+    let tex_coords = match tex_coords {
+        Some(t) if !has_bits => Some(t.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()),
+        other => other,
+    };
+    let fix_attr = |a: &Option<Attribute>| {
+        a.as_ref().map(|a| {
+            if a.per_vertex && a.index.is_empty() {
+                Attribute { values: filter3(&a.values), index: Vec::new(), per_vertex: true }
+            } else {
+                a.clone()
+            }
+        })
+    };
+    Ok(DecodedMesh {
+        points: filter3(&points),
+        coord_index,
+        tex_coords,
+        tex_coord_index,
+        color: fix_attr(&c.color),
+        normal: fix_attr(&c.normal),
+    })
+}

@@ -4,3 +4,4 @@
 pub mod format;
 pub mod protos;
 pub mod read;
+pub mod write;

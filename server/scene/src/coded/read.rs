@@ -127,8 +127,9 @@ fn f32_field(f: &FieldView<'_>, name: &str) -> Result<f32, ReadError> {
     let (t, w) = single_word(f, name)?;
     let v = std::str::from_utf8(w).ok().and_then(|s| s.parse::<f32>().ok()).filter(|v| v.is_finite());
     let v = v.ok_or_else(|| err(t.start(), t.end(), format!("{name} must be a number, found '{}'", t.text_lossy())))?;
-    if v < 0.0 {
-        return Err(err(t.start(), t.end(), format!("{name} is a step and cannot be negative")));
+    // A negative step -d names the lossless decimal grid 10^-d (docs/coded-format.md).
+    if v < 0.0 && !(v.fract() == 0.0 && (-9.0..=-1.0).contains(&v)) {
+        return Err(err(t.start(), t.end(), format!("{name} must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid")));
     }
     Ok(v)
 }
@@ -193,8 +194,13 @@ fn check_version(f: &FieldView<'_>) -> Result<i64, ReadError> {
     Ok(v)
 }
 
+/// Coded data bound with IS cannot be decoded (only events may be bound: they are routed, not
+/// coded).
 fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
     for f in view.fields() {
+        if is_bound_event(&f) {
+            continue;
+        }
         if let Some(Value::Is(is)) = f.value() {
             return Err(err(is.start(), is.end(), "a coded field bound with IS cannot be decoded here"));
         }
@@ -203,6 +209,10 @@ fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
         return Err(err(e.0, e.1, "the coded node has a syntax error"));
     }
     Ok(())
+}
+
+fn is_bound_event(f: &FieldView<'_>) -> bool {
+    matches!(f.name().map(|n| n.text()), Some(b"set_fraction" | b"value_changed")) && matches!(f.value(), Some(Value::Is(_)))
 }
 
 fn first_error(n: wrl_syntax::SyntaxNode<'_>) -> Option<(u32, u32)> {
@@ -281,7 +291,7 @@ pub fn read_coded_interpolator(view: &NodeView<'_>, orientation: bool) -> Result
         let (_, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{name} must hold numbers")))?;
         Ok(numbers::words(text).map(|(_, w)| String::from_utf8_lossy(w).into_owned()).collect())
     };
-    for f in view.fields() {
+    for f in view.fields().filter(|f| !is_bound_event(f)) {
         let Some(name) = f.name() else { continue };
         let n = name.text_lossy();
         match n.as_ref() {
@@ -341,7 +351,7 @@ mod tests {
         let message = |body: &str| with_ifs(body, |r| r.unwrap_err().message);
         assert_eq!(message("CodedIndexedFaceSet { version 2 }"), "coded format version 2 is not known to this decoder (it reads version 1)");
         assert_eq!(message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"), "coordIndex: '1.5' is not an integer");
-        assert_eq!(message("CodedIndexedFaceSet { pos -1 }"), "pos is a step and cannot be negative");
+        assert_eq!(message("CodedIndexedFaceSet { pos -0.5 }"), "pos must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid");
         assert_eq!(
             message("CodedIndexedFaceSet { coord Coordinate { point [ 0 0.5 0 1 2 3 ] } pos 0.1 }"),
             "point: '0.5' is not an integer residual"

@@ -37,6 +37,15 @@ pub fn extract_interpolator(found: &Found<'_>, usage: &Usage, per_value: usize) 
             return Err(Refusal::new(format!("{} is bound with IS inside a PROTO body", bound.join(", "))));
         }
     }
+    // The coded PROTOs have key and keyValue, and the events (which a PROTO body may bind).
+    let holdable = |f: &crate::syntax_view::FieldView<'_>| match f.name().map(|n| n.text()) {
+        Some(b"key" | b"keyValue") => true,
+        Some(b"set_fraction" | b"value_changed") => matches!(f.value(), Some(Value::Is(_))),
+        _ => false,
+    };
+    if let Some(other) = view.fields().find(|f| !holdable(f)).and_then(|f| f.name()) {
+        return Err(Refusal::new(format!("it has a field the coded node cannot hold: {}", other.text_lossy())));
+    }
     if let Some(u) = usage.node(view.0.start()) {
         if let Some(e) = u.routed_in.iter().find(|e| matches!(e.as_str(), "key" | "set_key" | "keyValue" | "set_keyValue")) {
             return Err(Refusal::new(format!("a ROUTE sends to its {e}")));
@@ -105,6 +114,7 @@ mod tests {
         assert_eq!(r("DEF O OrientationInterpolator { }\nDEF S Script { eventOut MFFloat k }\nROUTE S.k TO O.set_key"), "a ROUTE sends to its set_key");
         assert_eq!(r("PROTO P [ field MFRotation v [] ] { OrientationInterpolator { key [ 0 ] keyValue IS v } }"), "keyValue is bound with IS inside a PROTO body");
         assert_eq!(r("OrientationInterpolator { key [ 0 1 ] keyValue [ 0 1 0 0 ] }"), "2 keys but 4 numbers of keyValue (expected 4 per key)");
+        assert_eq!(r("OrientationInterpolator { key [ 0 ] keyValue [ 0 1 0 0 ] metadata NULL }"), "it has a field the coded node cannot hold: metadata");
         // Routing set_fraction and value_changed is what interpolators are for.
         let ok = extract("DEF O OrientationInterpolator { key [ 0 1 ] keyValue [ 0 1 0 0, 0 1 0 1 ] }\nDEF T TimeSensor { }\nDEF X Transform { }\nROUTE T.fraction_changed TO O.set_fraction\nROUTE O.value_changed TO X.set_rotation", "OrientationInterpolator", 4);
         assert!(ok[0].is_ok());

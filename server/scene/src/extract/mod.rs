@@ -7,7 +7,7 @@ mod numbers;
 
 pub use ifs::{extract_ifs, IfsArrays};
 pub use interpolator::{extract_interpolator, InterpolatorArrays, PrintedKey};
-pub use numbers::{Numbers, NumbersError};
+pub use numbers::{floats as floats_of, ints as ints_of, Numbers, NumbersError};
 
 use crate::syntax_view::NodeView;
 use wrl_syntax::{NodeKind, SyntaxNode, Tree};

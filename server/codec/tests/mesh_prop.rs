@@ -1,0 +1,511 @@
+//! Property tests: random messy polygon meshes round trip through the mesh coder.
+
+use proptest::prelude::*;
+use wrl_codec::mesh::{decode_connectivity, encode_connectivity};
+
+/// A small deterministic generator (xorshift64*).
+pub struct Rng(u64);
+#[allow(clippy::should_implement_trait)]
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Rng(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1)
+    }
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545F4914F6CDD1D)
+    }
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next() % n.max(1)
+    }
+    pub fn chance(&mut self, p: f64) -> bool {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64 <= p
+    }
+}
+
+/// A torus-like grid of `w`×`h` cells (w, h ≥ 3), periodic in each direction or not, with
+/// cells as quads or split into triangles; `g` extra handles are made by gluing.
+fn grid(rng: &mut Rng, base: i32, w: i32, h: i32, wrap_x: bool, wrap_y: bool) -> (Vec<Vec<i32>>, i32) {
+    let cols = if wrap_x { w } else { w + 1 };
+    let rows = if wrap_y { h } else { h + 1 };
+    let v = |i: i32, j: i32| base + (i % cols) + cols * (j % rows);
+    let mut faces = Vec::new();
+    for j in 0..h {
+        for i in 0..w {
+            let (a, b, c, d) = (v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
+            match rng.below(4) {
+                0 => {
+                    faces.push(vec![a, b, c]);
+                    faces.push(vec![a, c, d]);
+                }
+                1 => {
+                    faces.push(vec![a, b, d]);
+                    faces.push(vec![b, c, d]);
+                }
+                _ => faces.push(vec![a, b, c, d]),
+            }
+        }
+    }
+    // Merge some neighbouring quads into hexagons? Keep degrees varied: merge two faces that
+    // share an edge into one polygon occasionally.
+    (faces, cols * rows)
+}
+
+/// Builds a random messy mesh; returns (point count, coordIndex).
+pub fn messy_mesh(seed: u64) -> (usize, Vec<i32>) {
+    let mut rng = Rng::new(seed);
+    let mut faces: Vec<Vec<i32>> = Vec::new();
+    let mut nv = 0i32;
+    let parts = 1 + rng.below(3);
+    for _ in 0..parts {
+        match rng.below(4) {
+            0 => {
+                // Random soup over few vertices: non-manifold edges and vertices galore.
+                let n = 3 + rng.below(8) as i32;
+                for _ in 0..1 + rng.below(12) {
+                    let d = 3 + rng.below(5);
+                    faces.push((0..d).map(|_| nv + rng.below(n as u64) as i32).collect());
+                }
+                nv += n;
+            }
+            k => {
+                let w = 3 + rng.below(4) as i32;
+                let h = 3 + rng.below(4) as i32;
+                let (mut f, n) = grid(&mut rng, nv, w, h, k >= 2, k >= 3);
+                // Holes: drop some faces.
+                f.retain(|_| !rng.chance(0.12));
+                faces.extend(f);
+                nv += n;
+            }
+        }
+    }
+    // Polygon merges: join a triangle pair into a quad-ish polygon by concatenation is not
+    // guaranteed planar, but connectivity does not care. Add a few big polygons.
+    if rng.chance(0.3) {
+        let d = 5 + rng.below(4) as i32;
+        faces.push((0..d).map(|i| nv + i).collect());
+        nv += d;
+    }
+    // Duplicate and back-to-back faces.
+    for _ in 0..rng.below(3) {
+        if faces.is_empty() {
+            break;
+        }
+        let f = faces[rng.below(faces.len() as u64) as usize].clone();
+        if rng.chance(0.5) {
+            faces.push(f);
+        } else {
+            faces.push(f.into_iter().rev().collect());
+        }
+    }
+    // Degenerate faces and repeated corners.
+    if rng.chance(0.3) && nv > 0 {
+        let a = rng.below(nv as u64) as i32;
+        faces.push(vec![a, a, a]);
+        faces.push(vec![a, (a + 1) % nv]);
+    }
+    if rng.chance(0.3) && !faces.is_empty() {
+        let k = rng.below(faces.len() as u64) as usize;
+        let c = faces[k][0];
+        faces[k].insert(1, c);
+    }
+    // Shuffle face order and rotate cycles.
+    for i in (1..faces.len()).rev() {
+        let j = rng.below(i as u64 + 1) as usize;
+        faces.swap(i, j);
+    }
+    for f in faces.iter_mut() {
+        let r = rng.below(f.len() as u64) as usize;
+        f.rotate_left(r);
+    }
+    // Isolated points.
+    let extra = rng.below(3) as i32;
+    let mut ci = Vec::new();
+    for f in &faces {
+        ci.extend_from_slice(f);
+        ci.push(-1);
+    }
+    if rng.chance(0.5) {
+        ci.pop(); // a missing final -1 is allowed
+    }
+    ((nv + extra) as usize, ci)
+}
+
+/// The polygons the coder must keep (§2.1): consecutive duplicates removed, < 3 corners dropped.
+pub fn cleaned_faces(ci: &[i32]) -> Vec<Vec<u32>> {
+    let mut out = Vec::new();
+    for f in ci.split(|&v| v == -1) {
+        let mut k: Vec<u32> = Vec::new();
+        for &v in f {
+            if k.last() != Some(&(v as u32)) {
+                k.push(v as u32);
+            }
+        }
+        while k.len() >= 2 && k[0] == k[k.len() - 1] {
+            k.pop();
+        }
+        if k.len() >= 3 {
+            out.push(k);
+        }
+    }
+    out
+}
+
+pub fn canon(f: &[u32]) -> Vec<u32> {
+    (0..f.len()).map(|r| {
+        let mut g = f.to_vec();
+        g.rotate_left(r);
+        g
+    }).min().unwrap()
+}
+
+fn check_connectivity(seed: u64, keep_isolated: bool) {
+    let (n, ci) = messy_mesh(seed);
+    let expected = cleaned_faces(&ci);
+    let c = match encode_connectivity(n, &ci, keep_isolated) {
+        Ok(c) => c,
+        Err(e) => {
+            assert!(expected.is_empty(), "refused a mesh with faces: {e}");
+            return;
+        }
+    };
+    let d = decode_connectivity(&c.stream).unwrap();
+    assert_eq!(d, c.conn);
+    let src = &c.numbering.source_of_new;
+    let mut a: Vec<Vec<u32>> = expected.iter().map(|f| canon(f)).collect();
+    let mut b: Vec<Vec<u32>> =
+        d.faces().iter().map(|f| canon(&f.iter().map(|&v| src[v as usize]).collect::<Vec<_>>())).collect();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b, "seed {seed}");
+    // Each decoded corner maps to an input corner holding the same vertex.
+    for (k, &h) in c.numbering.corner_he.iter().enumerate() {
+        let pos = c.prepared.corner_source[h as usize] as usize;
+        assert_eq!(ci[pos] as u32, src[d.face_verts[k] as usize]);
+    }
+    // dup pairs point at a connected original with the same source vertex.
+    for &(copy, orig) in &c.numbering.dup {
+        assert_eq!(src[copy as usize], src[orig as usize]);
+        assert!(orig < c.numbering.connected);
+    }
+    if keep_isolated {
+        let used: std::collections::HashSet<u32> = expected.iter().flatten().copied().collect();
+        assert_eq!(src.len() - c.numbering.connected as usize + used.len(), n);
+    } else {
+        assert_eq!(src.len(), c.numbering.connected as usize);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+    #[test]
+    fn connectivity_round_trip(seed in any::<u64>(), keep in any::<bool>()) {
+        check_connectivity(seed, keep);
+    }
+}
+
+#[test]
+fn connectivity_many_seeds() {
+    for seed in 0..3000 {
+        check_connectivity(seed, seed % 2 == 0);
+    }
+}
+
+#[test]
+fn generator_covers_the_hard_cases() {
+    use wrl_codec::mesh::labels::Label;
+    let (mut m, mut s, mut l, mut holes, mut slits, mut fan, mut facec, mut multi) = (0, 0, 0, 0, 0, 0, 0, 0);
+    for seed in 0..3000 {
+        let (n, ci) = messy_mesh(seed);
+        if let Ok(c) = encode_connectivity(n, &ci, false) {
+            m += c.ff.labels.iter().filter(|x| matches!(x, Label::M { .. })).count();
+            s += c.ff.labels.iter().filter(|x| **x == Label::S).count();
+            l += c.ff.labels.iter().filter(|x| **x == Label::L).count();
+            let st = &c.prepared.stats;
+            holes += st.holes;
+            slits += st.zipped_slits;
+            fan += st.fan_copies;
+            facec += st.face_copies;
+            multi += (c.ff.components > 1) as u32;
+        }
+    }
+    eprintln!("M {m} S {s} L {l} holes {holes} slits {slits} fan copies {fan} face copies {facec} multi {multi}");
+    assert!(m > 50 && s > 50 && l > 50 && holes > 100 && slits > 5 && fan > 50 && facec > 5 && multi > 100);
+}
+
+// ---------------------------------------------------------------------------------------
+// Whole-mesh round trip: connectivity, positions, texture coordinates, colors, normals.
+
+use wrl_codec::mesh::{
+    decode_mesh, decode_mesh_with, encode_mesh_report, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions,
+    PredictorChoice,
+};
+
+fn rand_f32(rng: &mut Rng, scale: f32) -> f32 {
+    ((rng.below(2_000_001) as f32) / 1_000_000.0 - 1.0) * scale
+}
+
+/// A random mesh with positions, seamed texture coordinates and random attributes.
+pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) {
+    let (n, ci) = messy_mesh(seed);
+    let mut rng = Rng::new(seed ^ 0xABCDEF);
+    let scale = [1.0f32, 0.001, 250.0, 3.0e4][rng.below(4) as usize];
+    let offset = [0.0f32, 1.0, -5000.0][rng.below(3) as usize];
+    let points: Vec<[f32; 3]> = (0..n)
+        .map(|_| {
+            let mut p = [0f32; 3];
+            for c in &mut p {
+                *c = match decimals {
+                    Some(d) => {
+                        let k = rng.below(200_001) as i64 - 100_000;
+                        format!("{}", k as f64 / 10f64.powi(d as i32)).parse().unwrap()
+                    }
+                    None => rand_f32(&mut rng, scale) + offset,
+                };
+            }
+            p
+        })
+        .collect();
+    let mut input = MeshInput { points, coord_index: ci.clone(), ..Default::default() };
+    let nfaces = ci.split(|&v| v == -1).filter(|f| !f.is_empty()).count();
+    let ncorners = ci.iter().filter(|&&v| v != -1).count();
+    match rng.below(3) {
+        0 => {}
+        1 => {
+            // Per-vertex texture coordinates.
+            input.tex_coords = Some((0..n).map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)]).collect());
+        }
+        _ => {
+            // Per-corner: mostly shared per vertex, with seams and some shared values.
+            let mut tci = Vec::new();
+            let mut face = 0;
+            for &v in &ci {
+                if v == -1 {
+                    tci.push(-1);
+                    face += 1;
+                } else if rng.chance(0.2) {
+                    tci.push((n + face % 7) as i32);
+                } else {
+                    tci.push(v);
+                }
+            }
+            input.tex_coord_index = tci;
+            let mut tc: Vec<[f32; 2]> = (0..n + 7).map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)]).collect();
+            if rng.chance(0.3) {
+                tc[1] = tc[0];
+            }
+            input.tex_coords = Some(tc);
+        }
+    }
+    let attr = |rng: &mut Rng| -> Option<Attribute> {
+        let rv = |rng: &mut Rng, k: usize| (0..k).map(|_| [rand_f32(rng, 1.0), rand_f32(rng, 1.0), rand_f32(rng, 1.0)]).collect::<Vec<_>>();
+        match rng.below(5) {
+            0 => None,
+            1 => Some(Attribute { values: rv(rng, n), index: vec![], per_vertex: true }),
+            2 => Some(Attribute { values: rv(rng, nfaces), index: vec![], per_vertex: false }),
+            3 => Some(Attribute { values: rv(rng, 5), index: (0..nfaces).map(|_| rng.below(5) as i32).collect(), per_vertex: false }),
+            _ => Some(Attribute {
+                values: rv(rng, 9),
+                index: ci.iter().map(|&v| if v == -1 { -1 } else { rng.below(9) as i32 }).collect(),
+                per_vertex: true,
+            }),
+        }
+    };
+    input.color = attr(&mut rng);
+    input.normal = attr(&mut rng);
+    let _ = ncorners;
+    let positions = match decimals {
+        Some(d) => GeometryCoding::Lossless { decimals: d },
+        None => match rng.below(4) {
+            0 => GeometryCoding::Raw,
+            1 => GeometryCoding::AutoBits { tolerance: scale as f64 * 1e-3 },
+            _ => GeometryCoding::Bits(1 + rng.below(24) as u32),
+        },
+    };
+    let options = MeshOptions {
+        positions,
+        tex_coords: if rng.chance(0.2) { GeometryCoding::Raw } else { GeometryCoding::Bits(1 + rng.below(16) as u32) },
+        predictor: [PredictorChoice::Delta, PredictorChoice::Parallelogram, PredictorChoice::Auto][rng.below(3) as usize],
+        keep_isolated: rng.chance(0.5),
+        merge_equal_uv: rng.chance(0.3),
+    };
+    (input, options)
+}
+
+fn step_of<const D: usize>(c: &CodedPoints<D>) -> f64 {
+    match c {
+        CodedPoints::Raw(_) => 0.0,
+        CodedPoints::Grid { grid, .. } => match grid {
+            wrl_codec::mesh::Grid::Step(s) => *s as f64,
+            wrl_codec::mesh::Grid::Decimal(d) => 10f64.powi(-(*d as i32)),
+        },
+    }
+}
+
+fn close(a: f32, b: f32, step: f64) -> bool {
+    let tol = step / 2.0 * (1.0 + 1e-6) + (a.abs().max(b.abs()) as f64) * 1.2e-7 + 1e-30;
+    ((a as f64) - (b as f64)).abs() <= tol
+}
+
+pub fn check_full(seed: u64, decimals: Option<u32>) {
+    let (input, options) = messy_full(seed, decimals);
+    let ci = &input.coord_index;
+    let (c, rep) = match encode_mesh_report(&input, &options) {
+        Ok(x) => x,
+        Err(e) => {
+            assert!(cleaned_faces(ci).is_empty(), "seed {seed}: refused: {e}");
+            return;
+        }
+    };
+    let d = decode_mesh_with(&c, false).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    let src = &rep.vertex_source;
+    let faces = d.faces();
+    let pstep = step_of(&c.coord);
+    // Positions.
+    for (v, p) in d.points.iter().enumerate() {
+        let o = input.points[src[v] as usize];
+        for k in 0..3 {
+            if decimals.is_some() {
+                assert_eq!(p[k], o[k], "seed {seed}: lossless position");
+            } else {
+                assert!(close(p[k], o[k], pstep), "seed {seed}: position {v}: {} vs {} step {pstep}", p[k], o[k]);
+            }
+        }
+    }
+    // Corners: same vertex as the input corner, cyclic order of the cleaned face.
+    let mut k = 0;
+    let runs: Vec<(usize, usize)> = {
+        let mut r = Vec::new();
+        let mut s = 0;
+        for i in 0..=ci.len() {
+            if i == ci.len() || ci[i] == -1 {
+                if i > s {
+                    r.push((s, i));
+                }
+                s = i + 1;
+            }
+        }
+        r
+    };
+    let tsteps = c.tex_coord.as_ref().map(step_of).unwrap_or(0.0);
+    let tfaces: Vec<&[i32]> = d.tex_coord_index.split(|&v| v == -1).filter(|f| !f.is_empty()).collect();
+    for (j, f) in faces.iter().enumerate() {
+        let (rs, re) = runs[rep.face_source[j] as usize];
+        let mut positions = Vec::new();
+        for (m, &v) in f.iter().enumerate() {
+            let pos = rep.corner_source[k] as usize;
+            assert!(pos >= rs && pos < re);
+            assert_eq!(ci[pos] as u32, src[v as usize]);
+            positions.push(pos);
+            if let Some(tc) = &input.tex_coords {
+                let dt = d.tex_coords.as_ref().unwrap();
+                let (got, want) = if input.tex_coord_index.is_empty() {
+                    (dt[v as usize], tc[src[v as usize] as usize])
+                } else {
+                    (dt[tfaces[j][m] as usize], tc[input.tex_coord_index[pos] as usize])
+                };
+                for a in 0..2 {
+                    assert!(close(got[a], want[a], tsteps), "seed {seed}: tex {} vs {}", got[a], want[a]);
+                }
+            }
+            // Per-corner attributes.
+            for (ai, ao) in [(&input.color, &d.color), (&input.normal, &d.normal)] {
+                if let (Some(ai), Some(ao)) = (ai, ao) {
+                    if ai.per_vertex && !ai.index.is_empty() {
+                        let coded_pos = k + j; // one -1 per earlier face
+                        assert_eq!(ao.index[coded_pos], ai.index[pos]);
+                    }
+                }
+            }
+            k += 1;
+        }
+        // Increasing cyclically: exactly one descent at most.
+        let descents = (0..positions.len()).filter(|&i| positions[(i + 1) % positions.len()] <= positions[i]).count();
+        assert_eq!(descents, 1, "seed {seed}: corner order of face {j}");
+    }
+    // Per-vertex / per-face attributes.
+    for (ai, ao) in [(&input.color, &d.color), (&input.normal, &d.normal)] {
+        if let (Some(ai), Some(ao)) = (ai, ao) {
+            match (ai.per_vertex, ai.index.is_empty()) {
+                (true, true) => {
+                    for v in 0..d.points.len() {
+                        assert_eq!(ao.values[v], ai.values[src[v] as usize]);
+                    }
+                }
+                (false, true) => {
+                    for j in 0..faces.len() {
+                        assert_eq!(ao.values[j], ai.values[rep.face_source[j] as usize]);
+                    }
+                }
+                (false, false) => {
+                    for j in 0..faces.len() {
+                        assert_eq!(ao.index[j], ai.index[rep.face_source[j] as usize]);
+                    }
+                }
+                (true, false) => {}
+            }
+        }
+    }
+    // With dup applied: copies are gone and faces refer to the originals.
+    let dd = decode_mesh(&c).unwrap();
+    let copies = c.dup.len() / 2;
+    assert_eq!(dd.points.len(), d.points.len() - copies);
+    let is_copy: std::collections::HashSet<i32> = c.dup.chunks(2).map(|p| p[0]).collect();
+    let kept_src: Vec<u32> = (0..src.len()).filter(|v| !is_copy.contains(&(*v as i32))).map(|v| src[v]).collect();
+    for (a, b) in dd.faces().iter().zip(&faces) {
+        let a: Vec<u32> = a.iter().map(|&v| kept_src[v as usize]).collect();
+        let b: Vec<u32> = b.iter().map(|&v| src[v as usize]).collect();
+        assert_eq!(a, b);
+    }
+    // Unique sources after dup (each input vertex at most once).
+    let mut s = kept_src.clone();
+    s.sort();
+    s.dedup();
+    assert_eq!(s.len(), kept_src.len());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+    #[test]
+    fn full_round_trip(seed in any::<u64>()) {
+        check_full(seed, None);
+    }
+    #[test]
+    fn lossless_round_trip(seed in any::<u64>(), d in 0u32..7) {
+        check_full(seed, Some(d));
+    }
+}
+
+#[test]
+fn full_many_seeds() {
+    for seed in 0..1500 {
+        check_full(seed, None);
+        check_full(seed, Some((seed % 7) as u32));
+    }
+}
+
+#[test]
+fn full_generator_coverage() {
+    let (mut fallback, mut lossless, mut bits, mut p1, mut grid, mut dup, mut iso, mut attrs) = (0, 0, 0, 0, 0, 0, 0, 0);
+    for seed in 0..600 {
+        for dec in [None, Some((seed % 7) as u32)] {
+            let (input, options) = messy_full(seed, dec);
+            if let Ok((c, rep)) = encode_mesh_report(&input, &options) {
+                if dec.is_some() {
+                    lossless += 1;
+                    fallback += rep.position_lossless_fallback as u32;
+                }
+                bits += !c.tex_coord_index.is_empty() as u32;
+                p1 += (c.pred == 1) as u32;
+                grid += matches!(c.coord, CodedPoints::Grid { .. }) as u32;
+                dup += !c.dup.is_empty() as u32;
+                iso += (c.iso > 0) as u32;
+                attrs += c.color.is_some() as u32 + c.normal.is_some() as u32;
+            }
+        }
+    }
+    eprintln!("lossless {lossless} fallback {fallback} texbits {bits} pred1 {p1} grid {grid} dup {dup} iso {iso} attrs {attrs}");
+    assert!(fallback * 20 < lossless, "lossless falls back too often");
+    assert!(bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300);
+}

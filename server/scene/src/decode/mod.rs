@@ -1,0 +1,53 @@
+//! Decoding a whole scene: every coded node becomes the plain node it stands for, through
+//! edits confined to its own text; the coded-node PROTO declarations are removed when no
+//! coded node is left. A coded node that does not decode stays as it is, with an error that
+//! says what is wrong and where.
+
+mod interpolators;
+
+use crate::coded::protos::{self, CODED_TYPES};
+use crate::edit::TextEdit;
+use wrl_syntax::Tree;
+
+/// What happened to one coded node.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DecodeOutcome {
+    pub start: u32,
+    pub end: u32,
+    pub type_name: &'static str,
+    pub def_name: Option<String>,
+    /// Ok, or the problem and the byte range it is at.
+    pub result: Result<(), DecodeProblem>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct DecodeProblem {
+    pub start: u32,
+    pub end: u32,
+    pub message: String,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Decoded {
+    pub edits: Vec<TextEdit>,
+    pub nodes: Vec<DecodeOutcome>,
+}
+
+pub(crate) struct Context<'a> {
+    pub tree: &'a Tree,
+    pub line_end: &'static str,
+}
+
+/// Decodes every coded node of `tree`.
+pub fn decode_tree(tree: &Tree) -> Decoded {
+    let ctx = Context { tree, line_end: crate::edit::line_end_of(tree.text()) };
+    let mut out = Decoded::default();
+    interpolators::decode_all(&ctx, &mut out);
+    out.nodes.sort_by_key(|n| n.start);
+    let remaining = CODED_TYPES.iter().map(|t| crate::extract::find_nodes(tree, t).len()).sum::<usize>()
+        - out.nodes.iter().filter(|n| n.result.is_ok()).count();
+    if remaining == 0 {
+        out.edits.extend(protos::remove_all(tree));
+    }
+    out
+}

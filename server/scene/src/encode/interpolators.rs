@@ -1,0 +1,148 @@
+//! PositionInterpolator → CodedPositionInterpolator and OrientationInterpolator →
+//! CodedOrientationInterpolator, by edits inside the node: its type name, the values of `key`
+//! and `keyValue`, and the new `ks` and step fields after them.
+
+use super::{Coded, Context, Encoded, NodeOutcome};
+use crate::coded::format::INTS_PER_LINE;
+use crate::coded::write::{indent_at, insert_field_after, rename_type, replace_value, token_list};
+use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays};
+use wrl_codec::interpolators::{
+    encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber, KeyOptions, OrientationOptions,
+    OrientationValues, PositionOptions, PositionValues, PrintedNumber,
+};
+
+pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
+    for (plain, coded, per) in [
+        ("PositionInterpolator", "CodedPositionInterpolator", 3),
+        ("OrientationInterpolator", "CodedOrientationInterpolator", 4),
+    ] {
+        for found in find_nodes(ctx.tree, plain) {
+            let result = encode_one(ctx, &found, per).map(|(edits, coded_summary)| {
+                out.edits.extend(edits);
+                coded_summary
+            });
+            let result = result.map(|(detail, max_error)| Coded { coded_type: coded, detail, max_error });
+            out.nodes.push(NodeOutcome {
+                start: found.node.0.start(),
+                end: found.node.0.end(),
+                type_name: plain,
+                def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
+                result,
+            });
+        }
+    }
+}
+
+fn key_options(ctx: &Context<'_>) -> KeyOptions {
+    if ctx.options.lossless {
+        KeyOptions::lossless()
+    } else {
+        KeyOptions::default()
+    }
+}
+
+type Edits = Vec<crate::edit::TextEdit>;
+
+fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits, (String, f64)), String> {
+    let arrays = extract_interpolator(found, &ctx.usage, per).map_err(|r| r.reason)?;
+    let view = found.node;
+    let (key_field, value_field) = match (view.field("key"), view.field("keyValue")) {
+        (Some(k), Some(v)) => (k, v),
+        _ => return Err("it has no key or no keyValue".into()),
+    };
+    let keys: Vec<PrintedNumber<'_>> = arrays.keys.iter().map(|k| PrintedNumber::new(k.text.as_str(), k.value)).collect();
+    let (key, ks, key_value, steps, detail, max_error) = if per == 3 {
+        code_positions(ctx, &keys, &arrays)?
+    } else {
+        code_orientations(ctx, &keys, &arrays)?
+    };
+    let text = ctx.tree.text();
+    let list = |values: &[CodedNumber], field: &crate::syntax_view::FieldView<'_>, per_line: usize| {
+        let indent = format!("{}  ", indent_at(text, field.0.start() as usize));
+        token_list(values, per_line, &indent, ctx.line_end)
+    };
+    let mut edits = vec![
+        rename_type(&view, if per == 3 { "CodedPositionInterpolator" } else { "CodedOrientationInterpolator" }).ok_or("no type name")?,
+        replace_value(&key_field, list(&key, &key_field, INTS_PER_LINE)).ok_or("no key value")?,
+        replace_value(&value_field, list(&key_value, &value_field, per * 6)).ok_or("no keyValue value")?,
+        insert_field_after(text, key_field.0.end() as usize, "ks", &ks.to_string(), ctx.line_end),
+    ];
+    for (name, step) in steps {
+        edits.push(insert_field_after(text, value_field.0.end() as usize, name, &format_f32(step), ctx.line_end));
+    }
+    // Two fields inserted at one offset must come out in order: merge them.
+    merge_inserts(&mut edits);
+    Ok((edits, (detail, max_error)))
+}
+
+/// Joins insertions at the same offset, in the order given.
+fn merge_inserts(edits: &mut Edits) {
+    let mut merged: Edits = Vec::with_capacity(edits.len());
+    for e in edits.drain(..) {
+        match merged.iter_mut().find(|m| m.start == e.start && m.end == e.start && e.end == e.start) {
+            Some(m) => m.insert.extend_from_slice(&e.insert),
+            None => merged.push(e),
+        }
+    }
+    *edits = merged;
+}
+
+type Coding = (Vec<CodedNumber>, i32, Vec<CodedNumber>, Vec<(&'static str, f32)>, String, f64);
+
+fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &InterpolatorArrays) -> Result<Coding, String> {
+    let values: Vec<[f64; 3]> = arrays.values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let opts = if ctx.options.lossless {
+        PositionOptions::lossless()
+    } else {
+        let values_opt = match ctx.options.pos_bits {
+            Some(b) => PositionValues::Bits(b),
+            None if ctx.diagonal > 0.0 => PositionValues::Tolerance(ctx.options.tolerance * ctx.diagonal),
+            None => PositionValues::Bits(12),
+        };
+        PositionOptions { keys: key_options(ctx), values: values_opt }
+    };
+    let enc = encode_position_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
+    let r = &enc.report;
+    let detail = format!(
+        "{} keys, key scale {}{}, position step {}{}, largest error {:.3e}",
+        keys.len(),
+        r.keys.scale,
+        repaired(&r.keys.repaired.len()),
+        format_f32(r.step),
+        r.bits.map(|b| format!(" ({b} bits)")).unwrap_or_default(),
+        r.max_error
+    );
+    let c = enc.coded;
+    Ok((c.key, c.ks, c.key_value, vec![("pos", c.pos)], detail, r.max_error))
+}
+
+fn code_orientations(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &InterpolatorArrays) -> Result<Coding, String> {
+    let values: Vec<[f64; 4]> = arrays.values.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+    let opts = if ctx.options.lossless {
+        OrientationOptions::lossless()
+    } else {
+        OrientationOptions { keys: key_options(ctx), values: OrientationValues::Tolerance { degrees: ctx.options.angle_tolerance } }
+    };
+    let enc = encode_orientation_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
+    let r = &enc.report;
+    let c = enc.coded;
+    let max_error = r.values.max_key_error_deg.max(r.values.max_interpolated_error_deg);
+    let detail = format!(
+        "{} keys, key scale {}{}, axis step {}, angle step {}, largest error {:.3}°",
+        keys.len(),
+        r.keys.scale,
+        repaired(&r.keys.repaired.len()),
+        format_f32(c.axs),
+        format_f32(c.ang),
+        max_error
+    );
+    Ok((c.key, c.ks, c.key_value, vec![("axs", c.axs), ("ang", c.ang)], detail, max_error))
+}
+
+fn repaired(n: &usize) -> String {
+    if *n == 0 {
+        String::new()
+    } else {
+        format!(" ({n} keys repaired)")
+    }
+}

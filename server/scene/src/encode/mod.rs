@@ -1,0 +1,125 @@
+//! Encoding a whole scene: every node that can be coded safely becomes a coded node through
+//! edits confined to its own text, the coded-node PROTO declarations are added once, and every
+//! node left as it is comes back with the reason.
+
+mod interpolators;
+
+use crate::coded::protos;
+use crate::edit::TextEdit;
+use crate::usage::Usage;
+use wrl_syntax::Tree;
+
+/// How to code. The CLI's and the language server's defaults are the same ([`Default`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EncodeOptions {
+    pub interpolators: bool,
+    /// Bits for positions (mesh coordinates and PositionInterpolator values); `None`: chosen
+    /// by `tolerance`.
+    pub pos_bits: Option<u32>,
+    /// Largest position error as a fraction of the scene's bounding-box diagonal.
+    pub tolerance: f64,
+    /// Largest rotation error of OrientationInterpolator values, in degrees.
+    pub angle_tolerance: f64,
+    /// Decode to exactly the numbers written (where the printed decimals allow it).
+    pub lossless: bool,
+}
+
+impl Default for EncodeOptions {
+    fn default() -> Self {
+        EncodeOptions { interpolators: true, pos_bits: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false }
+    }
+}
+
+/// Default position tolerance: 1/10,000 of the scene's bounding-box diagonal (about what 12
+/// bits over the largest range give).
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+
+/// What happened to one codable node.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NodeOutcome {
+    /// The node's span in the input.
+    pub start: u32,
+    pub end: u32,
+    pub type_name: &'static str,
+    pub def_name: Option<String>,
+    /// What coding did, or why the node was left as it is.
+    pub result: Result<Coded, String>,
+}
+
+/// A coded node's summary for reports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coded {
+    /// The coded node type written.
+    pub coded_type: &'static str,
+    /// One line on the choices made (steps, scale, largest errors).
+    pub detail: String,
+    /// Largest error of the decoded values (scene units, or degrees for rotations).
+    pub max_error: f64,
+}
+
+/// The edits that code a scene, and the outcome of every candidate node.
+#[derive(Clone, Debug, Default)]
+pub struct Encoded {
+    pub edits: Vec<TextEdit>,
+    pub nodes: Vec<NodeOutcome>,
+}
+
+/// Everything the per-type encoders share.
+pub(crate) struct Context<'a> {
+    pub tree: &'a Tree,
+    pub usage: Usage,
+    pub options: &'a EncodeOptions,
+    /// Diagonal of the bounding box of every coordinate and position value in the file.
+    pub diagonal: f64,
+    pub line_end: &'static str,
+}
+
+/// Codes every codable node of `tree`.
+pub fn encode_tree(tree: &Tree, options: &EncodeOptions) -> Encoded {
+    let ctx = Context {
+        tree,
+        usage: Usage::of_tree(tree),
+        options,
+        diagonal: scene_diagonal(tree),
+        line_end: crate::edit::line_end_of(tree.text()),
+    };
+    let mut out = Encoded::default();
+    if options.interpolators {
+        interpolators::encode_all(&ctx, &mut out);
+    }
+    let coded_types: Vec<&str> = out.nodes.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
+    if let Some(decls) = protos::insert_missing(tree, &coded_types) {
+        out.edits.push(decls);
+    }
+    out.nodes.sort_by_key(|n| n.start);
+    out
+}
+
+/// The diagonal of the box around all Coordinate points and PositionInterpolator values
+/// (transforms are not applied: the tolerance is a fraction of the scene's size, not a
+/// promise in world units).
+pub fn scene_diagonal(tree: &Tree) -> f64 {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    let mut add = |values: &[f64]| {
+        for p in values.chunks_exact(3) {
+            for i in 0..3 {
+                lo[i] = lo[i].min(p[i]);
+                hi[i] = hi[i].max(p[i]);
+            }
+        }
+    };
+    for (ty, field) in [("Coordinate", "point"), ("PositionInterpolator", "keyValue")] {
+        for found in crate::extract::find_nodes(tree, ty) {
+            if let Some(v) = found.node.field(field).and_then(|f| f.value()) {
+                if let Ok(n) = crate::extract::floats_of(&v) {
+                    add(&n.values);
+                }
+            }
+        }
+    }
+    if lo[0] > hi[0] {
+        return 0.0;
+    }
+    ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt()
+}
