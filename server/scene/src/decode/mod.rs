@@ -4,6 +4,7 @@
 //! says what is wrong and where.
 
 mod interpolators;
+mod meshes;
 
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
@@ -42,6 +43,7 @@ pub(crate) struct Context<'a> {
 pub fn decode_tree(tree: &Tree) -> Decoded {
     let ctx = Context { tree, line_end: crate::edit::line_end_of(tree.text()) };
     let mut out = Decoded::default();
+    meshes::decode_all(&ctx, &mut out);
     interpolators::decode_all(&ctx, &mut out);
     out.nodes.sort_by_key(|n| n.start);
     let remaining = CODED_TYPES.iter().map(|t| crate::extract::find_nodes(tree, t).len()).sum::<usize>()

@@ -3,6 +3,9 @@
 //! node left as it is comes back with the reason.
 
 mod interpolators;
+mod meshes;
+
+pub use meshes::Predictor;
 
 use crate::coded::protos;
 use crate::edit::TextEdit;
@@ -12,12 +15,17 @@ use wrl_syntax::Tree;
 /// How to code. The CLI's and the language server's defaults are the same ([`Default`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EncodeOptions {
+    pub meshes: bool,
     pub interpolators: bool,
     /// Bits for positions (mesh coordinates and PositionInterpolator values); `None`: chosen
     /// by `tolerance`.
     pub pos_bits: Option<u32>,
     /// Largest position error as a fraction of the scene's bounding-box diagonal.
     pub tolerance: f64,
+    /// Bits for texture coordinates (default 10).
+    pub tex_bits: Option<u32>,
+    /// The mesh predictor; `None` picks per node the one whose residuals cost less.
+    pub predictor: Option<Predictor>,
     /// Largest rotation error of OrientationInterpolator values, in degrees.
     pub angle_tolerance: f64,
     /// Decode to exactly the numbers written (where the printed decimals allow it).
@@ -26,7 +34,7 @@ pub struct EncodeOptions {
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { interpolators: true, pos_bits: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false }
+        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false }
     }
 }
 
@@ -84,6 +92,9 @@ pub fn encode_tree(tree: &Tree, options: &EncodeOptions) -> Encoded {
         line_end: crate::edit::line_end_of(tree.text()),
     };
     let mut out = Encoded::default();
+    if options.meshes {
+        meshes::encode_all(&ctx, &mut out);
+    }
     if options.interpolators {
         interpolators::encode_all(&ctx, &mut out);
     }

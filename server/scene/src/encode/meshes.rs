@@ -1,0 +1,213 @@
+//! IndexedFaceSet → CodedIndexedFaceSet by edits inside the node: its type name, the values of
+//! `coord.point`, `coordIndex`, `texCoord.point`, `texCoordIndex` and of permuted colors and
+//! normals, and the new step fields. Every other field, comment and DEF name stays.
+
+use super::{Coded, Context, Encoded, NodeOutcome};
+use crate::coded::format::INTS_PER_LINE;
+use crate::coded::write::{indent_at, insert_field_after, rename_type, replace_value, token_list};
+use crate::edit::TextEdit;
+use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays};
+use crate::syntax_view::{FieldView, NodeView, Value};
+use wrl_codec::interpolators::format_f32;
+use wrl_codec::mesh::{encode_mesh_report, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+
+/// Fields an IndexedFaceSet may have that its coded node can hold.
+const HOLDABLE: [&str; 14] = [
+    "coord",
+    "coordIndex",
+    "texCoord",
+    "texCoordIndex",
+    "color",
+    "colorIndex",
+    "colorPerVertex",
+    "normal",
+    "normalIndex",
+    "normalPerVertex",
+    "ccw",
+    "convex",
+    "solid",
+    "creaseAngle",
+];
+
+/// Which predictor to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Predictor {
+    Delta,
+    Parallelogram,
+}
+
+pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
+    for found in find_nodes(ctx.tree, "IndexedFaceSet") {
+        let result = encode_one(ctx, &found).map(|(edits, coded)| {
+            out.edits.extend(edits);
+            coded
+        });
+        out.nodes.push(NodeOutcome {
+            start: found.node.0.start(),
+            end: found.node.0.end(),
+            type_name: "IndexedFaceSet",
+            def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
+            result,
+        });
+    }
+}
+
+fn f32s<const N: usize>(v: &[[f64; N]]) -> Vec<[f32; N]> {
+    v.iter().map(|p| p.map(|x| x as f32)).collect()
+}
+
+fn attribute(values: &Option<Vec<[f64; 3]>>, index: &[i32], per_vertex: bool) -> Option<Attribute> {
+    values.as_ref().map(|v| Attribute { values: f32s(v), index: index.to_vec(), per_vertex })
+}
+
+fn mesh_input(a: &IfsArrays) -> MeshInput {
+    MeshInput {
+        points: f32s(&a.points),
+        coord_index: a.coord_index.clone(),
+        tex_coords: a.tex_points.as_ref().map(|t| f32s(t)),
+        tex_coord_index: a.tex_index.clone(),
+        color: attribute(&a.colors, &a.color_index, a.color_per_vertex),
+        normal: attribute(&a.normals, &a.normal_index, a.normal_per_vertex),
+    }
+}
+
+fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
+    let o = ctx.options;
+    let positions = match (o.lossless, a.point_decimals, o.pos_bits) {
+        (true, Some(d), _) if d <= 9 => GeometryCoding::Lossless { decimals: d },
+        (true, _, _) => GeometryCoding::Raw,
+        (false, _, Some(bits)) => GeometryCoding::Bits(bits),
+        (false, _, None) if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: o.tolerance * ctx.diagonal },
+        (false, _, None) => GeometryCoding::Bits(12),
+    };
+    let tex_coords = match (o.lossless, a.tex_decimals) {
+        (true, Some(d)) if d <= 9 => GeometryCoding::Lossless { decimals: d },
+        (true, _) => GeometryCoding::Raw,
+        (false, _) => GeometryCoding::Bits(o.tex_bits.unwrap_or(10)),
+    };
+    let predictor = match o.predictor {
+        Some(Predictor::Delta) => PredictorChoice::Delta,
+        Some(Predictor::Parallelogram) => PredictorChoice::Parallelogram,
+        None => PredictorChoice::Auto,
+    };
+    MeshOptions { positions, tex_coords, predictor, ..MeshOptions::default() }
+}
+
+/// The text of a coded point array: residuals, then the raw anchor; or raw points.
+pub(crate) fn points_text<const D: usize>(points: &CodedPoints<D>, indent: &str, line_end: &str) -> String {
+    let tokens: Vec<String> = match points {
+        CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
+        CodedPoints::Grid { residuals, anchor, .. } => {
+            residuals.iter().flatten().map(|r| r.to_string()).chain(anchor.iter().map(|&x| format_f32(x))).collect()
+        }
+    };
+    token_list(&tokens, INTS_PER_LINE, indent, line_end)
+}
+
+/// A step field's text: a float, or the integer -d of the decimal grid.
+pub(crate) fn step_text(step: f32) -> String {
+    if step < 0.0 {
+        format!("{}", step as i32)
+    } else {
+        format_f32(step)
+    }
+}
+
+fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
+    let flat: Vec<f32> = values.iter().flatten().copied().collect();
+    crate::coded::write::vector_list(&flat, 3, 8, indent, line_end)
+}
+
+fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), String> {
+    let view = found.node;
+    if let Some(f) = view.fields().filter_map(|f| f.name()).find(|n| !HOLDABLE.iter().any(|h| h.as_bytes() == n.text())) {
+        return Err(format!("it has a field the coded node cannot hold: {}", f.text_lossy()));
+    }
+    let arrays = extract_ifs(found, &ctx.usage).map_err(|r| r.reason)?;
+    if arrays.points.is_empty() {
+        return Err("its Coordinate has no points (filled at run time?)".into());
+    }
+    let (coded, report) = encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays)).map_err(|r| r.message)?;
+    let text = ctx.tree.text();
+    let eol = ctx.line_end;
+    let inner = |f: &FieldView<'_>| format!("{}  ", indent_at(text, f.0.start() as usize));
+    let mut edits = vec![rename_type(&view, "CodedIndexedFaceSet").ok_or("no type name")?];
+
+    let coord_point = property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
+    edits.push(replace_value(&coord_point, points_text(&coded.coord, &inner(&coord_point), eol)).ok_or("no point value")?);
+    let coord_index = view.field("coordIndex").ok_or("it has no coordIndex")?;
+    let labels: Vec<i64> = coded.coord_index.iter().map(|&v| v as i64).collect();
+    edits.push(replace_value(&coord_index, token_list(&labels, INTS_PER_LINE, &inner(&coord_index), eol)).ok_or("no coordIndex value")?);
+    let mut after_index = format!("{eol}{}pos {}", indent_at(text, coord_index.0.start() as usize), step_text(coded.coord.step_field()));
+    let mut more = |name: &str, value: String| {
+        after_index.push_str(&format!("{eol}{}{name} {value}", indent_at(text, coord_index.0.start() as usize)));
+    };
+    if coded.pred != 0 {
+        more("pred", coded.pred.to_string());
+    }
+    if coded.iso != 0 {
+        more("iso", coded.iso.to_string());
+    }
+    if !coded.dup.is_empty() {
+        let dup: Vec<i64> = coded.dup.iter().map(|&v| v as i64).collect();
+        more("dup", token_list(&dup, INTS_PER_LINE, &inner(&coord_index), eol));
+    }
+    edits.push(TextEdit::insert_at(coord_index.0.end() as usize, after_index));
+
+    if let Some(tex) = &coded.tex_coord {
+        let tex_point = property_array(&view, "texCoord", "point").ok_or("its TextureCoordinate has no point field")?;
+        edits.push(replace_value(&tex_point, points_text(tex, &inner(&tex_point), eol)).ok_or("no texCoord point value")?);
+        let after = match view.field("texCoordIndex") {
+            Some(ti) => {
+                let bits: Vec<i64> = coded.tex_coord_index.iter().map(|&v| v as i64).collect();
+                edits.push(replace_value(&ti, token_list(&bits, INTS_PER_LINE * 2, &inner(&ti), eol)).ok_or("no texCoordIndex value")?);
+                ti.0.end()
+            }
+            None => view.field("texCoord").expect("texCoord present").0.end(),
+        };
+        edits.push(insert_field_after(text, after as usize, "tex", &step_text(tex.step_field()), eol));
+    }
+    for (field, array, index_field, coded_attr, original) in [
+        ("color", "color", "colorIndex", &coded.color, attribute(&arrays.colors, &arrays.color_index, arrays.color_per_vertex)),
+        ("normal", "vector", "normalIndex", &coded.normal, attribute(&arrays.normals, &arrays.normal_index, arrays.normal_per_vertex)),
+    ] {
+        let (Some(c), Some(o)) = (coded_attr, original) else { continue };
+        if c.values != o.values {
+            let f = property_array(&view, field, array).ok_or_else(|| format!("its {field} node has no {array} field"))?;
+            edits.push(replace_value(&f, vectors_text(&c.values, &inner(&f), eol)).ok_or("no value")?);
+        }
+        if c.index != o.index {
+            let index: Vec<i64> = c.index.iter().map(|&v| v as i64).collect();
+            match view.field(index_field) {
+                Some(f) => edits.push(replace_value(&f, token_list(&index, INTS_PER_LINE, &inner(&f), eol)).ok_or("no value")?),
+                None => {
+                    let after = view.field(field).expect("attribute field present");
+                    edits.push(insert_field_after(text, after.0.end() as usize, index_field, &token_list(&index, INTS_PER_LINE, &inner(&after), eol), eol));
+                }
+            }
+        }
+    }
+    let faces = report.face_source.len();
+    let detail = format!(
+        "{} points, {} faces, {} components, {}, {}, largest error {:.3e}",
+        coded.coord.len(),
+        faces,
+        report.components,
+        match (report.position_bits, coded.coord.step_field()) {
+            (Some(b), _) => format!("{b} position bits"),
+            (None, s) if s < 0.0 => "lossless".to_string(),
+            _ => "raw positions".to_string(),
+        },
+        if coded.pred == 1 { "parallelogram" } else { "delta" },
+        report.position_error
+    );
+    Ok((edits, Coded { coded_type: "CodedIndexedFaceSet", detail, max_error: report.position_error }))
+}
+
+/// The array field of a property node held (not USE'd) by `field`.
+fn property_array<'a>(view: &NodeView<'a>, field: &str, array: &str) -> Option<FieldView<'a>> {
+    match view.field(field)?.value()? {
+        Value::Node(n) => NodeView(n).field(array),
+        _ => None,
+    }
+}
