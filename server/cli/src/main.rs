@@ -1,10 +1,14 @@
-//! wrlc: check VRML97 scenes and serve them to editors (encode, decode and stats follow).
+//! wrlc: check, code and decode VRML97 scenes, and serve them to editors.
 
 mod batch;
 mod check_cmd;
+mod code_cmd;
 mod input;
 
-use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use wrl_scene::encode::{EncodeOptions, Predictor, DEFAULT_TOLERANCE};
 
 #[derive(Parser)]
 #[command(name = "wrlc", version, about = "Check VRML97 and X3D classic scenes")]
@@ -24,14 +28,111 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: check_cmd::Format,
     },
+    /// Code every IndexedFaceSet, PositionInterpolator and OrientationInterpolator that can be
+    /// coded safely; everything else stays byte for byte.
+    Encode {
+        #[command(flatten)]
+        io: Io,
+        /// Bits for positions (mesh coordinates and position keyframes); default: chosen by --tolerance.
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24))]
+        pos_bits: Option<u32>,
+        /// Bits for texture coordinates.
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24), default_value_t = 10)]
+        tex_bits: u32,
+        /// Largest position error, as a fraction of the scene's bounding-box diagonal.
+        #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+        tolerance: f64,
+        /// Largest rotation error of orientation keyframes, in degrees.
+        #[arg(long, default_value_t = 1.0)]
+        angle_tolerance: f64,
+        /// Decode to exactly the numbers written, where their decimals allow it.
+        #[arg(long)]
+        lossless: bool,
+        /// The mesh predictor (default: per node, whichever costs less).
+        #[arg(long, value_enum)]
+        predictor: Option<PredictorArg>,
+        /// Code only these nodes.
+        #[arg(long, value_enum)]
+        only: Option<Only>,
+        /// Code a file with syntax errors anyway: only nodes whose own text parses cleanly.
+        #[arg(long)]
+        force: bool,
+    },
+    /// Turn coded nodes back into plain nodes; remove the coded PROTOs when none is left.
+    Decode {
+        #[command(flatten)]
+        io: Io,
+    },
     /// Run the language server on standard input and output.
     Lsp,
+}
+
+/// Inputs and outputs of encode and decode.
+#[derive(Args)]
+struct Io {
+    /// Files or directories; `-` reads standard input. Gzip is detected by content.
+    #[arg(required = true)]
+    files: Vec<String>,
+    /// Output file (one input) or directory (several); default: standard output.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+    /// Replace each input with its result (written atomically).
+    #[arg(long)]
+    in_place: bool,
+    /// Compress the output with gzip (implied by an output name ending in .gz or .wrz).
+    #[arg(long)]
+    gzip: bool,
+    /// Print the report as JSON (one object per file) instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+impl Io {
+    fn outputs(&self) -> batch::Outputs {
+        batch::Outputs { out: self.output.clone(), in_place: self.in_place, gzip: self.gzip }
+    }
+    fn report(&self) -> code_cmd::Report {
+        if self.json {
+            code_cmd::Report::Json
+        } else {
+            code_cmd::Report::Text
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum PredictorArg {
+    Delta,
+    Parallelogram,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Only {
+    Meshes,
+    Interpolators,
 }
 
 fn main() {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Check { files, format } => check_cmd::run(&files, format),
+        Command::Encode { io, pos_bits, tex_bits, tolerance, angle_tolerance, lossless, predictor, only, force } => {
+            let options = EncodeOptions {
+                meshes: only != Some(Only::Interpolators),
+                interpolators: only != Some(Only::Meshes),
+                pos_bits,
+                tex_bits: Some(tex_bits),
+                tolerance,
+                angle_tolerance,
+                lossless,
+                predictor: predictor.map(|p| match p {
+                    PredictorArg::Delta => Predictor::Delta,
+                    PredictorArg::Parallelogram => Predictor::Parallelogram,
+                }),
+            };
+            code_cmd::encode(&io.files, &io.outputs(), &options, force, io.report())
+        }
+        Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
         Command::Lsp => {
             wrl_lsp::run_stdio();
             0

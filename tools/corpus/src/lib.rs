@@ -2,6 +2,8 @@
 //! is recognised by its magic bytes). Tests must not pass silently without it: with `CI` set,
 //! a missing corpus panics; elsewhere the caller skips.
 
+pub mod geometry;
+
 use std::io::Read;
 use std::path::{Path, PathBuf};
 

@@ -56,10 +56,27 @@ const DECLARATIONS: [&str; 3] = [
 /// Marks the block of declarations this tool writes, so decoding can remove it whole.
 const BEGIN: &str = "# wrlc coded nodes (coding-spec version 1): decode with `wrlc decode`";
 
-/// The declaration of one coded type, with the file's line ends.
-pub fn declaration(type_name: &str, line_end: &str) -> Option<String> {
+/// The declaration of one coded type, with the file's line ends; with the X3D access words
+/// (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files.
+pub fn declaration(type_name: &str, line_end: &str, x3d: bool) -> Option<String> {
     let i = CODED_TYPES.iter().position(|t| *t == type_name)?;
-    Some(DECLARATIONS[i].replace('\n', line_end))
+    let text = if x3d {
+        DECLARATIONS[i]
+            .lines()
+            .map(|l| {
+                for (vrml, x3d_word) in [("  field    ", "  initializeOnly "), ("  field ", "  initializeOnly "), ("  eventIn  ", "  inputOnly "), ("  eventOut ", "  outputOnly ")] {
+                    if let Some(rest) = l.strip_prefix(vrml) {
+                        return format!("{x3d_word}{rest}");
+                    }
+                }
+                l.to_string()
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    } else {
+        DECLARATIONS[i].to_string()
+    };
+    Some(text.replace('\n', line_end))
 }
 
 /// All three declarations as one VRML text (for readers that meet coded nodes without them).
@@ -88,7 +105,16 @@ pub fn insert_missing(tree: &Tree, needed: &[&str]) -> Option<TextEdit> {
     }
     let text = tree.text();
     let eol = line_end_of(text);
-    let at = match tree.root().first_child_of(NodeKind::Header) {
+    let x3d = crate::header::read_header(tree).0 == crate::header::Dialect::X3d;
+    // After the header and any X3D header statements (PROFILE, COMPONENT, META, UNIT), which
+    // must come before everything else.
+    let root = tree.root();
+    let last_head = root
+        .child_nodes()
+        .take_while(|n| matches!(n.kind(), NodeKind::Header | NodeKind::X3dStatement))
+        .filter(|n| n.kind() == NodeKind::Header || n.significant_tokens().next().is_some_and(|t| matches!(t.text(), b"PROFILE" | b"COMPONENT" | b"META" | b"UNIT")))
+        .last();
+    let at = match last_head {
         Some(h) => {
             let end = h.end() as usize;
             end + text[end..].iter().take(2).take_while(|&&b| b == b'\r' || b == b'\n').count().min(eol.len())
@@ -102,7 +128,7 @@ pub fn insert_missing(tree: &Tree, needed: &[&str]) -> Option<TextEdit> {
     block.push_str(BEGIN);
     block.push_str(eol);
     for t in missing {
-        block.push_str(&declaration(t, eol).expect("a coded type"));
+        block.push_str(&declaration(t, eol, x3d).expect("a coded type"));
         block.push_str(eol);
     }
     block.push_str(eol);
@@ -149,7 +175,7 @@ mod tests {
         let eol = "\n";
         let mut text = String::from("#VRML V2.0 utf8\n");
         for t in CODED_TYPES {
-            text.push_str(&declaration(t, eol).unwrap());
+            text.push_str(&declaration(t, eol, false).unwrap());
             text.push('\n');
         }
         text.push_str("Shape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] pos 0.5 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
@@ -158,9 +184,21 @@ mod tests {
     }
 
     #[test]
+    fn x3d_files_get_x3d_declarations_after_their_header_statements() {
+        let src = "#X3D V3.2 utf8\nPROFILE Immersive\nMETA \"a\" \"b\"\nShape { }\n";
+        let tree = wrl_syntax::parse(src.as_bytes().to_vec());
+        let edit = insert_missing(&tree, &["CodedPositionInterpolator"]).unwrap();
+        assert_eq!(edit.start, src.find("Shape").unwrap());
+        let block = String::from_utf8(edit.insert.clone()).unwrap();
+        assert!(block.contains("  inputOnly SFFloat    set_fraction") && block.contains("  initializeOnly SFInt32    version   1") && !block.contains("field"), "{block}");
+        let coded = apply_edits(tree.text(), &[edit]);
+        assert_eq!(crate::check(&wrl_syntax::parse(coded)), vec![]);
+    }
+
+    #[test]
     fn inserting_then_removing_restores_the_file() {
         // (A header with no line end after it holds no node, so nothing is ever coded there.)
-        for original in ["#VRML V2.0 utf8\nShape { }\n", "#VRML V2.0 utf8\r\n\r\nShape { }\r\n", "#VRML V2.0 utf8\rShape { }", "Shape { }\n"] {
+        for original in ["#VRML V2.0 utf8\nMETA \"k\" \"v\"\nShape { }\n", "#VRML V2.0 utf8\nShape { }\n", "#VRML V2.0 utf8\r\n\r\nShape { }\r\n", "#VRML V2.0 utf8\rShape { }", "Shape { }\n"] {
             let tree = wrl_syntax::parse(original.as_bytes().to_vec());
             let edit = insert_missing(&tree, &["CodedIndexedFaceSet", "CodedOrientationInterpolator"]).unwrap();
             let coded = apply_edits(tree.text(), &[edit]);
