@@ -137,7 +137,9 @@ where
     let one = |job: &Job| -> Result<Vec<String>, String> {
         let bytes = read_scene(&job.input).map_err(|e| format!("{}: error: {e}", job.input))?;
         let done = transform(&job.input, &bytes)?;
-        let out = if wants_gzip(outputs, job.output.as_deref()) { gzip(&done.bytes) } else { done.bytes };
+        // --in-place keeps a gzip file gzip, whatever its name.
+        let was_gzip = outputs.in_place && std::fs::read(&job.input).is_ok_and(|b| b.starts_with(&[0x1f, 0x8b]));
+        let out = if was_gzip || wants_gzip(outputs, job.output.as_deref()) { gzip(&done.bytes) } else { done.bytes };
         match &job.output {
             None => {
                 let mut stdout = std::io::stdout().lock();

@@ -1,0 +1,122 @@
+//! `wrlc encode` and `wrlc decode` as a user runs them: outputs, gzip, --in-place, syntax
+//! errors and --force, refusals on stderr, decode errors with positions.
+
+use std::io::{Read, Write};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+fn wrlc(args: &[&str], stdin: &[u8]) -> (i32, Vec<u8>, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_wrlc"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child.stdin.take().unwrap().write_all(stdin).unwrap();
+    let out = child.wait_with_output().unwrap();
+    (out.status.code().unwrap(), out.stdout, String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("wrlc-code-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const SCENE: &str = "#VRML V2.0 utf8
+DEF Shared Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }
+Shape { geometry IndexedFaceSet { coord USE Shared coordIndex [ 0 1 2 -1 ] } }
+Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] } coordIndex [ 0 1 2 3 -1 ] } }
+DEF Mover PositionInterpolator { key [ 0 0.5 1 ] keyValue [ 0 0 0, 1 2 3, 2 4 6 ] }
+";
+
+#[test]
+fn encode_to_stdout_reports_refusals_and_decodes_back() {
+    let (code, coded, stderr) = wrlc(&["encode", "-"], SCENE.as_bytes());
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.contains("-:3:18: warning: IndexedFaceSet left uncoded: its coord node is shared (USE)"), "{stderr}");
+    let coded = String::from_utf8(coded).unwrap();
+    assert!(coded.contains("CodedIndexedFaceSet") && coded.contains("DEF Mover CodedPositionInterpolator"));
+    assert!(coded.contains("DEF Shared Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }"), "what is not coded stays byte for byte");
+    let (code, decoded, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
+    assert_eq!(code, 0, "{stderr}");
+    let decoded = String::from_utf8(decoded).unwrap();
+    assert!(!decoded.contains("Coded") && !decoded.contains("PROTO"), "{decoded}");
+    assert_eq!(decoded.lines().take(3).collect::<Vec<_>>(), SCENE.lines().take(3).collect::<Vec<_>>());
+}
+
+#[test]
+fn a_file_with_syntax_errors_is_not_coded_unless_forced() {
+    let broken = format!("{SCENE}Transform {{ children [ \n");
+    let (code, out, stderr) = wrlc(&["encode", "-"], broken.as_bytes());
+    assert_eq!(code, 1);
+    assert!(out.is_empty());
+    assert!(stderr.contains("-:6:23: error: expected ']' to close the value list") && stderr.contains("[syntax]") && stderr.contains("--force"), "{stderr}");
+    let (code, out, _) = wrlc(&["encode", "--force", "-"], broken.as_bytes());
+    assert_eq!(code, 0);
+    assert!(String::from_utf8(out).unwrap().contains("CodedPositionInterpolator"));
+}
+
+#[test]
+fn gzip_by_name_in_place_and_directories() {
+    let dir = temp("files");
+    let a = dir.join("a.wrl");
+    std::fs::write(&a, SCENE).unwrap();
+    let gz = dir.join("a.wrz");
+    let (code, _, stderr) = wrlc(&["encode", a.to_str().unwrap(), "-o", gz.to_str().unwrap()], b"");
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.contains("gzip -9") && stderr.contains("2 of 3 nodes coded"), "{stderr}");
+    let raw = std::fs::read(&gz).unwrap();
+    assert_eq!(&raw[..2], &[0x1f, 0x8b], "a .wrz output is gzip");
+    let mut text = String::new();
+    flate2_read(&raw).read_to_string(&mut text).unwrap();
+    assert!(text.contains("CodedIndexedFaceSet"));
+    // --in-place decodes the gzip file back into plain text at the same path.
+    let (code, _, stderr) = wrlc(&["decode", "--in-place", gz.to_str().unwrap()], b"");
+    assert_eq!(code, 0, "{stderr}");
+    let raw = std::fs::read(&gz).unwrap();
+    assert_eq!(&raw[..2], &[0x1f, 0x8b], "--in-place keeps gzip");
+    let mut text = String::new();
+    flate2_read(&raw).read_to_string(&mut text).unwrap();
+    assert!(text.contains("PositionInterpolator") && !text.contains("Coded"));
+    // A directory needs -o DIR and keeps its layout.
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    std::fs::write(dir.join("sub/b.wrl"), SCENE).unwrap();
+    let out = temp("out");
+    let (code, _, stderr) = wrlc(&["encode", dir.to_str().unwrap(), "-o", out.to_str().unwrap()], b"");
+    assert_eq!(code, 0, "{stderr}");
+    assert!(out.join("a.wrl").is_file() && out.join("sub/b.wrl").is_file());
+    let (code, _, stderr) = wrlc(&["encode", dir.to_str().unwrap()], b"");
+    assert_eq!(code, 2);
+    assert!(stderr.contains("-o DIR or --in-place"), "{stderr}");
+    std::fs::remove_dir_all(dir).unwrap();
+    std::fs::remove_dir_all(out).unwrap();
+}
+
+fn flate2_read(bytes: &[u8]) -> impl Read + '_ {
+    flate2::read::GzDecoder::new(bytes)
+}
+
+#[test]
+fn a_corrupt_coded_node_fails_with_a_position_and_is_left_as_it_is() {
+    let coded = "#VRML V2.0 utf8\nShape { geometry CodedIndexedFaceSet {\n  coord Coordinate { point [ 0 1 0 1.0 0.0 1.0 ] }\n  coordIndex [ 2 1 7 ]\n  pos 1.0 } }\n";
+    let (code, out, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
+    assert_eq!(code, 1);
+    assert!(out.is_empty(), "nothing is written when a node does not decode");
+    assert!(stderr.starts_with("-:4:") && stderr.contains("error: CodedIndexedFaceSet does not decode: coordIndex"), "{stderr}");
+}
+
+#[test]
+fn json_report() {
+    let dir = temp("json");
+    let a = dir.join("a.wrl");
+    std::fs::write(&a, SCENE).unwrap();
+    let (code, _, stderr) = wrlc(&["encode", "--json", a.to_str().unwrap(), "-o", dir.join("c.wrl").to_str().unwrap()], b"");
+    assert_eq!(code, 0);
+    let report: serde_json::Value = serde_json::from_str(stderr.lines().next().unwrap()).unwrap();
+    assert_eq!(report["nodes"].as_array().unwrap().len(), 3);
+    assert_eq!(report["nodes"][0]["coded"], false);
+    assert!(report["sizes"]["gzip_after"].as_u64().unwrap() > 0);
+    std::fs::remove_dir_all(dir).unwrap();
+}
