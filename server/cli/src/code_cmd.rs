@@ -66,8 +66,17 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
         if !errors.is_empty() && !force {
             return Err(format!("{}\n{path}: not coded: the file has syntax errors (--force codes the nodes that parse cleanly)", errors.join("\n")));
         }
-        let encoded = encode_tree(&tree, options);
-        let coded = apply_edits(tree.text(), &encoded.edits);
+        let mut encoded = encode_tree(&tree, options);
+        let mut coded = apply_edits(tree.text(), &encoded.edits);
+        // Small files can grow after gzip (the PROTO declarations cost a few hundred bytes):
+        // then the file is left as it was.
+        if !encoded.edits.is_empty() && gzip(&coded).len() >= gzip(tree.text()).len() {
+            let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)".to_string();
+            for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
+                n.result = Err(why.clone());
+            }
+            coded = tree.text().to_vec();
+        }
         let index = LineIndex::new(tree.text());
         let mut messages = Vec::new();
         let mut nodes = Vec::new();

@@ -125,6 +125,7 @@ fn main() {
                 tolerance,
                 angle_tolerance,
                 lossless,
+                only_if_smaller: true,
                 predictor: predictor.map(|p| match p {
                     PredictorArg::Delta => Predictor::Delta,
                     PredictorArg::Parallelogram => Predictor::Parallelogram,

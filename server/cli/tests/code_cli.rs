@@ -24,16 +24,35 @@ fn temp(name: &str) -> PathBuf {
     dir
 }
 
-const SCENE: &str = "#VRML V2.0 utf8
-DEF Shared Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }
-Shape { geometry IndexedFaceSet { coord USE Shared coordIndex [ 0 1 2 -1 ] } }
-Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] } coordIndex [ 0 1 2 3 -1 ] } }
-DEF Mover PositionInterpolator { key [ 0 0.5 1 ] keyValue [ 0 0 0, 1 2 3, 2 4 6 ] }
-";
+/// A scene with a shared Coordinate (left uncoded), a 30 x 30 grid and a 60-key interpolator,
+/// big enough for coding to pay off after gzip. One node per line.
+fn scene() -> String {
+    let n = 30;
+    let mut points = Vec::new();
+    let mut index = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            points.push(format!("{} {:.3} {}", i, ((i * 7 + j * 13) % 17) as f64 / 10.0, j));
+            if i + 1 < n && j + 1 < n {
+                let v = i * n + j;
+                index.push(format!("{} {} {} {} -1", v, v + 1, v + n + 1, v + n));
+            }
+        }
+    }
+    let keys: Vec<String> = (0..60).map(|k| format!("{:.4}", k as f64 / 59.0)).collect();
+    let values: Vec<String> = (0..60).map(|k| format!("{:.3} {:.3} 0", (k as f64 / 9.0).sin(), (k as f64 / 9.0).cos())).collect();
+    format!(
+        "#VRML V2.0 utf8\nDEF Shared Coordinate {{ point [ 0 0 0, 1 0 0, 1 1 0 ] }}\nShape {{ geometry IndexedFaceSet {{ coord USE Shared coordIndex [ 0 1 2 -1 ] }} }}\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\nDEF Mover PositionInterpolator {{ key [ {} ] keyValue [ {} ] }}\n",
+        points.join(", "),
+        index.join(" "),
+        keys.join(" "),
+        values.join(", ")
+    )
+}
 
 #[test]
 fn encode_to_stdout_reports_refusals_and_decodes_back() {
-    let (code, coded, stderr) = wrlc(&["encode", "-"], SCENE.as_bytes());
+    let (code, coded, stderr) = wrlc(&["encode", "-"], scene().as_bytes());
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.contains("-:3:18: warning: IndexedFaceSet left uncoded: its coord node is shared (USE)"), "{stderr}");
     let coded = String::from_utf8(coded).unwrap();
@@ -43,12 +62,12 @@ fn encode_to_stdout_reports_refusals_and_decodes_back() {
     assert_eq!(code, 0, "{stderr}");
     let decoded = String::from_utf8(decoded).unwrap();
     assert!(!decoded.contains("Coded") && !decoded.contains("PROTO"), "{decoded}");
-    assert_eq!(decoded.lines().take(3).collect::<Vec<_>>(), SCENE.lines().take(3).collect::<Vec<_>>());
+    assert_eq!(decoded.lines().take(3).collect::<Vec<_>>(), scene().lines().take(3).collect::<Vec<_>>());
 }
 
 #[test]
 fn a_file_with_syntax_errors_is_not_coded_unless_forced() {
-    let broken = format!("{SCENE}Transform {{ children [ \n");
+    let broken = format!("{}Transform {{ children [ \n", scene());
     let (code, out, stderr) = wrlc(&["encode", "-"], broken.as_bytes());
     assert_eq!(code, 1);
     assert!(out.is_empty());
@@ -62,7 +81,7 @@ fn a_file_with_syntax_errors_is_not_coded_unless_forced() {
 fn gzip_by_name_in_place_and_directories() {
     let dir = temp("files");
     let a = dir.join("a.wrl");
-    std::fs::write(&a, SCENE).unwrap();
+    std::fs::write(&a, scene()).unwrap();
     let gz = dir.join("a.wrz");
     let (code, _, stderr) = wrlc(&["encode", a.to_str().unwrap(), "-o", gz.to_str().unwrap()], b"");
     assert_eq!(code, 0, "{stderr}");
@@ -82,7 +101,7 @@ fn gzip_by_name_in_place_and_directories() {
     assert!(text.contains("PositionInterpolator") && !text.contains("Coded"));
     // A directory needs -o DIR and keeps its layout.
     std::fs::create_dir_all(dir.join("sub")).unwrap();
-    std::fs::write(dir.join("sub/b.wrl"), SCENE).unwrap();
+    std::fs::write(dir.join("sub/b.wrl"), scene()).unwrap();
     let out = temp("out");
     let (code, _, stderr) = wrlc(&["encode", dir.to_str().unwrap(), "-o", out.to_str().unwrap()], b"");
     assert_eq!(code, 0, "{stderr}");
@@ -111,7 +130,7 @@ fn a_corrupt_coded_node_fails_with_a_position_and_is_left_as_it_is() {
 fn json_report() {
     let dir = temp("json");
     let a = dir.join("a.wrl");
-    std::fs::write(&a, SCENE).unwrap();
+    std::fs::write(&a, scene()).unwrap();
     let (code, _, stderr) = wrlc(&["encode", "--json", a.to_str().unwrap(), "-o", dir.join("c.wrl").to_str().unwrap()], b"");
     assert_eq!(code, 0);
     let report: serde_json::Value = serde_json::from_str(stderr.lines().next().unwrap()).unwrap();

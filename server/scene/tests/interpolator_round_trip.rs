@@ -36,7 +36,7 @@ fn outside(text: &[u8], spans: &[(u32, u32)]) -> Vec<Vec<u8>> {
 fn the_worked_example_of_the_spec() {
     let src = "#VRML V2.0 utf8\nDEF P PositionInterpolator {\n  key [ 0 0.2 0.4 0.8 1 ]\n  keyValue [ 0 0 0, 1 0 0, 2 1 0, 3 1 0, 3 0 0 ]\n}\n";
     let tree = parse(src.as_bytes().to_vec());
-    let opts = EncodeOptions { pos_bits: Some(2), meshes: false, ..EncodeOptions::default() };
+    let opts = EncodeOptions { pos_bits: Some(2), meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
     let enc = encode_tree(&tree, &opts);
     let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
     let body = &coded[coded.find("DEF P").unwrap()..];
@@ -77,7 +77,7 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
         if !wrl_scene::check(&tree).iter().all(|d| d.code != "syntax") {
             continue;
         }
-        let opts = EncodeOptions { meshes: false, ..EncodeOptions::default() };
+        let opts = EncodeOptions { meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
         let enc = encode_tree(&tree, &opts);
         for n in &enc.nodes {
             match &n.result {

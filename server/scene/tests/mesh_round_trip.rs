@@ -28,7 +28,7 @@ Shape {
 #[test]
 fn the_cube_of_the_spec_codes_to_its_streams_and_back() {
     let tree = parse(CUBE.as_bytes().to_vec());
-    let opts = EncodeOptions { pos_bits: Some(1), predictor: Some(Predictor::Delta), ..EncodeOptions::default() };
+    let opts = EncodeOptions { pos_bits: Some(1), predictor: Some(Predictor::Delta), only_if_smaller: false, ..EncodeOptions::default() };
     let enc = encode_tree(&tree, &opts);
     assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0].result);
     let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
@@ -112,7 +112,7 @@ fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
 
 #[test]
 fn every_corpus_mesh_round_trips_within_the_tolerance() {
-    let (coded, refused) = round_trip_corpus(&EncodeOptions::default());
+    let (coded, refused) = round_trip_corpus(&EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() });
     let mut reasons: HashMap<String, usize> = HashMap::new();
     for r in &refused {
         let reason = r.split_once(": ").map_or(r.as_str(), |x| x.1);

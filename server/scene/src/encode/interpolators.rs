@@ -17,9 +17,10 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
         ("OrientationInterpolator", "CodedOrientationInterpolator", 4),
     ] {
         for found in find_nodes(ctx.tree, plain) {
-            let result = encode_one(ctx, &found, per).map(|(edits, coded_summary)| {
+            let result = encode_one(ctx, &found, per).and_then(|(edits, coded_summary)| {
+                super::shrinks(ctx, &edits)?;
                 out.edits.extend(edits);
-                coded_summary
+                Ok(coded_summary)
             });
             let result = result.map(|(detail, max_error)| Coded { coded_type: coded, detail, max_error });
             out.nodes.push(NodeOutcome {

@@ -38,9 +38,10 @@ pub enum Predictor {
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
     for found in find_nodes(ctx.tree, "IndexedFaceSet") {
-        let result = encode_one(ctx, &found).map(|(edits, coded)| {
+        let result = encode_one(ctx, &found).and_then(|(edits, coded)| {
+            super::shrinks(ctx, &edits)?;
             out.edits.extend(edits);
-            coded
+            Ok(coded)
         });
         out.nodes.push(NodeOutcome {
             start: found.node.0.start(),

@@ -30,11 +30,13 @@ pub struct EncodeOptions {
     pub angle_tolerance: f64,
     /// Decode to exactly the numbers written (where the printed decimals allow it).
     pub lossless: bool,
+    /// Keep a node's coding only when it makes the node's text shorter.
+    pub only_if_smaller: bool,
 }
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false }
+        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false, only_if_smaller: true }
     }
 }
 
@@ -80,6 +82,21 @@ pub(crate) struct Context<'a> {
     /// Diagonal of the bounding box of every coordinate and position value in the file.
     pub diagonal: f64,
     pub line_end: &'static str,
+}
+
+/// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
+/// node can grow, since its coded form has more fields).
+pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), String> {
+    if !ctx.options.only_if_smaller {
+        return Ok(());
+    }
+    let removed: usize = edits.iter().map(|e| e.end - e.start).sum();
+    let added: usize = edits.iter().map(|e| e.insert.len()).sum();
+    if added < removed {
+        Ok(())
+    } else {
+        Err(format!("coding would not make it smaller ({removed} bytes would become {added})"))
+    }
 }
 
 /// Codes every codable node of `tree`.

@@ -1,0 +1,96 @@
+//! The size report of the coded corpus: per category, gzip -9 bytes of the original files and
+//! of the coded files at 12 position / 10 texture bits (1° rotations), at the default
+//! tolerance and in lossless mode; and the gzip -9 bytes of all interpolator text of
+//! animated/ before and after coding at 1° and 0.1°.
+//!
+//! `cargo run --release -p wrlc --example corpus_sizes`
+
+use std::collections::BTreeMap;
+use std::io::Write;
+
+use wrl_scene::edit::apply_edits;
+use wrl_scene::encode::{encode_tree, EncodeOptions};
+use wrl_scene::extract::find_nodes;
+
+fn gzip(bytes: &[u8]) -> usize {
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    enc.write_all(bytes).unwrap();
+    enc.finish().unwrap().len()
+}
+
+/// The text of every plain or coded interpolator of a file, concatenated.
+fn interpolator_text(text: &[u8]) -> Vec<u8> {
+    let tree = wrl_syntax::parse(text.to_vec());
+    let mut out = Vec::new();
+    for ty in ["PositionInterpolator", "OrientationInterpolator", "CodedPositionInterpolator", "CodedOrientationInterpolator"] {
+        for f in find_nodes(&tree, ty) {
+            out.extend_from_slice(f.node.0.text());
+            out.push(b'\n');
+        }
+    }
+    out
+}
+
+fn main() {
+    let Some(dir) = wrl_corpus::corpus_dir() else {
+        eprintln!("no corpus at ../shared/corpus");
+        std::process::exit(1);
+    };
+    let settings: [(&str, EncodeOptions); 3] = [
+        ("12/10 bits, 1°", EncodeOptions { pos_bits: Some(12), tex_bits: Some(10), ..EncodeOptions::default() }),
+        ("default tolerance", EncodeOptions::default()),
+        ("lossless", EncodeOptions { lossless: true, ..EncodeOptions::default() }),
+    ];
+    // category → (original gzip, [coded gzip per setting], files)
+    let mut totals: BTreeMap<String, (usize, [usize; 3], usize)> = BTreeMap::new();
+    let mut interp = [0usize; 3]; // original, 1°, 0.1°
+    for (name, path) in wrl_corpus::scene_paths(&dir) {
+        let category = name.split('/').next().unwrap().to_string();
+        if !["animated", "meshes", "cad", "features"].contains(&category.as_str()) {
+            continue;
+        }
+        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else { continue };
+        let tree = wrl_syntax::parse(text.clone());
+        let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
+        let original = gzip(&text);
+        let entry = totals.entry(category.clone()).or_insert((0, [0; 3], 0));
+        entry.0 += original;
+        entry.2 += 1;
+        for (i, (_, opts)) in settings.iter().enumerate() {
+            // A file with syntax errors is not coded (as `wrlc encode` does without --force).
+            let coded = if has_syntax_errors { text.clone() } else { apply_edits(&text, &encode_tree(&tree, opts).edits) };
+            entry.1[i] += gzip(&coded);
+        }
+        if category == "animated" && !has_syntax_errors {
+            interp[0] += gzip(&interpolator_text(&text));
+            for (k, degrees) in [(1, 1.0), (2, 0.1)] {
+                let opts = EncodeOptions { meshes: false, angle_tolerance: degrees, ..EncodeOptions::default() };
+                let coded = apply_edits(&text, &encode_tree(&tree, &opts).edits);
+                interp[k] += gzip(&interpolator_text(&coded));
+            }
+        }
+    }
+    println!("| category | files | gzip -9 original | {} |", settings.iter().map(|s| format!("coded, {} (ratio)", s.0)).collect::<Vec<_>>().join(" | "));
+    println!("|---|---:|---:|---:|---:|---:|");
+    let mut all = (0usize, [0usize; 3], 0usize);
+    for (cat, (orig, coded, files)) in &totals {
+        all.0 += orig;
+        all.2 += files;
+        for i in 0..3 {
+            all.1[i] += coded[i];
+        }
+        let cells: Vec<String> = coded.iter().map(|c| format!("{c} ({:.3})", *c as f64 / *orig as f64)).collect();
+        println!("| {cat} | {files} | {orig} | {} |", cells.join(" | "));
+    }
+    let cells: Vec<String> = all.1.iter().map(|c| format!("{c} ({:.3})", *c as f64 / all.0 as f64)).collect();
+    println!("| all | {} | {} | {} |", all.2, all.0, cells.join(" | "));
+    println!();
+    println!(
+        "Interpolator text of animated/ (gzip -9): {} bytes plain; {} coded at 1° ({:.3}); {} coded at 0.1° ({:.3})",
+        interp[0],
+        interp[1],
+        interp[1] as f64 / interp[0] as f64,
+        interp[2],
+        interp[2] as f64 / interp[0] as f64
+    );
+}
