@@ -3,6 +3,7 @@
 mod batch;
 mod check_cmd;
 mod code_cmd;
+mod stats_cmd;
 mod input;
 
 use std::path::PathBuf;
@@ -33,30 +34,26 @@ enum Command {
     Encode {
         #[command(flatten)]
         io: Io,
-        /// Bits for positions (mesh coordinates and position keyframes); default: chosen by --tolerance.
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24))]
-        pos_bits: Option<u32>,
-        /// Bits for texture coordinates.
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24), default_value_t = 10)]
-        tex_bits: u32,
-        /// Largest position error, as a fraction of the scene's bounding-box diagonal.
-        #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
-        tolerance: f64,
-        /// Largest rotation error of orientation keyframes, in degrees.
-        #[arg(long, default_value_t = 1.0)]
-        angle_tolerance: f64,
-        /// Decode to exactly the numbers written, where their decimals allow it.
-        #[arg(long)]
-        lossless: bool,
-        /// The mesh predictor (default: per node, whichever costs less).
-        #[arg(long, value_enum)]
-        predictor: Option<PredictorArg>,
+        #[command(flatten)]
+        coding: CodingArgs,
         /// Code only these nodes.
         #[arg(long, value_enum)]
         only: Option<Only>,
         /// Code a file with syntax errors anyway: only nodes whose own text parses cleanly.
         #[arg(long)]
         force: bool,
+    },
+    /// The paper's Tables 1-3 for each file (plain or coded), and its sizes before and after
+    /// coding.
+    Stats {
+        /// Files or directories; `-` reads standard input.
+        #[arg(required = true)]
+        files: Vec<String>,
+        #[command(flatten)]
+        coding: CodingArgs,
+        /// Print JSON (one object per file) instead of tables.
+        #[arg(long)]
+        json: bool,
     },
     /// Turn coded nodes back into plain nodes; remove the coded PROTOs when none is left.
     Decode {
@@ -65,6 +62,48 @@ enum Command {
     },
     /// Run the language server on standard input and output.
     Lsp,
+}
+
+/// How to code (encode, and stats of what coding would do).
+#[derive(Args)]
+struct CodingArgs {
+    /// Bits for positions (mesh coordinates and position keyframes); default: chosen by --tolerance.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24))]
+    pos_bits: Option<u32>,
+    /// Bits for texture coordinates.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=24), default_value_t = 10)]
+    tex_bits: u32,
+    /// Largest position error, as a fraction of the scene's bounding-box diagonal.
+    #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+    tolerance: f64,
+    /// Largest rotation error of orientation keyframes, in degrees.
+    #[arg(long, default_value_t = 1.0)]
+    angle_tolerance: f64,
+    /// Decode to exactly the numbers written, where their decimals allow it.
+    #[arg(long)]
+    lossless: bool,
+    /// The mesh predictor (default: per node, whichever costs less).
+    #[arg(long, value_enum)]
+    predictor: Option<PredictorArg>,
+}
+
+impl CodingArgs {
+    fn options(&self, only: Option<Only>) -> EncodeOptions {
+        EncodeOptions {
+            meshes: only != Some(Only::Interpolators),
+            interpolators: only != Some(Only::Meshes),
+            pos_bits: self.pos_bits,
+            tex_bits: Some(self.tex_bits),
+            tolerance: self.tolerance,
+            angle_tolerance: self.angle_tolerance,
+            lossless: self.lossless,
+            only_if_smaller: true,
+            predictor: self.predictor.map(|p| match p {
+                PredictorArg::Delta => Predictor::Delta,
+                PredictorArg::Parallelogram => Predictor::Parallelogram,
+            }),
+        }
+    }
 }
 
 /// Inputs and outputs of encode and decode.
@@ -116,23 +155,8 @@ fn main() {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Check { files, format } => check_cmd::run(&files, format),
-        Command::Encode { io, pos_bits, tex_bits, tolerance, angle_tolerance, lossless, predictor, only, force } => {
-            let options = EncodeOptions {
-                meshes: only != Some(Only::Interpolators),
-                interpolators: only != Some(Only::Meshes),
-                pos_bits,
-                tex_bits: Some(tex_bits),
-                tolerance,
-                angle_tolerance,
-                lossless,
-                only_if_smaller: true,
-                predictor: predictor.map(|p| match p {
-                    PredictorArg::Delta => Predictor::Delta,
-                    PredictorArg::Parallelogram => Predictor::Parallelogram,
-                }),
-            };
-            code_cmd::encode(&io.files, &io.outputs(), &options, force, io.report())
-        }
+        Command::Encode { io, coding, only, force } => code_cmd::encode(&io.files, &io.outputs(), &coding.options(only), force, io.report()),
+        Command::Stats { files, coding, json } => stats_cmd::run(&files, &coding.options(None), json),
         Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
         Command::Lsp => {
             wrl_lsp::run_stdio();

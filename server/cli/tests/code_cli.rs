@@ -139,3 +139,21 @@ fn json_report() {
     assert!(report["sizes"]["gzip_after"].as_u64().unwrap() > 0);
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+#[test]
+fn stats_gives_the_tables_and_the_sizes() {
+    let (code, out, stderr) = wrlc(&["stats", "--json", "-"], scene().as_bytes());
+    assert_eq!(code, 0, "{stderr}");
+    let s: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let meshes = s["meshes"].as_array().unwrap();
+    assert_eq!(meshes.len(), 2);
+    assert_eq!(meshes[0]["refused"], "its coord node is shared (USE)");
+    assert_eq!((meshes[1]["positions"].as_u64(), meshes[1]["polygons"].as_u64(), meshes[1]["holes"].as_u64(), meshes[1]["components"].as_u64()), (Some(900), Some(841), Some(1), Some(1)));
+    assert_eq!(s["position_interpolators"][0]["keys"], 60);
+    assert_eq!(s["position_interpolators"][0]["node"], "Mover");
+    assert!(s["summary"]["gzip_coded"].as_u64() < s["summary"]["gzip_plain"].as_u64());
+    let (code, out, _) = wrlc(&["stats", "-"], scene().as_bytes());
+    assert_eq!(code, 0);
+    let text = String::from_utf8(out).unwrap();
+    assert!(text.contains("Table 1: IndexedFaceSets") && text.contains("Table 2: PositionInterpolators") && text.contains("Summary:"), "{text}");
+}

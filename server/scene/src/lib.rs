@@ -9,6 +9,7 @@ pub mod extract;
 pub mod field_type;
 pub mod header;
 pub mod node_table;
+pub mod stats;
 pub mod syntax_view;
 pub mod usage;
 

@@ -61,7 +61,7 @@ fn attribute(values: &Option<Vec<[f64; 3]>>, index: &[i32], per_vertex: bool) ->
     values.as_ref().map(|v| Attribute { values: f32s(v), index: index.to_vec(), per_vertex })
 }
 
-fn mesh_input(a: &IfsArrays) -> MeshInput {
+pub(crate) fn mesh_input(a: &IfsArrays) -> MeshInput {
     MeshInput {
         points: f32s(&a.points),
         coord_index: a.coord_index.clone(),
@@ -72,7 +72,7 @@ fn mesh_input(a: &IfsArrays) -> MeshInput {
     }
 }
 
-fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
+pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let o = ctx.options;
     let positions = match (o.lossless, a.point_decimals, o.pos_bits) {
         (true, Some(d), _) if d <= 9 => GeometryCoding::Lossless { decimals: d },

@@ -3,7 +3,7 @@
 //! node left as it is comes back with the reason.
 
 mod interpolators;
-mod meshes;
+pub(crate) mod meshes;
 
 pub use meshes::Predictor;
 
@@ -99,15 +99,15 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
     }
 }
 
+impl<'a> Context<'a> {
+    pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
+        Context { tree, usage: Usage::of_tree(tree), options, diagonal: scene_diagonal(tree), line_end: crate::edit::line_end_of(tree.text()) }
+    }
+}
+
 /// Codes every codable node of `tree`.
 pub fn encode_tree(tree: &Tree, options: &EncodeOptions) -> Encoded {
-    let ctx = Context {
-        tree,
-        usage: Usage::of_tree(tree),
-        options,
-        diagonal: scene_diagonal(tree),
-        line_end: crate::edit::line_end_of(tree.text()),
-    };
+    let ctx = Context::new(tree, options);
     let mut out = Encoded::default();
     if options.meshes {
         meshes::encode_all(&ctx, &mut out);
