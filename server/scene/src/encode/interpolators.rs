@@ -4,7 +4,7 @@
 
 use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::INTS_PER_LINE;
-use crate::coded::write::{indent_at, insert_field_after, rename_type, replace_value, token_list};
+use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
 use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays};
 use wrl_codec::interpolators::{
     encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber, KeyOptions, OrientationOptions,
@@ -58,10 +58,8 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits
         code_orientations(ctx, &keys, &arrays)?
     };
     let text = ctx.tree.text();
-    let list = |values: &[CodedNumber], field: &crate::syntax_view::FieldView<'_>, per_line: usize| {
-        let indent = format!("{}  ", indent_at(text, field.0.start() as usize));
-        token_list(values, per_line, &indent, ctx.line_end)
-    };
+    // Continued lines of coded lists start at column 0 (as for meshes).
+    let list = |values: &[CodedNumber], _field: &crate::syntax_view::FieldView<'_>, per_line: usize| token_list(values, per_line, "", ctx.line_end);
     let mut edits = vec![
         rename_type(&view, if per == 3 { "CodedPositionInterpolator" } else { "CodedOrientationInterpolator" }).ok_or("no type name")?,
         replace_value(&key_field, list(&key, &key_field, INTS_PER_LINE)).ok_or("no key value")?,

@@ -131,7 +131,9 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     let (coded, report) = encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays)).map_err(|r| r.message)?;
     let text = ctx.tree.text();
     let eol = ctx.line_end;
-    let inner = |f: &FieldView<'_>| format!("{}  ", indent_at(text, f.0.start() as usize));
+    // Continued lines of coded lists start at column 0: indentation there costs 2-3% after
+    // gzip and helps nobody read residuals.
+    let inner = |_: &FieldView<'_>| String::new();
     let mut edits = vec![rename_type(&view, "CodedIndexedFaceSet").ok_or("no type name")?];
 
     let coord_point = property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
