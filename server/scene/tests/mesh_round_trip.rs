@@ -122,3 +122,22 @@ fn every_corpus_mesh_round_trips_within_the_tolerance() {
     eprintln!("coded {coded} IndexedFaceSets, refused {}: {reasons:#?}", refused.len());
     assert!(coded * 100 >= (coded + refused.len()) * 97, "at least 97% are coded");
 }
+
+#[test]
+fn a_selection_codes_only_the_nodes_it_touches() {
+    let two = format!("{CUBE}{}", CUBE.trim_start_matches("#VRML V2.0 utf8\n").replace("Box-", "Other-"));
+    let tree = parse(two.clone().into_bytes());
+    let at = two.find("Other-FACES").unwrap() as u32;
+    let opts = EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() };
+    let enc = wrl_scene::encode::encode_selection(&tree, &opts, Some((at, at)));
+    assert_eq!(enc.nodes.len(), 1);
+    assert_eq!(enc.nodes[0].def_name.as_deref(), Some("Other-FACES"));
+    assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0].result);
+    let coded = parse(apply_edits(tree.text(), &enc.edits));
+    assert_eq!(find_nodes(&coded, "IndexedFaceSet").iter().filter(|f| !f.in_proto).count(), 1, "the other cube stays plain");
+    // Decoding it again removes the declarations, since no coded node is left.
+    let at = String::from_utf8_lossy(coded.text()).find("Other-FACES").unwrap() as u32;
+    let dec = wrl_scene::decode::decode_selection(&coded, Some((at, at)));
+    let back = String::from_utf8(apply_edits(coded.text(), &dec.edits)).unwrap();
+    assert!(!back.contains("PROTO") && !back.contains("Coded"));
+}

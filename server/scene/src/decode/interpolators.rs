@@ -16,7 +16,7 @@ pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
         ("CodedPositionInterpolator", "PositionInterpolator", false),
         ("CodedOrientationInterpolator", "OrientationInterpolator", true),
     ] {
-        for found in find_nodes(ctx.tree, coded) {
+        for found in find_nodes(ctx.tree, coded).into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
             let node = found.node.0;
             let result = decode_one(ctx, &found, plain, orientation).map(|edits| out.edits.extend(edits));
             out.nodes.push(DecodeOutcome {

@@ -12,7 +12,7 @@ use crate::syntax_view::FieldView;
 use wrl_codec::mesh::{decode_mesh, Attribute, CodedMesh, CodedPoints, DecodeError};
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
-    for found in find_nodes(ctx.tree, "CodedIndexedFaceSet") {
+    for found in find_nodes(ctx.tree, "CodedIndexedFaceSet").into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
         let node = found.node.0;
         let result = decode_one(ctx, &found).map(|edits| out.edits.extend(edits));
         out.nodes.push(DecodeOutcome {

@@ -37,11 +37,25 @@ pub struct Decoded {
 pub(crate) struct Context<'a> {
     pub tree: &'a Tree,
     pub line_end: &'static str,
+    /// Only coded nodes whose span overlaps this byte range are decoded (all when `None`).
+    pub selection: Option<(u32, u32)>,
+}
+
+impl Context<'_> {
+    pub(crate) fn selected(&self, start: u32, end: u32) -> bool {
+        self.selection.is_none_or(|(a, b)| start <= b && a <= end)
+    }
 }
 
 /// Decodes every coded node of `tree`.
 pub fn decode_tree(tree: &Tree) -> Decoded {
-    let ctx = Context { tree, line_end: crate::edit::line_end_of(tree.text()) };
+    decode_selection(tree, None)
+}
+
+/// Decodes the coded nodes whose span overlaps `selection`, or all with `None`; the PROTO
+/// declarations go when no coded node is left.
+pub fn decode_selection(tree: &Tree, selection: Option<(u32, u32)>) -> Decoded {
+    let ctx = Context { tree, line_end: crate::edit::line_end_of(tree.text()), selection };
     let mut out = Decoded::default();
     meshes::decode_all(&ctx, &mut out);
     interpolators::decode_all(&ctx, &mut out);

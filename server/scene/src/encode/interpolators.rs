@@ -16,7 +16,7 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
         ("PositionInterpolator", "CodedPositionInterpolator", 3),
         ("OrientationInterpolator", "CodedOrientationInterpolator", 4),
     ] {
-        for found in find_nodes(ctx.tree, plain) {
+        for found in find_nodes(ctx.tree, plain).into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
             let result = encode_one(ctx, &found, per).and_then(|(edits, coded_summary)| {
                 super::shrinks(ctx, &edits)?;
                 out.edits.extend(edits);

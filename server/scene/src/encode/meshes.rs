@@ -37,7 +37,7 @@ pub enum Predictor {
 }
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
-    for found in find_nodes(ctx.tree, "IndexedFaceSet") {
+    for found in find_nodes(ctx.tree, "IndexedFaceSet").into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
         let result = encode_one(ctx, &found).and_then(|(edits, coded)| {
             super::shrinks(ctx, &edits)?;
             out.edits.extend(edits);

@@ -82,6 +82,8 @@ pub(crate) struct Context<'a> {
     /// Diagonal of the bounding box of every coordinate and position value in the file.
     pub diagonal: f64,
     pub line_end: &'static str,
+    /// Only nodes whose span overlaps this byte range are coded (all when `None`).
+    pub selection: Option<(u32, u32)>,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -101,13 +103,27 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
 
 impl<'a> Context<'a> {
     pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
-        Context { tree, usage: Usage::of_tree(tree), options, diagonal: scene_diagonal(tree), line_end: crate::edit::line_end_of(tree.text()) }
+        Context { tree, usage: Usage::of_tree(tree), options, diagonal: scene_diagonal(tree), line_end: crate::edit::line_end_of(tree.text()), selection: None }
+    }
+
+    /// Whether the node at `start..end` is among those to code.
+    pub(crate) fn selected(&self, start: u32, end: u32) -> bool {
+        self.selection.is_none_or(|(a, b)| start <= b && a <= end)
     }
 }
 
 /// Codes every codable node of `tree`.
 pub fn encode_tree(tree: &Tree, options: &EncodeOptions) -> Encoded {
-    let ctx = Context::new(tree, options);
+    encode_selection(tree, options, None)
+}
+
+/// Codes the codable nodes whose span overlaps `selection` (a byte range; an empty range at
+/// an offset selects the nodes around it), or all with `None`. The PROTO declarations are
+/// added when a coded type is used and not declared yet.
+pub fn encode_selection(tree: &Tree, options: &EncodeOptions, selection: Option<(u32, u32)>) -> Encoded {
+    let mut ctx = Context::new(tree, options);
+    ctx.selection = selection;
+    let ctx = ctx;
     let mut out = Encoded::default();
     if options.meshes {
         meshes::encode_all(&ctx, &mut out);
