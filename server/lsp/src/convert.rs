@@ -9,6 +9,7 @@
 use ropey::Rope;
 use tower_lsp_server::ls_types as lsp;
 
+use crate::code_actions::{Action, ActionKind};
 use crate::completion::{CompletionEntry, CompletionKind};
 use crate::folding::{Fold, FoldKind};
 use crate::symbols::{Symbol, SymbolKind};
@@ -253,6 +254,30 @@ pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &
             range: range(lines, enc, replace.0, replace.1),
             new_text: e.label.clone(),
         })),
+        ..Default::default()
+    }
+}
+
+/// The scene layer's edits (byte ranges of the document's text) as one document's edit.
+pub fn workspace_edit(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, edits: &[wrl_scene::edit::TextEdit]) -> lsp::WorkspaceEdit {
+    let edits = edits
+        .iter()
+        .map(|e| lsp::TextEdit { range: range(lines, enc, e.start as u32, e.end as u32), new_text: String::from_utf8_lossy(&e.insert).into_owned() })
+        .collect();
+    lsp::WorkspaceEdit::new(std::collections::HashMap::from([(uri.clone(), edits)]))
+}
+
+/// A code action: its edit, or the reason it is disabled.
+pub fn code_action(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, a: &Action) -> lsp::CodeAction {
+    let kind = match a.kind {
+        ActionKind::Encode(_) | ActionKind::Decode => lsp::CodeActionKind::REFACTOR_REWRITE,
+        ActionKind::EncodeAll | ActionKind::DecodeAll => lsp::CodeActionKind::SOURCE,
+    };
+    lsp::CodeAction {
+        title: a.title.clone(),
+        kind: Some(kind),
+        edit: a.disabled.is_none().then(|| workspace_edit(lines, enc, uri, &a.edits)),
+        disabled: a.disabled.clone().map(|reason| lsp::CodeActionDisabled { reason }),
         ..Default::default()
     }
 }

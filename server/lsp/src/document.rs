@@ -6,6 +6,8 @@
 
 use std::sync::{Arc, OnceLock};
 
+use wrl_scene::decode::Decoded;
+use wrl_scene::stats::SceneStats;
 use wrl_scene::Diagnostic;
 use wrl_syntax::{Edit, ReparseOutcome, Tree};
 
@@ -29,6 +31,8 @@ pub struct Document {
     outcome: Option<ReparseOutcome>,
     index: OnceLock<Index>,
     diagnostics: OnceLock<Arc<[Diagnostic]>>,
+    stats: OnceLock<Arc<SceneStats>>,
+    decoded: OnceLock<Arc<Decoded>>,
 }
 
 impl Document {
@@ -39,7 +43,7 @@ impl Document {
     }
 
     fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>) -> Document {
-        Document { version, lines, tree, outcome, index: OnceLock::new(), diagnostics: OnceLock::new() }
+        Document { version, lines, tree, outcome, index: OnceLock::new(), diagnostics: OnceLock::new(), stats: OnceLock::new(), decoded: OnceLock::new() }
     }
 
     pub fn version(&self) -> i32 {
@@ -70,6 +74,17 @@ impl Document {
     /// What `wrlc check` reports for this text: the same function, `wrl_scene::check`.
     pub fn diagnostics(&self) -> Arc<[Diagnostic]> {
         self.diagnostics.get_or_init(|| wrl_scene::check(&self.tree).into()).clone()
+    }
+
+    /// The paper's Tables 1-3 for this text (`wrl_scene::stats::scene_stats` with the CLI's
+    /// default options), as `wrlc stats` shows them.
+    pub fn stats(&self) -> Arc<SceneStats> {
+        self.stats.get_or_init(|| wrl_scene::stats::scene_stats(&self.tree, &wrl_scene::encode::EncodeOptions::default()).into()).clone()
+    }
+
+    /// Every coded node decoded (`wrl_scene::decode::decode_tree`; not applied).
+    pub fn decoded(&self) -> Arc<Decoded> {
+        self.decoded.get_or_init(|| wrl_scene::decode::decode_tree(&self.tree).into()).clone()
     }
 
     /// The 1-based line of a byte offset, for messages meant for people.

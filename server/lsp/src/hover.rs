@@ -19,8 +19,99 @@ pub fn hover(doc: &Document, offset: u32) -> Option<HoverInfo> {
     let root = doc.tree().root();
     let tok = locate::name_at(root, offset)?;
     let range = (tok.start(), tok.end());
-    let markdown = from_index(doc, &tok).or_else(|| from_tree(doc, root, &tok))?;
+    let mut markdown = from_index(doc, &tok).or_else(|| from_tree(doc, root, &tok))?;
+    if let Some(node) = root.ancestors_at(tok.start()).last().filter(|n| n.kind() == NodeKind::Node && NodeView(**n).type_name().is_some_and(|t| t.start() == tok.start())) {
+        if let Some(stats) = stats_markdown(doc, *node) {
+            markdown.push_str("\n\n---\n\n");
+            markdown.push_str(&stats);
+        }
+    }
     Some(HoverInfo { range, markdown })
+}
+
+/// Plain and coded types whose hover shows their row of the paper's Tables 1-3.
+const STATS_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", "OrientationInterpolator"];
+
+/// The Table 1/2/3 row of a mesh or interpolator, plain or coded (the row of the node it
+/// decodes to), and for a coded node what it decodes to.
+fn stats_markdown(doc: &Document, node: SyntaxNode<'_>) -> Option<String> {
+    let ty = text_of(&NodeView(node).type_name()?);
+    let plain_ty = ty.strip_prefix("Coded").unwrap_or(&ty);
+    if !STATS_TYPES.contains(&plain_ty) {
+        return None;
+    }
+    let coded = plain_ty != ty;
+    let start = node.start();
+    // The rows describe the decoded text: find the node's start there.
+    let decoded = doc.decoded();
+    if coded {
+        if let Some(Err(p)) = decoded.nodes.iter().find(|n| n.start == start).map(|n| &n.result) {
+            return Some(format!("Does not decode: {}", p.message));
+        }
+    }
+    let shift: i64 = decoded.edits.iter().filter(|e| e.end <= start as usize && e.start < start as usize).map(|e| e.insert.len() as i64 - (e.end - e.start) as i64).sum();
+    let plain_start = (start as i64 + shift) as u32;
+    let stats = doc.stats();
+    let opt = |v: Option<u32>| v.map_or("–".to_string(), |v| v.to_string());
+    let num = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.4}"));
+    match plain_ty {
+        "IndexedFaceSet" => {
+            let r = stats.meshes.iter().find(|r| r.line_offset == plain_start)?;
+            let mut s = format!(
+                "**Table 1** (IndexedFaceSet)\n\n| positions | pos. indices | tex coords | tex indices | polygons | holes | components | pos. bits | tex bits | code words |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                r.positions,
+                r.position_indices,
+                r.tex_coords,
+                r.tex_indices,
+                r.polygons,
+                opt(r.holes),
+                opt(r.components),
+                opt(r.position_bits),
+                opt(r.tex_bits),
+                r.code_words.map_or("–".to_string(), |w| w.to_string()),
+            );
+            if coded {
+                s.push_str(&format!("\n\nDecodes to {} points, {} faces.", r.positions, r.polygons));
+            } else if let Some(why) = &r.refused {
+                s.push_str(&format!("\n\nCannot be coded: {why}"));
+            }
+            Some(s)
+        }
+        "PositionInterpolator" => {
+            let r = stats.positions.iter().find(|r| r.line_offset == plain_start)?;
+            let mut s = format!(
+                "**Table 2** (PositionInterpolator)\n\n| keys | min. increment | max. increment | x range | y range | z range |\n|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {:.4} | {:.4} | {:.4} |",
+                r.keys,
+                num(r.min_increment),
+                num(r.max_increment),
+                r.ranges[0],
+                r.ranges[1],
+                r.ranges[2]
+            );
+            if coded {
+                s.push_str(&format!("\n\nDecodes to {} keys.", r.keys));
+            }
+            Some(s)
+        }
+        _ => {
+            let r = stats.orientations.iter().find(|r| r.line_offset == plain_start)?;
+            let angles = r.angle_range.map_or("–".to_string(), |(lo, hi)| format!("{lo:.4} … {hi:.4}"));
+            let mut s = format!(
+                "**Table 3** (OrientationInterpolator)\n\n| keys | min. increment | max. increment | x axes | y axes | z axes | angles |\n|---:|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {} | {} | {} | {} |",
+                r.keys,
+                num(r.min_increment),
+                num(r.max_increment),
+                r.projections[0],
+                r.projections[1],
+                r.projections[2],
+                angles
+            );
+            if coded {
+                s.push_str(&format!("\n\nDecodes to {} keys.", r.keys));
+            }
+            Some(s)
+        }
+    }
 }
 
 /// DEF/USE/ROUTE names, PROTO names and instances, declarations and IS targets.
@@ -225,5 +316,32 @@ ROUTE Car.translation_changed TO Car.set_scale
         let doc = Document::new(SRC, 1);
         let at = SRC.find("1 2 3").unwrap() as u32;
         assert_eq!(hover(&doc, at), None);
+    }
+
+    #[test]
+    fn meshes_and_interpolators_show_their_table_row() {
+        let text = format!(
+            "#VRML V2.0 utf8\n{}DEF P PositionInterpolator {{ key [ 0 0.5 1 ] keyValue [ 0 0 0, 1 2 3, 2 4 0 ] }}\nDEF O OrientationInterpolator {{ key [ 0 1 ] keyValue [ 0 1 0 0, 1 0 0 1.5 ] }}\n",
+            crate::code_actions::tests::grid("A")
+        );
+        let doc = Document::new(&text, 1);
+        let on = |doc: &Document, text: &str, needle: &str| hover(doc, text.find(needle).unwrap() as u32 + 1).unwrap().markdown;
+        let h = on(&doc, &text, "IndexedFaceSet");
+        assert!(h.starts_with("**IndexedFaceSet** (VRML97 node)"), "{h}");
+        assert!(h.contains("**Table 1** (IndexedFaceSet)") && h.contains("\n| 49 | 144 | 0 | 0 | 36 | "), "{h}");
+        let p = on(&doc, &text, "PositionInterpolator");
+        assert!(p.contains("**Table 2**") && p.contains("| 3 | 0.5000 | 0.5000 | 2.0000 | 4.0000 | 3.0000 |"), "{p}");
+        let o = on(&doc, &text, "OrientationInterpolator");
+        assert!(o.contains("**Table 3**") && o.contains("| 2 | 1.0000 | 1.0000 | 1 | 1 | 0 | 0.0000 … 1.5000 |"), "{o}");
+        // Coded: the row of the node it decodes to, and what that is.
+        let all = crate::code_actions::encode_all(&doc, &wrl_scene::encode::EncodeOptions::default()).unwrap();
+        let coded = String::from_utf8(wrl_scene::edit::apply_edits(text.as_bytes(), &all.edits)).unwrap();
+        let cdoc = Document::new(&coded, 2);
+        let c = on(&cdoc, &coded, "CodedIndexedFaceSet {");
+        assert!(c.contains("**Table 1**") && c.contains("Decodes to 49 points, 36 faces."), "{c}");
+        if coded.contains("CodedPositionInterpolator {") {
+            let c = on(&cdoc, &coded, "CodedPositionInterpolator {");
+            assert!(c.contains("**Table 2**") && c.contains("Decodes to 3 keys."), "{c}");
+        }
     }
 }

@@ -2,10 +2,12 @@
 //!
 //! Features are plain functions of a [`Document`] and a byte offset that return this crate's
 //! own types, one file per feature: [`hover`], [`folding`], [`symbols`], [`navigation`],
+//! [`code_actions`] (encode and decode in place, the decode check on save),
 //! [`completion`]; diagnostics are `wrl_scene::check`, as in `wrlc check`. Protocol types
 //! appear only in [`server`] (the tower-lsp-server glue) and [`convert`] (positions and the
 //! conversion of results).
 
+pub mod code_actions;
 pub mod completion;
 pub mod convert;
 pub mod document;

@@ -7,7 +7,12 @@
 //! it must see (the last one queued) is there, then runs its feature on that immutable
 //! version on the blocking pool, where a panic becomes an error response instead of taking
 //! the server down. Diagnostics are published once on open and then 200 ms after the last
-//! change, only if no newer version has arrived meanwhile.
+//! change, only if no newer version has arrived meanwhile. On save every coded node is also
+//! decoded, and the problems join the diagnostics of that version.
+//!
+//! The coding settings (`wrlc.*`) are read with `workspace/configuration` when the client
+//! offers it (after `initialized` and on every `didChangeConfiguration`), else taken from
+//! `didChangeConfiguration`'s own settings; code actions use the cached copy.
 
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
@@ -19,8 +24,13 @@ use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer, LspService, Server};
 
+use wrl_scene::encode::EncodeOptions;
+
 use crate::convert::{self, Encoding};
 use crate::document::{Change, Document};
+
+/// The commands of `workspace/executeCommand`; the argument is the document's URI.
+pub const COMMANDS: [&str; 2] = ["wrlc.encodeAll", "wrlc.decodeAll"];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
@@ -47,13 +57,34 @@ struct State {
     /// The client pulls diagnostics (`textDocument/diagnostic`), so they are not pushed.
     pull: AtomicBool,
     docs: Mutex<HashMap<String, DocHandle>>,
+    /// The client answers `workspace/configuration`.
+    configuration: AtomicBool,
+    /// The coding options from the `wrlc.*` settings (the CLI's defaults until read).
+    settings: Mutex<EncodeOptions>,
+    /// Per document, the decode problems found on save and the version they are of.
+    saved: Mutex<HashMap<String, Saved>>,
 }
 
 impl State {
     fn encoding(&self) -> Encoding {
         self.encoding.get().copied().unwrap_or_default()
     }
+
+    fn settings(&self) -> EncodeOptions {
+        self.settings.lock().expect("settings lock").clone()
+    }
+
+    /// The diagnostics of a version: the check's, and the decode problems when it was saved.
+    fn diagnostics(&self, uri: &Uri, doc: &Document) -> Vec<Diagnostic> {
+        let enc = self.encoding();
+        let saved = self.saved.lock().expect("saved lock").get(&key(uri)).filter(|(v, _)| *v == doc.version()).map(|(_, d)| d.clone());
+        let check = doc.diagnostics();
+        check.iter().chain(saved.iter().flat_map(|d| d.iter())).map(|d| convert::diagnostic(doc.lines(), enc, d)).collect()
+    }
 }
+
+/// The decode problems found on save, and the version they are of.
+type Saved = (i32, Arc<[wrl_scene::Diagnostic]>);
 
 #[derive(Clone)]
 struct DocHandle {
@@ -102,6 +133,18 @@ impl Backend {
         })
     }
 
+    /// Reads the `wrlc` settings from the client, when it answers `workspace/configuration`.
+    async fn refresh_settings(&self) {
+        if !self.state.configuration.load(Ordering::SeqCst) {
+            return;
+        }
+        let item = ConfigurationItem { scope_uri: None, section: Some("wrlc".to_string()) };
+        if let Ok(values) = self.client.configuration(vec![item]).await {
+            let options = crate::code_actions::settings_from_json(values.first().unwrap_or(&serde_json::Value::Null));
+            *self.state.settings.lock().expect("settings lock") = options;
+        }
+    }
+
     async fn offset_and_run<T, F>(&self, pos: &TextDocumentPositionParams, f: F) -> Result<T>
     where
         T: Send + 'static,
@@ -132,12 +175,8 @@ async fn own_document(
             if state.pull.load(Ordering::SeqCst) {
                 return;
             }
-            let checked = doc.clone();
-            let Ok(diags) = tokio::task::spawn_blocking(move || {
-                let enc = state.encoding();
-                checked.diagnostics().iter().map(|d| convert::diagnostic(checked.lines(), enc, d)).collect::<Vec<_>>()
-            })
-            .await
+            let (checked, uri2) = (doc.clone(), uri.clone());
+            let Ok(diags) = tokio::task::spawn_blocking(move || state.diagnostics(&uri2, &checked)).await
             else {
                 return;
             };
@@ -182,11 +221,14 @@ impl LanguageServer for Backend {
         let _ = self.state.encoding.set(enc);
         let pull = caps.text_document.as_ref().is_some_and(|t| t.diagnostic.is_some());
         self.state.pull.store(pull, Ordering::SeqCst);
+        let configuration = caps.workspace.as_ref().and_then(|w| w.configuration).unwrap_or(false);
+        self.state.configuration.store(configuration, Ordering::SeqCst);
         let capabilities = ServerCapabilities {
             position_encoding: Some(enc.to_lsp()),
             text_document_sync: Some(TextDocumentSyncCapability::Options(TextDocumentSyncOptions {
                 open_close: Some(true),
                 change: Some(TextDocumentSyncKind::INCREMENTAL),
+                save: Some(TextDocumentSyncSaveOptions::Supported(true)),
                 ..Default::default()
             })),
             hover_provider: Some(HoverProviderCapability::Simple(true)),
@@ -196,6 +238,14 @@ impl LanguageServer for Backend {
             references_provider: Some(OneOf::Left(true)),
             document_highlight_provider: Some(OneOf::Left(true)),
             rename_provider: Some(OneOf::Right(RenameOptions { prepare_provider: Some(true), work_done_progress_options: Default::default() })),
+            code_action_provider: Some(CodeActionProviderCapability::Options(CodeActionOptions {
+                code_action_kinds: Some(vec![CodeActionKind::REFACTOR_REWRITE, CodeActionKind::SOURCE]),
+                ..Default::default()
+            })),
+            execute_command_provider: Some(ExecuteCommandOptions {
+                commands: COMMANDS.iter().map(|c| c.to_string()).collect(),
+                ..Default::default()
+            }),
             completion_provider: Some(CompletionOptions { trigger_characters: Some(vec![".".to_string()]), ..Default::default() }),
             diagnostic_provider: pull.then(|| {
                 DiagnosticServerCapabilities::Options(DiagnosticOptions {
@@ -214,8 +264,89 @@ impl LanguageServer for Backend {
         })
     }
 
+    async fn initialized(&self, _: InitializedParams) {
+        self.refresh_settings().await;
+    }
+
     async fn shutdown(&self) -> Result<()> {
         Ok(())
+    }
+
+    async fn did_change_configuration(&self, params: DidChangeConfigurationParams) {
+        if self.state.configuration.load(Ordering::SeqCst) {
+            self.refresh_settings().await;
+        } else if let Some(wrlc) = params.settings.get("wrlc") {
+            *self.state.settings.lock().expect("settings lock") = crate::code_actions::settings_from_json(wrlc);
+        }
+    }
+
+    async fn did_save(&self, params: DidSaveTextDocumentParams) {
+        let uri = params.text_document.uri;
+        let Ok(doc) = self.document(&uri).await else { return };
+        let checked = doc.clone();
+        let Ok(problems) = tokio::task::spawn_blocking(move || crate::code_actions::decode_problems(&checked)).await else { return };
+        self.state.saved.lock().expect("saved lock").insert(key(&uri), (doc.version(), problems.into()));
+        if self.state.pull.load(Ordering::SeqCst) {
+            return;
+        }
+        let state = self.state.clone();
+        let (u, d) = (uri.clone(), doc.clone());
+        let Ok(diags) = tokio::task::spawn_blocking(move || state.diagnostics(&u, &d)).await else { return };
+        let latest = self.handle(&uri).map(|h| h.latest.borrow().version());
+        if latest.is_ok_and(|v| v == doc.version()) {
+            self.client.publish_diagnostics(uri, diags, Some(doc.version())).await;
+        }
+    }
+
+    async fn code_action(&self, params: CodeActionParams) -> Result<Option<CodeActionResponse>> {
+        let uri = params.text_document.uri.clone();
+        let options = self.state.settings();
+        let r = params.range;
+        let only = params.context.only.clone();
+        self.run(&params.text_document.uri, move |doc, enc| {
+            let (a, b) = (convert::offset(doc.lines(), enc, r.start), convert::offset(doc.lines(), enc, r.end));
+            let actions = crate::code_actions::code_actions(doc, (a.min(b) as u32, a.max(b) as u32), &options);
+            let wanted = |k: &CodeActionKind| only.as_ref().is_none_or(|o| o.iter().any(|w| k.as_str().starts_with(w.as_str())));
+            Some(
+                actions
+                    .iter()
+                    .map(|a| convert::code_action(doc.lines(), enc, &uri, a))
+                    .filter(|a| a.kind.as_ref().is_none_or(wanted))
+                    .map(CodeActionOrCommand::CodeAction)
+                    .collect(),
+            )
+        })
+        .await
+    }
+
+    async fn execute_command(&self, params: ExecuteCommandParams) -> Result<Option<serde_json::Value>> {
+        let Some(i) = COMMANDS.iter().position(|c| *c == params.command) else {
+            return Err(Error::invalid_params(format!("unknown command {}", params.command)));
+        };
+        let uri: Uri = params
+            .arguments
+            .first()
+            .and_then(|a| a.as_str())
+            .and_then(|s| s.parse().ok())
+            .ok_or_else(|| Error::invalid_params("the argument is the document's URI"))?;
+        let options = self.state.settings();
+        let target = uri.clone();
+        let edit = self
+            .run(&uri, move |doc, enc| {
+                let action = if i == 0 { crate::code_actions::encode_all(doc, &options) } else { crate::code_actions::decode_all(doc) };
+                let action = action.ok_or_else(|| if i == 0 { "the document has no node to encode" } else { "the document has no coded node" }.to_string())?;
+                match action.disabled {
+                    Some(reason) => Err(reason),
+                    None => Ok(convert::workspace_edit(doc.lines(), enc, &target, &action.edits)),
+                }
+            })
+            .await?
+            .map_err(Error::invalid_params)?;
+        let applied = self.client.apply_edit(edit).await?;
+        if !applied.applied {
+            return Err(Error::invalid_params(applied.failure_reason.unwrap_or_else(|| "the client did not apply the edit".to_string())));
+        }
+        Ok(None)
     }
 
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
@@ -248,14 +379,12 @@ impl LanguageServer for Backend {
     async fn did_close(&self, params: DidCloseTextDocumentParams) {
         // Dropping the handle closes the channel; the owner clears the diagnostics and ends.
         self.state.docs.lock().expect("documents lock").remove(&key(&params.text_document.uri));
+        self.state.saved.lock().expect("saved lock").remove(&key(&params.text_document.uri));
     }
 
     async fn diagnostic(&self, params: DocumentDiagnosticParams) -> Result<DocumentDiagnosticReportResult> {
-        let items = self
-            .run(&params.text_document.uri, |doc, enc| {
-                doc.diagnostics().iter().map(|d| convert::diagnostic(doc.lines(), enc, d)).collect::<Vec<_>>()
-            })
-            .await?;
+        let (state, uri) = (self.state.clone(), params.text_document.uri.clone());
+        let items = self.run(&params.text_document.uri, move |doc, _| state.diagnostics(&uri, doc)).await?;
         Ok(DocumentDiagnosticReportResult::Report(DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
             related_documents: None,
             full_document_diagnostic_report: FullDocumentDiagnosticReport { result_id: None, items },

@@ -221,3 +221,139 @@ async fn many_quick_changes_apply_in_order() {
     let syms = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": {"line": 1, "character": 13}})).await;
     assert!(syms["result"]["contents"]["value"].as_str().unwrap().starts_with("**info** `MFString`"), "{syms}");
 }
+
+/// A 6 × 6 grid of quads in a Shape: big enough that coding makes it smaller.
+fn grid_scene() -> String {
+    let n = 7;
+    let points: Vec<String> = (0..n * n).map(|k| format!("{} {} {}", (k % n) as f64 * 0.5, (k / n) as f64 * 0.25, (k % 3) as f64 * 0.1)).collect();
+    let index: Vec<String> = (0..n - 1).flat_map(|j| (0..n - 1).map(move |i| j * n + i)).map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n)).collect();
+    format!(
+        "#VRML V2.0 utf8\n# comment kept\nShape {{\n  geometry DEF G IndexedFaceSet {{\n    coord Coordinate {{ point [ {} ] }}\n    coordIndex [ {} ]\n  }}\n}}\n",
+        points.join(", "),
+        index.join(" ")
+    )
+}
+
+/// The byte offset of an LSP position (UTF-16 columns).
+fn offset_of(text: &str, pos: &Value) -> usize {
+    let (line, col) = (pos["line"].as_u64().unwrap() as usize, pos["character"].as_u64().unwrap() as usize);
+    let start = text.split_inclusive('\n').take(line).map(str::len).sum::<usize>();
+    let mut units = 0;
+    for (i, ch) in text[start..].char_indices() {
+        if units >= col || ch == '\n' {
+            return start + i;
+        }
+        units += ch.len_utf16();
+    }
+    text.len()
+}
+
+/// Applies a list of LSP text edits (all against the original text) as a client would.
+fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
+    let mut spans: Vec<(usize, usize, &str)> =
+        edits.iter().map(|e| (offset_of(text, &e["range"]["start"]), offset_of(text, &e["range"]["end"]), e["newText"].as_str().unwrap())).collect();
+    spans.sort_by_key(|s| std::cmp::Reverse(s.0));
+    let mut out = text.to_string();
+    for (a, b, insert) in spans {
+        out.replace_range(a..b, insert);
+    }
+    out
+}
+
+#[tokio::test]
+async fn encode_action_round_trip_through_the_protocol() {
+    let mut c = TestClient::start();
+    let init = c.initialize(json!({})).await;
+    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll"]));
+    assert!(init["capabilities"]["codeActionProvider"].is_object());
+    assert_eq!(init["capabilities"]["textDocumentSync"]["save"], true);
+    let text = grid_scene();
+    c.open(URI, &text).await;
+    assert_eq!(c.diagnostics(URI).await["diagnostics"], json!([]));
+    let at = pos_of(&text, "IndexedFaceSet", 0);
+    let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
+    let actions = r["result"].as_array().unwrap();
+    let titles: Vec<&str> = actions.iter().map(|a| a["title"].as_str().unwrap()).collect();
+    assert_eq!(titles, ["Encode IndexedFaceSet", "Encode all"], "{r}");
+    let edits = actions[0]["edit"]["changes"][URI].as_array().unwrap();
+    let coded = apply_lsp_edits(&text, edits);
+    assert!(coded.contains("DEF G CodedIndexedFaceSet") && coded.contains("PROTO CodedIndexedFaceSet") && coded.contains("# comment kept"), "{coded}");
+    c.notify("textDocument/didChange", json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"text": coded}]})).await;
+    let d = c.diagnostics(URI).await;
+    assert_eq!(d["version"], 2);
+    assert_eq!(d["diagnostics"], json!([]));
+    // Saved: every coded node is decoded too, and this one decodes.
+    c.notify("textDocument/didSave", json!({"textDocument": {"uri": URI}})).await;
+    let d = c.diagnostics(URI).await;
+    assert_eq!(d["diagnostics"], json!([]));
+    // On the coded node: decode it, back to a plain file without the declarations.
+    let at = pos_of(&coded, "CodedIndexedFaceSet {", 0);
+    let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
+    let decode = r["result"].as_array().unwrap().iter().find(|a| a["title"] == "Decode node").cloned().expect("a decode action");
+    let back = apply_lsp_edits(&coded, decode["edit"]["changes"][URI].as_array().unwrap());
+    assert!(!back.contains("Coded") && !back.contains("PROTO"), "{back}");
+}
+
+impl TestClient {
+    /// Waits for the server's request `method` and answers it with `result`; returns its params.
+    async fn answer(&mut self, method: &str, result: Value) -> Value {
+        let msg = match self.notifications.iter().position(|n| n["method"] == method && n.get("id").is_some()) {
+            Some(i) => self.notifications.remove(i),
+            None => loop {
+                let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("the request in time");
+                if msg["method"] == method && msg.get("id").is_some() {
+                    break msg;
+                }
+                self.notifications.push(msg);
+            },
+        };
+        self.send(json!({"jsonrpc": "2.0", "id": msg["id"], "result": result})).await;
+        msg["params"].clone()
+    }
+}
+
+#[tokio::test]
+async fn settings_from_configuration_and_commands_through_apply_edit() {
+    let mut c = TestClient::start();
+    c.initialize(json!({"workspace": {"configuration": true, "applyEdit": true}})).await;
+    // 24-bit positions: the step written in the coded node says the setting was read.
+    let asked = c.answer("workspace/configuration", json!([{"posBits": 24, "texBits": 24}])).await;
+    assert_eq!(asked["items"][0]["section"], "wrlc");
+    let text = grid_scene();
+    c.open(URI, &text).await;
+    let at = pos_of(&text, "IndexedFaceSet", 0);
+    let params = json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}});
+    let inserted = |r: &Value| -> String {
+        let first = &r["result"][0];
+        assert_eq!(first["title"], "Encode IndexedFaceSet", "{r}");
+        first["edit"]["changes"][URI].as_array().unwrap().iter().map(|e| e["newText"].as_str().unwrap().to_string()).collect()
+    };
+    // The settings are stored once the answer has arrived, which races with the next request.
+    let mut r = Value::Null;
+    for _ in 0..50 {
+        r = c.request("textDocument/codeAction", params.clone()).await;
+        if inserted(&r).contains("pos 0.00000035762787") {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(inserted(&r).contains("pos 0.00000035762787"), "{r}");
+    // Back to the defaults after a change of configuration.
+    c.notify("workspace/didChangeConfiguration", json!({"settings": {}})).await;
+    c.answer("workspace/configuration", json!([null])).await;
+    for _ in 0..50 {
+        r = c.request("textDocument/codeAction", params.clone()).await;
+        if !inserted(&r).contains("pos 0.00000035762787") {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(!inserted(&r).contains("pos 0.00000035762787"), "{r}");
+    // The command asks the client to apply the edit.
+    c.send(json!({"jsonrpc": "2.0", "id": 99, "method": "workspace/executeCommand", "params": {"command": "wrlc.encodeAll", "arguments": [URI]}})).await;
+    let applied = c.answer("workspace/applyEdit", json!({"applied": true})).await;
+    let coded = apply_lsp_edits(&text, applied["edit"]["changes"][URI].as_array().unwrap());
+    assert!(coded.contains("DEF G CodedIndexedFaceSet"), "{coded}");
+    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.decodeAll", "arguments": [URI]})).await;
+    assert!(r["error"]["message"].as_str().unwrap().contains("no coded node"), "{r}");
+}

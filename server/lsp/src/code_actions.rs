@@ -1,0 +1,303 @@
+//! Code actions: encode the plain IndexedFaceSets and interpolators under the cursor or the
+//! selection (one action per node type), decode the coded nodes there, encode or decode the
+//! whole document. Each action is the scene layer's edits (`wrl_scene::encode` and
+//! `wrl_scene::decode`), confined to the nodes' spans and the PROTO declarations block; a
+//! node that cannot be coded gives a disabled action with the reason.
+//!
+//! Also: the coding settings (`wrlc.*`) read from the client's configuration, and the
+//! decode problems reported on save.
+
+use serde_json::Value;
+use wrl_scene::coded::protos;
+use wrl_scene::decode::{decode_selection, Decoded};
+use wrl_scene::edit::TextEdit;
+use wrl_scene::encode::{encode_selection, EncodeOptions, Encoded, NodeOutcome, Predictor};
+use wrl_scene::Diagnostic;
+
+use crate::document::Document;
+
+/// What an action does (the server picks a protocol kind from it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ActionKind {
+    /// Encode the selected nodes of one type.
+    Encode(&'static str),
+    Decode,
+    EncodeAll,
+    DecodeAll,
+}
+
+/// One code action: a title and the edits of the document's text, or the reason it is
+/// disabled (then there are no edits).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Action {
+    pub title: String,
+    pub kind: ActionKind,
+    pub edits: Vec<TextEdit>,
+    pub disabled: Option<String>,
+}
+
+/// The plain types encoding handles, in the order their actions are listed.
+pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", "OrientationInterpolator"];
+
+/// The actions for the byte range `range` (empty: the cursor), coding with `options`.
+pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Vec<Action> {
+    let tree = doc.tree();
+    let mut out = Vec::new();
+    let here = encode_selection(tree, options, Some(range));
+    for ty in CODABLE_TYPES {
+        let nodes: Vec<&NodeOutcome> = here.nodes.iter().filter(|n| n.type_name == ty).collect();
+        if nodes.is_empty() {
+            continue;
+        }
+        let title = if nodes.len() == 1 { format!("Encode {ty}") } else { format!("Encode {} {ty}s", nodes.len()) };
+        let coded: Vec<&NodeOutcome> = nodes.iter().copied().filter(|n| n.result.is_ok()).collect();
+        if coded.is_empty() {
+            out.push(Action { title, kind: ActionKind::Encode(ty), edits: Vec::new(), disabled: Some(refusals(&nodes)) });
+            continue;
+        }
+        // The edits of this type's coded nodes, and the declarations of their coded types only.
+        let mut edits: Vec<TextEdit> =
+            here.edits.iter().filter(|e| coded.iter().any(|n| n.start as usize <= e.start && e.end <= n.end as usize)).cloned().collect();
+        let types: Vec<&str> = coded.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
+        edits.extend(protos::insert_missing(tree, &types));
+        out.push(Action { title, kind: ActionKind::Encode(ty), edits, disabled: None });
+    }
+    let decoded = decode_selection(tree, Some(range));
+    if !decoded.nodes.is_empty() {
+        let n = decoded.nodes.len();
+        let title = if n == 1 { "Decode node".to_string() } else { format!("Decode {n} nodes") };
+        out.push(decode_action(title, ActionKind::Decode, decoded));
+    }
+    if let Some(all) = encode_all(doc, options) {
+        out.push(all);
+    }
+    if let Some(all) = decode_all(doc) {
+        out.push(all);
+    }
+    out
+}
+
+/// "Encode all", when the document has a plain node to code.
+pub fn encode_all(doc: &Document, options: &EncodeOptions) -> Option<Action> {
+    let Encoded { edits, nodes } = encode_selection(doc.tree(), options, None);
+    if nodes.is_empty() {
+        return None;
+    }
+    let refs: Vec<&NodeOutcome> = nodes.iter().collect();
+    let disabled = (!nodes.iter().any(|n| n.result.is_ok())).then(|| refusals(&refs));
+    let edits = if disabled.is_some() { Vec::new() } else { edits };
+    Some(Action { title: "Encode all".to_string(), kind: ActionKind::EncodeAll, edits, disabled })
+}
+
+/// "Decode all", when the document has a coded node.
+pub fn decode_all(doc: &Document) -> Option<Action> {
+    let decoded = doc.decoded();
+    if decoded.nodes.is_empty() {
+        return None;
+    }
+    Some(decode_action("Decode all".to_string(), ActionKind::DecodeAll, (*decoded).clone()))
+}
+
+fn decode_action(title: String, kind: ActionKind, decoded: Decoded) -> Action {
+    let problems: Vec<String> = decoded.nodes.iter().filter_map(|n| n.result.as_ref().err()).map(|p| p.message.clone()).collect();
+    if problems.len() == decoded.nodes.len() {
+        return Action { title, kind, edits: Vec::new(), disabled: Some(problems.join("; ")) };
+    }
+    Action { title, kind, edits: decoded.edits, disabled: None }
+}
+
+/// Why none of `nodes` can be coded: the distinct reasons, each with its node's name.
+fn refusals(nodes: &[&NodeOutcome]) -> String {
+    let mut reasons: Vec<String> = Vec::new();
+    for n in nodes {
+        if let Err(r) = &n.result {
+            let r = match &n.def_name {
+                Some(name) if nodes.len() > 1 => format!("{name}: {r}"),
+                _ => r.clone(),
+            };
+            if !reasons.contains(&r) {
+                reasons.push(r);
+            }
+        }
+    }
+    reasons.join("; ")
+}
+
+/// An error per coded node that does not decode (the check run on save): code
+/// `coded-decode`, on the problem's range.
+pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
+    doc.decoded()
+        .nodes
+        .iter()
+        .filter_map(|n| n.result.as_ref().err())
+        .map(|p| Diagnostic::error("coded-decode", p.start, p.end, p.message.clone()))
+        .collect()
+}
+
+/// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
+/// `angleTolerance`, `lossless`, `predictor`); anything missing or malformed keeps the
+/// default, which is the CLI's.
+pub fn settings_from_json(v: &Value) -> EncodeOptions {
+    let mut o = EncodeOptions::default();
+    let Some(m) = v.as_object() else { return o };
+    let float = |k: &str| m.get(k).and_then(Value::as_f64).filter(|x| x.is_finite() && *x > 0.0);
+    let bits = |k: &str| m.get(k).and_then(Value::as_u64).filter(|b| (1..=24).contains(b)).map(|b| b as u32);
+    if let Some(t) = float("tolerance") {
+        o.tolerance = t;
+    }
+    if let Some(t) = float("angleTolerance") {
+        o.angle_tolerance = t;
+    }
+    if let Some(b) = bits("posBits") {
+        o.pos_bits = Some(b);
+    }
+    if let Some(b) = bits("texBits") {
+        o.tex_bits = Some(b);
+    }
+    if let Some(l) = m.get("lossless").and_then(Value::as_bool) {
+        o.lossless = l;
+    }
+    o.predictor = match m.get("predictor").and_then(Value::as_str) {
+        Some("delta") => Some(Predictor::Delta),
+        Some("parallelogram") => Some(Predictor::Parallelogram),
+        _ => None,
+    };
+    o
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use serde_json::json;
+    use wrl_scene::edit::apply_edits;
+
+    /// A 6 × 6 grid of quads: big enough that coding makes it smaller.
+    pub(crate) fn grid(def: &str) -> String {
+        let n = 7;
+        let mut points = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                points.push(format!("{} {} {}", i as f64 * 0.5, j as f64 * 0.25, ((i * j) % 5) as f64 * 0.1));
+            }
+        }
+        let mut index = Vec::new();
+        for j in 0..n - 1 {
+            for i in 0..n - 1 {
+                let a = j * n + i;
+                index.push(format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n));
+            }
+        }
+        format!(
+            "Shape {{\n  geometry DEF {def} IndexedFaceSet {{\n    coord Coordinate {{ point [ {} ] }}\n    coordIndex [ {} ]\n  }}\n}}\n",
+            points.join(", "),
+            index.join(" ")
+        )
+    }
+
+    fn scene() -> String {
+        format!(
+            "#VRML V2.0 utf8\n# kept\n{}{}Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ 0 0 0, 1 0 0, 0 1 0 ] }} coordIndex [ 0 1 2 -1 ] }} }}\nShape {{ geometry DEF Shared IndexedFaceSet {{ coord USE C coordIndex [ 0 1 2 -1 ] }} }}\n",
+            grid("A"),
+            grid("B")
+        )
+    }
+
+    fn at(text: &str, needle: &str) -> u32 {
+        text.find(needle).unwrap() as u32
+    }
+
+    fn apply(text: &str, a: &Action) -> String {
+        String::from_utf8(apply_edits(text.as_bytes(), &a.edits)).unwrap()
+    }
+
+    #[test]
+    fn encode_at_the_cursor_checks_and_decodes_back() {
+        let text = scene();
+        let doc = Document::new(&text, 1);
+        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "A IndexedFaceSet")), &EncodeOptions::default());
+        let titles: Vec<&str> = actions.iter().map(|a| a.title.as_str()).collect();
+        assert_eq!(titles, ["Encode IndexedFaceSet", "Encode all"], "{actions:?}");
+        let enc = &actions[0];
+        assert_eq!(enc.disabled, None);
+        let coded = apply(&text, enc);
+        assert!(coded.contains("DEF A CodedIndexedFaceSet") && coded.contains("DEF B IndexedFaceSet"), "{coded}");
+        assert!(coded.contains("PROTO CodedIndexedFaceSet") && coded.contains("# kept"));
+        let coded_doc = Document::new(&coded, 2);
+        assert_eq!(wrl_scene::check(coded_doc.tree()), vec![]);
+        assert_eq!(decode_problems(&coded_doc), vec![]);
+        // On the coded node: decode it; the declarations go with it.
+        let p = at(&coded, "CodedIndexedFaceSet {");
+        let actions = code_actions(&coded_doc, (p, p), &EncodeOptions::default());
+        let dec = actions.iter().find(|a| a.kind == ActionKind::Decode).expect("a decode action");
+        assert_eq!(dec.title, "Decode node");
+        let back = apply(&coded, dec);
+        assert!(!back.contains("PROTO") && !back.contains("Coded"), "{back}");
+        assert_eq!(wrl_scene::check(Document::new(&back, 3).tree()), vec![]);
+    }
+
+    #[test]
+    fn a_selection_over_two_meshes_counts_them() {
+        let text = scene();
+        let doc = Document::new(&text, 1);
+        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "B IndexedFaceSet")), &EncodeOptions::default());
+        assert_eq!(actions[0].title, "Encode 2 IndexedFaceSets");
+        let coded = apply(&text, &actions[0]);
+        assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 2);
+        assert_eq!(coded.matches("PROTO CodedIndexedFaceSet").count(), 1);
+    }
+
+    #[test]
+    fn a_mesh_with_a_used_coordinate_is_disabled_with_the_reason() {
+        let text = scene();
+        let doc = Document::new(&text, 1);
+        let p = at(&text, "Shared IndexedFaceSet");
+        let actions = code_actions(&doc, (p, p), &EncodeOptions::default());
+        let enc = &actions[0];
+        assert_eq!(enc.title, "Encode IndexedFaceSet");
+        assert_eq!(enc.disabled.as_deref(), Some("its coord node is shared (USE)"));
+        assert!(enc.edits.is_empty());
+    }
+
+    #[test]
+    fn encode_all_then_decode_all() {
+        let text = scene();
+        let doc = Document::new(&text, 1);
+        let all = encode_all(&doc, &EncodeOptions::default()).unwrap();
+        assert_eq!(all.disabled, None);
+        let coded = apply(&text, &all);
+        assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 2, "the shared ones stay plain");
+        let coded_doc = Document::new(&coded, 2);
+        assert_eq!(wrl_scene::check(coded_doc.tree()), vec![]);
+        assert!(encode_all(&coded_doc, &EncodeOptions::default()).unwrap().disabled.is_some(), "only the shared meshes are left");
+        let dec = decode_all(&coded_doc).unwrap();
+        assert_eq!(dec.disabled, None);
+        let back = apply(&coded, &dec);
+        assert!(!back.contains("Coded") && !back.contains("PROTO"));
+        assert!(decode_all(&Document::new(&back, 3)).is_none());
+    }
+
+    #[test]
+    fn a_broken_coded_node_is_a_decode_problem() {
+        let text = scene();
+        let coded = apply(&text, &encode_all(&Document::new(&text, 1), &EncodeOptions::default()).unwrap());
+        // Cut the coded connectivity short.
+        let start = coded.find("coordIndex [").unwrap() + "coordIndex [".len();
+        let end = start + coded[start..].find(']').unwrap();
+        let broken = format!("{}2{}", &coded[..start], &coded[end..]);
+        let doc = Document::new(&broken, 2);
+        let problems = decode_problems(&doc);
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert_eq!(problems[0].code, "coded-decode");
+        let dec = decode_all(&doc).unwrap();
+        assert_eq!(dec.disabled, None, "the other node still decodes");
+    }
+
+    #[test]
+    fn settings_read_from_json_with_the_cli_defaults() {
+        assert_eq!(settings_from_json(&Value::Null), EncodeOptions::default());
+        let o = settings_from_json(&json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta"}));
+        assert_eq!((o.tolerance, o.pos_bits, o.tex_bits, o.angle_tolerance, o.lossless), (0.001, Some(8), Some(12), 0.5, true));
+        assert_eq!(o.predictor, Some(Predictor::Delta));
+        assert_eq!(settings_from_json(&json!({"posBits": 99, "tolerance": -1})), EncodeOptions::default());
+    }
+}
