@@ -33,8 +33,17 @@ fn syntax_errors(path: &str, tree: &Tree) -> Vec<String> {
         .collect()
 }
 
-fn size_line(path: &str, before: &[u8], after: &[u8]) -> (String, serde_json::Value) {
-    let (gb, ga) = (gzip(before).len(), gzip(after).len());
+/// gzip -9 sizes of two texts, compressed at the same time.
+fn gzip_sizes(a: &[u8], b: &[u8]) -> (usize, usize) {
+    std::thread::scope(|s| {
+        let first = s.spawn(|| gzip(a).len());
+        let second = gzip(b).len();
+        (first.join().expect("gzip does not panic"), second)
+    })
+}
+
+fn size_line(path: &str, before: &[u8], after: &[u8], gzip_before: usize, gzip_after: usize) -> (String, serde_json::Value) {
+    let (gb, ga) = (gzip_before, gzip_after);
     let ratio = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
     (
         format!(
@@ -68,9 +77,12 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
         }
         let mut encoded = encode_tree(&tree, options);
         let mut coded = apply_edits(tree.text(), &encoded.edits);
+        // The gzip sizes serve both the check below and the summary: computed once.
+        let (gzip_before, mut gzip_after) = gzip_sizes(tree.text(), &coded);
         // Small files can grow after gzip (the PROTO declarations cost a few hundred bytes):
         // then the file is left as it was.
-        if !encoded.edits.is_empty() && gzip(&coded).len() >= gzip(tree.text()).len() {
+        if !encoded.edits.is_empty() && gzip_after >= gzip_before {
+            gzip_after = gzip_before;
             let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)".to_string();
             for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
                 n.result = Err(why.clone());
@@ -94,7 +106,7 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
             }
         }
         let coded_count = encoded.nodes.iter().filter(|n| n.result.is_ok()).count();
-        let (line, sizes) = size_line(path, tree.text(), &coded);
+        let (line, sizes) = size_line(path, tree.text(), &coded, gzip_before, gzip_after);
         match report {
             Report::Text if to_file => {
                 messages.push(format!("{line}; {coded_count} of {} nodes coded", encoded.nodes.len()));
