@@ -24,6 +24,8 @@ pub enum ActionKind {
     Decode,
     EncodeAll,
     DecodeAll,
+    /// Fixes a diagnostic: a suggested name, or missing coded-node declarations.
+    QuickFix,
 }
 
 /// One code action: a title and the edits of the document's text, or the reason it is
@@ -42,7 +44,7 @@ pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", 
 /// The actions for the byte range `range` (empty: the cursor), coding with `options`.
 pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Vec<Action> {
     let tree = doc.tree();
-    let mut out = Vec::new();
+    let mut out = quick_fixes(doc, range);
     let here = encode_selection(tree, options, Some(range));
     for ty in CODABLE_TYPES {
         let nodes: Vec<&NodeOutcome> = here.nodes.iter().filter(|n| n.type_name == ty).collect();
@@ -73,6 +75,32 @@ pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) 
     }
     if let Some(all) = decode_all(doc) {
         out.push(all);
+    }
+    out
+}
+
+/// Quick fixes for the diagnostics that touch `range`: the suggested name of a misspelled node
+/// type, field or event, and the PROTO declarations of coded nodes used without them.
+pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
+    let mut out = Vec::new();
+    for d in doc.diagnostics().iter() {
+        let touches = d.start <= range.1 && range.0 <= d.end;
+        if let (true, Some(s)) = (touches, &d.suggestion) {
+            out.push(Action {
+                title: format!("Change to '{s}'"),
+                kind: ActionKind::QuickFix,
+                edits: vec![TextEdit { start: d.start as usize, end: d.end as usize, insert: s.as_bytes().to_vec() }],
+                disabled: None,
+            });
+        }
+    }
+    let tree = doc.tree();
+    let used: Vec<&str> = protos::CODED_TYPES.iter().copied().filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty()).collect();
+    if let Some(edit) = protos::insert_missing(tree, &used) {
+        let touches = used.iter().flat_map(|t| wrl_scene::extract::find_nodes(tree, t)).any(|f| f.node.0.start() <= range.1 && range.0 <= f.node.0.end());
+        if touches {
+            out.push(Action { title: "Declare the coded node PROTOs".to_string(), kind: ActionKind::QuickFix, edits: vec![edit], disabled: None });
+        }
     }
     out
 }
@@ -290,6 +318,22 @@ pub(crate) mod tests {
         assert_eq!(problems[0].code, "coded-decode");
         let dec = decode_all(&doc).unwrap();
         assert_eq!(dec.disabled, None, "the other node still decodes");
+    }
+
+    #[test]
+    fn quick_fixes_change_misspelled_names_and_declare_coded_protos() {
+        let doc = Document::new("#VRML V2.0 utf8\nShape { apperance Appearance { } }\nShape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] } }\n", 1);
+        let at = doc.text().windows(9).position(|w| w == b"apperance").unwrap() as u32;
+        let fixes = quick_fixes(&doc, (at, at));
+        assert_eq!(fixes.len(), 1);
+        assert_eq!(fixes[0].title, "Change to 'appearance'");
+        let fixed = wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits);
+        assert!(String::from_utf8(fixed).unwrap().contains("Shape { appearance Appearance"));
+        let at = doc.text().windows(5).position(|w| w == b"Coded").unwrap() as u32;
+        let fixes = quick_fixes(&doc, (at, at));
+        assert_eq!(fixes.iter().map(|f| f.title.as_str()).collect::<Vec<_>>(), ["Declare the coded node PROTOs"]);
+        let declared = wrl_syntax::parse(wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits));
+        assert_eq!(wrl_scene::coded::protos::declared(&declared), ["CodedIndexedFaceSet"]);
     }
 
     #[test]

@@ -272,6 +272,7 @@ pub fn code_action(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, a: &Action) -
     let kind = match a.kind {
         ActionKind::Encode(_) | ActionKind::Decode => lsp::CodeActionKind::REFACTOR_REWRITE,
         ActionKind::EncodeAll | ActionKind::DecodeAll => lsp::CodeActionKind::SOURCE,
+        ActionKind::QuickFix => lsp::CodeActionKind::QUICKFIX,
     };
     lsp::CodeAction {
         title: a.title.clone(),
