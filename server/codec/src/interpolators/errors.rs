@@ -121,3 +121,13 @@ impl fmt::Display for DecodeError {
 }
 
 impl std::error::Error for DecodeError {}
+
+/// Entry `i` of a `keyValue` read as a raw float, which must be finite.
+pub(crate) fn finite_key_value(kv: &[super::CodedNumber], i: usize) -> Result<f32, DecodeError> {
+    let v = kv[i].as_f32();
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(DecodeError::BadValue { field: "keyValue", index: i, reason: "not a finite number" })
+    }
+}

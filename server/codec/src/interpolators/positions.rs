@@ -24,23 +24,23 @@ pub(crate) fn to_f32(values: &[[f64; 3]]) -> Result<Vec<[f32; 3]>, Refusal> {
         .collect()
 }
 
-/// `pos` for `bits` (spec §6.1/§7.2): R/(2^bits − 1), 1 if R = 0, never below the f32 spacing
-/// of the largest |value|, rounded to f32.
-pub(crate) fn step_for_bits(vals: &[[f32; 3]], bits: u32) -> f32 {
+/// The largest per-coordinate range of the values, and their largest magnitude.
+fn extent(vals: &[[f32; 3]]) -> (f64, f64) {
     let mut range: f64 = 0.0;
     let mut max_abs: f64 = 0.0;
     for c in 0..3 {
-        let lo = vals
-            .iter()
-            .map(|v| v[c] as f64)
-            .fold(f64::INFINITY, f64::min);
-        let hi = vals
-            .iter()
-            .map(|v| v[c] as f64)
-            .fold(f64::NEG_INFINITY, f64::max);
+        let lo = vals.iter().map(|v| v[c] as f64).fold(f64::INFINITY, f64::min);
+        let hi = vals.iter().map(|v| v[c] as f64).fold(f64::NEG_INFINITY, f64::max);
         range = range.max(hi - lo);
         max_abs = max_abs.max(lo.abs()).max(hi.abs());
     }
+    (range, max_abs)
+}
+
+/// `pos` for `bits` (spec §6.1/§7.2): R/(2^bits − 1), 1 if R = 0, never below the f32 spacing
+/// of the largest |value|, rounded to f32.
+pub(crate) fn step_for_bits(vals: &[[f32; 3]], bits: u32) -> f32 {
+    let (range, max_abs) = extent(vals);
     if range == 0.0 {
         return 1.0;
     }
@@ -129,18 +129,7 @@ pub(crate) fn decode_values(
             value: pos as f64,
         });
     }
-    let raw = |i: usize| -> Result<f32, DecodeError> {
-        let v = kv[i].as_f32();
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(DecodeError::BadValue {
-                field: "keyValue",
-                index: i,
-                reason: "not a finite number",
-            })
-        }
-    };
+    let raw = |i: usize| super::errors::finite_key_value(kv, i);
     let mut out = Vec::with_capacity(k);
     if pos == 0.0 || k == 0 {
         for j in 0..k {
@@ -213,18 +202,7 @@ pub(crate) fn choose_for_tolerance(
     vals: &[[f32; 3]],
     tol: f64,
 ) -> Result<(f32, u32, Vec<CodedNumber>), Refusal> {
-    let mut range: f64 = 0.0;
-    for c in 0..3 {
-        let lo = vals
-            .iter()
-            .map(|v| v[c] as f64)
-            .fold(f64::INFINITY, f64::min);
-        let hi = vals
-            .iter()
-            .map(|v| v[c] as f64)
-            .fold(f64::NEG_INFINITY, f64::max);
-        range = range.max(hi - lo);
-    }
+    let (range, _) = extent(vals);
     // The distance error is at most sqrt(3)·step/2, and at least step/2 on some axis: start
     // at the bits where step/2 ≤ tol, and measure.
     let first = ((range / (2.0 * tol) + 1.0).log2().ceil() as i64).clamp(1, 24) as u32;

@@ -390,18 +390,7 @@ pub(crate) fn decode_rotations(
             });
         }
     }
-    let raw = |i: usize| -> Result<f32, DecodeError> {
-        let v = kv[i].as_f32();
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(DecodeError::BadValue {
-                field: "keyValue",
-                index: i,
-                reason: "not a finite number",
-            })
-        }
-    };
+    let raw = |i: usize| super::errors::finite_key_value(kv, i);
     let mut out = Vec::with_capacity(k);
     if k == 0 || (axs == 0.0 && ang == 0.0) {
         for j in 0..k {
