@@ -1,7 +1,7 @@
 //! The arrays of one IndexedFaceSet, or the reason it cannot be coded safely (§8.6).
 
 use super::numbers::{floats, ints};
-use super::{Found, Refusal};
+use super::{has_kind, Found, Refusal};
 use crate::syntax_view::{NodeView, Value};
 use crate::usage::Usage;
 use wrl_syntax::{NodeKind, TokenKind};
@@ -77,10 +77,10 @@ fn property<'a>(
 /// Reads an IndexedFaceSet for coding.
 pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusal> {
     let view = found.node;
-    if view.0.text().is_empty() || has_error(view.0) {
+    if view.0.text().is_empty() || has_kind(view.0, NodeKind::Error) {
         return Err(Refusal::new("the node has syntax errors"));
     }
-    if found.in_proto && has_is(view.0) {
+    if found.in_proto && has_kind(view.0, NodeKind::Is) {
         return Err(Refusal::new("a field is bound with IS inside a PROTO body"));
     }
     if let Some(u) = usage.node(view.0.start()) {
@@ -114,13 +114,6 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
     })
 }
 
-fn has_error(n: wrl_syntax::SyntaxNode<'_>) -> bool {
-    n.kind() == NodeKind::Error || n.child_nodes().any(has_error)
-}
-
-fn has_is(n: wrl_syntax::SyntaxNode<'_>) -> bool {
-    n.kind() == NodeKind::Is || n.child_nodes().any(has_is)
-}
 
 #[cfg(test)]
 mod tests {

@@ -3,7 +3,7 @@
 //! digits as written (coding-spec §7.1).
 
 use super::numbers::floats;
-use super::{Found, Refusal};
+use super::{has_kind, Found, Refusal};
 use crate::syntax_view::Value;
 use crate::usage::Usage;
 use wrl_syntax::{numbers, NodeKind};
@@ -84,9 +84,6 @@ fn printed_keys(value: &Value<'_>) -> Result<Vec<PrintedKey>, Refusal> {
         .collect()
 }
 
-fn has_kind(n: wrl_syntax::SyntaxNode<'_>, kind: NodeKind) -> bool {
-    n.kind() == kind || n.child_nodes().any(|c| has_kind(c, kind))
-}
 
 #[cfg(test)]
 mod tests {

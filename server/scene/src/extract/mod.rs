@@ -51,3 +51,8 @@ fn walk<'a>(n: SyntaxNode<'a>, type_name: &[u8], in_proto: bool, out: &mut Vec<F
         walk(child, type_name, inside, out);
     }
 }
+
+/// Whether `n` or a node below it is of `kind` (an error, an IS, ...).
+pub(crate) fn has_kind(n: SyntaxNode<'_>, kind: NodeKind) -> bool {
+    n.kind() == kind || n.child_nodes().any(|c| has_kind(c, kind))
+}
