@@ -91,7 +91,12 @@ fn wants_gzip(outputs: &Outputs, path: Option<&Path>) -> bool {
 
 /// gzip at the best compression.
 pub fn gzip(bytes: &[u8]) -> Vec<u8> {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    gzip_at(bytes, 9)
+}
+
+/// gzip at a deflate level from 0 to 9.
+pub fn gzip_at(bytes: &[u8], level: u32) -> Vec<u8> {
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
     enc.write_all(bytes).expect("writing to memory");
     enc.finish().expect("writing to memory")
 }

@@ -7,7 +7,7 @@ use wrl_scene::edit::apply_edits;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
 use wrl_syntax::{LineIndex, Tree};
 
-use crate::batch::{self, gzip, Outputs, Transformed};
+use crate::batch::{self, gzip_at, Outputs, Transformed};
 
 /// How reports are printed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -33,21 +33,34 @@ fn syntax_errors(path: &str, tree: &Tree) -> Vec<String> {
         .collect()
 }
 
-/// gzip -9 sizes of two texts, compressed at the same time.
-fn gzip_sizes(a: &[u8], b: &[u8]) -> (usize, usize) {
-    std::thread::scope(|s| {
-        let first = s.spawn(|| gzip(a).len());
-        let second = gzip(b).len();
-        (first.join().expect("gzip does not panic"), second)
-    })
+/// Files up to this size get the paper's measure, gzip -9, in the summary. Beyond it the summary
+/// uses level 6: level 9's long match chains make deflating a big file of numbers several times
+/// slower than coding it (50 MB: 7.5 s at level 9, 1.2 s at level 6, 1.3 s to code), and the
+/// summary must not dominate the command. `wrlc stats` always measures gzip -9.
+pub const SUMMARY_GZIP9_LIMIT: usize = 16 << 20;
+
+/// The deflate level of the size summary for a file of `len` bytes.
+fn summary_level(len: usize) -> u32 {
+    if len <= SUMMARY_GZIP9_LIMIT { 9 } else { 6 }
 }
 
-fn size_line(path: &str, before: &[u8], after: &[u8], gzip_before: usize, gzip_after: usize) -> (String, serde_json::Value) {
-    let (gb, ga) = (gzip_before, gzip_after);
+fn gzip_len(bytes: &[u8], level: u32) -> usize {
+    gzip_at(bytes, level).len()
+}
+
+/// The summary's sizes at one level, so the two are comparable.
+struct GzipSizes {
+    level: u32,
+    before: usize,
+    after: usize,
+}
+
+fn size_line(path: &str, before: &[u8], after: &[u8], gz: &GzipSizes) -> (String, serde_json::Value) {
+    let (gb, ga, level) = (gz.before, gz.after, gz.level);
     let ratio = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
     (
         format!(
-            "{path}: {} → {} bytes ({:.2}), gzip -9 {} → {} bytes ({:.2})",
+            "{path}: {} → {} bytes ({:.2}), gzip -{level} {} → {} bytes ({:.2})",
             before.len(),
             after.len(),
             ratio(after.len(), before.len()),
@@ -55,8 +68,22 @@ fn size_line(path: &str, before: &[u8], after: &[u8], gzip_before: usize, gzip_a
             ga,
             ratio(ga, gb)
         ),
-        json!({"bytes_before": before.len(), "bytes_after": after.len(), "gzip_before": gb, "gzip_after": ga}),
+        json!({"bytes_before": before.len(), "bytes_after": after.len(), "gzip_level": level, "gzip_before": gb, "gzip_after": ga}),
     )
+}
+
+/// Parses and codes one file: the tree, the coding report, the coded text and its gzip size.
+fn code_scene(path: &str, bytes: &[u8], options: &EncodeOptions, force: bool, level: u32) -> Result<(Tree, wrl_scene::encode::Encoded, Vec<u8>, Option<usize>), String> {
+    let tree = wrl_syntax::parse(bytes.to_vec());
+    let errors = syntax_errors(path, &tree);
+    if !errors.is_empty() && !force {
+        return Err(format!("{}\n{path}: not coded: the file has syntax errors (--force codes the nodes that parse cleanly)", errors.join("\n")));
+    }
+    let encoded = encode_tree(&tree, options);
+    let coded = apply_edits(tree.text(), &encoded.edits);
+    // Nothing coded: the text is the original, whose size the caller measures.
+    let gzip_after = (!encoded.edits.is_empty()).then(|| gzip_len(&coded, level));
+    Ok((tree, encoded, coded, gzip_after))
 }
 
 /// Runs `wrlc encode`; returns the exit code.
@@ -70,19 +97,19 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
     };
     let to_file = jobs.iter().all(|j| j.output.is_some());
     batch::run(&jobs, outputs, |path, bytes| {
-        let tree = wrl_syntax::parse(bytes.to_vec());
-        let errors = syntax_errors(path, &tree);
-        if !errors.is_empty() && !force {
-            return Err(format!("{}\n{path}: not coded: the file has syntax errors (--force codes the nodes that parse cleanly)", errors.join("\n")));
-        }
-        let mut encoded = encode_tree(&tree, options);
-        let mut coded = apply_edits(tree.text(), &encoded.edits);
-        // The gzip sizes serve both the check below and the summary: computed once.
-        let (gzip_before, mut gzip_after) = gzip_sizes(tree.text(), &coded);
+        let level = summary_level(bytes.len());
+        // The original's gzip size needs only the input: it is measured while the file is coded.
+        let (coded_result, gzip_before) = std::thread::scope(|s| {
+            let before = s.spawn(|| gzip_len(bytes, level));
+            let result = code_scene(path, bytes, options, force, level);
+            (result, before.join().expect("gzip does not panic"))
+        });
+        let (tree, mut encoded, mut coded, gzip_after) = coded_result?;
+        let mut gz = GzipSizes { level, before: gzip_before, after: gzip_after.unwrap_or(gzip_before) };
         // Small files can grow after gzip (the PROTO declarations cost a few hundred bytes):
         // then the file is left as it was.
-        if !encoded.edits.is_empty() && gzip_after >= gzip_before {
-            gzip_after = gzip_before;
+        if !encoded.edits.is_empty() && gz.after >= gz.before {
+            gz.after = gz.before;
             let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)".to_string();
             for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
                 n.result = Err(why.clone());
@@ -106,7 +133,7 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
             }
         }
         let coded_count = encoded.nodes.iter().filter(|n| n.result.is_ok()).count();
-        let (line, sizes) = size_line(path, tree.text(), &coded, gzip_before, gzip_after);
+        let (line, sizes) = size_line(path, tree.text(), &coded, &gz);
         match report {
             Report::Text if to_file => {
                 messages.push(format!("{line}; {coded_count} of {} nodes coded", encoded.nodes.len()));

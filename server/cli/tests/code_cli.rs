@@ -137,6 +137,13 @@ fn json_report() {
     assert_eq!(report["nodes"].as_array().unwrap().len(), 3);
     assert_eq!(report["nodes"][0]["coded"], false);
     assert!(report["sizes"]["gzip_after"].as_u64().unwrap() > 0);
+    // A small file is measured with the paper's gzip -9, and the report says so.
+    assert_eq!(report["sizes"]["gzip_level"], 9);
+    let gz_before = report["sizes"]["gzip_before"].as_u64().unwrap() as usize;
+    let original = std::fs::read(&a).unwrap();
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    std::io::Write::write_all(&mut enc, &original).unwrap();
+    assert_eq!(gz_before, enc.finish().unwrap().len());
     std::fs::remove_dir_all(dir).unwrap();
 }
 

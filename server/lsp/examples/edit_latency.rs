@@ -21,6 +21,7 @@ fn main() {
     let mut seed = 0x9e3779b97f4a7c15u64;
     let mut times = Vec::with_capacity(edits);
     let mut reparse = Vec::with_capacity(edits);
+    let mut by_outcome = std::collections::BTreeMap::new();
     for v in 0..edits {
         seed ^= seed << 13;
         seed ^= seed >> 7;
@@ -29,7 +30,9 @@ fn main() {
         let p = LinePos { line, col: 0 };
         let t = Instant::now();
         let next = doc.apply(&[Change { range: Some((p, p)), text: " ".into() }], v as i32 + 2, Encoding::Utf16);
-        reparse.push(t.elapsed().as_secs_f64() * 1e3);
+        let r = t.elapsed().as_secs_f64() * 1e3;
+        reparse.push(r);
+        by_outcome.entry(format!("{:?}", next.last_outcome())).or_insert_with(Vec::new).push(r);
         let _ = next.diagnostics();
         times.push(t.elapsed().as_secs_f64() * 1e3);
         doc = next;
@@ -39,4 +42,8 @@ fn main() {
     let q = |v: &[f64], f: f64| v[((v.len() - 1) as f64 * f) as usize];
     println!("{edits} one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms", q(&times, 0.5), q(&times, 0.95));
     println!("  of which text + reparse: p50 {:.2} ms, p95 {:.2} ms", q(&reparse, 0.5), q(&reparse, 0.95));
+    for (outcome, mut t) in by_outcome {
+        t.sort_by(|a, b| a.total_cmp(b));
+        println!("    {outcome}: {} edits, text + reparse p50 {:.2} ms, max {:.2} ms", t.len(), q(&t, 0.5), t[t.len() - 1]);
+    }
 }

@@ -162,6 +162,10 @@ pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
         .collect()
 }
 
+/// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
+/// configuration lists exactly these; tests/editor_packages.rs compares them).
+pub const SETTINGS: [&str; 6] = ["tolerance", "posBits", "texBits", "angleTolerance", "lossless", "predictor"];
+
 /// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
 /// `angleTolerance`, `lossless`, `predictor`); anything missing or malformed keeps the
 /// default, which is the CLI's.

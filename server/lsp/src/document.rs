@@ -33,17 +33,29 @@ pub struct Document {
     diagnostics: OnceLock<Arc<[Diagnostic]>>,
     stats: OnceLock<Arc<SceneStats>>,
     decoded: OnceLock<Arc<Decoded>>,
+    /// Shared by all versions of the document: what the checks learnt about unchanged lists.
+    check_cache: Arc<wrl_scene::CheckCache>,
 }
 
 impl Document {
     pub fn new(text: &str, version: i32) -> Document {
         let lines = LineMap::new(text);
         let tree = wrl_syntax::parse(text.as_bytes().to_vec());
-        Document::from_parts(version, lines, tree, None)
+        Document::from_parts(version, lines, tree, None, Arc::default())
     }
 
-    fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>) -> Document {
-        Document { version, lines, tree, outcome, index: OnceLock::new(), diagnostics: OnceLock::new(), stats: OnceLock::new(), decoded: OnceLock::new() }
+    fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>, check_cache: Arc<wrl_scene::CheckCache>) -> Document {
+        Document {
+            version,
+            lines,
+            tree,
+            outcome,
+            index: OnceLock::new(),
+            diagnostics: OnceLock::new(),
+            stats: OnceLock::new(),
+            decoded: OnceLock::new(),
+            check_cache,
+        }
     }
 
     pub fn version(&self) -> i32 {
@@ -71,9 +83,10 @@ impl Document {
         self.index.get_or_init(|| Index::build(&self.tree))
     }
 
-    /// What `wrlc check` reports for this text: the same function, `wrl_scene::check`.
+    /// What `wrlc check` reports for this text: the same checks (`wrl_scene::check_cached`,
+    /// which reuses what earlier versions learnt about unchanged index lists).
     pub fn diagnostics(&self) -> Arc<[Diagnostic]> {
-        self.diagnostics.get_or_init(|| wrl_scene::check(&self.tree).into()).clone()
+        self.diagnostics.get_or_init(|| wrl_scene::check_cached(&self.tree, &self.check_cache).into()).clone()
     }
 
     /// The paper's Tables 1-3 for this text (`wrl_scene::stats::scene_stats` with the CLI's
@@ -108,13 +121,19 @@ impl Document {
             let end = lines.offset(to, enc).max(start);
             lines.replace(start, end, &change.text);
             let edit = Edit { start, old_end: end, new_end: start + change.text.len() };
-            let text: Arc<[u8]> = lines.bytes().into();
+            let text = spliced(tree.text(), start, end, change.text.as_bytes());
             let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
             tree = next;
             outcome = Some(how);
         }
-        Document::from_parts(version, lines, tree, outcome)
+        Document::from_parts(version, lines, tree, outcome, self.check_cache.clone())
     }
+}
+
+/// `old` with `old[start..end]` replaced by `insert`, copied from the contiguous old text
+/// (faster than gathering the rope's chunks).
+fn spliced(old: &[u8], start: usize, end: usize, insert: &[u8]) -> Arc<[u8]> {
+    Edit::apply(old, start, end, insert).1.into()
 }
 
 #[cfg(test)]

@@ -13,5 +13,5 @@ pub mod stats;
 pub mod syntax_view;
 pub mod usage;
 
-pub use check::{check, has_errors};
+pub use check::{check, check_cached, has_errors, CheckCache};
 pub use diagnostic::{Diagnostic, Severity};

@@ -4,19 +4,11 @@
 
 use crate::diagnostic::Diagnostic;
 use crate::node_table::NodeDef;
-use crate::syntax_view::{NodeView, Value};
-use wrl_syntax::{numbers, TokenKind};
+use std::sync::Arc;
 
-/// Numbers written in a value, as (offset in the text, integer), or `None` when they are not
-/// all integers (a type error reported elsewhere).
-fn ints_of(value: &Value<'_>) -> Option<Vec<(u32, i64)>> {
-    let (start, text) = match value {
-        Value::NumArray(t) => (t.start(), t.text()),
-        Value::Sf(n) | Value::Mf(n) => (n.start(), n.text()),
-        _ => return None,
-    };
-    numbers::words(text).map(|(at, w)| numbers::parse_int(w).map(|v| (start + at as u32, v))).collect()
-}
+use super::index_lists::{for_each_int, IndexList, ListSource};
+use crate::syntax_view::{FieldView, NodeView, Value};
+use wrl_syntax::TokenKind;
 
 /// How many numbers a value holds (without parsing them).
 pub(super) fn count_numbers(value: &Value<'_>) -> usize {
@@ -27,8 +19,11 @@ pub(super) fn count_numbers(value: &Value<'_>) -> usize {
     }
 }
 
-fn field_ints(view: &NodeView<'_>, name: &str) -> Option<Vec<(u32, i64)>> {
-    ints_of(&view.field(name)?.value()?)
+/// A field's index list with the field, so that offsets can be made absolute.
+fn field_list<'a>(view: &NodeView<'a>, name: &str, lists: ListSource<'_>) -> Option<(FieldView<'a>, Arc<IndexList>)> {
+    let field = view.field(name)?;
+    let list = lists.list(&field)?;
+    Some((field, list))
 }
 
 fn flag(view: &NodeView<'_>, name: &str) -> bool {
@@ -52,34 +47,28 @@ fn property_count<'a>(
     Some(count / per)
 }
 
-type Faces = Vec<std::ops::Range<usize>>;
-
-/// Splits an index list at `-1` into ranges of positions.
-fn faces(idx: &[(u32, i64)]) -> Faces {
-    let mut out = Vec::new();
-    let mut start = 0;
-    for (i, &(_, v)) in idx.iter().enumerate() {
-        if v == -1 {
-            out.push(start..i);
-            start = i + 1;
+/// The first entry that is neither `-1` nor an index below `limit`, reported with the count of
+/// such entries. The list's extremes say whether there is one; only then is it read again.
+fn range_error(field: &FieldView<'_>, list: &IndexList, limit: usize, name: &str, what: &str, out: &mut Vec<Diagnostic>) {
+    if list.in_range(limit) {
+        return;
+    }
+    let mut first = None;
+    let mut bad = 0usize;
+    for_each_int(field, |at, v| {
+        if v < -1 || v >= limit as i64 {
+            bad += 1;
+            first.get_or_insert((at, v));
         }
-    }
-    if start < idx.len() {
-        out.push(start..idx.len());
-    }
-    out
-}
-
-fn range_error(idx: &[(u32, i64)], limit: usize, field: &str, what: &str, out: &mut Vec<Diagnostic>) {
-    let bad: Vec<&(u32, i64)> = idx.iter().filter(|&&(_, v)| v < -1 || v >= limit as i64).collect();
-    if let Some(&&(at, v)) = bad.first() {
+    });
+    if let Some((at, v)) = first {
         let len = numbers_len(v);
-        let more = if bad.len() > 1 { format!(" ({} indices out of range in all)", bad.len()) } else { String::new() };
+        let more = if bad > 1 { format!(" ({bad} indices out of range in all)") } else { String::new() };
         out.push(Diagnostic::error(
             "index-range",
             at,
             at + len,
-            format!("{field} index {v} is out of range: there {} {limit} {what}{more}", if limit == 1 { "is" } else { "are" }),
+            format!("{name} index {v} is out of range: there {} {limit} {what}{more}", if limit == 1 { "is" } else { "are" }),
         ));
     }
 }
@@ -92,11 +81,12 @@ pub fn check<'a>(
     def: &NodeDef,
     view: &NodeView<'a>,
     resolve: &dyn Fn(&Value<'a>) -> Option<NodeView<'a>>,
+    lists: ListSource<'_>,
     out: &mut Vec<Diagnostic>,
 ) {
     match def.name {
-        "IndexedFaceSet" => indexed(view, resolve, true, out),
-        "IndexedLineSet" => indexed(view, resolve, false, out),
+        "IndexedFaceSet" => indexed(view, resolve, true, lists, out),
+        "IndexedLineSet" => indexed(view, resolve, false, lists, out),
         "PointSet" => {
             let points = property_count(view, "coord", "point", 3, resolve);
             let colors = property_count(view, "color", "color", 3, resolve);
@@ -114,38 +104,30 @@ fn indexed<'a>(
     view: &NodeView<'a>,
     resolve: &dyn Fn(&Value<'a>) -> Option<NodeView<'a>>,
     is_face_set: bool,
+    lists: ListSource<'_>,
     out: &mut Vec<Diagnostic>,
 ) {
-    let Some(coord_index) = field_ints(view, "coordIndex") else { return };
-    let coord_faces = faces(&coord_index);
+    let Some((coord_field, coord_index)) = field_list(view, "coordIndex", lists) else { return };
+    let faces = coord_index.face_lens.len();
     let points = property_count(view, "coord", "point", 3, resolve);
     // An empty Coordinate is often filled at run time by a Script; there is nothing to check.
     if let Some(p) = points.filter(|&p| p > 0) {
-        range_error(&coord_index, p, "coordIndex", "points", out);
+        range_error(&coord_field, &coord_index, p, "coordIndex", "points", out);
     }
     if is_face_set {
-        let degenerate: Vec<&std::ops::Range<usize>> = coord_faces
-            .iter()
-            .filter(|f| {
-                let mut v: Vec<i64> = coord_index[(*f).clone()].iter().map(|c| c.1).collect();
-                v.sort_unstable();
-                v.dedup();
-                v.len() < 3
-            })
-            .collect();
-        if let Some(f) = degenerate.first() {
-            let at = coord_index.get(f.start).map(|c| c.0).unwrap_or(0);
-            let more = if degenerate.len() > 1 { format!(" ({} such faces)", degenerate.len()) } else { String::new() };
+        if let Some(first) = coord_index.first_degenerate {
+            let at = coord_field.0.start() + first;
+            let more = if coord_index.degenerate > 1 { format!(" ({} such faces)", coord_index.degenerate) } else { String::new() };
             out.push(Diagnostic::warning("face-degenerate", at, at + 1, format!("face with fewer than 3 distinct vertices{more}")));
         }
-        if let Some(tex_index) = field_ints(view, "texCoordIndex").filter(|t| !t.is_empty()) {
-            per_corner(&tex_index, &coord_faces, "texCoordIndex", view, out);
+        if let Some((tex_field, tex_index)) = field_list(view, "texCoordIndex", lists).filter(|(_, t)| t.len > 0) {
+            per_corner(&tex_index, &coord_index, "texCoordIndex", &tex_field, out);
             if let Some(t) = property_count(view, "texCoord", "point", 2, resolve).filter(|&t| t > 0) {
-                range_error(&tex_index, t, "texCoordIndex", "texture coordinates", out);
+                range_error(&tex_field, &tex_index, t, "texCoordIndex", "texture coordinates", out);
             }
         }
     }
-    let max_vertex = coord_index.iter().map(|c| c.1).max().unwrap_or(-1);
+    let max_vertex = if coord_index.len == 0 { -1 } else { coord_index.max };
     let properties: &[(&str, &str, &str, &str, &str)] = if is_face_set {
         &[("color", "color", "colorIndex", "colorPerVertex", "colors"), ("normal", "vector", "normalIndex", "normalPerVertex", "normals")]
     } else {
@@ -157,61 +139,59 @@ fn indexed<'a>(
             continue;
         }
         let per_vertex = flag(view, per_vertex_flag);
-        let index = field_ints(view, index_field).unwrap_or_default();
         let place = view.field(field).map(|f| (f.0.start(), f.0.end())).unwrap_or((0, 0));
-        if !index.is_empty() {
-            if per_vertex {
-                per_corner(&index, &coord_faces, index_field, view, out);
-            } else if index.len() < coord_faces.len() {
-                let f = view.field(index_field).expect("index field present");
-                out.push(Diagnostic::error(
-                    "index-structure",
-                    f.0.start(),
-                    f.0.end(),
-                    format!("{index_field} has {} entries but there are {} faces ({per_vertex_flag} is FALSE)", index.len(), coord_faces.len()),
-                ));
+        match field_list(view, index_field, lists).filter(|(_, l)| l.len > 0) {
+            Some((f, index)) => {
+                if per_vertex {
+                    per_corner(&index, &coord_index, index_field, &f, out);
+                } else if index.len < faces {
+                    out.push(Diagnostic::error(
+                        "index-structure",
+                        f.0.start(),
+                        f.0.end(),
+                        format!("{index_field} has {} entries but there are {faces} faces ({per_vertex_flag} is FALSE)", index.len),
+                    ));
+                }
+                range_error(&f, &index, count, index_field, what, out);
             }
-            range_error(&index, count, index_field, what, out);
-        } else if per_vertex {
-            if max_vertex >= count as i64 {
+            None if per_vertex => {
+                if max_vertex >= count as i64 {
+                    out.push(Diagnostic::error(
+                        "index-range",
+                        place.0,
+                        place.1,
+                        format!("coordIndex uses vertex {max_vertex} but there are only {count} {what} (one per vertex, no {index_field})"),
+                    ));
+                }
+            }
+            None if count < faces => {
                 out.push(Diagnostic::error(
                     "index-range",
                     place.0,
                     place.1,
-                    format!("coordIndex uses vertex {max_vertex} but there are only {count} {what} (one per vertex, no {index_field})"),
+                    format!("there are {faces} faces but only {count} {what} (one per face, no {index_field})"),
                 ));
             }
-        } else if count < coord_faces.len() {
-            out.push(Diagnostic::error(
-                "index-range",
-                place.0,
-                place.1,
-                format!("there are {} faces but only {count} {what} (one per face, no {index_field})", coord_faces.len()),
-            ));
+            None => {}
         }
     }
 }
 
 /// A per-corner index must have one entry per corner of every face, with `-1` where
 /// `coordIndex` has them.
-fn per_corner(index: &[(u32, i64)], coord_faces: &Faces, name: &str, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
-    let its_faces = faces(index);
-    let first_bad = its_faces
+fn per_corner(index: &IndexList, coord: &IndexList, name: &str, field: &FieldView<'_>, out: &mut Vec<Diagnostic>) {
+    let (its, theirs) = (&index.face_lens, &coord.face_lens);
+    let first_bad = its
         .iter()
-        .zip(coord_faces)
-        .position(|(a, b)| a.len() != b.len())
-        .or_else(|| (its_faces.len() != coord_faces.len()).then(|| its_faces.len().min(coord_faces.len())));
+        .zip(theirs)
+        .position(|(a, b)| a != b)
+        .or_else(|| (its.len() != theirs.len()).then(|| its.len().min(theirs.len())));
     if let Some(face) = first_bad {
-        let f = view.field(name).expect("index field present");
         out.push(Diagnostic::error(
             "index-structure",
-            f.0.start(),
-            f.0.end(),
-            format!(
-                "{name} does not match the faces of coordIndex ({} faces against {}; first difference at face {face})",
-                its_faces.len(),
-                coord_faces.len()
-            ),
+            field.0.start(),
+            field.0.end(),
+            format!("{name} does not match the faces of coordIndex ({} faces against {}; first difference at face {face})", its.len(), theirs.len()),
         ));
     }
 }

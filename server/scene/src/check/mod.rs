@@ -5,6 +5,7 @@
 //! the VRML97 node table, not X3D's, and guessing would give false errors.
 
 mod geometry;
+mod index_lists;
 mod interpolators;
 mod members;
 mod suggest;
@@ -20,11 +21,26 @@ use crate::node_table::{self, NodeDef};
 use crate::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 
+pub use index_lists::CheckCache;
+use index_lists::ListSource;
 pub use members::{Decl, Member, NodeType, ProtoType};
 pub use suggest::{one_edit_apart, suggest};
 
 /// Everything `wrlc check` reports for a parsed file, sorted by position.
 pub fn check(tree: &Tree) -> Vec<Diagnostic> {
+    check_with(tree, ListSource::Fresh)
+}
+
+/// [`check`] for one version of a document that changes: what it learnt about the previous
+/// versions' unchanged index lists is reused from `cache`, and kept for the next version.
+pub fn check_cached(tree: &Tree, cache: &CheckCache) -> Vec<Diagnostic> {
+    cache.begin();
+    let out = check_with(tree, ListSource::Cached(cache));
+    cache.end();
+    out
+}
+
+fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>) -> Vec<Diagnostic> {
     let (dialect, header) = read_header(tree);
     let mut out: Vec<Diagnostic> = header.into_iter().collect();
     if dialect == Dialect::Unsupported {
@@ -39,6 +55,7 @@ pub fn check(tree: &Tree) -> Vec<Diagnostic> {
         protos: vec![coded_node_types(), HashMap::new()],
         defs: vec![HashMap::new()],
         proto_stack: Vec::new(),
+        lists,
     };
     let root = tree.root();
     for stmt in root.child_nodes() {
@@ -60,6 +77,7 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         protos: vec![HashMap::new()],
         defs: vec![HashMap::new()],
         proto_stack: Vec::new(),
+        lists: ListSource::Fresh,
     };
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
@@ -88,6 +106,7 @@ struct Checker<'a> {
     defs: Vec<HashMap<String, Def<'a>>>,
     /// PROTOs whose body is being walked, innermost last.
     proto_stack: Vec<Rc<ProtoType>>,
+    lists: ListSource<'a>,
 }
 
 fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
@@ -209,7 +228,7 @@ impl<'a> Checker<'a> {
             if let NodeType::Builtin(def) = ty {
                 let resolve = |v: &Value<'a>| self.resolve_node(v);
                 let mut found = Vec::new();
-                geometry::check(def, &view, &resolve, &mut found);
+                geometry::check(def, &view, &resolve, self.lists, &mut found);
                 interpolators::check(def, &view, &mut found);
                 self.out.extend(found);
             }

@@ -1,0 +1,68 @@
+//! The cached check a language server runs on every version of a document reports exactly
+//! what a fresh `wrl_scene::check` reports, through chains of random edits aimed at the index
+//! lists (where the cache keeps its summaries) and elsewhere.
+
+use proptest::prelude::*;
+use wrl_scene::{check, check_cached, CheckCache};
+use wrl_syntax::{reparse, Edit};
+
+/// Corpus files with index lists, small enough for many checks in a debug build.
+fn files_with_index_lists() -> Vec<(String, Vec<u8>)> {
+    wrl_corpus::corpus_files()
+        .into_iter()
+        .filter_map(|(name, content)| content.ok().map(|c| (name, c)))
+        .filter(|(_, c)| c.len() < 80_000 && c.windows(5).any(|w| w == b"Index"))
+        .collect()
+}
+
+/// Edits that change what the index checks see: new or removed indices, face breaks, huge and
+/// negative indices, non-integers, and text outside the lists.
+const PIECES: [&str; 12] = ["", "7", " -1 ", " 0 0 ", "99999 ", "-5 ", "1.5 ", " ", "\n", "# c\n", "]", "Coordinate { point [ 0 0 0 ] }"];
+
+#[test]
+fn cached_check_equals_fresh_check_through_edit_chains() {
+    let files = files_with_index_lists();
+    assert!(!files.is_empty() || std::env::var_os("CI").is_none(), "no corpus files with index lists");
+    if files.is_empty() {
+        return;
+    }
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 120, ..ProptestConfig::default() });
+    let edit = (any::<prop::sample::Index>(), any::<bool>(), 0usize..3, 0..PIECES.len());
+    let strategy = (0..files.len(), prop::collection::vec(edit, 1..6));
+    runner
+        .run(&strategy, |(file, edits)| {
+            let (name, text) = &files[file];
+            let cache = CheckCache::default();
+            let mut tree = wrl_syntax::parse(text.clone());
+            prop_assert_eq!(check_cached(&tree, &cache), check(&tree), "{} as read", name);
+            for (at, near_index, del, piece) in edits {
+                let t = tree.text();
+                // Half the edits land just after an "Index [", inside a list the cache holds.
+                let starts: Vec<usize> = t.windows(7).enumerate().filter(|(_, w)| *w == b"Index [").map(|(i, _)| i + 7).collect();
+                let start = if near_index && !starts.is_empty() { starts[at.index(starts.len())] } else { at.index(t.len() + 1) };
+                let end = (start + del).min(t.len());
+                let (e, new_text) = Edit::apply(t, start, end, PIECES[piece].as_bytes());
+                tree = reparse(&tree, &e, new_text.into()).0;
+                prop_assert_eq!(check_cached(&tree, &cache), check(&tree), "{} after {:?}", name, e);
+            }
+            Ok(())
+        })
+        .unwrap();
+}
+
+#[test]
+fn the_cache_keeps_only_the_current_versions_lists() {
+    let text = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n".to_vec();
+    let cache = CheckCache::default();
+    let tree = wrl_syntax::parse(text.clone());
+    assert!(check_cached(&tree, &cache).is_empty());
+    assert_eq!(format!("{cache:?}"), "CheckCache(1 index lists)");
+    // An index out of range is found through the cache too, with its position.
+    let at = text.windows(5).position(|w| w == b"0 1 2").unwrap() + 4;
+    let (e, new_text) = Edit::apply(&text, at, at + 1, b"3");
+    let tree = reparse(&tree, &e, new_text.into()).0;
+    let d = check_cached(&tree, &cache);
+    assert_eq!(d.len(), 1, "{d:?}");
+    assert_eq!((d[0].code, d[0].start as usize), ("index-range", at));
+    assert_eq!(format!("{cache:?}"), "CheckCache(1 index lists)", "the old list was dropped");
+}
