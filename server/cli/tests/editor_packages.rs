@@ -13,6 +13,7 @@ use std::process::Command;
 
 use serde_json::{json, Map, Value};
 use wrl_lsp::code_actions::{settings_from_json, SETTINGS};
+use wrl_lsp::formatting::wrap_from_json;
 use wrl_scene::encode::EncodeOptions;
 
 /// Settings of the extension itself, which the server does not read.
@@ -163,11 +164,12 @@ fn vscode_manifest_matches_the_server() {
     assert_eq!(properties["wrlc.server.path"]["default"], "wrlc");
 
     // Their defaults are the server's (which are `wrlc encode`'s), and each of them matters.
+    let reads = |v: &Value| (settings_from_json(v), wrap_from_json(v));
     let defaults: Map<String, Value> = SETTINGS.iter().map(|s| (s.to_string(), properties[&format!("wrlc.{s}")]["default"].clone())).collect();
-    assert_eq!(settings_from_json(&Value::Object(defaults)), EncodeOptions::default(), "the contributed defaults");
+    assert_eq!(reads(&Value::Object(defaults)), (EncodeOptions::default(), false), "the contributed defaults");
     for s in SETTINGS {
         let value = other_value(s, &properties[&format!("wrlc.{s}")]);
-        assert_ne!(settings_from_json(&json!({ s: value })), EncodeOptions::default(), "wrlc.{s} = {value} changes nothing");
+        assert_ne!(reads(&json!({ s: value })), reads(&json!({})), "wrlc.{s} = {value} changes nothing");
     }
 
     // The commands: every one the server offers is sent by the extension and the Neovim plugin.

@@ -22,6 +22,7 @@ fn main() {
     let mut times = Vec::with_capacity(edits);
     let mut reparse = Vec::with_capacity(edits);
     let mut by_outcome = std::collections::BTreeMap::new();
+    let mut retired: Option<Document> = None;
     for v in 0..edits {
         seed ^= seed << 13;
         seed ^= seed >> 7;
@@ -29,13 +30,15 @@ fn main() {
         let line = (seed % lines) as u32;
         let p = LinePos { line, col: 0 };
         let t = Instant::now();
-        let next = doc.apply(&[Change { range: Some((p, p)), text: " ".into() }], v as i32 + 2, Encoding::Utf16);
+        // As the server does: the version before last gives its text buffer to the next one.
+        let spare = retired.take().and_then(Document::into_text_buffer);
+        let next = doc.apply_reusing(&[Change { range: Some((p, p)), text: " ".into() }], v as i32 + 2, Encoding::Utf16, spare);
         let r = t.elapsed().as_secs_f64() * 1e3;
         reparse.push(r);
         by_outcome.entry(format!("{:?}", next.last_outcome())).or_insert_with(Vec::new).push(r);
         let _ = next.diagnostics();
         times.push(t.elapsed().as_secs_f64() * 1e3);
-        doc = next;
+        retired = Some(std::mem::replace(&mut doc, next));
     }
     times.sort_by(|a, b| a.total_cmp(b));
     reparse.sort_by(|a, b| a.total_cmp(b));

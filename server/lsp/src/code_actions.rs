@@ -164,7 +164,8 @@ pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
 
 /// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
 /// configuration lists exactly these; tests/editor_packages.rs compares them).
-pub const SETTINGS: [&str; 6] = ["tolerance", "posBits", "texBits", "angleTolerance", "lossless", "predictor"];
+/// `wrapArrays` is read by [`crate::formatting::wrap_from_json`].
+pub const SETTINGS: [&str; 7] = ["tolerance", "posBits", "texBits", "angleTolerance", "lossless", "predictor", "wrapArrays"];
 
 /// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
 /// `angleTolerance`, `lossless`, `predictor`); anything missing or malformed keeps the

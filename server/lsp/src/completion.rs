@@ -28,6 +28,8 @@ pub struct CompletionEntry {
     pub kind: CompletionKind,
     pub detail: Option<String>,
     pub doc: Option<String>,
+    /// What a client that takes snippets inserts instead of the label (LSP snippet syntax).
+    pub snippet: Option<String>,
 }
 
 /// The completions at `offset` and the range of the partial name they replace.
@@ -93,6 +95,7 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
                     kind: CompletionKind::DefName,
                     detail: Some(d.type_name.clone()),
                     doc: Some(format!("DEF at line {}", doc.line_number(d.name_span.0))),
+                    snippet: None,
                 });
             }
         }
@@ -103,7 +106,7 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
 }
 
 fn keyword(kw: &str) -> CompletionEntry {
-    CompletionEntry { label: kw.to_string(), kind: CompletionKind::Keyword, detail: None, doc: None }
+    CompletionEntry { label: kw.to_string(), kind: CompletionKind::Keyword, detail: None, doc: None, snippet: None }
 }
 
 /// The place, and whether a `DEF name` stands right before it.
@@ -202,6 +205,7 @@ fn node_types(doc: &Document, at: u32, accepts: NodeClasses, out: &mut Vec<Compl
                 kind: CompletionKind::NodeType,
                 detail: Some("VRML97 node".to_string()),
                 doc: Some(def.doc.to_string()),
+                snippet: Some(node_snippet(def.name)),
             });
         }
     }
@@ -215,9 +219,29 @@ fn node_types(doc: &Document, at: u32, accepts: NodeClasses, out: &mut Vec<Compl
                 kind: CompletionKind::Proto,
                 detail: Some(if proto.external { "EXTERNPROTO" } else { "PROTO" }.to_string()),
                 doc: Some(format!("declared at line {}", doc.line_number(proto.name_span.0))),
+                snippet: Some(format!("{} {{ $0 }}", proto.name)),
             });
         }
     }
+}
+
+/// A node with its braces, and for the nodes scenes are mostly made of, the fields one
+/// nearly always writes, as tab stops.
+fn node_snippet(name: &str) -> String {
+    let body = match name {
+        "Shape" => "appearance Appearance {\n\tmaterial Material { diffuseColor ${1:0.8 0.8 0.8} }\n}\ngeometry ${2:Box} { $0 }",
+        "Transform" => "translation ${1:0 0 0}\nchildren [\n\t$0\n]",
+        "Group" => "children [\n\t$0\n]",
+        "IndexedFaceSet" => "coord Coordinate { point [ $1 ] }\ncoordIndex [ $0 ]",
+        "IndexedLineSet" => "coord Coordinate { point [ $1 ] }\ncoordIndex [ $0 ]",
+        "Material" => "diffuseColor ${1:0.8 0.8 0.8}$0",
+        "Viewpoint" => "position ${1:0 0 10}\ndescription \"${2:view}\"$0",
+        "PositionInterpolator" | "OrientationInterpolator" | "ColorInterpolator" | "ScalarInterpolator" => "key [ $1 ]\nkeyValue [ $0 ]",
+        "TimeSensor" => "cycleInterval ${1:1}\nloop ${2:TRUE}$0",
+        _ => "$0",
+    };
+    let indented = body.replace('\n', "\n\t");
+    format!("{name} {{\n\t{indented}\n}}")
 }
 
 fn member_entry(m: &MemberInfo, kind: CompletionKind) -> CompletionEntry {
@@ -225,7 +249,7 @@ fn member_entry(m: &MemberInfo, kind: CompletionKind) -> CompletionEntry {
     if !m.default.is_empty() {
         detail.push_str(&format!(" = {}", m.default));
     }
-    CompletionEntry { label: m.name.clone(), kind, detail: Some(detail), doc: m.doc.map(str::to_string) }
+    CompletionEntry { label: m.name.clone(), kind, detail: Some(detail), doc: m.doc.map(str::to_string), snippet: None }
 }
 
 /// The fields of `node` that can be given a value here and are not set yet (in a PROTO body,

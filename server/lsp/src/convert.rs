@@ -236,7 +236,8 @@ pub fn document_symbol(lines: &LineMap, enc: Encoding, s: &Symbol) -> lsp::Docum
     }
 }
 
-pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &CompletionEntry) -> lsp::CompletionItem {
+pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &CompletionEntry, snippets: bool) -> lsp::CompletionItem {
+    let snippet = e.snippet.as_ref().filter(|_| snippets);
     let kind = match e.kind {
         CompletionKind::NodeType => lsp::CompletionItemKind::CLASS,
         CompletionKind::Proto => lsp::CompletionItemKind::INTERFACE,
@@ -252,8 +253,9 @@ pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &
         documentation: e.doc.clone().map(lsp::Documentation::String),
         text_edit: Some(lsp::CompletionTextEdit::Edit(lsp::TextEdit {
             range: range(lines, enc, replace.0, replace.1),
-            new_text: e.label.clone(),
+            new_text: snippet.cloned().unwrap_or_else(|| e.label.clone()),
         })),
+        insert_text_format: snippet.map(|_| lsp::InsertTextFormat::SNIPPET),
         ..Default::default()
     }
 }

@@ -39,9 +39,21 @@ pub struct Document {
 
 impl Document {
     pub fn new(text: &str, version: i32) -> Document {
-        let lines = LineMap::new(text);
-        let tree = wrl_syntax::parse(text.as_bytes().to_vec());
+        Document::from_string(text.to_string(), version)
+    }
+
+    /// A document that takes over the client's text without copying it.
+    pub fn from_string(text: String, version: i32) -> Document {
+        let lines = LineMap::new(&text);
+        let tree = wrl_syntax::parse(text.into_bytes());
         Document::from_parts(version, lines, tree, None, Arc::default())
+    }
+
+    /// This version's text allocation, when no other version shares it: given to
+    /// [`Document::apply_reusing`], it saves the next version a fresh allocation (for a big
+    /// file, the page faults of a fresh allocation cost more than copying the text).
+    pub fn into_text_buffer(self) -> Option<Vec<u8>> {
+        self.tree.into_text_buffer()
     }
 
     fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>, check_cache: Arc<wrl_scene::CheckCache>) -> Document {
@@ -107,13 +119,19 @@ impl Document {
 
     /// The next version: `changes` applied one after the other, each re-parsed incrementally.
     pub fn apply(&self, changes: &[Change], version: i32, enc: Encoding) -> Document {
+        self.apply_reusing(changes, version, enc, None)
+    }
+
+    /// [`Document::apply`], writing the new text into `spare` when given (see
+    /// [`Document::into_text_buffer`]).
+    pub fn apply_reusing(&self, changes: &[Change], version: i32, enc: Encoding, mut spare: Option<Vec<u8>>) -> Document {
         let mut lines = self.lines.clone();
         let mut tree = self.tree.clone();
         let mut outcome = None;
         for change in changes {
             let Some((from, to)) = change.range else {
                 lines = LineMap::new(&change.text);
-                tree = wrl_syntax::parse(change.text.as_bytes().to_vec());
+                tree = wrl_syntax::parse(change.text.as_bytes());
                 outcome = Some(ReparseOutcome::Full);
                 continue;
             };
@@ -121,19 +139,29 @@ impl Document {
             let end = lines.offset(to, enc).max(start);
             lines.replace(start, end, &change.text);
             let edit = Edit { start, old_end: end, new_end: start + change.text.len() };
-            let text = spliced(tree.text(), start, end, change.text.as_bytes());
+            let text = spliced(tree.text(), start, end, change.text.as_bytes(), spare.take().unwrap_or_default());
             let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
-            tree = next;
+            if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
+                // An edit inside one list: its summary is patched instead of read again.
+                self.check_cache.carry_over(&tree, &edit, &next);
+            }
+            // An intermediate version of this batch is used by no one: its buffer is spare.
+            spare = std::mem::replace(&mut tree, next).into_text_buffer();
             outcome = Some(how);
         }
         Document::from_parts(version, lines, tree, outcome, self.check_cache.clone())
     }
 }
 
-/// `old` with `old[start..end]` replaced by `insert`, copied from the contiguous old text
-/// (faster than gathering the rope's chunks).
-fn spliced(old: &[u8], start: usize, end: usize, insert: &[u8]) -> Arc<[u8]> {
-    Edit::apply(old, start, end, insert).1.into()
+/// `old` with `old[start..end]` replaced by `insert`, written into `buffer` (cleared first),
+/// copied from the contiguous old text (faster than gathering the rope's chunks).
+fn spliced(old: &[u8], start: usize, end: usize, insert: &[u8], mut buffer: Vec<u8>) -> Vec<u8> {
+    buffer.clear();
+    buffer.reserve(old.len() - (end - start) + insert.len());
+    buffer.extend_from_slice(&old[..start]);
+    buffer.extend_from_slice(insert);
+    buffer.extend_from_slice(&old[end..]);
+    buffer
 }
 
 #[cfg(test)]

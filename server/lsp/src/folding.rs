@@ -1,9 +1,16 @@
 //! Folding ranges: nodes, PROTO interfaces and bodies, value lists and number arrays. A number
 //! array folds to a summary such as `⟨2,048 points⟩`, counted from the array token's scan
-//! (its numbers are never read) and the field's numbers per value.
+//! (its numbers are never read) and the field's numbers per value. The arrays of a coded node
+//! all fold to the node's summary instead, such as `⟨26 polygons · 17 points · 6 bits⟩`: what
+//! it decodes to, from the node alone.
+
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use std::sync::{LazyLock, Mutex};
 
 use wrl_scene::field_type::FieldType;
-use wrl_scene::syntax_view::{text_of, DeclView, FieldView};
+use wrl_scene::node_summary::{self, Grid, Kind};
+use wrl_scene::syntax_view::{text_of, DeclView, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxElement, SyntaxNode, SyntaxToken, TokenKind};
 
 use crate::document::Document;
@@ -30,12 +37,15 @@ pub struct Fold {
 
 pub fn folding_ranges(doc: &Document) -> Vec<Fold> {
     let mut out = Vec::new();
-    walk(doc, doc.tree().root(), None, &mut out);
+    walk(doc, doc.tree().root(), None, None, &mut out);
     out
 }
 
-/// `owner` is the node whose body `n` is in, when `n` is a body item.
-fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, out: &mut Vec<Fold>) {
+/// `owner` is the node whose body `n` is in, when `n` is a body item; `coded` the summary of
+/// the coded node `n` is inside, if any.
+fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, coded: Option<&str>, out: &mut Vec<Fold>) {
+    let own_summary = (n.kind() == NodeKind::Node && coded.is_none()).then(|| coded_summary(NodeView(n))).flatten();
+    let coded = own_summary.as_deref().or(coded);
     match n.kind() {
         NodeKind::Node | NodeKind::Proto | NodeKind::ExternProto => {
             out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
@@ -58,7 +68,11 @@ fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, out: &
                         };
                         let field = if n.kind() == NodeKind::Field { FieldView(n).name() } else { DeclView(n).name() };
                         let field = field.map(|t| text_of(&t));
-                        out.push(array_fold(&t, ty, field.as_deref().unwrap_or("")));
+                        let mut fold = array_fold(&t, ty, field.as_deref().unwrap_or(""));
+                        if let Some(c) = coded.filter(|_| CODED_ARRAYS.contains(&field.as_deref().unwrap_or(""))) {
+                            fold.collapsed_text = Some(c.to_string());
+                        }
+                        out.push(fold);
                     }
                 }
             }
@@ -71,8 +85,69 @@ fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, out: &
         _ => None,
     };
     for c in n.child_nodes() {
-        walk(doc, c, child_owner, out);
+        walk(doc, c, child_owner, coded, out);
     }
+}
+
+/// The arrays that hold a coded node's coded data (its colors and normals are plain).
+const CODED_ARRAYS: [&str; 6] = ["point", "coordIndex", "texCoordIndex", "dup", "key", "keyValue"];
+
+/// What a coded node decodes to, in one line: `⟨26 polygons · 17 points · 6 bits⟩`,
+/// `⟨120 keys · 12 bits⟩`, `⟨120 keys · axes 9 bits · angles 7 bits⟩`; `None` for other
+/// nodes and for a coded node that does not decode.
+pub fn coded_summary(view: NodeView<'_>) -> Option<String> {
+    let ty = text_of(&view.type_name()?);
+    if !matches!(Kind::of_type(&ty), Some((_, true))) {
+        return None;
+    }
+    let text = view.0.text();
+    let key = {
+        let mut h = std::hash::DefaultHasher::new();
+        text.hash(&mut h);
+        (h.finish(), text.len())
+    };
+    if let Some(hit) = SUMMARIES.lock().expect("summaries lock").get(&key) {
+        return hit.clone();
+    }
+    let summary = summarize(&view);
+    let mut cache = SUMMARIES.lock().expect("summaries lock");
+    if cache.len() >= 4096 {
+        cache.clear();
+    }
+    cache.insert(key, summary.clone());
+    summary
+}
+
+/// Summaries already made, by a hash of the coded node's text. Folds are asked for after every
+/// edit, and the summary decodes the node: for a big coded file that is most of a second,
+/// while hashing the text again costs a few milliseconds. A summary depends on the node's
+/// text only, so an entry is never stale.
+static SUMMARIES: LazyLock<Mutex<HashMap<TextKey, Option<String>>>> = LazyLock::new(Default::default);
+
+/// A hash of a node's text, and its length.
+type TextKey = (u64, usize);
+
+fn summarize(view: &NodeView<'_>) -> Option<String> {
+    let h = node_summary::header(view)?;
+    let count = |n: usize, unit: &str| format!("{} {}", locate::thousands(n as u64), if n == 1 { singular(unit) } else { unit.to_string() });
+    let mut parts = match h.kind {
+        Kind::Mesh => vec![count(h.items, "polygons"), count(h.points, "points")],
+        Kind::Position | Kind::Orientation => vec![count(h.items, "keys")],
+    };
+    for q in &h.quantized {
+        let what = match q.field {
+            "tex" => "tex ",
+            "axs" => "axes ",
+            "ang" => "angles ",
+            _ => "",
+        };
+        parts.push(match (q.grid, q.bits) {
+            (Grid::Raw, _) | (_, None) => format!("{what}raw"),
+            (Grid::Decimal(_), Some(b)) => format!("{what}{} lossless", count(b as usize, "bits")),
+            (Grid::Step(_), Some(b)) => format!("{what}{}", count(b as usize, "bits")),
+        });
+    }
+    Some(format!("⟨{}⟩", parts.join(" · ")))
 }
 
 fn array_fold(t: &SyntaxToken<'_>, ty: Option<FieldType>, field: &str) -> Fold {
@@ -134,6 +209,25 @@ mod tests {
         assert_eq!(regions, 10, "{folds:#?}");
         let point = folds.iter().find(|f| f.collapsed_text.as_deref() == Some("⟨2,048 points⟩")).unwrap();
         assert!(src[point.start as usize..point.end as usize].starts_with('[') && src[..point.end as usize].ends_with(']'));
+    }
+
+    #[test]
+    fn coded_arrays_fold_to_the_node_summary() {
+        let cube = |pos: &str| {
+            format!(
+                "#VRML V2.0 utf8\nShape {{ geometry CodedIndexedFaceSet {{\n  coord Coordinate {{ point [0 1 0 -1 0 0 0 -1 0 0 0 -1\n 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0] }}\n  coordIndex [2 1 1 4 1 1 4\n 1 4 1 4 4 4]\n  color Color {{ color [ 1 0 0,\n 0 1 0 ] }}\n  pos {pos}\n}} }}\n"
+            )
+        };
+        let texts = |src: String| -> Vec<String> { folding_ranges(&Document::new(&src, 1)).into_iter().filter_map(|f| f.collapsed_text).collect() };
+        let s = "⟨6 polygons · 8 points · 1 bit⟩";
+        // The colors are plain: they keep their own count.
+        assert_eq!(texts(cube("1.0")), [s, s, "⟨2 colors⟩"]);
+        assert_eq!(texts(cube("1.0")), [s, s, "⟨2 colors⟩"], "the same from the cache");
+        let raw = "⟨6 polygons · 8 points · raw⟩";
+        assert_eq!(texts(cube("0")), [raw, raw, "⟨2 colors⟩"]);
+        // A coded node that does not decode: plain counts.
+        // (No PROTO declares the coded type here, so coordIndex has no known type.)
+        assert_eq!(texts(cube("-12")), ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]);
     }
 
     #[test]

@@ -1,12 +1,22 @@
-//! Hover: what a node type, a field, a DEF/USE name, a PROTO or an IS target is.
+//! Hover: what a node type, a field, a DEF/USE name, a PROTO or an IS target is. On the type
+//! name of a mesh or interpolator, plain or coded, also what its data is and what coding
+//! makes of it ([`crate::node_hover`]).
 
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use std::sync::{LazyLock, Mutex};
+
+use wrl_scene::encode::EncodeOptions;
+use wrl_scene::node_summary::{self, Kind};
 use wrl_scene::node_table::NodeDef;
+use wrl_scene::stats::SceneStats;
 use wrl_scene::syntax_view::{text_of, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken};
 
 use crate::document::Document;
 use crate::index::{ProtoEntry, Role, Symbol, TypeRef};
 use crate::locate::{self, MemberInfo};
+use crate::node_hover;
 
 /// A hover: the range of the name it is about and Markdown text.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -15,13 +25,26 @@ pub struct HoverInfo {
     pub markdown: String,
 }
 
+/// What the client can show.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct HoverOptions {
+    /// The client renders Markdown (hover `contentFormat` has it): meshes get a thumbnail
+    /// as a PNG data URI.
+    pub images: bool,
+}
+
+/// The hover at `offset`, with no images.
 pub fn hover(doc: &Document, offset: u32) -> Option<HoverInfo> {
+    hover_with(doc, offset, HoverOptions::default())
+}
+
+pub fn hover_with(doc: &Document, offset: u32, options: HoverOptions) -> Option<HoverInfo> {
     let root = doc.tree().root();
     let tok = locate::name_at(root, offset)?;
     let range = (tok.start(), tok.end());
     let mut markdown = from_index(doc, &tok).or_else(|| from_tree(doc, root, &tok))?;
     if let Some(node) = root.ancestors_at(tok.start()).last().filter(|n| n.kind() == NodeKind::Node && NodeView(**n).type_name().is_some_and(|t| t.start() == tok.start())) {
-        if let Some(stats) = stats_markdown(doc, *node) {
+        if let Some(stats) = stats_markdown(doc, *node, options) {
             markdown.push_str("\n\n---\n\n");
             markdown.push_str(&stats);
         }
@@ -29,34 +52,70 @@ pub fn hover(doc: &Document, offset: u32) -> Option<HoverInfo> {
     Some(HoverInfo { range, markdown })
 }
 
-/// Plain and coded types whose hover shows their row of the paper's Tables 1-3.
-const STATS_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", "OrientationInterpolator"];
-
 /// The Table 1/2/3 row of a mesh or interpolator, plain or coded (the row of the node it
-/// decodes to), and for a coded node what it decodes to.
-fn stats_markdown(doc: &Document, node: SyntaxNode<'_>) -> Option<String> {
-    let ty = text_of(&NodeView(node).type_name()?);
-    let plain_ty = ty.strip_prefix("Coded").unwrap_or(&ty);
-    if !STATS_TYPES.contains(&plain_ty) {
-        return None;
-    }
-    let coded = plain_ty != ty;
-    let start = node.start();
-    // The rows describe the decoded text: find the node's start there.
-    let decoded = doc.decoded();
+/// decodes to), then its sizes, quantization error, and for a coded node a preview of what
+/// it decodes to. A coded node is decoded and measured alone, never the whole document.
+fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -> Option<String> {
+    let view = NodeView(node);
+    let ty = text_of(&view.type_name()?);
+    let (kind, coded) = Kind::of_type(&ty)?;
     if coded {
-        if let Some(Err(p)) = decoded.nodes.iter().find(|n| n.start == start).map(|n| &n.result) {
-            return Some(format!("Does not decode: {}", p.message));
-        }
+        return cached(doc, &view, options, || coded_stats_markdown(doc, &view, kind, options));
     }
-    let shift: i64 = decoded.edits.iter().filter(|e| e.end <= start as usize && e.start < start as usize).map(|e| e.insert.len() as i64 - (e.end - e.start) as i64).sum();
-    let plain_start = (start as i64 + shift) as u32;
-    let stats = doc.stats();
+    let stats = node_summary::plain_row_stats(doc.tree(), &view, &EncodeOptions::default());
+    let mut s = row_markdown(&stats, kind, None, false)?;
+    s.push_str("\n\n");
+    s.push_str(&node_hover::plain_markdown(doc, &view, options.images));
+    Some(s)
+}
+
+fn coded_stats_markdown(doc: &Document, view: &NodeView<'_>, kind: Kind, options: HoverOptions) -> Option<String> {
+    let decoded = node_summary::decode_node(view).and_then(|n| node_summary::decoded_text(doc.tree(), view).map(|t| (n, t)));
+    let (values, text) = match decoded {
+        Ok(d) => d,
+        Err(p) => return Some(format!("Does not decode: {}", p.message)),
+    };
+    let stats = node_summary::coded_row_stats(&text, &values);
+    let mut s = row_markdown(&stats, kind, None, true)?;
+    s.push_str("\n\n");
+    s.push_str(&node_hover::coded_markdown(view, &values, &text, options.images));
+    Some(s)
+}
+
+/// Coded-node hovers already made, by a hash of what they depend on: the node's text, its
+/// line's indentation and the file's line end (the decoded text follows both), and whether
+/// images are shown. A big node takes a second to decode and gzip; hovering it again, or
+/// another copy of it, is then free. Errors (None) are not kept.
+static CODED_HOVERS: LazyLock<Mutex<HashMap<u64, String>>> = LazyLock::new(Default::default);
+
+fn cached(doc: &Document, view: &NodeView<'_>, options: HoverOptions, make: impl FnOnce() -> Option<String>) -> Option<String> {
+    let text = doc.text();
+    let mut h = std::hash::DefaultHasher::new();
+    view.0.text().hash(&mut h);
+    wrl_scene::coded::write::indent_at(text, view.0.start() as usize).hash(&mut h);
+    wrl_scene::edit::line_end_of(text).hash(&mut h);
+    options.images.hash(&mut h);
+    let key = h.finish();
+    if let Some(hit) = CODED_HOVERS.lock().expect("hover cache lock").get(&key) {
+        return Some(hit.clone());
+    }
+    let made = make()?;
+    let mut cache = CODED_HOVERS.lock().expect("hover cache lock");
+    if cache.len() >= 64 {
+        cache.clear();
+    }
+    cache.insert(key, made.clone());
+    Some(made)
+}
+
+/// The row of the node at `line_offset` (or the first of its kind) as a Markdown table.
+fn row_markdown(stats: &SceneStats, kind: Kind, line_offset: Option<u32>, coded: bool) -> Option<String> {
+    let at = |o: u32| line_offset.is_none_or(|l| l == o);
     let opt = |v: Option<u32>| v.map_or("–".to_string(), |v| v.to_string());
     let num = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.4}"));
-    match plain_ty {
-        "IndexedFaceSet" => {
-            let r = stats.meshes.iter().find(|r| r.line_offset == plain_start)?;
+    match kind {
+        Kind::Mesh => {
+            let r = stats.meshes.iter().find(|r| at(r.line_offset))?;
             let mut s = format!(
                 "**Table 1** (IndexedFaceSet)\n\n| positions | pos. indices | tex coords | tex indices | polygons | holes | components | pos. bits | tex bits | code words |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 r.positions,
@@ -72,13 +131,11 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>) -> Option<String> {
             );
             if coded {
                 s.push_str(&format!("\n\nDecodes to {} points, {} faces.", r.positions, r.polygons));
-            } else if let Some(why) = &r.refused {
-                s.push_str(&format!("\n\nCannot be coded: {why}"));
             }
             Some(s)
         }
-        "PositionInterpolator" => {
-            let r = stats.positions.iter().find(|r| r.line_offset == plain_start)?;
+        Kind::Position => {
+            let r = stats.positions.iter().find(|r| at(r.line_offset))?;
             let mut s = format!(
                 "**Table 2** (PositionInterpolator)\n\n| keys | min. increment | max. increment | x range | y range | z range |\n|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {:.4} | {:.4} | {:.4} |",
                 r.keys,
@@ -93,8 +150,8 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>) -> Option<String> {
             }
             Some(s)
         }
-        _ => {
-            let r = stats.orientations.iter().find(|r| r.line_offset == plain_start)?;
+        Kind::Orientation => {
+            let r = stats.orientations.iter().find(|r| at(r.line_offset))?;
             let angles = r.angle_range.map_or("–".to_string(), |(lo, hi)| format!("{lo:.4} … {hi:.4}"));
             let mut s = format!(
                 "**Table 3** (OrientationInterpolator)\n\n| keys | min. increment | max. increment | x axes | y axes | z axes | angles |\n|---:|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {} | {} | {} | {} |",
@@ -339,6 +396,12 @@ ROUTE Car.translation_changed TO Car.set_scale
         let cdoc = Document::new(&coded, 2);
         let c = on(&cdoc, &coded, "CodedIndexedFaceSet {");
         assert!(c.contains("**Table 1**") && c.contains("Decodes to 49 points, 36 faces."), "{c}");
+        // With images, a thumbnail; the cached hover of the same node without images has none.
+        let at = coded.find("CodedIndexedFaceSet {").unwrap() as u32 + 1;
+        let with = hover_with(&cdoc, at, HoverOptions { images: true }).unwrap().markdown;
+        assert!(with.contains("![thumbnail](data:image/png;base64,"), "{with}");
+        assert_eq!(hover_with(&cdoc, at, HoverOptions { images: true }).unwrap().markdown, with, "the same again, from the cache");
+        assert_eq!(hover(&cdoc, at).unwrap().markdown, c);
         if coded.contains("CodedPositionInterpolator {") {
             let c = on(&cdoc, &coded, "CodedPositionInterpolator {");
             assert!(c.contains("**Table 2**") && c.contains("Decodes to 3 keys."), "{c}");

@@ -7,15 +7,19 @@
 //! appear only in [`server`] (the tower-lsp-server glue) and [`convert`] (positions and the
 //! conversion of results).
 
+pub mod analyze;
 pub mod code_actions;
 pub mod completion;
 pub mod convert;
 pub mod document;
 pub mod folding;
+pub mod formatting;
 pub mod hover;
 pub mod index;
+pub mod inlay;
 pub mod locate;
 pub mod navigation;
+pub mod node_hover;
 pub mod server;
 pub mod symbols;
 

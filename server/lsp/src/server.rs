@@ -30,7 +30,9 @@ use crate::convert::{self, Encoding};
 use crate::document::{Change, Document};
 
 /// The commands of `workspace/executeCommand`; the argument is the document's URI.
-pub const COMMANDS: [&str; 2] = ["wrlc.encodeAll", "wrlc.decodeAll"];
+/// `wrlc.analyzeFile` reads the file from disk, for files too big for the client to send; it
+/// publishes the diagnostics and answers with a summary (see [`crate::analyze`]).
+pub const COMMANDS: [&str; 3] = ["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile"];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
@@ -59,10 +61,19 @@ struct State {
     docs: Mutex<HashMap<String, DocHandle>>,
     /// The client answers `workspace/configuration`.
     configuration: AtomicBool,
+    /// The client shows disabled code actions with their reason (`disabledSupport`); to other
+    /// clients they are not sent, as the protocol asks.
+    disabled_actions: AtomicBool,
     /// The coding options from the `wrlc.*` settings (the CLI's defaults until read).
     settings: Mutex<EncodeOptions>,
+    /// The client takes snippets in completions.
+    snippets: AtomicBool,
+    /// `wrlc.wrapArrays`: formatting re-wraps long number lists.
+    wrap_arrays: AtomicBool,
     /// Per document, the decode problems found on save and the version they are of.
     saved: Mutex<HashMap<String, Saved>>,
+    /// The client renders Markdown hovers, so mesh hovers may carry a thumbnail image.
+    hover_images: AtomicBool,
 }
 
 impl State {
@@ -140,9 +151,45 @@ impl Backend {
         }
         let item = ConfigurationItem { scope_uri: None, section: Some("wrlc".to_string()) };
         if let Ok(values) = self.client.configuration(vec![item]).await {
-            let options = crate::code_actions::settings_from_json(values.first().unwrap_or(&serde_json::Value::Null));
-            *self.state.settings.lock().expect("settings lock") = options;
+            let wrlc = values.first().unwrap_or(&serde_json::Value::Null);
+            *self.state.settings.lock().expect("settings lock") = crate::code_actions::settings_from_json(wrlc);
+            self.state.wrap_arrays.store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
         }
+    }
+
+    /// `wrlc.analyzeFile`: checks and decode-validates a file read from disk, publishes the
+    /// diagnostics for its URI and answers with a summary.
+    async fn analyze_from_disk(&self, uri: Uri) -> std::result::Result<serde_json::Value, String> {
+        let path = uri.to_file_path().ok_or_else(|| format!("{} is not a file URI", uri.as_str()))?.into_owned();
+        let enc = self.state.encoding();
+        let (summary, diags) = tokio::task::spawn_blocking(move || {
+            crate::analyze::analyze_file(&path).map(|a| {
+                let diags: Vec<Diagnostic> = a.diagnostics.iter().map(|d| convert::diagnostic(a.doc.lines(), enc, d)).collect();
+                (a.summary(&path), diags)
+            })
+        })
+        .await
+        .map_err(|e| format!("the analysis failed inside the server: {e}"))??;
+        self.client.publish_diagnostics(uri, diags, None).await;
+        Ok(summary)
+    }
+
+    /// Formatting edits, or an error that says why the document is not formatted.
+    async fn format(&self, uri: &Uri, range: Option<Range>, options: &FormattingOptions) -> Result<Option<Vec<TextEdit>>> {
+        let (tab, spaces) = (options.tab_size, options.insert_spaces);
+        let wrap = self.state.wrap_arrays.load(Ordering::SeqCst);
+        self.run(uri, move |doc, enc| {
+            let range = range.map(|r| (convert::offset(doc.lines(), enc, r.start) as u32, convert::offset(doc.lines(), enc, r.end) as u32));
+            let edits = crate::formatting::format(doc, range, tab, spaces, wrap)?;
+            Ok(edits
+                .iter()
+                .map(|e| TextEdit { range: convert::range(doc.lines(), enc, e.start as u32, e.end as u32), new_text: String::from_utf8_lossy(&e.insert).into_owned() })
+                .collect())
+        })
+        .await?
+        .map(Some)
+        // LSP's RequestFailed (-32803): the request was valid, the document cannot be formatted.
+        .map_err(|e: String| Error { code: tower_lsp_server::jsonrpc::ErrorCode::ServerError(-32803), message: e.into(), data: None })
     }
 
     async fn offset_and_run<T, F>(&self, pos: &TextDocumentPositionParams, f: F) -> Result<T>
@@ -188,12 +235,16 @@ async fn own_document(
     };
     publish(doc.clone());
     let mut dirty = false;
+    // While edits come, the version before the current one is kept: once no request uses it,
+    // its text buffer takes the next version's text. It is let go when the edits pause.
+    let mut retired: Option<Arc<Document>> = None;
     loop {
         let next = if dirty {
             tokio::select! {
                 m = changes.recv() => m,
                 () = tokio::time::sleep(DEBOUNCE) => {
                     dirty = false;
+                    retired = None;
                     publish(doc.clone());
                     continue;
                 }
@@ -202,7 +253,9 @@ async fn own_document(
             changes.recv().await
         };
         let Some((version, batch)) = next else { break };
-        doc = Arc::new(doc.apply(&batch, version, enc));
+        let spare = retired.take().and_then(|d| Arc::try_unwrap(d).ok()).and_then(Document::into_text_buffer);
+        let next = Arc::new(doc.apply_reusing(&batch, version, enc, spare));
+        retired = Some(std::mem::replace(&mut doc, next));
         versions.send_replace(doc.clone());
         dirty = true;
     }
@@ -216,6 +269,8 @@ async fn own_document(
 impl LanguageServer for Backend {
     async fn initialize(&self, params: InitializeParams) -> Result<InitializeResult> {
         let caps = &params.capabilities;
+        let markdown = caps.text_document.as_ref().and_then(|t| t.hover.as_ref()).and_then(|h| h.content_format.as_ref()).is_some_and(|f| f.contains(&MarkupKind::Markdown));
+        self.state.hover_images.store(markdown, Ordering::SeqCst);
         let offered = caps.general.as_ref().and_then(|g| g.position_encodings.as_deref());
         let enc = Encoding::negotiate(offered);
         let _ = self.state.encoding.set(enc);
@@ -223,6 +278,10 @@ impl LanguageServer for Backend {
         self.state.pull.store(pull, Ordering::SeqCst);
         let configuration = caps.workspace.as_ref().and_then(|w| w.configuration).unwrap_or(false);
         self.state.configuration.store(configuration, Ordering::SeqCst);
+        let disabled = caps.text_document.as_ref().and_then(|t| t.code_action.as_ref()).and_then(|c| c.disabled_support).unwrap_or(false);
+        self.state.disabled_actions.store(disabled, Ordering::SeqCst);
+        let snippets = caps.text_document.as_ref().and_then(|t| t.completion.as_ref()).and_then(|c| c.completion_item.as_ref()).and_then(|i| i.snippet_support).unwrap_or(false);
+        self.state.snippets.store(snippets, Ordering::SeqCst);
         let capabilities = ServerCapabilities {
             position_encoding: Some(enc.to_lsp()),
             text_document_sync: Some(TextDocumentSyncCapability::Options(TextDocumentSyncOptions {
@@ -232,6 +291,7 @@ impl LanguageServer for Backend {
                 ..Default::default()
             })),
             hover_provider: Some(HoverProviderCapability::Simple(true)),
+            inlay_hint_provider: Some(OneOf::Left(true)),
             folding_range_provider: Some(FoldingRangeProviderCapability::Simple(true)),
             document_symbol_provider: Some(OneOf::Left(true)),
             definition_provider: Some(OneOf::Left(true)),
@@ -246,6 +306,8 @@ impl LanguageServer for Backend {
                 commands: COMMANDS.iter().map(|c| c.to_string()).collect(),
                 ..Default::default()
             }),
+            document_formatting_provider: Some(OneOf::Left(true)),
+            document_range_formatting_provider: Some(OneOf::Left(true)),
             completion_provider: Some(CompletionOptions { trigger_characters: Some(vec![".".to_string()]), ..Default::default() }),
             diagnostic_provider: pull.then(|| {
                 DiagnosticServerCapabilities::Options(DiagnosticOptions {
@@ -277,12 +339,19 @@ impl LanguageServer for Backend {
             self.refresh_settings().await;
         } else if let Some(wrlc) = params.settings.get("wrlc") {
             *self.state.settings.lock().expect("settings lock") = crate::code_actions::settings_from_json(wrlc);
+            self.state.wrap_arrays.store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
         }
     }
 
     async fn did_save(&self, params: DidSaveTextDocumentParams) {
         let uri = params.text_document.uri;
-        let Ok(doc) = self.document(&uri).await else { return };
+        let Ok(doc) = self.document(&uri).await else {
+            // Saved but not open here: a file too big for the client to send.
+            if let Err(e) = self.analyze_from_disk(uri).await {
+                self.client.log_message(MessageType::WARNING, e).await;
+            }
+            return;
+        };
         let checked = doc.clone();
         let Ok(problems) = tokio::task::spawn_blocking(move || crate::code_actions::decode_problems(&checked)).await else { return };
         self.state.saved.lock().expect("saved lock").insert(key(&uri), (doc.version(), problems.into()));
@@ -303,6 +372,7 @@ impl LanguageServer for Backend {
         let options = self.state.settings();
         let r = params.range;
         let only = params.context.only.clone();
+        let show_disabled = self.state.disabled_actions.load(Ordering::SeqCst);
         self.run(&params.text_document.uri, move |doc, enc| {
             let (a, b) = (convert::offset(doc.lines(), enc, r.start), convert::offset(doc.lines(), enc, r.end));
             let actions = crate::code_actions::code_actions(doc, (a.min(b) as u32, a.max(b) as u32), &options);
@@ -310,6 +380,7 @@ impl LanguageServer for Backend {
             Some(
                 actions
                     .iter()
+                    .filter(|a| show_disabled || a.disabled.is_none())
                     .map(|a| convert::code_action(doc.lines(), enc, &uri, a))
                     .filter(|a| a.kind.as_ref().is_none_or(wanted))
                     .map(CodeActionOrCommand::CodeAction)
@@ -329,6 +400,9 @@ impl LanguageServer for Backend {
             .and_then(|a| a.as_str())
             .and_then(|s| s.parse().ok())
             .ok_or_else(|| Error::invalid_params("the argument is the document's URI"))?;
+        if i == 2 {
+            return self.analyze_from_disk(uri).await.map(Some).map_err(Error::invalid_params);
+        }
         let options = self.state.settings();
         let target = uri.clone();
         let edit = self
@@ -354,7 +428,7 @@ impl LanguageServer for Backend {
         let version = item.version;
         let (tx, rx) = mpsc::unbounded_channel();
         // Parsing happens before anything awaits, so changes queued next find the handle.
-        let doc = Arc::new(Document::new(&item.text, version));
+        let doc = Arc::new(Document::from_string(item.text, version));
         let (versions, latest) = watch::channel(doc.clone());
         let handle = DocHandle { changes: tx, latest, queued: Arc::new(AtomicI32::new(version)) };
         self.state.docs.lock().expect("documents lock").insert(key(&item.uri), handle);
@@ -392,12 +466,37 @@ impl LanguageServer for Backend {
     }
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
-        self.offset_and_run(&params.text_document_position_params, |doc, enc, offset| {
-            let h = crate::hover::hover(doc, offset)?;
+        let options = crate::hover::HoverOptions { images: self.state.hover_images.load(Ordering::SeqCst) };
+        self.offset_and_run(&params.text_document_position_params, move |doc, enc, offset| {
+            let h = crate::hover::hover_with(doc, offset, options)?;
             Some(Hover {
                 contents: HoverContents::Markup(MarkupContent { kind: MarkupKind::Markdown, value: h.markdown }),
                 range: Some(convert::range(doc.lines(), enc, h.range.0, h.range.1)),
             })
+        })
+        .await
+    }
+
+    async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
+        let r = params.range;
+        self.run(&params.text_document.uri, move |doc, enc| {
+            let (a, b) = (convert::offset(doc.lines(), enc, r.start), convert::offset(doc.lines(), enc, r.end));
+            let hints = crate::inlay::inlay_hints(doc, (a.min(b) as u32, a.max(b) as u32));
+            Some(
+                hints
+                    .into_iter()
+                    .map(|h| InlayHint {
+                        position: convert::lsp_position(doc.lines().position(h.offset as usize, enc)),
+                        label: InlayHintLabel::String(h.label),
+                        kind: None,
+                        text_edits: None,
+                        tooltip: None,
+                        padding_left: Some(true),
+                        padding_right: Some(true),
+                        data: None,
+                    })
+                    .collect(),
+            )
         })
         .await
     }
@@ -477,10 +576,19 @@ impl LanguageServer for Backend {
         Ok(Some(WorkspaceEdit::new(HashMap::from([(uri, edits)]))))
     }
 
+    async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
+        self.format(&params.text_document.uri, None, &params.options).await
+    }
+
+    async fn range_formatting(&self, params: DocumentRangeFormattingParams) -> Result<Option<Vec<TextEdit>>> {
+        self.format(&params.text_document.uri, Some(params.range), &params.options).await
+    }
+
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
-        self.offset_and_run(&params.text_document_position, |doc, enc, offset| {
+        let snippets = self.state.snippets.load(Ordering::SeqCst);
+        self.offset_and_run(&params.text_document_position, move |doc, enc, offset| {
             let c = crate::completion::completions(doc, offset);
-            let items = c.entries.iter().map(|e| convert::completion_item(doc.lines(), enc, c.replace, e)).collect();
+            let items = c.entries.iter().map(|e| convert::completion_item(doc.lines(), enc, c.replace, e, snippets)).collect();
             Some(CompletionResponse::Array(items))
         })
         .await

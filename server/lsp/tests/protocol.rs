@@ -1,101 +1,13 @@
 //! The server over an in-process pipe, spoken to in JSON-RPC as a client would: no editor.
 
+mod support;
+
 use std::time::Duration;
 
 use serde_json::{json, Value};
-use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream, ReadHalf, WriteHalf};
-
-struct TestClient {
-    write: WriteHalf<DuplexStream>,
-    read: BufReader<ReadHalf<DuplexStream>>,
-    next_id: i64,
-    /// Notifications received while waiting for a response.
-    notifications: Vec<Value>,
-}
-
-impl TestClient {
-    fn start() -> TestClient {
-        let (client_end, server_end) = tokio::io::duplex(1 << 20);
-        let (server_read, server_write) = tokio::io::split(server_end);
-        tokio::spawn(wrl_lsp::serve(server_read, server_write));
-        let (read, write) = tokio::io::split(client_end);
-        TestClient { write, read: BufReader::new(read), next_id: 1, notifications: Vec::new() }
-    }
-
-    async fn send(&mut self, msg: Value) {
-        let body = msg.to_string();
-        let framed = format!("Content-Length: {}\r\n\r\n{body}", body.len());
-        self.write.write_all(framed.as_bytes()).await.unwrap();
-    }
-
-    async fn receive(&mut self) -> Value {
-        let mut len = 0usize;
-        loop {
-            let mut line = String::new();
-            self.read.read_line(&mut line).await.unwrap();
-            let line = line.trim_end();
-            if line.is_empty() {
-                break;
-            }
-            if let Some(v) = line.strip_prefix("Content-Length: ") {
-                len = v.parse().unwrap();
-            }
-        }
-        let mut body = vec![0; len];
-        self.read.read_exact(&mut body).await.unwrap();
-        serde_json::from_slice(&body).unwrap()
-    }
-
-    async fn request(&mut self, method: &str, params: Value) -> Value {
-        let id = self.next_id;
-        self.next_id += 1;
-        self.send(json!({"jsonrpc": "2.0", "id": id, "method": method, "params": params})).await;
-        loop {
-            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("a response in time");
-            if msg.get("id") == Some(&json!(id)) && msg.get("method").is_none() {
-                return msg;
-            }
-            self.notifications.push(msg);
-        }
-    }
-
-    async fn notify(&mut self, method: &str, params: Value) {
-        self.send(json!({"jsonrpc": "2.0", "method": method, "params": params})).await;
-    }
-
-    /// The next `publishDiagnostics` for `uri`.
-    async fn diagnostics(&mut self, uri: &str) -> Value {
-        if let Some(i) = self.notifications.iter().position(|n| n["method"] == "textDocument/publishDiagnostics" && n["params"]["uri"] == uri) {
-            return self.notifications.remove(i)["params"].clone();
-        }
-        loop {
-            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("diagnostics in time");
-            if msg["method"] == "textDocument/publishDiagnostics" && msg["params"]["uri"] == uri {
-                return msg["params"].clone();
-            }
-        }
-    }
-
-    async fn initialize(&mut self, capabilities: Value) -> Value {
-        let r = self.request("initialize", json!({"processId": null, "rootUri": null, "capabilities": capabilities})).await;
-        self.notify("initialized", json!({})).await;
-        r["result"].clone()
-    }
-
-    async fn open(&mut self, uri: &str, text: &str) {
-        self.notify("textDocument/didOpen", json!({"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}})).await;
-    }
-}
+use support::{pos_of, TestClient};
 
 const URI: &str = "file:///scene.wrl";
-
-/// Line and UTF-16 column of the `nth` occurrence of `needle`.
-fn pos_of(text: &str, needle: &str, nth: usize) -> Value {
-    let at = text.match_indices(needle).nth(nth).unwrap().0;
-    let line = text[..at].matches('\n').count();
-    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
-    json!({"line": line, "character": text[start..at].encode_utf16().count()})
-}
 
 const SCENE: &str = "#VRML V2.0 utf8
 # A scene with one mistake: Box size has two numbers.
@@ -264,7 +176,7 @@ fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
 async fn encode_action_round_trip_through_the_protocol() {
     let mut c = TestClient::start();
     let init = c.initialize(json!({})).await;
-    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll"]));
+    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile"]));
     assert!(init["capabilities"]["codeActionProvider"].is_object());
     assert_eq!(init["capabilities"]["textDocumentSync"]["save"], true);
     let text = grid_scene();
@@ -292,24 +204,6 @@ async fn encode_action_round_trip_through_the_protocol() {
     let decode = r["result"].as_array().unwrap().iter().find(|a| a["title"] == "Decode node").cloned().expect("a decode action");
     let back = apply_lsp_edits(&coded, decode["edit"]["changes"][URI].as_array().unwrap());
     assert!(!back.contains("Coded") && !back.contains("PROTO"), "{back}");
-}
-
-impl TestClient {
-    /// Waits for the server's request `method` and answers it with `result`; returns its params.
-    async fn answer(&mut self, method: &str, result: Value) -> Value {
-        let msg = match self.notifications.iter().position(|n| n["method"] == method && n.get("id").is_some()) {
-            Some(i) => self.notifications.remove(i),
-            None => loop {
-                let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("the request in time");
-                if msg["method"] == method && msg.get("id").is_some() {
-                    break msg;
-                }
-                self.notifications.push(msg);
-            },
-        };
-        self.send(json!({"jsonrpc": "2.0", "id": msg["id"], "result": result})).await;
-        msg["params"].clone()
-    }
 }
 
 #[tokio::test]

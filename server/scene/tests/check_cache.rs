@@ -6,13 +6,19 @@ use proptest::prelude::*;
 use wrl_scene::{check, check_cached, CheckCache};
 use wrl_syntax::{reparse, Edit};
 
-/// Corpus files with index lists, small enough for many checks in a debug build.
+/// Corpus files with index lists, small enough for many checks in a debug build, and a
+/// generated scene whose lists span many of the cache's 32 KB chunks.
 fn files_with_index_lists() -> Vec<(String, Vec<u8>)> {
-    wrl_corpus::corpus_files()
+    let mut files: Vec<(String, Vec<u8>)> = wrl_corpus::corpus_files()
         .into_iter()
         .filter_map(|(name, content)| content.ok().map(|c| (name, c)))
         .filter(|(_, c)| c.len() < 80_000 && c.windows(5).any(|w| w == b"Index"))
-        .collect()
+        .collect();
+    if !files.is_empty() {
+        let big = ("generated ifs_scene".to_string(), wrl_scenegen::ifs_scene(400_000, 3));
+        files.extend(std::iter::repeat_n(big, files.len() / 4 + 1));
+    }
+    files
 }
 
 /// Edits that change what the index checks see: new or removed indices, face breaks, huge and
@@ -26,7 +32,7 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
     if files.is_empty() {
         return;
     }
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 120, ..ProptestConfig::default() });
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 200, ..ProptestConfig::default() });
     let edit = (any::<prop::sample::Index>(), any::<bool>(), 0usize..3, 0..PIECES.len());
     let strategy = (0..files.len(), prop::collection::vec(edit, 1..6));
     runner
@@ -42,7 +48,10 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
                 let start = if near_index && !starts.is_empty() { starts[at.index(starts.len())] } else { at.index(t.len() + 1) };
                 let end = (start + del).min(t.len());
                 let (e, new_text) = Edit::apply(t, start, end, PIECES[piece].as_bytes());
-                tree = reparse(&tree, &e, new_text.into()).0;
+                let (next, _) = reparse(&tree, &e, new_text);
+                // As the language server does, whatever the reparse had to redo.
+                cache.carry_over(&tree, &e, &next);
+                tree = next;
                 prop_assert_eq!(check_cached(&tree, &cache), check(&tree), "{} after {:?}", name, e);
             }
             Ok(())

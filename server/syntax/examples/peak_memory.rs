@@ -9,7 +9,6 @@ mod support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
-use std::sync::Arc;
 use std::time::Instant;
 
 /// Counts live heap bytes and their high-water mark.
@@ -68,22 +67,21 @@ fn mb(n: usize) -> String {
 
 /// Peak heap during a parse, text included, as a multiple of the file size.
 fn peak_ratio(bytes: Vec<u8>) -> f64 {
-    let text: Arc<[u8]> = bytes.into();
-    let before = CURRENT.load(Relaxed);
+    let len = bytes.len();
+    let before = CURRENT.load(Relaxed); // includes the text, which the tree takes over
     PEAK.store(before, Relaxed);
-    let tree = wrl_syntax::parse(text.clone());
-    let ratio = (PEAK.load(Relaxed) - before + text.len()) as f64 / text.len() as f64;
+    let tree = wrl_syntax::parse(bytes);
+    let ratio = (PEAK.load(Relaxed) - before + len) as f64 / len as f64;
     drop(tree);
     ratio
 }
 
 fn measure(name: &str, bytes: Vec<u8>) {
-    let text: Arc<[u8]> = bytes.into(); // the copy into an Arc happens before measuring
-    let len = text.len();
-    let before = CURRENT.load(Relaxed); // includes the text itself
+    let len = bytes.len();
+    let before = CURRENT.load(Relaxed); // includes the text, which the tree takes over
     PEAK.store(before, Relaxed);
     let started = Instant::now();
-    let tree = wrl_syntax::parse(text.clone());
+    let tree = wrl_syntax::parse(bytes);
     let elapsed = started.elapsed();
     let peak = PEAK.load(Relaxed);
     let after = CURRENT.load(Relaxed);

@@ -27,9 +27,9 @@ pub use tree::{
     GreenChild, GreenNode, GreenToken, NodeKind, SyntaxElement, SyntaxError, SyntaxNode, SyntaxToken, Tree,
 };
 
-/// Parses a whole file.
-pub fn parse(text: impl Into<Arc<[u8]>>) -> Tree {
-    let text: Arc<[u8]> = text.into();
+/// Parses a whole file. A `Vec` is taken over without a copy.
+pub fn parse(text: impl Into<Vec<u8>>) -> Tree {
+    let text = Arc::new(text.into());
     let lexed = lexer::lex(&text);
     let (children, done) = parser::Parser::new(&text, &lexed, Vec::new()).run(parser::Entry::Root);
     debug_assert!(done);

@@ -50,14 +50,14 @@ pub enum ReparseOutcome {
 }
 
 /// Reparses `old` after `edit`; `new_text` is the whole text after the edit.
-pub fn reparse(old: &Tree, edit: &Edit, new_text: Arc<[u8]>) -> (Tree, ReparseOutcome) {
+pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutcome) {
     // An unclosed string anywhere may take a quote added or removed by this edit as its end.
     let quote = |b: &[u8]| b.contains(&b'"');
     let moves_quotes = quote(&old.text()[edit.start..edit.old_end]) || quote(&new_text[edit.start..edit.new_end]);
     if !(old.has_unterminated_string() && moves_quotes) {
         if let Some((root, outcome)) = try_regions(old, edit, &new_text) {
             // A re-parsed region never holds an unclosed string, so the flag carries over.
-            return (Tree::from_parts(new_text, root, old.has_unterminated_string()), outcome);
+            return (Tree::from_parts(Arc::new(new_text), root, old.has_unterminated_string()), outcome);
         }
     }
     (crate::parse(new_text), ReparseOutcome::Full)
@@ -71,7 +71,7 @@ struct Step<'a> {
     child: usize,
 }
 
-fn try_regions(old: &Tree, edit: &Edit, new_text: &Arc<[u8]>) -> Option<(Arc<GreenNode>, ReparseOutcome)> {
+fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNode>, ReparseOutcome)> {
     // Walk down to the innermost element containing the edit.
     let mut path: Vec<Step<'_>> = Vec::new();
     let mut node = old.green();

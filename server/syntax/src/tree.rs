@@ -88,7 +88,9 @@ impl GreenNode {
 /// A parsed file: its bytes and the tree over them.
 #[derive(Clone, Debug)]
 pub struct Tree {
-    text: Arc<[u8]>,
+    /// A `Vec` rather than a slice: a language server gets the allocation back once no version
+    /// uses it (see [`Tree::into_text_buffer`]), and fills it with a later version's text.
+    text: Arc<Vec<u8>>,
     root: Arc<GreenNode>,
     /// Some string has no closing quote. Such a string looks ahead for any later `"`, so an
     /// edit that adds or removes one can change tokens before it (the reparser must know).
@@ -96,7 +98,7 @@ pub struct Tree {
 }
 
 impl Tree {
-    pub(crate) fn from_parts(text: Arc<[u8]>, root: Arc<GreenNode>, unterminated_string: bool) -> Tree {
+    pub(crate) fn from_parts(text: Arc<Vec<u8>>, root: Arc<GreenNode>, unterminated_string: bool) -> Tree {
         debug_assert_eq!(root.len as usize, text.len());
         Tree { text, root, unterminated_string }
     }
@@ -109,8 +111,10 @@ impl Tree {
         &self.text
     }
 
-    pub fn shared_text(&self) -> &Arc<[u8]> {
-        &self.text
+    /// The text's allocation, when no clone of this tree shares it: reusing it for the next
+    /// version of a big document saves a fresh allocation's page faults on every edit.
+    pub fn into_text_buffer(self) -> Option<Vec<u8>> {
+        Arc::try_unwrap(self.text).ok()
     }
 
     pub fn green(&self) -> &Arc<GreenNode> {

@@ -6,7 +6,7 @@ use crate::diagnostic::Diagnostic;
 use crate::node_table::NodeDef;
 use std::sync::Arc;
 
-use super::index_lists::{for_each_int, IndexList, ListSource};
+use super::index_lists::{face_lengths, for_each_int, IndexList, ListSource};
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_syntax::TokenKind;
 
@@ -108,7 +108,7 @@ fn indexed<'a>(
     out: &mut Vec<Diagnostic>,
 ) {
     let Some((coord_field, coord_index)) = field_list(view, "coordIndex", lists) else { return };
-    let faces = coord_index.face_lens.len();
+    let faces = coord_index.faces;
     let points = property_count(view, "coord", "point", 3, resolve);
     // An empty Coordinate is often filled at run time by a Script; there is nothing to check.
     if let Some(p) = points.filter(|&p| p > 0) {
@@ -121,7 +121,7 @@ fn indexed<'a>(
             out.push(Diagnostic::warning("face-degenerate", at, at + 1, format!("face with fewer than 3 distinct vertices{more}")));
         }
         if let Some((tex_field, tex_index)) = field_list(view, "texCoordIndex", lists).filter(|(_, t)| t.len > 0) {
-            per_corner(&tex_index, &coord_index, "texCoordIndex", &tex_field, out);
+            per_corner(&tex_index, &coord_index, "texCoordIndex", &tex_field, &coord_field, out);
             if let Some(t) = property_count(view, "texCoord", "point", 2, resolve).filter(|&t| t > 0) {
                 range_error(&tex_field, &tex_index, t, "texCoordIndex", "texture coordinates", out);
             }
@@ -143,7 +143,7 @@ fn indexed<'a>(
         match field_list(view, index_field, lists).filter(|(_, l)| l.len > 0) {
             Some((f, index)) => {
                 if per_vertex {
-                    per_corner(&index, &coord_index, index_field, &f, out);
+                    per_corner(&index, &coord_index, index_field, &f, &coord_field, out);
                 } else if index.len < faces {
                     out.push(Diagnostic::error(
                         "index-structure",
@@ -178,20 +178,22 @@ fn indexed<'a>(
 }
 
 /// A per-corner index must have one entry per corner of every face, with `-1` where
-/// `coordIndex` has them.
-fn per_corner(index: &IndexList, coord: &IndexList, name: &str, field: &FieldView<'_>, out: &mut Vec<Diagnostic>) {
-    let (its, theirs) = (&index.face_lens, &coord.face_lens);
+/// `coordIndex` has them. The summaries' fingerprints say whether the structures match; only
+/// when they do not are the lists read again to say where.
+fn per_corner(index: &IndexList, coord: &IndexList, name: &str, field: &FieldView<'_>, coord_field: &FieldView<'_>, out: &mut Vec<Diagnostic>) {
+    if index.faces == coord.faces && index.face_print == coord.face_print {
+        return;
+    }
+    let (its, theirs) = (face_lengths(field), face_lengths(coord_field));
     let first_bad = its
         .iter()
-        .zip(theirs)
+        .zip(&theirs)
         .position(|(a, b)| a != b)
-        .or_else(|| (its.len() != theirs.len()).then(|| its.len().min(theirs.len())));
-    if let Some(face) = first_bad {
-        out.push(Diagnostic::error(
-            "index-structure",
-            field.0.start(),
-            field.0.end(),
-            format!("{name} does not match the faces of coordIndex ({} faces against {}; first difference at face {face})", its.len(), theirs.len()),
-        ));
-    }
+        .unwrap_or(its.len().min(theirs.len()));
+    out.push(Diagnostic::error(
+        "index-structure",
+        field.0.start(),
+        field.0.end(),
+        format!("{name} does not match the faces of coordIndex ({} faces against {}; first difference at face {first_bad})", its.len(), theirs.len()),
+    ));
 }

@@ -5,64 +5,91 @@
 //! mesh-heavy scene. An incremental reparse shares every unchanged field's syntax subtree
 //! between versions, so a summary keyed by that subtree stays valid until the field is edited.
 //! The key holds the subtree, so its address cannot be reused while the entry lives.
+//!
+//! A list's summary is kept in chunks of whole faces (about 32 KB of text each). When an edit
+//! falls inside a list, [`CheckCache::carry_over`] re-reads only the chunk it touched and shifts
+//! the others, so typing inside a 10 MB `coordIndex` costs a chunk, not the list.
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
-use wrl_syntax::{numbers, GreenNode};
+use wrl_syntax::{numbers, Edit, GreenNode, NodeKind, SyntaxNode, Tree};
 
 use crate::syntax_view::{FieldView, Value};
 
-/// What the index checks need from one list. Offsets are relative to the field's start, which
-/// moves when text before it changes while the subtree stays the same.
-#[derive(Debug)]
+/// Text per chunk before it ends at the next `-1`.
+const CHUNK_TEXT: u32 = 32 * 1024;
+
+/// The base of the face-length fingerprint (odd, so powers never vanish mod 2^64).
+const PRINT_BASE: u64 = 0x9e37_79b9_7f4a_7c15;
+
+/// A run of whole faces of a list. Offsets are relative to the field's start, which moves when
+/// text before it changes while the subtree stays the same.
+#[derive(Clone, Debug, PartialEq)]
+struct Chunk {
+    start: u32,
+    end: u32,
+    entries: u32,
+    min: i64,
+    max: i64,
+    faces: u32,
+    /// Fingerprint of the face lengths in order, and `PRINT_BASE^faces`, so that chunks combine.
+    print: u64,
+    power: u64,
+    degenerate: u32,
+    first_degenerate: Option<u32>,
+}
+
+impl Chunk {
+    fn shifted(&self, by: i64) -> Chunk {
+        let at = |x: u32| (x as i64 + by) as u32;
+        Chunk { start: at(self.start), end: at(self.end), first_degenerate: self.first_degenerate.map(at), ..self.clone() }
+    }
+}
+
+/// What the index checks need from one list.
+#[derive(Debug, PartialEq)]
 pub struct IndexList {
+    chunks: Vec<Chunk>,
     /// Number of entries, `-1` included.
     pub len: usize,
     pub min: i64,
     pub max: i64,
-    /// Entries per face: the runs between `-1`s (and after the last one, when not empty).
-    pub face_lens: Vec<u32>,
-    /// Faces with fewer than 3 distinct entries, and the first entry of the first of them.
+    /// Faces: the runs between `-1`s (and after the last one, when not empty).
+    pub faces: usize,
+    /// Fingerprint of the face lengths: two lists with the same face structure have the same.
+    pub face_print: u64,
+    /// Faces with fewer than 3 distinct entries, and the first entry of the first of them
+    /// (relative to the field's start).
     pub degenerate: usize,
     pub first_degenerate: Option<u32>,
 }
 
 impl IndexList {
+    fn from_chunks(chunks: Vec<Chunk>) -> IndexList {
+        let mut list = IndexList { len: 0, min: i64::MAX, max: i64::MIN, faces: 0, face_print: 0, degenerate: 0, first_degenerate: None, chunks: Vec::new() };
+        for c in &chunks {
+            list.len += c.entries as usize;
+            list.min = list.min.min(c.min);
+            list.max = list.max.max(c.max);
+            list.faces += c.faces as usize;
+            list.face_print = list.face_print.wrapping_mul(c.power).wrapping_add(c.print);
+            list.degenerate += c.degenerate as usize;
+            if list.first_degenerate.is_none() {
+                list.first_degenerate = c.first_degenerate;
+            }
+        }
+        list.chunks = chunks;
+        list
+    }
+
     /// The list a field holds, or `None` when its value is not all integers (a type error
     /// reported elsewhere).
     fn read(field: &FieldView<'_>) -> Option<IndexList> {
+        let (value_start, text) = value_text(field)?;
         let base = field.0.start();
-        let mut list = IndexList { len: 0, min: i64::MAX, max: i64::MIN, face_lens: Vec::new(), degenerate: 0, first_degenerate: None };
-        let mut face: Vec<i64> = Vec::new();
-        // The first entry of the current face; for an empty face, its `-1`.
-        let mut face_start: Option<u32> = None;
-        let close = |list: &mut IndexList, face: &mut Vec<i64>, at: u32| {
-            list.face_lens.push(face.len() as u32);
-            face.sort_unstable();
-            face.dedup();
-            if face.len() < 3 {
-                list.degenerate += 1;
-                list.first_degenerate.get_or_insert(at);
-            }
-            face.clear();
-        };
-        for_each_int(field, |at, v| {
-            list.len += 1;
-            list.min = list.min.min(v);
-            list.max = list.max.max(v);
-            let start = *face_start.get_or_insert(at - base);
-            if v == -1 {
-                close(&mut list, &mut face, start);
-                face_start = None;
-            } else {
-                face.push(v);
-            }
-        })?;
-        if let Some(start) = face_start {
-            close(&mut list, &mut face, start);
-        }
-        Some(list)
+        let chunks = read_chunks(text, value_start - base, true)?;
+        Some(IndexList::from_chunks(chunks))
     }
 
     /// Whether every entry is `-1` or a valid index below `limit`.
@@ -71,19 +98,109 @@ impl IndexList {
     }
 }
 
+/// The numbers of a field's value: where they start in the file, and their text.
+fn value_text<'a>(field: &FieldView<'a>) -> Option<(u32, &'a [u8])> {
+    match field.value()? {
+        Value::NumArray(t) => Some((t.start(), t.text())),
+        Value::Sf(n) | Value::Mf(n) => Some((n.start(), n.text())),
+        _ => None,
+    }
+}
+
+/// Reads `text` (which starts at `offset` relative to the field) into chunks of whole faces.
+/// With `to_end`, a last face without `-1` is kept; without it, the text must end at a face
+/// boundary (`None` otherwise), as a re-read stretch inside a list does.
+fn read_chunks(text: &[u8], offset: u32, to_end: bool) -> Option<Vec<Chunk>> {
+    let new_chunk = |start: u32| Chunk { start, end: start, entries: 0, min: i64::MAX, max: i64::MIN, faces: 0, print: 0, power: 1, degenerate: 0, first_degenerate: None };
+    let mut chunks = Vec::new();
+    let mut chunk = new_chunk(offset);
+    let mut face: Vec<i64> = Vec::new();
+    // The first entry of the current face; for an empty face, its `-1`.
+    let mut face_start: Option<u32> = None;
+    let close = |chunk: &mut Chunk, face: &mut Vec<i64>, at: u32| {
+        chunk.faces += 1;
+        chunk.print = chunk.print.wrapping_mul(PRINT_BASE).wrapping_add(face.len() as u64 + 1);
+        chunk.power = chunk.power.wrapping_mul(PRINT_BASE);
+        if !distinct_at_least_3(face) {
+            chunk.degenerate += 1;
+            chunk.first_degenerate.get_or_insert(at);
+        }
+        face.clear();
+    };
+    for (at, word) in numbers::words(text) {
+        let v = numbers::parse_int(word)?;
+        let at = offset + at as u32;
+        chunk.entries += 1;
+        chunk.min = chunk.min.min(v);
+        chunk.max = chunk.max.max(v);
+        let start = *face_start.get_or_insert(at);
+        if v == -1 {
+            close(&mut chunk, &mut face, start);
+            face_start = None;
+            chunk.end = at + word.len() as u32;
+            if chunk.end - chunk.start >= CHUNK_TEXT {
+                let next = new_chunk(chunk.end);
+                chunks.push(std::mem::replace(&mut chunk, next));
+            }
+        } else {
+            face.push(v);
+        }
+    }
+    if let Some(start) = face_start {
+        if !to_end {
+            return None;
+        }
+        close(&mut chunk, &mut face, start);
+    }
+    if to_end {
+        chunk.end = offset + text.len() as u32;
+    }
+    if chunk.entries > 0 || chunks.is_empty() {
+        chunks.push(chunk);
+    }
+    Some(chunks)
+}
+
+/// Whether a face has at least 3 distinct entries (triangles and quads without sorting).
+fn distinct_at_least_3(face: &mut [i64]) -> bool {
+    match *face {
+        [] | [_] | [_, _] => false,
+        [a, b, c] => a != b && b != c && a != c,
+        _ => {
+            face.sort_unstable();
+            face.windows(2).filter(|w| w[0] != w[1]).count() >= 2
+        }
+    }
+}
+
 /// Calls `f(offset, value)` for every number of a field's value; `None` when one is not an
 /// integer or the value is not numbers.
 pub fn for_each_int(field: &FieldView<'_>, mut f: impl FnMut(u32, i64)) -> Option<()> {
-    let value = field.value()?;
-    let (start, text) = match &value {
-        Value::NumArray(t) => (t.start(), t.text()),
-        Value::Sf(n) | Value::Mf(n) => (n.start(), n.text()),
-        _ => return None,
-    };
+    let (start, text) = value_text(field)?;
     for (at, word) in numbers::words(text) {
         f(start + at as u32, numbers::parse_int(word)?);
     }
     Some(())
+}
+
+/// The face lengths of a list, read afresh (for reporting where two lists differ).
+pub fn face_lengths(field: &FieldView<'_>) -> Vec<u32> {
+    let mut out = Vec::new();
+    let mut n = 0u32;
+    let mut any = false;
+    for_each_int(field, |_, v| {
+        any = true;
+        if v == -1 {
+            out.push(n);
+            n = 0;
+        } else {
+            n += 1;
+        }
+    });
+    if any && n > 0 {
+        out.push(n);
+    }
+    out
 }
 
 struct Entry {
@@ -107,39 +224,104 @@ pub struct CheckCache {
 
 impl std::fmt::Debug for CheckCache {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let n = self.lists.lock().map(|l| l.entries.len()).unwrap_or(0);
-        write!(f, "CheckCache({n} index lists)")
+        write!(f, "CheckCache({} index lists)", self.lock().entries.len())
     }
 }
 
+fn key(green: &Arc<GreenNode>) -> usize {
+    Arc::as_ptr(green) as usize
+}
+
+/// The innermost field whose value holds `offset`.
+fn field_at(tree: &Tree, offset: u32) -> Option<SyntaxNode<'_>> {
+    tree.root().ancestors_at(offset).into_iter().rev().find(|n| n.kind() == NodeKind::Field)
+}
+
 impl CheckCache {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Lists> {
+        self.lists.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
     pub(super) fn begin(&self) {
-        let mut lists = self.lists.lock().unwrap_or_else(|e| e.into_inner());
-        lists.generation += 1;
+        self.lock().generation += 1;
     }
 
     pub(super) fn end(&self) {
-        let mut lists = self.lists.lock().unwrap_or_else(|e| e.into_inner());
+        let mut lists = self.lock();
         let now = lists.generation;
         lists.entries.retain(|_, e| e.last_used == now);
     }
 
     fn get(&self, field: &FieldView<'_>) -> Option<Arc<IndexList>> {
         let green = field.0.green();
-        let key = Arc::as_ptr(green) as usize;
         {
-            let mut lists = self.lists.lock().unwrap_or_else(|e| e.into_inner());
+            let mut lists = self.lock();
             let now = lists.generation;
-            if let Some(e) = lists.entries.get_mut(&key) {
+            if let Some(e) = lists.entries.get_mut(&key(green)) {
                 e.last_used = now;
                 return e.list.clone();
             }
         }
         let list = IndexList::read(field).map(Arc::new);
-        let mut lists = self.lists.lock().unwrap_or_else(|e| e.into_inner());
-        let now = lists.generation;
-        lists.entries.insert(key, Entry { _pinned: green.clone(), list: list.clone(), last_used: now });
+        self.insert(green, list.clone());
         list
+    }
+
+    fn insert(&self, green: &Arc<GreenNode>, list: Option<Arc<IndexList>>) {
+        let mut lists = self.lock();
+        let now = lists.generation;
+        lists.entries.insert(key(green), Entry { _pinned: green.clone(), list, last_used: now });
+    }
+
+    /// Tells the cache that `new` is `old` after `edit`. When the edit stayed inside a number
+    /// list whose summary is cached, the new list's summary is made from the old one by
+    /// re-reading only the chunks the edit touched. Returns how many bytes were read.
+    pub fn carry_over(&self, old: &Tree, edit: &Edit, new: &Tree) -> Option<usize> {
+        let (old_field, new_field) = (field_at(old, edit.start as u32)?, field_at(new, edit.start as u32)?);
+        let delta = edit.new_end as i64 - edit.old_end as i64;
+        if old_field.start() != new_field.start() || old_field.end() as i64 + delta != new_field.end() as i64 {
+            return None;
+        }
+        let old_list = {
+            let lists = self.lock();
+            match lists.entries.get(&key(old_field.green())) {
+                Some(Entry { list: Some(list), .. }) => list.clone(),
+                _ => return None,
+            }
+        };
+        let new_view = FieldView(new_field);
+        let (new_value_start, new_text) = value_text(&new_view)?;
+        let base = new_field.start();
+        // Relative to the field; the edit is inside it, so the field's start did not move.
+        let (edit_start, edit_old_end) = (edit.start as u32 - base, edit.old_end as u32 - base);
+        let chunks = &old_list.chunks;
+        // The first chunk that can see the edit (one that ends where the edit starts can: the
+        // edit may extend its last word), and the first one after it that the edit cannot
+        // reach (a word boundary stands between).
+        let first = chunks.iter().position(|c| c.end >= edit_start)?;
+        let last = chunks.iter().position(|c| c.end > edit_old_end + 1)?;
+        if last + 1 == chunks.len() || chunks[first].start > edit_start {
+            // The edit reaches the list's last chunk (whose end is the list's end), or is
+            // before the numbers.
+            return Some(self.read_whole(&new_view, new_field.green()));
+        }
+        let from = chunks[first].start;
+        let to = (chunks[last].end as i64 + delta) as u32;
+        let value_offset = new_value_start - base;
+        let stretch = new_text.get(from.checked_sub(value_offset)? as usize..to.checked_sub(value_offset)? as usize)?;
+        let Some(middle) = read_chunks(stretch, from, false) else {
+            return Some(self.read_whole(&new_view, new_field.green()));
+        };
+        let mut merged = chunks[..first].to_vec();
+        merged.extend(middle.into_iter().filter(|c| c.entries > 0));
+        merged.extend(chunks[last + 1..].iter().map(|c| c.shifted(delta)));
+        self.insert(new_field.green(), Some(Arc::new(IndexList::from_chunks(merged))));
+        Some(stretch.len())
+    }
+
+    fn read_whole(&self, field: &FieldView<'_>, green: &Arc<GreenNode>) -> usize {
+        self.insert(green, IndexList::read(field).map(Arc::new));
+        value_text(field).map_or(0, |(_, t)| t.len())
     }
 }
 
@@ -155,6 +337,64 @@ impl ListSource<'_> {
         match self {
             ListSource::Fresh => IndexList::read(field).map(Arc::new),
             ListSource::Cached(cache) => cache.get(field),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The summary of the only coordIndex of `text`.
+    fn summary(tree: &Tree) -> IndexList {
+        let at = tree.text().windows(10).position(|w| w == b"coordIndex").unwrap() as u32;
+        let field = field_at(tree, at + 12).unwrap();
+        IndexList::read(&FieldView(field)).unwrap()
+    }
+
+    fn big_scene() -> Vec<u8> {
+        // Face 17,000 (in a late chunk) is degenerate: edits before it must move its position.
+        let faces: Vec<String> =
+            (0..20_000).map(|i| if i == 17_000 { "1 1 2 -1".to_string() } else { format!("{} {} {} -1", i % 7, (i + 1) % 7, (i + 2) % 7) }).collect();
+        format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coordIndex [ {} ] }} }}\n", faces.join(" ")).into_bytes()
+    }
+
+    #[test]
+    fn a_carried_over_summary_equals_a_fresh_read() {
+        let text = big_scene();
+        let tree = wrl_syntax::parse(text.clone());
+        assert!(summary(&tree).chunks.len() > 5, "the list spans several chunks");
+        // Edits in the first, a middle and the last chunk, that add and remove faces and
+        // indices, make faces degenerate, and touch a chunk boundary.
+        let list_start = text.windows(12).position(|w| w == b"coordIndex [").unwrap() + 13;
+        let cases: [(usize, usize, &[u8]); 9] = [
+            (list_start, list_start, b"9 "),
+            (170_000, 170_001, b""),
+            (150_000, 150_000, b" -1 "),
+            (100_000, 100_010, b" 1 1 1 -1 "),
+            (list_start + 32 * 1024 - 40, list_start + 32 * 1024 + 40, b" -1 5 "),
+            (list_start + 64 * 1024 - 3, list_start + 64 * 1024 + 3, b"-"),
+            (text.len() - 30, text.len() - 30, b" 8 "),
+            (list_start + 5, list_start + 40_000, b" "),
+            (120_000, 120_000, b"x"),
+        ];
+        for (start, end, insert) in cases {
+            let cache = CheckCache::default();
+            cache.begin();
+            let field = field_at(&tree, start as u32).unwrap();
+            assert!(cache.get(&FieldView(field)).is_some());
+            let (edit, new_text) = Edit::apply(&text, start, end, insert);
+            let (new_tree, _) = wrl_syntax::reparse(&tree, &edit, new_text.clone());
+            let read = cache.carry_over(&tree, &edit, &new_tree).expect("carried over");
+            let new_field = field_at(&new_tree, start as u32).unwrap();
+            let carried = cache.lock().entries.get(&key(new_field.green())).map(|e| e.list.clone()).expect("an entry for the new list");
+            let fresh = IndexList::read(&FieldView(new_field)).map(Arc::new);
+            // Inside the list, a valid edit costs a chunk or two; one that makes a word that is
+            // not a number is read whole (it is a type error).
+            let in_the_middle = start > list_start + 1000 && end < text.len() - 40_000;
+            assert!(!in_the_middle || fresh.is_none() || read < 70_000, "{read} bytes read for {edit:?}");
+            let aggregates = |l: &Option<Arc<IndexList>>| l.as_deref().map(|l| (l.len, l.faces, l.face_print, l.degenerate, l.first_degenerate, l.min, l.max));
+            assert_eq!(aggregates(&carried), aggregates(&fresh), "edit {edit:?}");
         }
     }
 }

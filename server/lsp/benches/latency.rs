@@ -1,0 +1,149 @@
+//! Language-server latency through the protocol, with an in-process client (the protocol
+//! tests' client over a duplex pipe): open to first diagnostics, one-character edit to
+//! diagnostics, hover on a coded node, and resident memory with the scene open.
+//!
+//! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene
+//! cargo bench -p wrl-lsp --bench latency -- 5M      # one size only
+//!
+//! Scenes: `wrl_scenegen::ifs_scene` of that size, with the sample scene's nodes in front of it,
+//! coded (`wrl_scene::encode::encode_selection` over the sample's span), so that there are
+//! coded nodes to hover in a document of that size. Edits use pull diagnostics (an edit, then
+//! `textDocument/diagnostic`), which a client gets without the push path's 200 ms debounce.
+//!
+//! Each scene is written to a temporary file and measured in a child process of this binary,
+//! so that resident memory is the server's (with the client's small state), not what making
+//! the scene left behind. Memory is read after the edits have paused for a second, when the
+//! server has let go of the spare text buffer it keeps while edits come.
+
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+use std::time::{Duration, Instant};
+
+use serde_json::{json, Value};
+use support::{frame, TestClient};
+
+fn scene(size: usize) -> String {
+    let sample = wrl_scenegen::sample_scene();
+    let big = wrl_scenegen::ifs_scene(size.saturating_sub(sample.len()), 1);
+    // The big scene's header becomes a comment line after the sample.
+    let mut text = sample.clone();
+    text.extend_from_slice(&big);
+    let tree = wrl_syntax::parse(text);
+    let options = wrl_scene::encode::EncodeOptions::default();
+    let encoded = wrl_scene::encode::encode_selection(&tree, &options, Some((0, sample.len() as u32)));
+    let coded = wrl_scene::edit::apply_edits(tree.text(), &encoded.edits);
+    String::from_utf8(coded).expect("generated scenes are ASCII")
+}
+
+fn rss_bytes() -> usize {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<usize>().ok()).unwrap_or(0) * 1024
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    sorted[((sorted.len() - 1) as f64 * q).round() as usize]
+}
+
+async fn run(label: &str, path: &std::path::Path) {
+    let text = std::fs::read_to_string(path).expect("the scene file");
+    let bytes = text.len();
+    let lines = text.lines().count() as u64;
+    let hover_at = {
+        let at = text.find("CodedIndexedFaceSet {").expect("a coded mesh");
+        let line = text[..at].matches('\n').count();
+        let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
+        json!({"line": line, "character": col + 2})
+    };
+    let uri = format!("file:///bench-{label}.wrl");
+    let mut c = TestClient::start();
+    c.initialize(json!({"textDocument": {"diagnostic": {}, "hover": {"contentFormat": ["markdown", "plaintext"]}}})).await;
+    let rss_before = rss_bytes();
+
+    // Open to first diagnostics (pulled: the first request waits for the parse).
+    let open = frame(&json!({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}}}));
+    drop(text);
+    let t = Instant::now();
+    c.send_framed(&open).await;
+    let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": uri}})).await;
+    let open_ms = ms(t.elapsed());
+    drop(open);
+    let n = r["result"]["items"].as_array().map_or(0, Vec::len);
+    println!("{label}: {bytes} bytes, open to first diagnostics {open_ms:.1} ms ({n} diagnostics)");
+
+    // One-character edits at random line starts, each followed by a diagnostics request.
+    let mut seed = 0x9e3779b97f4a7c15u64;
+    let mut times = Vec::new();
+    for v in 0..200 {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        let p = json!({"line": seed % lines, "character": 0});
+        let change = frame(&json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+            "textDocument": {"uri": uri, "version": v + 2},
+            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}));
+        let t = Instant::now();
+        c.send_framed(&change).await;
+        let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": uri}})).await;
+        times.push(ms(t.elapsed()));
+        assert!(r["result"]["items"].is_array(), "{r}");
+    }
+    times.sort_by(f64::total_cmp);
+    println!("{label}: 200 one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms", quantile(&times, 0.5), quantile(&times, 0.95), times[times.len() - 1]);
+
+    // Hover on a coded mesh: the first request, then the median of 20.
+    let hover = json!({"textDocument": {"uri": uri}, "position": hover_at});
+    let t = Instant::now();
+    let first: Value = c.request("textDocument/hover", hover.clone()).await;
+    let first_ms = ms(t.elapsed());
+    let markdown = first["result"]["contents"]["value"].as_str().unwrap_or_default().to_string();
+    assert!(markdown.contains("CodedIndexedFaceSet"), "{first}");
+    let mut hovers = Vec::new();
+    for _ in 0..20 {
+        let t = Instant::now();
+        c.request("textDocument/hover", hover.clone()).await;
+        hovers.push(ms(t.elapsed()));
+    }
+    hovers.sort_by(f64::total_cmp);
+    println!("{label}: hover on a coded mesh: first {first_ms:.2} ms, median of 20 {:.2} ms ({} bytes of markdown)", quantile(&hovers, 0.5), markdown.len());
+
+    tokio::time::sleep(Duration::from_secs(1)).await;
+    let rss = rss_bytes();
+    println!(
+        "{label}: resident memory {:.0} MB with the scene open ({:.2}x its size; {:.0} MB before the open)",
+        rss as f64 / 1e6,
+        rss as f64 / bytes as f64,
+        rss_before as f64 / 1e6
+    );
+    c.notify("textDocument/didClose", json!({"textDocument": {"uri": uri}})).await;
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let [flag, label, path] = args.as_slice() {
+        if flag == "--measure" {
+            let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("a runtime");
+            runtime.block_on(run(label, std::path::Path::new(path)));
+            return;
+        }
+    }
+    // `cargo bench` passes `--bench`; a size argument picks one scene.
+    let only: Vec<&String> = args.iter().filter(|a| !a.starts_with('-')).collect();
+    for (label, size) in [("5M", 5_000_000), ("50M", 50_000_000)] {
+        if !(only.is_empty() || only.iter().any(|o| *o == label)) {
+            continue;
+        }
+        let path = std::env::temp_dir().join(format!("wrl-lsp-latency-{label}-{}.wrl", std::process::id()));
+        std::fs::write(&path, scene(size)).expect("a temporary file");
+        let status = std::process::Command::new(std::env::current_exe().expect("this binary"))
+            .args(["--measure", label, path.to_str().expect("a UTF-8 temp path")])
+            .status()
+            .expect("the measuring child");
+        let _ = std::fs::remove_file(&path);
+        assert!(status.success(), "the {label} run failed");
+    }
+}
