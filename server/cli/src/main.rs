@@ -98,6 +98,7 @@ impl CodingArgs {
             angle_tolerance: self.angle_tolerance,
             lossless: self.lossless,
             only_if_smaller: true,
+            scene_diagonal: None,
             predictor: self.predictor.map(|p| match p {
                 PredictorArg::Delta => Predictor::Delta,
                 PredictorArg::Parallelogram => Predictor::Parallelogram,

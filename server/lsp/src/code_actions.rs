@@ -45,7 +45,7 @@ pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", 
 pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Vec<Action> {
     let tree = doc.tree();
     let mut out = quick_fixes(doc, range);
-    let here = encode_selection(tree, options, Some(range));
+    let here = encode_selection(tree, &doc.coding_options(options), Some(range));
     for ty in CODABLE_TYPES {
         let nodes: Vec<&NodeOutcome> = here.nodes.iter().filter(|n| n.type_name == ty).collect();
         if nodes.is_empty() {
@@ -107,7 +107,7 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
 
 /// "Encode all", when the document has a plain node to code.
 pub fn encode_all(doc: &Document, options: &EncodeOptions) -> Option<Action> {
-    let Encoded { edits, nodes } = encode_selection(doc.tree(), options, None);
+    let Encoded { edits, nodes } = encode_selection(doc.tree(), &doc.coding_options(options), None);
     if nodes.is_empty() {
         return None;
     }

@@ -7,6 +7,7 @@
 use std::sync::{Arc, OnceLock};
 
 use wrl_scene::decode::Decoded;
+use wrl_scene::encode::EncodeOptions;
 use wrl_scene::stats::SceneStats;
 use wrl_scene::Diagnostic;
 use wrl_syntax::{Edit, ReparseOutcome, Tree};
@@ -33,6 +34,7 @@ pub struct Document {
     diagnostics: OnceLock<Arc<[Diagnostic]>>,
     stats: OnceLock<Arc<SceneStats>>,
     decoded: OnceLock<Arc<Decoded>>,
+    diagonal: OnceLock<f64>,
     /// Shared by all versions of the document: what the checks learnt about unchanged lists.
     check_cache: Arc<wrl_scene::CheckCache>,
 }
@@ -66,6 +68,7 @@ impl Document {
             diagnostics: OnceLock::new(),
             stats: OnceLock::new(),
             decoded: OnceLock::new(),
+            diagonal: OnceLock::new(),
             check_cache,
         }
     }
@@ -104,12 +107,19 @@ impl Document {
     /// The paper's Tables 1-3 for this text (`wrl_scene::stats::scene_stats` with the CLI's
     /// default options), as `wrlc stats` shows them.
     pub fn stats(&self) -> Arc<SceneStats> {
-        self.stats.get_or_init(|| wrl_scene::stats::scene_stats(&self.tree, &wrl_scene::encode::EncodeOptions::default()).into()).clone()
+        self.stats.get_or_init(|| wrl_scene::stats::scene_stats(&self.tree, &self.coding_options(&EncodeOptions::default())).into()).clone()
     }
 
     /// Every coded node decoded (`wrl_scene::decode::decode_tree`; not applied).
     pub fn decoded(&self) -> Arc<Decoded> {
         self.decoded.get_or_init(|| wrl_scene::decode::decode_tree(&self.tree).into()).clone()
+    }
+
+    /// `options` with this version's scene diagonal, measured once: coding one node, or
+    /// showing what coding it would give, then costs that node, not the whole file.
+    pub fn coding_options(&self, options: &EncodeOptions) -> EncodeOptions {
+        let diagonal = *self.diagonal.get_or_init(|| wrl_scene::encode::scene_diagonal(&self.tree));
+        EncodeOptions { scene_diagonal: Some(diagonal), ..options.clone() }
     }
 
     /// The 1-based line of a byte offset, for messages meant for people.

@@ -62,7 +62,7 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -
     if coded {
         return cached(doc, &view, options, || coded_stats_markdown(doc, &view, kind, options));
     }
-    let stats = node_summary::plain_row_stats(doc.tree(), &view, &EncodeOptions::default());
+    let stats = node_summary::plain_row_stats(doc.tree(), &view, &doc.coding_options(&EncodeOptions::default()));
     let mut s = row_markdown(&stats, kind, None, false)?;
     s.push_str("\n\n");
     s.push_str(&node_hover::plain_markdown(doc, &view, options.images));

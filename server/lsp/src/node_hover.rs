@@ -16,25 +16,32 @@ use crate::locate::thousands;
 /// How many values the preview shows.
 pub const PREVIEW: usize = 8;
 
-/// The gzip -9 size of `bytes` (what a server would send; `wrlc stats` measures the same).
-pub fn gzip_len(bytes: &[u8]) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+/// The gzip size of `bytes` at a deflate level (9 is what `wrlc stats` measures).
+pub fn gzip_len(bytes: &[u8], level: u32) -> usize {
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
     enc.write_all(bytes).expect("writing to memory");
     enc.finish().expect("writing to memory").len()
 }
 
-/// The gzip -9 sizes of some texts. gzip -9 is most of a big node's hover (about 10 MB/s):
-/// one thread per text.
-fn gzip_lens(texts: &[&[u8]]) -> Vec<usize> {
-    std::thread::scope(|scope| {
-        let jobs: Vec<_> = texts.iter().map(|b| scope.spawn(move || gzip_len(b))).collect();
+/// Texts up to this size are measured with gzip -9. A hover must come back at once, and level
+/// 9 deflates text of numbers at about 10 MB/s, so bigger nodes are measured at level 6
+/// (several times faster), and the table says so.
+pub const HOVER_GZIP9_LIMIT: usize = 1 << 20;
+
+/// The gzip sizes of some texts, all at one level (9, or 6 when one is over
+/// [`HOVER_GZIP9_LIMIT`]), one thread per text; and the level.
+fn gzip_lens(texts: &[&[u8]]) -> (Vec<usize>, u32) {
+    let level = if texts.iter().all(|t| t.len() <= HOVER_GZIP9_LIMIT) { 9 } else { 6 };
+    let lens = std::thread::scope(|scope| {
+        let jobs: Vec<_> = texts.iter().map(|b| scope.spawn(move || gzip_len(b, level))).collect();
         jobs.into_iter().map(|j| j.join().expect("gzip in memory")).collect()
-    })
+    });
+    (lens, level)
 }
 
-/// Rows of (label, bytes, gzip -9 bytes).
-fn size_table(rows: &[(&str, &[u8], usize)]) -> String {
-    let mut s = String::from("| | bytes | gzip -9 |\n|---|---:|---:|\n");
+/// Rows of (label, bytes, gzip bytes at `level`).
+fn size_table(rows: &[(&str, &[u8], usize)], level: u32) -> String {
+    let mut s = format!("| | bytes | gzip -{level} |\n|---|---:|---:|\n");
     for (label, bytes, gz) in rows {
         s.push_str(&format!("| {label} | {} | {} |\n", thousands(bytes.len() as u64), thousands(*gz as u64)));
     }
@@ -165,8 +172,8 @@ pub fn thumbnail_markdown(values: &Values) -> Option<String> {
 /// Sizes, error, preview and thumbnail of a coded node.
 pub fn coded_markdown(view: &NodeView<'_>, node: &CodedNode, decoded: &[u8], thumbnail: bool) -> String {
     let coded = view.0.text();
-    let gz = gzip_lens(&[coded, decoded]);
-    let mut s = format!("**Size**\n\n{}", size_table(&[("coded (as written)", coded, gz[0]), ("decoded", decoded, gz[1])]));
+    let (gz, level) = gzip_lens(&[coded, decoded]);
+    let mut s = format!("**Size**\n\n{}", size_table(&[("coded (as written)", coded, gz[0]), ("decoded", decoded, gz[1])], level));
     s.push_str("\n\n");
     s.push_str(&quantization_markdown(node));
     s.push_str("\n\n");
@@ -185,18 +192,19 @@ pub fn coded_markdown(view: &NodeView<'_>, node: &CodedNode, decoded: &[u8], thu
 pub fn plain_markdown(doc: &Document, view: &NodeView<'_>, thumbnail: bool) -> String {
     let now = view.0.text();
     let mut s = String::from("**Size**\n\n");
-    match node_summary::coded_text(doc.tree(), view, &EncodeOptions::default()) {
+    match node_summary::coded_text(doc.tree(), view, &doc.coding_options(&EncodeOptions::default())) {
         Ok((coded, summary)) => {
-            let gz = gzip_lens(&[now, &coded]);
+            let (gz, level) = gzip_lens(&[now, &coded]);
             let (a, b) = (gz[0], gz[1]);
-            s.push_str(&size_table(&[("now", now, a), ("coded (default options)", &coded, b)]));
+            s.push_str(&size_table(&[("now", now, a), ("coded (default options)", &coded, b)], level));
             let saved = |x: usize, y: usize| if x > 0 { format!("{:.0}%", 100.0 * (x as f64 - y as f64) / x as f64) } else { "–".to_string() };
             s.push_str(&format!("\n\nCoding would save {} of the bytes, {} after gzip.", saved(now.len(), coded.len()), saved(a, b)));
             let unit = if summary.coded_type == "CodedOrientationInterpolator" { "°" } else { " scene units" };
             s.push_str(&format!("\n\n**Quantization error** (coded with the default options): at most {}{unit} (the actual largest error of the decoded values). {}", num(summary.max_error), summary.detail));
         }
         Err(why) => {
-            s.push_str(&size_table(&[("now", now, gzip_len(now))]));
+            let (gz, level) = gzip_lens(&[now]);
+            s.push_str(&size_table(&[("now", now, gz[0])], level));
             s.push_str(&format!("\n\nNot coded with the default options: {why}"));
         }
     }
@@ -215,8 +223,11 @@ mod tests {
 
     #[test]
     fn gzip_of_nothing_is_the_header_and_trailer() {
-        assert_eq!(gzip_len(b""), 20);
-        assert!(gzip_len(&[b'a'; 10_000]) < 100);
+        assert_eq!(gzip_len(b"", 9), 20);
+        assert!(gzip_len(&[b'a'; 10_000], 9) < 100);
+        let big = vec![b'7'; HOVER_GZIP9_LIMIT + 1];
+        assert_eq!(gzip_lens(&[b"small", &big]).1, 6, "a big text is measured at level 6");
+        assert_eq!(gzip_lens(&[b"small"]).1, 9);
     }
 
     #[test]

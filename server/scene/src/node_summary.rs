@@ -289,7 +289,8 @@ pub fn row_stats_alone(plain_node: &[u8], options: &EncodeOptions) -> crate::sta
     let mut text = b"#VRML V2.0 utf8\n".to_vec();
     text.extend_from_slice(plain_node);
     text.push(b'\n');
-    crate::stats::scene_stats(&wrl_syntax::parse(text), options)
+    // The node is a scene of its own here: a diagonal known for the whole file does not apply.
+    crate::stats::scene_stats(&wrl_syntax::parse(text), &EncodeOptions { scene_diagonal: None, ..options.clone() })
 }
 
 /// The row of a coded node: its decoded text, coded with the bits it has now (so the row's
@@ -312,9 +313,10 @@ pub fn plain_row_stats(tree: &Tree, view: &NodeView<'_>, options: &EncodeOptions
     let mut text = b"#VRML V2.0 utf8\n".to_vec();
     text.extend_from_slice(node);
     let alone = crate::encode::scene_diagonal(&wrl_syntax::parse(text));
-    let scene = crate::encode::scene_diagonal(tree);
+    let scene = options.scene_diagonal.unwrap_or_else(|| crate::encode::scene_diagonal(tree));
     let tolerance = if alone > 0.0 && scene > 0.0 { options.tolerance * scene / alone } else { options.tolerance };
-    row_stats_alone(node, &EncodeOptions { tolerance, ..options.clone() })
+    // The node alone is its own scene: its diagonal is measured there.
+    row_stats_alone(node, &EncodeOptions { tolerance, scene_diagonal: None, ..options.clone() })
 }
 
 /// A coded node's counts for a one-line summary, read from its fields and decoded values.

@@ -32,11 +32,15 @@ pub struct EncodeOptions {
     pub lossless: bool,
     /// Keep a node's coding only when it makes the node's text shorter.
     pub only_if_smaller: bool,
+    /// The scene's bounding-box diagonal when the caller knows it already ([`scene_diagonal`]
+    /// of the same tree): a language server coding one node at a time in a big file measures
+    /// the scene once per version instead of on every request.
+    pub scene_diagonal: Option<f64>,
 }
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false, only_if_smaller: true }
+        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false, only_if_smaller: true, scene_diagonal: None }
     }
 }
 
@@ -103,7 +107,8 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
 
 impl<'a> Context<'a> {
     pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
-        Context { tree, usage: Usage::of_tree(tree), options, diagonal: scene_diagonal(tree), line_end: crate::edit::line_end_of(tree.text()), selection: None }
+        let diagonal = options.scene_diagonal.unwrap_or_else(|| scene_diagonal(tree));
+        Context { tree, usage: Usage::of_tree(tree), options, diagonal, line_end: crate::edit::line_end_of(tree.text()), selection: None }
     }
 
     /// Whether the node at `start..end` is among those to code.
