@@ -11,9 +11,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use wrl_corpus::geometry::{faces, same_polygons};
-use wrl_scene::extract::{extract_ifs, find_nodes};
-use wrl_scene::usage::Usage;
+mod common;
 
 fn tools() -> Option<(PathBuf, PathBuf)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/e2e");
@@ -66,12 +64,6 @@ fn three_triangles(script: &Path, file: &Path) -> Option<u64> {
     (v["ok"] == true).then(|| v["triangles"].as_u64()).flatten()
 }
 
-fn meshes(text: &[u8]) -> Vec<Option<(Vec<[f64; 3]>, Vec<i32>)>> {
-    let tree = wrl_syntax::parse(text.to_vec());
-    let usage = Usage::of_tree(&tree);
-    find_nodes(&tree, "IndexedFaceSet").iter().map(|f| extract_ifs(f, &usage).ok().map(|a| (a.points, a.coord_index))).collect()
-}
-
 fn errors(file: &Path) -> Vec<String> {
     let out = wrlc(&["check", "--format", "json", file.to_str().unwrap()]);
     let mut v: Vec<String> = String::from_utf8_lossy(&out.stdout)
@@ -118,18 +110,8 @@ fn encode_decode_every_corpus_file_through_independent_parsers() {
                 failures.push(format!("{name}: the coded file has a new error: {e}"));
             }
         }
-        let (m0, m1) = (meshes(&original_text), meshes(&std::fs::read(&decoded).unwrap()));
-        if m0.len() != m1.len() {
-            failures.push(format!("{name}: {} IndexedFaceSets became {}", m0.len(), m1.len()));
-        }
-        let diag = wrl_scene::encode::scene_diagonal(&wrl_syntax::parse(original_text.clone()));
-        let tol = wrl_scene::encode::DEFAULT_TOLERANCE * diag * 1.0001 + 1e-6;
-        for (i, (a, b)) in m0.iter().zip(&m1).enumerate() {
-            if let (Some(a), Some(b)) = (a, b) {
-                if let Err(e) = same_polygons(&faces(&a.0, &a.1), &faces(&b.0, &b.1), tol) {
-                    failures.push(format!("{name}: IndexedFaceSet {i}: {e}"));
-                }
-            }
+        for e in common::geometry_differences(&original_text, &std::fs::read(&decoded).unwrap()) {
+            failures.push(format!("{name}: {e}"));
         }
         let castle_before = castle_warnings(&tovrmlx3d, &original);
         for (which, file) in [("coded", &coded), ("decoded", &decoded)] {

@@ -2,6 +2,8 @@
 //! in tests/editors/neovim/lsp_test.lua. Without Neovim the test is skipped, except under CI
 //! (`CI` set), where a missing Neovim is a failure; so is a missing corpus.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -60,14 +62,27 @@ fn neovim_gets_diagnostics_hover_folding_and_definition() {
         let check = Command::new(wrlc).args(["check", "--format", "json"]).arg(&path).output().unwrap();
         let count = String::from_utf8_lossy(&check.stdout).lines().count();
         assert_eq!(count, 6, "wrlc check on {CORPUS_SCENE}");
-        cmd.env("CORPUS", &path).env("CORPUS_COUNT", count.to_string());
+        cmd.env("CORPUS", &path).env("CORPUS_COUNT", count.to_string()).env("OUT", dir.join("coded.wrl"));
     }
     let out = cmd.output().expect("nvim runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     eprintln!("{stdout}");
-    let _ = std::fs::remove_dir_all(&dir);
     assert!(out.status.success(), "the Neovim checks failed:\n{stdout}\n{stderr}");
     assert!(stdout.contains(" passed, 0 failed"), "{stdout}\n{stderr}");
     assert!(!stdout.contains("FAILED"), "{stdout}");
+
+    // The corpus scene Neovim saved after "Encode all" decodes to the original's geometry.
+    if let Some(corpus) = wrl_corpus::corpus_for_test() {
+        let (saved, decoded) = (dir.join("coded.wrl"), dir.join("decoded.wrl"));
+        let coded = std::fs::read(&saved).expect("Neovim saved the coded scene");
+        assert!(String::from_utf8_lossy(&coded).contains("CodedIndexedFaceSet"));
+        let dec = Command::new(wrlc).arg("decode").arg(&saved).arg("-o").arg(&decoded).output().unwrap();
+        assert!(dec.status.success(), "wrlc decode: {}", String::from_utf8_lossy(&dec.stderr));
+        let original = std::fs::read(corpus.join(CORPUS_SCENE)).unwrap();
+        let differences = common::geometry_differences(&original, &std::fs::read(&decoded).unwrap());
+        assert!(differences.is_empty(), "{differences:?}");
+        assert!(common::meshes(&original).iter().flatten().count() > 0, "the scene has meshes to compare");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -6,6 +6,7 @@
 --   WRLC    the wrlc binary
 --   SCENE   a scene with one known mistake (written by the Rust test)
 --   CORPUS  a corpus scene, CORPUS_COUNT the number of diagnostics `wrlc check` reports on it
+--   OUT     where the corpus scene is saved after "Encode all" (the Rust test decodes it)
 -- Prints one line per check and "N passed, N failed"; exits with 1 when any check failed.
 
 local passed, failed = 0, 0
@@ -107,6 +108,38 @@ local ok, err = pcall(function()
     local want = tonumber(os.getenv('CORPUS_COUNT'))
     vim.wait(20000, function() return #vim.diagnostic.get(cbuf) >= want end, 20)
     check(#vim.diagnostic.get(cbuf) == want, 'corpus scene: as many diagnostics as wrlc check (' .. want .. ')', #vim.diagnostic.get(cbuf))
+
+    -- Hover on its first IndexedFaceSet: the paper's Table 1 row.
+    local curi = vim.uri_from_bufnr(cbuf)
+    local line, col
+    for i, l in ipairs(vim.api.nvim_buf_get_lines(cbuf, 0, -1, false)) do
+      local c = l:find('IndexedFaceSet', 1, true)
+      if c then line, col = i - 1, c + 1 break end
+    end
+    check(line ~= nil, 'corpus scene: it has an IndexedFaceSet')
+    local params = { textDocument = { uri = curi }, position = { line = line, character = col } }
+    local h = client.request_sync('textDocument/hover', params, 10000, cbuf)
+    local htext = h and h.result and h.result.contents and h.result.contents.value or ''
+    check(htext:find('**Table 1**', 1, true) ~= nil, 'corpus scene: hover on the mesh shows its Table 1 row', htext:sub(1, 300))
+
+    -- "Encode all": apply its edit, then save the buffer under OUT.
+    local r = client.request_sync('textDocument/codeAction', {
+      textDocument = { uri = curi },
+      range = { start = params.position, ['end'] = params.position },
+      context = { diagnostics = {} },
+    }, 20000, cbuf)
+    local encode_all
+    for _, a in ipairs(r and r.result or {}) do
+      if a.title == 'Encode all' then encode_all = a end
+    end
+    check(encode_all ~= nil and encode_all.edit ~= nil, 'corpus scene: an Encode all action with an edit', r and r.result)
+    if encode_all and encode_all.edit then
+      vim.lsp.util.apply_workspace_edit(encode_all.edit, client.offset_encoding)
+      local coded = table.concat(vim.api.nvim_buf_get_lines(cbuf, 0, -1, false), '\n')
+      check(coded:find('CodedIndexedFaceSet', 1, true) ~= nil, 'corpus scene: the buffer now has coded meshes')
+      vim.cmd('saveas! ' .. vim.fn.fnameescape(os.getenv('OUT')))
+      check(vim.fn.filereadable(os.getenv('OUT')) == 1, 'corpus scene: saved')
+    end
   end
 
   vim.lsp.stop_client(client_id)
