@@ -7,7 +7,7 @@
 use std::sync::{Arc, OnceLock};
 
 use wrl_scene::decode::Decoded;
-use wrl_scene::encode::EncodeOptions;
+use wrl_scene::encode::{EncodeOptions, Encoded};
 use wrl_scene::stats::SceneStats;
 use wrl_scene::Diagnostic;
 use wrl_syntax::{Edit, ReparseOutcome, Tree};
@@ -35,6 +35,9 @@ pub struct Document {
     stats: OnceLock<Arc<SceneStats>>,
     decoded: OnceLock<Arc<Decoded>>,
     diagonal: OnceLock<f64>,
+    /// The whole document coded, with the options it was coded with: code actions offer
+    /// "Encode all" on every request, which must not code a big file again each time.
+    encoded_all: std::sync::Mutex<Option<(EncodeOptions, Arc<Encoded>)>>,
     /// Shared by all versions of the document: what the checks learnt about unchanged lists.
     check_cache: Arc<wrl_scene::CheckCache>,
 }
@@ -69,6 +72,7 @@ impl Document {
             stats: OnceLock::new(),
             decoded: OnceLock::new(),
             diagonal: OnceLock::new(),
+            encoded_all: std::sync::Mutex::new(None),
             check_cache,
         }
     }
@@ -120,6 +124,17 @@ impl Document {
     pub fn coding_options(&self, options: &EncodeOptions) -> EncodeOptions {
         let diagonal = *self.diagonal.get_or_init(|| wrl_scene::encode::scene_diagonal(&self.tree));
         EncodeOptions { scene_diagonal: Some(diagonal), ..options.clone() }
+    }
+
+    /// Every codable node of this version coded with `options` (computed once per options).
+    pub fn encoded_all(&self, options: &EncodeOptions) -> Arc<Encoded> {
+        let mut cached = self.encoded_all.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, e)) = cached.as_ref().filter(|(o, _)| o == options) {
+            return e.clone();
+        }
+        let encoded = Arc::new(wrl_scene::encode::encode_selection(&self.tree, &self.coding_options(options), None));
+        *cached = Some((options.clone(), encoded.clone()));
+        encoded
     }
 
     /// The 1-based line of a byte offset, for messages meant for people.

@@ -29,10 +29,12 @@ use wrl_scene::encode::EncodeOptions;
 use crate::convert::{self, Encoding};
 use crate::document::{Change, Document};
 
-/// The commands of `workspace/executeCommand`; the argument is the document's URI.
-/// `wrlc.analyzeFile` reads the file from disk, for files too big for the client to send; it
-/// publishes the diagnostics and answers with a summary (see [`crate::analyze`]).
-pub const COMMANDS: [&str; 3] = ["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile"];
+/// The commands of `workspace/executeCommand`; the first argument is the document's URI.
+/// `wrlc.encode` and `wrlc.decode` take a range as the second (the nodes it overlaps, as the
+/// code actions for a selection do). `wrlc.analyzeFile` reads the file from disk, for files too
+/// big for the client to send; it publishes the diagnostics and answers with a summary (see
+/// [`crate::analyze`]).
+pub const COMMANDS: [&str; 5] = ["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile", "wrlc.encode", "wrlc.decode"];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
@@ -403,12 +405,23 @@ impl LanguageServer for Backend {
         if i == 2 {
             return self.analyze_from_disk(uri).await.map(Some).map_err(Error::invalid_params);
         }
+        let range: Option<Range> = params.arguments.get(1).and_then(|r| serde_json::from_value(r.clone()).ok());
+        if i >= 3 && range.is_none() {
+            return Err(Error::invalid_params("the second argument is the range whose nodes are coded or decoded"));
+        }
         let options = self.state.settings();
         let target = uri.clone();
         let edit = self
             .run(&uri, move |doc, enc| {
-                let action = if i == 0 { crate::code_actions::encode_all(doc, &options) } else { crate::code_actions::decode_all(doc) };
-                let action = action.ok_or_else(|| if i == 0 { "the document has no node to encode" } else { "the document has no coded node" }.to_string())?;
+                let offsets = range.map(|r| (convert::offset(doc.lines(), enc, r.start) as u32, convert::offset(doc.lines(), enc, r.end) as u32));
+                let offsets = offsets.map(|(a, b)| (a.min(b), a.max(b))).unwrap_or((0, 0));
+                let (action, none) = match i {
+                    0 => (crate::code_actions::encode_all(doc, &options), "the document has no node to encode"),
+                    1 => (crate::code_actions::decode_all(doc), "the document has no coded node"),
+                    3 => (crate::code_actions::encode_range(doc, offsets, &options), "no node to encode in the range"),
+                    _ => (crate::code_actions::decode_range(doc, offsets), "no coded node in the range"),
+                };
+                let action = action.ok_or_else(|| none.to_string())?;
                 match action.disabled {
                     Some(reason) => Err(reason),
                     None => Ok(convert::workspace_edit(doc.lines(), enc, &target, &action.edits)),

@@ -176,7 +176,7 @@ fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
 async fn encode_action_round_trip_through_the_protocol() {
     let mut c = TestClient::start();
     let init = c.initialize(json!({})).await;
-    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile"]));
+    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile", "wrlc.encode", "wrlc.decode"]));
     assert!(init["capabilities"]["codeActionProvider"].is_object());
     assert_eq!(init["capabilities"]["textDocumentSync"]["save"], true);
     let text = grid_scene();
@@ -250,4 +250,17 @@ async fn settings_from_configuration_and_commands_through_apply_edit() {
     assert!(coded.contains("DEF G CodedIndexedFaceSet"), "{coded}");
     let r = c.request("workspace/executeCommand", json!({"command": "wrlc.decodeAll", "arguments": [URI]})).await;
     assert!(r["error"]["message"].as_str().unwrap().contains("no coded node"), "{r}");
+
+    // wrlc.encode codes the nodes in a range; outside any node it says so; without a range
+    // it is a bad request.
+    let range = json!({"start": at, "end": at});
+    c.send(json!({"jsonrpc": "2.0", "id": 100, "method": "workspace/executeCommand", "params": {"command": "wrlc.encode", "arguments": [URI, range]}})).await;
+    let applied = c.answer("workspace/applyEdit", json!({"applied": true})).await;
+    let coded = apply_lsp_edits(&text, applied["edit"]["changes"][URI].as_array().unwrap());
+    assert!(coded.contains("DEF G CodedIndexedFaceSet") && coded.contains("PROTO CodedIndexedFaceSet"), "{coded}");
+    let header = json!({"start": {"line": 0, "character": 1}, "end": {"line": 0, "character": 2}});
+    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.encode", "arguments": [URI, header]})).await;
+    assert!(r["error"]["message"].as_str().unwrap().contains("no node to encode"), "{r}");
+    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.decode", "arguments": [URI]})).await;
+    assert_eq!(r["error"]["code"], -32602, "{r}");
 }
