@@ -1,7 +1,8 @@
 // The VS Code side of wrlc: starts `wrlc lsp` for VRML97 documents and offers the server's
 // commands (encode all, decode all, analyze a file) on the active document or a file in the
-// explorer. Everything else (diagnostics, hover, folding, symbols, navigation, completion,
-// code actions) comes from the server through vscode-languageclient.
+// explorer, and encode / decode of the nodes under the active editor's selection. Everything
+// else (diagnostics, hover, folding, symbols, navigation, completion, code actions) comes from
+// the server through vscode-languageclient.
 'use strict';
 
 const os = require('os');
@@ -9,11 +10,16 @@ const path = require('path');
 const vscode = require('vscode');
 const { LanguageClient, ExecuteCommandRequest, State } = require('vscode-languageclient/node');
 
-/** The server's workspace/executeCommand names; each takes the document's URI. */
+/**
+ * The server's workspace/executeCommand names; each takes the document's URI, and `encode` and
+ * `decode` an LSP range after it (the nodes it overlaps; an empty one, the node around it).
+ */
 const SERVER_COMMANDS = {
   encodeAll: 'wrlc.encodeAll',
   decodeAll: 'wrlc.decodeAll',
   analyzeFile: 'wrlc.analyzeFile',
+  encode: 'wrlc.encode',
+  decode: 'wrlc.decode',
 };
 
 let client;
@@ -96,7 +102,25 @@ function serverOffers(command) {
   return Array.isArray(offered) && offered.includes(command);
 }
 
-/** Sends one of the server's commands with the URI as its argument; errors become messages. */
+/** Sends one of the server's commands with `args`; errors become messages. */
+async function sendServerCommand(command, args) {
+  if (!client || client.state !== State.Running) {
+    vscode.window.showWarningMessage('wrlc: the language server is not running.');
+    return undefined;
+  }
+  if (!serverOffers(command)) {
+    vscode.window.showWarningMessage(`wrlc: this server does not offer ${command}; a newer wrlc may.`);
+    return undefined;
+  }
+  try {
+    return await client.sendRequest(ExecuteCommandRequest.type, { command, arguments: args });
+  } catch (e) {
+    vscode.window.showErrorMessage(`wrlc: ${e && e.message ? e.message : e}`);
+    return undefined;
+  }
+}
+
+/** Sends one of the server's commands with the URI as its argument. */
 async function runServerCommand(command, arg, { needsOpen }) {
   const uri = targetUri(arg);
   if (!uri) {
@@ -107,21 +131,38 @@ async function runServerCommand(command, arg, { needsOpen }) {
     vscode.window.showWarningMessage('wrlc: the language server is not running.');
     return undefined;
   }
-  if (!serverOffers(command)) {
-    vscode.window.showWarningMessage(`wrlc: this server does not offer ${command}; a newer wrlc may.`);
-    return undefined;
-  }
-  if (needsOpen) {
+  if (needsOpen && serverOffers(command)) {
     // The server codes documents it has open; opening one sends didOpen first.
     const doc = await vscode.workspace.openTextDocument(uri);
     await vscode.window.showTextDocument(doc, { preview: false });
   }
-  try {
-    return await client.sendRequest(ExecuteCommandRequest.type, { command, arguments: [uri.toString()] });
-  } catch (e) {
-    vscode.window.showErrorMessage(`wrlc: ${e && e.message ? e.message : e}`);
+  return sendServerCommand(command, [uri.toString()]);
+}
+
+/** A VS Code range (or selection) as an LSP one: zero-based lines, UTF-16 columns. */
+function protocolRange(range) {
+  const converter = client && client.code2ProtocolConverter;
+  if (converter && typeof converter.asRange === 'function') {
+    return converter.asRange(range);
+  }
+  return {
+    start: { line: range.start.line, character: range.start.character },
+    end: { line: range.end.line, character: range.end.character },
+  };
+}
+
+/**
+ * Sends `wrlc.encode` or `wrlc.decode` with the active VRML editor's URI and selection (an
+ * empty selection: the node around the cursor). The editor's context menu passes that
+ * editor's URI, which is the active one, so the argument is not needed.
+ */
+async function runOnSelection(command) {
+  const editor = vscode.window.activeTextEditor;
+  if (!editor || editor.document.languageId !== 'vrml') {
+    vscode.window.showWarningMessage('wrlc: put the cursor in a VRML editor first.');
     return undefined;
   }
+  return sendServerCommand(command, [editor.document.uri.toString(), protocolRange(editor.selection)]);
 }
 
 /** Shows what `wrlc.analyzeFile` answered in the output channel. */
@@ -144,6 +185,8 @@ function activate(context) {
       runServerCommand(SERVER_COMMANDS.encodeAll, arg, { needsOpen: true })),
     vscode.commands.registerCommand('wrlc.client.decodeAll', (arg) =>
       runServerCommand(SERVER_COMMANDS.decodeAll, arg, { needsOpen: true })),
+    vscode.commands.registerCommand('wrlc.client.encodeSelection', () => runOnSelection(SERVER_COMMANDS.encode)),
+    vscode.commands.registerCommand('wrlc.client.decodeSelection', () => runOnSelection(SERVER_COMMANDS.decode)),
     vscode.commands.registerCommand('wrlc.client.analyzeFile', async (arg) => {
       const result = await runServerCommand(SERVER_COMMANDS.analyzeFile, arg, { needsOpen: false });
       showAnalysis(targetUri(arg), result);

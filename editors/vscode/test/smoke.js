@@ -31,6 +31,10 @@ class Uri {
 }
 const disposable = { dispose() {} };
 const document = { uri: Uri.file('/scenes/a.wrl'), languageId: 'vrml' };
+// A selection as VS Code gives it: `start` before `end` whichever way it was made.
+const position = (line, character) => ({ line, character, isBefore() {}, translate() {} });
+const selection = (a, b) => ({ start: a, end: b, anchor: b, active: a, isEmpty: a.line === b.line && a.character === b.character });
+const editor = { document, selection: selection(position(93, 4), position(95, 12)) };
 const api = {
   Uri,
   commands: {
@@ -44,7 +48,7 @@ const api = {
     },
   },
   window: {
-    activeTextEditor: { document },
+    activeTextEditor: editor,
     createOutputChannel: () => ({ appendLine() {}, show() {}, dispose() {} }),
     showErrorMessage: (m) => { messages.push(['error', m]); return Promise.resolve(undefined); },
     showWarningMessage: (m) => { messages.push(['warning', m]); return Promise.resolve(undefined); },
@@ -97,6 +101,9 @@ class FakeClient {
   }
   async sendRequest(type, params) {
     requests.push({ method: type.method, params });
+    if (this.failWith) {
+      throw Object.assign(new Error(this.failWith), { code: -32602 });
+    }
     return null;
   }
 }
@@ -135,6 +142,46 @@ require.cache[fakePath] = { id: fakePath, filename: fakePath, loaded: true, expo
   client.initializeResult.capabilities.executeCommandProvider.commands.push('wrlc.analyzeFile');
   await registered.get('wrlc.client.analyzeFile')(Uri.file('/scenes/big.wrl'));
   assert.deepStrictEqual(requests[2], { method: 'workspace/executeCommand', params: { command: 'wrlc.analyzeFile', arguments: ['file:///scenes/big.wrl'] } });
+
+  // Encode / decode the selection, on a server that does not offer them: a warning, no request.
+  await registered.get('wrlc.client.encodeSelection')();
+  assert.strictEqual(requests.length, 3);
+  assert(messages.some(([kind, m]) => kind === 'warning' && m.includes("wrlc.encode;")), JSON.stringify(messages));
+  // ... and on one that does: the command, the active document's URI and the selection as an
+  // LSP range.
+  client.initializeResult.capabilities.executeCommandProvider.commands.push('wrlc.encode', 'wrlc.decode');
+  await registered.get('wrlc.client.encodeSelection')();
+  assert.deepStrictEqual(requests[3], {
+    method: 'workspace/executeCommand',
+    params: { command: 'wrlc.encode', arguments: ['file:///scenes/a.wrl', { start: { line: 93, character: 4 }, end: { line: 95, character: 12 } }] },
+  });
+  // An empty selection is the cursor: an empty range there.
+  editor.selection = selection(position(386, 7), position(386, 7));
+  await registered.get('wrlc.client.decodeSelection')();
+  assert.deepStrictEqual(requests[4], {
+    method: 'workspace/executeCommand',
+    params: { command: 'wrlc.decode', arguments: ['file:///scenes/a.wrl', { start: { line: 386, character: 7 }, end: { line: 386, character: 7 } }] },
+  });
+  // With the client's converter (the real client has one), the range is the converter's.
+  client.code2ProtocolConverter = { asRange: (r) => ({ start: { line: r.start.line, character: r.start.character }, end: { line: r.end.line, character: r.end.character + 1 } }) };
+  await registered.get('wrlc.client.encodeSelection')();
+  assert.deepStrictEqual(requests[5].params.arguments[1], { start: { line: 386, character: 7 }, end: { line: 386, character: 8 } });
+  delete client.code2ProtocolConverter;
+  // The server's refusal comes back as an error response: its message is shown.
+  client.failWith = 'no node to encode in the range';
+  const errorsBefore = messages.filter(([kind]) => kind === 'error').length;
+  await registered.get('wrlc.client.encodeSelection')();
+  const errors = messages.filter(([kind]) => kind === 'error');
+  assert.strictEqual(errors.length, errorsBefore + 1, JSON.stringify(messages));
+  assert(errors[errors.length - 1][1].includes('no node to encode in the range'), JSON.stringify(messages));
+  delete client.failWith;
+  // Not in a VRML editor: a warning, no request.
+  const sent = requests.length;
+  api.window.activeTextEditor = { document: { uri: Uri.file('/notes.txt'), languageId: 'plaintext' }, selection: editor.selection };
+  await registered.get('wrlc.client.decodeSelection')();
+  assert.strictEqual(requests.length, sent);
+  assert(messages.some(([kind, m]) => kind === 'warning' && m.includes('VRML editor')), JSON.stringify(messages));
+  api.window.activeTextEditor = editor;
 
   // Restart stops the client and starts a new one.
   await registered.get('wrlc.client.restart')();

@@ -9,11 +9,14 @@
 
 local M = {}
 
--- The server's workspace/executeCommand names; each takes the document's URI.
+-- The server's workspace/executeCommand names; each takes the document's URI, and `encode` and
+-- `decode` an LSP range after it (the nodes it overlaps; an empty one, the node around it).
 M.commands = {
   encode_all = 'wrlc.encodeAll',
   decode_all = 'wrlc.decodeAll',
   analyze_file = 'wrlc.analyzeFile',
+  encode = 'wrlc.encode',
+  decode = 'wrlc.decode',
 }
 
 local defaults = {
@@ -168,8 +171,10 @@ local function offers(client, command)
 end
 
 --- Sends one of the server's commands for a buffer; `on_done(err, result)` runs when it is
---- answered (by then the server has applied its edit to the buffer).
-function M.execute(command, bufnr, on_done)
+--- answered (by then the server has applied its edit to the buffer). `extra` are arguments
+--- after the buffer's URI (the range of wrlc.encode and wrlc.decode), or a function of the
+--- client that returns them.
+function M.execute(command, bufnr, on_done, extra)
   bufnr = (bufnr == nil or bufnr == 0) and vim.api.nvim_get_current_buf() or bufnr
   local client = M.client(bufnr)
   if not client then
@@ -180,7 +185,14 @@ function M.execute(command, bufnr, on_done)
     notify('this server does not offer ' .. command, vim.log.levels.WARN)
     return false
   end
-  local params = { command = command, arguments = { vim.uri_from_bufnr(bufnr) } }
+  local arguments = { vim.uri_from_bufnr(bufnr) }
+  if type(extra) == 'function' then
+    extra = extra(client)
+  end
+  for _, a in ipairs(extra or {}) do
+    table.insert(arguments, a)
+  end
+  local params = { command = command, arguments = arguments }
   local function handler(err, result)
     if err then
       notify(command .. ': ' .. (err.message or vim.inspect(err)), vim.log.levels.ERROR)
@@ -201,6 +213,79 @@ function M.decode_all(bufnr, on_done)
   return M.execute(M.commands.decode_all, bufnr, on_done)
 end
 
+-- The LSP column of byte `byte` (0-based) of `text`, in the client's offset encoding (UTF-16
+-- unless the server chose another).
+local function column(text, byte, encoding)
+  if encoding == 'utf-8' or encoding == 'utf8' then
+    return byte
+  end
+  local units = 0
+  for i = 1, math.min(byte, #text) do
+    local b = text:byte(i)
+    if b < 0x80 or b >= 0xC0 then
+      -- The first byte of a character; outside the BMP it is two UTF-16 units.
+      units = units + ((b >= 0xF0 and encoding ~= 'utf-32' and encoding ~= 'utf32') and 2 or 1)
+    end
+  end
+  return units
+end
+
+local function line_text(bufnr, row)
+  return vim.api.nvim_buf_get_lines(bufnr, row, row + 1, false)[1] or ''
+end
+
+--- The LSP range of a command on a buffer: with `line1`/`line2` (1-based, inclusive) from the
+--- first line's start to the end of the last; without, the cursor as an empty range.
+function M.range(bufnr, line1, line2, encoding)
+  bufnr = (bufnr == nil or bufnr == 0) and vim.api.nvim_get_current_buf() or bufnr
+  encoding = encoding or 'utf-16'
+  if line1 == nil then
+    local row, byte = 0, 0
+    if vim.api.nvim_get_current_buf() == bufnr then
+      local cursor = vim.api.nvim_win_get_cursor(0)
+      row, byte = cursor[1] - 1, cursor[2]
+    end
+    local position = { line = row, character = column(line_text(bufnr, row), byte, encoding) }
+    return { start = position, ['end'] = vim.deepcopy(position) }
+  end
+  local first, last = math.min(line1, line2) - 1, math.max(line1, line2) - 1
+  local text = line_text(bufnr, last)
+  return { start = { line = first, character = 0 }, ['end'] = { line = last, character = column(text, #text, encoding) } }
+end
+
+-- The arguments after the URI of wrlc.encode / wrlc.decode, once the client is known.
+local function range_argument(bufnr, range)
+  return function(client)
+    if range ~= nil then
+      return { range }
+    end
+    return { M.range(bufnr, nil, nil, client.offset_encoding) }
+  end
+end
+
+--- Codes the codable nodes overlapping `range` (an LSP range; nil: the node at the cursor).
+function M.encode(bufnr, range, on_done)
+  return M.execute(M.commands.encode, bufnr, on_done, range_argument(bufnr, range))
+end
+
+--- Decodes the coded nodes overlapping `range` (an LSP range; nil: the node at the cursor).
+function M.decode(bufnr, range, on_done)
+  return M.execute(M.commands.decode, bufnr, on_done, range_argument(bufnr, range))
+end
+
+-- A :Wrlc command with a range: the lines given, or the cursor.
+local function on_range(run)
+  return function(opts)
+    local bufnr = vim.api.nvim_get_current_buf()
+    local range = nil
+    if opts.range and opts.range > 0 then
+      local client = M.client(bufnr)
+      range = M.range(bufnr, opts.line1, opts.line2, client and client.offset_encoding)
+    end
+    run(bufnr, range)
+  end
+end
+
 --- Asks the server to analyse the buffer's file from disk and shows the answer.
 function M.analyze_file(bufnr)
   return M.execute(M.commands.analyze_file, bufnr, function(err, result)
@@ -212,7 +297,8 @@ function M.analyze_file(bufnr)
   end)
 end
 
---- Defines :WrlcEncodeAll, :WrlcDecodeAll, :WrlcAnalyzeFile and :WrlcRestart.
+--- Defines :WrlcEncodeAll, :WrlcDecodeAll, :WrlcEncode, :WrlcDecode, :WrlcAnalyzeFile and
+--- :WrlcRestart.
 function M.create_commands()
   local create = vim.api.nvim_create_user_command
   create('WrlcEncodeAll', function()
@@ -221,6 +307,14 @@ function M.create_commands()
   create('WrlcDecodeAll', function()
     M.decode_all(0)
   end, { desc = 'wrlc: decode every coded node of the buffer' })
+  create('WrlcEncode', on_range(M.encode), {
+    range = true,
+    desc = 'wrlc: code the meshes and interpolators in the lines given (or at the cursor)',
+  })
+  create('WrlcDecode', on_range(M.decode), {
+    range = true,
+    desc = 'wrlc: decode the coded nodes in the lines given (or at the cursor)',
+  })
   create('WrlcAnalyzeFile', function()
     M.analyze_file(0)
   end, { desc = "wrlc: analyse the buffer's file from disk" })
