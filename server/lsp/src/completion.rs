@@ -9,7 +9,7 @@ use wrl_scene::syntax_view::{text_of, FieldView, NodeView, Value};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, TokenKind};
 
 use crate::document::Document;
-use crate::index::TypeRef;
+use wrl_scene::names::TypeRef;
 use crate::locate::{self, MemberInfo};
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

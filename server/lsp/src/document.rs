@@ -13,7 +13,7 @@ use wrl_scene::Diagnostic;
 use wrl_syntax::{Edit, ReparseOutcome, Tree};
 
 use crate::convert::{Encoding, LineMap, LinePos};
-use crate::index::Index;
+use wrl_scene::names::Index;
 
 /// A change as the client sends it: a range in the current text (none: the whole text) and
 /// what replaces it.

@@ -1,8 +1,8 @@
 //! Folding ranges: nodes, PROTO interfaces and bodies, value lists and number arrays. A number
 //! array folds to a summary such as `⟨2,048 points⟩`, counted from the array token's scan
-//! (its numbers are never read) and the field's numbers per value. The arrays of a coded node
-//! all fold to the node's summary instead, such as `⟨26 polygons · 17 points · 6 bits⟩`: what
-//! it decodes to, from the node alone.
+//! (its numbers are never read) and the field's numbers per value. A coded node, and its
+//! arrays, fold to the node's summary instead, such as `⟨26 polygons · 17 points · 6 bits⟩`:
+//! what it decodes to, from the node alone.
 
 use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
@@ -48,7 +48,9 @@ fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, coded:
     let coded = own_summary.as_deref().or(coded);
     match n.kind() {
         NodeKind::Node | NodeKind::Proto | NodeKind::ExternProto => {
-            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+            // A coded node folds to its summary too: its arrays are written on few long lines,
+            // so the node is often the only fold it has.
+            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: own_summary.clone() });
         }
         NodeKind::MfValue | NodeKind::Interface => {
             out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });

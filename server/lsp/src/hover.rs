@@ -14,7 +14,7 @@ use wrl_scene::syntax_view::{text_of, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken};
 
 use crate::document::Document;
-use crate::index::{ProtoEntry, Role, Symbol, TypeRef};
+use wrl_scene::names::{ProtoEntry, Role, Symbol, TypeRef};
 use crate::locate::{self, MemberInfo};
 use crate::node_hover;
 

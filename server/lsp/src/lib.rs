@@ -15,7 +15,6 @@ pub mod document;
 pub mod folding;
 pub mod formatting;
 pub mod hover;
-pub mod index;
 pub mod inlay;
 pub mod locate;
 pub mod navigation;

@@ -6,7 +6,7 @@ use wrl_scene::syntax_view::{text_of, DeclView, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxElement, SyntaxNode, SyntaxToken, TokenKind};
 
 use crate::document::Document;
-use crate::index::TypeRef;
+use wrl_scene::names::TypeRef;
 
 /// The name token at `offset`, or the one just before it (a cursor right after a name).
 pub fn name_at<'a>(root: SyntaxNode<'a>, offset: u32) -> Option<SyntaxToken<'a>> {

@@ -3,7 +3,7 @@
 //! and instance fields).
 
 use crate::document::Document;
-use crate::index::{Role, Span, Symbol};
+use wrl_scene::names::{Role, Span, Symbol};
 
 /// One occurrence of a name, and whether it is where the name is defined.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]

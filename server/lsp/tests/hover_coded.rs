@@ -245,11 +245,10 @@ async fn coded_arrays_fold_and_hint_with_their_summary() {
             .filter(|f| f["startLine"].as_u64().unwrap() >= l0 && f["endLine"].as_u64().unwrap() <= l1)
             .filter_map(|f| f["collapsedText"].as_str())
             .collect();
-        // Arrays on one line do not fold; the terrain's are long (points, texture
-        // coordinates and both indices).
-        if i == 0 {
-            assert_eq!(inside.len(), 4, "{label}: {inside:?}");
-        }
+        // The node itself folds to its summary (its arrays may be on one line each, which do
+        // not fold); every array of it that does fold shows the same.
+        let own = folds.iter().find(|f| f["startLine"].as_u64() == Some(l0) && f["endLine"].as_u64() == Some(l1) && f["collapsedText"].is_string());
+        assert_eq!(own.and_then(|f| f["collapsedText"].as_str()), Some(label.as_str()), "node {i}: {folds:?}");
         assert!(inside.iter().all(|t| t == label), "{label}: {inside:?}");
     }
     // Plain arrays keep their counts: the sample's orientation interpolator is too small to code.

@@ -9,6 +9,7 @@ pub mod extract;
 pub mod field_type;
 pub mod format;
 pub mod header;
+pub mod names;
 pub mod node_summary;
 pub mod node_table;
 pub mod stats;

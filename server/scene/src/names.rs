@@ -1,4 +1,4 @@
-//! The names of a document and what refers to them: DEF'd nodes, PROTOs and their interface
+//! The names of a scene and what refers to them: DEF'd nodes, PROTOs and their interface
 //! declarations, with every occurrence (USE, ROUTE ends, instances, IS, instance fields).
 //!
 //! Resolution follows the checker's rules (docs/diagnostics.md): the file is one DEF name
@@ -8,9 +8,9 @@
 
 use std::collections::HashMap;
 
-use wrl_scene::field_type::{Access, FieldType, NodeClasses};
-use wrl_scene::node_table::{self, NodeDef};
-use wrl_scene::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
+use crate::field_type::{Access, FieldType, NodeClasses};
+use crate::node_table::{self, NodeDef};
+use crate::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 
 pub type Span = (u32, u32);
