@@ -4,7 +4,7 @@
 //! Run: `cargo bench -p wrl-codec --bench mesh -- --warm-up-time 1 --measurement-time 5`
 //!
 //! Every benchmark codes the positions at 12 bits (the default); the `auto` predictor is the
-//! default `MeshOptions`, which computes both residual sets and keeps the cheaper one. Without
+//! default `MeshOptions`, which estimates both predictors (one pass) and keeps the cheaper one. Without
 //! the corpus the WAIST benchmarks are skipped quietly. Results: docs/codec-benchmarks.md.
 
 use std::hint::black_box;

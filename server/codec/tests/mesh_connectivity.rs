@@ -57,7 +57,7 @@ pub fn cube() -> Vec<i32> {
 fn spec_3_8a_cube() {
     let ci = cube();
     let c = encode_connectivity(8, &ci, false).unwrap();
-    assert_eq!(labels_text(&c.ff.labels), "F4 F4 F4 R F4 R F4 R R F4 R R E");
+    assert_eq!(labels_text(&c.labels()), "F4 F4 F4 R F4 R F4 R R F4 R R E");
     assert_eq!(c.stream, vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
     assert_eq!(c.numbering.source_of_new, vec![2, 0, 4, 6, 7, 3, 1, 5]);
     let d = decode_connectivity(&c.stream).unwrap();
@@ -74,7 +74,7 @@ fn spec_3_8a_cube() {
 fn spec_3_8b_open_box() {
     let ci = flat(&[&[0, 1, 3, 2], &[4, 6, 7, 5], &[0, 4, 5, 1], &[2, 3, 7, 6], &[0, 2, 6, 4]]);
     let c = encode_connectivity(8, &ci, false).unwrap();
-    assert_eq!(labels_text(&c.ff.labels), "F4 F4 F4 R F4 R F4 R R H4 R R E");
+    assert_eq!(labels_text(&c.labels()), "F4 F4 F4 R F4 R F4 R R H4 R R E");
     assert_eq!(c.stream, vec![2, 1, 1, -4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
     assert_eq!(c.numbering.source_of_new, vec![5, 1, 3, 7, 6, 4, 0, 2]);
     let d = decode_connectivity(&c.stream).unwrap();
@@ -87,7 +87,7 @@ fn spec_3_8b_open_box() {
 fn spec_3_8c_two_quads_split() {
     let ci = flat(&[&[0, 1, 4, 3], &[1, 2, 5, 4]]);
     let c = encode_connectivity(6, &ci, false).unwrap();
-    assert_eq!(labels_text(&c.ff.labels), "F4 H6 R F4 R S E E");
+    assert_eq!(labels_text(&c.labels()), "F4 H6 R F4 R S E E");
     assert_eq!(c.stream, vec![2, 2, 0, 1, 4, 1, -6, 4]);
     assert_eq!(c.numbering.source_of_new, vec![0, 3, 5, 4, 1, 2]);
     let d = decode_connectivity(&c.stream).unwrap();
@@ -112,7 +112,7 @@ fn spec_3_8d_torus_merge() {
     let ci = torus3();
     let c = encode_connectivity(9, &ci, false).unwrap();
     assert_eq!(
-        labels_text(&c.ff.labels),
+        labels_text(&c.labels()),
         "F4 F4 F4 F4 R F4 F4 R F4 F4 R F4 R S R R M(0,1,3) R E"
     );
     assert_eq!(c.stream, vec![2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4]);
@@ -126,7 +126,7 @@ fn spec_3_8e_two_components() {
     ci.extend(flat(&[&[8, 9, 10], &[8, 11, 9], &[8, 10, 11], &[9, 11, 10]]));
     let c = encode_connectivity(12, &ci, false).unwrap();
     assert_eq!(
-        labels_text(&c.ff.labels),
+        labels_text(&c.labels()),
         "F3 F3 F3 R F3 R E F4 F4 F4 R F4 R F4 R R F4 R R E"
     );
     assert_eq!(c.stream, vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4, 2, 1, 3, 1, 3, 3, 3]);
@@ -141,7 +141,7 @@ fn spec_3_8e_two_components() {
 fn identities_3_4() {
     for (ci, n) in [(cube(), 8), (torus3(), 9)] {
         let c = encode_connectivity(n, &ci, false).unwrap();
-        let l = &c.ff.labels;
+        let l = &c.labels();
         let count = |p: fn(&Label) -> bool| l.iter().filter(|x| p(x)).count();
         let e = c.prepared.origin.len() / 2;
         assert_eq!(l.len(), e + c.ff.components as usize);

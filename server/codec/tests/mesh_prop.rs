@@ -219,9 +219,9 @@ fn generator_covers_the_hard_cases() {
     for seed in 0..3000 {
         let (n, ci) = messy_mesh(seed);
         if let Ok(c) = encode_connectivity(n, &ci, false) {
-            m += c.ff.labels.iter().filter(|x| matches!(x, Label::M { .. })).count();
-            s += c.ff.labels.iter().filter(|x| **x == Label::S).count();
-            l += c.ff.labels.iter().filter(|x| **x == Label::L).count();
+            m += c.labels().iter().filter(|x| matches!(x, Label::M { .. })).count();
+            s += c.labels().iter().filter(|x| **x == Label::S).count();
+            l += c.labels().iter().filter(|x| **x == Label::L).count();
             let st = &c.prepared.stats;
             holes += st.holes;
             slits += st.zipped_slits;

@@ -3,7 +3,7 @@
 //! half-edges or hash maps; every allocation is bounded by the stream length.
 
 use super::error::DecodeError;
-use super::labels::{Label, LabelReader};
+use super::labels::{self, Label};
 
 const FIELD: &str = "coordIndex";
 
@@ -44,34 +44,53 @@ struct Lp {
     len: u32,
 }
 
+/// A slot of a loop: its vertex and its neighbours (one record, so that a step touches one
+/// cache line).
+#[derive(Clone, Copy)]
+struct Slot {
+    vert: u32,
+    next: u32,
+    prev: u32,
+}
+
 struct Slots {
-    vert: Vec<u32>,
-    next: Vec<u32>,
-    prev: Vec<u32>,
+    s: Vec<Slot>,
 }
 
 impl Slots {
+    #[inline]
     fn add(&mut self, v: u32) -> u32 {
-        self.vert.push(v);
-        self.next.push(u32::MAX);
-        self.prev.push(u32::MAX);
-        (self.vert.len() - 1) as u32
+        self.s.push(Slot { vert: v, next: u32::MAX, prev: u32::MAX });
+        (self.s.len() - 1) as u32
+    }
+    #[inline]
+    fn vert(&self, a: u32) -> u32 {
+        self.s[a as usize].vert
+    }
+    #[inline]
+    fn next(&self, a: u32) -> u32 {
+        self.s[a as usize].next
+    }
+    #[inline]
+    fn prev(&self, a: u32) -> u32 {
+        self.s[a as usize].prev
     }
     #[inline]
     fn link(&mut self, a: u32, b: u32) {
-        self.next[a as usize] = b;
-        self.prev[b as usize] = a;
+        self.s[a as usize].next = b;
+        self.s[b as usize].prev = a;
     }
     /// Inserts two new slots (w: vertex `nv`, then a copy of s's vertex) right after `s`.
     /// Returns the w slot.
     fn insert_pair(&mut self, s: u32, nv: u32) -> u32 {
-        let u = self.vert[s as usize];
-        let after = self.next[s as usize];
-        let w = self.add(nv);
-        let u2 = self.add(u);
-        self.link(s, w);
-        self.link(w, u2);
-        self.link(u2, after);
+        let u = self.vert(s);
+        let after = self.next(s);
+        let w = self.s.len() as u32;
+        let u2 = w + 1;
+        self.s.push(Slot { vert: nv, next: u2, prev: s });
+        self.s.push(Slot { vert: u, next: after, prev: w });
+        self.s[s as usize].next = w;
+        self.s[after as usize].prev = u2;
         w
     }
 }
@@ -83,16 +102,23 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
         return Err(DecodeError::whole(FIELD, "the label stream is empty"));
     }
     let cap = stream.len().min(1 << 24);
-    let mut s = Slots { vert: Vec::with_capacity(cap * 2), next: Vec::with_capacity(cap * 2), prev: Vec::with_capacity(cap * 2) };
-    let mut out = Connectivity { face_start: vec![0], hole_start: vec![0], ..Default::default() };
+    // At most two slots per token; the reservation stays below 100 MB whatever the stream.
+    let mut s = Slots { s: Vec::with_capacity(2 * stream.len().min(1 << 22)) };
+    let mut out = Connectivity { face_start: vec![0], hole_start: vec![0], face_verts: Vec::with_capacity(cap * 2), ..Default::default() };
     let mut active: Option<Lp> = None;
     let mut stack: Vec<Lp> = Vec::new();
     let mut nv: u32 = 0;
     let mut chain: Vec<u32> = Vec::new();
 
-    for (count, item) in LabelReader::new(stream).enumerate() {
-        let (at, label) = item?;
-        if count == 0 && label != Label::E {
+    // The tokens are read directly rather than through `LabelReader` (same labels and errors),
+    // which keeps the loop free of the iterator's Result values.
+    let mut next_at = 0usize;
+    while next_at < stream.len() {
+        let at = next_at;
+        let v = stream[at];
+        let label = if v == -2 { labels::read_m(stream, at)? } else { labels::simple(v) };
+        next_at = if v == -2 { at + 4 } else { at + 1 };
+        if at == 0 && label != Label::E {
             return Err(DecodeError::at(FIELD, at, format!("the stream must start with E (2), found {}", stream[at])));
         }
         match label {
@@ -111,7 +137,7 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 let a = active.as_mut().ok_or_else(|| {
                     DecodeError::at(FIELD, at, "R or L label with no active loop")
                 })?;
-                let sl = s.next[a.gate as usize];
+                let sl = s.next(a.gate);
                 let w = s.insert_pair(sl, nv);
                 nv = nv.checked_add(1).ok_or_else(|| DecodeError::at(FIELD, at, "too many vertices"))?;
                 a.len += 2;
@@ -129,24 +155,32 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                     ));
                 }
                 // p0 = gate, p1 = pred(gate), ..., p(n-2); q = succ(gate).
-                chain.clear();
-                let mut x = a.gate;
-                for _ in 0..n - 1 {
-                    chain.push(x);
-                    x = s.prev[x as usize];
-                }
-                let top = chain[(n - 2) as usize];
-                let q = s.next[a.gate as usize];
                 let (starts, verts) = if matches!(label, Label::F(_)) {
                     (&mut out.face_start, &mut out.face_verts)
                 } else {
                     (&mut out.hole_start, &mut out.hole_verts)
                 };
-                verts.push(s.vert[top as usize]);
-                verts.push(s.vert[q as usize]);
-                for &c in &chain[..(n - 2) as usize] {
-                    verts.push(s.vert[c as usize]);
-                }
+                let q = s.next(a.gate);
+                let top = if n == 3 {
+                    // The common case without the chain.
+                    let top = s.prev(a.gate);
+                    verts.extend_from_slice(&[s.vert(top), s.vert(q), s.vert(a.gate)]);
+                    top
+                } else {
+                    chain.clear();
+                    let mut x = a.gate;
+                    for _ in 0..n - 2 {
+                        chain.push(x);
+                        x = s.prev(x);
+                    }
+                    let top = x;
+                    verts.push(s.vert(top));
+                    verts.push(s.vert(q));
+                    for &c in &chain {
+                        verts.push(s.vert(c));
+                    }
+                    top
+                };
                 starts.push(verts.len() as u32);
                 s.link(top, q);
                 a.len -= n - 2;
@@ -155,10 +189,10 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
             Label::S => {
                 let x = active.ok_or_else(|| DecodeError::at(FIELD, at, "S label with no active loop"))?;
                 let y = stack.pop().ok_or_else(|| DecodeError::at(FIELD, at, "S label with an empty stack"))?;
-                let xs = s.next[x.gate as usize];
-                let ys = s.next[y.gate as usize];
-                let u = s.add(s.vert[ys as usize]);
-                let w = s.add(s.vert[xs as usize]);
+                let xs = s.next(x.gate);
+                let ys = s.next(y.gate);
+                let u = s.add(s.vert(ys));
+                let w = s.add(s.vert(xs));
                 s.link(u, xs);
                 s.link(x.gate, w);
                 s.link(w, ys);
@@ -178,15 +212,15 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 }
                 let m = a.len;
                 let c0 = a.gate;
-                let c1 = s.next[c0 as usize];
+                let c1 = s.next(c0);
                 let mut cl = c0;
                 for _ in 0..len {
-                    cl = s.next[cl as usize];
+                    cl = s.next(cl);
                 }
                 // cl = c_l (c_0 when l = m); c_{l-1} = prev(cl).
-                let cl_minus = s.prev[cl as usize];
-                let c1p = s.add(s.vert[c1 as usize]);
-                let clp = s.add(s.vert[cl as usize]);
+                let cl_minus = s.prev(cl);
+                let c1p = s.add(s.vert(c1));
+                let clp = s.add(s.vert(cl));
                 // A = c_l .. c_{m-1}, c0, c1'
                 s.link(c0, c1p);
                 s.link(c1p, cl);
@@ -196,7 +230,7 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 // B's gate: index (-k mod l) in B, i.e. k slots before c_l'.
                 let mut bg = clp;
                 for _ in 0..offset {
-                    bg = s.prev[bg as usize];
+                    bg = s.prev(bg);
                 }
                 let b = Lp { gate: bg, len };
                 let pos = stack.len() - depth as usize;
@@ -224,16 +258,36 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
 
 /// Every vertex must be used by a real face, and no face may use a vertex twice.
 fn check_faces(c: &Connectivity) -> Result<(), DecodeError> {
-    let mut mark = vec![u32::MAX; c.vertex_count as usize];
+    const SMALL: usize = 8;
+    let twice = |j: usize, v: u32| Err(DecodeError::whole(FIELD, format!("decoded face {j} uses vertex {v} twice")));
+    let mut used = vec![false; c.vertex_count as usize];
+    // For faces of more than SMALL corners: mark[v] = the last face that used v.
+    let mut mark: Vec<u32> = Vec::new();
     for j in 0..c.num_faces() {
-        for &v in c.face(j) {
-            if mark[v as usize] == j as u32 {
-                return Err(DecodeError::whole(FIELD, format!("decoded face {j} uses vertex {v} twice")));
+        let f = c.face(j);
+        if f.len() <= SMALL {
+            // Pairwise; reports the first corner whose vertex came earlier, like the marks.
+            for b in 1..f.len() {
+                if f[..b].contains(&f[b]) {
+                    return twice(j, f[b]);
+                }
             }
-            mark[v as usize] = j as u32;
+        } else {
+            if mark.is_empty() {
+                mark = vec![u32::MAX; c.vertex_count as usize];
+            }
+            for &v in f {
+                if mark[v as usize] == j as u32 {
+                    return twice(j, v);
+                }
+                mark[v as usize] = j as u32;
+            }
+        }
+        for &v in f {
+            used[v as usize] = true;
         }
     }
-    if let Some(v) = mark.iter().position(|&m| m == u32::MAX) {
+    if let Some(v) = used.iter().position(|&u| !u) {
         return Err(DecodeError::whole(FIELD, format!("decoded vertex {v} is used by no face")));
     }
     Ok(())

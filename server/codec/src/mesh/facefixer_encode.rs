@@ -5,20 +5,32 @@ use super::error::{Refusal, RefusalKind};
 use super::labels::Label;
 use super::prepare::{Prepared, NONE};
 
+/// `loop_of` of a half-edge that is in no loop.
+const NO_LOOP: u32 = 0;
+
 pub struct FfEncoded {
-    /// Forward labels (the stored stream is this reversed).
-    pub labels: Vec<Label>,
+    /// The stored stream: the forward labels reversed, as integer codes (spec §4.1). It is
+    /// written directly, without a vector of labels.
+    pub stream: Vec<i32>,
     /// Closed vertices in closing order. An E pushes `dest` then `origin`, so reading the
     /// list backwards hands out ids to `origin` then `dest` (spec §3.6).
     pub closed: Vec<u32>,
     /// The gate half-edge of each F label, in forward order.
     pub f_gates: Vec<u32>,
+    /// The gate half-edge of each H label, in forward order.
+    pub h_gates: Vec<u32>,
     pub components: u32,
 }
 
+/// The loop neighbours of a half-edge (one record, so that a step touches one cache line).
+#[derive(Clone, Copy)]
+struct El {
+    succ: u32,
+    pred: u32,
+}
+
 struct Loops {
-    succ: Vec<u32>,
-    pred: Vec<u32>,
+    el: Vec<El>,
     loop_of: Vec<u32>,
     len: Vec<u32>,
 }
@@ -29,7 +41,7 @@ impl Loops {
         let mut e = start;
         loop {
             self.loop_of[e as usize] = id;
-            e = self.succ[e as usize];
+            e = self.el[e as usize].succ;
             if e == start {
                 break;
             }
@@ -41,8 +53,17 @@ impl Loops {
     }
     #[inline]
     fn link(&mut self, a: u32, b: u32) {
-        self.succ[a as usize] = b;
-        self.pred[b as usize] = a;
+        self.el[a as usize].succ = b;
+        self.el[b as usize].pred = a;
+    }
+}
+
+/// Appends a label's codes backwards (so that reversing the whole vector gives the stream).
+#[inline]
+fn push_reversed(codes: &mut Vec<i32>, l: Label) {
+    match l {
+        Label::M { depth, offset, len } => codes.extend_from_slice(&[len as i32, offset as i32, depth as i32, -2]),
+        _ => l.push_code(codes),
     }
 }
 
@@ -50,15 +71,14 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
     let nh = p.origin.len();
     let nf = p.num_faces_total() as usize;
     let mut processed = vec![false; nf];
-    let mut lp = Loops {
-        succ: vec![NONE; nh],
-        pred: vec![NONE; nh],
-        loop_of: vec![NONE; nh],
-        len: Vec::new(),
-    };
-    let mut labels = Vec::with_capacity(nh / 2 + 16);
+    // Loop ids start at 1: loop 0 is a dummy, so that "in no loop" is 0 and the loop_of array
+    // comes zeroed from the allocator.
+    let mut lp = Loops { el: vec![El { succ: NONE, pred: NONE }; nh], loop_of: vec![NO_LOOP; nh], len: vec![0] };
+    // Codes in forward order, each label's codes backwards; reversed at the end.
+    let mut codes: Vec<i32> = Vec::with_capacity(nh / 2 + 16);
     let mut closed = Vec::new();
     let mut f_gates = Vec::with_capacity(p.num_real as usize);
+    let mut h_gates = Vec::new();
     let mut components = 0;
     // Stack entries: (loop id, gate).
     let mut stack: Vec<(u32, u32)> = Vec::new();
@@ -85,15 +105,16 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                 processed[f as usize] = true;
                 let n = p.degree(f);
                 if p.is_hole(f) {
-                    labels.push(Label::H(n));
+                    push_reversed(&mut codes, Label::H(n));
+                    h_gates.push(g);
                 } else {
-                    labels.push(Label::F(n));
+                    push_reversed(&mut codes, Label::F(n));
                     f_gates.push(g);
                 }
                 // Replace g by twin(x_{n-1}), ..., twin(x_1).
-                let before = lp.pred[g as usize];
-                let after = lp.succ[g as usize];
-                lp.loop_of[g as usize] = NONE;
+                let before = lp.el[g as usize].pred;
+                let after = lp.el[g as usize].succ;
+                lp.loop_of[g as usize] = NO_LOOP;
                 let mut last = before;
                 // x runs prev(g), prev²(g), ... over the face's half-edge range.
                 let (fs, fe) = (p.face_start[f as usize], p.face_start[f as usize + 1]);
@@ -108,12 +129,12 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                 lp.link(last, after);
                 lp.len[active as usize] += n - 2;
                 gate = last; // twin(x_1)
-            } else if lp.len[active as usize] == 2 && lp.succ[g as usize] == t {
-                labels.push(Label::E);
+            } else if lp.len[active as usize] == 2 && lp.el[g as usize].succ == t {
+                push_reversed(&mut codes, Label::E);
                 closed.push(p.dest(g));
                 closed.push(p.origin[g as usize]);
-                lp.loop_of[g as usize] = NONE;
-                lp.loop_of[t as usize] = NONE;
+                lp.loop_of[g as usize] = NO_LOOP;
+                lp.loop_of[t as usize] = NO_LOOP;
                 match stack.pop() {
                     None => break,
                     Some((id, gt)) => {
@@ -121,33 +142,33 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                         gate = gt;
                     }
                 }
-            } else if lp.succ[g as usize] == t {
-                labels.push(Label::R);
+            } else if lp.el[g as usize].succ == t {
+                push_reversed(&mut codes, Label::R);
                 closed.push(p.dest(g));
-                let pr = lp.pred[g as usize];
-                let nx = lp.succ[t as usize];
+                let pr = lp.el[g as usize].pred;
+                let nx = lp.el[t as usize].succ;
                 lp.link(pr, nx);
-                lp.loop_of[g as usize] = NONE;
-                lp.loop_of[t as usize] = NONE;
+                lp.loop_of[g as usize] = NO_LOOP;
+                lp.loop_of[t as usize] = NO_LOOP;
                 lp.len[active as usize] -= 2;
                 gate = pr;
-            } else if lp.pred[g as usize] == t {
-                labels.push(Label::L);
+            } else if lp.el[g as usize].pred == t {
+                push_reversed(&mut codes, Label::L);
                 closed.push(p.origin[g as usize]);
-                let pr = lp.pred[t as usize];
-                let nx = lp.succ[g as usize];
+                let pr = lp.el[t as usize].pred;
+                let nx = lp.el[g as usize].succ;
                 lp.link(pr, nx);
-                lp.loop_of[g as usize] = NONE;
-                lp.loop_of[t as usize] = NONE;
+                lp.loop_of[g as usize] = NO_LOOP;
+                lp.loop_of[t as usize] = NO_LOOP;
                 lp.len[active as usize] -= 2;
                 gate = pr;
             } else if lp.loop_of[t as usize] == active {
-                labels.push(Label::S);
+                push_reversed(&mut codes, Label::S);
                 let total = lp.len[active as usize];
-                let xs = lp.succ[g as usize]; // X = xs .. pred(t)
-                let ys = lp.succ[t as usize]; // Y = ys .. pred(g)
-                let xe = lp.pred[t as usize];
-                let ye = lp.pred[g as usize];
+                let xs = lp.el[g as usize].succ; // X = xs .. pred(t)
+                let ys = lp.el[t as usize].succ; // Y = ys .. pred(g)
+                let xe = lp.el[t as usize].pred;
+                let ye = lp.el[g as usize].pred;
                 // Find the shorter part by walking both at once.
                 let (mut a, mut b) = (xs, ys);
                 let mut steps = 0u32;
@@ -158,16 +179,16 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                     if b == g {
                         break false;
                     }
-                    a = lp.succ[a as usize];
-                    b = lp.succ[b as usize];
+                    a = lp.el[a as usize].succ;
+                    b = lp.el[b as usize].succ;
                     steps += 1;
                 };
                 let short_len = steps;
                 let long_len = total - 2 - short_len;
                 lp.link(xe, xs);
                 lp.link(ye, ys);
-                lp.loop_of[g as usize] = NONE;
-                lp.loop_of[t as usize] = NONE;
+                lp.loop_of[g as usize] = NO_LOOP;
+                lp.loop_of[t as usize] = NO_LOOP;
                 let new_id = lp.new_loop(0);
                 if x_shorter {
                     // X gets the new id and becomes active; Y keeps the old id and is pushed.
@@ -195,21 +216,21 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                 let mut k = 0u32;
                 let mut e = b_gate;
                 while e != t {
-                    e = lp.succ[e as usize];
+                    e = lp.el[e as usize].succ;
                     k += 1;
                 }
-                labels.push(Label::M { depth, offset: k, len: l });
-                let gs = lp.succ[g as usize];
-                let gp = lp.pred[g as usize];
-                let ts = lp.succ[t as usize];
-                let tp = lp.pred[t as usize];
-                lp.loop_of[g as usize] = NONE;
-                lp.loop_of[t as usize] = NONE;
+                push_reversed(&mut codes, Label::M { depth, offset: k, len: l });
+                let gs = lp.el[g as usize].succ;
+                let gp = lp.el[g as usize].pred;
+                let ts = lp.el[t as usize].succ;
+                let tp = lp.el[t as usize].pred;
+                lp.loop_of[g as usize] = NO_LOOP;
+                lp.loop_of[t as usize] = NO_LOOP;
                 // Relabel B minus t.
                 let mut e = ts;
                 while e != t {
                     lp.loop_of[e as usize] = active;
-                    e = lp.succ[e as usize];
+                    e = lp.el[e as usize].succ;
                 }
                 lp.link(gp, ts);
                 lp.link(tp, gs);
@@ -218,6 +239,7 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
             }
         }
     }
-    Ok(FfEncoded { labels, closed, f_gates, components })
+    codes.reverse();
+    Ok(FfEncoded { stream: codes, closed, f_gates, h_gates, components })
 }
 

@@ -28,6 +28,7 @@ pub enum Label {
 
 impl Label {
     /// Appends this label's integer code(s).
+    #[inline]
     pub fn push_code(self, out: &mut Vec<i32>) {
         match self {
             Label::F(n) => out.push(n as i32),
@@ -52,6 +53,13 @@ pub fn write_stream(forward: &[Label]) -> Vec<i32> {
     out
 }
 
+/// The forward label sequence of a stored stream (which must be valid).
+pub fn read_forward(stream: &[i32]) -> Vec<Label> {
+    let mut v: Vec<Label> = LabelReader::new(stream).map(|r| r.expect("a valid label stream").1).collect();
+    v.reverse();
+    v
+}
+
 /// Reads labels from the stored stream in decoder order. Yields `(token index, label)`.
 pub struct LabelReader<'a> {
     stream: &'a [i32],
@@ -64,45 +72,48 @@ impl<'a> LabelReader<'a> {
     }
 }
 
+/// The label of a code other than −2.
+#[inline]
+pub fn simple(v: i32) -> Label {
+    match v {
+        3.. => Label::F(v as u32),
+        ..=-3 => Label::H(v.unsigned_abs()),
+        2 => Label::E,
+        1 => Label::R,
+        0 => Label::S,
+        -1 => Label::L,
+        _ => unreachable!("-2 is M, read by read_m"),
+    }
+}
+
+/// The M label whose code −2 is at `at`, with its three parameters.
+#[cold]
+pub fn read_m(stream: &[i32], at: usize) -> Result<Label, DecodeError> {
+    if stream.len() < at + 4 {
+        return Err(DecodeError::at("coordIndex", at, "the stream ends inside the parameters of an M label (-2 i k l)"));
+    }
+    let p = &stream[at + 1..at + 4];
+    for (j, name) in ["depth i", "offset k", "length l"].iter().enumerate() {
+        if p[j] < 0 {
+            return Err(DecodeError::at("coordIndex", at + 1 + j, format!("M label {name} is negative ({})", p[j])));
+        }
+    }
+    Ok(Label::M { depth: p[0] as u32, offset: p[1] as u32, len: p[2] as u32 })
+}
+
 impl Iterator for LabelReader<'_> {
     type Item = Result<(usize, Label), DecodeError>;
 
     fn next(&mut self) -> Option<Self::Item> {
         let at = self.pos;
         let v = *self.stream.get(at)?;
-        self.pos += 1;
-        let label = match v {
-            3.. => Label::F(v as u32),
-            ..=-3 => Label::H(v.unsigned_abs()),
-            2 => Label::E,
-            1 => Label::R,
-            0 => Label::S,
-            -1 => Label::L,
-            _ => {
-                // -2: M with three parameters.
-                if self.stream.len() < at + 4 {
-                    self.pos = self.stream.len();
-                    return Some(Err(DecodeError::at(
-                        "coordIndex",
-                        at,
-                        "the stream ends inside the parameters of an M label (-2 i k l)",
-                    )));
-                }
-                let p = &self.stream[at + 1..at + 4];
-                self.pos = at + 4;
-                for (j, name) in ["depth i", "offset k", "length l"].iter().enumerate() {
-                    if p[j] < 0 {
-                        return Some(Err(DecodeError::at(
-                            "coordIndex",
-                            at + 1 + j,
-                            format!("M label {name} is negative ({})", p[j]),
-                        )));
-                    }
-                }
-                Label::M { depth: p[0] as u32, offset: p[1] as u32, len: p[2] as u32 }
-            }
-        };
-        Some(Ok((at, label)))
+        if v != -2 {
+            self.pos += 1;
+            return Some(Ok((at, simple(v))));
+        }
+        let r = read_m(self.stream, at);
+        self.pos = if r.is_ok() { at + 4 } else { (at + 4).min(self.stream.len()) };
+        Some(r.map(|l| (at, l)))
     }
 }
 

@@ -8,6 +8,7 @@
 //! back from their shortest round-trip decimal text.
 
 pub mod attributes;
+pub mod edges;
 pub mod error;
 pub mod facefixer_decode;
 pub mod facefixer_encode;
@@ -27,6 +28,9 @@ pub use quantize::Grid;
 
 use predict::{Delta, Parallelogram, Predictor};
 use prepare::face_runs;
+
+/// Turns grid coordinates into `(pred, residuals)`; `None` if no predictor's residuals fit.
+type Choose<'a, const D: usize> = &'a dyn Fn(&[[i32; D]]) -> Option<(i32, Vec<[i32; D]>)>;
 
 /// The data of one IndexedFaceSet, as plain arrays.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -243,26 +247,51 @@ impl LabelCounts {
         }
         c
     }
+    /// The counts of a stored stream (which must be valid).
+    pub fn of_stream(stream: &[i32]) -> Self {
+        Self::of(&labels::read_forward(stream))
+    }
     pub fn total(&self) -> u32 {
         self.f + self.h + self.r + self.l + self.s + self.e + self.m
     }
 }
 
 pub fn encode_mesh(input: &MeshInput, options: &MeshOptions) -> Result<CodedMesh, Refusal> {
-    encode_mesh_report(input, options).map(|(c, _)| c)
+    encode_with(input, options, false).map(|(c, _)| c)
 }
 
 /// Connectivity only: prepares the faces, runs Face Fixer and returns the stored label stream
 /// with the correspondences.
 pub fn encode_connectivity(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> Result<ConnectivityCode, Refusal> {
-    let prepared = prepare::prepare(num_points, coord_index, keep_isolated)?;
-    let ff = facefixer_encode::encode(&prepared)?;
-    let stream = labels::write_stream(&ff.labels);
-    let conn = facefixer_decode::decode_connectivity(&stream).map_err(|e| {
-        Refusal::new(RefusalKind::Internal, format!("the encoder's own stream does not decode: {e}"))
-    })?;
-    let numbering = numbering::number(&prepared, &ff, &conn)?;
+    encode_connectivity_with(num_points, coord_index, keep_isolated, true)
+}
+
+/// `corners`: whether the per-corner correspondences (`prepared.corner_source`,
+/// `numbering.corner_he`, `numbering.face_internal`) are needed.
+fn encode_connectivity_with(num_points: usize, coord_index: &[i32], keep_isolated: bool, corners: bool) -> Result<ConnectivityCode, Refusal> {
+    let prepared = prepare::prepare_with(num_points, coord_index, keep_isolated, corners)?;
+    let mut ff = facefixer_encode::encode(&prepared)?;
+    let stream = std::mem::take(&mut ff.stream);
+    let (numbering, conn) = numbering::number(&prepared, &ff, corners)?;
+    // The full self-check (doc §5): the normative decoder on the encoder's own stream must give
+    // exactly the derived connectivity. It costs as much as decoding, so release builds skip it;
+    // tests and fuzzing run it.
+    if cfg!(debug_assertions) {
+        let decoded = facefixer_decode::decode_connectivity(&stream).map_err(|e| {
+            Refusal::new(RefusalKind::Internal, format!("the encoder's own stream does not decode: {e}"))
+        })?;
+        if decoded != conn {
+            return Err(Refusal::new(RefusalKind::Internal, "encoder/decoder mismatch: the decoded connectivity differs"));
+        }
+    }
     Ok(ConnectivityCode { stream, prepared, ff, conn, numbering })
+}
+
+impl ConnectivityCode {
+    /// The forward labels (the stream reversed).
+    pub fn labels(&self) -> Vec<labels::Label> {
+        labels::read_forward(&self.stream)
+    }
 }
 
 /// Everything the connectivity stage produces.
@@ -270,6 +299,7 @@ pub struct ConnectivityCode {
     /// The stored stream (field `coordIndex` of the coded node).
     pub stream: Vec<i32>,
     pub prepared: prepare::Prepared,
+    /// (Its `stream` is moved to the field above.)
     pub ff: facefixer_encode::FfEncoded,
     /// The decoded connectivity (what the decoder will see).
     pub conn: Connectivity,
@@ -288,18 +318,18 @@ fn internal(e: DecodeError) -> Refusal {
     Refusal::new(RefusalKind::Internal, format!("the decoded mesh is inconsistent: {e}"))
 }
 
-/// Quantizes and predicts one point array. `preds` are the candidate predictors with their
-/// `pred` values; the one with the lowest cost estimate wins (the first on a tie).
+/// Quantizes and predicts one point array; `choose` picks the predictor and computes the
+/// residuals.
 fn encode_points<const D: usize>(
     values: &[[f32; D]],
     coding: GeometryCoding,
-    preds: &[(i32, &dyn Predictor<D>)],
+    choose: Choose<'_, D>,
     what: &str,
 ) -> Result<PointsOut<D>, Refusal> {
     let raw = |fallback| PointsOut { coded: CodedPoints::Raw(values.to_vec()), pred: 0, bits: None, error: 0.0, fallback };
     if let GeometryCoding::PreferLossless { decimals, bits, max_growth } = coding {
-        let lossless = encode_points(values, GeometryCoding::Lossless { decimals }, preds, what)?;
-        let lossy = encode_points(values, GeometryCoding::Bits(bits), preds, what)?;
+        let lossless = encode_points(values, GeometryCoding::Lossless { decimals }, choose, what)?;
+        let lossy = encode_points(values, GeometryCoding::Bits(bits), choose, what)?;
         let cost = |p: &PointsOut<D>| match &p.coded {
             CodedPoints::Grid { residuals, .. } => predict::cost(residuals),
             CodedPoints::Raw(_) => f64::INFINITY,
@@ -352,26 +382,23 @@ fn encode_points<const D: usize>(
             }
         }
     };
-    let mut best: Option<(f64, i32, Vec<[i32; D]>)> = None;
-    for &(id, p) in preds {
-        if let Some(r) = predict::residuals(&q, p) {
-            let c = if preds.len() > 1 { predict::cost(&r) } else { 0.0 };
-            if best.as_ref().is_none_or(|b| c < b.0) {
-                best = Some((c, id, r));
-            }
-        }
-    }
-    let Some((_, pred, residuals)) = best else { return Ok(raw(false)) };
+    let Some((pred, residuals)) = choose(&q) else { return Ok(raw(false)) };
     let error = quantize::max_error(values, &q, anchor, grid);
     Ok(PointsOut { coded: CodedPoints::Grid { grid, residuals, anchor }, pred, bits, error, fallback: false })
 }
 
 pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(CodedMesh, EncodeReport), Refusal> {
+    encode_with(input, options, true).map(|(c, r)| (c, r.expect("report requested")))
+}
+
+/// The encoder; the report (a few arrays per corner) only when asked for.
+fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> Result<(CodedMesh, Option<EncodeReport>), Refusal> {
     let has_tex = input.tex_coords.is_some();
     if !has_tex && !input.tex_coord_index.is_empty() {
         return Err(Refusal::new(RefusalKind::IndexStructure, "texCoordIndex is given without a texCoord node"));
     }
-    let cc = encode_connectivity(input.points.len(), &input.coord_index, options.keep_isolated)?;
+    let corners = want_report || !input.tex_coord_index.is_empty() || input.color.is_some() || input.normal.is_some();
+    let cc = encode_connectivity_with(input.points.len(), &input.coord_index, options.keep_isolated, corners)?;
     let (p, num, conn) = (&cc.prepared, &cc.numbering, &cc.conn);
     let n = num.source_of_new.len();
     let positions: Vec<[f32; 3]> = num.source_of_new.iter().map(|&v| input.points[v as usize]).collect();
@@ -379,9 +406,9 @@ pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(C
         || [&input.color, &input.normal].iter().any(|a| a.as_ref().is_some_and(|a| a.per_vertex && !a.index.is_empty()));
     let coord_runs = if needs_runs { face_runs(&input.coord_index) } else { Vec::new() };
 
-    let need_adj = (has_tex && !input.tex_coord_index.is_empty()) || options.predictor != PredictorChoice::Delta;
     let tex_bits = has_tex && !input.tex_coord_index.is_empty();
-    let adj = if need_adj { Some(rings::Adjacency::build(conn, tex_bits).map_err(internal)?) } else { None };
+    let adj = if tex_bits { Some(rings::Adjacency::build(conn, true).map_err(internal)?) } else { None };
+    let edges = (options.predictor != PredictorChoice::Delta).then(|| edges::OutEdges::build(conn));
 
     // Texture coordinates (§5).
     let mut tex_values: Option<Vec<[f32; 2]>> = None;
@@ -429,19 +456,24 @@ pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(C
     }
 
     // Positions (§6).
-    let par = adj.as_ref().map(|a| Parallelogram { adj: a, connected: num.connected });
-    let mut preds: Vec<(i32, &dyn Predictor<3>)> = Vec::new();
-    match options.predictor {
-        PredictorChoice::Delta => preds.push((0, &Delta)),
-        PredictorChoice::Parallelogram => preds.push((1, par.as_ref().unwrap())),
-        PredictorChoice::Auto => {
-            preds.push((0, &Delta));
-            preds.push((1, par.as_ref().unwrap()));
+    let par = edges.as_ref().map(|e| Parallelogram { edges: e, connected: num.connected });
+    let choose_pos = |q: &[[i32; 3]]| -> Option<(i32, Vec<[i32; 3]>)> {
+        let par = || par.as_ref().expect("edge table built for parallelogram");
+        match options.predictor {
+            PredictorChoice::Delta => predict::residuals(q, &Delta).map(|r| (0, r)),
+            PredictorChoice::Parallelogram => predict::residuals(q, par()).map(|r| (1, r)),
+            // The lower residual entropy wins, delta on a tie.
+            PredictorChoice::Auto => match predict::delta_and_parallelogram(q, par()) {
+                predict::BothCosts { delta: Some(dc), parallelogram: Some((pc, r)) } if pc < dc => Some((1, r)),
+                predict::BothCosts { delta: Some(_), .. } => predict::residuals(q, &Delta).map(|r| (0, r)),
+                predict::BothCosts { delta: None, parallelogram } => parallelogram.map(|(_, r)| (1, r)),
+            },
         }
-    }
-    let pos = encode_points(&positions, options.positions, &preds, "position")?;
+    };
+    let choose_delta2 = |q: &[[i32; 2]]| predict::residuals(q, &Delta).map(|r| (0, r));
+    let pos = encode_points(&positions, options.positions, &choose_pos, "position")?;
     let tex = match &tex_values {
-        Some(t) => Some(encode_points(t, options.tex_coords, &[(0, &Delta)], "texture coordinate")?),
+        Some(t) => Some(encode_points(t, options.tex_coords, &choose_delta2, "texture coordinate")?),
         None => None,
     };
 
@@ -459,13 +491,13 @@ pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(C
         dup.push(c as i32);
         dup.push(o as i32);
     }
-    let report = EncodeReport {
+    let report = want_report.then(|| EncodeReport {
         vertex_source: num.source_of_new.clone(),
         face_source: num.face_internal.iter().map(|&f| p.face_source[f as usize]).collect(),
         corner_source: num.corner_he.iter().map(|&h| p.corner_source[h as usize]).collect(),
         connected_vertices: num.connected,
         components: cc.ff.components,
-        labels: LabelCounts::of(&cc.ff.labels),
+        labels: LabelCounts::of_stream(&cc.stream),
         stats: p.stats.clone(),
         position_bits: pos.bits,
         tex_bits: tex.as_ref().and_then(|t| t.bits),
@@ -473,7 +505,7 @@ pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(C
         tex_error: tex.as_ref().map_or(0.0, |t| t.error),
         position_lossless_fallback: pos.fallback,
         tex_lossless_fallback: tex.as_ref().is_some_and(|t| t.fallback),
-    };
+    });
     let coded = CodedMesh {
         version: 1,
         coord_index: cc.stream,
@@ -489,10 +521,10 @@ pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(C
     Ok((coded, report))
 }
 
-fn decode_points<const D: usize>(
+fn decode_points<const D: usize, P: Predictor<D>>(
     c: &CodedPoints<D>,
     n: usize,
-    pred: &dyn Predictor<D>,
+    pred: &P,
     field: &'static str,
 ) -> Result<Vec<[f32; D]>, DecodeError> {
     if c.len() != n {
@@ -557,11 +589,11 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     if !(c.pred == 0 || c.pred == 1) {
         return Err(DecodeError::whole("pred", format!("{} is not a known predictor (0 or 1)", c.pred)));
     }
-    let need_adj = has_bits || (c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }));
-    let adj = if need_adj { Some(rings::Adjacency::build(&conn, has_bits)?) } else { None };
+    let adj = if has_bits { Some(rings::Adjacency::build(&conn, true)?) } else { None };
 
-    let points = if c.pred == 1 && need_adj {
-        let par = Parallelogram { adj: adj.as_ref().unwrap(), connected: conn.vertex_count };
+    let points = if c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }) {
+        let edges = edges::OutEdges::build(&conn);
+        let par = Parallelogram { edges: &edges, connected: conn.vertex_count };
         decode_points(&c.coord, n, &par, "coord.point")?
     } else {
         decode_points(&c.coord, n, &Delta, "coord.point")?
@@ -592,7 +624,8 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     if !c.dup.len().is_multiple_of(2) {
         return Err(DecodeError::whole("dup", "has an odd number of entries"));
     }
-    let mut is_copy = vec![false; n];
+    // (Without dup pairs nothing is a copy; the flags are not needed.)
+    let mut is_copy = if c.dup.is_empty() { Vec::new() } else { vec![false; n] };
     for (k, pair) in c.dup.chunks(2).enumerate() {
         for (j, &v) in pair.iter().enumerate() {
             if v < 0 || v as usize >= n {
@@ -613,8 +646,10 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         }
     }
     let apply = apply_dup && !c.dup.is_empty();
-    let mut remap: Vec<u32> = (0..n as u32).collect();
+    // Without copies to drop, vertex ids and per-vertex arrays stay as they are.
+    let mut remap: Vec<u32> = Vec::new();
     if apply {
+        remap = (0..n as u32).collect();
         let mut next = 0u32;
         for v in 0..n {
             if !is_copy[v] {
@@ -633,23 +668,25 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
 
     let mut coord_index = Vec::with_capacity(conn.face_verts.len() + conn.num_faces());
     let mut tex_coord_index = Vec::new();
-    for j in 0..conn.num_faces() {
-        let s = conn.face_start[j] as usize;
-        for (k, &v) in conn.face(j).iter().enumerate() {
-            coord_index.push(remap[v as usize] as i32);
-            if has_bits {
-                tex_coord_index.push(corner_t[s + k] as i32);
-            }
+    for w in conn.face_start.windows(2) {
+        let (s, e) = (w[0] as usize, w[1] as usize);
+        let face = &conn.face_verts[s..e];
+        if apply {
+            coord_index.extend(face.iter().map(|&v| remap[v as usize] as i32));
+        } else {
+            coord_index.extend(face.iter().map(|&v| v as i32));
         }
         coord_index.push(-1);
         if has_bits {
+            tex_coord_index.extend(corner_t[s..e].iter().map(|&t| t as i32));
             tex_coord_index.push(-1);
         }
     }
     let tex_coords = match tex_coords {
-        Some(t) if !has_bits => Some(t.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()),
+        Some(t) if !has_bits && apply => Some(t.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()),
         other => other,
     };
+    let points = if apply { filter3(&points) } else { points };
     let fix_attr = |a: &Option<Attribute>| {
         a.as_ref().map(|a| {
             if a.per_vertex && a.index.is_empty() {
@@ -660,7 +697,7 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         })
     };
     Ok(DecodedMesh {
-        points: filter3(&points),
+        points,
         coord_index,
         tex_coords,
         tex_coord_index,

@@ -2,20 +2,22 @@
 //! for point i may only read points j > i. `pred 0` is delta (P_i = q_{i+1}); `pred 1` is
 //! multi-parallelogram prediction over the decoded faces, with delta as fallback.
 
+use super::edges::{OutEdges, NONE};
 use super::error::DecodeError;
 use super::quantize::QMAX;
-use super::rings::Adjacency;
 
+/// Grid coordinates are i32 (|q| ≤ 2^30); predictions are i64 because a parallelogram
+/// candidate q[n1] + q[p1] − q[o] can reach 3·2^30.
 pub trait Predictor<const D: usize> {
-    fn predict(&self, i: usize, q: &[[i64; D]]) -> [i64; D];
+    fn predict(&self, i: usize, q: &[[i32; D]]) -> [i64; D];
 }
 
 pub struct Delta;
 
 impl<const D: usize> Predictor<D> for Delta {
     #[inline]
-    fn predict(&self, i: usize, q: &[[i64; D]]) -> [i64; D] {
-        q[i + 1]
+    fn predict(&self, i: usize, q: &[[i32; D]]) -> [i64; D] {
+        q[i + 1].map(i64::from)
     }
 }
 
@@ -23,65 +25,114 @@ impl<const D: usize> Predictor<D> for Delta {
 /// of vertex i's corners whose vertices are already known. Isolated vertices (ids ≥
 /// `connected`) and vertices without a candidate use delta.
 pub struct Parallelogram<'a> {
-    pub adj: &'a Adjacency<'a>,
+    pub edges: &'a OutEdges,
     pub connected: u32,
 }
 
 impl Predictor<3> for Parallelogram<'_> {
-    fn predict(&self, i: usize, q: &[[i64; 3]]) -> [i64; 3] {
+    #[inline]
+    fn predict(&self, i: usize, q: &[[i32; 3]]) -> [i64; 3] {
         if i as u32 >= self.connected {
-            return q[i + 1];
+            return q[i + 1].map(i64::from);
         }
-        let a = self.adj;
-        let known = |v: u32| v as usize > i;
+        let iv = i as u32;
         let mut sum = [0i64; 3];
         let mut k = 0i64;
-        for &c in a.corners_at(i as u32) {
-            let n1 = a.vertex(a.next(c));
-            let p1 = a.vertex(a.prev(c));
-            if !known(n1) || !known(p1) {
+        // Known means decoded already: id > i. `prev` is NONE (> every id) for faces of 5 or
+        // more corners, which give no candidate, so it is tested first.
+        for c in self.edges.at(iv) {
+            let (n1, p1) = (c.next, c.prev);
+            if p1 == NONE || n1 <= iv || p1 <= iv {
                 continue;
             }
-            let o = match a.small_degree(c) {
-                4 => a.vertex(a.next(a.next(c))),
-                3 => match a.find_edge(p1, n1) {
-                    Some(e) => a.vertex(a.next(a.next(e))),
+            let o = if c.next2 != p1 {
+                // A quad: the corner opposite c.
+                c.next2
+            } else {
+                // A triangle: the vertex after n1 in the real face across p1 → n1.
+                match self.edges.across(p1, n1) {
+                    Some(o) => o,
                     None => continue,
-                },
-                _ => continue,
+                }
             };
-            if !known(o) {
+            if o <= iv {
                 continue;
             }
-            for d in 0..3 {
-                sum[d] += q[n1 as usize][d] + q[p1 as usize][d] - q[o as usize][d];
+            let (a, b, d) = (q[n1 as usize], q[p1 as usize], q[o as usize]);
+            for j in 0..3 {
+                sum[j] += a[j] as i64 + b[j] as i64 - d[j] as i64;
             }
             k += 1;
         }
         if k == 0 {
-            return q[i + 1];
+            return q[i + 1].map(i64::from);
         }
-        let mut p = [0i64; 3];
-        for d in 0..3 {
-            p[d] = (2 * sum[d] + k).div_euclid(2 * k);
+        // (2Σ + k) div 2k, floor division; a shift when 2k is a power of two (k = 1, 2, 4:
+        // the usual counts), which is the same floor for negative values too.
+        if k & (k - 1) == 0 {
+            let sh = (2 * k).trailing_zeros();
+            sum.map(|s| (2 * s + k) >> sh)
+        } else {
+            sum.map(|s| (2 * s + k).div_euclid(2 * k))
         }
-        p
     }
 }
 
 /// Residuals r_i = q_i − P_i for i = 0..N−2. `None` if one does not fit in i32.
-pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(q: &[[i64; D]], pred: &P) -> Option<Vec<[i32; D]>> {
+pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(q: &[[i32; D]], pred: &P) -> Option<Vec<[i32; D]>> {
     let n = q.len();
     let mut out = Vec::with_capacity(n.saturating_sub(1));
     for i in 0..n.saturating_sub(1) {
         let p = pred.predict(i, q);
         let mut r = [0i32; D];
         for d in 0..D {
-            r[d] = i32::try_from(q[i][d] - p[d]).ok()?;
+            r[d] = i32::try_from(q[i][d] as i64 - p[d]).ok()?;
         }
         out.push(r);
     }
     Some(out)
+}
+
+/// What [`delta_and_parallelogram`] finds. Each is `None` if one of its residuals does not fit
+/// in i32; the costs equal [`cost`] of the full residual vectors.
+pub struct BothCosts {
+    /// The cost of the delta residuals, which are not stored (cheap to recompute if delta wins).
+    pub delta: Option<f64>,
+    /// The parallelogram residuals with their cost.
+    pub parallelogram: Option<(f64, Vec<[i32; 3]>)>,
+}
+
+/// The `Auto` choice in one pass over the vertices, without a second residual vector.
+pub fn delta_and_parallelogram(q: &[[i32; 3]], par: &Parallelogram) -> BothCosts {
+    let m = q.len().saturating_sub(1);
+    let (mut hd, mut hp) = (Histogram::new(), Histogram::new());
+    let (mut delta_ok, mut par_ok) = (true, true);
+    let mut out = Vec::with_capacity(m);
+    for i in 0..m {
+        let (qi, qn) = (q[i], q[i + 1]);
+        let p = par.predict(i, q);
+        for d in 0..3 {
+            match i32::try_from(qi[d] as i64 - qn[d] as i64) {
+                Ok(v) => hd.add(v),
+                Err(_) => delta_ok = false,
+            }
+        }
+        if par_ok {
+            let mut r = [0i32; 3];
+            for d in 0..3 {
+                match i32::try_from(qi[d] as i64 - p[d]) {
+                    Ok(v) => r[d] = v,
+                    Err(_) => par_ok = false,
+                }
+            }
+            for v in r {
+                hp.add(v);
+            }
+            out.push(r);
+        }
+    }
+    let n = m * 3;
+    BothCosts { delta: delta_ok.then(|| hd.bits(n)), parallelogram: par_ok.then(|| (hp.bits(n), out)) }
 }
 
 /// Rebuilds grid coordinates from residuals (N−1 of them; q_{N−1} = 0).
@@ -89,9 +140,9 @@ pub fn reconstruct<const D: usize, P: Predictor<D> + ?Sized>(
     residuals: &[[i32; D]],
     pred: &P,
     field: &'static str,
-) -> Result<Vec<[i64; D]>, DecodeError> {
+) -> Result<Vec<[i32; D]>, DecodeError> {
     let n = residuals.len() + 1;
-    let mut q = vec![[0i64; D]; n];
+    let mut q = vec![[0i32; D]; n];
     for i in (0..n - 1).rev() {
         let p = pred.predict(i, &q);
         for d in 0..D {
@@ -103,29 +154,48 @@ pub fn reconstruct<const D: usize, P: Predictor<D> + ?Sized>(
                     format!("grid coordinate {v} is outside ±2^30"),
                 ));
             }
-            q[i][d] = v;
+            q[i][d] = v as i32;
         }
     }
     Ok(q)
 }
 
-/// Order-0 entropy (bits) of the residual values: the size estimate used to choose `pred`.
-pub fn cost<const D: usize>(r: &[[i32; D]]) -> f64 {
+/// Counts of residual values: an array for small ones, a map for the rest.
+struct Histogram {
+    small: Vec<u64>,
+    large: std::collections::HashMap<i32, u64>,
+}
+
+impl Histogram {
     const SMALL: i32 = 1024;
-    let mut small = vec![0u64; (2 * SMALL + 1) as usize];
-    let mut large: std::collections::HashMap<i32, u64> = std::collections::HashMap::new();
-    for &v in r.iter().flatten() {
-        if v.abs() <= SMALL {
-            small[(v + SMALL) as usize] += 1;
+    fn new() -> Self {
+        Histogram { small: vec![0u64; (2 * Self::SMALL + 1) as usize], large: std::collections::HashMap::new() }
+    }
+    #[inline]
+    fn add(&mut self, v: i32) {
+        if v.unsigned_abs() <= Self::SMALL as u32 {
+            self.small[(v + Self::SMALL) as usize] += 1;
         } else {
-            *large.entry(v).or_insert(0) += 1;
+            *self.large.entry(v).or_insert(0) += 1;
         }
     }
-    let n = (r.len() * D) as f64;
-    small
-        .iter()
-        .chain(large.values())
-        .filter(|&&c| c > 0)
-        .map(|&c| c as f64 * (n / c as f64).log2())
-        .sum()
+    /// Order-0 entropy in bits of the `n` counted values. The terms are summed in increasing
+    /// order of their counts, so the result depends only on the multiset of counts: two
+    /// residual sets with the same counts tie exactly (and delta wins), whatever their values
+    /// and whatever the map's iteration order.
+    fn bits(&self, n: usize) -> f64 {
+        let n = n as f64;
+        let mut counts: Vec<u64> = self.small.iter().copied().filter(|&c| c > 0).chain(self.large.values().copied()).collect();
+        counts.sort_unstable();
+        counts.iter().map(|&c| c as f64 * (n / c as f64).log2()).sum()
+    }
+}
+
+/// Order-0 entropy (bits) of the residual values: the size estimate used to choose `pred`.
+pub fn cost<const D: usize>(r: &[[i32; D]]) -> f64 {
+    let mut h = Histogram::new();
+    for &v in r.iter().flatten() {
+        h.add(v);
+    }
+    h.bits(r.len() * D)
 }

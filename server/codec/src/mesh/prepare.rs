@@ -69,7 +69,8 @@ pub struct Prepared {
     pub twin: Vec<u32>,
     pub face_start: Vec<u32>,
     pub num_real: u32,
-    /// For each real half-edge (corner): its position in `coordIndex`.
+    /// For each real half-edge (corner): its position in `coordIndex` (empty when not asked
+    /// for, see [`prepare_with`]).
     pub corner_source: Vec<u32>,
     /// For each real face: its input face number (index into `face_runs`).
     pub face_source: Vec<u32>,
@@ -113,33 +114,80 @@ impl Prepared {
 }
 
 pub fn prepare(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> Result<Prepared, Refusal> {
+    prepare_with(num_points, coord_index, keep_isolated, true)
+}
+
+/// `corners`: whether to fill `corner_source` (texture coordinates, attributes and reports
+/// need it; plain positions do not).
+pub fn prepare_with(num_points: usize, coord_index: &[i32], keep_isolated: bool, corners: bool) -> Result<Prepared, Refusal> {
     if coord_index.len() >= (i32::MAX as usize) / 2 || num_points >= (i32::MAX as usize) / 2 {
         return Err(Refusal::new(RefusalKind::TooLarge, "the mesh is too large to code"));
     }
-    let runs = face_runs(coord_index);
     let mut stats = PrepareStats::default();
     let mut vertex_source: Vec<u32> = (0..num_points as u32).collect();
     let mut origin: Vec<u32> = Vec::with_capacity(coord_index.len());
-    let mut corner_source: Vec<u32> = Vec::with_capacity(coord_index.len());
+    let mut corner_source: Vec<u32> = Vec::with_capacity(if corners { coord_index.len() } else { 0 });
     let mut face_of: Vec<u32> = Vec::with_capacity(coord_index.len() + coord_index.len() / 8);
     let mut face_start: Vec<u32> = vec![0];
-    let mut face_source: Vec<u32> = Vec::with_capacity(runs.len());
-    let mut used = vec![false; num_points];
-    // mark[v] = 1 + the face that last used v (to find repeated vertices in one face).
+    let mut face_source: Vec<u32> = Vec::with_capacity(coord_index.len() / 4 + 1);
+    // mark[v] = 1 + the face that last used v (to find repeated vertices in one face); 0 for a
+    // vertex that no face uses.
     let mut mark: Vec<u32> = vec![0; num_points];
     let mut kept: Vec<(u32, u32)> = Vec::new();
+    let bad_index = |pos: u32, v: i32| {
+        Refusal::new(
+            RefusalKind::BadIndex,
+            format!("coordIndex[{pos}] = {v} is not a vertex index (the Coordinate has {num_points} points)"),
+        )
+    };
 
-    for (fi, run) in runs.iter().enumerate() {
+    // The runs of `face_runs`, found on the fly (one pass over coordIndex instead of two).
+    let mut next_pos = 0usize;
+    let mut runs_seen = 0u32;
+    while next_pos < coord_index.len() {
+        let start = next_pos;
+        let mut end = start;
+        while end < coord_index.len() && coord_index[end] != -1 {
+            end += 1;
+        }
+        next_pos = end + 1;
+        if end == start {
+            continue;
+        }
+        let run = Run { start: start as u32, len: (end - start) as u32 };
+        // This run's input face number.
+        let fi = runs_seen;
+        runs_seen += 1;
+        if run.len == 3 {
+            // The common case, a triangle of three distinct vertices, without the general
+            // bookkeeping below (which gives the same result for it).
+            let at = run.start as usize;
+            let t = [coord_index[at], coord_index[at + 1], coord_index[at + 2]];
+            for (k, &v) in t.iter().enumerate() {
+                if v < 0 || v as usize >= num_points {
+                    return Err(bad_index(run.start + k as u32, v));
+                }
+            }
+            if t[0] != t[1] && t[1] != t[2] && t[2] != t[0] {
+                let f = face_source.len() as u32;
+                for (k, &v) in t.iter().enumerate() {
+                    mark[v as usize] = f + 1;
+                    origin.push(v as u32);
+                    if corners {
+                        corner_source.push(run.start + k as u32);
+                    }
+                    face_of.push(f);
+                }
+                face_source.push(fi);
+                face_start.push(origin.len() as u32);
+                continue;
+            }
+        }
         kept.clear();
         for pos in run.start..run.start + run.len {
             let v = coord_index[pos as usize];
             if v < 0 || v as usize >= num_points {
-                return Err(Refusal::new(
-                    RefusalKind::BadIndex,
-                    format!(
-                        "coordIndex[{pos}] = {v} is not a vertex index (the Coordinate has {num_points} points)"
-                    ),
-                ));
+                return Err(bad_index(pos, v));
             }
             let v = v as u32;
             if kept.last().map(|&(u, _)| u) != Some(v) {
@@ -158,7 +206,6 @@ pub fn prepare(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> R
         }
         let f = face_source.len() as u32;
         for &(v, pos) in &kept {
-            used[v as usize] = true;
             let mut vv = v;
             if mark[v as usize] == f + 1 {
                 // Second or later occurrence in this face: a copy vertex.
@@ -170,13 +217,14 @@ pub fn prepare(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> R
                 mark[v as usize] = f + 1;
             }
             origin.push(vv);
-            corner_source.push(pos);
+            if corners {
+                corner_source.push(pos);
+            }
             face_of.push(f);
         }
-        face_source.push(fi as u32);
+        face_source.push(fi);
         face_start.push(origin.len() as u32);
     }
-    drop(mark);
     if face_source.is_empty() {
         return Err(Refusal::new(
             RefusalKind::NoValidFace,
@@ -199,21 +247,24 @@ pub fn prepare(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> R
         stats,
     };
 
-    pair_edges(&mut p);
+    let paired = pair_edges(&mut p);
     cut_vertices(&mut p);
-    close_holes(&mut p)?;
+    // (A closed mesh has no boundary and needs no pass to find it.)
+    if paired < p.origin.len() {
+        close_holes(&mut p)?;
+    }
 
     if keep_isolated {
-        p.isolated = (0..num_points as u32).filter(|&v| !used[v as usize]).collect();
+        p.isolated = (0..num_points as u32).filter(|&v| mark[v as usize] == 0).collect();
     }
     Ok(p)
 }
 
 /// §2.3: twins only for edges with exactly one half-edge each way. Half-edges are bucketed by
-/// their smaller endpoint (counting sort), so both directions of an edge share a bucket. Small
-/// buckets are scanned; large ones (a vertex of very high degree) are sorted first, so no input
-/// costs more than O(n log n).
-fn pair_edges(p: &mut Prepared) {
+/// their smaller endpoint (counting sort), so both directions of an edge share a bucket; each
+/// bucket is sorted, so no input costs more than O(n log n).
+/// Returns the number of half-edges that got a twin.
+fn pair_edges(p: &mut Prepared) -> usize {
     let n = p.origin.len();
     let nv = p.vertex_source.len();
     let mut start = vec![0u32; nv + 2];
@@ -239,57 +290,52 @@ fn pair_edges(p: &mut Prepared) {
             *slot += 1;
         }
     }
-    // Now bucket v is bucket[start[v]..start[v+1]].
-    const SMALL: usize = 16;
+    let mut paired = 0;
+    // Now bucket v is bucket[start[v]..start[v+1]]. Sorting it puts the entries of one edge
+    // next to each other (small buckets, the usual case, sort by insertion).
     for v in 0..nv {
         let b = &mut bucket[start[v] as usize..start[v + 1] as usize];
-        if b.len() > SMALL {
-            b.sort_unstable();
-        }
+        sort_bucket(b);
         let mut i = 0;
         while i < b.len() {
             let hi = b[i] >> 32;
-            // Collect the group of entries with the same larger endpoint.
-            let (mut cnt, mut fwd, mut first_fwd, mut first_back) = (0usize, 0usize, 0u64, 0u64);
-            let sorted = b.len() > SMALL;
-            let mut j = i;
-            while j < b.len() {
-                if b[j] >> 32 == hi {
-                    if b[j] & 1 == 0 {
-                        fwd += 1;
-                        first_fwd = b[j];
-                    } else {
-                        first_back = b[j];
-                    }
-                    cnt += 1;
-                } else if sorted {
-                    break;
-                }
+            // The group of entries with the same larger endpoint: b[i..j].
+            let mut j = i + 1;
+            while j < b.len() && b[j] >> 32 == hi {
                 j += 1;
             }
-            if cnt == 2 && fwd == 1 {
-                let x = ((first_fwd & 0xFFFF_FFFF) >> 1) as usize;
-                let y = ((first_back & 0xFFFF_FFFF) >> 1) as usize;
+            let cnt = j - i;
+            if cnt == 2 && (b[i] & 1) != (b[i + 1] & 1) {
+                let x = ((b[i] & 0xFFFF_FFFF) >> 1) as usize;
+                let y = ((b[i + 1] & 0xFFFF_FFFF) >> 1) as usize;
                 p.twin[x] = y as u32;
                 p.twin[y] = x as u32;
+                paired += 2;
             } else if cnt >= 2 {
                 p.stats.unpaired_nonmanifold += cnt as u32;
             }
-            if sorted {
-                i = j;
-            } else {
-                // Unsorted small bucket: mark the group as done by moving past entries of this
-                // endpoint; swap them to the front part.
-                let mut k = i;
-                for m in i..b.len() {
-                    if b[m] >> 32 == hi {
-                        b.swap(k, m);
-                        k += 1;
-                    }
-                }
-                i = k;
-            }
+            i = j;
         }
+    }
+    paired
+}
+
+/// Sorts a bucket: by insertion when small (a handful of entries per vertex is the usual
+/// case, where this beats the general sort), else `sort_unstable`.
+#[inline]
+fn sort_bucket(b: &mut [u64]) {
+    if b.len() > 16 {
+        b.sort_unstable();
+        return;
+    }
+    for i in 1..b.len() {
+        let x = b[i];
+        let mut j = i;
+        while j > 0 && b[j - 1] > x {
+            b[j] = b[j - 1];
+            j -= 1;
+        }
+        b[j] = x;
     }
 }
 
@@ -298,39 +344,11 @@ fn cut_vertices(p: &mut Prepared) {
     let n = p.origin.len();
     let mut visited = vec![false; n];
     let mut has_fan = vec![false; p.vertex_source.len()];
-    let mut fan: Vec<u32> = Vec::new();
     for h in 0..n as u32 {
         if visited[h as usize] {
             continue;
         }
         let v = p.origin[h as usize];
-        // Walk back to the fan's first corner (or once round a closed ring).
-        let mut c = h;
-        let mut steps = 0usize;
-        loop {
-            let t = p.twin[c as usize];
-            if t == NONE {
-                break;
-            }
-            let prev_corner = p.next(t);
-            if prev_corner == h || steps > n {
-                break;
-            }
-            c = prev_corner;
-            steps += 1;
-        }
-        // Walk forward collecting the fan.
-        fan.clear();
-        let first = c;
-        loop {
-            fan.push(c);
-            visited[c as usize] = true;
-            let t = p.twin[p.prev(c) as usize];
-            if t == NONE || t == first || fan.len() > n {
-                break;
-            }
-            c = t;
-        }
         let vv = if !has_fan[v as usize] {
             has_fan[v as usize] = true;
             v
@@ -341,8 +359,39 @@ fn cut_vertices(p: &mut Prepared) {
             p.stats.fan_copies += 1;
             copy
         };
-        for &c in &fan {
+        // The fan of h: forward (CCW-next = twin(prev(c))) until the ring closes at h or a
+        // boundary is hit, then in the second case backward (next(twin(c))) from h to the
+        // other boundary. Twins are an involution, so both walks end; the step limits only
+        // guard against a broken pairing.
+        let mut c = h;
+        let mut closed = false;
+        for _ in 0..=n {
+            visited[c as usize] = true;
             p.origin[c as usize] = vv;
+            let t = p.twin[p.prev(c) as usize];
+            if t == NONE {
+                break;
+            }
+            if t == h {
+                closed = true;
+                break;
+            }
+            c = t;
+        }
+        if !closed {
+            let mut c = h;
+            for _ in 0..=n {
+                let t = p.twin[c as usize];
+                if t == NONE {
+                    break;
+                }
+                c = p.next(t);
+                if visited[c as usize] {
+                    break;
+                }
+                visited[c as usize] = true;
+                p.origin[c as usize] = vv;
+            }
         }
     }
 }
@@ -350,19 +399,22 @@ fn cut_vertices(p: &mut Prepared) {
 /// §2.6: zip slits, then add one hole face per boundary loop.
 fn close_holes(p: &mut Prepared) -> Result<(), Refusal> {
     let n = p.origin.len() as u32;
+    // The boundary half-edges in increasing order; a closed mesh has none and is done.
+    let boundary: Vec<u32> = (0..n).filter(|&h| p.twin[h as usize] == NONE).collect();
+    if boundary.is_empty() {
+        return Ok(());
+    }
     let nv = p.vertex_source.len();
     let mut in_boundary = vec![NONE; nv];
-    for h in 0..n {
-        if p.twin[h as usize] == NONE {
-            let d = p.dest(h) as usize;
-            if in_boundary[d] != NONE {
-                return Err(Refusal::new(RefusalKind::Internal, "vertex cutting left two boundary edges ending at one vertex"));
-            }
-            in_boundary[d] = h;
+    for &h in &boundary {
+        let d = p.dest(h) as usize;
+        if in_boundary[d] != NONE {
+            return Err(Refusal::new(RefusalKind::Internal, "vertex cutting left two boundary edges ending at one vertex"));
         }
+        in_boundary[d] = h;
     }
     // Zip two-edge holes.
-    for h in 0..n {
+    for &h in &boundary {
         if p.twin[h as usize] != NONE {
             continue;
         }
@@ -380,7 +432,7 @@ fn close_holes(p: &mut Prepared) -> Result<(), Refusal> {
     // Hole faces. The hole half-edge of boundary h (a→b) runs b→a; after it comes the hole
     // half-edge of the boundary edge ending at a.
     let mut done = vec![false; n as usize];
-    for h in 0..n {
+    for &h in &boundary {
         if p.twin[h as usize] != NONE || done[h as usize] {
             continue;
         }

@@ -48,16 +48,19 @@ pub fn step_for_bits<const D: usize>(values: &[[f32; D]], bits: u32) -> f32 {
     let bits = bits.clamp(1, 24);
     let mut range = 0f64;
     let mut maxabs = 0f64;
-    for c in 0..D {
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for v in values {
+    // One pass for all coordinates (min and max do not depend on the order).
+    let (mut lo, mut hi) = ([f64::INFINITY; D], [f64::NEG_INFINITY; D]);
+    for v in values {
+        for c in 0..D {
             let x = v[c] as f64;
-            lo = lo.min(x);
-            hi = hi.max(x);
+            lo[c] = lo[c].min(x);
+            hi[c] = hi[c].max(x);
             maxabs = maxabs.max(x.abs());
         }
-        if hi >= lo {
-            range = range.max(hi - lo);
+    }
+    for c in 0..D {
+        if hi[c] >= lo[c] {
+            range = range.max(hi[c] - lo[c]);
         }
     }
     if range == 0.0 {
@@ -78,10 +81,11 @@ fn pow10(d: u32) -> f64 {
 }
 
 /// Grid coordinates of `values` relative to `anchor`. `None` if one is out of range.
-pub fn to_grid<const D: usize>(values: &[[f32; D]], anchor: [f32; D], grid: Grid) -> Option<Vec<[i64; D]>> {
+/// Grid coordinates are i32: |q| ≤ QMAX = 2^30 by the format's limit.
+pub fn to_grid<const D: usize>(values: &[[f32; D]], anchor: [f32; D], grid: Grid) -> Option<Vec<[i32; D]>> {
     let mut out = Vec::with_capacity(values.len());
     for v in values {
-        let mut q = [0i64; D];
+        let mut q = [0i32; D];
         for c in 0..D {
             let x = match grid {
                 Grid::Step(s) => rha((v[c] as f64 - anchor[c] as f64) / s as f64),
@@ -94,7 +98,7 @@ pub fn to_grid<const D: usize>(values: &[[f32; D]], anchor: [f32; D], grid: Grid
             if x.is_nan() || x.abs() > QMAX as f64 {
                 return None;
             }
-            q[c] = x as i64;
+            q[c] = x as i32;
         }
         out.push(q);
     }
@@ -103,7 +107,7 @@ pub fn to_grid<const D: usize>(values: &[[f32; D]], anchor: [f32; D], grid: Grid
 
 /// The decoded value of grid coordinates `q`.
 #[inline]
-pub fn from_grid<const D: usize>(q: [i64; D], anchor: [f32; D], grid: Grid) -> [f32; D] {
+pub fn from_grid<const D: usize>(q: [i32; D], anchor: [f32; D], grid: Grid) -> [f32; D] {
     let mut x = [0f32; D];
     for c in 0..D {
         x[c] = match grid {
@@ -118,7 +122,7 @@ pub fn from_grid<const D: usize>(q: [i64; D], anchor: [f32; D], grid: Grid) -> [
 }
 
 /// Largest Euclidean distance between values and their decoded grid points.
-pub fn max_error<const D: usize>(values: &[[f32; D]], q: &[[i64; D]], anchor: [f32; D], grid: Grid) -> f64 {
+pub fn max_error<const D: usize>(values: &[[f32; D]], q: &[[i32; D]], anchor: [f32; D], grid: Grid) -> f64 {
     let mut worst = 0f64;
     for (v, &qq) in values.iter().zip(q) {
         let y = from_grid(qq, anchor, grid);
@@ -127,12 +131,13 @@ pub fn max_error<const D: usize>(values: &[[f32; D]], q: &[[i64; D]], anchor: [f
             let d = v[c] as f64 - y[c] as f64;
             s += d * d;
         }
-        worst = worst.max(s.sqrt());
+        worst = worst.max(s);
     }
-    worst
+    // sqrt is monotonic, so the root of the largest square is the largest root.
+    worst.sqrt()
 }
 
 /// Whether every value decodes to exactly itself (`==` on f32, so −0 matches 0).
-pub fn exact<const D: usize>(values: &[[f32; D]], q: &[[i64; D]], anchor: [f32; D], grid: Grid) -> bool {
+pub fn exact<const D: usize>(values: &[[f32; D]], q: &[[i32; D]], anchor: [f32; D], grid: Grid) -> bool {
     values.iter().zip(q).all(|(v, &qq)| from_grid(qq, anchor, grid) == *v)
 }

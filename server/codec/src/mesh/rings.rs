@@ -21,8 +21,8 @@ pub struct Adjacency<'a> {
 impl<'a> Adjacency<'a> {
     /// Builds the adjacency of the real faces. With `check_edges`, rejects a mesh in which a
     /// directed edge is used twice (no valid stream decodes to one). Corner rings need that
-    /// check; the parallelogram predictor does not (it takes the first matching edge, the same
-    /// in encoder and decoder).
+    /// check. (The parallelogram predictor, which needs no such check because it takes the
+    /// first matching edge in encoder and decoder alike, uses `edges::OutEdges` instead.)
     pub fn build(conn: &'a Connectivity, check_edges: bool) -> Result<Self, DecodeError> {
         let nv = conn.vertex_count as usize;
         let nc = conn.face_verts.len();
