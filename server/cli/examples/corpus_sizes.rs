@@ -1,7 +1,9 @@
 //! The size report of the coded corpus: per category, gzip -9 bytes of the original files and
 //! of the coded files at 12 position / 10 texture bits (1° rotations), at the default
 //! tolerance and in lossless mode; and the gzip -9 bytes of all interpolator text of
-//! animated/ before and after coding at 1° and 0.1°.
+//! animated/ before and after coding at 1° and 0.1°. The coded files are what `wrlc encode`
+//! writes: files with syntax errors and files that coding would not shrink after gzip stay as
+//! they are.
 //!
 //! `cargo run --release -p wrlc --example corpus_sizes`
 
@@ -9,13 +11,35 @@ use std::collections::BTreeMap;
 use std::io::Write;
 
 use wrl_scene::edit::apply_edits;
-use wrl_scene::encode::{encode_tree, EncodeOptions};
+use wrl_scene::encode::{encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions};
 use wrl_scene::extract::find_nodes;
 
-fn gzip(bytes: &[u8]) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+fn gzip_at(bytes: &[u8], level: u32) -> usize {
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
     enc.write_all(bytes).unwrap();
     enc.finish().unwrap().len()
+}
+
+fn gzip(bytes: &[u8]) -> usize {
+    gzip_at(bytes, 9)
+}
+
+/// What `wrlc encode` writes for a file with `options`: the coded text, or the original when the
+/// file has syntax errors (no --force) or when coding would not shrink it after gzip (the CLI's
+/// whole-file rule, [`keep_if_smaller_after_gzip`], compared at the CLI's level).
+fn wrlc_encode(text: &[u8], tree: &wrl_syntax::Tree, has_syntax_errors: bool, options: &EncodeOptions) -> Vec<u8> {
+    if has_syntax_errors {
+        return text.to_vec();
+    }
+    let mut encoded = encode_tree(tree, options);
+    let coded = apply_edits(text, &encoded.edits);
+    let level = whole_file_gzip_level(text.len());
+    let (before, after) = (gzip_at(text, level), gzip_at(&coded, level));
+    if keep_if_smaller_after_gzip(&mut encoded, before, after) {
+        coded
+    } else {
+        text.to_vec()
+    }
 }
 
 /// The text of every plain or coded interpolator of a file, concatenated.
@@ -57,9 +81,7 @@ fn main() {
         entry.0 += original;
         entry.2 += 1;
         for (i, (_, opts)) in settings.iter().enumerate() {
-            // A file with syntax errors is not coded (as `wrlc encode` does without --force).
-            let coded = if has_syntax_errors { text.clone() } else { apply_edits(&text, &encode_tree(&tree, opts).edits) };
-            entry.1[i] += gzip(&coded);
+            entry.1[i] += gzip(&wrlc_encode(&text, &tree, has_syntax_errors, opts));
         }
         if category == "animated" && !has_syntax_errors {
             interp[0] += gzip(&interpolator_text(&text));

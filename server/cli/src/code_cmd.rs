@@ -33,15 +33,11 @@ fn syntax_errors(path: &str, tree: &Tree) -> Vec<String> {
         .collect()
 }
 
-/// Files up to this size get the paper's measure, gzip -9, in the summary. Beyond it the summary
-/// uses level 6: level 9's long match chains make deflating a big file of numbers several times
-/// slower than coding it (50 MB: 7.5 s at level 9, 1.2 s at level 6, 1.3 s to code), and the
-/// summary must not dominate the command. `wrlc stats` always measures gzip -9.
-pub const SUMMARY_GZIP9_LIMIT: usize = 16 << 20;
-
-/// The deflate level of the size summary for a file of `len` bytes.
+/// The deflate level of the size summary for a file of `len` bytes: the level at which the
+/// whole-file rule compares sizes (gzip -9 up to 16 MB, level 6 beyond, so the summary does not
+/// dominate the command). `wrlc stats` always measures gzip -9.
 fn summary_level(len: usize) -> u32 {
-    if len <= SUMMARY_GZIP9_LIMIT { 9 } else { 6 }
+    wrl_scene::encode::whole_file_gzip_level(len)
 }
 
 fn gzip_len(bytes: &[u8], level: u32) -> usize {
@@ -106,14 +102,9 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
         });
         let (tree, mut encoded, mut coded, gzip_after) = coded_result?;
         let mut gz = GzipSizes { level, before: gzip_before, after: gzip_after.unwrap_or(gzip_before) };
-        // Small files can grow after gzip (the PROTO declarations cost a few hundred bytes):
-        // then the file is left as it was.
-        if !encoded.edits.is_empty() && gz.after >= gz.before {
+        // Small files can grow after gzip: then the file is left as it was.
+        if !wrl_scene::encode::keep_if_smaller_after_gzip(&mut encoded, gz.before, gz.after) {
             gz.after = gz.before;
-            let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)".to_string();
-            for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
-                n.result = Err(why.clone());
-            }
             coded = tree.text().to_vec();
         }
         let index = LineIndex::new(tree.text());

@@ -222,11 +222,12 @@ mod tests {
         };
         let texts = |src: String| -> Vec<String> { folding_ranges(&Document::new(&src, 1)).into_iter().filter_map(|f| f.collapsed_text).collect() };
         let s = "⟨6 polygons · 8 points · 1 bit⟩";
-        // The colors are plain: they keep their own count.
-        assert_eq!(texts(cube("1.0")), [s, s, "⟨2 colors⟩"]);
-        assert_eq!(texts(cube("1.0")), [s, s, "⟨2 colors⟩"], "the same from the cache");
+        // The node, then its point and coordIndex arrays; the colors are plain: they keep
+        // their own count.
+        assert_eq!(texts(cube("1.0")), [s, s, s, "⟨2 colors⟩"]);
+        assert_eq!(texts(cube("1.0")), [s, s, s, "⟨2 colors⟩"], "the same from the cache");
         let raw = "⟨6 polygons · 8 points · raw⟩";
-        assert_eq!(texts(cube("0")), [raw, raw, "⟨2 colors⟩"]);
+        assert_eq!(texts(cube("0")), [raw, raw, raw, "⟨2 colors⟩"]);
         // A coded node that does not decode: plain counts.
         // (No PROTO declares the coded type here, so coordIndex has no known type.)
         assert_eq!(texts(cube("-12")), ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]);

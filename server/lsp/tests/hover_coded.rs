@@ -88,6 +88,34 @@ fn number_after(s: &str, prefix: &str) -> f64 {
 }
 
 /// The bits the encoder reports in a node's detail line (`13 position bits`, `(12 bits)`).
+/// The bits a grid array of a coded node stands for (`pos` with the Coordinate's points in 3
+/// dimensions, `tex` with the TextureCoordinate's in 2): the steps its decoded values span, for
+/// an array coded without a bit count (lossless on the integer or decimal grid).
+fn grid_bits(ctree: &Tree, coded: &str, span: (usize, usize), dtree: &Tree, k: usize, (step_field, node_field, dims): (&str, &str, usize)) -> u32 {
+    grid_of(ctree, coded, span, dtree, k, (step_field, node_field, dims)).0
+}
+
+/// [`grid_bits`], and whether the grid is the lossless decimal one (a negative step field).
+fn grid_of(ctree: &Tree, coded: &str, span: (usize, usize), dtree: &Tree, k: usize, (step_field, node_field, dims): (&str, &str, usize)) -> (u32, bool) {
+    let cnode = find_nodes(ctree, "CodedIndexedFaceSet").into_iter().find(|f| f.node.0.start() as usize == span.0).unwrap().node;
+    let pos = cnode.field(step_field).unwrap().value().unwrap();
+    let field: f64 = coded[pos.start() as usize..pos.end() as usize].trim().parse().unwrap();
+    let step = if field < 0.0 { 10f64.powi(field as i32) } else { field };
+    let plain = find_nodes(dtree, "IndexedFaceSet").into_iter().filter(|f| !f.in_proto).nth(k).unwrap().node;
+    let Some(wrl_scene::syntax_view::Value::Node(n)) = plain.field(node_field).unwrap().value() else { panic!("a {node_field} node") };
+    let points = floats_of(&wrl_scene::syntax_view::NodeView(n).field("point").unwrap().value().unwrap()).unwrap().values;
+    let range = (0..dims)
+        .map(|a| {
+            let v = points.iter().skip(a).step_by(dims);
+            v.clone().fold(f64::MIN, |m, &x| m.max(x)) - v.fold(f64::MAX, |m, &x| m.min(x))
+        })
+        .fold(0.0, f64::max);
+    (((range / step).round().log2().ceil() as u32).max(1), field < 0.0)
+}
+
+const POS: (&str, &str, usize) = ("pos", "coord", 3);
+const TEX: (&str, &str, usize) = ("tex", "texCoord", 2);
+
 fn detail_bits(detail: &str) -> u32 {
     let words: Vec<&str> = detail.split([' ', '(', ')', ',']).filter(|w| !w.is_empty()).collect();
     let i = words.iter().position(|w| w.starts_with("bits")).unwrap_or_else(|| panic!("bits in {detail}"));
@@ -138,7 +166,10 @@ async fn coded_mesh_hover_shows_sizes_error_preview_and_thumbnail() {
         assert!((half - step / 2.0).abs() <= 1e-3 * step, "mesh {k}: ±{half} for step {step}");
         assert!(h.contains("(half the step, per axis)") && h.contains("(half-step·√3)"), "{h}");
         // The Table 1 row and the bits the encoder chose for the plain mesh.
-        let bits = detail_bits(&enc.nodes.iter().filter(|n| n.type_name == "IndexedFaceSet").nth(k).unwrap().result.as_ref().unwrap().detail);
+        let detail = &enc.nodes.iter().filter(|n| n.type_name == "IndexedFaceSet").nth(k).unwrap().result.as_ref().unwrap().detail;
+        // A node the encoder coded lossless (the sample's integer cube) has no bit count of
+        // its own: the hover gives the bits its grid spans.
+        let bits = if detail.contains("lossless") { grid_bits(&ctree, &coded, span, &dtree, k, POS) } else { detail_bits(detail) };
         assert!(h.contains(&format!("`pos {}`", &h[h.find("`pos ").unwrap() + 5..].split('`').next().unwrap())) && h.contains(&format!(", {bits} bits:")), "mesh {k}: {bits} bits in\n{h}");
         // The thumbnail: a 128 × 128 PNG with something drawn.
         let ((w, hgt), drawn) = thumbnail(&h).unwrap_or_else(|| panic!("mesh {k}: no thumbnail in\n{h}"));
@@ -210,10 +241,21 @@ fn expected_summaries(plain: &str, coded: &str, enc: &Encoded) -> Vec<(usize, St
     let stats = wrl_scene::stats::scene_stats(&wrl_syntax::parse(plain.as_bytes().to_vec()), &EncodeOptions::default());
     let ctree = wrl_syntax::parse(coded.as_bytes().to_vec());
     let mut out = Vec::new();
-    for (span, row) in spans(&ctree, "CodedIndexedFaceSet").into_iter().zip(&stats.meshes) {
+    let dtree = wrl_syntax::parse(decode(coded).into_bytes());
+    for (k, (span, row)) in spans(&ctree, "CodedIndexedFaceSet").into_iter().zip(&stats.meshes).enumerate() {
         let bits = |b: u32| if b == 1 { "1 bit".to_string() } else { format!("{b} bits") };
-        let tex = row.tex_bits.map(|b| format!(" · tex {}", bits(b))).unwrap_or_default();
-        let label = format!("⟨{} polygons · {} points · {}{tex}⟩", thousands(row.polygons), thousands(row.positions), bits(row.position_bits.unwrap()));
+        // Lossless texture coordinates have no bit count from the encoder: the summary gives
+        // the bits their decimal grid spans, and says lossless.
+        let tex = match (row.tex_bits, row.tex_coords > 0) {
+            (Some(b), _) => format!(" · tex {}", bits(b)),
+            (None, true) => {
+                let (b, decimal) = grid_of(&ctree, coded, span, &dtree, k, TEX);
+                format!(" · tex {}{}", bits(b), if decimal { " lossless" } else { "" })
+            }
+            (None, false) => String::new(),
+        };
+        let position_bits = row.position_bits.unwrap_or_else(|| grid_bits(&ctree, coded, span, &dtree, k, POS));
+        let label = format!("⟨{} polygons · {} points · {}{tex}⟩", thousands(row.polygons), thousands(row.positions), bits(position_bits));
         out.push((type_end(coded, span, "CodedIndexedFaceSet"), label));
     }
     let p = enc.nodes.iter().find(|n| n.type_name == "PositionInterpolator").unwrap().result.as_ref().unwrap();
@@ -228,7 +270,9 @@ async fn coded_arrays_fold_and_hint_with_their_summary() {
     let plain = sample();
     let (coded, enc) = encode(&plain);
     let expected = expected_summaries(&plain, &coded, &enc);
-    assert_eq!(expected[0].1, "⟨323 polygons · 289 points · 13 bits · tex 10 bits⟩", "the sample's terrain");
+    // The terrain's texture coordinates have 4 decimals: coded on the lossless 10^-4 grid
+    // (`tex -4`), which spans 10,000 steps over [0, 1], 14 bits.
+    assert_eq!(expected[0].1, "⟨323 polygons · 289 points · 13 bits · tex 14 bits lossless⟩", "the sample's terrain");
     let mut c = TestClient::start();
     c.initialize(json!({})).await;
     c.open(URI, &coded).await;

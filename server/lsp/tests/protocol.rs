@@ -210,8 +210,9 @@ async fn encode_action_round_trip_through_the_protocol() {
 async fn settings_from_configuration_and_commands_through_apply_edit() {
     let mut c = TestClient::start();
     c.initialize(json!({"workspace": {"configuration": true, "applyEdit": true}})).await;
-    // 24-bit positions: the step written in the coded node says the setting was read.
-    let asked = c.answer("workspace/configuration", json!([{"posBits": 24, "texBits": 24}])).await;
+    // The delta predictor: no `pred 1` in the coded node (`pred 0` is the default, not written)
+    // says the setting was read; the default picks parallelogram here.
+    let asked = c.answer("workspace/configuration", json!([{"predictor": "delta"}])).await;
     assert_eq!(asked["items"][0]["section"], "wrlc");
     let text = grid_scene();
     c.open(URI, &text).await;
@@ -226,23 +227,24 @@ async fn settings_from_configuration_and_commands_through_apply_edit() {
     let mut r = Value::Null;
     for _ in 0..50 {
         r = c.request("textDocument/codeAction", params.clone()).await;
-        if inserted(&r).contains("pos 0.00000035762787") {
+        if !inserted(&r).contains("pred 1") {
             break;
         }
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
-    assert!(inserted(&r).contains("pos 0.00000035762787"), "{r}");
+    assert!(!inserted(&r).contains("pred 1"), "{r}");
     // Back to the defaults after a change of configuration.
     c.notify("workspace/didChangeConfiguration", json!({"settings": {}})).await;
     c.answer("workspace/configuration", json!([null])).await;
     for _ in 0..50 {
         r = c.request("textDocument/codeAction", params.clone()).await;
-        if !inserted(&r).contains("pos 0.00000035762787") {
+        if inserted(&r).contains("pred 1") {
             break;
         }
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
-    assert!(!inserted(&r).contains("pos 0.00000035762787"), "{r}");
+    // The default picks parallelogram prediction for this smooth grid.
+    assert!(inserted(&r).contains("pred 1"), "{r}");
     // The command asks the client to apply the edit.
     c.send(json!({"jsonrpc": "2.0", "id": 99, "method": "workspace/executeCommand", "params": {"command": "wrlc.encodeAll", "arguments": [URI]}})).await;
     let applied = c.answer("workspace/applyEdit", json!({"applied": true})).await;

@@ -64,6 +64,8 @@ pub enum GeometryCoding {
     /// Lossless on the 10^-d grid when its residuals are estimated to cost at most
     /// `1 + max_growth` times those of `Bits(bits)`; otherwise `Bits(bits)`.
     PreferLossless { decimals: u32, bits: u32, max_growth: f64 },
+    /// The same choice against `AutoBits { tolerance }` as the lossy alternative.
+    PreferLosslessWithin { decimals: u32, tolerance: f64, max_growth: f64 },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -318,6 +320,20 @@ fn internal(e: DecodeError) -> Refusal {
     Refusal::new(RefusalKind::Internal, format!("the decoded mesh is inconsistent: {e}"))
 }
 
+/// Estimated gzip bits of a residual array's text, to compare two grids (`PreferLossless…`):
+/// the order-0 entropy of the values (by which `pred` is chosen) plus the digits of each
+/// distinct value once, at `DIGIT_BITS` a character. The entropy alone cannot tell a grid's
+/// `4095` from another's `78740`, and in a small node, where every value occurs once, it is the
+/// same for both grids.
+fn grid_cost<const D: usize>(r: &[[i32; D]]) -> f64 {
+    const DIGIT_BITS: f64 = 4.0;
+    let mut distinct: Vec<i32> = r.iter().flatten().copied().collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    let chars: usize = distinct.iter().map(|v| v.unsigned_abs().checked_ilog10().map_or(1, |l| l as usize + 1) + usize::from(*v < 0) + 1).sum();
+    predict::cost(r) + chars as f64 * DIGIT_BITS
+}
+
 /// Quantizes and predicts one point array; `choose` picks the predictor and computes the
 /// residuals.
 fn encode_points<const D: usize>(
@@ -327,11 +343,16 @@ fn encode_points<const D: usize>(
     what: &str,
 ) -> Result<PointsOut<D>, Refusal> {
     let raw = |fallback| PointsOut { coded: CodedPoints::Raw(values.to_vec()), pred: 0, bits: None, error: 0.0, fallback };
-    if let GeometryCoding::PreferLossless { decimals, bits, max_growth } = coding {
+    let prefer = match coding {
+        GeometryCoding::PreferLossless { decimals, bits, max_growth } => Some((decimals, GeometryCoding::Bits(bits), max_growth)),
+        GeometryCoding::PreferLosslessWithin { decimals, tolerance, max_growth } => Some((decimals, GeometryCoding::AutoBits { tolerance }, max_growth)),
+        _ => None,
+    };
+    if let Some((decimals, lossy, max_growth)) = prefer {
         let lossless = encode_points(values, GeometryCoding::Lossless { decimals }, choose, what)?;
-        let lossy = encode_points(values, GeometryCoding::Bits(bits), choose, what)?;
+        let lossy = encode_points(values, lossy, choose, what)?;
         let cost = |p: &PointsOut<D>| match &p.coded {
-            CodedPoints::Grid { residuals, .. } => predict::cost(residuals),
+            CodedPoints::Grid { residuals, .. } => grid_cost(residuals),
             CodedPoints::Raw(_) => f64::INFINITY,
         };
         return Ok(if !lossless.fallback && cost(&lossless) <= cost(&lossy) * (1.0 + max_growth) { lossless } else { lossy });
@@ -344,7 +365,7 @@ fn encode_points<const D: usize>(
     }
     let anchor = values[values.len() - 1];
     let (grid, q, bits) = match coding {
-        GeometryCoding::Raw | GeometryCoding::PreferLossless { .. } => return Ok(raw(false)),
+        GeometryCoding::Raw | GeometryCoding::PreferLossless { .. } | GeometryCoding::PreferLosslessWithin { .. } => return Ok(raw(false)),
         GeometryCoding::Bits(k) => {
             let k = k.clamp(1, 24);
             let grid = Grid::Step(quantize::step_for_bits(values, k));

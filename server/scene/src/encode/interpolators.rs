@@ -3,7 +3,7 @@
 //! and `keyValue`, and the new `ks` and step fields after them.
 
 use super::{Coded, Context, Encoded, NodeOutcome};
-use crate::coded::format::INTS_PER_LINE;
+use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
 use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays};
 use wrl_codec::interpolators::{
@@ -59,11 +59,11 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits
     };
     let text = ctx.tree.text();
     // Continued lines of coded lists start at column 0 (as for meshes).
-    let list = |values: &[CodedNumber], _field: &crate::syntax_view::FieldView<'_>, per_line: usize| token_list(values, per_line, "", ctx.line_end);
+    let list = |values: &[CodedNumber]| token_list(values, CODED_TOKENS_PER_LINE, "", ctx.line_end);
     let mut edits = vec![
         rename_type(&view, if per == 3 { "CodedPositionInterpolator" } else { "CodedOrientationInterpolator" }).ok_or("no type name")?,
-        replace_value(&key_field, list(&key, &key_field, INTS_PER_LINE)).ok_or("no key value")?,
-        replace_value(&value_field, list(&key_value, &value_field, per * 6)).ok_or("no keyValue value")?,
+        replace_value(&key_field, list(&key)).ok_or("no key value")?,
+        replace_value(&value_field, list(&key_value)).ok_or("no keyValue value")?,
         insert_field_after(text, key_field.0.end() as usize, "ks", &ks.to_string(), ctx.line_end),
     ];
     for (name, step) in steps {

@@ -3,8 +3,8 @@
 //! normals, and the new step fields. Every other field, comment and DEF name stays.
 
 use super::{Coded, Context, Encoded, NodeOutcome};
-use crate::coded::format::INTS_PER_LINE;
-use crate::coded::write::{indent_at, insert_field_after, rename_type, replace_value, token_list};
+use crate::coded::format::CODED_TOKENS_PER_LINE;
+use crate::coded::write::{indent_at, insert_field_after, plain_f32, rename_type, replace_value, token_list};
 use crate::edit::TextEdit;
 use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays};
 use crate::syntax_view::{FieldView, NodeView, Value};
@@ -74,24 +74,37 @@ pub(crate) fn mesh_input(a: &IfsArrays) -> MeshInput {
 
 pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let o = ctx.options;
-    let positions = match (o.lossless, a.point_decimals, o.pos_bits) {
-        (true, Some(d), _) if d <= 9 => GeometryCoding::Lossless { decimals: d },
-        (true, _, _) => GeometryCoding::Raw,
-        (false, _, Some(bits)) => GeometryCoding::Bits(bits),
-        (false, _, None) if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: o.tolerance * ctx.diagonal },
-        (false, _, None) => GeometryCoding::Bits(12),
+    let lossy = match o.pos_bits {
+        Some(bits) => GeometryCoding::Bits(bits),
+        None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: o.tolerance * ctx.diagonal },
+        None => GeometryCoding::Bits(12),
     };
-    let tex_coords = match (o.lossless, a.tex_decimals) {
-        (true, Some(d)) if d <= 9 => GeometryCoding::Lossless { decimals: d },
-        (true, _) => GeometryCoding::Raw,
-        (false, _) => GeometryCoding::Bits(o.tex_bits.unwrap_or(10)),
-    };
+    let positions = lossless_or(o.lossless, a.point_decimals, lossy);
+    let tex_coords = lossless_or(o.lossless, a.tex_decimals, GeometryCoding::Bits(o.tex_bits.unwrap_or(10)));
     let predictor = match o.predictor {
         Some(Predictor::Delta) => PredictorChoice::Delta,
         Some(Predictor::Parallelogram) => PredictorChoice::Parallelogram,
         None => PredictorChoice::Auto,
     };
     MeshOptions { positions, tex_coords, predictor, ..MeshOptions::default() }
+}
+
+/// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
+/// decimal grid may be than the lossy coding and still be chosen without `--lossless`
+/// (docs/coded-format.md §12: 0 and 0.1 measure the same on the corpus, 0.25 is worse; 0.1
+/// buys exactness for a little).
+pub const LOSSLESS_MAX_GROWTH: f64 = 0.1;
+
+/// With `--lossless`: the decimal grid when the node's numbers have at most 9 decimals, raw
+/// floats otherwise. Without it: `lossy`, or the decimal grid when that is not much larger.
+fn lossless_or(lossless: bool, decimals: Option<u32>, lossy: GeometryCoding) -> GeometryCoding {
+    match (lossless, decimals.filter(|&d| d <= 9), lossy) {
+        (true, Some(decimals), _) => GeometryCoding::Lossless { decimals },
+        (true, None, _) => GeometryCoding::Raw,
+        (false, Some(decimals), GeometryCoding::Bits(bits)) => GeometryCoding::PreferLossless { decimals, bits, max_growth: LOSSLESS_MAX_GROWTH },
+        (false, Some(decimals), GeometryCoding::AutoBits { tolerance }) => GeometryCoding::PreferLosslessWithin { decimals, tolerance, max_growth: LOSSLESS_MAX_GROWTH },
+        (false, _, lossy) => lossy,
+    }
 }
 
 /// The text of a coded point array: residuals, then the raw anchor; or raw points.
@@ -102,7 +115,7 @@ pub(crate) fn points_text<const D: usize>(points: &CodedPoints<D>, indent: &str,
             residuals.iter().flatten().map(|r| r.to_string()).chain(anchor.iter().map(|&x| format_f32(x))).collect()
         }
     };
-    token_list(&tokens, INTS_PER_LINE, indent, line_end)
+    token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
 }
 
 /// A step field's text: a float, or the integer -d of the decimal grid.
@@ -114,9 +127,11 @@ pub(crate) fn step_text(step: f32) -> String {
     }
 }
 
+/// Permuted colors or normals: the numbers as a plain file prints them, in long lines without
+/// `,` between vectors (that compresses better after gzip, docs/coded-format.md §12).
 fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
-    let flat: Vec<f32> = values.iter().flatten().copied().collect();
-    crate::coded::write::vector_list(&flat, 3, 8, indent, line_end)
+    let tokens: Vec<String> = values.iter().flatten().map(|&x| plain_f32(x)).collect();
+    token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
 }
 
 fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), String> {
@@ -140,7 +155,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     edits.push(replace_value(&coord_point, points_text(&coded.coord, &inner(&coord_point), eol)).ok_or("no point value")?);
     let coord_index = view.field("coordIndex").ok_or("it has no coordIndex")?;
     let labels: Vec<i64> = coded.coord_index.iter().map(|&v| v as i64).collect();
-    edits.push(replace_value(&coord_index, token_list(&labels, INTS_PER_LINE, &inner(&coord_index), eol)).ok_or("no coordIndex value")?);
+    edits.push(replace_value(&coord_index, token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol)).ok_or("no coordIndex value")?);
     let mut after_index = format!("{eol}{}pos {}", indent_at(text, coord_index.0.start() as usize), step_text(coded.coord.step_field()));
     let mut more = |name: &str, value: String| {
         after_index.push_str(&format!("{eol}{}{name} {value}", indent_at(text, coord_index.0.start() as usize)));
@@ -153,7 +168,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     }
     if !coded.dup.is_empty() {
         let dup: Vec<i64> = coded.dup.iter().map(|&v| v as i64).collect();
-        more("dup", token_list(&dup, INTS_PER_LINE, &inner(&coord_index), eol));
+        more("dup", token_list(&dup, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol));
     }
     edits.push(TextEdit::insert_at(coord_index.0.end() as usize, after_index));
 
@@ -163,7 +178,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         let after = match view.field("texCoordIndex") {
             Some(ti) => {
                 let bits: Vec<i64> = coded.tex_coord_index.iter().map(|&v| v as i64).collect();
-                edits.push(replace_value(&ti, token_list(&bits, INTS_PER_LINE * 2, &inner(&ti), eol)).ok_or("no texCoordIndex value")?);
+                edits.push(replace_value(&ti, token_list(&bits, CODED_TOKENS_PER_LINE, &inner(&ti), eol)).ok_or("no texCoordIndex value")?);
                 ti.0.end()
             }
             None => view.field("texCoord").expect("texCoord present").0.end(),
@@ -182,10 +197,10 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         if c.index != o.index {
             let index: Vec<i64> = c.index.iter().map(|&v| v as i64).collect();
             match view.field(index_field) {
-                Some(f) => edits.push(replace_value(&f, token_list(&index, INTS_PER_LINE, &inner(&f), eol)).ok_or("no value")?),
+                Some(f) => edits.push(replace_value(&f, token_list(&index, CODED_TOKENS_PER_LINE, &inner(&f), eol)).ok_or("no value")?),
                 None => {
                     let after = view.field(field).expect("attribute field present");
-                    edits.push(insert_field_after(text, after.0.end() as usize, index_field, &token_list(&index, INTS_PER_LINE, &inner(&after), eol), eol));
+                    edits.push(insert_field_after(text, after.0.end() as usize, index_field, &token_list(&index, CODED_TOKENS_PER_LINE, &inner(&after), eol), eol));
                 }
             }
         }
@@ -198,7 +213,8 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         report.components,
         match (report.position_bits, coded.coord.step_field()) {
             (Some(b), _) => format!("{b} position bits"),
-            (None, s) if s < 0.0 => "lossless".to_string(),
+            // The decimal grid (`pos -d`), or step 1 for integers (d = 0).
+            (None, s) if s != 0.0 => "lossless".to_string(),
             _ => "raw positions".to_string(),
         },
         if coded.pred == 1 { "parallelogram" } else { "delta" },
@@ -212,5 +228,49 @@ fn property_array<'a>(view: &NodeView<'a>, field: &str, array: &str) -> Option<F
     match view.field(field)?.value()? {
         Value::Node(n) => NodeView(n).field(array),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::decode::decode_tree;
+    use crate::edit::apply_edits;
+    use crate::encode::{encode_tree, EncodeOptions};
+
+    /// A 10 × 10 grid of quads with coordinates of 3 decimals over a range of about 10: the
+    /// 10^-3 grid is coarser than 12 bits' step (10/4095), so it is chosen without `--lossless`
+    /// and the decoded file prints exactly the original numbers.
+    #[test]
+    fn a_coarse_decimal_grid_is_chosen_automatically_and_decodes_exactly() {
+        let mut points = Vec::new();
+        for j in 0..11 {
+            for i in 0..11 {
+                points.push(format!("{:.3} {:.3} {:.3}", i as f64 * 0.981 + 0.125, j as f64 * 1.007 - 3.5, ((i * 7 + j * 3) % 11) as f64 * 0.011));
+            }
+        }
+        let mut index = Vec::new();
+        for j in 0..10 {
+            for i in 0..10 {
+                let v = j * 11 + i;
+                index.push(format!("{} {} {} {} -1", v, v + 1, v + 12, v + 11));
+            }
+        }
+        let src = format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{\n  coord Coordinate {{ point [ {} ] }}\n  coordIndex [ {} ]\n}} }}\n", points.join(", "), index.join(" "));
+        for opts in [EncodeOptions { pos_bits: Some(12), ..EncodeOptions::default() }, EncodeOptions::default()] {
+            let tree = wrl_syntax::parse(src.clone().into_bytes());
+            let enc = encode_tree(&tree, &opts);
+            assert!(enc.nodes[0].result.as_ref().is_ok_and(|c| c.detail.contains("lossless")), "{:?}", enc.nodes[0].result);
+            let coded = apply_edits(tree.text(), &enc.edits);
+            assert!(String::from_utf8_lossy(&coded).contains("\n  pos -3\n"));
+            let coded_tree = wrl_syntax::parse(coded);
+            let back = String::from_utf8(apply_edits(coded_tree.text(), &decode_tree(&coded_tree).edits)).unwrap();
+            let decoded = &back[back.find("point [").unwrap() + 7..];
+            let mut got: Vec<f32> = decoded[..decoded.find(']').unwrap()].split([' ', ',', '\n']).filter(|t| !t.is_empty()).map(|t| t.parse().unwrap()).collect();
+            let mut want: Vec<f32> = points.iter().flat_map(|p| p.split(' ').map(|t| t.parse::<f32>().unwrap())).collect();
+            // The decoded array is in the coder's vertex order: compare as sorted multisets.
+            got.sort_by(f32::total_cmp);
+            want.sort_by(f32::total_cmp);
+            assert_eq!(got, want);
+        }
     }
 }

@@ -144,6 +144,36 @@ pub fn encode_selection(tree: &Tree, options: &EncodeOptions, selection: Option<
     out
 }
 
+/// Files up to this size are compared with gzip -9 (the paper's measure) when deciding whether
+/// coding a whole file pays ([`keep_if_smaller_after_gzip`]); larger ones with level 6: level
+/// 9's long match chains make deflating a big file of numbers several times slower than coding
+/// it (50 MB: 7.5 s at level 9, 1.2 s at level 6, 1.3 s to code).
+pub const WHOLE_FILE_GZIP9_LIMIT: usize = 16 << 20;
+
+/// The deflate level at which a file of `len` bytes and its coded form are compared.
+pub fn whole_file_gzip_level(len: usize) -> u32 {
+    if len <= WHOLE_FILE_GZIP9_LIMIT { 9 } else { 6 }
+}
+
+/// The whole-file rule of `wrlc encode` (docs/coded-format.md §12): the coding of a file is kept
+/// only when its gzip size (at [`whole_file_gzip_level`] of the original's length) is smaller
+/// than the original's. Small files can grow, since the PROTO declarations cost a few hundred
+/// bytes. When it does not pay, the edits are dropped, every coded node reports why, and this
+/// returns `false` (also when nothing was coded).
+pub fn keep_if_smaller_after_gzip(encoded: &mut Encoded, gzip_before: usize, gzip_after: usize) -> bool {
+    if !encoded.edits.is_empty() && gzip_after < gzip_before {
+        return true;
+    }
+    if !encoded.edits.is_empty() {
+        let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)";
+        for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
+            n.result = Err(why.to_string());
+        }
+        encoded.edits.clear();
+    }
+    false
+}
+
 /// The diagonal of the box around all Coordinate points and PositionInterpolator values
 /// (transforms are not applied: the tolerance is a fraction of the scene's size, not a
 /// promise in world units).
