@@ -60,13 +60,17 @@ fn main() {
         eprintln!("no corpus at ../shared/corpus");
         std::process::exit(1);
     };
-    let settings: [(&str, EncodeOptions); 3] = [
-        ("12/10 bits, 1°", EncodeOptions { pos_bits: Some(12), tex_bits: Some(10), ..EncodeOptions::default() }),
-        ("default tolerance", EncodeOptions::default()),
-        ("lossless", EncodeOptions { lossless: true, ..EncodeOptions::default() }),
+    let at_12_10 = EncodeOptions { pos_bits: Some(12), tex_bits: Some(10), ..EncodeOptions::default() };
+    // (label, options, --force): the last column codes files with syntax errors too, as
+    // `wrlc encode --force` does (only the nodes whose own text parses cleanly).
+    let settings: [(&str, EncodeOptions, bool); 4] = [
+        ("12/10 bits, 1°", at_12_10.clone(), false),
+        ("default tolerance", EncodeOptions::default(), false),
+        ("lossless", EncodeOptions { lossless: true, ..EncodeOptions::default() }, false),
+        ("12/10 bits, 1°, --force", at_12_10, true),
     ];
     // category → (original gzip, [coded gzip per setting], files)
-    let mut totals: BTreeMap<String, (usize, [usize; 3], usize)> = BTreeMap::new();
+    let mut totals: BTreeMap<String, (usize, [usize; 4], usize)> = BTreeMap::new();
     let mut interp = [0usize; 3]; // original, 1°, 0.1°
     for (name, path) in wrl_corpus::scene_paths(&dir) {
         let category = name.split('/').next().unwrap().to_string();
@@ -77,11 +81,11 @@ fn main() {
         let tree = wrl_syntax::parse(text.clone());
         let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
         let original = gzip(&text);
-        let entry = totals.entry(category.clone()).or_insert((0, [0; 3], 0));
+        let entry = totals.entry(category.clone()).or_insert((0, [0; 4], 0));
         entry.0 += original;
         entry.2 += 1;
-        for (i, (_, opts)) in settings.iter().enumerate() {
-            entry.1[i] += gzip(&wrlc_encode(&text, &tree, has_syntax_errors, opts));
+        for (i, (_, opts, force)) in settings.iter().enumerate() {
+            entry.1[i] += gzip(&wrlc_encode(&text, &tree, has_syntax_errors && !force, opts));
         }
         if category == "animated" && !has_syntax_errors {
             interp[0] += gzip(&interpolator_text(&text));
@@ -93,12 +97,12 @@ fn main() {
         }
     }
     println!("| category | files | gzip -9 original | {} |", settings.iter().map(|s| format!("coded, {} (ratio)", s.0)).collect::<Vec<_>>().join(" | "));
-    println!("|---|---:|---:|---:|---:|---:|");
-    let mut all = (0usize, [0usize; 3], 0usize);
+    println!("|---|---:|---:|---:|---:|---:|---:|");
+    let mut all = (0usize, [0usize; 4], 0usize);
     for (cat, (orig, coded, files)) in &totals {
         all.0 += orig;
         all.2 += files;
-        for i in 0..3 {
+        for i in 0..4 {
             all.1[i] += coded[i];
         }
         let cells: Vec<String> = coded.iter().map(|c| format!("{c} ({:.3})", *c as f64 / *orig as f64)).collect();
