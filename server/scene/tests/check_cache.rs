@@ -69,7 +69,7 @@ fn the_cache_keeps_only_the_current_versions_lists() {
     // An index out of range is found through the cache too, with its position.
     let at = text.windows(5).position(|w| w == b"0 1 2").unwrap() + 4;
     let (e, new_text) = Edit::apply(&text, at, at + 1, b"3");
-    let tree = reparse(&tree, &e, new_text.into()).0;
+    let tree = reparse(&tree, &e, new_text).0;
     let d = check_cached(&tree, &cache);
     assert_eq!(d.len(), 1, "{d:?}");
     assert_eq!((d[0].code, d[0].start as usize), ("index-range", at));

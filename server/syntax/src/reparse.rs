@@ -184,7 +184,7 @@ fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<Green
             Entry::Interface { .. } => info.count == 0,
             _ => false,
         };
-        return ok.then(|| GreenChild::Token(GreenToken { kind: t.kind, len: t.len, info }));
+        return ok.then_some(GreenChild::Token(GreenToken { kind: t.kind, len: t.len, info }));
     }
     let closer = match entry {
         Entry::Body | Entry::ProtoBody => TokenKind::RBrace,

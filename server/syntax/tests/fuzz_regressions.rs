@@ -17,7 +17,7 @@ fn check_parse(input: &[u8]) {
 fn check_reparse(text: &[u8], start: usize, end: usize, insert: &[u8]) {
     let old = parse(text.to_vec());
     let (edit, new_text) = Edit::apply(text, start, end, insert);
-    let (tree, outcome) = reparse(&old, &edit, new_text.clone().into());
+    let (tree, outcome) = reparse(&old, &edit, new_text.clone());
     let full = parse(new_text.clone());
     let show = || {
         format!(

@@ -89,6 +89,6 @@ fn absurd_nesting_is_one_error_not_a_stack_overflow() {
     assert_eq!(errs.len(), 1, "{:?}", &errs[..errs.len().min(3)]);
     assert!(errs[0].message.contains("deeper than"));
     let (edit, new) = wrl_syntax::Edit::apply(src.as_bytes(), 20, 20, b" ");
-    let (re, _) = wrl_syntax::reparse(&tree, &edit, new.clone().into());
+    let (re, _) = wrl_syntax::reparse(&tree, &edit, new.clone());
     assert!(re.green() == parse(new).green());
 }

@@ -31,7 +31,7 @@ fn random_edits_on_corpus_files_equal_a_full_parse() {
             let end = (start + del).min(text.len());
             let old = parse(text.clone());
             let (edit, new_text) = Edit::apply(text, start, end, PIECES[piece].as_bytes());
-            let (tree, outcome) = reparse(&old, &edit, new_text.clone().into());
+            let (tree, outcome) = reparse(&old, &edit, new_text.clone());
             *outcomes.borrow_mut().entry(format!("{outcome:?}")).or_insert(0) += 1;
             let full = parse(new_text.clone());
             prop_assert!(tree.print() == new_text, "{name}: replacing {start}..{end} by {:?} prints wrong", PIECES[piece]);
@@ -50,17 +50,17 @@ fn edits_inside_arrays_and_small_nodes_stay_local() {
     let old = parse(text.clone());
     let at = text.windows(5).position(|w| w == b"1 1 0").unwrap();
     let (edit, new) = Edit::apply(&text, at, at + 1, b"7");
-    let (tree, outcome) = reparse(&old, &edit, new.clone().into());
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
     assert_eq!(outcome, ReparseOutcome::ArrayWords);
     assert!(tree.green() == parse(new).green());
 
     let at = text.windows(5).position(|w| w == b"1 0 0").unwrap();
     let (edit, new) = Edit::apply(&text, at, at + 1, b"0.5");
-    let (tree, outcome) = reparse(&old, &edit, new.clone().into());
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
     assert_eq!(outcome, ReparseOutcome::Region(wrl_syntax::NodeKind::Body));
     assert!(tree.green() == parse(new).green());
 
     let (edit, new) = Edit::apply(&text, 16, 16, b"}");
-    let (_, outcome) = reparse(&old, &edit, new.into());
+    let (_, outcome) = reparse(&old, &edit, new);
     assert_eq!(outcome, ReparseOutcome::Full, "an edit at the top level changes structure");
 }

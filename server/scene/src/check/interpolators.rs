@@ -19,7 +19,7 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     let key_value = view.field("keyValue").and_then(|f| f.value());
     let keys = key.as_ref().map(count_numbers).unwrap_or(0);
     let values = key_value.as_ref().map(count_numbers).unwrap_or(0) / per;
-    let counts_match = if sets { keys == 0 && values == 0 || keys > 0 && values % keys == 0 } else { keys == values };
+    let counts_match = if sets { keys == 0 && values == 0 || keys > 0 && values.is_multiple_of(keys) } else { keys == values };
     if !counts_match {
         let at = key_value.as_ref().or(key.as_ref()).map(|v| (v.start(), v.end())).unwrap_or((view.0.start(), view.0.end()));
         let want = if sets { "a multiple of the key count" } else { "one per key" };

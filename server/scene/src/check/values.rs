@@ -76,7 +76,7 @@ pub fn check_value(value: &Value<'_>, ty: FieldType, text: &[u8]) -> Option<Diag
             if ty.is_integer() && info.has_fraction {
                 return integer_error(t.text(), t.start(), ty);
             }
-            if info.count as usize % per != 0 {
+            if !(info.count as usize).is_multiple_of(per) {
                 return Some(Diagnostic::error(
                     "value-count",
                     t.start(),

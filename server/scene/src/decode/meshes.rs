@@ -31,7 +31,7 @@ fn whole(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {
 
 /// Splits a coded array into the point structure the codec takes.
 fn coded_points<const D: usize>(a: &CodedArray, step: f32, field: &'static str, at: (u32, u32)) -> Result<CodedPoints<D>, DecodeProblem> {
-    if a.ints.len() % D != 0 {
+    if !a.ints.len().is_multiple_of(D) {
         return Err(whole(at, format!("{field}: {} residual numbers, not a multiple of {D}", a.ints.len())));
     }
     let residuals = a

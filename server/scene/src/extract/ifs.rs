@@ -25,7 +25,7 @@ pub struct IfsArrays {
 }
 
 fn chunks<const N: usize>(values: &[f64], what: &str) -> Result<Vec<[f64; N]>, Refusal> {
-    if values.len() % N != 0 {
+    if !values.len().is_multiple_of(N) {
         return Err(Refusal::new(format!("{what} holds {} numbers, not a multiple of {N}", values.len())));
     }
     Ok(values.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i])).collect())
