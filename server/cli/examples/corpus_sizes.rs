@@ -102,8 +102,8 @@ fn main() {
     for (cat, (orig, coded, files)) in &totals {
         all.0 += orig;
         all.2 += files;
-        for i in 0..4 {
-            all.1[i] += coded[i];
+        for (sum, c) in all.1.iter_mut().zip(coded) {
+            *sum += c;
         }
         let cells: Vec<String> = coded.iter().map(|c| format!("{c} ({:.3})", *c as f64 / *orig as f64)).collect();
         println!("| {cat} | {files} | {orig} | {} |", cells.join(" | "));

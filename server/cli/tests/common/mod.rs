@@ -4,9 +4,11 @@ use wrl_corpus::geometry::{faces, same_polygons};
 use wrl_scene::extract::{extract_ifs, find_nodes};
 use wrl_scene::usage::Usage;
 
-/// Every IndexedFaceSet of a text, as (points, coordIndex), or `None` for one that cannot be
-/// read as plain arrays.
-pub fn meshes(text: &[u8]) -> Vec<Option<(Vec<[f64; 3]>, Vec<i32>)>> {
+/// One mesh as points and coordIndex.
+pub type Mesh = (Vec<[f64; 3]>, Vec<i32>);
+
+/// Every IndexedFaceSet of a text, or `None` for one that cannot be read as plain arrays.
+pub fn meshes(text: &[u8]) -> Vec<Option<Mesh>> {
     let tree = wrl_syntax::parse(text.to_vec());
     let usage = Usage::of_tree(&tree);
     find_nodes(&tree, "IndexedFaceSet").iter().map(|f| extract_ifs(f, &usage).ok().map(|a| (a.points, a.coord_index))).collect()
