@@ -122,6 +122,23 @@ impl fmt::Display for DecodeError {
 
 impl std::error::Error for DecodeError {}
 
+/// Key values as f32, as a browser reads them (3 numbers for positions, 4 for rotations);
+/// refuses NaN and infinities.
+pub(crate) fn key_values_f32<const D: usize>(values: &[[f64; D]]) -> Result<Vec<[f32; D]>, Refusal> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(index, v)| {
+            let f = v.map(|x| x as f32);
+            if f.iter().all(|x| x.is_finite()) {
+                Ok(f)
+            } else {
+                Err(Refusal::NotFinite { what: "key value", index })
+            }
+        })
+        .collect()
+}
+
 /// Entry `i` of a `keyValue` read as a raw float, which must be finite.
 pub(crate) fn finite_key_value(kv: &[super::CodedNumber], i: usize) -> Result<f32, DecodeError> {
     let v = kv[i].as_f32();

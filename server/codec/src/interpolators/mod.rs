@@ -276,7 +276,7 @@ pub fn encode_position_interpolator(
     opts: &PositionOptions,
 ) -> Result<Encoded<CodedPositionInterpolator, PositionReport>, Refusal> {
     check_common(keys, values.len())?;
-    let vals = positions::to_f32(values)?;
+    let vals = errors::key_values_f32(values)?;
     let (key, ks, key_report) = keys::encode_keys(keys, &opts.keys)?;
     let lossless_mode =
         matches!(opts.values, PositionValues::Lossless).then_some(LosslessValues::Raw);
@@ -386,7 +386,7 @@ pub fn encode_orientation_interpolator(
     opts: &OrientationOptions,
 ) -> Result<Encoded<CodedOrientationInterpolator, OrientationReport>, Refusal> {
     check_common(keys, values.len())?;
-    let vals = rotations::to_f32(values)?;
+    let vals = errors::key_values_f32(values)?;
     let (key, ks, key_report) = keys::encode_keys(keys, &opts.keys)?;
     let tolerance = match opts.values {
         OrientationValues::Raw => None,

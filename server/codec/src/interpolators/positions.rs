@@ -5,25 +5,6 @@ use super::errors::{DecodeError, Refusal};
 use super::key_scale::INT_LIMIT;
 use super::CodedNumber;
 
-/// The values as f32, as a browser reads them; refuses NaN and infinities.
-pub(crate) fn to_f32(values: &[[f64; 3]]) -> Result<Vec<[f32; 3]>, Refusal> {
-    values
-        .iter()
-        .enumerate()
-        .map(|(index, v)| {
-            let f = [v[0] as f32, v[1] as f32, v[2] as f32];
-            if f.iter().all(|x| x.is_finite()) {
-                Ok(f)
-            } else {
-                Err(Refusal::NotFinite {
-                    what: "key value",
-                    index,
-                })
-            }
-        })
-        .collect()
-}
-
 /// The largest per-coordinate range of the values, and their largest magnitude.
 fn extent(vals: &[[f32; 3]]) -> (f64, f64) {
     let mut range: f64 = 0.0;

@@ -56,25 +56,6 @@ pub(crate) struct RotationCoding {
     pub report: RotationReport,
 }
 
-/// The values as f32, as a browser reads them; refuses NaN and infinities.
-pub(crate) fn to_f32(values: &[[f64; 4]]) -> Result<Vec<[f32; 4]>, Refusal> {
-    values
-        .iter()
-        .enumerate()
-        .map(|(index, v)| {
-            let f = [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32];
-            if f.iter().all(|x| x.is_finite()) {
-                Ok(f)
-            } else {
-                Err(Refusal::NotFinite {
-                    what: "key value",
-                    index,
-                })
-            }
-        })
-        .collect()
-}
-
 fn widen(v: [f32; 4]) -> [f64; 4] {
     [v[0] as f64, v[1] as f64, v[2] as f64, v[3] as f64]
 }
