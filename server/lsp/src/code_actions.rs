@@ -107,28 +107,26 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
 
 /// "Encode all", when the document has a plain node to code.
 pub fn encode_all(doc: &Document, options: &EncodeOptions) -> Option<Action> {
-    let encoded = doc.encoded_all(options);
-    let Encoded { edits, nodes } = &*encoded;
+    encode_action("Encode all".to_string(), ActionKind::EncodeAll, &doc.encoded_all(options))
+}
+
+/// The `wrlc.encode` command: every codable node overlapping `range`, whatever its type (the
+/// PROTO declarations included); `None` when there is none.
+pub fn encode_range(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Option<Action> {
+    encode_action("Encode".to_string(), ActionKind::Encode("node"), &encode_selection(doc.tree(), &doc.coding_options(options), Some(range)))
+}
+
+/// One action for every node of `encoded`: its edits, or disabled with the reasons when none
+/// could be coded; `None` when there was no node to code.
+fn encode_action(title: String, kind: ActionKind, encoded: &Encoded) -> Option<Action> {
+    let Encoded { edits, nodes } = encoded;
     if nodes.is_empty() {
         return None;
     }
     let refs: Vec<&NodeOutcome> = nodes.iter().collect();
     let disabled = (!nodes.iter().any(|n| n.result.is_ok())).then(|| refusals(&refs));
     let edits = if disabled.is_some() { Vec::new() } else { edits.clone() };
-    Some(Action { title: "Encode all".to_string(), kind: ActionKind::EncodeAll, edits, disabled })
-}
-
-/// The `wrlc.encode` command: every codable node overlapping `range`, whatever its type (the
-/// PROTO declarations included); `None` when there is none.
-pub fn encode_range(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Option<Action> {
-    let Encoded { edits, nodes } = encode_selection(doc.tree(), &doc.coding_options(options), Some(range));
-    if nodes.is_empty() {
-        return None;
-    }
-    let refs: Vec<&NodeOutcome> = nodes.iter().collect();
-    let disabled = (!nodes.iter().any(|n| n.result.is_ok())).then(|| refusals(&refs));
-    let edits = if disabled.is_some() { Vec::new() } else { edits };
-    Some(Action { title: "Encode".to_string(), kind: ActionKind::Encode("node"), edits, disabled })
+    Some(Action { title, kind, edits, disabled })
 }
 
 /// The `wrlc.decode` command: every coded node overlapping `range`.

@@ -178,6 +178,12 @@ pub fn offset(lines: &LineMap, enc: Encoding, p: lsp::Position) -> usize {
     lines.offset(line_pos(p), enc)
 }
 
+/// The byte offsets of a protocol range, in order (clients may send its ends either way).
+pub fn offsets(lines: &LineMap, enc: Encoding, r: lsp::Range) -> (u32, u32) {
+    let (a, b) = (offset(lines, enc, r.start) as u32, offset(lines, enc, r.end) as u32);
+    (a.min(b), a.max(b))
+}
+
 pub fn diagnostic(lines: &LineMap, enc: Encoding, d: &wrl_scene::Diagnostic) -> lsp::Diagnostic {
     let severity = match d.severity {
         wrl_scene::Severity::Error => lsp::DiagnosticSeverity::ERROR,
@@ -262,11 +268,15 @@ pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &
 
 /// The scene layer's edits (byte ranges of the document's text) as one document's edit.
 pub fn workspace_edit(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, edits: &[wrl_scene::edit::TextEdit]) -> lsp::WorkspaceEdit {
-    let edits = edits
+    lsp::WorkspaceEdit::new(std::collections::HashMap::from([(uri.clone(), text_edits(lines, enc, edits))]))
+}
+
+/// The scene layer's edits as protocol text edits.
+pub fn text_edits(lines: &LineMap, enc: Encoding, edits: &[wrl_scene::edit::TextEdit]) -> Vec<lsp::TextEdit> {
+    edits
         .iter()
         .map(|e| lsp::TextEdit { range: range(lines, enc, e.start as u32, e.end as u32), new_text: String::from_utf8_lossy(&e.insert).into_owned() })
-        .collect();
-    lsp::WorkspaceEdit::new(std::collections::HashMap::from([(uri.clone(), edits)]))
+        .collect()
 }
 
 /// A code action: its edit, or the reason it is disabled.

@@ -163,8 +163,8 @@ impl Document {
             let start = lines.offset(from, enc);
             let end = lines.offset(to, enc).max(start);
             lines.replace(start, end, &change.text);
-            let edit = Edit { start, old_end: end, new_end: start + change.text.len() };
-            let text = spliced(tree.text(), start, end, change.text.as_bytes(), spare.take().unwrap_or_default());
+            // From the contiguous old text (faster than gathering the rope's chunks).
+            let (edit, text) = Edit::apply_into(tree.text(), start, end, change.text.as_bytes(), spare.take().unwrap_or_default());
             let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
             if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
                 // An edit inside one list: its summary is patched instead of read again.
@@ -176,17 +176,6 @@ impl Document {
         }
         Document::from_parts(version, lines, tree, outcome, self.check_cache.clone())
     }
-}
-
-/// `old` with `old[start..end]` replaced by `insert`, written into `buffer` (cleared first),
-/// copied from the contiguous old text (faster than gathering the rope's chunks).
-fn spliced(old: &[u8], start: usize, end: usize, insert: &[u8], mut buffer: Vec<u8>) -> Vec<u8> {
-    buffer.clear();
-    buffer.reserve(old.len() - (end - start) + insert.len());
-    buffer.extend_from_slice(&old[..start]);
-    buffer.extend_from_slice(insert);
-    buffer.extend_from_slice(&old[end..]);
-    buffer
 }
 
 #[cfg(test)]

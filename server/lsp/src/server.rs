@@ -181,12 +181,9 @@ impl Backend {
         let (tab, spaces) = (options.tab_size, options.insert_spaces);
         let wrap = self.state.wrap_arrays.load(Ordering::SeqCst);
         self.run(uri, move |doc, enc| {
-            let range = range.map(|r| (convert::offset(doc.lines(), enc, r.start) as u32, convert::offset(doc.lines(), enc, r.end) as u32));
+            let range = range.map(|r| convert::offsets(doc.lines(), enc, r));
             let edits = crate::formatting::format(doc, range, tab, spaces, wrap)?;
-            Ok(edits
-                .iter()
-                .map(|e| TextEdit { range: convert::range(doc.lines(), enc, e.start as u32, e.end as u32), new_text: String::from_utf8_lossy(&e.insert).into_owned() })
-                .collect())
+            Ok(convert::text_edits(doc.lines(), enc, &edits))
         })
         .await?
         .map(Some)
@@ -376,8 +373,7 @@ impl LanguageServer for Backend {
         let only = params.context.only.clone();
         let show_disabled = self.state.disabled_actions.load(Ordering::SeqCst);
         self.run(&params.text_document.uri, move |doc, enc| {
-            let (a, b) = (convert::offset(doc.lines(), enc, r.start), convert::offset(doc.lines(), enc, r.end));
-            let actions = crate::code_actions::code_actions(doc, (a.min(b) as u32, a.max(b) as u32), &options);
+            let actions = crate::code_actions::code_actions(doc, convert::offsets(doc.lines(), enc, r), &options);
             let wanted = |k: &CodeActionKind| only.as_ref().is_none_or(|o| o.iter().any(|w| k.as_str().starts_with(w.as_str())));
             Some(
                 actions
@@ -413,8 +409,7 @@ impl LanguageServer for Backend {
         let target = uri.clone();
         let edit = self
             .run(&uri, move |doc, enc| {
-                let offsets = range.map(|r| (convert::offset(doc.lines(), enc, r.start) as u32, convert::offset(doc.lines(), enc, r.end) as u32));
-                let offsets = offsets.map(|(a, b)| (a.min(b), a.max(b))).unwrap_or((0, 0));
+                let offsets = range.map(|r| convert::offsets(doc.lines(), enc, r)).unwrap_or((0, 0));
                 let (action, none) = match i {
                     0 => (crate::code_actions::encode_all(doc, &options), "the document has no node to encode"),
                     1 => (crate::code_actions::decode_all(doc), "the document has no coded node"),
@@ -493,8 +488,7 @@ impl LanguageServer for Backend {
     async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
         let r = params.range;
         self.run(&params.text_document.uri, move |doc, enc| {
-            let (a, b) = (convert::offset(doc.lines(), enc, r.start), convert::offset(doc.lines(), enc, r.end));
-            let hints = crate::inlay::inlay_hints(doc, (a.min(b) as u32, a.max(b) as u32));
+            let hints = crate::inlay::inlay_hints(doc, convert::offsets(doc.lines(), enc, r));
             Some(
                 hints
                     .into_iter()

@@ -24,11 +24,18 @@ pub struct Edit {
 impl Edit {
     /// Replaces `old[start..end]` with `insert`, returning the edit and the new text.
     pub fn apply(old: &[u8], start: usize, end: usize, insert: &[u8]) -> (Edit, Vec<u8>) {
-        let mut new = Vec::with_capacity(old.len() - (end - start) + insert.len());
-        new.extend_from_slice(&old[..start]);
-        new.extend_from_slice(insert);
-        new.extend_from_slice(&old[end..]);
-        (Edit { start, old_end: end, new_end: start + insert.len() }, new)
+        Edit::apply_into(old, start, end, insert, Vec::new())
+    }
+
+    /// [`Edit::apply`], writing the new text into `buffer` (cleared first): a caller that keeps
+    /// an old version's buffer (see [`crate::Tree::into_text_buffer`]) saves an allocation.
+    pub fn apply_into(old: &[u8], start: usize, end: usize, insert: &[u8], mut buffer: Vec<u8>) -> (Edit, Vec<u8>) {
+        buffer.clear();
+        buffer.reserve(old.len() - (end - start) + insert.len());
+        buffer.extend_from_slice(&old[..start]);
+        buffer.extend_from_slice(insert);
+        buffer.extend_from_slice(&old[end..]);
+        (Edit { start, old_end: end, new_end: start + insert.len() }, buffer)
     }
 
     fn delta(&self) -> i64 {
