@@ -76,9 +76,14 @@ struct CodingArgs {
     /// Largest position error, as a fraction of the scene's bounding-box diagonal.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
-    /// Largest rotation error of orientation keyframes, in degrees.
+    /// Largest rotation error of orientation keyframes, and largest turn of a mesh normal, in
+    /// degrees.
     #[arg(long, default_value_t = 1.0)]
     angle_tolerance: f64,
+    /// Keep mesh normals exactly as written (they are otherwise stored on an integer grid
+    /// within --angle-tolerance; coded format version 2).
+    #[arg(long)]
+    raw_normals: bool,
     /// Decode to exactly the numbers written, where their decimals allow it.
     #[arg(long)]
     lossless: bool,
@@ -96,6 +101,7 @@ impl CodingArgs {
             tex_bits: Some(self.tex_bits),
             tolerance: self.tolerance,
             angle_tolerance: self.angle_tolerance,
+            raw_normals: self.raw_normals,
             lossless: self.lossless,
             only_if_smaller: true,
             scene_diagonal: None,

@@ -36,8 +36,11 @@ fn valid_mesh_decodes() {
 #[test]
 fn rejects_unknown_version() {
     let mut c = coded();
-    c.version = 2;
+    c.version = 3;
     assert!(field_of(&c).starts_with("version|"));
+    c.version = 1;
+    c.nrm = 50;
+    assert!(field_of(&c).starts_with("nrm|"), "grid normals need version 2");
 }
 
 #[test]

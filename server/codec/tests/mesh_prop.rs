@@ -238,7 +238,7 @@ fn generator_covers_the_hard_cases() {
 // Whole-mesh round trip: connectivity, positions, texture coordinates, colors, normals.
 
 use wrl_codec::mesh::{
-    decode_mesh, decode_mesh_with, encode_mesh_report, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions,
+    decode_mesh, decode_mesh_with, encode_mesh_report, normals, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions,
     PredictorChoice,
 };
 
@@ -300,16 +300,30 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
     }
     let attr = |rng: &mut Rng| -> Option<Attribute> {
         let rv = |rng: &mut Rng, k: usize| (0..k).map(|_| [rand_f32(rng, 1.0), rand_f32(rng, 1.0), rand_f32(rng, 1.0)]).collect::<Vec<_>>();
-        match rng.below(5) {
+        match rng.below(6) {
             0 => None,
             1 => Some(Attribute { values: rv(rng, n), index: vec![], per_vertex: true }),
             2 => Some(Attribute { values: rv(rng, nfaces), index: vec![], per_vertex: false }),
             3 => Some(Attribute { values: rv(rng, 5), index: (0..nfaces).map(|_| rng.below(5) as i32).collect(), per_vertex: false }),
-            _ => Some(Attribute {
+            4 => Some(Attribute {
                 values: rv(rng, 9),
                 index: ci.iter().map(|&v| if v == -1 { -1 } else { rng.below(9) as i32 }).collect(),
                 per_vertex: true,
             }),
+            // Constant on every face (version 2 stores it once per face).
+            _ => {
+                let mut face_value = rng.below(9) as i32;
+                let mut index = Vec::with_capacity(ci.len());
+                for &v in &ci {
+                    if v == -1 {
+                        index.push(-1);
+                        face_value = rng.below(9) as i32;
+                    } else {
+                        index.push(face_value);
+                    }
+                }
+                Some(Attribute { values: rv(rng, 9), index, per_vertex: true })
+            }
         }
     };
     input.color = attr(&mut rng);
@@ -329,6 +343,8 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         predictor: [PredictorChoice::Delta, PredictorChoice::Parallelogram, PredictorChoice::Auto][rng.below(3) as usize],
         keep_isolated: rng.chance(0.5),
         merge_equal_uv: rng.chance(0.3),
+        normal_scale: if rng.chance(0.3) { 1 + rng.below(300) as i32 } else { 0 },
+        face_constant_indices: rng.chance(0.5),
     };
     (input, options)
 }
@@ -424,26 +440,37 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
         let descents = (0..positions.len()).filter(|&i| positions[(i + 1) % positions.len()] <= positions[i]).count();
         assert_eq!(descents, 1, "seed {seed}: corner order of face {j}");
     }
-    // Per-vertex / per-face attributes.
-    for (ai, ao) in [(&input.color, &d.color), (&input.normal, &d.normal)] {
+    // Per-vertex / per-face attributes. Normals on a grid come back within the grid's angle.
+    let grid_angle = (3f64.sqrt() / (2.0 * options.normal_scale.max(1) as f64)).min(1.0).asin().to_degrees() + 1e-4;
+    for (name, ai, ao) in [("color", &input.color, &d.color), ("normal", &input.normal, &d.normal)] {
         if let (Some(ai), Some(ao)) = (ai, ao) {
+            let on_grid = name == "normal" && options.normal_scale > 0;
+            let same = |got: [f32; 3], want: [f32; 3]| {
+                if on_grid {
+                    let angle = normals::max_angle_degrees(&[got], &[want]);
+                    assert!(angle <= grid_angle, "seed {seed}: normal {got:?} vs {want:?}: {angle}° > {grid_angle}°");
+                } else {
+                    assert_eq!(got, want, "seed {seed}: {name}");
+                }
+            };
             match (ai.per_vertex, ai.index.is_empty()) {
                 (true, true) => {
                     for v in 0..d.points.len() {
-                        assert_eq!(ao.values[v], ai.values[src[v] as usize]);
+                        same(ao.values[v], ai.values[src[v] as usize]);
                     }
                 }
                 (false, true) => {
                     for j in 0..faces.len() {
-                        assert_eq!(ao.values[j], ai.values[rep.face_source[j] as usize]);
+                        same(ao.values[j], ai.values[rep.face_source[j] as usize]);
                     }
                 }
                 (false, false) => {
                     for j in 0..faces.len() {
                         assert_eq!(ao.index[j], ai.index[rep.face_source[j] as usize]);
                     }
+                    ai.values.iter().zip(&ao.values).for_each(|(w, g)| same(*g, *w));
                 }
-                (true, false) => {}
+                (true, false) => ai.values.iter().zip(&ao.values).for_each(|(w, g)| same(*g, *w)),
             }
         }
     }
@@ -487,7 +514,7 @@ fn full_many_seeds() {
 
 #[test]
 fn full_generator_coverage() {
-    let (mut fallback, mut lossless, mut bits, mut p1, mut grid, mut dup, mut iso, mut attrs) = (0, 0, 0, 0, 0, 0, 0, 0);
+    let (mut fallback, mut lossless, mut bits, mut p1, mut grid, mut dup, mut iso, mut attrs, mut v2) = (0, 0, 0, 0, 0, 0, 0, 0, 0);
     for seed in 0..600 {
         for dec in [None, Some((seed % 7) as u32)] {
             let (input, options) = messy_full(seed, dec);
@@ -502,10 +529,11 @@ fn full_generator_coverage() {
                 dup += !c.dup.is_empty() as u32;
                 iso += (c.iso > 0) as u32;
                 attrs += c.color.is_some() as u32 + c.normal.is_some() as u32;
+                v2 += (c.version == 2) as u32;
             }
         }
     }
-    eprintln!("lossless {lossless} fallback {fallback} texbits {bits} pred1 {p1} grid {grid} dup {dup} iso {iso} attrs {attrs}");
+    eprintln!("lossless {lossless} fallback {fallback} texbits {bits} pred1 {p1} grid {grid} dup {dup} iso {iso} attrs {attrs} version2 {v2}");
     assert!(fallback * 20 < lossless, "lossless falls back too often");
-    assert!(bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300);
+    assert!(bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300 && v2 > 200);
 }

@@ -177,6 +177,7 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
                 dup: i32s(&f.dup, "dup")?,
                 color: None,
                 normal: None,
+                nrm: i32::try_from(f.nrm).unwrap_or(-1),
             };
             let mesh = decode_mesh(&coded).map_err(|e| problem(view, e.to_string()))?;
             let flat: Vec<f32> = mesh.points.iter().flatten().copied().collect();

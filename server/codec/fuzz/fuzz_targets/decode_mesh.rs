@@ -85,7 +85,7 @@ fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
     let dup = (0..nd).map(|_| if r.u8() < 0xF0 { (r.u8() as usize % (n + 1)) as i32 } else { r.small_i32() }).collect();
     let color = attribute(r, n);
     let normal = attribute(r, n);
-    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal }
+    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm: 0 }
 }
 
 fn mutate_vec(r: &mut Bytes<'_>, v: &mut Vec<i32>) {

@@ -158,3 +158,28 @@ pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connec
         }
     }
 }
+
+/// Decoder side, version 2: a per-vertex attribute whose index has one entry per face holds
+/// the entry of all the face's corners (docs/coded-format.md §13); it is given back per corner.
+pub fn expand_face_constant(a: &Attribute, version: i32, conn: &Connectivity) -> Attribute {
+    let nf = conn.num_faces();
+    if version < 2 || !a.per_vertex || nf == 0 || a.index.len() != nf {
+        return a.clone();
+    }
+    let degrees = conn.face_start.windows(2).map(|w| (w[1] - w[0]) as usize);
+    Attribute { values: a.values.clone(), index: super::normals::expand_faces(&a.index, degrees), per_vertex: true }
+}
+
+/// Decoder side, version 2: the unit normals of stored grid vectors, which must be integers
+/// no longer than about the scale.
+pub fn normals_off_grid(values: &[[f32; 3]], scale: i32) -> Result<Vec<[f32; 3]>, DecodeError> {
+    let limit = scale as f32 + 1.0;
+    let mut grid = Vec::with_capacity(values.len());
+    for (i, v) in values.iter().enumerate() {
+        if v.iter().any(|x| x.fract() != 0.0 || x.abs() > limit) {
+            return Err(DecodeError::at("normal.vector", i, format!("{} {} {} is not a vector of integers on the grid of scale {scale}", v[0], v[1], v[2])));
+        }
+        grid.push(v.map(|x| x as i32));
+    }
+    Ok(super::normals::dequantize(&grid))
+}

@@ -13,6 +13,7 @@ pub mod error;
 pub mod facefixer_decode;
 pub mod facefixer_encode;
 pub mod labels;
+pub mod normals;
 pub mod numbering;
 pub mod predict;
 pub mod prepare;
@@ -87,6 +88,13 @@ pub struct MeshOptions {
     pub keep_isolated: bool,
     /// Merge texture coordinates with bit-identical (u, v) before finding seams.
     pub merge_equal_uv: bool,
+    /// Format version 2: store normals on the integer grid of this scale (`nrm`,
+    /// [`normals::scale_for_angle`]); 0 passes them through. Only for a Normal node that
+    /// nothing else uses.
+    pub normal_scale: i32,
+    /// Format version 2: a per-corner colorIndex / normalIndex that is constant on every face
+    /// is stored once per face.
+    pub face_constant_indices: bool,
 }
 
 impl Default for MeshOptions {
@@ -97,6 +105,8 @@ impl Default for MeshOptions {
             predictor: PredictorChoice::Auto,
             keep_isolated: false,
             merge_equal_uv: false,
+            normal_scale: 0,
+            face_constant_indices: false,
         }
     }
 }
@@ -169,7 +179,10 @@ pub struct CodedMesh {
     /// `copy original` pairs of vertex ids.
     pub dup: Vec<i32>,
     pub color: Option<Attribute>,
+    /// With `nrm` > 0 its values are the integer vectors of the grid (exact in f32).
     pub normal: Option<Attribute>,
+    /// Normal grid scale (version 2); 0: the normals are as in the plain node.
+    pub nrm: i32,
 }
 
 /// A plain IndexedFaceSet.
@@ -218,6 +231,8 @@ pub struct EncodeReport {
     /// A lossless request that had to fall back to raw floats.
     pub position_lossless_fallback: bool,
     pub tex_lossless_fallback: bool,
+    /// Largest angle, in degrees, between an input normal and its decoded direction.
+    pub normal_error: f64,
 }
 
 /// How many labels of each kind a stream has (F and H count faces and holes of any size).
@@ -502,10 +517,29 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
         Some(a) => Some(attributes::encode(a, "color", &input.coord_index, &coord_runs, p, num, conn)?),
         None => None,
     };
-    let normal = match &input.normal {
+    let mut normal = match &input.normal {
         Some(a) => Some(attributes::encode(a, "normal", &input.coord_index, &coord_runs, p, num, conn)?),
         None => None,
     };
+    let mut color = color;
+    let mut version = 1;
+    if options.face_constant_indices {
+        for a in [&mut color, &mut normal].into_iter().flatten().filter(|a| a.per_vertex && !a.index.is_empty()) {
+            if let Some(per_face) = normals::collapse_constant_faces(&a.index) {
+                a.index = per_face;
+                version = 2;
+            }
+        }
+    }
+    let mut normal_error = 0.0;
+    let mut nrm = 0;
+    if let Some(a) = normal.as_mut().filter(|a| options.normal_scale > 0 && !a.values.is_empty()) {
+        let grid = normals::quantize(&a.values, options.normal_scale);
+        normal_error = normals::max_angle_degrees(&a.values, &normals::dequantize(&grid));
+        a.values = grid.iter().map(|q| q.map(|x| x as f32)).collect();
+        nrm = options.normal_scale;
+        version = 2;
+    }
 
     let mut dup = Vec::with_capacity(num.dup.len() * 2);
     for &(c, o) in &num.dup {
@@ -526,9 +560,10 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
         tex_error: tex.as_ref().map_or(0.0, |t| t.error),
         position_lossless_fallback: pos.fallback,
         tex_lossless_fallback: tex.as_ref().is_some_and(|t| t.fallback),
+        normal_error,
     });
     let coded = CodedMesh {
-        version: 1,
+        version,
         coord_index: cc.stream,
         coord: pos.coded,
         pred: pos.pred,
@@ -538,6 +573,7 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
         dup,
         color,
         normal,
+        nrm,
     };
     Ok((coded, report))
 }
@@ -588,8 +624,14 @@ pub fn decode_mesh(c: &CodedMesh) -> Result<DecodedMesh, DecodeError> {
 
 /// Decodes a coded mesh; with `apply_dup` false the copy vertices stay in the output.
 pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, DecodeError> {
-    if c.version != 1 {
-        return Err(DecodeError::whole("version", format!("version {} is not supported (only 1)", c.version)));
+    if !(c.version == 1 || c.version == 2) {
+        return Err(DecodeError::whole("version", format!("version {} is not supported (only 1 and 2)", c.version)));
+    }
+    if c.nrm != 0 && c.version < 2 {
+        return Err(DecodeError::whole("nrm", "normals on a grid need version 2"));
+    }
+    if c.nrm < 0 || c.nrm > normals::MAX_SCALE {
+        return Err(DecodeError::whole("nrm", format!("{} is not a grid scale (1 to {})", c.nrm, normals::MAX_SCALE)));
     }
     let conn = decode_connectivity(&c.coord_index)?;
     if c.iso < 0 {
@@ -634,11 +676,16 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             tex_coords = Some(decode_points(tc, n, &Delta, "texCoord.point")?);
         }
     }
-    if let Some(a) = &c.color {
+    let color = c.color.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
+    let mut normal = c.normal.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
+    if let Some(a) = &color {
         attributes::check(a, "color", n, &conn)?;
     }
-    if let Some(a) = &c.normal {
+    if let Some(a) = &mut normal {
         attributes::check(a, "normal", n, &conn)?;
+        if c.nrm > 0 {
+            a.values = attributes::normals_off_grid(&a.values, c.nrm)?;
+        }
     }
 
     // dup (§8.3): validate, then map copies to their originals.
@@ -722,7 +769,7 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         coord_index,
         tex_coords,
         tex_coord_index,
-        color: fix_attr(&c.color),
-        normal: fix_attr(&c.normal),
+        color: fix_attr(&color),
+        normal: fix_attr(&normal),
     })
 }

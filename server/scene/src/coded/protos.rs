@@ -27,6 +27,7 @@ const DECLARATIONS: [&str; 3] = [
   field SFNode   normal          NULL
   field MFInt32  normalIndex     []
   field SFBool   normalPerVertex TRUE
+  field SFInt32  nrm             0
   field SFBool   ccw             TRUE
   field SFBool   convex          TRUE
   field SFBool   solid           TRUE
@@ -93,6 +94,19 @@ pub fn declared(tree: &Tree) -> Vec<String> {
         .map(|t| t.text_lossy().into_owned())
         .filter(|name| CODED_TYPES.contains(&name.as_str()))
         .collect()
+}
+
+/// Whether coded meshes of this file may store normals on a grid (`nrm`, format version 2):
+/// the file declares no CodedIndexedFaceSet yet (the declaration written will have the
+/// field), or its declaration has `nrm`. A declaration written before version 2 lacks it, and
+/// the file's own declaration is what a VRML browser checks the node's fields against.
+pub fn allows_normal_grid(tree: &Tree) -> bool {
+    tree.root()
+        .child_nodes()
+        .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
+        .map(ProtoView)
+        .filter(|p| p.name().is_some_and(|t| t.text() == b"CodedIndexedFaceSet"))
+        .all(|p| p.decls().any(|d| d.name().is_some_and(|t| t.text() == b"nrm")))
 }
 
 /// The edit that declares the `needed` coded types the file does not declare yet: one block
@@ -171,6 +185,13 @@ mod tests {
     use crate::edit::apply_edits;
 
     #[test]
+    fn a_declaration_from_before_version_2_keeps_normals_raw() {
+        let old = DECLARATIONS[0].replace("  field SFInt32  nrm             0\n", "");
+        let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\n{old}\nShape {{ }}\n").into_bytes());
+        assert!(!allows_normal_grid(&tree));
+    }
+
+    #[test]
     fn declarations_are_valid_vrml97() {
         let eol = "\n";
         let mut text = String::from("#VRML V2.0 utf8\n");
@@ -205,6 +226,7 @@ mod tests {
             let coded_tree = wrl_syntax::parse(coded.clone());
             assert_eq!(declared(&coded_tree), vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]);
             assert!(insert_missing(&coded_tree, &["CodedIndexedFaceSet"]).is_none(), "declared once");
+            assert!(allows_normal_grid(&coded_tree) && allows_normal_grid(&tree));
             let back = apply_edits(&coded, &remove_all(&coded_tree));
             assert_eq!(String::from_utf8(back).unwrap(), original, "from {:?}", String::from_utf8_lossy(&coded));
         }

@@ -61,6 +61,8 @@ pub struct CodedIfsFields<'a> {
     pub normal: Option<PropertyNode<'a>>,
     pub normal_index: Vec<i64>,
     pub normal_per_vertex: bool,
+    /// Normal grid scale (version 2), 0 when the normals are plain.
+    pub nrm: i64,
 }
 
 /// The fields of a CodedPositionInterpolator or CodedOrientationInterpolator as written.
@@ -78,6 +80,9 @@ pub struct CodedInterpolatorFields {
 
 /// The versions this reader knows.
 pub const KNOWN_VERSIONS: [i64; 1] = [1];
+
+/// The versions a CodedIndexedFaceSet may have (2: normals on a grid, face-constant indices).
+pub const KNOWN_MESH_VERSIONS: [i64; 2] = [1, 2];
 
 fn words_of<'a>(value: &Value<'a>) -> Option<(u32, &'a [u8])> {
     match value {
@@ -185,11 +190,12 @@ fn coded_array(prop: &PropertyNode<'_>, array: &str, step: f32, anchor: usize) -
     Ok(CodedArray { ints, anchor, raw: Vec::new() })
 }
 
-fn check_version(f: &FieldView<'_>) -> Result<i64, ReadError> {
+fn check_version(f: &FieldView<'_>, known: &[i64]) -> Result<i64, ReadError> {
     let v = int_field(f, "version")?;
-    if !KNOWN_VERSIONS.contains(&v) {
+    if !known.contains(&v) {
         let t = f.0;
-        return Err(err(t.start(), t.end(), format!("coded format version {v} is not known to this decoder (it reads version 1)")));
+        let reads = known.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(" and ");
+        return Err(err(t.start(), t.end(), format!("coded format version {v} is not known to this decoder (it reads version {reads} of this node)")));
     }
     Ok(v)
 }
@@ -244,11 +250,12 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
         normal: None,
         normal_index: Vec::new(),
         normal_per_vertex: true,
+        nrm: 0,
     };
     for f in view.fields() {
         let Some(name) = f.name() else { continue };
         match name.text() {
-            b"version" => out.version = check_version(&f)?,
+            b"version" => out.version = check_version(&f, &KNOWN_MESH_VERSIONS)?,
             b"coord" => out.coord = node_field(&f, "coord", "Coordinate")?,
             b"coordIndex" => out.coord_index = int_list(&f, "coordIndex")?,
             b"pos" => out.pos = f32_field(&f, "pos")?,
@@ -264,6 +271,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             b"normal" => out.normal = node_field(&f, "normal", "Normal")?,
             b"normalIndex" => out.normal_index = int_list(&f, "normalIndex")?,
             b"normalPerVertex" => out.normal_per_vertex = bool_field(&f, "normalPerVertex")?,
+            b"nrm" => out.nrm = int_field(&f, "nrm")?,
             // Passed through unchanged by the decoder.
             b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
             other => {
@@ -295,7 +303,7 @@ pub fn read_coded_interpolator(view: &NodeView<'_>, orientation: bool) -> Result
         let Some(name) = f.name() else { continue };
         let n = name.text_lossy();
         match n.as_ref() {
-            "version" => out.version = check_version(&f)?,
+            "version" => out.version = check_version(&f, &KNOWN_VERSIONS)?,
             "key" => out.key = texts(&f, "key")?,
             "ks" => out.ks = int_field(&f, "ks")?,
             "keyValue" => out.key_value = texts(&f, "keyValue")?,

@@ -1,6 +1,6 @@
 //! CodedIndexedFaceSet back to IndexedFaceSet: the type name, `coord.point`, `coordIndex`,
 //! texture coordinates and their index, and permuted colors and normals are rewritten; the
-//! step, `pred`, `iso` and `dup` fields are removed.
+//! step, `pred`, `iso`, `dup` and `nrm` fields are removed.
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
@@ -91,6 +91,7 @@ fn to_coded(view: &crate::syntax_view::NodeView<'_>, f: &CodedIfsFields<'_>) -> 
         dup: ints32(&f.dup, "dup", span("dup"))?,
         color: attribute(&f.color, "color", &f.color_index, f.color_per_vertex, span("color"))?,
         normal: attribute(&f.normal, "vector", &f.normal_index, f.normal_per_vertex, span("normal"))?,
+        nrm: i32::try_from(f.nrm).map_err(|_| whole(span("nrm"), "nrm is out of range"))?,
     })
 }
 
@@ -179,7 +180,7 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
             }
         }
     }
-    for name in ["version", "pos", "pred", "tex", "iso", "dup"] {
+    for name in ["version", "pos", "pred", "tex", "iso", "dup", "nrm"] {
         for f in view.fields().filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes())) {
             edits.push(remove_field(text, &f));
         }

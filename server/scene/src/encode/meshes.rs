@@ -9,7 +9,7 @@ use crate::edit::TextEdit;
 use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays};
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::interpolators::format_f32;
-use wrl_codec::mesh::{encode_mesh_report, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+use wrl_codec::mesh::{encode_mesh_report, normals, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
 
 /// Fields an IndexedFaceSet may have that its coded node can hold.
 const HOLDABLE: [&str; 14] = [
@@ -86,7 +86,11 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
         Some(Predictor::Parallelogram) => PredictorChoice::Parallelogram,
         None => PredictorChoice::Auto,
     };
-    MeshOptions { positions, tex_coords, predictor, ..MeshOptions::default() }
+    // Normals go on the grid only where nothing else sees the Normal node and the file's
+    // declaration (if it has one) knows `nrm`; in lossless mode they stay as written.
+    let grid_normals = !o.lossless && !o.raw_normals && a.normals_owned && ctx.normal_grid_declared;
+    let normal_scale = if grid_normals { normals::scale_for_angle(o.angle_tolerance) } else { 0 };
+    MeshOptions { positions, tex_coords, predictor, normal_scale, face_constant_indices: true, ..MeshOptions::default() }
 }
 
 /// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
@@ -127,11 +131,23 @@ pub(crate) fn step_text(step: f32) -> String {
     }
 }
 
-/// Permuted colors or normals: the numbers as a plain file prints them, in long lines without
-/// `,` between vectors (that compresses better after gzip, docs/coded-format.md §12).
+/// Permuted colors or normals: the numbers as a plain file prints them (grid normals are
+/// integers, which print so too), in long lines without `,` between vectors (that compresses
+/// better after gzip, docs/coded-format.md §12).
 fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
     let tokens: Vec<String> = values.iter().flatten().map(|&x| plain_f32(x)).collect();
     token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
+}
+
+/// The `version 2` field, written first in the node (coding-spec §8.4): before its first
+/// field, on a line of its own when that field starts its line.
+fn version_edit(view: &NodeView<'_>, text: &[u8], version: i32, eol: &str) -> Option<TextEdit> {
+    let first = view.fields().next()?;
+    let at = first.0.start() as usize;
+    let line_start = text[..at].iter().rposition(|&b| b == b'\n' || b == b'\r').map_or(0, |i| i + 1);
+    let starts_line = text[line_start..at].iter().all(|&b| b == b' ' || b == b'\t');
+    let after = if starts_line { format!("{eol}{}", indent_at(text, at)) } else { " ".to_string() };
+    Some(TextEdit::insert_at(at, format!("version {version}{after}")))
 }
 
 fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), String> {
@@ -150,6 +166,9 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     // gzip and helps nobody read residuals.
     let inner = |_: &FieldView<'_>| String::new();
     let mut edits = vec![rename_type(&view, "CodedIndexedFaceSet").ok_or("no type name")?];
+    if coded.version != 1 {
+        edits.push(version_edit(&view, text, coded.version, eol).ok_or("no field")?);
+    }
 
     let coord_point = property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
     edits.push(replace_value(&coord_point, points_text(&coded.coord, &inner(&coord_point), eol)).ok_or("no point value")?);
@@ -194,6 +213,10 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             let f = property_array(&view, field, array).ok_or_else(|| format!("its {field} node has no {array} field"))?;
             edits.push(replace_value(&f, vectors_text(&c.values, &inner(&f), eol)).ok_or("no value")?);
         }
+        if field == "normal" && coded.nrm != 0 {
+            let after = view.field("normal").expect("normal field present");
+            edits.push(insert_field_after(text, after.0.end() as usize, "nrm", &coded.nrm.to_string(), eol));
+        }
         if c.index != o.index {
             let index: Vec<i64> = c.index.iter().map(|&v| v as i64).collect();
             match view.field(index_field) {
@@ -206,8 +229,9 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         }
     }
     let faces = report.face_source.len();
+    let normals_note = if coded.nrm != 0 { format!(", normals within {:.2}°", report.normal_error) } else { String::new() };
     let detail = format!(
-        "{} points, {} faces, {} components, {}, {}, largest error {:.3e}",
+        "{} points, {} faces, {} components, {}, {}, largest error {:.3e}{normals_note}",
         coded.coord.len(),
         faces,
         report.components,

@@ -26,8 +26,11 @@ pub struct EncodeOptions {
     pub tex_bits: Option<u32>,
     /// The mesh predictor; `None` picks per node the one whose residuals cost less.
     pub predictor: Option<Predictor>,
-    /// Largest rotation error of OrientationInterpolator values, in degrees.
+    /// Largest rotation error of OrientationInterpolator values, and largest turn of a mesh
+    /// normal (format version 2, `nrm`), in degrees.
     pub angle_tolerance: f64,
+    /// Leave mesh normals exactly as written (no `nrm` grid).
+    pub raw_normals: bool,
     /// Decode to exactly the numbers written (where the printed decimals allow it).
     pub lossless: bool,
     /// Keep a node's coding only when it makes the node's text shorter.
@@ -40,7 +43,7 @@ pub struct EncodeOptions {
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, lossless: false, only_if_smaller: true, scene_diagonal: None }
+        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, raw_normals: false, lossless: false, only_if_smaller: true, scene_diagonal: None }
     }
 }
 
@@ -88,6 +91,8 @@ pub(crate) struct Context<'a> {
     pub line_end: &'static str,
     /// Only nodes whose span overlaps this byte range are coded (all when `None`).
     pub selection: Option<(u32, u32)>,
+    /// The file's CodedIndexedFaceSet declaration (if any) has the `nrm` field.
+    pub normal_grid_declared: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -108,7 +113,15 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
 impl<'a> Context<'a> {
     pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
         let diagonal = options.scene_diagonal.unwrap_or_else(|| scene_diagonal(tree));
-        Context { tree, usage: Usage::of_tree(tree), options, diagonal, line_end: crate::edit::line_end_of(tree.text()), selection: None }
+        Context {
+            tree,
+            usage: Usage::of_tree(tree),
+            options,
+            diagonal,
+            line_end: crate::edit::line_end_of(tree.text()),
+            selection: None,
+            normal_grid_declared: crate::coded::protos::allows_normal_grid(tree),
+        }
     }
 
     /// Whether the node at `start..end` is among those to code.

@@ -22,6 +22,9 @@ pub struct IfsArrays {
     pub normals: Option<Vec<[f64; 3]>>,
     pub normal_index: Vec<i32>,
     pub normal_per_vertex: bool,
+    /// The Normal node is written here and nothing else uses it (no USE, no ROUTE), so its
+    /// values may be rewritten even when an index refers into them.
+    pub normals_owned: bool,
 }
 
 fn chunks<const N: usize>(values: &[f64], what: &str) -> Result<Vec<[f64; N]>, Refusal> {
@@ -98,6 +101,10 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
     // Color and Normal arrays are permuted only when no index refers into them.
     let colors = property(&view, "color", "color", usage, color_index.is_empty())?;
     let normals = property(&view, "normal", "vector", usage, normal_index.is_empty())?;
+    let normals_owned = match view.field("normal").and_then(|f| f.value()) {
+        Some(Value::Node(n)) => !usage.is_shared_or_routed(n.start()),
+        _ => false,
+    };
     Ok(IfsArrays {
         points: chunks::<3>(&coord.values, "Coordinate.point")?,
         point_decimals: coord.decimals,
@@ -111,6 +118,7 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         normals: normals.map(|n| chunks::<3>(&n.values, "Normal.vector")).transpose()?,
         normal_index,
         normal_per_vertex: flag(&view, "normalPerVertex"),
+        normals_owned,
     })
 }
 
