@@ -63,7 +63,20 @@ fn meshes(tree: &Tree) -> Vec<Option<IfsArrays>> {
     find_nodes(tree, "IndexedFaceSet").iter().map(|f| extract_ifs(f, &usage).ok()).collect()
 }
 
+/// The angle between two vectors in degrees; 0 when either is zero (the grid keeps zero).
+fn angle_degrees(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (la, lb) = ((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt(), (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt());
+    if la == 0.0 || lb == 0.0 {
+        return if la == lb { 0.0 } else { 180.0 };
+    }
+    let cos = (dot / (la * lb)).clamp(-1.0, 1.0);
+    // Equal vectors can give a cosine a rounding error below 1.
+    if cos >= 1.0 - 1e-12 { 0.0 } else { cos.acos().to_degrees() }
+}
+
 fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
+    let mut normals_checked = 0;
     let mut coded = 0;
     let mut refused = Vec::new();
     for (name, content) in wrl_corpus::corpus_files() {
@@ -105,8 +118,21 @@ fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
             if let Err(e) = same_polygons(&faces(&b.points, &b.coord_index), &faces(&a.points, &a.coord_index), tol) {
                 panic!("{name}: IndexedFaceSet {i}: {e}");
             }
+            // An indexed Normal node keeps its order; its vectors turn by at most the angle
+            // tolerance (format version 2), or not at all.
+            if let (false, Some(bn), Some(an)) = (b.normal_index.is_empty(), &b.normals, &a.normals) {
+                assert_eq!(bn.len(), an.len(), "{name}: IndexedFaceSet {i}: normal count");
+                let limit = if opts.lossless || opts.raw_normals { 0.0 } else { opts.angle_tolerance + 1e-3 };
+                for (k, (x, y)) in bn.iter().zip(an).enumerate() {
+                    let angle = angle_degrees(x, y);
+                    assert!(angle <= limit, "{name}: IndexedFaceSet {i}: normal {k} {x:?} decodes to {y:?}, {angle}° off");
+                }
+                normals_checked += bn.len();
+            }
         }
     }
+    eprintln!("indexed normals compared: {normals_checked}");
+    assert!(normals_checked > 10_000, "the corpus has indexed normals to compare");
     (coded, refused)
 }
 

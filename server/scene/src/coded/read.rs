@@ -357,7 +357,7 @@ mod tests {
     #[test]
     fn malformed_fields_say_what_and_where() {
         let message = |body: &str| with_ifs(body, |r| r.unwrap_err().message);
-        assert_eq!(message("CodedIndexedFaceSet { version 2 }"), "coded format version 2 is not known to this decoder (it reads version 1)");
+        assert_eq!(message("CodedIndexedFaceSet { version 3 }"), "coded format version 3 is not known to this decoder (it reads version 1 and 2 of this node)");
         assert_eq!(message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"), "coordIndex: '1.5' is not an integer");
         assert_eq!(message("CodedIndexedFaceSet { pos -0.5 }"), "pos must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid");
         assert_eq!(
