@@ -261,6 +261,57 @@ mod tests {
     use crate::edit::apply_edits;
     use crate::encode::{encode_tree, EncodeOptions};
 
+    /// A cube whose faces each have one normal, written per corner (as KiCad does), in a
+    /// Normal node `normal` (inline, or DEF'd and USE'd by a second shape).
+    fn cube_with_normals(shared: bool) -> String {
+        let normal = if shared { "DEF N Normal" } else { "Normal" };
+        let other = if shared { "Shape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 -1] normal USE N normalIndex [0 0 0 -1] } }\n" } else { "" };
+        format!(
+            "#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{\n  coord Coordinate {{ point [ 0 0 0, 0 0 1, 0 1 0, 0 1 1, 1 0 0, 1 0 1, 1 1 0, 1 1 1 ] }}\n  coordIndex [ 0 1 3 2 -1 4 6 7 5 -1 0 4 5 1 -1 2 3 7 6 -1 0 2 6 4 -1 1 5 7 3 -1 ]\n  normal {normal} {{ vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ] }}\n  normalIndex [ 0 0 0 0 -1 1 1 1 1 -1 2 2 2 2 -1 3 3 3 3 -1 4 4 4 4 -1 5 5 5 5 -1 ]\n}} }}\n{other}"
+        )
+    }
+
+    fn code(src: &str, opts: &EncodeOptions) -> (String, String) {
+        let tree = wrl_syntax::parse(src.as_bytes().to_vec());
+        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..opts.clone() });
+        assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0].result);
+        let coded = apply_edits(tree.text(), &enc.edits);
+        let coded_tree = wrl_syntax::parse(coded.clone());
+        assert_eq!(crate::check(&coded_tree), vec![]);
+        let back = apply_edits(coded_tree.text(), &decode_tree(&coded_tree).edits);
+        (String::from_utf8(coded).unwrap(), String::from_utf8(back).unwrap())
+    }
+
+    #[test]
+    fn version_2_puts_owned_normals_on_the_grid_and_keeps_face_constant_indices_once() {
+        let (coded, back) = code(&cube_with_normals(false), &EncodeOptions::default());
+        assert!(coded.contains("IndexedFaceSet {\n  version 2\n  coord"), "{coded}");
+        assert!(coded.contains("vector [-50 0 0 50 0 0 0 -50 2 0 50 0 0 0 -50 0 0 50]"), "{coded}");
+        assert!(coded.contains("\n  nrm 50\n"), "{coded}");
+        let index = &coded[coded.find("normalIndex [").unwrap() + 13..];
+        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 6, "one entry per face: {index}");
+        // Decoded: unit vectors within 1° of the written ones, the per-corner index again.
+        assert!(back.contains("vector [-1 0 0, 1 0 0, 0 -0.99920094 0.03996804, 0 1 0, 0 0 -1, 0 0 1]"), "{back}");
+        assert!(!back.contains("nrm") && !back.contains("version"));
+        let index = &back[back.find("normalIndex [").unwrap() + 13..];
+        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 30, "{index}");
+    }
+
+    #[test]
+    fn shared_normals_lossless_and_raw_normals_stay_as_written() {
+        for (src, opts) in [
+            (cube_with_normals(true), EncodeOptions::default()),
+            (cube_with_normals(false), EncodeOptions { lossless: true, ..EncodeOptions::default() }),
+            (cube_with_normals(false), EncodeOptions { raw_normals: true, ..EncodeOptions::default() }),
+        ] {
+            let (coded, back) = code(&src, &opts);
+            assert!(coded.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]") && !coded.contains("\n  nrm "), "{coded}");
+            // The face-constant index is still stored once per face (lossless), so version 2.
+            assert!(coded.contains("version 2"), "{coded}");
+            assert!(back.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]"), "{back}");
+        }
+    }
+
     /// A 10 × 10 grid of quads with coordinates of 3 decimals over a range of about 10: the
     /// 10^-3 grid is coarser than 12 bits' step (10/4095), so it is chosen without `--lossless`
     /// and the decoded file prints exactly the original numbers.
