@@ -149,6 +149,9 @@ fn summarize(view: &NodeView<'_>) -> Option<String> {
             (Grid::Step(_), Some(b)) => format!("{what}{}", count(b as usize, "bits")),
         });
     }
+    if h.normal_grid > 0 {
+        parts.push(format!("normals {:.1}°", wrl_scene::node_summary::normal_grid_turn_degrees(h.normal_grid)));
+    }
     Some(format!("⟨{}⟩", parts.join(" · ")))
 }
 
@@ -231,6 +234,13 @@ mod tests {
         // A coded node that does not decode: plain counts.
         // (No PROTO declares the coded type here, so coordIndex has no known type.)
         assert_eq!(texts(cube("-12")), ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]);
+    }
+
+    #[test]
+    fn a_version_2_mesh_says_how_far_its_normals_may_turn() {
+        let src = "#VRML V2.0 utf8\nShape { geometry CodedIndexedFaceSet {\n  version 2\n  coord Coordinate { point [0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0] }\n  coordIndex [2 1 1 4 1 1 4 1 4 1 4 4 4]\n  pos 1.0\n  normal Normal { vector [50 0 0 0 50 0] }\n  nrm 50\n  normalIndex [0 1 0 1 0 1]\n} }\n";
+        let texts: Vec<String> = folding_ranges(&Document::new(src, 1)).into_iter().filter_map(|f| f.collapsed_text).collect();
+        assert_eq!(texts[0], "⟨6 polygons · 8 points · 1 bit · normals 1.0°⟩", "{texts:?}");
     }
 
     #[test]

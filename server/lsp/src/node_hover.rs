@@ -84,6 +84,10 @@ fn quantization_markdown(node: &CodedNode) -> String {
         };
         lines.push(format!("- {line}"));
     }
+    if node.normal_grid > 0 {
+        let m = node.normal_grid;
+        lines.push(format!("- `nrm {m}`: normals on an integer grid of scale {m}, each within {}° of its original direction (asin(√3/(2·{m})))", num(wrl_scene::node_summary::normal_grid_turn_degrees(m))));
+    }
     format!("**Quantization error**\n\n{}", lines.join("\n"))
 }
 
@@ -243,12 +247,14 @@ mod tests {
     #[test]
     fn quantization_says_what_each_grid_promises() {
         use wrl_scene::node_summary::Quantized;
-        let node = |field, grid, bits| CodedNode { kind: Kind::Mesh, values: Values::Mesh { points: Vec::new(), coord_index: Vec::new() }, quantized: vec![Quantized { field, grid, bits }], code_words: 0 };
+        let node = |field, grid, bits| CodedNode { kind: Kind::Mesh, values: Values::Mesh { points: Vec::new(), coord_index: Vec::new() }, quantized: vec![Quantized { field, grid, bits }], code_words: 0, normal_grid: 0 };
         let q = quantization_markdown(&node("pos", Grid::Step(0.5), Some(3)));
         assert_eq!(q, "**Quantization error**\n\n- `pos 0.5`, 3 bits: each coordinate within ±0.25 of its original (half the step, per axis); a point within 0.433013 (half-step·√3) — a bound, the original is not in the file");
         assert!(quantization_markdown(&node("pos", Grid::Raw, None)).contains("`pos 0`: raw floats, no quantization error"));
         assert!(quantization_markdown(&node("pos", Grid::Decimal(3), Some(11))).contains("`pos -3`: lossless decimal grid 10^-3, 11 bits: the written decimals decode exactly"));
         assert!(quantization_markdown(&node("ang", Grid::Step(0.02), Some(8))).contains("`ang 0.02`, 8 bits: each angle within ±0.01 rad (±0.572958°)"));
+        let normals = CodedNode { normal_grid: 50, ..node("pos", Grid::Step(0.5), Some(3)) };
+        assert!(quantization_markdown(&normals).ends_with("\n- `nrm 50`: normals on an integer grid of scale 50, each within 0.992442° of its original direction (asin(√3/(2·50)))"), "{}", quantization_markdown(&normals));
     }
 
     #[test]

@@ -100,6 +100,9 @@ pub struct Quantized {
     pub bits: Option<u32>,
 }
 
+/// The largest turn, in degrees, of a normal on the grid of scale `nrm` (format version 2).
+pub use wrl_codec::mesh::normals::max_turn_degrees as normal_grid_turn_degrees;
+
 /// A coded node decoded on its own.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CodedNode {
@@ -110,6 +113,8 @@ pub struct CodedNode {
     pub quantized: Vec<Quantized>,
     /// Number of entries in the coded `coordIndex` (meshes).
     pub code_words: usize,
+    /// `nrm`: the scale of the normals' integer grid (format version 2), 0 when they are plain.
+    pub normal_grid: i32,
 }
 
 fn problem(view: &NodeView<'_>, message: impl Into<String>) -> DecodeProblem {
@@ -188,7 +193,7 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
                 let grid = Grid::of_field(f.tex);
                 quantized.push(Quantized { field: "tex", grid, bits: grid.bits_for(range_of(&flat, 2, 0..2)) });
             }
-            Ok(CodedNode { kind, values: Values::Mesh { points: mesh.points, coord_index: mesh.coord_index }, quantized, code_words: f.coord_index.len() })
+            Ok(CodedNode { kind, values: Values::Mesh { points: mesh.points, coord_index: mesh.coord_index }, quantized, code_words: f.coord_index.len(), normal_grid: coded.nrm })
         }
         Kind::Position | Kind::Orientation => {
             let orientation = kind == Kind::Orientation;
@@ -217,7 +222,7 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
                 (k, flat, q)
             };
             let dims = if orientation { 4 } else { 3 };
-            Ok(CodedNode { kind, values: Values::Interpolator { keys, values, dims }, quantized, code_words: 0 })
+            Ok(CodedNode { kind, values: Values::Interpolator { keys, values, dims }, quantized, code_words: 0, normal_grid: 0 })
         }
     }
 }
@@ -329,6 +334,8 @@ pub struct Header {
     /// Points of a mesh.
     pub points: usize,
     pub quantized: Vec<Quantized>,
+    /// `nrm` of a mesh (0: plain normals or none).
+    pub normal_grid: i32,
 }
 
 /// The counts of a coded node, or `None` when it does not decode.
@@ -338,7 +345,7 @@ pub fn header(view: &NodeView<'_>) -> Option<Header> {
         Values::Mesh { points, .. } => (node.values.faces().len(), points.len()),
         Values::Interpolator { keys, .. } => (keys.len(), 0),
     };
-    Some(Header { kind: node.kind, items, points, quantized: node.quantized })
+    Some(Header { kind: node.kind, items, points, quantized: node.quantized, normal_grid: node.normal_grid })
 }
 
 #[cfg(test)]

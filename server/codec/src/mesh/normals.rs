@@ -15,6 +15,11 @@ pub fn scale_for_angle(degrees: f64) -> i32 {
     ((3f64.sqrt() / (2.0 * sin)).ceil() as i32).clamp(1, MAX_SCALE)
 }
 
+/// The largest turn, in degrees, that the grid of scale `m` can give a normal.
+pub fn max_turn_degrees(m: i32) -> f64 {
+    (3f64.sqrt() / (2.0 * f64::from(m.max(1)))).min(1.0).asin().to_degrees()
+}
+
 /// The largest scale written: finer than f32 normals are printed anyway.
 pub const MAX_SCALE: i32 = 1 << 20;
 
