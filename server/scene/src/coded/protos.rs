@@ -96,11 +96,13 @@ pub fn declared(tree: &Tree) -> Vec<String> {
         .collect()
 }
 
-/// Whether coded meshes of this file may store normals on a grid (`nrm`, format version 2):
-/// the file declares no CodedIndexedFaceSet yet (the declaration written will have the
-/// field), or its declaration has `nrm`. A declaration written before version 2 lacks it, and
-/// the file's own declaration is what a VRML browser checks the node's fields against.
-pub fn allows_normal_grid(tree: &Tree) -> bool {
+/// Whether coded meshes of this file may use format version 2 (normals on a grid, `nrm`, and
+/// face-constant indices): the file declares no CodedIndexedFaceSet yet (the declaration
+/// written will have `nrm`), or its declaration has `nrm`. A declaration written before
+/// version 2 lacks it; the file's own declaration is what a VRML browser checks the node's
+/// fields against, and an EXTERNPROTO of that age may name a decoder that reads version 1
+/// only.
+pub fn allows_version_2(tree: &Tree) -> bool {
     tree.root()
         .child_nodes()
         .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
@@ -185,10 +187,10 @@ mod tests {
     use crate::edit::apply_edits;
 
     #[test]
-    fn a_declaration_from_before_version_2_keeps_normals_raw() {
+    fn a_declaration_from_before_version_2_keeps_the_nodes_at_version_1() {
         let old = DECLARATIONS[0].replace("  field SFInt32  nrm             0\n", "");
         let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\n{old}\nShape {{ }}\n").into_bytes());
-        assert!(!allows_normal_grid(&tree));
+        assert!(!allows_version_2(&tree));
     }
 
     #[test]
@@ -226,7 +228,7 @@ mod tests {
             let coded_tree = wrl_syntax::parse(coded.clone());
             assert_eq!(declared(&coded_tree), vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]);
             assert!(insert_missing(&coded_tree, &["CodedIndexedFaceSet"]).is_none(), "declared once");
-            assert!(allows_normal_grid(&coded_tree) && allows_normal_grid(&tree));
+            assert!(allows_version_2(&coded_tree) && allows_version_2(&tree));
             let back = apply_edits(&coded, &remove_all(&coded_tree));
             assert_eq!(String::from_utf8(back).unwrap(), original, "from {:?}", String::from_utf8_lossy(&coded));
         }

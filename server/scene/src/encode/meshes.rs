@@ -86,11 +86,11 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
         Some(Predictor::Parallelogram) => PredictorChoice::Parallelogram,
         None => PredictorChoice::Auto,
     };
-    // Normals go on the grid only where nothing else sees the Normal node and the file's
-    // declaration (if it has one) knows `nrm`; in lossless mode they stay as written.
-    let grid_normals = !o.lossless && !o.raw_normals && a.normals_owned && ctx.normal_grid_declared;
+    // Version 2 only where the file's declaration (if it has one) knows it; normals go on the
+    // grid only where nothing else sees the Normal node, and not in lossless mode.
+    let grid_normals = ctx.version_2_declared && !o.lossless && !o.raw_normals && a.normals_owned;
     let normal_scale = if grid_normals { normals::scale_for_angle(o.angle_tolerance) } else { 0 };
-    MeshOptions { positions, tex_coords, predictor, normal_scale, face_constant_indices: true, ..MeshOptions::default() }
+    MeshOptions { positions, tex_coords, predictor, normal_scale, face_constant_indices: ctx.version_2_declared, ..MeshOptions::default() }
 }
 
 /// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
@@ -274,7 +274,8 @@ mod tests {
     fn code(src: &str, opts: &EncodeOptions) -> (String, String) {
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
         let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..opts.clone() });
-        assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0].result);
+        // (The IndexedFaceSet in a declaration's body is refused: its fields are bound with IS.)
+        assert!(enc.nodes.iter().filter(|n| n.type_name == "IndexedFaceSet").any(|n| n.result.is_ok()), "{:?}", enc.nodes);
         let coded = apply_edits(tree.text(), &enc.edits);
         let coded_tree = wrl_syntax::parse(coded.clone());
         assert_eq!(crate::check(&coded_tree), vec![]);
@@ -293,6 +294,17 @@ mod tests {
         // Decoded: unit vectors within 1° of the written ones, the per-corner index again.
         assert!(back.contains("vector [-1 0 0, 1 0 0, 0 -0.99920094 0.03996804, 0 1 0, 0 0 -1, 0 0 1]"), "{back}");
         assert!(!back.contains("nrm") && !back.contains("version"));
+        let index = &back[back.find("normalIndex [").unwrap() + 13..];
+        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 30, "{index}");
+    }
+
+    #[test]
+    fn a_file_declared_before_version_2_gets_version_1_nodes() {
+        let declaration = crate::coded::protos::declaration("CodedIndexedFaceSet", "\n", false).unwrap().replace("  field SFInt32  nrm             0\n", "");
+        let src = cube_with_normals(false).replacen("#VRML V2.0 utf8\n", &format!("#VRML V2.0 utf8\n{declaration}\n"), 1);
+        let (coded, back) = code(&src, &EncodeOptions::default());
+        assert!(!coded.contains("version 2") && !coded.contains("\n  nrm "), "{coded}");
+        assert!(coded.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]"));
         let index = &back[back.find("normalIndex [").unwrap() + 13..];
         assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 30, "{index}");
     }

@@ -91,8 +91,9 @@ pub(crate) struct Context<'a> {
     pub line_end: &'static str,
     /// Only nodes whose span overlaps this byte range are coded (all when `None`).
     pub selection: Option<(u32, u32)>,
-    /// The file's CodedIndexedFaceSet declaration (if any) has the `nrm` field.
-    pub normal_grid_declared: bool,
+    /// Format version 2 may be written: the file's CodedIndexedFaceSet declaration, if it has
+    /// one, has the `nrm` field.
+    pub version_2_declared: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -120,7 +121,7 @@ impl<'a> Context<'a> {
             diagonal,
             line_end: crate::edit::line_end_of(tree.text()),
             selection: None,
-            normal_grid_declared: crate::coded::protos::allows_normal_grid(tree),
+            version_2_declared: crate::coded::protos::allows_version_2(tree),
         }
     }
 
