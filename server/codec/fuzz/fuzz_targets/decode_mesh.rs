@@ -59,7 +59,11 @@ fn attribute(r: &mut Bytes<'_>, n: usize) -> Option<Attribute> {
 }
 
 fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
-    let version = if r.u8() < 0xF8 { 1 } else { r.small_i32() };
+    let version = match r.u8() {
+        0..0x80 => 1,
+        0x80..0xF8 => 2,
+        _ => r.small_i32(),
+    };
     let nci = r.len(MAX);
     let coord_index: Vec<i32> = (0..nci).map(|_| r.small_i32()).collect();
     let b = r.u8();
@@ -85,7 +89,12 @@ fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
     let dup = (0..nd).map(|_| if r.u8() < 0xF0 { (r.u8() as usize % (n + 1)) as i32 } else { r.small_i32() }).collect();
     let color = attribute(r, n);
     let normal = attribute(r, n);
-    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm: 0 }
+    let nrm = match r.u8() {
+        0..0x80 => 0,
+        0x80..0xF8 => r.u8() as i32,
+        _ => r.small_i32(),
+    };
+    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm }
 }
 
 fn mutate_vec(r: &mut Bytes<'_>, v: &mut Vec<i32>) {
