@@ -183,10 +183,10 @@ pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
 /// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
 /// configuration lists exactly these; tests/editor_packages.rs compares them).
 /// `wrapArrays` is read by [`crate::formatting::wrap_from_json`].
-pub const SETTINGS: [&str; 7] = ["tolerance", "posBits", "texBits", "angleTolerance", "lossless", "predictor", "wrapArrays"];
+pub const SETTINGS: [&str; 8] = ["tolerance", "posBits", "texBits", "angleTolerance", "rawNormals", "lossless", "predictor", "wrapArrays"];
 
 /// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
-/// `angleTolerance`, `lossless`, `predictor`); anything missing or malformed keeps the
+/// `angleTolerance`, `rawNormals`, `lossless`, `predictor`); anything missing or malformed keeps the
 /// default, which is the CLI's.
 pub fn settings_from_json(v: &Value) -> EncodeOptions {
     let mut o = EncodeOptions::default();
@@ -207,6 +207,9 @@ pub fn settings_from_json(v: &Value) -> EncodeOptions {
     }
     if let Some(l) = m.get("lossless").and_then(Value::as_bool) {
         o.lossless = l;
+    }
+    if let Some(r) = m.get("rawNormals").and_then(Value::as_bool) {
+        o.raw_normals = r;
     }
     o.predictor = match m.get("predictor").and_then(Value::as_str) {
         Some("delta") => Some(Predictor::Delta),
@@ -362,8 +365,8 @@ pub(crate) mod tests {
     #[test]
     fn settings_read_from_json_with_the_cli_defaults() {
         assert_eq!(settings_from_json(&Value::Null), EncodeOptions::default());
-        let o = settings_from_json(&json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta"}));
-        assert_eq!((o.tolerance, o.pos_bits, o.tex_bits, o.angle_tolerance, o.lossless), (0.001, Some(8), Some(12), 0.5, true));
+        let o = settings_from_json(&json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta", "rawNormals": true}));
+        assert_eq!((o.tolerance, o.pos_bits, o.tex_bits, o.angle_tolerance, o.lossless, o.raw_normals), (0.001, Some(8), Some(12), 0.5, true, true));
         assert_eq!(o.predictor, Some(Predictor::Delta));
         assert_eq!(settings_from_json(&json!({"posBits": 99, "tolerance": -1})), EncodeOptions::default());
     }
