@@ -4,8 +4,8 @@
 //! own types, one file per feature: [`hover`], [`folding`], [`symbols`], [`navigation`],
 //! [`code_actions`] (encode and decode in place, the decode check on save),
 //! [`completion`]; diagnostics are `wrl_scene::check`, as in `wrlc check`. Protocol types
-//! appear only in [`server`] (the tower-lsp-server glue) and [`convert`] (positions and the
-//! conversion of results).
+//! appear only in [`server`] (the tower-lsp-server glue), [`transport`] (the base protocol's
+//! frames) and [`convert`] (positions and the conversion of results).
 
 pub mod analyze;
 pub mod code_actions;
@@ -21,6 +21,7 @@ pub mod navigation;
 pub mod node_hover;
 pub mod server;
 pub mod symbols;
+pub mod transport;
 
 pub use document::{Change, Document};
 pub use server::{run_stdio, serve};

@@ -22,7 +22,7 @@ use std::time::Duration;
 use tokio::sync::{mpsc, watch};
 use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
-use tower_lsp_server::{Client, LanguageServer, LspService, Server};
+use tower_lsp_server::{Client, LanguageServer, LspService};
 
 use wrl_scene::encode::EncodeOptions;
 
@@ -45,14 +45,15 @@ pub fn run_stdio() {
     runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
 }
 
-/// Serves one client over any pair of byte streams (stdio, or a duplex pipe in tests).
+/// Serves one client over any pair of byte streams (stdio, or a duplex pipe in tests), through
+/// our own framing loop ([`crate::transport`]).
 pub async fn serve<I, O>(input: I, output: O)
 where
     I: tokio::io::AsyncRead + Unpin,
     O: tokio::io::AsyncWrite,
 {
     let (service, socket) = LspService::new(|client| Backend { client, state: Arc::new(State::default()) });
-    Server::new(input, output, socket).serve(service).await;
+    crate::transport::run(input, output, service, socket).await;
 }
 
 #[derive(Default)]
