@@ -2,8 +2,8 @@
 //! tests' client over a duplex pipe): open to first diagnostics, one-character edit to
 //! diagnostics, hover on a coded node, and resident memory with the scene open.
 //!
-//! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene
-//! cargo bench -p wrl-lsp --bench latency -- 5M      # one size only
+//! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene, and the latter coded
+//! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (5M, 50M, 50M-coded)
 //!
 //! Scenes: `wrl_scenegen::ifs_scene` of that size, with the sample scene's nodes in front of it,
 //! coded (`wrl_scene::encode::encode_selection` over the sample's span), so that there are
@@ -23,7 +23,9 @@ use std::time::{Duration, Instant};
 use serde_json::{json, Value};
 use support::{frame, TestClient};
 
-fn scene(size: usize) -> String {
+/// The scene of `size` bytes with the sample's nodes coded, or with every node coded
+/// (`all_coded`: the big meshes too, so that the last coded mesh is one of them).
+fn scene(size: usize, all_coded: bool) -> String {
     let sample = wrl_scenegen::sample_scene();
     let big = wrl_scenegen::ifs_scene(size.saturating_sub(sample.len()), 1);
     // The big scene's header becomes a comment line after the sample.
@@ -31,7 +33,8 @@ fn scene(size: usize) -> String {
     text.extend_from_slice(&big);
     let tree = wrl_syntax::parse(text);
     let options = wrl_scene::encode::EncodeOptions::default();
-    let encoded = wrl_scene::encode::encode_selection(&tree, &options, Some((0, sample.len() as u32)));
+    let selection = (!all_coded).then_some((0, sample.len() as u32));
+    let encoded = wrl_scene::encode::encode_selection(&tree, &options, selection);
     let coded = wrl_scene::edit::apply_edits(tree.text(), &encoded.edits);
     String::from_utf8(coded).expect("generated scenes are ASCII")
 }
@@ -54,7 +57,7 @@ async fn run(label: &str, path: &std::path::Path) {
     let bytes = text.len();
     let lines = text.lines().count() as u64;
     let hover_at = {
-        let at = text.find("CodedIndexedFaceSet {").expect("a coded mesh");
+        let at = text.rfind("CodedIndexedFaceSet {").expect("a coded mesh");
         let line = text[..at].matches('\n').count();
         let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
         json!({"line": line, "character": col + 2})
@@ -95,7 +98,7 @@ async fn run(label: &str, path: &std::path::Path) {
     times.sort_by(f64::total_cmp);
     println!("{label}: 200 one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms", quantile(&times, 0.5), quantile(&times, 0.95), times[times.len() - 1]);
 
-    // Hover on a coded mesh: the first request, then the median of 20.
+    // Hover on the last coded mesh: the first request, then the median of 20.
     let hover = json!({"textDocument": {"uri": uri}, "position": hover_at});
     let t = Instant::now();
     let first: Value = c.request("textDocument/hover", hover.clone()).await;
@@ -109,7 +112,7 @@ async fn run(label: &str, path: &std::path::Path) {
         hovers.push(ms(t.elapsed()));
     }
     hovers.sort_by(f64::total_cmp);
-    println!("{label}: hover on a coded mesh: first {first_ms:.2} ms, median of 20 {:.2} ms ({} bytes of markdown)", quantile(&hovers, 0.5), markdown.len());
+    println!("{label}: hover on the last coded mesh: first {first_ms:.2} ms, median of 20 {:.2} ms ({} bytes of markdown)", quantile(&hovers, 0.5), markdown.len());
 
     tokio::time::sleep(Duration::from_secs(1)).await;
     let rss = rss_bytes();
@@ -133,12 +136,14 @@ fn main() {
     }
     // `cargo bench` passes `--bench`; a size argument picks one scene.
     let only: Vec<&String> = args.iter().filter(|a| !a.starts_with('-')).collect();
-    for (label, size) in [("5M", 5_000_000), ("50M", 50_000_000)] {
+    // "50M-coded": the 50 MB scene with its big meshes coded too (about 12 MB of text), so
+    // that the hover is on a coded mesh of millions of triangles.
+    for (label, size, all_coded) in [("5M", 5_000_000, false), ("50M", 50_000_000, false), ("50M-coded", 50_000_000, true)] {
         if !(only.is_empty() || only.iter().any(|o| *o == label)) {
             continue;
         }
         let path = std::env::temp_dir().join(format!("wrl-lsp-latency-{label}-{}.wrl", std::process::id()));
-        std::fs::write(&path, scene(size)).expect("a temporary file");
+        std::fs::write(&path, scene(size, all_coded)).expect("a temporary file");
         let status = std::process::Command::new(std::env::current_exe().expect("this binary"))
             .args(["--measure", label, path.to_str().expect("a UTF-8 temp path")])
             .status()

@@ -17,6 +17,7 @@ pub mod formatting;
 pub mod hover;
 pub mod inlay;
 pub mod locate;
+pub mod memory;
 pub mod navigation;
 pub mod node_hover;
 pub mod server;

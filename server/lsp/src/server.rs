@@ -140,7 +140,10 @@ impl Backend {
     {
         let doc = self.document(uri).await?;
         let enc = self.state.encoding();
-        tokio::task::spawn_blocking(move || f(&doc, enc)).await.map_err(|e| {
+        let started = std::time::Instant::now();
+        let result = tokio::task::spawn_blocking(move || f(&doc, enc)).await;
+        crate::memory::after_work(started.elapsed());
+        result.map_err(|e| {
             let mut err = Error::internal_error();
             err.message = format!("the request failed inside the server: {e}").into();
             err
@@ -165,14 +168,16 @@ impl Backend {
     async fn analyze_from_disk(&self, uri: Uri) -> std::result::Result<serde_json::Value, String> {
         let path = uri.to_file_path().ok_or_else(|| format!("{} is not a file URI", uri.as_str()))?.into_owned();
         let enc = self.state.encoding();
-        let (summary, diags) = tokio::task::spawn_blocking(move || {
+        let started = std::time::Instant::now();
+        let analysed = tokio::task::spawn_blocking(move || {
             crate::analyze::analyze_file(&path).map(|a| {
                 let diags: Vec<Diagnostic> = a.diagnostics.iter().map(|d| convert::diagnostic(a.doc.lines(), enc, d)).collect();
                 (a.summary(&path), diags)
             })
         })
-        .await
-        .map_err(|e| format!("the analysis failed inside the server: {e}"))??;
+        .await;
+        crate::memory::after_work(started.elapsed());
+        let (summary, diags) = analysed.map_err(|e| format!("the analysis failed inside the server: {e}"))??;
         self.client.publish_diagnostics(uri, diags, None).await;
         Ok(summary)
     }
