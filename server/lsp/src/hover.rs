@@ -70,15 +70,25 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -
 }
 
 fn coded_stats_markdown(doc: &Document, view: &NodeView<'_>, kind: Kind, options: HoverOptions) -> Option<String> {
-    let decoded = node_summary::decode_node(view).and_then(|n| node_summary::decoded_text(doc.tree(), view).map(|t| (n, t)));
-    let (values, text) = match decoded {
+    // A big node takes a few hundred milliseconds: the decoded values and the decoded text are
+    // made side by side, and then the Table row beside the sizes and the thumbnail.
+    let (values, text) = std::thread::scope(|scope| {
+        let text = scope.spawn(|| node_summary::decoded_text(doc.tree(), view));
+        let values = node_summary::decode_node(view);
+        (values, text.join().expect("decoding in memory"))
+    });
+    let (values, text) = match values.and_then(|v| text.map(|t| (v, t))) {
         Ok(d) => d,
         Err(p) => return Some(format!("Does not decode: {}", p.message)),
     };
-    let stats = node_summary::coded_row_stats(&text, &values);
+    let (stats, rest) = std::thread::scope(|scope| {
+        let stats = scope.spawn(|| node_summary::coded_row_stats(&text, &values));
+        let rest = node_hover::coded_markdown(view, &values, &text, options.images);
+        (stats.join().expect("statistics in memory"), rest)
+    });
     let mut s = row_markdown(&stats, kind, None, true)?;
     s.push_str("\n\n");
-    s.push_str(&node_hover::coded_markdown(view, &values, &text, options.images));
+    s.push_str(&rest);
     Some(s)
 }
 
