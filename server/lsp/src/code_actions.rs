@@ -4,6 +4,11 @@
 //! `wrl_scene::decode`), confined to the nodes' spans and the PROTO declarations block; a
 //! node that cannot be coded gives a disabled action with the reason.
 //!
+//! For big documents and big nodes, the actions can come without their edits
+//! ([`Action::deferred`]): a client asks for code actions on every cursor move, and coding a
+//! 50 MB scene takes more than a second, so the edits are made by [`resolve`] when the client
+//! resolves the action that was picked (`codeAction/resolve`).
+//!
 //! Also: the coding settings (`wrlc.*`) read from the client's configuration, and the
 //! decode problems reported on save.
 
@@ -12,6 +17,7 @@ use wrl_scene::coded::protos;
 use wrl_scene::decode::{decode_selection, Decoded};
 use wrl_scene::edit::TextEdit;
 use wrl_scene::encode::{encode_selection, EncodeOptions, Encoded, NodeOutcome, Predictor};
+use wrl_scene::extract::find_nodes;
 use wrl_scene::Diagnostic;
 
 use crate::document::Document;
@@ -36,25 +42,110 @@ pub struct Action {
     pub kind: ActionKind,
     pub edits: Vec<TextEdit>,
     pub disabled: Option<String>,
+    /// The edits are not made yet: [`resolve`] makes them (for the same document version and
+    /// range), or says why there are none.
+    pub deferred: bool,
 }
+
+/// Text over this size (the document, for the whole-document actions; the nodes under the
+/// cursor, for the others) is coded or decoded only when the action is resolved, for clients
+/// that resolve actions. Below it, making the edits costs under about 50 ms.
+pub const DEFER_ABOVE: usize = 1 << 20;
 
 /// The plain types encoding handles, in the order their actions are listed.
 pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", "OrientationInterpolator"];
 
-/// The actions for the byte range `range` (empty: the cursor), coding with `options`.
-pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Vec<Action> {
+/// The actions for the byte range `range` (empty: the cursor), coding with `options`; with
+/// `defer`, the costly ones come [`Action::deferred`] (see [`DEFER_ABOVE`]).
+pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions, defer: bool) -> Vec<Action> {
     let tree = doc.tree();
     let mut out = quick_fixes(doc, range);
+    let overlapping = |types: &[&'static str]| -> Vec<(&'static str, usize)> {
+        types
+            .iter()
+            .flat_map(|&ty| find_nodes(tree, ty).into_iter().map(move |f| (ty, f)))
+            .filter(|(_, f)| f.node.0.start() <= range.1 && range.0 <= f.node.0.end())
+            .map(|(ty, f)| (ty, f.node.0.text().len()))
+            .collect()
+    };
+    let plain_here = overlapping(&CODABLE_TYPES);
+    if defer && plain_here.iter().map(|(_, len)| len).sum::<usize>() > DEFER_ABOVE {
+        for ty in CODABLE_TYPES {
+            let n = plain_here.iter().filter(|(t, _)| *t == ty).count();
+            if n > 0 {
+                out.push(deferred(encode_title(ty, n), ActionKind::Encode(ty)));
+            }
+        }
+    } else {
+        out.extend(encode_here(doc, range, options));
+    }
+    let coded_here = overlapping(&protos::CODED_TYPES);
+    if defer && coded_here.iter().map(|(_, len)| len).sum::<usize>() > DEFER_ABOVE {
+        out.push(deferred(decode_title(coded_here.len()), ActionKind::Decode));
+    } else if let Some(d) = decode_here(doc, range) {
+        out.push(d);
+    }
+    let big = defer && doc.text().len() > DEFER_ABOVE;
+    if big && !doc.encoded_all_ready(options) {
+        if CODABLE_TYPES.iter().any(|t| !find_nodes(tree, t).is_empty()) {
+            out.push(deferred("Encode all".to_string(), ActionKind::EncodeAll));
+        }
+    } else if let Some(all) = encode_all(doc, options) {
+        out.push(all);
+    }
+    if big && !doc.decoded_ready() {
+        if protos::CODED_TYPES.iter().any(|t| !find_nodes(tree, t).is_empty()) {
+            out.push(deferred("Decode all".to_string(), ActionKind::DecodeAll));
+        }
+    } else if let Some(all) = decode_all(doc) {
+        out.push(all);
+    }
+    out
+}
+
+fn deferred(title: String, kind: ActionKind) -> Action {
+    Action { title, kind, edits: Vec::new(), disabled: None, deferred: true }
+}
+
+fn encode_title(ty: &str, n: usize) -> String {
+    if n == 1 { format!("Encode {ty}") } else { format!("Encode {n} {ty}s") }
+}
+
+fn decode_title(n: usize) -> String {
+    if n == 1 { "Decode node".to_string() } else { format!("Decode {n} nodes") }
+}
+
+/// The edits of an action that came [`Action::deferred`], for the same document version and
+/// range; `Err` says why there are none (the nodes cannot be coded, or are gone).
+pub fn resolve(doc: &Document, kind: ActionKind, range: (u32, u32), options: &EncodeOptions) -> Result<Action, String> {
+    let action = match kind {
+        ActionKind::EncodeAll => encode_all(doc, options),
+        ActionKind::DecodeAll => decode_all(doc),
+        ActionKind::Encode(ty) => encode_here(doc, range, options).into_iter().find(|a| a.kind == ActionKind::Encode(ty)),
+        ActionKind::Decode => decode_here(doc, range),
+        ActionKind::QuickFix => None,
+    };
+    let action = action.ok_or_else(|| "there is no node for this action any more".to_string())?;
+    match action.disabled {
+        Some(reason) => Err(reason),
+        None => Ok(action),
+    }
+}
+
+/// One action per codable type among the nodes overlapping `range`, coded now.
+fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Vec<Action> {
+    let tree = doc.tree();
+    let mut out = Vec::new();
     let here = encode_selection(tree, &doc.coding_options(options), Some(range));
     for ty in CODABLE_TYPES {
         let nodes: Vec<&NodeOutcome> = here.nodes.iter().filter(|n| n.type_name == ty).collect();
         if nodes.is_empty() {
             continue;
         }
-        let title = if nodes.len() == 1 { format!("Encode {ty}") } else { format!("Encode {} {ty}s", nodes.len()) };
+        let title = encode_title(ty, nodes.len());
         let coded: Vec<&NodeOutcome> = nodes.iter().copied().filter(|n| n.result.is_ok()).collect();
         if coded.is_empty() {
-            out.push(Action { title, kind: ActionKind::Encode(ty), edits: Vec::new(), disabled: Some(refusals(&nodes)) });
+            out.push(Action { title, kind: ActionKind::Encode(ty), edits: Vec::new(), disabled: Some(refusals(&nodes)), deferred: false });
             continue;
         }
         // The edits of this type's coded nodes, and the declarations of their coded types only.
@@ -62,21 +153,15 @@ pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions) 
             here.edits.iter().filter(|e| coded.iter().any(|n| n.start as usize <= e.start && e.end <= n.end as usize)).cloned().collect();
         let types: Vec<&str> = coded.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
         edits.extend(protos::insert_missing(tree, &types));
-        out.push(Action { title, kind: ActionKind::Encode(ty), edits, disabled: None });
-    }
-    let decoded = decode_selection(tree, Some(range));
-    if !decoded.nodes.is_empty() {
-        let n = decoded.nodes.len();
-        let title = if n == 1 { "Decode node".to_string() } else { format!("Decode {n} nodes") };
-        out.push(decode_action(title, ActionKind::Decode, decoded));
-    }
-    if let Some(all) = encode_all(doc, options) {
-        out.push(all);
-    }
-    if let Some(all) = decode_all(doc) {
-        out.push(all);
+        out.push(Action { title, kind: ActionKind::Encode(ty), edits, disabled: None, deferred: false });
     }
     out
+}
+
+/// "Decode node" for the coded nodes overlapping `range`, decoded now.
+fn decode_here(doc: &Document, range: (u32, u32)) -> Option<Action> {
+    let decoded = decode_selection(doc.tree(), Some(range));
+    (!decoded.nodes.is_empty()).then(|| decode_action(decode_title(decoded.nodes.len()), ActionKind::Decode, decoded))
 }
 
 /// Quick fixes for the diagnostics that touch `range`: the suggested name of a misspelled node
@@ -91,6 +176,7 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
                 kind: ActionKind::QuickFix,
                 edits: vec![TextEdit { start: d.start as usize, end: d.end as usize, insert: s.as_bytes().to_vec() }],
                 disabled: None,
+                deferred: false,
             });
         }
     }
@@ -99,7 +185,7 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
     if let Some(edit) = protos::insert_missing(tree, &used) {
         let touches = used.iter().flat_map(|t| wrl_scene::extract::find_nodes(tree, t)).any(|f| f.node.0.start() <= range.1 && range.0 <= f.node.0.end());
         if touches {
-            out.push(Action { title: "Declare the coded node PROTOs".to_string(), kind: ActionKind::QuickFix, edits: vec![edit], disabled: None });
+            out.push(Action { title: "Declare the coded node PROTOs".to_string(), kind: ActionKind::QuickFix, edits: vec![edit], disabled: None, deferred: false });
         }
     }
     out
@@ -126,7 +212,7 @@ fn encode_action(title: String, kind: ActionKind, encoded: &Encoded) -> Option<A
     let refs: Vec<&NodeOutcome> = nodes.iter().collect();
     let disabled = (!nodes.iter().any(|n| n.result.is_ok())).then(|| refusals(&refs));
     let edits = if disabled.is_some() { Vec::new() } else { edits.clone() };
-    Some(Action { title, kind, edits, disabled })
+    Some(Action { title, kind, edits, disabled, deferred: false })
 }
 
 /// The `wrlc.decode` command: every coded node overlapping `range`.
@@ -147,9 +233,9 @@ pub fn decode_all(doc: &Document) -> Option<Action> {
 fn decode_action(title: String, kind: ActionKind, decoded: Decoded) -> Action {
     let problems: Vec<String> = decoded.nodes.iter().filter_map(|n| n.result.as_ref().err()).map(|p| p.message.clone()).collect();
     if problems.len() == decoded.nodes.len() {
-        return Action { title, kind, edits: Vec::new(), disabled: Some(problems.join("; ")) };
+        return Action { title, kind, edits: Vec::new(), disabled: Some(problems.join("; ")), deferred: false };
     }
-    Action { title, kind, edits: decoded.edits, disabled: None }
+    Action { title, kind, edits: decoded.edits, disabled: None, deferred: false }
 }
 
 /// Why none of `nodes` can be coded: the distinct reasons, each with its node's name.
@@ -268,7 +354,7 @@ pub(crate) mod tests {
     fn encode_at_the_cursor_checks_and_decodes_back() {
         let text = scene();
         let doc = Document::new(&text, 1);
-        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "A IndexedFaceSet")), &EncodeOptions::default());
+        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "A IndexedFaceSet")), &EncodeOptions::default(), false);
         let titles: Vec<&str> = actions.iter().map(|a| a.title.as_str()).collect();
         assert_eq!(titles, ["Encode IndexedFaceSet", "Encode all"], "{actions:?}");
         let enc = &actions[0];
@@ -281,7 +367,7 @@ pub(crate) mod tests {
         assert_eq!(decode_problems(&coded_doc), vec![]);
         // On the coded node: decode it; the declarations go with it.
         let p = at(&coded, "CodedIndexedFaceSet {");
-        let actions = code_actions(&coded_doc, (p, p), &EncodeOptions::default());
+        let actions = code_actions(&coded_doc, (p, p), &EncodeOptions::default(), false);
         let dec = actions.iter().find(|a| a.kind == ActionKind::Decode).expect("a decode action");
         assert_eq!(dec.title, "Decode node");
         let back = apply(&coded, dec);
@@ -293,7 +379,7 @@ pub(crate) mod tests {
     fn a_selection_over_two_meshes_counts_them() {
         let text = scene();
         let doc = Document::new(&text, 1);
-        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "B IndexedFaceSet")), &EncodeOptions::default());
+        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "B IndexedFaceSet")), &EncodeOptions::default(), false);
         assert_eq!(actions[0].title, "Encode 2 IndexedFaceSets");
         let coded = apply(&text, &actions[0]);
         assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 2);
@@ -305,7 +391,7 @@ pub(crate) mod tests {
         let text = scene();
         let doc = Document::new(&text, 1);
         let p = at(&text, "Shared IndexedFaceSet");
-        let actions = code_actions(&doc, (p, p), &EncodeOptions::default());
+        let actions = code_actions(&doc, (p, p), &EncodeOptions::default(), false);
         let enc = &actions[0];
         assert_eq!(enc.title, "Encode IndexedFaceSet");
         assert_eq!(enc.disabled.as_deref(), Some("its coord node is shared (USE)"));

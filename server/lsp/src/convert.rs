@@ -289,7 +289,7 @@ pub fn code_action(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, a: &Action) -
     lsp::CodeAction {
         title: a.title.clone(),
         kind: Some(kind),
-        edit: a.disabled.is_none().then(|| workspace_edit(lines, enc, uri, &a.edits)),
+        edit: (a.disabled.is_none() && !a.deferred).then(|| workspace_edit(lines, enc, uri, &a.edits)),
         disabled: a.disabled.clone().map(|reason| lsp::CodeActionDisabled { reason }),
         ..Default::default()
     }

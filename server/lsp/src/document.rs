@@ -115,6 +115,16 @@ impl Document {
     }
 
     /// Every coded node decoded (`wrl_scene::decode::decode_tree`; not applied).
+    /// [`Document::decoded`] has been made for this version (asking for it again is free).
+    pub fn decoded_ready(&self) -> bool {
+        self.decoded.get().is_some()
+    }
+
+    /// [`Document::encoded_all`] has been made for this version with `options`.
+    pub fn encoded_all_ready(&self, options: &EncodeOptions) -> bool {
+        self.encoded_all.lock().unwrap_or_else(|e| e.into_inner()).as_ref().is_some_and(|(o, _)| o == options)
+    }
+
     pub fn decoded(&self) -> Arc<Decoded> {
         self.decoded.get_or_init(|| wrl_scene::decode::decode_tree(&self.tree).into()).clone()
     }

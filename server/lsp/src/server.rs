@@ -67,6 +67,9 @@ struct State {
     /// The client shows disabled code actions with their reason (`disabledSupport`); to other
     /// clients they are not sent, as the protocol asks.
     disabled_actions: AtomicBool,
+    /// The client resolves a code action's edit when it is picked (`resolveSupport` with
+    /// `edit`): costly actions are then sent without it (`code_actions::DEFER_ABOVE`).
+    resolve_edits: AtomicBool,
     /// The coding options from the `wrlc.*` settings (the CLI's defaults until read).
     settings: Mutex<EncodeOptions>,
     /// The client takes snippets in completions.
@@ -99,6 +102,50 @@ impl State {
 
 /// The decode problems found on save, and the version they are of.
 type Saved = (i32, Arc<[wrl_scene::Diagnostic]>);
+
+/// What a code action sent without its edit needs to make it on resolve (its `data`): the
+/// document and version it was offered for, what it does, and the byte range it was asked for.
+#[derive(Clone, Debug)]
+struct Deferred {
+    uri: String,
+    version: i32,
+    kind: crate::code_actions::ActionKind,
+    range: (u32, u32),
+}
+
+impl Deferred {
+    fn to_json(&self) -> serde_json::Value {
+        use crate::code_actions::ActionKind as K;
+        let (kind, ty) = match self.kind {
+            K::Encode(ty) => ("encode", ty),
+            K::Decode => ("decode", ""),
+            K::EncodeAll => ("encodeAll", ""),
+            K::DecodeAll => ("decodeAll", ""),
+            K::QuickFix => ("quickFix", ""),
+        };
+        serde_json::json!({"wrlc": {"uri": self.uri, "version": self.version, "kind": kind, "type": ty, "range": [self.range.0, self.range.1]}})
+    }
+
+    fn from_json(v: &serde_json::Value) -> Option<Deferred> {
+        use crate::code_actions::{ActionKind as K, CODABLE_TYPES};
+        let d = v.get("wrlc")?;
+        let kind = match d.get("kind")?.as_str()? {
+            "encode" => K::Encode(CODABLE_TYPES.into_iter().find(|t| Some(*t) == d.get("type").and_then(|t| t.as_str()))?),
+            "decode" => K::Decode,
+            "encodeAll" => K::EncodeAll,
+            "decodeAll" => K::DecodeAll,
+            _ => return None,
+        };
+        let range = d.get("range")?.as_array()?;
+        let offset = |i: usize| range.get(i)?.as_u64().and_then(|x| u32::try_from(x).ok());
+        Some(Deferred {
+            uri: d.get("uri")?.as_str()?.to_string(),
+            version: i32::try_from(d.get("version")?.as_i64()?).ok()?,
+            kind,
+            range: (offset(0)?, offset(1)?),
+        })
+    }
+}
 
 #[derive(Clone)]
 struct DocHandle {
@@ -285,6 +332,8 @@ impl LanguageServer for Backend {
         self.state.configuration.store(configuration, Ordering::SeqCst);
         let disabled = caps.text_document.as_ref().and_then(|t| t.code_action.as_ref()).and_then(|c| c.disabled_support).unwrap_or(false);
         self.state.disabled_actions.store(disabled, Ordering::SeqCst);
+        let resolve = caps.text_document.as_ref().and_then(|t| t.code_action.as_ref()).and_then(|c| c.resolve_support.as_ref()).is_some_and(|r| r.properties.iter().any(|p| p == "edit"));
+        self.state.resolve_edits.store(resolve, Ordering::SeqCst);
         let snippets = caps.text_document.as_ref().and_then(|t| t.completion.as_ref()).and_then(|c| c.completion_item.as_ref()).and_then(|i| i.snippet_support).unwrap_or(false);
         self.state.snippets.store(snippets, Ordering::SeqCst);
         let capabilities = ServerCapabilities {
@@ -305,6 +354,7 @@ impl LanguageServer for Backend {
             rename_provider: Some(OneOf::Right(RenameOptions { prepare_provider: Some(true), work_done_progress_options: Default::default() })),
             code_action_provider: Some(CodeActionProviderCapability::Options(CodeActionOptions {
                 code_action_kinds: Some(vec![CodeActionKind::REFACTOR_REWRITE, CodeActionKind::SOURCE]),
+                resolve_provider: Some(true),
                 ..Default::default()
             })),
             execute_command_provider: Some(ExecuteCommandOptions {
@@ -378,20 +428,49 @@ impl LanguageServer for Backend {
         let r = params.range;
         let only = params.context.only.clone();
         let show_disabled = self.state.disabled_actions.load(Ordering::SeqCst);
+        let defer = self.state.resolve_edits.load(Ordering::SeqCst);
         self.run(&params.text_document.uri, move |doc, enc| {
-            let actions = crate::code_actions::code_actions(doc, convert::offsets(doc.lines(), enc, r), &options);
+            let range = convert::offsets(doc.lines(), enc, r);
+            let actions = crate::code_actions::code_actions(doc, range, &options, defer);
             let wanted = |k: &CodeActionKind| only.as_ref().is_none_or(|o| o.iter().any(|w| k.as_str().starts_with(w.as_str())));
             Some(
                 actions
                     .iter()
                     .filter(|a| show_disabled || a.disabled.is_none())
-                    .map(|a| convert::code_action(doc.lines(), enc, &uri, a))
+                    .map(|a| {
+                        let mut action = convert::code_action(doc.lines(), enc, &uri, a);
+                        if a.deferred {
+                            action.data = Some(Deferred { uri: key(&uri), version: doc.version(), kind: a.kind, range }.to_json());
+                        }
+                        action
+                    })
                     .filter(|a| a.kind.as_ref().is_none_or(wanted))
                     .map(CodeActionOrCommand::CodeAction)
                     .collect(),
             )
         })
         .await
+    }
+
+    async fn code_action_resolve(&self, mut action: CodeAction) -> Result<CodeAction> {
+        let Some(d) = action.data.as_ref().and_then(Deferred::from_json) else {
+            // Not one of ours to make: it already has what it needs.
+            return Ok(action);
+        };
+        let uri: Uri = d.uri.parse().map_err(|_| Error::invalid_params("the action's document URI does not parse"))?;
+        let options = self.state.settings();
+        let target = uri.clone();
+        let edit = self
+            .run(&uri, move |doc, enc| {
+                if doc.version() != d.version {
+                    return Err(Error { code: tower_lsp_server::jsonrpc::ErrorCode::ContentModified, message: "the document changed since the action was offered; ask for the actions again".into(), data: None });
+                }
+                let made = crate::code_actions::resolve(doc, d.kind, d.range, &options).map_err(Error::invalid_params)?;
+                Ok(convert::workspace_edit(doc.lines(), enc, &target, &made.edits))
+            })
+            .await??;
+        action.edit = Some(edit);
+        Ok(action)
     }
 
     async fn execute_command(&self, params: ExecuteCommandParams) -> Result<Option<serde_json::Value>> {

@@ -5,7 +5,7 @@ mod support;
 use std::time::Duration;
 
 use serde_json::{json, Value};
-use support::{pos_of, TestClient};
+use support::{apply_lsp_edits, pos_of, TestClient};
 
 const URI: &str = "file:///scene.wrl";
 
@@ -144,32 +144,6 @@ fn grid_scene() -> String {
         points.join(", "),
         index.join(" ")
     )
-}
-
-/// The byte offset of an LSP position (UTF-16 columns).
-fn offset_of(text: &str, pos: &Value) -> usize {
-    let (line, col) = (pos["line"].as_u64().unwrap() as usize, pos["character"].as_u64().unwrap() as usize);
-    let start = text.split_inclusive('\n').take(line).map(str::len).sum::<usize>();
-    let mut units = 0;
-    for (i, ch) in text[start..].char_indices() {
-        if units >= col || ch == '\n' {
-            return start + i;
-        }
-        units += ch.len_utf16();
-    }
-    text.len()
-}
-
-/// Applies a list of LSP text edits (all against the original text) as a client would.
-fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
-    let mut spans: Vec<(usize, usize, &str)> =
-        edits.iter().map(|e| (offset_of(text, &e["range"]["start"]), offset_of(text, &e["range"]["end"]), e["newText"].as_str().unwrap())).collect();
-    spans.sort_by_key(|s| std::cmp::Reverse(s.0));
-    let mut out = text.to_string();
-    for (a, b, insert) in spans {
-        out.replace_range(a..b, insert);
-    }
-    out
 }
 
 #[tokio::test]

@@ -132,6 +132,12 @@ local ok, err = pcall(function()
     for _, a in ipairs(r and r.result or {}) do
       if a.title == 'Encode all' then encode_all = a end
     end
+    -- For big documents the server sends the edit on codeAction/resolve, as Neovim's own
+    -- vim.lsp.buf.code_action() asks for it.
+    if encode_all and encode_all.edit == nil and encode_all.data ~= nil then
+      local res = client.request_sync('codeAction/resolve', encode_all, 60000, cbuf)
+      encode_all = res and res.result or encode_all
+    end
     check(encode_all ~= nil and encode_all.edit ~= nil, 'corpus scene: an Encode all action with an edit', r and r.result)
     if encode_all and encode_all.edit then
       vim.lsp.util.apply_workspace_edit(encode_all.edit, client.offset_encoding)
