@@ -1,6 +1,7 @@
 //! Language-server latency through the protocol, with an in-process client (the protocol
 //! tests' client over a duplex pipe): open to first diagnostics, one-character edit to
-//! diagnostics, hover on a coded node, and resident memory with the scene open.
+//! diagnostics, hover on a coded node, code actions at random places, and resident memory
+//! with the scene open.
 //!
 //! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene, and the latter coded
 //! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (5M, 50M, 50M-coded)
@@ -64,7 +65,12 @@ async fn run(label: &str, path: &std::path::Path) {
     };
     let uri = format!("file:///bench-{label}.wrl");
     let mut c = TestClient::start();
-    c.initialize(json!({"textDocument": {"diagnostic": {}, "hover": {"contentFormat": ["markdown", "plaintext"]}}})).await;
+    c.initialize(json!({"textDocument": {
+        "diagnostic": {},
+        "hover": {"contentFormat": ["markdown", "plaintext"]},
+        "codeAction": {"dataSupport": true, "resolveSupport": {"properties": ["edit"]}}
+    }}))
+    .await;
     let rss_before = rss_bytes();
 
     // Open to first diagnostics (pulled: the first request waits for the parse).
@@ -113,6 +119,22 @@ async fn run(label: &str, path: &std::path::Path) {
     }
     hovers.sort_by(f64::total_cmp);
     println!("{label}: hover on the last coded mesh: first {first_ms:.2} ms, median of 20 {:.2} ms ({} bytes of markdown)", quantile(&hovers, 0.5), markdown.len());
+
+    // Code actions at 20 random line starts, as a client asks on cursor moves (it resolves
+    // edits, so big ones come without them).
+    let mut actions = Vec::new();
+    for _ in 0..20 {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        let p = json!({"line": seed % lines, "character": 0});
+        let t = Instant::now();
+        let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": uri}, "range": {"start": p, "end": p}, "context": {"diagnostics": []}})).await;
+        actions.push(ms(t.elapsed()));
+        assert!(r["result"].is_array(), "{r}");
+    }
+    actions.sort_by(f64::total_cmp);
+    println!("{label}: code actions at 20 random places: p50 {:.2} ms, max {:.2} ms", quantile(&actions, 0.5), actions[actions.len() - 1]);
 
     tokio::time::sleep(Duration::from_secs(1)).await;
     let rss = rss_bytes();
