@@ -9,7 +9,7 @@
 /// the stored vector is at most asin(√3 / (2m)).
 pub fn scale_for_angle(degrees: f64) -> i32 {
     let sin = degrees.to_radians().sin();
-    if !(sin > 0.0) {
+    if sin.is_nan() || sin <= 0.0 {
         return MAX_SCALE;
     }
     ((3f64.sqrt() / (2.0 * sin)).ceil() as i32).clamp(1, MAX_SCALE)
@@ -30,7 +30,7 @@ pub fn quantize(values: &[[f32; 3]], m: i32) -> Vec<[i32; 3]> {
         .map(|v| {
             let v = v.map(f64::from);
             let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            if !(len > 0.0) || !len.is_finite() {
+            if !len.is_finite() || len <= 0.0 {
                 return [0; 3];
             }
             v.map(|x| (x / len * f64::from(m)).round() as i32)
