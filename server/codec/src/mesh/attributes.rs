@@ -113,8 +113,9 @@ pub fn encode(
     }
 }
 
-/// Decoder side: checks an attribute against the decoded mesh (N points, the decoded faces).
-pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connectivity) -> Result<(), DecodeError> {
+/// Decoder side: checks an attribute against the decoded mesh (N points, the decoded faces) of
+/// a node of format `version`.
+pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connectivity, version: i32) -> Result<(), DecodeError> {
     let (node, idx): (&'static str, &'static str) =
         if name == "color" { ("color", "colorIndex") } else { ("normal", "normalIndex") };
     let nf = conn.num_faces();
@@ -141,7 +142,8 @@ pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connec
         (true, false) => {
             let want = conn.face_verts.len() + nf;
             if a.index.len() != want {
-                return Err(DecodeError::whole(idx, format!("has {} entries, expected {want} (corners and a -1 per face)", a.index.len())));
+                let or_per_face = if version >= 2 { format!(", or {nf} (one per face, version 2)") } else { String::new() };
+                return Err(DecodeError::whole(idx, format!("has {} entries, expected {want} (corners and a -1 per face){or_per_face}", a.index.len())));
             }
             let mut pos = 0;
             for j in 0..nf {

@@ -679,10 +679,10 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     let color = c.color.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
     let mut normal = c.normal.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
     if let Some(a) = &color {
-        attributes::check(a, "color", n, &conn)?;
+        attributes::check(a, "color", n, &conn, c.version)?;
     }
     if let Some(a) = &mut normal {
-        attributes::check(a, "normal", n, &conn)?;
+        attributes::check(a, "normal", n, &conn, c.version)?;
         if c.nrm > 0 {
             a.values = attributes::normals_off_grid(&a.values, c.nrm)?;
         }
