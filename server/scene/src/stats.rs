@@ -78,12 +78,18 @@ fn increments(keys: &[f64]) -> (Option<f64>, Option<f64>) {
 /// holes, components, bits and code words.
 pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
     let decoded = decode_tree(tree);
-    let plain_text = apply_edits(tree.text(), &decoded.edits);
-    let plain = wrl_syntax::parse(plain_text.clone());
-    let mut out = SceneStats { plain: plain_text, ..SceneStats::default() };
-    let ctx = Context::new(&plain, options);
-    let usage = Usage::of_tree(&plain);
-    for found in find_nodes(&plain, "IndexedFaceSet") {
+    // A plain scene is its own decoded form: no second parse of it.
+    let reparsed;
+    let plain = if decoded.edits.is_empty() {
+        tree
+    } else {
+        reparsed = wrl_syntax::parse(apply_edits(tree.text(), &decoded.edits));
+        &reparsed
+    };
+    let mut out = SceneStats { plain: plain.text().to_vec(), ..SceneStats::default() };
+    let ctx = Context::new(plain, options);
+    let usage = Usage::of_tree(plain);
+    for found in find_nodes(plain, "IndexedFaceSet") {
         out.data_bytes += found.node.0.text().len();
         out.data_text.extend_from_slice(found.node.0.text());
         let mut row = MeshRow {
@@ -124,7 +130,7 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
         out.meshes.push(row);
     }
     for (ty, per) in [("PositionInterpolator", 3), ("OrientationInterpolator", 4)] {
-        for found in find_nodes(&plain, ty) {
+        for found in find_nodes(plain, ty) {
             out.data_bytes += found.node.0.text().len();
             out.data_text.extend_from_slice(found.node.0.text());
             let Ok(a) = extract_interpolator(&found, &usage, per) else { continue };
