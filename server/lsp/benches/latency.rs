@@ -63,6 +63,12 @@ async fn run(label: &str, path: &std::path::Path) {
         let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
         json!({"line": line, "character": col + 2})
     };
+    let plain_at = text.rfind(" IndexedFaceSet {").map(|at| {
+        let at = at + 1;
+        let line = text[..at].matches('\n').count();
+        let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
+        json!({"line": line, "character": col + 2})
+    });
     let uri = format!("file:///bench-{label}.wrl");
     let mut c = TestClient::start();
     c.initialize(json!({"textDocument": {
@@ -119,6 +125,18 @@ async fn run(label: &str, path: &std::path::Path) {
     }
     hovers.sort_by(f64::total_cmp);
     println!("{label}: hover on the last coded mesh: first {first_ms:.2} ms, median of 20 {:.2} ms ({} bytes of markdown)", quantile(&hovers, 0.5), markdown.len());
+
+    // Hover on the last plain mesh: it codes the node to say what coding would save.
+    if let Some(at) = plain_at {
+        let hover = json!({"textDocument": {"uri": uri}, "position": at});
+        let t = Instant::now();
+        let first: Value = c.request("textDocument/hover", hover.clone()).await;
+        let first_ms = ms(t.elapsed());
+        assert!(first["result"]["contents"]["value"].as_str().unwrap_or_default().contains("Table 1"), "{first}");
+        let t = Instant::now();
+        c.request("textDocument/hover", hover.clone()).await;
+        println!("{label}: hover on the last plain mesh: first {first_ms:.2} ms, again {:.2} ms", ms(t.elapsed()));
+    }
 
     // Code actions at 20 random line starts, as a client asks on cursor moves (it resolves
     // edits, so big ones come without them).

@@ -60,13 +60,15 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -
     let ty = text_of(&view.type_name()?);
     let (kind, coded) = Kind::of_type(&ty)?;
     if coded {
-        return cached(doc, &view, options, || coded_stats_markdown(doc, &view, kind, options));
+        return cached(coded_key(doc, &view, options), || coded_stats_markdown(doc, &view, kind, options));
     }
-    let stats = node_summary::plain_row_stats(doc.tree(), &view, &doc.coding_options(&EncodeOptions::default()));
-    let mut s = row_markdown(&stats, kind, None, false)?;
-    s.push_str("\n\n");
-    s.push_str(&node_hover::plain_markdown(doc, &view, options.images));
-    Some(s)
+    cached(plain_key(doc, &view, options), || {
+        let stats = node_summary::plain_row_stats(doc.tree(), &view, &doc.coding_options(&EncodeOptions::default()));
+        let mut s = row_markdown(&stats, kind, None, false)?;
+        s.push_str("\n\n");
+        s.push_str(&node_hover::plain_markdown(doc, &view, options.images));
+        Some(s)
+    })
 }
 
 fn coded_stats_markdown(doc: &Document, view: &NodeView<'_>, kind: Kind, options: HoverOptions) -> Option<String> {
@@ -92,25 +94,44 @@ fn coded_stats_markdown(doc: &Document, view: &NodeView<'_>, kind: Kind, options
     Some(s)
 }
 
-/// Coded-node hovers already made, by a hash of what they depend on: the node's text, its
-/// line's indentation and the file's line end (the decoded text follows both), and whether
-/// images are shown. A big node takes a second to decode and gzip; hovering it again, or
-/// another copy of it, is then free. Errors (None) are not kept.
-static CODED_HOVERS: LazyLock<Mutex<HashMap<u64, String>>> = LazyLock::new(Default::default);
+/// Mesh and interpolator hovers already made, by a hash of what they depend on. A big node
+/// takes most of a second to decode or code and gzip, and a client asks again whenever the
+/// pointer rests on it; then it is free. Errors (None) are not kept.
+static STATS_HOVERS: LazyLock<Mutex<HashMap<u64, String>>> = LazyLock::new(Default::default);
 
-fn cached(doc: &Document, view: &NodeView<'_>, options: HoverOptions, make: impl FnOnce() -> Option<String>) -> Option<String> {
+/// A coded node's hover depends on its text, its line's indentation and the file's line end
+/// (the decoded text follows both), and whether images are shown: another copy of the node,
+/// or the same node after edits elsewhere, hits too.
+fn coded_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 {
     let text = doc.text();
     let mut h = std::hash::DefaultHasher::new();
+    b"coded".hash(&mut h);
     view.0.text().hash(&mut h);
     wrl_scene::coded::write::indent_at(text, view.0.start() as usize).hash(&mut h);
     wrl_scene::edit::line_end_of(text).hash(&mut h);
     options.images.hash(&mut h);
-    let key = h.finish();
-    if let Some(hit) = CODED_HOVERS.lock().expect("hover cache lock").get(&key) {
+    h.finish()
+}
+
+/// A plain node's hover also depends on the rest of the document (whether its Coordinate is
+/// shared, the scene's diagonal): it is kept for this version of this document only (its text
+/// buffer, length and version), for the node's span and text.
+fn plain_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 {
+    let mut h = std::hash::DefaultHasher::new();
+    b"plain".hash(&mut h);
+    (doc.text().as_ptr() as usize, doc.text().len(), doc.version()).hash(&mut h);
+    (view.0.start(), view.0.end()).hash(&mut h);
+    view.0.text().hash(&mut h);
+    options.images.hash(&mut h);
+    h.finish()
+}
+
+fn cached(key: u64, make: impl FnOnce() -> Option<String>) -> Option<String> {
+    if let Some(hit) = STATS_HOVERS.lock().expect("hover cache lock").get(&key) {
         return Some(hit.clone());
     }
     let made = make()?;
-    let mut cache = CODED_HOVERS.lock().expect("hover cache lock");
+    let mut cache = STATS_HOVERS.lock().expect("hover cache lock");
     if cache.len() >= 64 {
         cache.clear();
     }

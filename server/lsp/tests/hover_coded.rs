@@ -374,3 +374,27 @@ async fn coded_orientation_interpolator_hover_fold_and_hint() {
     let label = hints[0]["label"].as_str().unwrap();
     assert!(label.starts_with("⟨60 keys · axes ") && label.contains(" bits · angles ") && label.ends_with(" bits⟩"), "{label}");
 }
+
+/// A plain node's hover is kept while the document stays as it is, and made again after an
+/// edit elsewhere that changes whether the node can be coded.
+#[tokio::test]
+async fn a_plain_hover_follows_edits_elsewhere() {
+    let mesh = sample();
+    let at_mesh = mesh.find("IndexedFaceSet {").unwrap();
+    let mut c = TestClient::start();
+    c.initialize(json!({"textDocument": {"hover": {"contentFormat": ["markdown"]}}})).await;
+    c.open(URI, &mesh).await;
+    let first = hover(&mut c, &mesh, at_mesh + 2).await;
+    assert!(first.contains("Coding would save"), "{first}");
+    assert_eq!(hover(&mut c, &mesh, at_mesh + 2).await, first, "asked again, the same hover");
+    // Give the mesh's Coordinate a DEF name and USE it from a new shape at the end.
+    let coord = mesh[at_mesh..].find("coord Coordinate").unwrap() + at_mesh + "coord ".len();
+    let edited = format!("{}DEF SHARED {}Shape {{ geometry IndexedFaceSet {{ coord USE SHARED coordIndex [ 0 1 2 -1 ] }} }}\n", &mesh[..coord], &mesh[coord..]);
+    c.notify(
+        "textDocument/didChange",
+        json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"text": edited}]}),
+    )
+    .await;
+    let after = hover(&mut c, &edited, at_mesh + 2).await;
+    assert!(after.contains("Not coded with the default options: its coord node 'SHARED' is USE'd elsewhere or routed"), "{after}");
+}
