@@ -7,8 +7,7 @@ use crate::edit::{apply_edits, line_end_of};
 use crate::encode::{encode_selection, Coded, EncodeOptions};
 use crate::extract::{floats_of, ints_of};
 use crate::syntax_view::{text_of, NodeView, Value};
-use wrl_codec::interpolators::{decode_orientation_interpolator, decode_position_interpolator, CodedNumber, CodedOrientationInterpolator, CodedPositionInterpolator};
-use wrl_codec::mesh::{decode_mesh, CodedMesh, CodedPoints};
+use wrl_codec::mesh::decode_mesh;
 use wrl_syntax::Tree;
 
 /// The three node kinds the coder knows.
@@ -141,49 +140,11 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
     match kind {
         Kind::Mesh => {
             let f = crate::coded::read::read_coded_ifs(view).map_err(from_read)?;
-            let i32s = |v: &[i64], name: &str| v.iter().map(|&x| i32::try_from(x).map_err(|_| problem(view, format!("{name}: {x} is too large")))).collect::<Result<Vec<i32>, _>>();
-            let residuals = i32s(&f.points.ints, "coord.point")?;
-            if residuals.len() % 3 != 0 {
-                return Err(problem(view, "coord.point: the residuals are not a multiple of 3"));
+            let mut coded = crate::decode::coded_mesh(view, &f, false)?;
+            // Texture bits without a texCoord hold nothing to summarize (decoding refuses them).
+            if coded.tex_coord.is_none() {
+                coded.tex_coord_index.clear();
             }
-            let raw = if f.pos == 0.0 { &f.points.raw } else { &f.points.anchor };
-            let coord = CodedPoints::from_fields(
-                f.pos,
-                residuals.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
-                raw.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
-                "coord.point",
-            )
-            .map_err(|e| problem(view, e.to_string()))?;
-            let tex_coord = match &f.tex_coord {
-                Some(_) => {
-                    let ints = i32s(&f.tex_points.ints, "texCoord.point")?;
-                    if ints.len() % 2 != 0 {
-                        return Err(problem(view, "texCoord.point: the residuals are not a multiple of 2"));
-                    }
-                    let raw = if f.tex == 0.0 { &f.tex_points.raw } else { &f.tex_points.anchor };
-                    let points = CodedPoints::from_fields(
-                        f.tex,
-                        ints.chunks_exact(2).map(|c| [c[0], c[1]]).collect(),
-                        raw.chunks_exact(2).map(|c| [c[0], c[1]]).collect(),
-                        "texCoord.point",
-                    );
-                    Some(points.map_err(|e| problem(view, e.to_string()))?)
-                }
-                None => None,
-            };
-            let coded = CodedMesh {
-                version: f.version as i32,
-                coord_index: i32s(&f.coord_index, "coordIndex")?,
-                coord,
-                pred: f.pred as i32,
-                tex_coord_index: if tex_coord.is_some() { i32s(&f.tex_coord_index, "texCoordIndex")? } else { Vec::new() },
-                tex_coord,
-                iso: f.iso as i32,
-                dup: i32s(&f.dup, "dup")?,
-                color: None,
-                normal: None,
-                nrm: i32::try_from(f.nrm).unwrap_or(-1),
-            };
             let mesh = decode_mesh(&coded).map_err(|e| problem(view, e.to_string()))?;
             let flat: Vec<f32> = mesh.points.iter().flatten().copied().collect();
             let grid = Grid::of_field(f.pos);
@@ -198,30 +159,18 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
         Kind::Position | Kind::Orientation => {
             let orientation = kind == Kind::Orientation;
             let f = crate::coded::read::read_coded_interpolator(view, orientation).map_err(from_read)?;
-            let nums = |texts: &[String], name: &str| texts.iter().map(|t| CodedNumber::parse(t).ok_or_else(|| problem(view, format!("{name}: '{t}' is not a number")))).collect::<Result<Vec<_>, _>>();
-            let (key, key_value) = (nums(&f.key, "key")?, nums(&f.key_value, "keyValue")?);
-            let version = f.version as i32;
-            let ks = i32::try_from(f.ks).map_err(|_| problem(view, "ks is too large"))?;
-            let (keys, values, quantized) = if orientation {
-                let coded = CodedOrientationInterpolator { version, key, ks, key_value, axs: f.steps[0], ang: f.steps[1] };
-                let (k, v) = decode_orientation_interpolator(&coded).map_err(|e| problem(view, e.to_string()))?;
-                let flat: Vec<f32> = v.into_iter().flatten().collect();
+            let (keys, values, dims) = crate::decode::decoded_values(view, &f, orientation)?;
+            let quantized = if orientation {
                 let (axs, ang) = (Grid::of_field(f.steps[0]), Grid::of_field(f.steps[1]));
                 // Axis components span [-1, 1]; angles their decoded range.
-                let q = vec![
+                vec![
                     Quantized { field: "axs", grid: axs, bits: axs.bits_for(2.0) },
-                    Quantized { field: "ang", grid: ang, bits: ang.bits_for(range_of(&flat, 4, 3..4)) },
-                ];
-                (k, flat, q)
+                    Quantized { field: "ang", grid: ang, bits: ang.bits_for(range_of(&values, 4, 3..4)) },
+                ]
             } else {
-                let coded = CodedPositionInterpolator { version, key, ks, key_value, pos: f.steps[0] };
-                let (k, v) = decode_position_interpolator(&coded).map_err(|e| problem(view, e.to_string()))?;
-                let flat: Vec<f32> = v.into_iter().flatten().collect();
                 let pos = Grid::of_field(f.steps[0]);
-                let q = vec![Quantized { field: "pos", grid: pos, bits: pos.bits_for(range_of(&flat, 3, 0..3)) }];
-                (k, flat, q)
+                vec![Quantized { field: "pos", grid: pos, bits: pos.bits_for(range_of(&values, 3, 0..3)) }]
             };
-            let dims = if orientation { 4 } else { 3 };
             Ok(CodedNode { kind, values: Values::Interpolator { keys, values, dims }, quantized, code_words: 0, normal_grid: 0 })
         }
     }

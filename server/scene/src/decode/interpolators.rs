@@ -3,9 +3,10 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
-use crate::coded::read::{read_coded_interpolator, ReadError};
+use crate::coded::read::{read_coded_interpolator, CodedInterpolatorFields, ReadError};
 use crate::coded::write::{indent_at, plain_f32, remove_field, rename_type, replace_value, token_list, vector_list};
 use crate::extract::{find_nodes, Found};
+use crate::syntax_view::NodeView;
 use wrl_codec::interpolators::{
     decode_orientation_interpolator, decode_position_interpolator, CodedNumber, CodedOrientationInterpolator,
     CodedPositionInterpolator,
@@ -45,24 +46,31 @@ fn numbers(texts: &[String], field: &str, at: (u32, u32)) -> Result<Vec<CodedNum
         .collect()
 }
 
-fn decode_one(ctx: &Context<'_>, found: &Found<'_>, plain: &str, orientation: bool) -> Result<Vec<crate::edit::TextEdit>, DecodeProblem> {
-    let view = found.node;
+/// The keys and the values (flat, 4 or 3 numbers each) a coded interpolator decodes to, each
+/// error on the field it is about.
+pub(crate) fn decoded_values(view: &NodeView<'_>, fields: &CodedInterpolatorFields, orientation: bool) -> Result<(Vec<f32>, Vec<f32>, usize), DecodeProblem> {
     let span = (view.0.start(), view.0.end());
-    let fields = read_coded_interpolator(&view, orientation).map_err(from_read)?;
     let field_span = |name: &str| view.field(name).map_or(span, |f| (f.0.start(), f.0.end()));
     let key = numbers(&fields.key, "key", field_span("key"))?;
     let key_value = numbers(&fields.key_value, "keyValue", field_span("keyValue"))?;
     let version = fields.version as i32;
     let ks = i32::try_from(fields.ks).map_err(|_| problem(field_span("ks"), "ks is too large"))?;
-    let (keys, values, dims) = if orientation {
+    if orientation {
         let coded = CodedOrientationInterpolator { version, key, ks, key_value, axs: fields.steps[0], ang: fields.steps[1] };
         let (k, v) = decode_orientation_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
-        (k, v.into_iter().flatten().collect::<Vec<f32>>(), 4)
+        Ok((k, v.into_iter().flatten().collect(), 4))
     } else {
         let coded = CodedPositionInterpolator { version, key, ks, key_value, pos: fields.steps[0] };
         let (k, v) = decode_position_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
-        (k, v.into_iter().flatten().collect::<Vec<f32>>(), 3)
-    };
+        Ok((k, v.into_iter().flatten().collect(), 3))
+    }
+}
+
+fn decode_one(ctx: &Context<'_>, found: &Found<'_>, plain: &str, orientation: bool) -> Result<Vec<crate::edit::TextEdit>, DecodeProblem> {
+    let view = found.node;
+    let span = (view.0.start(), view.0.end());
+    let fields = read_coded_interpolator(&view, orientation).map_err(from_read)?;
+    let (keys, values, dims) = decoded_values(&view, &fields, orientation)?;
     let text = ctx.tree.text();
     let mut edits = vec![rename_type(&view, plain).ok_or_else(|| problem(span, "no type name"))?];
     for (name, values, dims, per_line) in [("key", &keys, 1, INTS_PER_LINE / 2), ("keyValue", &values, dims, 4)] {

@@ -70,7 +70,10 @@ fn ints32(values: &[i64], field: &str, at: (u32, u32)) -> Result<Vec<i32>, Decod
     values.iter().map(|&v| i32::try_from(v).map_err(|_| whole(at, format!("{field}: {v} is too large")))).collect()
 }
 
-fn to_coded(view: &crate::syntax_view::NodeView<'_>, f: &CodedIfsFields<'_>) -> Result<CodedMesh, DecodeProblem> {
+/// The codec's fields of a CodedIndexedFaceSet as read, each error on the field it is about;
+/// colors and normals only with `attributes` (they change no position, texture coordinate or
+/// face: a summary of the node can leave them out).
+pub(crate) fn coded_mesh(view: &crate::syntax_view::NodeView<'_>, f: &CodedIfsFields<'_>, attributes: bool) -> Result<CodedMesh, DecodeProblem> {
     let span = |name: &str| view.field(name).map_or((view.0.start(), view.0.end()), |x| (x.0.start(), x.0.end()));
     let coord = match &f.coord {
         Some(_) => coded_points::<3>(&f.points, f.pos, "coord.point", span("coord"))?,
@@ -89,8 +92,8 @@ fn to_coded(view: &crate::syntax_view::NodeView<'_>, f: &CodedIfsFields<'_>) -> 
         tex_coord_index: ints32(&f.tex_coord_index, "texCoordIndex", span("texCoordIndex"))?,
         iso: i32::try_from(f.iso).map_err(|_| whole(span("iso"), "iso is out of range"))?,
         dup: ints32(&f.dup, "dup", span("dup"))?,
-        color: attribute(&f.color, "color", &f.color_index, f.color_per_vertex, span("color"))?,
-        normal: attribute(&f.normal, "vector", &f.normal_index, f.normal_per_vertex, span("normal"))?,
+        color: if attributes { attribute(&f.color, "color", &f.color_index, f.color_per_vertex, span("color"))? } else { None },
+        normal: if attributes { attribute(&f.normal, "vector", &f.normal_index, f.normal_per_vertex, span("normal"))? } else { None },
         nrm: i32::try_from(f.nrm).map_err(|_| whole(span("nrm"), "nrm is out of range"))?,
     })
 }
@@ -129,7 +132,7 @@ fn array_of<'a>(prop: &Option<PropertyNode<'a>>, array: &str) -> Option<FieldVie
 fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, DecodeProblem> {
     let view = found.node;
     let fields = read_coded_ifs(&view).map_err(|e| DecodeProblem { start: e.start, end: e.end, message: e.message })?;
-    let coded = to_coded(&view, &fields)?;
+    let coded = coded_mesh(&view, &fields, true)?;
     let mesh = decode_mesh(&coded).map_err(|e| {
         let at = locate(&view, &e);
         whole(at, e.to_string())

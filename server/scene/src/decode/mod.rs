@@ -6,6 +6,9 @@
 mod interpolators;
 mod meshes;
 
+pub(crate) use interpolators::decoded_values;
+pub(crate) use meshes::coded_mesh;
+
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
 use wrl_syntax::Tree;
