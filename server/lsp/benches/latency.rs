@@ -22,7 +22,7 @@ mod support;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
-use support::{frame, TestClient};
+use support::{frame, pos_at, TestClient};
 
 /// The scene of `size` bytes with the sample's nodes coded, or with every node coded
 /// (`all_coded`: the big meshes too, so that the last coded mesh is one of them).
@@ -45,6 +45,14 @@ fn rss_bytes() -> usize {
     status.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<usize>().ok()).unwrap_or(0) * 1024
 }
 
+/// The start of a line picked by a xorshift step of `seed`.
+fn random_line_start(seed: &mut u64, lines: u64) -> Value {
+    *seed ^= *seed << 13;
+    *seed ^= *seed >> 7;
+    *seed ^= *seed << 17;
+    json!({"line": *seed % lines, "character": 0})
+}
+
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -57,18 +65,9 @@ async fn run(label: &str, path: &std::path::Path) {
     let text = std::fs::read_to_string(path).expect("the scene file");
     let bytes = text.len();
     let lines = text.lines().count() as u64;
-    let hover_at = {
-        let at = text.rfind("CodedIndexedFaceSet {").expect("a coded mesh");
-        let line = text[..at].matches('\n').count();
-        let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
-        json!({"line": line, "character": col + 2})
-    };
-    let plain_at = text.rfind(" IndexedFaceSet {").map(|at| {
-        let at = at + 1;
-        let line = text[..at].matches('\n').count();
-        let col = at - text[..at].rfind('\n').map_or(0, |i| i + 1);
-        json!({"line": line, "character": col + 2})
-    });
+    // Two characters into the type name of the last coded, and of the last plain, mesh.
+    let hover_at = pos_at(&text, text.rfind("CodedIndexedFaceSet {").expect("a coded mesh") + 2);
+    let plain_at = text.rfind(" IndexedFaceSet {").map(|at| pos_at(&text, at + 1 + 2));
     let uri = format!("file:///bench-{label}.wrl");
     let mut c = TestClient::start();
     c.initialize(json!({"textDocument": {
@@ -94,10 +93,7 @@ async fn run(label: &str, path: &std::path::Path) {
     let mut seed = 0x9e3779b97f4a7c15u64;
     let mut times = Vec::new();
     for v in 0..200 {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        let p = json!({"line": seed % lines, "character": 0});
+        let p = random_line_start(&mut seed, lines);
         let change = frame(&json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
             "textDocument": {"uri": uri, "version": v + 2},
             "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}));
@@ -142,10 +138,7 @@ async fn run(label: &str, path: &std::path::Path) {
     // edits, so big ones come without them).
     let mut actions = Vec::new();
     for _ in 0..20 {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        let p = json!({"line": seed % lines, "character": 0});
+        let p = random_line_start(&mut seed, lines);
         let t = Instant::now();
         let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": uri}, "range": {"start": p, "end": p}, "context": {"diagnostics": []}})).await;
         actions.push(ms(t.elapsed()));
