@@ -513,7 +513,7 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
         None => None,
     };
 
-    let color = match &input.color {
+    let mut color = match &input.color {
         Some(a) => Some(attributes::encode(a, "color", &input.coord_index, &coord_runs, p, num, conn)?),
         None => None,
     };
@@ -521,7 +521,6 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
         Some(a) => Some(attributes::encode(a, "normal", &input.coord_index, &coord_runs, p, num, conn)?),
         None => None,
     };
-    let mut color = color;
     let mut version = 1;
     if options.face_constant_indices {
         for a in [&mut color, &mut normal].into_iter().flatten().filter(|a| a.per_vertex && !a.index.is_empty()) {
