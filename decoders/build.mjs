@@ -1,0 +1,123 @@
+// Builds decoders/dist/<type>.js for each coded type: the type's source files (sources.js)
+// joined and minified by terser into one line of ECMAScript 5 with no trailing newline. Only
+// the top-level `initialize` keeps its name; the Script's fields (version, key, interp, ...)
+// are free names and are never renamed. The output depends only on the sources and on the
+// terser version pinned in package-lock.json, so it is reproducible byte for byte.
+//
+//   node build.mjs           build, print the sizes, write them into README.md
+//   node build.mjs --check   build in memory; exit 1 if dist/ (or README.md's sizes) differ
+import { readFileSync, writeFileSync, existsSync, mkdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { createRequire } from 'node:module';
+import { minify } from 'terser';
+import * as acorn from 'acorn';
+
+const require = createRequire(import.meta.url);
+const sources = require('./sources.js');
+const here = dirname(fileURLToPath(import.meta.url));
+const check = process.argv.includes('--check');
+const BUDGET = 4924;
+
+const terserOptions = {
+  ecma: 5,
+  toplevel: true,
+  compress: { passes: 3, top_retain: ['initialize'] },
+  mangle: { reserved: ['initialize'] },
+  format: { ecma: 5, ascii_only: true },
+};
+
+// Minified code must be plain ES5 with a top-level function initialize.
+function verify(type, code) {
+  if (/[\r\n]/.test(code)) throw new Error(`${type}: the minified code has a line break`);
+  const ast = acorn.parse(code, { ecmaVersion: 5, sourceType: 'script' });
+  const init = ast.body.some((s) => s.type === 'FunctionDeclaration' && s.id.name === 'initialize');
+  if (!init) throw new Error(`${type}: no top-level function initialize`);
+}
+
+async function build(type) {
+  const files = sources.files(type);
+  const missing = sources.missing(type);
+  if (missing.length) return { type, missing };
+  const text = sources.concat(files);
+  acorn.parse(text, { ecmaVersion: 5, sourceType: 'script' });
+  const out = await minify(text, terserOptions);
+  const code = out.code.replace(/;$/, '');
+  verify(type, code);
+  return { type, files, code };
+}
+
+const gz = (s) => gzipSync(Buffer.from(s), { level: 9 }).length;
+
+function sizeTable(built) {
+  const rows = ['| file | minified | gzip -9 |', '|---|---:|---:|'];
+  for (const b of built) rows.push(`| dist/${b.type}.js | ${b.code.length} | ${gz(b.code)} |`);
+  const sum = built.reduce((n, b) => n + gz(b.code), 0);
+  const raw = built.reduce((n, b) => n + b.code.length, 0);
+  const joined = gz(built.map((b) => b.code).join('\n'));
+  rows.push(`| the three, each gzipped, summed | ${raw} | ${sum} |`);
+  rows.push(`| the three concatenated, gzipped | | ${joined} |`);
+  return { text: rows.join('\n'), sum, joined, raw };
+}
+
+const BEGIN = '<!-- sizes: written by build.mjs -->';
+const END = '<!-- end of sizes -->';
+
+function withSizes(readme, table) {
+  const a = readme.indexOf(BEGIN);
+  const b = readme.indexOf(END);
+  if (a < 0 || b < a) return readme;
+  return readme.slice(0, a + BEGIN.length) + '\n' + table + '\n' + readme.slice(b);
+}
+
+const results = [];
+for (const type of sources.names) results.push(await build(type));
+let failed = false;
+const built = results.filter((r) => r.code !== undefined);
+for (const r of results) {
+  if (r.missing) {
+    const msg = `${r.type}: missing ${r.missing.map((n) => 'src/' + n).join(', ')}`;
+    if (check) {
+      console.error(`error: ${msg}`);
+      failed = true;
+    } else {
+      console.warn(`warning: ${msg}; dist/${r.type}.js left as it is`);
+    }
+  }
+}
+for (const b of built) {
+  const file = join(here, 'dist', b.type + '.js');
+  if (check) {
+    const old = existsSync(file) ? readFileSync(file, 'utf8') : null;
+    if (old !== b.code) {
+      console.error(`error: dist/${b.type}.js differs from a fresh build (run: node build.mjs)`);
+      failed = true;
+    }
+  } else {
+    mkdirSync(dirname(file), { recursive: true });
+    writeFileSync(file, b.code);
+  }
+  console.log(`${b.type}: ${b.code.length} bytes, gzip -9 ${gz(b.code)} (${b.files.join(' ')})`);
+}
+if (built.length === sources.names.length) {
+  const t = sizeTable(built);
+  console.log(`together: ${t.raw} bytes; gzipped each and summed ${t.sum}, concatenated and gzipped ${t.joined} (budget ${BUDGET})`);
+  if (t.sum > BUDGET) {
+    console.error(`error: the decoders take ${t.sum} bytes gzipped, over the budget of ${BUDGET}`);
+    failed = true;
+  }
+  const readmePath = join(here, 'README.md');
+  if (existsSync(readmePath)) {
+    const readme = readFileSync(readmePath, 'utf8');
+    const updated = withSizes(readme, t.text);
+    if (check && updated !== readme) {
+      console.error('error: the sizes in README.md are not those of this build (run: node build.mjs)');
+      failed = true;
+    } else if (!check && updated !== readme) {
+      writeFileSync(readmePath, updated);
+    }
+  }
+}
+if (check && !failed) console.log('dist/ is up to date');
+process.exit(failed ? 1 : 0);

@@ -1,0 +1,52 @@
+// Which source files make up each decoder Script, in order. Shared by build.mjs and the tests,
+// so that the tests run exactly the code that goes into dist/.
+'use strict';
+var fs = require('fs');
+var path = require('path');
+
+var SRC = path.join(__dirname, 'src');
+
+// The CodedIndexedFaceSet decoder: numbers.js, then mesh.js and mesh-*.js in name order, then
+// the Script glue mesh-script.js.
+function meshFiles() {
+  var names = fs.existsSync(SRC) ? fs.readdirSync(SRC) : [];
+  var core = names.filter(function (n) {
+    return /^mesh(-.*)?\.js$/.test(n) && n !== 'mesh-script.js';
+  }).sort();
+  return ['numbers.js'].concat(core, ['mesh-script.js']);
+}
+
+var INTERP = ['numbers.js', 'keys.js', 'interpolators.js'];
+
+var TYPES = {
+  CodedIndexedFaceSet: meshFiles,
+  CodedPositionInterpolator: function () {
+    return INTERP.concat(['interp-script.js', 'position-script.js']);
+  },
+  CodedOrientationInterpolator: function () {
+    return INTERP.concat(['interp-script.js', 'orientation-script.js']);
+  },
+};
+
+// The core decoder files of a type (without its Script glue): what the vector tests call.
+function coreFiles(type) {
+  return TYPES[type]().filter(function (n) {
+    return !/-script\.js$/.test(n);
+  });
+}
+
+// The files of a type that do not exist (yet).
+function missing(type) {
+  return TYPES[type]().filter(function (n) {
+    return !fs.existsSync(path.join(SRC, n));
+  });
+}
+
+// The files joined into one script text.
+function concat(files) {
+  return files.map(function (n) {
+    return fs.readFileSync(path.join(SRC, n), 'utf8');
+  }).join('\n');
+}
+
+module.exports = { SRC: SRC, TYPES: TYPES, names: Object.keys(TYPES), files: function (t) { return TYPES[t](); }, coreFiles: coreFiles, missing: missing, concat: concat };
