@@ -312,7 +312,7 @@ fn lossless_mode_reproduces_every_f32() {
         [-1.5, 7.25, 0.001],
     ];
     let enc = encode_position_interpolator(&keys, &fig3, &PositionOptions::lossless()).unwrap();
-    assert_eq!(format_f32(enc.coded.pos), "-3.0");
+    assert_eq!(enc.coded.pos, -3.0);
     let (_, v) = decode_position_interpolator(&enc.coded).unwrap();
     for (d, o) in v.iter().zip(&fig3) {
         assert_eq!(*d, [o[0] as f32, o[1] as f32, o[2] as f32]);
@@ -516,4 +516,111 @@ fn large_interpolators_are_fast_enough() {
     assert!(enc.report.values.max_key_error_deg <= 1.0);
     eprintln!("{n} keys in {elapsed:?}: {:?}", enc.report.values);
     assert!(elapsed.as_secs_f64() < 20.0, "{elapsed:?}");
+}
+
+fn position(key_value: Vec<CodedNumber>, pos: f32) -> CodedPositionInterpolator {
+    let k = key_value.len() / 3;
+    CodedPositionInterpolator {
+        version: 1,
+        key: (0..k).map(|i| CodedNumber::Raw(i as f32)).collect(),
+        ks: 0,
+        key_value,
+        pos,
+    }
+}
+
+fn tokens(texts: &str) -> Vec<CodedNumber> {
+    texts
+        .split_whitespace()
+        .map(|t| CodedNumber::parse(t).unwrap())
+        .collect()
+}
+
+/// One rule for the lossless decimal grid (docs/coded-format.md §8.4): the anchor decodes on
+/// the grid as f32(rha(anchor·10^d)/10^d), as the mesh decoder does, not as its raw f32.
+#[test]
+fn the_decimal_grid_anchor_decodes_on_the_grid() {
+    let (_, v) =
+        decode_position_interpolator(&position(tokens("0.1237 -2.0004 5 1 -1 0"), -3.0)).unwrap();
+    assert_eq!(v[0], [0.124, -2.0, 5.0]);
+    assert_eq!(v[1], [0.125, -2.001, 5.0]);
+    // The mesh decoder's formula, value for value.
+    let anchor = [0.1237f32, -2.0004, 5.0];
+    let grid = wrl_codec::mesh::Grid::Decimal(3);
+    assert_eq!(
+        v[0],
+        wrl_codec::mesh::quantize::from_grid([0, 0, 0], anchor, grid)
+    );
+    assert_eq!(
+        v[1],
+        wrl_codec::mesh::quantize::from_grid([1, -1, 0], anchor, grid)
+    );
+    // An ordinary step keeps the raw anchor.
+    let (_, v) =
+        decode_position_interpolator(&position(tokens("0.1237 -2.0004 5 1 -1 0"), 0.001)).unwrap();
+    assert_eq!(v[0], anchor);
+}
+
+/// Integral floats are residuals wherever an integer is expected in a float field; the f32 of
+/// a token is all that counts; an integer beyond 2^24 is not exact in f32 and is rejected.
+#[test]
+fn residuals_are_the_f32_of_their_tokens_within_2_pow_24() {
+    let ints = decode_position_interpolator(&position(tokens("1.5 0 0 3 -100 0"), 0.5)).unwrap();
+    let floats =
+        decode_position_interpolator(&position(tokens("1.5 0 0 3.0 -1e2 0.0"), 0.5)).unwrap();
+    assert_eq!(ints, floats);
+    // 16777217 reads as the f32 2^24.
+    let a = decode_position_interpolator(&position(tokens("0 0 0 16777217 0 0"), 1.0)).unwrap();
+    let b = decode_position_interpolator(&position(tokens("0 0 0 16777216 0 0"), 1.0)).unwrap();
+    assert_eq!(a, b);
+    for bad in ["16777218", "-16777218", "1e9", "9223372036854775807"] {
+        let e = decode_position_interpolator(&position(tokens(&format!("0 0 0 0 {bad} 0")), 1.0))
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "field keyValue, entry 4: not exactly representable as f32 (an integer in a float field must be within ±2^24)"
+        );
+    }
+    // Orientations: codes and residuals alike.
+    let o = |kv: &str| CodedOrientationInterpolator {
+        version: 1,
+        key: tokens("0 1"),
+        ks: 0,
+        key_value: tokens(kv),
+        axs: 0.01,
+        ang: 0.02,
+    };
+    assert_eq!(
+        decode_orientation_interpolator(&o("1 0 0 0 4 0 0 3")).unwrap(),
+        decode_orientation_interpolator(&o("1 0 0 0 4.0 0e0 -0.0 3.0")).unwrap()
+    );
+    let e = decode_orientation_interpolator(&o("1 0 0 0 4 0 0 16777218")).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("field keyValue, entry 7: not exactly representable as f32"),
+        "{e}"
+    );
+}
+
+/// Lossless values with many decimals over a wide range would need residuals beyond 2^24 on
+/// the decimal grid: they are stored raw, and still decode exactly.
+#[test]
+fn lossless_values_whose_residuals_exceed_2_pow_24_are_stored_raw() {
+    let keys = printed(&["0", "0.5", "1"]);
+    let values = [[0.000000001, 0.0, 0.0], [0.5, 0.0, 0.0], [1.5, 0.0, 0.0]];
+    let enc = encode_position_interpolator(&keys, &values, &PositionOptions::lossless()).unwrap();
+    assert_eq!(enc.coded.pos, 0.0);
+    assert_eq!(enc.report.lossless, Some(LosslessValues::Raw));
+    let (_, v) = decode_position_interpolator(&enc.coded).unwrap();
+    for (d, o) in v.iter().zip(&values) {
+        assert_eq!(*d, o.map(|x| x as f32));
+    }
+    // Every integer the encoders write fits; here the decimal grid does (6 decimals, range 1).
+    let values = [[0.000001, 0.0, 0.0], [0.5, 0.25, 0.0], [1.0, 0.0, 0.0]];
+    let enc = encode_position_interpolator(&keys, &values, &PositionOptions::lossless()).unwrap();
+    assert_eq!(enc.coded.pos, -6.0);
+    assert!(enc.coded.key_value.iter().all(|n| match n {
+        CodedNumber::Int(i) => i.abs() <= 1 << 24,
+        CodedNumber::Raw(_) => true,
+    }));
 }

@@ -148,3 +148,20 @@ pub(crate) fn finite_key_value(kv: &[super::CodedNumber], i: usize) -> Result<f3
         Err(DecodeError::BadValue { field: "keyValue", index: i, reason: "not a finite number" })
     }
 }
+
+/// Entry `i` of `field` as the integer of its f32 value (docs/coded-format.md: integers in a
+/// float field must be within ±2^24).
+pub(crate) fn int_entry(
+    entries: &[super::CodedNumber],
+    field: &'static str,
+    i: usize,
+) -> Result<i64, DecodeError> {
+    crate::f32_to_exact_int(entries[i].as_f32()).map_err(|e| match e {
+        crate::FloatIntError::NotInteger => DecodeError::NotAnInteger { field, index: i },
+        crate::FloatIntError::NotExact => DecodeError::BadValue {
+            field,
+            index: i,
+            reason: e.reason(),
+        },
+    })
+}

@@ -131,7 +131,11 @@ fn layout(inputs: &[KeyInput], fit: &ScaleFit) -> Option<(Vec<CodedNumber>, i32,
     key.push(CodedNumber::Raw(inputs[0].f32v));
     for j in 0..k - 2 {
         let pred = predict(ints[j], ints[k - 1], (k - 1 - j) as i64)?;
-        key.push(CodedNumber::Int(ints[j + 1].checked_sub(pred)?));
+        // `key` is MFFloat: a residual must be exact in f32, else the keys are stored raw.
+        let r = ints[j + 1]
+            .checked_sub(pred)
+            .filter(|&r| crate::fits_f32_exactly(r))?;
+        key.push(CodedNumber::Int(r));
     }
     key.push(CodedNumber::Raw(inputs[k - 1].f32v));
 
@@ -216,10 +220,7 @@ pub(crate) fn decode_keys(key: &[CodedNumber], ks: i32) -> Result<Vec<f32>, Deco
     let mut cur = first;
     for j in 0..k - 2 {
         let idx = j + 1;
-        let r = key[idx].as_int().ok_or(DecodeError::NotAnInteger {
-            field: "key",
-            index: idx,
-        })?;
+        let r = super::errors::int_entry(key, "key", idx)?;
         let next = predict(cur, last, (k - 1 - j) as i64)
             .and_then(|p| p.checked_add(r))
             .filter(|i| (*i as i128).abs() < INT_LIMIT)
@@ -270,15 +271,20 @@ mod tests {
             decode_keys(&key, -1),
             Err(DecodeError::BadStep { .. })
         ));
-        let key = vec![
-            CodedNumber::Raw(0.0),
-            CodedNumber::Int(i64::MAX),
-            CodedNumber::Raw(1.0),
-        ];
-        assert!(matches!(
-            decode_keys(&key, 4),
-            Err(DecodeError::Overflow { .. })
-        ));
+        // `key` is MFFloat: a residual beyond 2^24 is not exact in f32.
+        for r in [i64::MAX, (1 << 24) + 2] {
+            let key = vec![
+                CodedNumber::Raw(0.0),
+                CodedNumber::Int(r),
+                CodedNumber::Raw(1.0),
+            ];
+            let e = decode_keys(&key, 4).unwrap_err();
+            assert!(
+                e.to_string()
+                    .starts_with("field key, entry 1: not exactly representable as f32"),
+                "{e}"
+            );
+        }
         let key = vec![
             CodedNumber::Raw(f32::NAN),
             CodedNumber::Int(0),
@@ -297,6 +303,35 @@ mod tests {
             decode_keys(&key, 1_000_000),
             Err(DecodeError::Overflow { .. })
         ));
+    }
+
+    #[test]
+    fn residuals_beyond_2_pow_24_store_the_keys_raw() {
+        // Keys on the 10^-9 grid that are far from evenly spaced: the residuals of S = 10^9
+        // would exceed 2^24, so the keys are stored raw (lossless mode).
+        let texts = ["0", "0.000000001", "0.5", "0.999999999", "1"];
+        let keys = printed(&texts);
+        let (key, ks, _) = encode_keys(&keys, &KeyOptions::lossless()).unwrap();
+        assert_eq!(ks, 0, "{key:?}");
+        let want: Vec<f32> = texts.iter().map(|t| t.parse().unwrap()).collect();
+        assert_eq!(decode_keys(&key, ks).unwrap(), want);
+        // Integral floats are residuals too, and the f32 of a token is all that counts.
+        let key = [
+            CodedNumber::Raw(0.0),
+            CodedNumber::Raw(2.0),
+            CodedNumber::parse("-1e0").unwrap(),
+            CodedNumber::Raw(1.0),
+        ];
+        let ints = [
+            CodedNumber::Raw(0.0),
+            CodedNumber::Int(2),
+            CodedNumber::Int(-1),
+            CodedNumber::Raw(1.0),
+        ];
+        assert_eq!(
+            decode_keys(&key, 6).unwrap(),
+            decode_keys(&ints, 6).unwrap()
+        );
     }
 
     #[test]

@@ -56,30 +56,27 @@ pub enum CodedNumber {
 }
 
 impl CodedNumber {
-    /// Reads a token: integer syntax gives `Int`, any other float `Raw`.
+    /// Reads a token: integer syntax gives `Int`, any other float `Raw` (and so does `-0`,
+    /// whose f32 is −0).
     pub fn parse(text: &str) -> Option<CodedNumber> {
         let t = text.trim();
         if let Ok(i) = t.parse::<i64>() {
-            return Some(CodedNumber::Int(i));
+            if i != 0 || !t.starts_with('-') {
+                return Some(CodedNumber::Int(i));
+            }
         }
         let f: f32 = t.parse().ok()?;
         Some(CodedNumber::Raw(f))
     }
 
-    /// The entry as an integer: an `Int`, or a `Raw` float with an integral value below 2^53.
+    /// The integer the entry stands for in a float-typed field, from its f32 value (all that a
+    /// browser holds, docs/coded-format.md): `None` unless that is an integer within ±2^24
+    /// ([`crate::F32_EXACT_INT`]). So `3.0` is 3, and `16777217`, whose f32 is 2^24, is 2^24.
     pub fn as_int(self) -> Option<i64> {
-        match self {
-            CodedNumber::Int(i) => Some(i),
-            CodedNumber::Raw(f)
-                if f.is_finite() && f.fract() == 0.0 && (f.abs() as f64) < 9.0e15 =>
-            {
-                Some(f as i64)
-            }
-            CodedNumber::Raw(_) => None,
-        }
+        crate::f32_to_exact_int(self.as_f32()).ok()
     }
 
-    /// The entry as a float, as a VRML parser reads the token.
+    /// The entry as a float, as a VRML parser reads the token (the nearest f32).
     pub fn as_f32(self) -> f32 {
         match self {
             CodedNumber::Int(i) => i as f32,
@@ -304,7 +301,7 @@ pub fn encode_position_interpolator(
     if vals.len() == 1 {
         return raw(key, ks, key_report);
     }
-    let (step, bits, key_value, lossless) = match opts.values {
+    let coding = match opts.values {
         PositionValues::Raw => return raw(key, ks, key_report),
         PositionValues::Bits(b) => {
             if !(1..=24).contains(&b) {
@@ -313,7 +310,7 @@ pub fn encode_position_interpolator(
                 )));
             }
             let step = positions::step_for_bits(&vals, b);
-            (step, Some(b), positions::encode_values(&vals, step)?, None)
+            positions::encode_values(&vals, step).map(|kv| (step, Some(b), kv, None))
         }
         PositionValues::Tolerance(t) => {
             if !(t > 0.0) || !t.is_finite() {
@@ -321,13 +318,18 @@ pub fn encode_position_interpolator(
                     "position tolerance must be positive, got {t}"
                 )));
             }
-            let (step, b, kv) = positions::choose_for_tolerance(&vals, t)?;
-            (step, Some(b), kv, None)
+            positions::choose_for_tolerance(&vals, t).map(|(step, b, kv)| (step, Some(b), kv, None))
         }
         PositionValues::Lossless => match lossless::lossless_positions(&vals) {
-            Some((step, kv)) => (step, None, kv, Some(LosslessValues::ExactF32)),
+            Some((step, kv)) => Ok((step, None, kv, Some(LosslessValues::ExactF32))),
             None => return raw(key, ks, key_report),
         },
+    };
+    // A value too far from the anchor for the grid, or a residual beyond ±2^24 (not exact in
+    // the f32 of an MFVec3f): the values are stored raw.
+    let (step, bits, key_value, lossless) = match coding {
+        Err(Refusal::OutOfRange { .. }) => return raw(key, ks, key_report),
+        other => other?,
     };
     let decoded = positions::decode_values(&key_value, vals.len(), step)
         .expect("the encoder's own output decodes");
@@ -400,7 +402,11 @@ pub fn encode_orientation_interpolator(
         }
     };
     let coding = match tolerance {
-        Some(tol) if vals.len() > 1 => rotations::encode_rotations(&vals, tol)?,
+        // Out of range (a residual beyond ±2^24, not exact in the f32 of an MFRotation): raw.
+        Some(tol) if vals.len() > 1 => match rotations::encode_rotations(&vals, tol) {
+            Err(Refusal::OutOfRange { .. }) => rotations::raw_rotations(&vals),
+            other => other?,
+        },
         _ => rotations::raw_rotations(&vals),
     };
     let coded = CodedOrientationInterpolator {

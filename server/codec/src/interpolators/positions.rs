@@ -35,6 +35,20 @@ pub(crate) fn step_for_bits(vals: &[[f32; 3]], bits: u32) -> f32 {
     }
 }
 
+/// The residual `q − prev` of value `index`, which must be exact in f32 (|Δq| ≤ 2^24: the
+/// keyValue field is MFVec3f); `OutOfRange` otherwise, and the caller stores the values raw.
+fn residual(q: i64, prev: i64, index: usize) -> Result<CodedNumber, Refusal> {
+    let d = q - prev;
+    if crate::fits_f32_exactly(d) {
+        Ok(CodedNumber::Int(d))
+    } else {
+        Err(Refusal::OutOfRange {
+            what: "key value",
+            index,
+        })
+    }
+}
+
 /// `[x_0 y_0 z_0 (raw), Δq_1, …]` on the grid of `step` anchored at the first value.
 pub(crate) fn encode_values(vals: &[[f32; 3]], step: f32) -> Result<Vec<CodedNumber>, Refusal> {
     let anchor = vals[0];
@@ -50,7 +64,7 @@ pub(crate) fn encode_values(vals: &[[f32; 3]], step: f32) -> Result<Vec<CodedNum
                 });
             }
             let q = x as i64;
-            out.push(CodedNumber::Int(q - prev[c]));
+            out.push(residual(q, prev[c], index)?);
             prev[c] = q;
         }
     }
@@ -58,7 +72,8 @@ pub(crate) fn encode_values(vals: &[[f32; 3]], step: f32) -> Result<Vec<CodedNum
 }
 
 /// `[x_0 y_0 z_0 (raw), Δq_1, …]` on the lossless decimal grid 10^(−d) (`pos −d`, the mesh
-/// coder's convention): q = rha(v·10^d) − rha(v_0·10^d).
+/// coder's convention): q = rha(v·10^d) − rha(v_0·10^d). The anchor decodes on the grid too,
+/// as f32(rha(v_0·10^d)/10^d).
 pub(crate) fn encode_decimal(vals: &[[f32; 3]], d: u32) -> Result<Vec<CodedNumber>, Refusal> {
     let unit = 10f64.powi(d as i32);
     let anchor = vals[0];
@@ -83,14 +98,17 @@ pub(crate) fn encode_decimal(vals: &[[f32; 3]], d: u32) -> Result<Vec<CodedNumbe
     for (index, v) in vals.iter().enumerate().skip(1) {
         for c in 0..3 {
             let q = grid(v[c], index)? - a[c];
-            out.push(CodedNumber::Int(q - prev[c]));
+            out.push(residual(q, prev[c], index)?);
             prev[c] = q;
         }
     }
     Ok(out)
 }
 
-/// Decodes `k` values; `pos` 0 means raw, `pos −d` (d in 1..9) the decimal grid 10^(−d).
+/// Decodes `k` values; `pos` 0 means raw, `pos −d` (d in 1..9) the decimal grid 10^(−d), on
+/// which every value, the anchor included, is f32((rha(anchor·10^d) + q)/10^d) (the mesh rule,
+/// docs/coded-format.md §8.4). Only the f32 value of each entry counts; residuals must be
+/// integers within ±2^24.
 pub(crate) fn decode_values(
     kv: &[CodedNumber],
     k: usize,
@@ -119,30 +137,31 @@ pub(crate) fn decode_values(
         return Ok(out);
     }
     let anchor = [raw(0)?, raw(1)?, raw(2)?];
-    out.push(anchor);
     let unit = 10f64.powi(-pos as i32);
-    let mut a = [0f64; 3];
-    if decimal {
-        for c in 0..3 {
-            a[c] = (anchor[c] as f64 * unit).round();
-            if !(a[c].abs() < INT_LIMIT as f64) {
-                return Err(DecodeError::BadValue {
-                    field: "keyValue",
-                    index: c,
-                    reason: "anchor too large for the decimal grid",
-                });
-            }
+    let a = anchor.map(|x| (x as f64 * unit).round());
+    let value = |c: usize, q: i64, i: usize| {
+        let x = if decimal {
+            ((a[c] + q as f64) / unit) as f32
+        } else {
+            (anchor[c] as f64 + q as f64 * pos as f64) as f32
+        };
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(DecodeError::BadValue {
+                field: "keyValue",
+                index: i,
+                reason: "the value overflows f32",
+            })
         }
-    }
+    };
+    out.push([value(0, 0, 0)?, value(1, 0, 1)?, value(2, 0, 2)?]);
     let mut q = [0i64; 3];
     for j in 1..k {
         let mut v = [0f32; 3];
         for c in 0..3 {
             let i = 3 * j + c;
-            let d = kv[i].as_int().ok_or(DecodeError::NotAnInteger {
-                field: "keyValue",
-                index: i,
-            })?;
+            let d = super::errors::int_entry(kv, "keyValue", i)?;
             q[c] = q[c]
                 .checked_add(d)
                 .filter(|x| (*x as i128).abs() < INT_LIMIT)
@@ -150,19 +169,7 @@ pub(crate) fn decode_values(
                     field: "keyValue",
                     index: i,
                 })?;
-            let x = if decimal {
-                ((a[c] + q[c] as f64) / unit) as f32
-            } else {
-                (anchor[c] as f64 + q[c] as f64 * pos as f64) as f32
-            };
-            if !x.is_finite() {
-                return Err(DecodeError::BadValue {
-                    field: "keyValue",
-                    index: i,
-                    reason: "the value overflows f32",
-                });
-            }
-            v[c] = x;
+            v[c] = value(c, q[c], i)?;
         }
         out.push(v);
     }

@@ -326,9 +326,16 @@ fn attempt(
             });
         };
         key_value.push(CodedNumber::Int(code as i64));
-        key_value.push(CodedNumber::Int(g[0] - prev_qa[0]));
-        key_value.push(CodedNumber::Int(g[1] - prev_qa[1]));
-        key_value.push(CodedNumber::Int(g[2] - prev_qalpha));
+        for d in [g[0] - prev_qa[0], g[1] - prev_qa[1], g[2] - prev_qalpha] {
+            // keyValue is MFRotation: its integers must be exact in f32.
+            if !crate::fits_f32_exactly(d) {
+                return Err(Fail::Refuse(Refusal::OutOfRange {
+                    what: "key value",
+                    index: j,
+                }));
+            }
+            key_value.push(CodedNumber::Int(d));
+        }
         prev_qa = [g[0], g[1]];
         prev_qalpha = g[2];
         prev_q = q;
@@ -405,12 +412,7 @@ pub(crate) fn decode_rotations(
     let mut qalpha = 0i64;
     for j in 1..k {
         let base = 4 * j;
-        let int = |i: usize| {
-            kv[i].as_int().ok_or(DecodeError::NotAnInteger {
-                field: "keyValue",
-                index: i,
-            })
-        };
+        let int = |i: usize| super::errors::int_entry(kv, "keyValue", i);
         let code = int(base)?;
         if !(0..=5).contains(&code) {
             return Err(DecodeError::BadValue {
@@ -453,6 +455,31 @@ mod tests {
         // Ties: the lowest index wins.
         assert_eq!(project([-1.0, 1.0, 1.0]).0, 1);
         assert_eq!(project([0.6, 0.8, 0.0]), (2, [0.6, 0.0]));
+    }
+
+    #[test]
+    fn residuals_beyond_2_pow_24_are_refused_as_out_of_range() {
+        // With steps this fine the axis residuals (about 0.7/1e-9) are not exact in f32: the
+        // attempt is refused as out of range, and the caller stores the rotations raw.
+        let vals = [[1.0f32, 0.0, 0.0, 0.5], [0.6, 0.8, 0.0, 0.5]];
+        let orig: Vec<Quat> = vals
+            .iter()
+            .map(|&v| rotation_to_quaternion(widen(v)))
+            .collect();
+        let samples = vec![vec![orig[0]; SAMPLES - 1]];
+        let tol = std::f64::consts::PI;
+        let r = attempt(&vals, &orig, &[true], &samples, 1e-9, 0.01, tol);
+        assert!(matches!(
+            r,
+            Err(Fail::Refuse(Refusal::OutOfRange { index: 1, .. }))
+        ));
+        let ok = attempt(&vals, &orig, &[true], &samples, 1e-6, 0.01, tol)
+            .ok()
+            .unwrap();
+        assert!(ok
+            .key_value
+            .iter()
+            .all(|n| n.as_int().is_some() || matches!(n, CodedNumber::Raw(_))));
     }
 
     #[test]
