@@ -88,11 +88,23 @@ fn rejects_bad_steps_and_anchors() {
 
 #[test]
 fn rejects_huge_residuals() {
+    // coord.point is MFVec3f, which browsers hold as f32: a residual beyond 2^24 is not exact.
+    for r in [i32::MAX, (1 << 24) + 1, -(1 << 24) - 1] {
+        let mut c = coded();
+        if let CodedPoints::Grid { residuals, .. } = &mut c.coord {
+            residuals[2][1] = r;
+        }
+        let e = field_of(&c);
+        assert!(e.starts_with("coord.point|coord.point[2]: residual") && e.contains("not exactly representable as f32"), "{e}");
+    }
     let mut c = coded();
     if let CodedPoints::Grid { residuals, .. } = &mut c.coord {
-        residuals[0][0] = i32::MAX;
+        residuals[2][1] = 1 << 24;
     }
-    assert!(field_of(&c).contains("outside"));
+    decode_mesh(&c).unwrap();
+    // Residuals within 2^24 can still sum to grid coordinates beyond the format's ±2^30.
+    let e = predict::reconstruct(&vec![[1 << 24]; 65], &predict::Delta, "coord.point").unwrap_err();
+    assert!(e.message.contains("outside"), "{e}");
 }
 
 #[test]

@@ -130,6 +130,39 @@ fn lossless_decimal_grid_is_exact_and_uses_negative_step() {
     assert_eq!(c.coord.step_field(), 0.0);
 }
 
+/// coord.point is MFVec3f, held as f32 by browsers: a residual beyond 2^24 is not exact. The
+/// decimal grid of 9 decimals over a range of 2 needs residuals of up to 2·10^9, so a lossless
+/// request falls back to raw floats, and the automatic preference to the lossy grid.
+#[test]
+fn residuals_beyond_2_pow_24_fall_back() {
+    let mut input = cube_input();
+    for (i, p) in input.points.iter_mut().enumerate() {
+        p[0] = format!("{}.{:09}", i % 2, (i * 104_729 + 7) % 1_000_000_000).parse().unwrap();
+    }
+    let (c, rep) = encode_mesh_report(&input, &MeshOptions { positions: GeometryCoding::Lossless { decimals: 9 }, ..Default::default() }).unwrap();
+    assert!(rep.position_lossless_fallback);
+    assert_eq!(c.coord.step_field(), 0.0);
+    let d = decode_mesh(&c).unwrap();
+    for (v, p) in d.points.iter().enumerate() {
+        assert_eq!(*p, input.points[rep.vertex_source[v] as usize]);
+    }
+    let o = MeshOptions { positions: GeometryCoding::PreferLossless { decimals: 9, bits: 12, max_growth: 0.1 }, ..Default::default() };
+    let (c, rep) = encode_mesh_report(&input, &o).unwrap();
+    assert_eq!((c.coord.step_field() > 0.0, rep.position_bits), (true, Some(12)));
+    // Without the limit this grid would have been used: its grid coordinates are within 2^30.
+    let q = quantize::to_grid(&input.points, input.points[7], Grid::Decimal(9)).unwrap();
+    assert!(q.iter().flatten().any(|x| x.abs() > 1 << 24));
+    // 24 bits with the parallelogram predictor would exceed 2^24 too; delta does not.
+    for predictor in [PredictorChoice::Auto, PredictorChoice::Delta, PredictorChoice::Parallelogram] {
+        let o = MeshOptions { positions: GeometryCoding::Bits(24), predictor, ..Default::default() };
+        let c = encode_mesh(&input, &o).unwrap();
+        if let CodedPoints::Grid { residuals, .. } = &c.coord {
+            assert!(residuals.iter().flatten().all(|r| r.abs() <= 1 << 24), "{predictor:?}");
+        }
+        decode_mesh(&c).unwrap();
+    }
+}
+
 #[test]
 fn prefer_lossless_picks_the_cheaper_coding() {
     let mut input = cube_input();

@@ -418,7 +418,9 @@ fn encode_points<const D: usize>(
             }
         }
     };
-    let Some((pred, residuals)) = choose(&q) else { return Ok(raw(false)) };
+    // No predictor keeps every residual within ±2^24 (exact in the f32 of the point field):
+    // raw values, which for a lossless request is a fallback.
+    let Some((pred, residuals)) = choose(&q) else { return Ok(raw(matches!(coding, GeometryCoding::Lossless { .. }))) };
     let error = quantize::max_error(values, &q, anchor, grid);
     Ok(PointsOut { coded: CodedPoints::Grid { grid, residuals, anchor }, pred, bits, error, fallback: false })
 }

@@ -78,7 +78,14 @@ impl Predictor<3> for Parallelogram<'_> {
     }
 }
 
-/// Residuals r_i = q_i − P_i for i = 0..N−2. `None` if one does not fit in i32.
+/// A residual as written: within ±2^24, so that the f32 of the MFVec3f / MFVec2f that holds it
+/// is exact ([`crate::F32_EXACT_INT`]).
+#[inline]
+fn written(r: i64) -> Option<i32> {
+    crate::fits_f32_exactly(r).then_some(r as i32)
+}
+
+/// Residuals r_i = q_i − P_i for i = 0..N−2. `None` if one is beyond ±2^24.
 pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(q: &[[i32; D]], pred: &P) -> Option<Vec<[i32; D]>> {
     let n = q.len();
     let mut out = Vec::with_capacity(n.saturating_sub(1));
@@ -86,15 +93,15 @@ pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(q: &[[i32; D]], pred:
         let p = pred.predict(i, q);
         let mut r = [0i32; D];
         for d in 0..D {
-            r[d] = i32::try_from(q[i][d] as i64 - p[d]).ok()?;
+            r[d] = written(q[i][d] as i64 - p[d])?;
         }
         out.push(r);
     }
     Some(out)
 }
 
-/// What [`delta_and_parallelogram`] finds. Each is `None` if one of its residuals does not fit
-/// in i32; the costs equal [`cost`] of the full residual vectors.
+/// What [`delta_and_parallelogram`] finds. Each is `None` if one of its residuals is beyond
+/// ±2^24; the costs equal [`cost`] of the full residual vectors.
 pub struct BothCosts {
     /// The cost of the delta residuals, which are not stored (cheap to recompute if delta wins).
     pub delta: Option<f64>,
@@ -112,17 +119,17 @@ pub fn delta_and_parallelogram(q: &[[i32; 3]], par: &Parallelogram) -> BothCosts
         let (qi, qn) = (q[i], q[i + 1]);
         let p = par.predict(i, q);
         for d in 0..3 {
-            match i32::try_from(qi[d] as i64 - qn[d] as i64) {
-                Ok(v) => hd.add(v),
-                Err(_) => delta_ok = false,
+            match written(qi[d] as i64 - qn[d] as i64) {
+                Some(v) => hd.add(v),
+                None => delta_ok = false,
             }
         }
         if par_ok {
             let mut r = [0i32; 3];
             for d in 0..3 {
-                match i32::try_from(qi[d] as i64 - p[d]) {
-                    Ok(v) => r[d] = v,
-                    Err(_) => par_ok = false,
+                match written(qi[d] as i64 - p[d]) {
+                    Some(v) => r[d] = v,
+                    None => par_ok = false,
                 }
             }
             for v in r {
@@ -135,7 +142,8 @@ pub fn delta_and_parallelogram(q: &[[i32; 3]], par: &Parallelogram) -> BothCosts
     BothCosts { delta: delta_ok.then(|| hd.bits(n)), parallelogram: par_ok.then(|| (hp.bits(n), out)) }
 }
 
-/// Rebuilds grid coordinates from residuals (N−1 of them; q_{N−1} = 0).
+/// Rebuilds grid coordinates from residuals (N−1 of them; q_{N−1} = 0). A residual beyond
+/// ±2^24 is an error: no f32 field holds it exactly.
 pub fn reconstruct<const D: usize, P: Predictor<D> + ?Sized>(
     residuals: &[[i32; D]],
     pred: &P,
@@ -146,7 +154,15 @@ pub fn reconstruct<const D: usize, P: Predictor<D> + ?Sized>(
     for i in (0..n - 1).rev() {
         let p = pred.predict(i, &q);
         for d in 0..D {
-            let v = p[d] + residuals[i][d] as i64;
+            let r = residuals[i][d];
+            if !crate::fits_f32_exactly(r as i64) {
+                return Err(DecodeError::at(
+                    field,
+                    i,
+                    format!("residual {r} is {}", crate::FloatIntError::NotExact.reason()),
+                ));
+            }
+            let v = p[d] + r as i64;
             if v.abs() > QMAX {
                 return Err(DecodeError::at(
                     field,
