@@ -167,3 +167,53 @@ fn a_selection_codes_only_the_nodes_it_touches() {
     let back = String::from_utf8(apply_edits(coded.text(), &dec.edits)).unwrap();
     assert!(!back.contains("PROTO") && !back.contains("Coded"));
 }
+
+/// Every integer token of the bracketed list that starts at `from`, rewritten as a float the
+/// way tools that re-save a scene print MFVec3f values (`3.0`, and some as `3e0`).
+fn integers_as_floats(text: &str, from: usize) -> String {
+    let open = from + text[from..].find('[').unwrap();
+    let close = open + text[open..].find(']').unwrap();
+    let list: Vec<String> = text[open + 1..close]
+        .split_whitespace()
+        .enumerate()
+        .map(|(i, t)| match t.parse::<i64>() {
+            Ok(n) if i % 3 == 2 => format!("{n}e0"),
+            Ok(n) => format!("{n}.0"),
+            Err(_) => t.to_string(),
+        })
+        .collect();
+    format!("{}[{}]{}", &text[..open], list.join(" "), &text[close + 1..])
+}
+
+/// Integral floats are accepted wherever the format expects an integer inside a float-typed
+/// field: coord.point and texCoord.point residuals written `3.0` decode as `3` does.
+#[test]
+fn residuals_written_as_floats_decode_as_integers() {
+    let src = "#VRML V2.0 utf8
+Shape { geometry IndexedFaceSet {
+  coord Coordinate { point [ 0 0 0, 1 0 0.5, 2 0.25 0, 0 1 0, 1 1.5 0, 2 1 0.75 ] }
+  coordIndex [ 0 1 4 3 -1 1 2 5 4 -1 ]
+  texCoord TextureCoordinate { point [ 0 0, 0.5 0, 1 0, 0 1, 0.5 1, 1 1, 0.3 0.3 ] }
+  texCoordIndex [ 0 1 4 3 -1 1 2 5 6 -1 ]
+} }
+";
+    let tree = parse(src.as_bytes().to_vec());
+    for opts in [EncodeOptions::default(), EncodeOptions { lossless: true, ..EncodeOptions::default() }] {
+        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..opts });
+        assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0].result);
+        let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
+        let node = coded.find("CodedIndexedFaceSet {\n").unwrap();
+        let coord = node + coded[node..].find("coord Coordinate").unwrap();
+        let tex = node + coded[node..].find("texCoord TextureCoordinate").unwrap();
+        let as_floats = integers_as_floats(&integers_as_floats(&coded, tex), coord);
+        assert_ne!(as_floats, coded);
+        assert!(as_floats.contains(".0 ") && as_floats.contains("e0 "), "{as_floats}");
+        let decode = |text: &str| {
+            let t = parse(text.as_bytes().to_vec());
+            let dec = decode_tree(&t);
+            assert!(dec.nodes.iter().all(|n| n.result.is_ok()), "{:?}", dec.nodes);
+            String::from_utf8(apply_edits(t.text(), &dec.edits)).unwrap()
+        };
+        assert_eq!(decode(&as_floats), decode(&coded));
+    }
+}

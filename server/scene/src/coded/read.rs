@@ -1,6 +1,8 @@
 //! Reading the fields of coded nodes from the tree (coding-spec §8.3, §8.5): any field order,
 //! defaults for missing fields, and an error with a position for anything malformed, before
-//! the codec sees the numbers. Steps and raw anchors are read as f32 from their text (§6.7).
+//! the codec sees the numbers. Every number of a float-typed field (steps, anchors, residuals)
+//! is read as the f32 nearest to its text, as a browser holds it; an integer residual is the
+//! integer of that f32 (`3.0` is 3), within ±2^24 (docs/coded-format.md).
 
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_syntax::{numbers, NodeKind, SyntaxToken, TokenKind};
@@ -127,10 +129,21 @@ fn int_field(f: &FieldView<'_>, name: &str) -> Result<i64, ReadError> {
     numbers::parse_int(w).ok_or_else(|| err(t.start(), t.end(), format!("{name} must be an integer, found '{}'", t.text_lossy())))
 }
 
+/// A number of a float-typed field: the f32 nearest to its text (directly, not through f64),
+/// or `None` if it is not a finite number. Hexadecimal integers, which the syntax accepts
+/// as numbers, are read as their value.
+pub(crate) fn float_token(w: &[u8]) -> Option<f32> {
+    let v = match std::str::from_utf8(w).ok()?.parse::<f32>() {
+        Ok(v) => v,
+        Err(_) => numbers::parse_float(w)? as f32,
+    };
+    v.is_finite().then_some(v)
+}
+
 /// A step or raw float, read as f32 from its text.
 fn f32_field(f: &FieldView<'_>, name: &str) -> Result<f32, ReadError> {
     let (t, w) = single_word(f, name)?;
-    let v = std::str::from_utf8(w).ok().and_then(|s| s.parse::<f32>().ok()).filter(|v| v.is_finite());
+    let v = float_token(w);
     let v = v.ok_or_else(|| err(t.start(), t.end(), format!("{name} must be a number, found '{}'", t.text_lossy())))?;
     // A negative step -d names the lossless decimal grid 10^-d (docs/coded-format.md).
     if v < 0.0 && !(v.fract() == 0.0 && (-9.0..=-1.0).contains(&v)) {
@@ -164,8 +177,9 @@ fn node_field<'a>(f: &FieldView<'a>, name: &str, type_name: &str) -> Result<Opti
 }
 
 /// The numbers of `array` of a property node: integers then `anchor` raw floats when `step`
-/// is positive, else raw floats.
-fn coded_array(prop: &PropertyNode<'_>, array: &str, step: f32, anchor: usize) -> Result<CodedArray, ReadError> {
+/// is not 0, else raw floats. The array is float-typed (MFVec3f, MFVec2f): a residual is
+/// any number whose f32 is an integer (`3`, `3.0`, `3e0`), and must be within ±2^24.
+fn coded_array(prop: &PropertyNode<'_>, holder: &str, array: &str, step: f32, anchor: usize) -> Result<CodedArray, ReadError> {
     let Some(f) = prop.node.field(array) else { return Ok(CodedArray::default()) };
     let value = field_value(&f, array)?;
     let (start, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{array} must hold numbers")))?;
@@ -174,8 +188,16 @@ fn coded_array(prop: &PropertyNode<'_>, array: &str, step: f32, anchor: usize) -
         let s = start + at as u32;
         err(s, s + w.len() as u32, format!("{array}: '{}' is not {what}", String::from_utf8_lossy(w)))
     };
-    let parse_f32 = |at: usize, w: &[u8]| {
-        std::str::from_utf8(w).ok().and_then(|s| s.parse::<f32>().ok()).filter(|v| v.is_finite()).ok_or_else(|| bad(at, w, "a number"))
+    let parse_f32 = |at: usize, w: &[u8]| float_token(w).ok_or_else(|| bad(at, w, "a number"));
+    let residual = |i: usize, at: usize, w: &[u8]| -> Result<i64, ReadError> {
+        let v = float_token(w).ok_or_else(|| bad(at, w, "an integer residual"))?;
+        wrl_codec::f32_to_exact_int(v).map_err(|e| match e {
+            wrl_codec::FloatIntError::NotInteger => bad(at, w, "an integer residual"),
+            wrl_codec::FloatIntError::NotExact => {
+                let s = start + at as u32;
+                err(s, s + w.len() as u32, format!("{holder}.{array}, number {i}: '{}' is {}", String::from_utf8_lossy(w), e.reason()))
+            }
+        })
     };
     if step == 0.0 {
         let raw = words.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
@@ -185,7 +207,7 @@ fn coded_array(prop: &PropertyNode<'_>, array: &str, step: f32, anchor: usize) -
         return Err(err(value.start(), value.end(), format!("{array} must end with a raw anchor of {anchor} numbers")));
     }
     let (residuals, tail) = words.split_at(words.len() - anchor);
-    let ints = residuals.iter().map(|&(at, w)| numbers::parse_int(w).ok_or_else(|| bad(at, w, "an integer residual"))).collect::<Result<_, _>>()?;
+    let ints = residuals.iter().enumerate().map(|(i, &(at, w))| residual(i, at, w)).collect::<Result<_, _>>()?;
     let anchor = tail.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
     Ok(CodedArray { ints, anchor, raw: Vec::new() })
 }
@@ -280,10 +302,10 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
         }
     }
     if let Some(c) = &out.coord {
-        out.points = coded_array(c, "point", out.pos, 3)?;
+        out.points = coded_array(c, "coord", "point", out.pos, 3)?;
     }
     if let Some(t) = &out.tex_coord {
-        out.tex_points = coded_array(t, "point", out.tex, 2)?;
+        out.tex_points = coded_array(t, "texCoord", "point", out.tex, 2)?;
     }
     Ok(out)
 }
@@ -367,6 +389,39 @@ mod tests {
         assert_eq!(message("CodedIndexedFaceSet { coord Coordinate { point [ 1 2 ] } pos 0.1 }"), "point must end with a raw anchor of 3 numbers");
         assert_eq!(message("CodedIndexedFaceSet { coord USE C }"), "coord must hold a Coordinate node (USE is not allowed in a coded node)");
         assert_eq!(message("CodedIndexedFaceSet { points [ 1 ] }"), "CodedIndexedFaceSet has no field 'points'");
+    }
+
+    #[test]
+    fn residuals_are_the_integers_of_their_f32_values_within_2_pow_24() {
+        // Tools that re-save a scene print MFVec3f values as floats: `3.0`, `1e2`, `-0.0`.
+        let ints = "CodedIndexedFaceSet { coord Coordinate { point [ 3 -100 0 16777216 0 0 1.5 0 0 ] } pos 0.1 }";
+        let floats = "CodedIndexedFaceSet { coord Coordinate { point [ 3.0 -1e2 -0.0 16777217 0 0 1.5 0 0 ] } pos 0.1 }";
+        let a = with_ifs(ints, |r| r.unwrap().points);
+        assert_eq!(a.ints, vec![3, -100, 0, 16_777_216, 0, 0]);
+        assert_eq!(with_ifs(floats, |r| r.unwrap().points), a, "16777217 reads as the f32 2^24");
+        let src = "CodedIndexedFaceSet { coord Coordinate { point [ 3 0 0 0 16777218 0 1.5 0 0 ] } pos 0.1 }";
+        let e = with_ifs(src, |r| r.unwrap_err());
+        assert_eq!(e.message, "coord.point, number 4: '16777218' is not exactly representable as f32 (an integer in a float field must be within ±2^24)");
+        let at = format!("#VRML V2.0 utf8\nShape {{ geometry {src} }}\n").find("16777218").unwrap() as u32;
+        assert_eq!((e.start, e.end), (at, at + 8));
+        let e = with_ifs("CodedIndexedFaceSet { texCoord TextureCoordinate { point [ -3e9 0 0.5 0.5 ] } tex -4 }", |r| r.unwrap_err());
+        assert!(e.message.starts_with("texCoord.point, number 0: '-3e9' is not exactly representable as f32"), "{}", e.message);
+        // A lossless step written `-6.0` (before the step became the integer `-6`) still reads.
+        assert_eq!(with_ifs("CodedIndexedFaceSet { pos -6.0 tex -6 }", |r| { let f = r.unwrap(); (f.pos, f.tex) }), (-6.0, -6.0));
+    }
+
+    #[test]
+    fn float_tokens_are_the_nearest_f32_of_their_text() {
+        // Just above the midpoint 1 + 2^-24 between two f32: through f64 it would land on the
+        // midpoint and round to even (1.0).
+        let w = b"1.00000005960464477539062500001";
+        assert_eq!(float_token(w), Some(1.000_000_1));
+        assert_eq!(numbers::parse_float(w).map(|v| v as f32), Some(1.0));
+        assert_eq!(float_token(b"0x10"), Some(16.0));
+        assert_eq!(float_token(b"-0").map(f32::to_bits), Some((-0.0f32).to_bits()));
+        for bad in [&b"1e39"[..], b"inf", b"nan", b"1.2.3", b""] {
+            assert_eq!(float_token(bad), None, "{}", String::from_utf8_lossy(bad));
+        }
     }
 
     #[test]

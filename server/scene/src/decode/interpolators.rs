@@ -3,7 +3,7 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
-use crate::coded::read::{read_coded_interpolator, CodedInterpolatorFields, ReadError};
+use crate::coded::read::{float_token, read_coded_interpolator, CodedInterpolatorFields, ReadError};
 use crate::coded::write::{indent_at, plain_f32, remove_field, rename_type, replace_value, token_list, vector_list};
 use crate::extract::{find_nodes, Found};
 use crate::syntax_view::NodeView;
@@ -42,7 +42,8 @@ fn from_read(e: ReadError) -> DecodeProblem {
 fn numbers(texts: &[String], field: &str, at: (u32, u32)) -> Result<Vec<CodedNumber>, DecodeProblem> {
     texts
         .iter()
-        .map(|t| CodedNumber::parse(t).ok_or_else(|| problem(at, format!("{field}: '{t}' is not a number"))))
+        // (A hexadecimal integer, which CodedNumber does not read, as the mesh reader does.)
+        .map(|t| CodedNumber::parse(t).or_else(|| float_token(t.as_bytes()).map(CodedNumber::Raw)).ok_or_else(|| problem(at, format!("{field}: '{t}' is not a number"))))
         .collect()
 }
 

@@ -4,10 +4,10 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
-use crate::coded::read::{read_coded_ifs, CodedArray, CodedIfsFields, PropertyNode};
+use crate::coded::read::{float_token, read_coded_ifs, CodedArray, CodedIfsFields, PropertyNode};
 use crate::coded::write::{indent_at, insert_field_after, remove_field, rename_type, replace_value, token_list, vector_list};
 use crate::edit::TextEdit;
-use crate::extract::{find_nodes, floats_of, Found};
+use crate::extract::{find_nodes, Found};
 use crate::syntax_view::FieldView;
 use wrl_codec::mesh::{decode_mesh, Attribute, CodedMesh, CodedPoints, DecodeError};
 
@@ -57,13 +57,24 @@ fn attribute(prop: &Option<PropertyNode<'_>>, array: &str, index: &[i64], per_ve
     let Some(p) = prop else { return Ok(None) };
     let values = match p.node.field(array).and_then(|f| f.value()) {
         None => Vec::new(),
-        Some(v) => floats_of(&v).map_err(|e| whole(at, e.message))?.values,
+        Some(v) => f32_values(&v, array, at)?,
     };
     if values.len() % 3 != 0 {
         return Err(whole(at, format!("{array} holds {} numbers, not a multiple of 3", values.len())));
     }
     let index = index.iter().map(|&v| i32::try_from(v).map_err(|_| whole(at, format!("index {v} is too large")))).collect::<Result<_, _>>()?;
-    Ok(Some(Attribute { values: values.chunks_exact(3).map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect(), index, per_vertex }))
+    Ok(Some(Attribute { values: values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(), index, per_vertex }))
+}
+
+/// The numbers of a float-typed value, each the f32 nearest to its text (not through f64,
+/// whose rounding could move a number to the other f32 neighbour).
+fn f32_values(value: &crate::syntax_view::Value<'_>, array: &str, at: (u32, u32)) -> Result<Vec<f32>, DecodeProblem> {
+    let text = match value {
+        crate::syntax_view::Value::NumArray(t) => t.text(),
+        crate::syntax_view::Value::Sf(n) | crate::syntax_view::Value::Mf(n) => n.text(),
+        _ => return Err(whole(at, format!("{array} must hold numbers"))),
+    };
+    wrl_syntax::numbers::words(text).map(|(_, w)| float_token(w).ok_or_else(|| whole(at, format!("'{}' is not a number", String::from_utf8_lossy(w))))).collect()
 }
 
 fn ints32(values: &[i64], field: &str, at: (u32, u32)) -> Result<Vec<i32>, DecodeProblem> {
