@@ -143,3 +143,25 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
     eprintln!("coded {coded} interpolators; refused {}: {refused:#?}; worst position error {worst_pos:.2e} of the diagonal, worst rotation {worst_rot:.3}°", refused.len());
     assert!(coded >= 590, "{coded} coded");
 }
+
+/// A lossless step is the integer `-d` for interpolators as for meshes; files written before
+/// (`pos -3.0`) decode the same. The decimal grid's anchor decodes on the grid.
+#[test]
+fn a_lossless_step_prints_as_an_integer() {
+    let src = "#VRML V2.0 utf8\nDEF P PositionInterpolator {\n  key [ 0 0.25 0.5 1 ]\n  keyValue [ 0.053 2.077 2.896, 0.053 2.096 1.602, 0.1 2.116 0.344, -1.5 7.25 0.001 ]\n}\n";
+    let tree = parse(src.as_bytes().to_vec());
+    let opts = EncodeOptions { lossless: true, meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
+    let enc = encode_tree(&tree, &opts);
+    let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
+    assert!(coded.contains("\n  pos -3\n"), "{coded}");
+    assert!(enc.nodes[0].result.as_ref().unwrap().detail.contains("position step -3,"), "{:?}", enc.nodes[0].result);
+    let decode = |text: &str| {
+        let t = parse(text.as_bytes().to_vec());
+        let dec = decode_tree(&t);
+        assert!(dec.nodes.iter().all(|n| n.result.is_ok()), "{:?}", dec.nodes);
+        String::from_utf8(apply_edits(t.text(), &dec.edits)).unwrap()
+    };
+    let back = decode(&coded);
+    assert!(back.contains("keyValue [0.053 2.077 2.896, 0.053 2.096 1.602, 0.1 2.116 0.344, -1.5 7.25 0.001]"), "{back}");
+    assert_eq!(decode(&coded.replace("\n  pos -3\n", "\n  pos -3.0\n")), back);
+}

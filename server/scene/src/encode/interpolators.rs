@@ -2,6 +2,7 @@
 //! CodedOrientationInterpolator, by edits inside the node: its type name, the values of `key`
 //! and `keyValue`, and the new `ks` and step fields after them.
 
+use super::meshes::step_text;
 use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
@@ -67,7 +68,8 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits
         insert_field_after(text, key_field.0.end() as usize, "ks", &ks.to_string(), ctx.line_end),
     ];
     for (name, step) in steps {
-        edits.push(insert_field_after(text, value_field.0.end() as usize, name, &format_f32(step), ctx.line_end));
+        // A lossless step is the integer -d (`pos -6`), as for meshes.
+        edits.push(insert_field_after(text, value_field.0.end() as usize, name, &step_text(step), ctx.line_end));
     }
     // Two fields inserted at one offset must come out in order: merge them.
     merge_inserts(&mut edits);
@@ -107,7 +109,7 @@ fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &Interp
         keys.len(),
         r.keys.scale,
         repaired(&r.keys.repaired.len()),
-        format_f32(r.step),
+        step_text(r.step),
         r.bits.map(|b| format!(" ({b} bits)")).unwrap_or_default(),
         r.max_error
     );
