@@ -294,8 +294,8 @@ fn align(ci: &[i32], other: &[i32], pos: usize) -> i32 {
     let run_no = |a: &[i32], p: usize| {
         let mut r = 0;
         let mut start = 0;
-        for i in 0..p {
-            if a[i] == -1 {
+        for (i, &x) in a.iter().enumerate().take(p) {
+            if x == -1 {
                 if i > start {
                     r += 1;
                 }

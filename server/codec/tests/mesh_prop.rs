@@ -455,8 +455,8 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
             };
             match (ai.per_vertex, ai.index.is_empty()) {
                 (true, true) => {
-                    for v in 0..d.points.len() {
-                        same(ao.values[v], ai.values[src[v] as usize]);
+                    for (v, &s) in src.iter().enumerate().take(d.points.len()) {
+                        same(ao.values[v], ai.values[s as usize]);
                     }
                 }
                 (false, true) => {
