@@ -5,10 +5,11 @@
 // on top of the stack, M splits the active loop. Loops are doubly linked lists of slots, at
 // most two per token: everything is bounded by the stream length.
 
-// The decoded mesh, shared by the mesh-*.js parts: the number of vertices, and the faces:
-// face j has the vertices meshVerts[meshFaces[j]] … meshVerts[meshFaces[j + 1] - 1]; a
-// corner is an index into meshVerts.
-var meshCount, meshFaces, meshVerts;
+// The decoded mesh, shared by the mesh-*.js parts. Face j has the corners meshFaces[j] …
+// meshFaces[j + 1] − 1; corner c is at vertex meshVerts[c], its half-edge runs to the vertex
+// of the next corner meshNext[c]; meshPrev[c] is the previous corner; meshAt[v] lists the
+// corners at vertex v in increasing order (its length is the number of vertices).
+var meshFaces, meshVerts, meshNext, meshPrev, meshAt;
 
 // Throws the error of a malformed coded node.
 function fail(m) {
@@ -22,7 +23,7 @@ function meshFill(n, x) {
 }
 
 function meshConnectivity(s) {
-  var V = [], N = [], P = [], st = [], nv = 0, g, len, at = 0, c, n, x, y, q, w, k, d, o;
+  var V = [], N = [], P = [], st = [], nv = 0, at = 0, g, len, c, n, x, y, q, w, k, d, o;
   function bad(m) {
     fail('coordIndex[' + at + ']: ' + m);
   }
@@ -47,12 +48,11 @@ function meshConnectivity(s) {
     if (c == 2) {
       // E: a new loop of two vertices; the active loop goes onto the stack.
       if (at) st.push([g, len]);
-      g = add(nv);
-      link(g, add(nv + 1));
+      g = add(nv++);
+      link(g, add(nv++));
       link(g + 1, g);
-      nv += 2;
       len = 2;
-    } else if (!at) bad('the stream must start with E (2)');
+    } else if (!at) bad('not E (2)');
     else if (c == 1 || c == -1) {
       // R or L: a new vertex after the gate's successor x, then a copy of x.
       x = N[g];
@@ -62,19 +62,14 @@ function meshConnectivity(s) {
       link(x, q);
       link(q, q + 1);
       len += 2;
-      if (c < 0) g = q;
-      else g = x;
+      g = c < 0 ? q : x;
     } else if (c > 2 || c < -2) {
       // F or H of n corners: the gate's successor, then the gate and n − 3 slots before it.
       n = c < 0 ? -c : c;
-      if (len < n) bad('a face of ' + n + ' corners in a loop of ' + len);
+      if (len < n) bad(n + ' corners in a loop of ' + len);
       q = N[g];
-      k = meshVerts.length;
-      meshVerts.push(0, V[q]);
-      for (x = g, y = 2; y < n; y++) {
-        meshVerts.push(V[x]);
-        x = P[x];
-      }
+      k = meshVerts.push(0, V[q]) - 2;
+      for (x = g, y = 2; y++ < n; x = P[x]) meshVerts.push(V[x]);
       meshVerts[k] = V[x];
       if (c < 0) meshVerts.length = k;
       else meshFaces.push(meshVerts.length);
@@ -98,7 +93,7 @@ function meshConnectivity(s) {
     } else {
       // M d o k: split off the k slots after the gate as a loop with its gate o slots before
       // the end, inserted d places below the top of the stack.
-      if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label (-2 depth offset length) out of range');
+      if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label -2 depth offset length out of range');
       x = N[g];
       for (y = g, q = k; q--; ) y = N[y];
       q = P[y];
@@ -115,13 +110,24 @@ function meshConnectivity(s) {
     }
   }
   st.push([g, len]);
-  for (k = 0; k < st.length; k++) if (st[k][1] != 2) fail('coordIndex: the stream ends with a loop of ' + st[k][1] + ' slots');
-  // Every vertex is in a face, and no face has a vertex twice.
-  for (x = meshFill(nv, -1), k = 1; k < meshFaces.length; k++)
-    for (y = meshFaces[k - 1]; y < meshFaces[k]; y++) {
-      if (x[meshVerts[y]] == k) fail('coordIndex: decoded face ' + (k - 1) + ' has a vertex twice');
-      x[meshVerts[y]] = k;
+  for (k = 0; k < st.length; k++) if (st[k][1] != 2) fail('coordIndex: ends with a loop of ' + st[k][1]);
+  // Corners; every vertex is in a face, and no face has a vertex twice.
+  meshNext = [];
+  meshPrev = [];
+  for (meshAt = [], k = 0; k < nv; k++) meshAt.push([]);
+  for (k = 1; k < meshFaces.length; k++)
+    for (n = meshFaces[k - 1], x = meshFaces[k], y = n; y < x; y++) {
+      q = meshAt[meshVerts[y]];
+      if (q[q.length - 1] >= n) fail('coordIndex: decoded face ' + (k - 1) + ' has a vertex twice');
+      q.push(y);
+      meshNext.push(y + 1 < x ? y + 1 : n);
+      meshPrev.push(y > n ? y - 1 : x - 1);
     }
-  if (x.indexOf(-1) >= 0) fail('coordIndex: decoded vertex ' + x.indexOf(-1) + ' is in no face');
-  meshCount = nv;
+  for (k = 0; k < nv; k++) if (!meshAt[k].length) fail('coordIndex: decoded vertex ' + k + ' is in no face');
+}
+
+// The first corner at vertex a whose half-edge runs to b, or -1.
+function meshEdge(a, b) {
+  for (var c = meshAt[a], k = 0; k < c.length; k++) if (meshVerts[meshNext[c[k]]] == b) return c[k];
+  return -1;
 }

@@ -7,7 +7,7 @@
 // isolated vertices: delta.
 function meshParallelogram(i, q) {
   var s = [0, 0, 0], k = 0, A = meshAt[i], j, c, t, n1, p1, o, d;
-  for (j = 0; i < meshCount && j < A.length; j++) {
+  for (j = 0; i < meshAt.length && j < A.length; j++) {
     c = A[j];
     t = meshNext[meshNext[c]];
     n1 = meshVerts[meshNext[c]];

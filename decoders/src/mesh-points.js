@@ -5,7 +5,7 @@
 // f32(anchor + q·step) (step > 0) or, on the decimal grid 10^-d (step −d),
 // f32((rha(anchor·10^d) + q) / 10^d).
 //
-// a: the flat numbers (D a point); st: the step field; n: the number of points expected;
+// a: the flat numbers (D a point); st: the step field (checked by meshStep); n: the number of points expected;
 // pr: null, or pr(i, q) giving the prediction of point i from the grid coordinates q (flat)
 // of the points after it, null for delta (P_i = q_{i+1}).
 function meshPoints(a, st, n, D, pr, name) {
@@ -13,7 +13,6 @@ function meshPoints(a, st, n, D, pr, name) {
   function bad(m) {
     fail(name + ': ' + m);
   }
-  if (st < 0 ? st < -9 || st % 1 : !isFinite(st)) bad('the step ' + st + ' is not 0, positive or -1 to -9');
   if (a.length != n * D) bad('holds ' + a.length / D + ' points, expected ' + n);
   if (!st) return a;
   for (q = meshFill(n * D, 0), i = st; i < 0; i++) p *= 10;
@@ -21,9 +20,9 @@ function meshPoints(a, st, n, D, pr, name) {
     e = pr && pr(i, q);
     for (j = 0; j < D; j++) {
       x = a[i * D + j];
-      if (!isInt(x)) bad('residual ' + x + ' is not an integer of at most 2^24');
+      if (!isInt(x)) bad(x + ' is not an integer within 2^24');
       v = q[i * D + j] = (e ? e[j] : q[i * D + D + j]) + x;
-      if (Math.abs(v) > 1073741824) bad('grid coordinate ' + v + ' is outside ±2^30');
+      if (Math.abs(v) > 1073741824) bad('grid coordinate ' + v + ' beyond 2^30');
     }
   }
   for (i = 0; i < n * D; i++) {
@@ -32,4 +31,10 @@ function meshPoints(a, st, n, D, pr, name) {
     if (!isFinite(v)) bad('point ' + (i - (i % D)) / D + ' is not finite');
   }
   return out;
+}
+
+// A step field (pos, tex): 0, positive, or −d for d in 1 … 9.
+function meshStep(st, name) {
+  if (st < 0 ? st < -9 || st % 1 : !isFinite(st)) fail(name + ': ' + st + ' is not a step (0, positive, or -1 to -9)');
+  return st;
 }

@@ -6,7 +6,7 @@
 // corner on) and 0 for the index of the previous corner of the ring.
 // Returns the texture index of every corner, and their number in .n.
 function meshTexture(bits) {
-  var t = 0, at = 0, ct = meshFill(meshVerts.length, -1), mk = meshFill(meshCount, -1), v, k, c, d, e, r, b, g, i, A;
+  var t = 0, at = 0, ct = meshFill(meshVerts.length, -1), mk = meshFill(meshAt.length, -1), v, k, c, d, e, r, b, g, i, A;
   function bit() {
     var b = bits[at++];
     if (b !== 0 && b !== 1) fail('texCoordIndex[' + (at - 1) + ']: ' + b + ' is not a bit');
@@ -15,17 +15,13 @@ function meshTexture(bits) {
   function twin(c) {
     return meshEdge(meshVerts[meshNext[c]], meshVerts[c]);
   }
-  // No directed edge twice (corner rings need it).
-  for (v = 0; v < meshCount; v++)
-    for (A = meshAt[v], k = 0; k < A.length; k++) {
-      d = meshVerts[meshNext[A[k]]];
-      if (mk[d] == v) fail('coordIndex: the decoded mesh has the edge ' + v + '→' + d + ' twice');
-      mk[d] = v;
-    }
-  for (v = 0; v < meshCount; v++) {
+  for (v = 0; v < meshAt.length; v++) {
     A = meshAt[v];
     d = A.length;
-    // Back to the boundary (or once round), then forwards.
+    // No directed edge twice (rings need that).
+    for (k = 0; k < d; mk[e] = v, k++)
+      if (mk[(e = meshVerts[meshNext[A[k]]])] == v) fail('coordIndex: the edge ' + v + '→' + e + ' twice');
+    // The ring: back to the boundary (or once round), then forwards.
     for (g = c = A[0], k = 0; k < d; k++) {
       e = twin(c);
       if (e < 0) {
@@ -35,22 +31,16 @@ function meshTexture(bits) {
       if (meshNext[e] == g) break;
       c = meshNext[e];
     }
-    for (r = [], c = g; ; c = e) {
-      r.push(c);
-      e = twin(meshPrev[c]);
-      if (e < 0 || e == g || r.length > d) break;
-    }
+    for (r = [g]; (e = twin(meshPrev[r[r.length - 1]])) >= 0 && e != g && r.length <= d; ) r.push(e);
     if (r.length != d) fail('coordIndex: decoded vertex ' + v + ' is not manifold');
-    if (bit()) {
-      for (b = [], i = -1, k = 0; k < d; k++) if ((b[k] = bit()) && i < 0) i = k;
-      if (i < 0) fail('texCoordIndex: vertex ' + v + ' has no corner bit 1');
-      for (k = 0; k < d; k++, i = (i + 1) % d) ct[r[i]] = b[i] ? t++ : ct[r[(i + d - 1) % d]];
-    } else {
-      for (k = 0; k < d; k++) ct[r[k]] = t;
-      t++;
-    }
+    // A smooth vertex reads as one crease at the ring's first corner.
+    b = [1];
+    if (bit()) for (b = [], k = 0; k < d; k++) b.push(bit());
+    i = b.indexOf(1);
+    if (i < 0) fail('texCoordIndex: vertex ' + v + ' has no corner bit 1');
+    for (k = 0; k < d; k++, i = (i + 1) % d) ct[r[i]] = b[i] ? t++ : ct[r[(i + d - 1) % d]];
   }
-  if (at != bits.length) fail('texCoordIndex: more bits than vertices and corners');
+  if (at != bits.length) fail('texCoordIndex: too many bits');
   ct.n = t;
   return ct;
 }
