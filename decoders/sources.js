@@ -16,16 +16,15 @@ function meshFiles() {
   return ['numbers.js'].concat(core, ['mesh-script.js']);
 }
 
-var INTERP = ['numbers.js', 'keys.js', 'interpolators.js'];
+// Both interpolators: one text (the Script tells the types apart by its fields).
+function interpolatorFiles() {
+  return ['numbers.js', 'keys.js', 'interpolators.js', 'interp-script.js'];
+}
 
 var TYPES = {
   CodedIndexedFaceSet: meshFiles,
-  CodedPositionInterpolator: function () {
-    return INTERP.concat(['interp-script.js', 'position-script.js']);
-  },
-  CodedOrientationInterpolator: function () {
-    return INTERP.concat(['interp-script.js', 'orientation-script.js']);
-  },
+  CodedPositionInterpolator: interpolatorFiles,
+  CodedOrientationInterpolator: interpolatorFiles,
 };
 
 // The core decoder files of a type (without its Script glue): what the vector tests call.
@@ -49,4 +48,13 @@ function concat(files) {
   }).join('\n');
 }
 
-module.exports = { SRC: SRC, TYPES: TYPES, names: Object.keys(TYPES), files: function (t) { return TYPES[t](); }, coreFiles: coreFiles, missing: missing, concat: concat };
+// The files joined inside a function, evaluating to an object of the named top-level functions.
+// This is how browsers run a Script (X_ITE evaluates it inside a function), and it keeps the
+// top-level names local: global names of a Node vm context are slow.
+function enclosed(files, names) {
+  return '(function () {\n' + concat(files) + '\nreturn {' + names.map(function (n) {
+    return JSON.stringify(n) + ': typeof ' + n + " === 'undefined' ? undefined : " + n;
+  }).join(', ') + '};\n})()';
+}
+
+module.exports = { SRC: SRC, TYPES: TYPES, names: Object.keys(TYPES), files: function (t) { return TYPES[t](); }, coreFiles: coreFiles, missing: missing, concat: concat, enclosed: enclosed };

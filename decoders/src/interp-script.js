@@ -1,6 +1,9 @@
-// Script glue shared by the two interpolator decoders (the Script node of the PROTO body, see
-// decoders/README.md). Portable VRML97 Script API first; where a field has X_ITE's typed-array
-// getValue/setValue, the arrays go through them in one call.
+// The Script of both coded interpolator PROTO bodies (decoders/README.md): fields version, key,
+// ks, keyValue, and pos (CodedPositionInterpolator) or axs and ang
+// (CodedOrientationInterpolator), and interp, the interpolator to fill. Which type it is follows
+// from whether the Script has a field axs; one text for both, so that a file with both types
+// carries the same text twice, which gzip stores about once. Portable VRML97 Script API first;
+// where a field has X_ITE's typed-array getValue/setValue, arrays go through them in one call.
 
 // The numbers of an MF field, flat (dims numbers an element).
 function fieldValues(m, dims) {
@@ -11,7 +14,8 @@ function fieldValues(m, dims) {
 }
 
 // Sends the flat values a (dims numbers an element) to the field name of the interpolator:
-// X_ITE takes a flat array; elsewhere an MF value is built with make(a, start) per element.
+// X_ITE takes a flat array; elsewhere an MF value (constructor MF) is filled element by
+// element, make(a, start) making one, and sent to set_name.
 function sendValues(name, a, dims, MF, make) {
   var f = interp[name], m, i;
   if (f && f.setValue) return f.setValue(a);
@@ -21,17 +25,27 @@ function sendValues(name, a, dims, MF, make) {
   interp['set_' + name] = m;
 }
 
-function number(a, i) {
-  return a[i];
-}
-
-// A decode error: the node's type and the reason, where the author sees it; never thrown on.
-function report(type, e) {
-  var s = type + ': ' + (e && e.message || e);
+function initialize() {
+  var o = typeof axs != 'undefined', r;
   try {
-    Browser.print(s);
-  } catch (x) {}
-  try {
-    console.error(s);
-  } catch (x) {}
+    r = (o ? decodeCodedOrientationInterpolator : decodeCodedPositionInterpolator)({
+      version: version, key: fieldValues(key, 1), ks: ks, keyValue: fieldValues(keyValue, o ? 4 : 3),
+      pos: o ? 0 : pos, axs: o ? axs : 0, ang: o ? ang : 0
+    });
+    sendValues('key', r.key, 1, MFFloat, function (a, i) {
+      return a[i];
+    });
+    sendValues('keyValue', r.keyValue, o ? 4 : 3, o ? MFRotation : MFVec3f, function (a, i) {
+      return o ? new SFRotation(a[i], a[i + 1], a[i + 2], a[i + 3]) : new SFVec3f(a[i], a[i + 1], a[i + 2]);
+    });
+  } catch (e) {
+    // Reported where the author sees it; nothing is thrown on, and the interpolator stays empty.
+    r = 'Coded' + (o ? 'Orientation' : 'Position') + 'Interpolator: ' + (e && e.message || e);
+    try {
+      Browser.print(r);
+    } catch (x) {}
+    try {
+      console.error(r);
+    } catch (x) {}
+  }
 }

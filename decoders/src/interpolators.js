@@ -6,9 +6,9 @@
 // version, the key count from keyValue (dims numbers a key), and the decoded keys.
 function decodeCommon(f, dims) {
   var kv = given(f.keyValue, []), key = given(f.key, []), k = kv.length / dims;
-  if (given(f.version, 1) != 1) fail('unknown version ' + f.version + ' (this decoder reads version 1)');
-  if (kv.length % dims) fail('keyValue has ' + kv.length + ' numbers, not a multiple of ' + dims);
-  if (key.length != k) fail('key has ' + key.length + ' entries, keyValue has ' + k + ' values');
+  if (given(f.version, 1) != 1) fail('version ' + f.version + ' is not 1');
+  if (kv.length % dims) fail('keyValue: ' + kv.length + ' numbers');
+  if (key.length != k) fail(key.length + ' keys, ' + k + ' values');
   return { kv: kv, k: k, key: decodeKeys(key, given(f.ks, 0)) };
 }
 
@@ -19,25 +19,21 @@ function rawValues(kv) {
 }
 
 // Positions: pos 0 raw; pos > 0 a step, values anchor + q·pos; pos = -d (d = 1..9) the decimal
-// grid 10^-d, values (rha(anchor·10^d) + q) / 10^d, the anchor included (q = 0). q is the
-// running sum of the residuals that follow the raw anchor.
+// grid 10^-d, values (rha(anchor·10^d) + q) / 10^d. q is the running sum of the residuals that
+// follow the raw anchor, and 0 for the anchor itself, which decodes by the same formula (a -0
+// anchor gives +0).
 function decodeCodedPositionInterpolator(f) {
   var c = decodeCommon(f, 3), kv = c.kv, k = c.k, pos = f32(given(f.pos, 0)), out = [];
-  var decimal = pos < 0 && pos >= -9 && Math.floor(pos) == pos, unit = 1, a = [], q = [0, 0, 0];
-  var anchor = [], i, j, x, n;
-  if (!(pos >= 0 || decimal) || !isFinite(pos)) fail('pos = ' + pos + ' is not a step');
+  var decimal = pos < 0 && pos >= -9 && Math.floor(pos) == pos, unit = 1, anchor = [], q = [0, 0, 0], i, j, x, n;
+  if (!(pos >= 0 || decimal) || !isFinite(pos)) fail('pos ' + pos + ' is not a step');
   if (!pos || !k) return { key: c.key, keyValue: rawValues(kv) };
   for (n = pos; n < 0; n++) unit *= 10;
-  for (i = 0; i < 3; i++) {
-    anchor[i] = rawAt(kv, i, 'keyValue');
-    a[i] = rha(anchor[i] * unit);
-    if (decimal && !(Math.abs(a[i]) < LIMIT)) fail('keyValue[' + i + ']: the anchor is too large for the decimal grid');
-  }
+  for (i = 0; i < 3; i++) anchor[i] = rawAt(kv, i, 'keyValue');
   for (j = 0; j < k; j++) {
     for (i = 0; i < 3; i++) {
       if (j) q[i] = addAt(q[i], kv, 3 * j + i, 'keyValue');
-      x = decimal ? f32((a[i] + q[i]) / unit) : j ? f32(anchor[i] + q[i] * pos) : anchor[i];
-      if (!isFinite(x)) fail('keyValue[' + (3 * j + i) + ']: the value overflows f32');
+      x = f32(decimal ? (rha(anchor[i] * unit) + q[i]) / unit : anchor[i] + q[i] * pos);
+      if (!isFinite(x)) bad('keyValue', 3 * j + i, 'f32 overflow');
       out.push(x);
     }
   }
@@ -52,30 +48,30 @@ function decodeCodedPositionInterpolator(f) {
 function decodeCodedOrientationInterpolator(f) {
   var c = decodeCommon(f, 4), kv = c.kv, k = c.k, out = [], first = [], qa, qal = 0;
   var axs = f32(given(f.axs, 0)), ang = f32(given(f.ang, 0)), i, j, b, code, c0, c1, big, v, n, x;
-  if (!(axs >= 0 && ang >= 0 && isFinite(axs) && isFinite(ang))) fail('axs = ' + axs + ', ang = ' + ang + ': not steps');
-  if (!k || !axs && !ang) return { key: c.key, keyValue: rawValues(kv) };
-  if (!axs || !ang) fail((axs ? 'ang' : 'axs') + ' is 0 but the other step is not');
+  // (Both 0 mean raw values; only one of them 0 is an error, unless there are no values.)
+  if (!(axs >= 0 && ang >= 0 && isFinite(axs) && isFinite(ang)) || k && !axs != !ang) fail('axs ' + axs + ', ang ' + ang + ' are not steps');
+  if (!k || !axs) return { key: c.key, keyValue: rawValues(kv) };
   for (i = 0; i < 4; i++) out.push(first[i] = rawAt(kv, i, 'keyValue'));
   qa = project(first);
   qa = [rha(qa[0] / axs), rha(qa[1] / axs)];
   for (j = 1; j < k; j++) {
     b = 4 * j;
     code = intAt(kv, b, 'keyValue');
-    if (code < 0 || code > 5) fail('keyValue[' + b + ']: projection code ' + code + ' is not 0 to 5');
+    if (code > 5 || code < 0) bad('keyValue', b, 'code ' + code + ' is not 0 to 5');
     qa[0] = addAt(qa[0], kv, b + 1, 'keyValue');
     qa[1] = addAt(qa[1], kv, b + 2, 'keyValue');
     qal = addAt(qal, kv, b + 3, 'keyValue');
     c0 = qa[0] * axs;
     c1 = qa[1] * axs;
-    if (Math.abs(c0) > 1 + 2 * axs || Math.abs(c1) > 1 + 2 * axs) fail('keyValue[' + b + ']: axis component outside [-1, 1]');
+    if (Math.abs(c0) > 1 + 2 * axs || Math.abs(c1) > 1 + 2 * axs) bad('keyValue', b, 'axis out of range');
     big = Math.sqrt(Math.max(1 - c0 * c0 - c1 * c1, 0));
     // The largest component at index code/2, the other two in index order.
     v = code < 2 ? [0, c0, c1] : code < 4 ? [c0, 0, c1] : [c0, c1, 0];
     v[code >> 1] = code % 2 ? -big : big;
     n = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(n > 0)) fail('keyValue[' + b + ']: zero axis');
+    if (!(n > 0)) bad('keyValue', b, 'zero axis');
     x = f32(first[3] + qal * ang);
-    if (!isFinite(x)) fail('keyValue[' + (b + 3) + ']: the angle overflows f32');
+    if (!isFinite(x)) bad('keyValue', b + 3, 'f32 overflow');
     out.push(f32(v[0] / n), f32(v[1] / n), f32(v[2] / n), x);
   }
   return { key: c.key, keyValue: out };

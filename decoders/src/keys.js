@@ -10,6 +10,11 @@ function fail(reason) {
   throw new Error(reason);
 }
 
+// Entry i of field is wrong.
+function bad(field, i, what) {
+  fail(field + '[' + i + ']: ' + what);
+}
+
 // The value of an absent property is the PROTO's default.
 function given(v, d) {
   return v == null ? d : v;
@@ -18,22 +23,23 @@ function given(v, d) {
 // Entry i of a float field, as the f32 a browser holds, which must be finite.
 function rawAt(a, i, field) {
   var v = f32(a[i]);
-  if (!isFinite(v)) fail(field + '[' + i + '] is not a finite number');
+  if (!isFinite(v)) bad(field, i, 'not a finite number');
   return v;
 }
 
-// Entry i of a float field that must hold an integer residual (integral, |n| <= 2^24).
+// Entry i of a float field that must hold an integer residual (integral, |n| <= 2^24). A -0
+// is the integer 0 (+ 0 makes it +0): an integer has no sign of its own.
 function intAt(a, i, field) {
   var v = f32(a[i]);
-  if (!isInt(v)) fail(field + '[' + i + '] is not an integer of at most 2^24');
-  return v;
+  if (!isInt(v)) bad(field, i, 'not an integer within 2^24');
+  return v + 0;
 }
 
 // A running integer plus a residual, which must stay below 2^53. The sum of two doubles is
 // exact when the exact sum is below 2^53, and rounding never brings a larger sum below it.
 function addAt(acc, a, i, field) {
   acc += intAt(a, i, field);
-  if (!(Math.abs(acc) < LIMIT)) fail(field + '[' + i + ']: the decoded integer overflows');
+  if (!(Math.abs(acc) < LIMIT)) bad(field, i, 'overflow');
   return acc;
 }
 
@@ -60,7 +66,7 @@ function predictKey(cur, last, g) {
 // K - 2 residuals of the even-spacing prediction on the integer time scale ks.
 function decodeKeys(key, ks) {
   var k = key.length, out = [], j, cur, last;
-  if (!(ks >= 0)) fail('ks = ' + ks + ' is negative');
+  if (!(ks >= 0)) fail('ks < 0');
   for (j = 0; j < k; j++) out.push(j && j < k - 1 && ks ? 0 : rawAt(key, j, 'key'));
   if (ks && k > 2) {
     cur = endInt(out[0] * ks, 0);
@@ -75,6 +81,6 @@ function decodeKeys(key, ks) {
 
 // The integer of an end key on the time scale.
 function endInt(x, j) {
-  if (!(Math.abs(x) < LIMIT)) fail('key[' + j + ']: the decoded integer overflows');
+  if (!(Math.abs(x) < LIMIT)) bad('key', j, 'overflow');
   return rha(x);
 }

@@ -14,7 +14,9 @@
 // Where "error" is given, the core must throw and the Script must report
 // "<type>: <reason>" with Browser.print and leave its node empty; elsewhere neither may happen
 // and every output array must equal "out". Prints "N vectors, M mismatches" per type and the
-// first mismatches; exits 1 on any mismatch, or if a file holds no vector.
+// first mismatches; exits 1 on any mismatch, or if a file holds no vector. The decoders' loops
+// are bounded by their input, so no call can hang; --timeout MS (off by default, it costs a
+// watchdog thread per call) turns a call that runs longer into a mismatch.
 'use strict';
 var fs = require('fs');
 var path = require('path');
@@ -27,7 +29,7 @@ var DIST = path.join(__dirname, '..', 'dist');
 var FLOAT_FIELDS = { key: 1, keyValue: 1, coord: 1, texCoord: 1, color: 1, normal: 1 };
 
 var args = process.argv.slice(2);
-var opts = { dist: true, show: 10, timeout: 60000, files: [] };
+var opts = { dist: true, show: 10, timeout: 0, files: [] };
 for (var ai = 0; ai < args.length; ai++) {
   if (args[ai] === '--no-dist') opts.dist = false;
   else if (args[ai] === '--show') opts.show = +args[++ai];
@@ -89,8 +91,8 @@ function core(type) {
   else if (sources.missing(type).filter(function (n) { return !/-script\.js$/.test(n); }).length) c.unavailable = 'core sources missing: ' + sources.missing(type).join(', ');
   else {
     c.ctx = vm.createContext({});
-    new vm.Script(sources.concat(sources.coreFiles(type)), { filename: type + '.core.js' }).runInContext(c.ctx);
-    c.call = new vm.Script('__result = decode' + type + '(__input)', { filename: 'call' });
+    c.ctx.__core = new vm.Script(sources.enclosed(sources.coreFiles(type), ['decode' + type]), { filename: type + '.core.js' }).runInContext(c.ctx);
+    c.call = new vm.Script('__result = __core.decode' + type + '(__input)', { filename: 'call' });
   }
   coreCache[type] = c;
   return c;
@@ -102,7 +104,7 @@ function runCore(type, input) {
   c.ctx.__input = input;
   c.ctx.__result = undefined;
   try {
-    c.call.runInContext(c.ctx, { timeout: opts.timeout });
+    c.call.runInContext(c.ctx, opts.timeout ? { timeout: opts.timeout } : {});
   } catch (e) {
     if (e && e.code === 'ERR_SCRIPT_EXECUTION_TIMEOUT') return { problem: 'no result within ' + opts.timeout + ' ms' };
     return { error: e && e.message !== undefined ? e.message : String(e) };
@@ -176,8 +178,9 @@ function dist(type, flavour) {
   else {
     d.env = new Env(flavour);
     d.ctx = d.env.context();
-    new vm.Script(fs.readFileSync(file, 'utf8'), { filename: 'dist/' + type + '.js' }).runInContext(d.ctx);
-    d.call = new vm.Script('initialize()', { filename: 'call' });
+    // As X_ITE does, inside a function: the Script's own top-level names are locals there.
+    d.ctx.__initialize = new vm.Script('(function () {\n' + fs.readFileSync(file, 'utf8') + '\n;return initialize;\n})()', { filename: 'dist/' + type + '.js' }).runInContext(d.ctx);
+    d.call = new vm.Script('__initialize()', { filename: 'call' });
   }
   distCache[id] = d;
   return d;
@@ -199,7 +202,7 @@ function runDist(type, flavour, input) {
     d.ctx[n] = g[n];
   });
   try {
-    d.call.runInContext(d.ctx, { timeout: opts.timeout });
+    d.call.runInContext(d.ctx, opts.timeout ? { timeout: opts.timeout } : {});
   } catch (e) {
     if (e && e.code === 'ERR_SCRIPT_EXECUTION_TIMEOUT') return { problem: 'initialize() did not return within ' + opts.timeout + ' ms' };
     return { problem: 'initialize() threw: ' + (e && e.message !== undefined ? e.message : e) };
@@ -220,6 +223,13 @@ function isEmptyOut(out) {
   });
 }
 
+// Whether a browser can hold the vector's fields at all: an MFVec3f (MFRotation) holds whole
+// triples (quadruples). Other vectors are checked on the core only.
+var DIMS = { CodedPositionInterpolator: 3, CodedOrientationInterpolator: 4 };
+function representable(v) {
+  return !DIMS[v.type] || !v.in.keyValue || v.in.keyValue.length % DIMS[v.type] === 0;
+}
+
 // The first problem of one vector under one check, or null.
 function check(v, which) {
   var r;
@@ -230,6 +240,7 @@ function check(v, which) {
     if (r.error !== undefined) return 'threw "' + r.error + '"';
     return compare(v.out, r.out, true);
   }
+  if (!representable(v)) return null;
   r = runDist(v.type, which, v.in);
   if (r.problem) return r.problem;
   var prefix = v.type + ': ';
