@@ -9,6 +9,7 @@ mod input;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use wrl_scene::coded::protos::Decoders;
 use wrl_scene::encode::{EncodeOptions, Predictor, DEFAULT_TOLERANCE};
 
 #[derive(Parser)]
@@ -60,6 +61,13 @@ enum Command {
         #[command(flatten)]
         io: Io,
     },
+    /// Write the decoder file that `encode --decoders extern:URL` names (wrlc-decoders.wrl: the
+    /// coded nodes' PROTOs with their JavaScript decoders), to host once beside coded scenes.
+    Decoders {
+        /// The directory to write wrlc-decoders.wrl into (created if missing).
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Run the language server on standard input and output.
     Lsp,
 }
@@ -90,6 +98,11 @@ struct CodingArgs {
     /// The mesh predictor (default: per node, whichever costs less).
     #[arg(long, value_enum)]
     predictor: Option<PredictorArg>,
+    /// How the coded nodes' decoders reach a browser: `embed` (a Script in each PROTO body),
+    /// `extern:URL` (EXTERNPROTOs naming the file that `wrlc decoders` writes, hosted at URL), or
+    /// `none` (empty PROTO bodies: only wrlc decodes the file).
+    #[arg(long, default_value = "embed", value_parser = Decoders::parse)]
+    decoders: Decoders,
 }
 
 impl CodingArgs {
@@ -105,6 +118,7 @@ impl CodingArgs {
             lossless: self.lossless,
             only_if_smaller: true,
             scene_diagonal: None,
+            decoders: self.decoders.clone(),
             predictor: self.predictor.map(|p| match p {
                 PredictorArg::Delta => Predictor::Delta,
                 PredictorArg::Parallelogram => Predictor::Parallelogram,
@@ -158,6 +172,24 @@ enum Only {
     Interpolators,
 }
 
+/// `wrlc decoders -o DIR`.
+fn write_decoders(dir: &std::path::Path) -> i32 {
+    let path = dir.join(DECODER_FILE);
+    match std::fs::create_dir_all(dir).and_then(|()| std::fs::write(&path, wrl_scene::coded::protos::decoder_file())) {
+        Ok(()) => {
+            eprintln!("wrote {} (name it with --decoders extern:URL/{DECODER_FILE})", path.display());
+            0
+        }
+        Err(e) => {
+            eprintln!("wrlc: {}: {e}", path.display());
+            1
+        }
+    }
+}
+
+/// The name of the file `wrlc decoders` writes.
+const DECODER_FILE: &str = "wrlc-decoders.wrl";
+
 fn main() {
     let cli = Cli::parse();
     let code = match cli.command {
@@ -165,6 +197,7 @@ fn main() {
         Command::Encode { io, coding, only, force } => code_cmd::encode(&io.files, &io.outputs(), &coding.options(only), force, io.report()),
         Command::Stats { files, coding, json } => stats_cmd::run(&files, &coding.options(None), json),
         Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
+        Command::Decoders { output } => write_decoders(&output),
         Command::Lsp => {
             wrl_lsp::run_stdio();
             0

@@ -164,3 +164,50 @@ fn stats_gives_the_tables_and_the_sizes() {
     let text = String::from_utf8(out).unwrap();
     assert!(text.contains("Table 1: IndexedFaceSets") && text.contains("Table 2: PositionInterpolators") && text.contains("Summary:"), "{text}");
 }
+
+#[test]
+fn decoders_travel_embedded_extern_or_not_at_all() {
+    let text = scene();
+    let mut decoded = Vec::new();
+    let mut sizes = Vec::new();
+    for (mode, must_have) in [("embed", "url \"javascript:"), ("extern:https://example.org/w/wrlc-decoders.wrl", "[ \"https://example.org/w/wrlc-decoders.wrl#CodedIndexedFaceSet\" ]"), ("none", "] { IndexedFaceSet { ccw IS ccw")] {
+        let (code, coded, stderr) = wrlc(&["encode", "--decoders", mode, "-"], text.as_bytes());
+        assert_eq!(code, 0, "{mode}: {stderr}");
+        let coded = String::from_utf8(coded).unwrap();
+        assert!(coded.contains(must_have), "{mode}:\n{coded}");
+        assert_eq!(coded.contains("EXTERNPROTO"), mode.starts_with("extern:"), "{mode}");
+        // The declarations add no diagnostic (the scene's own top-level Coordinate is one).
+        let messages = |t: &str| {
+            let out = wrlc(&["check", "-"], t.as_bytes()).1;
+            String::from_utf8_lossy(&out).lines().map(|l| l.split_once(": ").map_or(l, |(_, m)| m).to_string()).collect::<Vec<_>>()
+        };
+        assert_eq!(messages(&coded), messages(&text), "{mode}");
+        sizes.push(coded.len());
+        let (code, back, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
+        assert_eq!(code, 0, "{mode}: {stderr}");
+        decoded.push(back);
+    }
+    assert!(decoded.iter().all(|d| *d == decoded[0]), "the decoders' travel changes nothing about the nodes");
+    assert!(!String::from_utf8_lossy(&decoded[0]).contains("PROTO"), "decoding removes every kind of declaration");
+    assert!(sizes[0] > sizes[2] + 4000, "embedded decoders are in the file: {sizes:?}");
+
+    let (code, _, stderr) = wrlc(&["encode", "--decoders", "extern:", "-"], text.as_bytes());
+    assert_eq!(code, 2, "an empty URL is a bad argument: {stderr}");
+    assert!(stderr.contains("--decoders"), "{stderr}");
+}
+
+#[test]
+fn the_decoder_file_declares_what_extern_names() {
+    let dir = temp("decoders");
+    let (code, _, stderr) = wrlc(&["decoders", "-o", dir.to_str().unwrap()], b"");
+    assert_eq!(code, 0, "{stderr}");
+    let file = dir.join("wrlc-decoders.wrl");
+    let text = std::fs::read_to_string(&file).unwrap();
+    for t in ["CodedIndexedFaceSet", "CodedPositionInterpolator", "CodedOrientationInterpolator"] {
+        assert!(text.contains(&format!("PROTO {t} [")), "{t}");
+    }
+    assert_eq!(text.matches("url \"javascript:").count(), 3);
+    let (code, out, stderr) = wrlc(&["check", file.to_str().unwrap()], b"");
+    assert_eq!(code, 0, "{}{stderr}", String::from_utf8_lossy(&out));
+    std::fs::remove_dir_all(dir).ok();
+}

@@ -118,6 +118,9 @@ fn other_value(name: &str, schema: &Value) -> Value {
         json!(if default.as_u64() == Some(pick) { pick + 1 } else { pick })
     } else if types.contains(&"number") {
         json!(default.as_f64().expect("a number default") / 2.0)
+    } else if types.contains(&"string") {
+        // A string setting with a pattern (wrlc.decoders): another value the pattern allows.
+        json!(if default == "none" { "embed" } else { "none" })
     } else {
         panic!("{name}: no value to try for type {types:?}")
     }

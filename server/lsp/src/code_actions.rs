@@ -59,7 +59,7 @@ pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", 
 /// `defer`, the costly ones come [`Action::deferred`] (see [`DEFER_ABOVE`]).
 pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions, defer: bool) -> Vec<Action> {
     let tree = doc.tree();
-    let mut out = quick_fixes(doc, range);
+    let mut out = quick_fixes(doc, range, &options.decoders);
     let overlapping = |types: &[&'static str]| -> Vec<(&'static str, usize)> {
         types
             .iter()
@@ -152,7 +152,7 @@ fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Ve
         let mut edits: Vec<TextEdit> =
             here.edits.iter().filter(|e| coded.iter().any(|n| n.start as usize <= e.start && e.end <= n.end as usize)).cloned().collect();
         let types: Vec<&str> = coded.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
-        edits.extend(protos::insert_missing(tree, &types));
+        edits.extend(protos::insert_missing(tree, &types, &options.decoders));
         out.push(Action { title, kind: ActionKind::Encode(ty), edits, disabled: None, deferred: false });
     }
     out
@@ -166,7 +166,7 @@ fn decode_here(doc: &Document, range: (u32, u32)) -> Option<Action> {
 
 /// Quick fixes for the diagnostics that touch `range`: the suggested name of a misspelled node
 /// type, field or event, and the PROTO declarations of coded nodes used without them.
-pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
+pub fn quick_fixes(doc: &Document, range: (u32, u32), decoders: &protos::Decoders) -> Vec<Action> {
     let mut out = Vec::new();
     for d in doc.diagnostics().iter() {
         let touches = d.start <= range.1 && range.0 <= d.end;
@@ -182,7 +182,7 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32)) -> Vec<Action> {
     }
     let tree = doc.tree();
     let used: Vec<&str> = protos::CODED_TYPES.iter().copied().filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty()).collect();
-    if let Some(edit) = protos::insert_missing(tree, &used) {
+    if let Some(edit) = protos::insert_missing(tree, &used, decoders) {
         let touches = used.iter().flat_map(|t| wrl_scene::extract::find_nodes(tree, t)).any(|f| f.node.0.start() <= range.1 && range.0 <= f.node.0.end());
         if touches {
             out.push(Action { title: "Declare the coded node PROTOs".to_string(), kind: ActionKind::QuickFix, edits: vec![edit], disabled: None, deferred: false });
@@ -269,10 +269,10 @@ pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
 /// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
 /// configuration lists exactly these; tests/editor_packages.rs compares them).
 /// `wrapArrays` is read by [`crate::formatting::wrap_from_json`].
-pub const SETTINGS: [&str; 8] = ["tolerance", "posBits", "texBits", "angleTolerance", "rawNormals", "lossless", "predictor", "wrapArrays"];
+pub const SETTINGS: [&str; 9] = ["tolerance", "posBits", "texBits", "angleTolerance", "rawNormals", "lossless", "predictor", "decoders", "wrapArrays"];
 
 /// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
-/// `angleTolerance`, `rawNormals`, `lossless`, `predictor`); anything missing or malformed keeps the
+/// `angleTolerance`, `rawNormals`, `lossless`, `predictor`, `decoders`); anything missing or malformed keeps the
 /// default, which is the CLI's.
 pub fn settings_from_json(v: &Value) -> EncodeOptions {
     let mut o = EncodeOptions::default();
@@ -302,6 +302,9 @@ pub fn settings_from_json(v: &Value) -> EncodeOptions {
         Some("parallelogram") => Some(Predictor::Parallelogram),
         _ => None,
     };
+    if let Some(d) = m.get("decoders").and_then(Value::as_str).and_then(|d| protos::Decoders::parse(d).ok()) {
+        o.decoders = d;
+    }
     o
 }
 
@@ -436,13 +439,13 @@ pub(crate) mod tests {
     fn quick_fixes_change_misspelled_names_and_declare_coded_protos() {
         let doc = Document::new("#VRML V2.0 utf8\nShape { apperance Appearance { } }\nShape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] } }\n", 1);
         let at = doc.text().windows(9).position(|w| w == b"apperance").unwrap() as u32;
-        let fixes = quick_fixes(&doc, (at, at));
+        let fixes = quick_fixes(&doc, (at, at), &protos::Decoders::Embed);
         assert_eq!(fixes.len(), 1);
         assert_eq!(fixes[0].title, "Change to 'appearance'");
         let fixed = wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits);
         assert!(String::from_utf8(fixed).unwrap().contains("Shape { appearance Appearance"));
         let at = doc.text().windows(5).position(|w| w == b"Coded").unwrap() as u32;
-        let fixes = quick_fixes(&doc, (at, at));
+        let fixes = quick_fixes(&doc, (at, at), &protos::Decoders::Embed);
         assert_eq!(fixes.iter().map(|f| f.title.as_str()).collect::<Vec<_>>(), ["Declare the coded node PROTOs"]);
         let declared = wrl_syntax::parse(wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits));
         assert_eq!(wrl_scene::coded::protos::declared(&declared), ["CodedIndexedFaceSet"]);
@@ -454,6 +457,8 @@ pub(crate) mod tests {
         let o = settings_from_json(&json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta", "rawNormals": true}));
         assert_eq!((o.tolerance, o.pos_bits, o.tex_bits, o.angle_tolerance, o.lossless, o.raw_normals), (0.001, Some(8), Some(12), 0.5, true, true));
         assert_eq!(o.predictor, Some(Predictor::Delta));
-        assert_eq!(settings_from_json(&json!({"posBits": 99, "tolerance": -1})), EncodeOptions::default());
+        assert_eq!(settings_from_json(&json!({"posBits": 99, "tolerance": -1, "decoders": "inline"})), EncodeOptions::default());
+        assert_eq!(settings_from_json(&json!({"decoders": "extern:../wrlc-decoders.wrl"})).decoders, protos::Decoders::Extern("../wrlc-decoders.wrl".into()));
+        assert_eq!(settings_from_json(&json!({"decoders": "none"})).decoders, protos::Decoders::None);
     }
 }

@@ -8,7 +8,35 @@ use wrl_syntax::{NodeKind, Tree};
 /// The coded node types.
 pub const CODED_TYPES: [&str; 3] = ["CodedIndexedFaceSet", "CodedPositionInterpolator", "CodedOrientationInterpolator"];
 
-/// The declarations as the format defines them (interfaces normative, minimal bodies).
+/// How the coded PROTOs reach a browser (docs/coded-format.md, "Decoding in a browser").
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum Decoders {
+    /// Each PROTO's body holds the real node and a Script with its decoder (the default).
+    #[default]
+    Embed,
+    /// EXTERNPROTO declarations naming a decoder file hosted once (`URL#CodedIndexedFaceSet`).
+    Extern(String),
+    /// The empty-bodied PROTOs of format version 1: readable by wrlc only.
+    None,
+}
+
+impl Decoders {
+    /// Reads `embed`, `extern:URL` or `none`.
+    pub fn parse(s: &str) -> Result<Decoders, String> {
+        match s {
+            "embed" => Ok(Decoders::Embed),
+            "none" => Ok(Decoders::None),
+            _ => match s.strip_prefix("extern:") {
+                Some(url) if !url.is_empty() && !url.contains('"') && !url.contains('\\') => Ok(Decoders::Extern(url.to_string())),
+                Some(_) => Err(format!("`{s}`: extern: takes a URL without quotes or backslashes")),
+                None => Err(format!("`{s}`: expected embed, extern:URL or none")),
+            },
+        }
+    }
+}
+
+/// The declarations as the format defines them (interfaces normative), with the minimal
+/// bodies of `--decoders none`.
 const DECLARATIONS: [&str; 3] = [
     "PROTO CodedIndexedFaceSet [
   field SFInt32  version         1
@@ -55,34 +83,123 @@ const DECLARATIONS: [&str; 3] = [
 ];
 
 /// Marks the block of declarations this tool writes, so decoding can remove it whole.
-const BEGIN: &str = "# wrlc coded nodes (coding-spec version 1): decode with `wrlc decode`";
+const BEGIN: &str = "# wrlc coded nodes (docs/coded-format.md): decode with `wrlc decode`";
 
-/// The declaration of one coded type, with the file's line ends; with the X3D access words
-/// (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files.
-pub fn declaration(type_name: &str, line_end: &str, x3d: bool) -> Option<String> {
+/// The marker written before the declarations named a version (files coded until 2026-12).
+const OLD_BEGIN: &str = "# wrlc coded nodes (coding-spec version 1): decode with `wrlc decode`";
+
+/// The interface lines of a declaration (between `[` and `]`), in VRML97 words.
+fn interface_lines(i: usize) -> impl Iterator<Item = &'static str> {
+    DECLARATIONS[i].lines().skip(1).take_while(|l| !l.starts_with(']'))
+}
+
+/// The real node each decoder Script fills, and the Script's own fields (before the IS'd
+/// interface fields).
+const DECODED_BODIES: [(&str, &[(&str, &str)]); 3] = [
+    (
+        "DEF F IndexedFaceSet { ccw IS ccw  convex IS convex  solid IS solid  creaseAngle IS creaseAngle\n    colorPerVertex IS colorPerVertex  normalPerVertex IS normalPerVertex  coord DEF C Coordinate { } }",
+        &[("ifs", "USE F"), ("outCoord", "USE C"), ("outTexCoord", "TextureCoordinate { }"), ("outColor", "Color { }"), ("outNormal", "Normal { }")],
+    ),
+    ("DEF I PositionInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
+    ("DEF I OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
+];
+
+/// The minified decoders (decoders/dist, built by decoders/build.mjs from decoders/src).
+const DECODER_SCRIPTS: [&str; 3] = [
+    include_str!("../../../../decoders/dist/CodedIndexedFaceSet.js"),
+    include_str!("../../../../decoders/dist/CodedPositionInterpolator.js"),
+    include_str!("../../../../decoders/dist/CodedOrientationInterpolator.js"),
+];
+
+/// The decoder of a coded type as a VRML string's contents (`javascript:…`, with `\` and `"`
+/// escaped).
+fn script_url(i: usize) -> String {
+    let mut s = String::from("javascript:");
+    for c in DECODER_SCRIPTS[i].trim_end().chars() {
+        if c == '"' || c == '\\' {
+            s.push('\\');
+        }
+        s.push(c);
+    }
+    s
+}
+
+/// An interface line with the X3D access words, for X3D files.
+fn x3d_line(l: &str) -> String {
+    for (vrml, x3d_word) in [("  field    ", "  initializeOnly "), ("  field ", "  initializeOnly "), ("  eventIn  ", "  inputOnly "), ("  eventOut ", "  outputOnly ")] {
+        if let Some(rest) = l.strip_prefix(vrml) {
+            return format!("{x3d_word}{rest}");
+        }
+    }
+    l.to_string()
+}
+
+/// The interface, with defaults (PROTO) or without (EXTERNPROTO, whose fields have none).
+fn interface(i: usize, x3d: bool, defaults: bool) -> String {
+    let mut out = String::new();
+    for l in interface_lines(i) {
+        let l = if defaults || !l.trim_start().starts_with("field") { l.trim_end() } else { l.trim_end().rsplit_once(' ').map_or(l, |(head, _)| head).trim_end() };
+        out.push_str(&if x3d { x3d_line(l) } else { l.to_string() });
+        out.push('\n');
+    }
+    out
+}
+
+/// The body with the real node and its decoder Script.
+fn decoded_body(i: usize, x3d: bool) -> String {
+    let (node, own) = DECODED_BODIES[i];
+    let field = if x3d { "initializeOnly" } else { "field" };
+    let mut s = format!("{{\n  {node}\n  Script {{\n    directOutput TRUE\n");
+    for (name, value) in own {
+        s.push_str(&format!("    {field} SFNode {name} {value}\n"));
+    }
+    for l in interface_lines(i) {
+        // The rendering flags go to the node itself; the decoder reads everything else.
+        if let ["field", ty, name, ..] = l.split_whitespace().collect::<Vec<_>>()[..] {
+            if matches!(name, "ccw" | "convex" | "solid" | "creaseAngle") {
+                continue;
+            }
+            s.push_str(&format!("    {field} {ty} {name} IS {name}\n"));
+        }
+    }
+    s.push_str(&format!("    url \"{}\"\n  }}\n}}", script_url(i)));
+    s
+}
+
+/// The declaration of one coded type as `decoders` asks, with the file's line ends; with the
+/// X3D access words (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files.
+pub fn declaration_with(type_name: &str, line_end: &str, x3d: bool, decoders: &Decoders) -> Option<String> {
     let i = CODED_TYPES.iter().position(|t| *t == type_name)?;
-    let text = if x3d {
-        DECLARATIONS[i]
-            .lines()
-            .map(|l| {
-                for (vrml, x3d_word) in [("  field    ", "  initializeOnly "), ("  field ", "  initializeOnly "), ("  eventIn  ", "  inputOnly "), ("  eventOut ", "  outputOnly ")] {
-                    if let Some(rest) = l.strip_prefix(vrml) {
-                        return format!("{x3d_word}{rest}");
-                    }
-                }
-                l.to_string()
-            })
-            .collect::<Vec<_>>()
-            .join("\n")
-    } else {
-        DECLARATIONS[i].to_string()
+    let text = match decoders {
+        Decoders::Embed => format!("PROTO {type_name} [\n{}] {}", interface(i, x3d, true), decoded_body(i, x3d)),
+        Decoders::None => {
+            let body = DECLARATIONS[i].lines().last().expect("a body line");
+            format!("PROTO {type_name} [\n{}{body}", interface(i, x3d, true))
+        }
+        Decoders::Extern(url) => format!("EXTERNPROTO {type_name} [\n{}] [ \"{url}#{type_name}\" ]", interface(i, x3d, false)),
     };
     Some(text.replace('\n', line_end))
 }
 
+/// The declaration of one coded type with empty bodies (the readers' view: wrlc itself decodes).
+pub fn declaration(type_name: &str, line_end: &str, x3d: bool) -> Option<String> {
+    declaration_with(type_name, line_end, x3d, &Decoders::None)
+}
+
 /// All three declarations as one VRML text (for readers that meet coded nodes without them).
 pub fn all_declarations() -> String {
-    DECLARATIONS.join("\n")
+    CODED_TYPES.iter().map(|t| declaration(t, "\n", false).expect("a coded type")).collect::<Vec<_>>().join("\n")
+}
+
+/// The decoder file that `extern:URL` names: a VRML97 scene that declares the three coded
+/// PROTOs with their decoders (`wrlc decoders`).
+pub fn decoder_file() -> String {
+    let mut s = String::from("#VRML V2.0 utf8\n# The decoders of wrlc's coded nodes (docs/coded-format.md). Name them in a coded file with\n# EXTERNPROTO ... [ \"<this file's URL>#CodedIndexedFaceSet\" ] (wrlc encode --decoders extern:URL).\n\n");
+    for t in CODED_TYPES {
+        s.push_str(&declaration_with(t, "\n", false, &Decoders::Embed).expect("a coded type"));
+        s.push_str("\n\n");
+    }
+    s
 }
 
 /// Names of the coded types that a top-level PROTO or EXTERNPROTO of the file declares.
@@ -111,9 +228,9 @@ pub fn allows_version_2(tree: &Tree) -> bool {
         .all(|p| p.decls().any(|d| d.name().is_some_and(|t| t.text() == b"nrm")))
 }
 
-/// The edit that declares the `needed` coded types the file does not declare yet: one block
-/// right after the header line (or at the start when there is none).
-pub fn insert_missing(tree: &Tree, needed: &[&str]) -> Option<TextEdit> {
+/// The edit that declares the `needed` coded types the file does not declare yet, as
+/// `decoders` asks: one block right after the header line (or at the start when there is none).
+pub fn insert_missing(tree: &Tree, needed: &[&str], decoders: &Decoders) -> Option<TextEdit> {
     let have = declared(tree);
     let missing: Vec<&str> = CODED_TYPES.iter().copied().filter(|t| needed.contains(t) && !have.iter().any(|h| h == t)).collect();
     if missing.is_empty() {
@@ -144,11 +261,15 @@ pub fn insert_missing(tree: &Tree, needed: &[&str]) -> Option<TextEdit> {
     block.push_str(BEGIN);
     block.push_str(eol);
     for t in missing {
-        block.push_str(&declaration(t, eol, x3d).expect("a coded type"));
+        block.push_str(&declaration_with(t, eol, x3d, decoders).expect("a coded type"));
         block.push_str(eol);
     }
     block.push_str(eol);
     Some(TextEdit::insert_at(at, block))
+}
+
+fn is_marker(text: &[u8]) -> bool {
+    text == BEGIN.as_bytes() || text == OLD_BEGIN.as_bytes()
 }
 
 /// Edits that remove the coded-type declarations (and this tool's marker comment with the
@@ -163,8 +284,8 @@ pub fn remove_all(tree: &Tree) -> Vec<TextEdit> {
                 ProtoView(node).name().is_some_and(|t| CODED_TYPES.iter().any(|c| c.as_bytes() == t.text()))
             }
             // The marker comment; at the very start of a file without header it reads as one.
-            wrl_syntax::SyntaxElement::Token(t) if t.kind() == wrl_syntax::TokenKind::Comment => t.text() == BEGIN.as_bytes(),
-            wrl_syntax::SyntaxElement::Node(node) if node.kind() == NodeKind::Header => node.text() == BEGIN.as_bytes(),
+            wrl_syntax::SyntaxElement::Token(t) if t.kind() == wrl_syntax::TokenKind::Comment => is_marker(t.text()),
+            wrl_syntax::SyntaxElement::Node(node) if node.kind() == NodeKind::Header => is_marker(node.text()),
             _ => false,
         };
         if remove {
@@ -194,23 +315,54 @@ mod tests {
     }
 
     #[test]
-    fn declarations_are_valid_vrml97() {
-        let eol = "\n";
-        let mut text = String::from("#VRML V2.0 utf8\n");
-        for t in CODED_TYPES {
-            text.push_str(&declaration(t, eol, false).unwrap());
-            text.push('\n');
+    fn declarations_are_valid_vrml97_and_x3d() {
+        for decoders in [Decoders::Embed, Decoders::None, Decoders::Extern("https://example.org/wrlc-decoders.wrl".into())] {
+            for x3d in [false, true] {
+                let mut text = String::from(if x3d { "#X3D V3.3 utf8\nPROFILE Immersive\n" } else { "#VRML V2.0 utf8\n" });
+                for t in CODED_TYPES {
+                    text.push_str(&declaration_with(t, "\n", x3d, &decoders).unwrap());
+                    text.push('\n');
+                }
+                text.push_str("Shape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] pos 0.5 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
+                let tree = wrl_syntax::parse(text.clone().into_bytes());
+                assert_eq!(crate::check(&tree), vec![], "{decoders:?} x3d {x3d}:\n{text}");
+                assert_eq!(declared(&tree), CODED_TYPES, "{decoders:?}");
+                assert!(allows_version_2(&tree));
+            }
         }
-        text.push_str("Shape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] pos 0.5 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
-        let tree = wrl_syntax::parse(text.into_bytes());
+    }
+
+    #[test]
+    fn embedded_declarations_carry_their_decoder_scripts() {
+        let d = declaration_with("CodedIndexedFaceSet", "\n", false, &Decoders::Embed).unwrap();
+        assert!(d.contains("DEF F IndexedFaceSet") && d.contains("field SFNode ifs USE F") && d.contains("field MFInt32 coordIndex IS coordIndex") && d.contains("url \"javascript:"), "{d}");
+        // The decoder text is in the string with its quotes and backslashes escaped.
+        let url = d.split_once("url \"").unwrap().1.rsplit_once("\"\n").unwrap().0;
+        let mut unescaped = String::new();
+        let mut chars = url.chars();
+        while let Some(c) = chars.next() {
+            if c == '"' {
+                panic!("an unescaped quote in the url string");
+            }
+            unescaped.push(if c == '\\' { chars.next().unwrap() } else { c });
+        }
+        assert_eq!(unescaped, format!("javascript:{}", DECODER_SCRIPTS[0].trim_end()));
+        let e = declaration_with("CodedOrientationInterpolator", "\n", true, &Decoders::Extern("d.wrl".into())).unwrap();
+        assert!(e.starts_with("EXTERNPROTO CodedOrientationInterpolator [\n  inputOnly SFFloat    set_fraction\n  initializeOnly SFInt32    version\n") && e.ends_with("] [ \"d.wrl#CodedOrientationInterpolator\" ]"), "{e}");
+    }
+
+    #[test]
+    fn the_decoder_file_declares_all_three() {
+        let tree = wrl_syntax::parse(decoder_file().into_bytes());
         assert_eq!(crate::check(&tree), vec![]);
+        assert_eq!(declared(&tree), CODED_TYPES);
     }
 
     #[test]
     fn x3d_files_get_x3d_declarations_after_their_header_statements() {
         let src = "#X3D V3.2 utf8\nPROFILE Immersive\nMETA \"a\" \"b\"\nShape { }\n";
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
-        let edit = insert_missing(&tree, &["CodedPositionInterpolator"]).unwrap();
+        let edit = insert_missing(&tree, &["CodedPositionInterpolator"], &Decoders::None).unwrap();
         assert_eq!(edit.start, src.find("Shape").unwrap());
         let block = String::from_utf8(edit.insert.clone()).unwrap();
         assert!(block.contains("  inputOnly SFFloat    set_fraction") && block.contains("  initializeOnly SFInt32    version   1") && !block.contains("field"), "{block}");
@@ -221,13 +373,16 @@ mod tests {
     #[test]
     fn inserting_then_removing_restores_the_file() {
         // (A header with no line end after it holds no node, so nothing is ever coded there.)
-        for original in ["#VRML V2.0 utf8\nMETA \"k\" \"v\"\nShape { }\n", "#VRML V2.0 utf8\nShape { }\n", "#VRML V2.0 utf8\r\n\r\nShape { }\r\n", "#VRML V2.0 utf8\rShape { }", "Shape { }\n"] {
+        for (original, decoders) in ["#VRML V2.0 utf8\nMETA \"k\" \"v\"\nShape { }\n", "#VRML V2.0 utf8\nShape { }\n", "#VRML V2.0 utf8\r\n\r\nShape { }\r\n", "#VRML V2.0 utf8\rShape { }", "Shape { }\n"]
+            .into_iter()
+            .flat_map(|o| [Decoders::Embed, Decoders::None, Decoders::Extern("d.wrl".into())].map(|d| (o, d)))
+        {
             let tree = wrl_syntax::parse(original.as_bytes().to_vec());
-            let edit = insert_missing(&tree, &["CodedIndexedFaceSet", "CodedOrientationInterpolator"]).unwrap();
+            let edit = insert_missing(&tree, &["CodedIndexedFaceSet", "CodedOrientationInterpolator"], &decoders).unwrap();
             let coded = apply_edits(tree.text(), &[edit]);
             let coded_tree = wrl_syntax::parse(coded.clone());
             assert_eq!(declared(&coded_tree), vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]);
-            assert!(insert_missing(&coded_tree, &["CodedIndexedFaceSet"]).is_none(), "declared once");
+            assert!(insert_missing(&coded_tree, &["CodedIndexedFaceSet"], &decoders).is_none(), "declared once");
             assert!(allows_version_2(&coded_tree) && allows_version_2(&tree));
             let back = apply_edits(&coded, &remove_all(&coded_tree));
             assert_eq!(String::from_utf8(back).unwrap(), original, "from {:?}", String::from_utf8_lossy(&coded));

@@ -39,11 +39,13 @@ pub struct EncodeOptions {
     /// of the same tree): a language server coding one node at a time in a big file measures
     /// the scene once per version instead of on every request.
     pub scene_diagonal: Option<f64>,
+    /// How the PROTO declarations written for the coded nodes reach a browser.
+    pub decoders: protos::Decoders,
 }
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, raw_normals: false, lossless: false, only_if_smaller: true, scene_diagonal: None }
+        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, raw_normals: false, lossless: false, only_if_smaller: true, scene_diagonal: None, decoders: protos::Decoders::Embed }
     }
 }
 
@@ -151,7 +153,7 @@ pub fn encode_selection(tree: &Tree, options: &EncodeOptions, selection: Option<
         interpolators::encode_all(&ctx, &mut out);
     }
     let coded_types: Vec<&str> = out.nodes.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
-    if let Some(decls) = protos::insert_missing(tree, &coded_types) {
+    if let Some(decls) = protos::insert_missing(tree, &coded_types, &options.decoders) {
         out.edits.push(decls);
     }
     out.nodes.sort_by_key(|n| n.start);
@@ -179,7 +181,7 @@ pub fn keep_if_smaller_after_gzip(encoded: &mut Encoded, gzip_before: usize, gzi
         return true;
     }
     if !encoded.edits.is_empty() {
-        let why = "coding would make the file larger after gzip (the coded PROTO declarations cost more than the nodes save)";
+        let why = "coding would make the file larger after gzip (the coded PROTO declarations and their decoders cost more than the nodes save)";
         for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
             n.result = Err(why.to_string());
         }
