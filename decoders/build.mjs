@@ -56,13 +56,13 @@ const gz = (s) => gzipSync(Buffer.from(s), { level: 9 }).length;
 // them (embedded, or in the wrlc-decoders.wrl that extern: names), gzipped together. The two
 // interpolator Scripts are one text, which a file carrying both stores about once.
 function sizeTable(built) {
-  const rows = ['| file | minified bytes | gzip -9 bytes |', '|---|---:|---:|'];
+  const rows = ['| file | minified bytes | gzipped bytes (zlib level 9) |', '|---|---:|---:|'];
   for (const b of built) rows.push(`| dist/${b.type}.js | ${b.code.length} | ${gz(b.code)} |`);
   const sum = built.reduce((n, b) => n + gz(b.code), 0);
   const raw = built.reduce((n, b) => n + b.code.length, 0);
   const joined = gz(built.map((b) => b.code).join('\n'));
   rows.push(`| the three, each gzipped on its own, summed | ${raw} | ${sum} |`);
-  rows.push(`| the three in one text, gzipped together (what a coded file carries) | ${raw} | ${joined} |`);
+  rows.push(`| the three in one text, gzipped together (a file with all three types; wrlc-decoders.wrl) | ${raw} | ${joined} |`);
   return { text: rows.join('\n'), sum, joined, raw };
 }
 
@@ -96,7 +96,7 @@ for (const b of built) {
   if (check) {
     const old = existsSync(file) ? readFileSync(file, 'utf8') : null;
     if (old !== b.code) {
-      console.error(`error: dist/${b.type}.js differs from a fresh build (run: node build.mjs)`);
+      console.error(`error: dist/${b.type}.js differs from a fresh build (run node build.mjs, commit dist/ and README.md)`);
       failed = true;
     }
   } else {
@@ -117,7 +117,7 @@ if (built.length === sources.names.length) {
     const readme = readFileSync(readmePath, 'utf8');
     const updated = withSizes(readme, t.text);
     if (check && updated !== readme) {
-      console.error('error: the sizes in README.md are not those of this build (run: node build.mjs)');
+      console.error('error: the sizes in README.md are not those of this build (run node build.mjs, commit dist/ and README.md)');
       failed = true;
     } else if (!check && updated !== readme) {
       writeFileSync(readmePath, updated);
