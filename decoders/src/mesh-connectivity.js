@@ -42,9 +42,6 @@ function meshConnectivity(s) {
   if (!s.length) fail('coordIndex: empty');
   for (; at < s.length; at += c == -2 ? 4 : 1) {
     c = s[at];
-    d = s[at + 1];
-    o = s[at + 2];
-    k = s[at + 3];
     if (c == 2) {
       // E: a new loop of two vertices; the active loop goes onto the stack.
       if (at) st.push([g, len]);
@@ -93,6 +90,9 @@ function meshConnectivity(s) {
     } else {
       // M d o k: split off the k slots after the gate as a loop with its gate o slots before
       // the end, inserted d places below the top of the stack.
+      d = s[at + 1];
+      o = s[at + 2];
+      k = s[at + 3];
       if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label -2 depth offset length out of range');
       x = N[g];
       for (y = g, q = k; q--; ) y = N[y];

@@ -5,17 +5,18 @@
 // Script API (MF constructors, element access); where an MF field has X_ITE's typed-array
 // getValue/setValue, whole arrays go through them in one call.
 
-// The numbers of an MF value, flat (d numbers an element).
-function meshRead(m, d) {
+// The numbers of an MF value, flat (d numbers an element), as f32 with F (float fields: a
+// browser may hold doubles; X_ITE's typed arrays of MFVec2f, MFVec3f, MFColor are f32).
+function meshRead(m, d, F) {
   var v = m.getValue && m.getValue(), o = [], i, j;
   if (v && v.subarray) return v.subarray(0, m.length * d);
-  for (i = 0; i < m.length; i++) for (j = 0; j < d; j++) o.push(d > 1 ? m[i][j] : m[i]);
+  for (i = 0; i < m.length; i++) for (j = 0; j < d; j++) o.push((F || Number)(d > 1 ? m[i][j] : m[i]));
   return o;
 }
 
-// The flat numbers of field k of node n (d a value), or null for a NULL node.
+// The flat numbers of float field k of node n (d a value), or null for a NULL node.
 function meshNode(n, k, d) {
-  return n && n[k] ? meshRead(n[k], d) : null;
+  return n && n[k] ? meshRead(n[k], d, f32) : null;
 }
 
 // Sets field k of node n to the flat numbers a (d an element): in X_ITE a flat array is taken
@@ -38,8 +39,8 @@ function initialize() {
   try {
     meshXite = !!coordIndex.getValue;
     r = decodeCodedIndexedFaceSet({
-      version: version, coord: meshNode(coord, 'point', 3), coordIndex: meshRead(coordIndex, 1), pos: pos, pred: pred,
-      texCoord: meshNode(texCoord, 'point', 2), texCoordIndex: meshRead(texCoordIndex, 1), tex: tex, iso: iso,
+      version: version, coord: meshNode(coord, 'point', 3), coordIndex: meshRead(coordIndex, 1), pos: f32(pos), pred: pred,
+      texCoord: meshNode(texCoord, 'point', 2), texCoordIndex: meshRead(texCoordIndex, 1), tex: f32(tex), iso: iso,
       dup: meshRead(dup, 1), color: meshNode(color, 'color', 3), colorIndex: meshRead(colorIndex, 1),
       colorPerVertex: colorPerVertex, normal: meshNode(normal, 'vector', 3), normalIndex: meshRead(normalIndex, 1),
       normalPerVertex: normalPerVertex, nrm: nrm
@@ -52,9 +53,8 @@ function initialize() {
       if (r[a[0]]) {
         meshSend(a[1], a[2], r[a[0]], a[3], a[4], a[5]);
         ifs[a[0]] = a[1];
+        meshSend(ifs, 'set_' + a[0] + 'Index', r[a[0] + 'Index'], MFInt32, null, 1);
       }
-      // (An index without its node is kept as wrlc decode keeps it; browsers ignore it.)
-      if (r[a[0] + 'Index'].length) meshSend(ifs, 'set_' + a[0] + 'Index', r[a[0] + 'Index'], MFInt32, null, 1);
     }
   } catch (e) {
     r = 'CodedIndexedFaceSet: ' + (e && e.message || e);

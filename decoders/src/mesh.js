@@ -97,8 +97,8 @@ function decodeCodedIndexedFaceSet(f) {
     texCoord: tex && (t ? tex : keep(tex, 2)),
     texCoordIndex: w,
     color: attr(col),
-    colorIndex: col ? col.i : f.colorIndex || [],
+    colorIndex: col ? col.i : [],
     normal: attr(nor),
-    normalIndex: nor ? nor.i : f.normalIndex || []
+    normalIndex: nor ? nor.i : []
   };
 }
