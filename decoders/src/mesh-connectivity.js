@@ -5,11 +5,12 @@
 // on top of the stack, M splits the active loop. Loops are doubly linked lists of slots, at
 // most two per token: everything is bounded by the stream length.
 
-// The decoded mesh, shared by the mesh-*.js parts. Face j has the corners meshFaces[j] …
-// meshFaces[j + 1] − 1; corner c is at vertex meshVerts[c], its half-edge runs to the vertex
-// of the next corner meshNext[c]; meshPrev[c] is the previous corner; meshAt[v] lists the
-// corners at vertex v in increasing order (its length is the number of vertices).
-var meshFaces, meshVerts, meshNext, meshPrev, meshAt;
+// The decoded mesh, shared by the mesh-*.js parts: meshFaceCount faces, their corners in
+// order; corner c is at vertex meshVerts[c], its half-edge runs to the vertex of the next
+// corner meshNext[c] (which is below c at the last corner of a face); meshPrev[c] is the
+// previous corner; meshAt[v] lists the corners at vertex v in increasing order (its length is
+// the number of vertices).
+var meshFaceCount, meshVerts, meshNext, meshPrev, meshAt;
 
 // Throws the error of a malformed coded node.
 function fail(m) {
@@ -23,7 +24,7 @@ function meshFill(n, x) {
 }
 
 function meshConnectivity(s) {
-  var V = [], N = [], P = [], st = [], nv = 0, at = 0, g, len, c, n, x, y, q, w, k, d, o;
+  var V = [], N = [], P = [], st = [], at = 0, g, len, c, n, x, y, q, w, k, d, o;
   function bad(m) {
     fail('coordIndex[' + at + ']: ' + m);
   }
@@ -37,23 +38,30 @@ function meshConnectivity(s) {
     N[a] = b;
     P[b] = a;
   }
-  meshFaces = [0];
+  // A new vertex.
+  function vert() {
+    return meshAt.push([]) - 1;
+  }
+  meshFaceCount = 0;
   meshVerts = [];
+  meshNext = [];
+  meshPrev = [];
+  meshAt = [];
   if (!s.length) fail('coordIndex: empty');
   for (; at < s.length; at += c == -2 ? 4 : 1) {
     c = s[at];
     if (c == 2) {
       // E: a new loop of two vertices; the active loop goes onto the stack.
       if (at) st.push([g, len]);
-      g = add(nv++);
-      link(g, add(nv++));
+      g = add(vert());
+      link(g, add(vert()));
       link(g + 1, g);
       len = 2;
     } else if (!at) bad('not E (2)');
     else if (c == 1 || c == -1) {
       // R or L: a new vertex after the gate's successor x, then a copy of x.
       x = N[g];
-      q = add(nv++);
+      q = add(vert());
       add(V[x]);
       link(q + 1, N[x]);
       link(x, q);
@@ -69,7 +77,15 @@ function meshConnectivity(s) {
       for (x = g, y = 2; y++ < n; x = P[x]) meshVerts.push(V[x]);
       meshVerts[k] = V[x];
       if (c < 0) meshVerts.length = k;
-      else meshFaces.push(meshVerts.length);
+      else
+        for (meshFaceCount++, y = k; y < k + n; y++) {
+          // The face's corners; a face has no vertex twice.
+          w = meshAt[meshVerts[y]];
+          if (w[w.length - 1] >= k) bad('a face with a vertex twice');
+          w.push(y);
+          meshNext.push(y + 1 < k + n ? y + 1 : k);
+          meshPrev.push(y > k ? y - 1 : k + n - 1);
+        }
       link(x, q);
       len -= n - 2;
       g = x;
@@ -93,7 +109,7 @@ function meshConnectivity(s) {
       d = s[at + 1];
       o = s[at + 2];
       k = s[at + 3];
-      if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label -2 depth offset length out of range');
+      if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label out of range');
       x = N[g];
       for (y = g, q = k; q--; ) y = N[y];
       q = P[y];
@@ -111,19 +127,8 @@ function meshConnectivity(s) {
   }
   st.push([g, len]);
   for (k = 0; k < st.length; k++) if (st[k][1] != 2) fail('coordIndex: ends with a loop of ' + st[k][1]);
-  // Corners; every vertex is in a face, and no face has a vertex twice.
-  meshNext = [];
-  meshPrev = [];
-  for (meshAt = [], k = 0; k < nv; k++) meshAt.push([]);
-  for (k = 1; k < meshFaces.length; k++)
-    for (n = meshFaces[k - 1], x = meshFaces[k], y = n; y < x; y++) {
-      q = meshAt[meshVerts[y]];
-      if (q[q.length - 1] >= n) fail('coordIndex: decoded face ' + (k - 1) + ' has a vertex twice');
-      q.push(y);
-      meshNext.push(y + 1 < x ? y + 1 : n);
-      meshPrev.push(y > n ? y - 1 : x - 1);
-    }
-  for (k = 0; k < nv; k++) if (!meshAt[k].length) fail('coordIndex: decoded vertex ' + k + ' is in no face');
+  // Every vertex is in a face.
+  for (k = 0; k < meshAt.length; k++) if (!meshAt[k].length) fail('coordIndex: decoded vertex ' + k + ' is in no face');
 }
 
 // The first corner at vertex a whose half-edge runs to b, or -1.

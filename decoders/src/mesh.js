@@ -1,7 +1,7 @@
 // CodedIndexedFaceSet, format versions 1 and 2 (docs/coded-format.md; the Rust decoder,
 // server/codec/src/mesh/mod.rs decode_mesh, and server/scene/src/decode/meshes.rs are
-// normative). f holds the PROTO's fields as plain values: float fields as the f32 values a
-// browser holds, the Coordinate, TextureCoordinate, Color and Normal nodes as the flat
+// normative). f holds the PROTO's fields as plain values (float fields are read as the f32
+// nearest to each number), the Coordinate, TextureCoordinate, Color and Normal nodes as the flat
 // numbers of their point, color or vector field (null for NULL); an absent property takes
 // the PROTO default. Returns the fields of the plain IndexedFaceSet: coordIndex, coord,
 // texCoord, texCoordIndex, color, colorIndex, normal, normalIndex (flat f32 values; null for
@@ -12,27 +12,31 @@
 // face; with one, an entry per face or per corner with -1 after each face. In version 2 a
 // per-vertex index with one entry per face stands for all the face's corners.
 function meshAttr(v, ix, pv, name, n, ver) {
-  var nf = meshFaces.length - 1, c = v && v.length / 3, e = [], j, k, f;
+  var nf = meshFaceCount, nc = meshVerts.length, c = v && v.length / 3, e = [], j, k;
+  function bad(m) {
+    fail(name + 'Index[' + j + ']: ' + ix[j] + m);
+  }
   if (!v) return null;
+  v = v.map(f32);
   if (c % 1) fail(name + ': ' + v.length + ' numbers, not a multiple of 3');
   if (ver > 1 && pv && ix.length == nf) {
-    for (j = 0; j < nf; j++, e.push(-1)) for (k = meshFaces[j]; k < meshFaces[j + 1]; k++) e.push(ix[j]);
+    for (j = k = 0; k < nc; k++) if ((e.push(ix[j]), meshNext[k] < k)) e.push(-1), j++;
     ix = e;
   }
   k = ix.length;
-  e = k ? nf + (pv && meshVerts.length) : pv ? n : nf;
+  e = k ? nf + (pv && nc) : pv ? n : nf;
   if ((k || c) != e) fail(name + (k ? 'Index: ' : ': ') + (k || c) + ' entries, expected ' + e);
-  for (j = 0, f = 1; j < k; j++) {
-    e = pv && j == meshFaces[f] + f - 1;
-    if (e ? ix[j] != -1 : !(ix[j] >= 0 && ix[j] < c)) fail(name + 'Index[' + j + ']: ' + ix[j] + (e ? ', expected -1' : ' is out of range'));
-    if (e) f++;
+  // Entry j for corner (or face) k, and per corner the -1 after each face.
+  for (j = k = 0; j < ix.length; k++, j++) {
+    if (!(ix[j] >= 0 && ix[j] < c)) bad(' is out of range');
+    if (pv && meshNext[k] < k && ix[++j] != -1) bad(', expected -1');
   }
-  return { v: v, i: ix, f: pv && !k };
+  return { v: v, i: ix, f: pv && !ix.length };
 }
 
 function decodeCodedIndexedFaceSet(f) {
   var ver = f.version === undefined ? 1 : f.version, iso = f.iso || 0, pred = f.pred || 0, tc = f.texCoord,
-    ti = f.texCoordIndex || [], pos = meshStep(f.pos || 0, 'pos'), ts = meshStep(f.tex || 0, 'tex'), nrm = f.nrm || 0,
+    ti = f.texCoordIndex || [], pos = meshStep(f32(f.pos || 0), 'pos'), ts = meshStep(f32(f.tex || 0), 'tex'), nrm = f.nrm || 0,
     dup = f.dup || [], rm = [], x = [], w = [], cp, n, t, pts, tex, col, nor, j, k, o, c, e;
   function bad(m) {
     fail('dup[' + j + ']: ' + o + m);
@@ -65,7 +69,7 @@ function decodeCodedIndexedFaceSet(f) {
     for (o = nor.v, nor.v = [], j = 0; j < o.length; j += 3) {
       for (c = 0, k = j; k < j + 3; k++) {
         e = o[k];
-        if (e % 1 || !(Math.abs(e) <= nrm + 1)) fail('normal.vector[' + j / 3 + ']: not integers within the scale ' + nrm);
+        if (e % 1 || !(Math.abs(e) <= nrm + 1)) fail('normal.vector[' + j / 3 + ']: not on the grid');
         c += e * e;
       }
       for (c = Math.sqrt(c), k = j; k < j + 3; k++) nor.v.push(c ? f32((o[k] + 0) / c) : 0);
@@ -75,22 +79,20 @@ function decodeCodedIndexedFaceSet(f) {
   // dup: copy and original vertex pairs; a copy takes its original's id and leaves the
   // per-vertex arrays.
   if (dup.length % 2) fail('dup: an odd number of entries');
-  cp = meshFill(dup.length && n, 0);
-  for (j = 0; j < dup.length; j++) {
-    o = dup[j];
-    if (!(o >= 0 && o < n)) bad(' is not a vertex id');
-    if (j % 2 && o == dup[j - 1]) bad(' is its own copy');
-    if (!(j % 2) && cp[o]++) bad(' is a copy twice');
-  }
+  for (cp = meshFill(n, 0), j = 0; j < dup.length; j++)
+    if (!((o = dup[j]) >= 0 && o < n) || (j % 2 ? o == dup[j - 1] : cp[o]++)) bad(' is out of range or repeated');
   for (j = 1; j < dup.length; j += 2) if (cp[(o = dup[j])]) bad(' is a copy and an original');
-  for (c = 0, j = 0; j < cp.length; j++) rm.push(cp[j] ? 0 : c++);
+  for (c = 0, j = 0; j < n; j++) rm.push(cp[j] ? 0 : c++);
   for (j = 0; j < dup.length; j += 2) rm[dup[j]] = rm[dup[j + 1]];
 
-  for (j = 1; j < meshFaces.length; j++, x.push(-1), t && w.push(-1))
-    for (k = meshFaces[j - 1]; k < meshFaces[j]; k++) {
-      x.push(dup.length ? rm[meshVerts[k]] : meshVerts[k]);
-      if (t) w.push(t[k]);
+  for (k = 0; k < meshVerts.length; k++) {
+    x.push(rm[meshVerts[k]]);
+    if (t) w.push(t[k]);
+    if (meshNext[k] < k) {
+      x.push(-1);
+      if (t) w.push(-1);
     }
+  }
   return {
     coordIndex: x,
     coord: keep(pts, 3),
