@@ -34,13 +34,14 @@ function meshSend(n, k, a, M, S, d) {
 var meshXite;
 
 // Fills node n's field k with the decoded attribute a (if present), attaches n to the
-// IndexedFaceSet and sends its index.
+// IndexedFaceSet, and sends the attribute's index.
 function meshAttach(r, a, n, k, M, S, d) {
   if (r[a]) {
     meshSend(n, k, r[a], M, S, d);
     ifs[a] = n;
-    meshSend(ifs, 'set_' + a + 'Index', r[a + 'Index'], MFInt32, 0, 1);
   }
+  // (An index without its node is kept, as wrlc decode keeps it; browsers ignore it.)
+  if (r[a + 'Index'].length) meshSend(ifs, 'set_' + a + 'Index', r[a + 'Index'], MFInt32, 0, 1);
 }
 
 function initialize() {
