@@ -38,11 +38,20 @@ function verify(type, code) {
   if (!init) throw new Error(`${type}: no top-level function initialize`);
 }
 
+// The joined sources inside one function: X_ITE runs a Script's text inside
+// `with (globalObject) { eval(text) }`, so every name at the Script's top level is looked up
+// through that object (WAIST.wrl's mesh: 3.5 s to decode that way, 0.25 s as local names).
+// The top-level initialize calls the sources' own; the globals used in loops come in as
+// parameters, so they too are local names.
+function wrap(text) {
+  return `function initialize() {\n(function (Math, isFinite, Error) {\n${text}\ninitialize();\n})(Math, isFinite, Error);\n}\n`;
+}
+
 async function build(type) {
   const files = sources.files(type);
   const missing = sources.missing(type);
   if (missing.length) return { type, missing };
-  const text = sources.concat(files);
+  const text = wrap(sources.concat(files));
   acorn.parse(text, { ecmaVersion: 5, sourceType: 'script' });
   const out = await minify(text, terserOptions);
   const code = out.code.replace(/;$/, '');

@@ -11,6 +11,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 
 use wrl_scene::edit::apply_edits;
+use wrl_scene::coded::protos::Decoders;
 use wrl_scene::encode::{encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions};
 use wrl_scene::extract::find_nodes;
 
@@ -63,14 +64,19 @@ fn main() {
     let at_12_10 = EncodeOptions { pos_bits: Some(12), tex_bits: Some(10), ..EncodeOptions::default() };
     // (label, options, --force): the last column codes files with syntax errors too, as
     // `wrlc encode --force` does (only the nodes whose own text parses cleanly).
-    let settings: [(&str, EncodeOptions, bool); 4] = [
+    // The first two columns are `wrlc encode`'s default (decoders embedded in each file) and the
+    // same without decoders (`--decoders none`, or a hosted decoder file: what the format alone
+    // gives).
+    let without_decoders = EncodeOptions { decoders: Decoders::None, ..at_12_10.clone() };
+    let settings: [(&str, EncodeOptions, bool); 5] = [
         ("12/10 bits, 1°", at_12_10.clone(), false),
+        ("12/10 bits, 1°, `--decoders none`", without_decoders, false),
         ("default tolerance", EncodeOptions::default(), false),
         ("lossless", EncodeOptions { lossless: true, ..EncodeOptions::default() }, false),
         ("12/10 bits, 1°, --force", at_12_10, true),
     ];
     // category → (original gzip, [coded gzip per setting], files)
-    let mut totals: BTreeMap<String, (usize, [usize; 4], usize)> = BTreeMap::new();
+    let mut totals: BTreeMap<String, (usize, [usize; 5], usize)> = BTreeMap::new();
     let mut interp = [0usize; 3]; // original, 1°, 0.1°
     for (name, path) in wrl_corpus::scene_paths(&dir) {
         let category = name.split('/').next().unwrap().to_string();
@@ -81,7 +87,7 @@ fn main() {
         let tree = wrl_syntax::parse(text.clone());
         let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
         let original = gzip(&text);
-        let entry = totals.entry(category.clone()).or_insert((0, [0; 4], 0));
+        let entry = totals.entry(category.clone()).or_insert((0, [0; 5], 0));
         entry.0 += original;
         entry.2 += 1;
         for (i, (_, opts, force)) in settings.iter().enumerate() {
@@ -97,8 +103,8 @@ fn main() {
         }
     }
     println!("| category | files | gzip -9 original | {} |", settings.iter().map(|s| format!("coded, {} (ratio)", s.0)).collect::<Vec<_>>().join(" | "));
-    println!("|---|---:|---:|---:|---:|---:|---:|");
-    let mut all = (0usize, [0usize; 4], 0usize);
+    println!("|---|---:|---:|{}", "---:|".repeat(settings.len()));
+    let mut all = (0usize, [0usize; 5], 0usize);
     for (cat, (orig, coded, files)) in &totals {
         all.0 += orig;
         all.2 += files;

@@ -211,3 +211,29 @@ fn the_decoder_file_declares_what_extern_names() {
     assert_eq!(code, 0, "{}{stderr}", String::from_utf8_lossy(&out));
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn the_whole_file_rule_counts_the_embedded_decoders() {
+    // A 12 x 12 grid: the coded node saves less than the embedded decoders cost after gzip,
+    // but more than the bare declarations do.
+    let n = 12;
+    let mut points = Vec::new();
+    let mut index = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            points.push(format!("{i} {:.3} {j}", ((i * 7 + j * 13) % 17) as f64 / 10.0));
+            if i + 1 < n && j + 1 < n {
+                let v = i * n + j;
+                index.push(format!("{} {} {} {} -1", v, v + 1, v + n + 1, v + n));
+            }
+        }
+    }
+    let text = format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", points.join(", "), index.join(" "));
+    let (code, out, stderr) = wrlc(&["encode", "-"], text.as_bytes());
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(out, text.as_bytes(), "left as it is");
+    assert!(stderr.contains("coding would make the file larger after gzip (the coded PROTO declarations and their decoders cost more than the nodes save)"), "{stderr}");
+    let (code, out, stderr) = wrlc(&["encode", "--decoders", "none", "-"], text.as_bytes());
+    assert_eq!(code, 0, "{stderr}");
+    assert!(String::from_utf8(out).unwrap().contains("CodedIndexedFaceSet {"), "without decoders the same node pays: {stderr}");
+}
