@@ -262,8 +262,9 @@ function decodeCodedIndexedFaceSet(f) {
   // A Color or Normal (flat values v, index ix, …PerVertex per), checked against the decoded
   // faces and the n points (attributes.rs). Without an index there is a value per point or
   // per face; with one, an entry per face or per corner with -1 after each face. In version 2
-  // a per-vertex index with one entry per face stands for all the face's corners.
-  function attribute(v, ix, per, name) {
+  // a per-vertex index with one entry per face stands for all the face's corners, and normals
+  // may be on a grid of scale g (nrm).
+  function attribute(v, ix, per, name, g) {
     var nc = fv.length, c = v && v.length / 3, e = [], j, k;
     function bad(m) {
       fail(name + 'Index[' + j + ']: ' + ix[j] + m);
@@ -283,16 +284,22 @@ function decodeCodedIndexedFaceSet(f) {
       if (!(ix[j] >= 0 && ix[j] < c)) bad(' is out of range');
       if (per && nx[k] < k && ix[++j] != -1) bad(', expected -1');
     }
-    return { v: v, i: ix, f: per && !ix.length };
+    if (g)
+      // Version 2 normals: integer vectors on the grid of scale g, made unit length.
+      for (e = v, v = [], j = 0; j < e.length; j += 3) {
+        for (c = 0, k = j; k < j + 3; k++) {
+          if (e[k] % 1 || !(abs(e[k]) <= g + 1)) fail('normal.vector[' + j / 3 + ']: not on the grid');
+          c += e[k] * e[k];
+        }
+        for (c = M.sqrt(c), k = j; k < j + 3; k++) v.push(c ? fround((e[k] + 0) / c) : 0);
+      }
+    return { v: per && !ix.length ? keep(v, 3) : v, i: ix };
   }
   // Without the copies' values (D numbers a point).
   function keep(a, D) {
-    return dup.length ? a.filter(function (x, i) {
+    return a.filter(function (x, i) {
       return !cp[(i - (i % D)) / D];
-    }) : a;
-  }
-  function out(a) {
-    return a && (a.f ? keep(a.v, 3) : a.v);
+    });
   }
   function bad(m) {
     fail('dup[' + j + ']: ' + o + m);
@@ -310,20 +317,6 @@ function decodeCodedIndexedFaceSet(f) {
   pts = points(f.coord, pos, n, 3, pred && parallelogram, 'coord.point');
   if (ti.length) t = texture(ti);
   tex = tc ? points(tc, ts, t ? t.n : n, 2, 0, 'texCoord.point') : null;
-  col = attribute(f.color, f.colorIndex || [], f.colorPerVertex !== false, 'color');
-  nor = attribute(f.normal, f.normalIndex || [], f.normalPerVertex !== false, 'normal');
-  if (nor && nrm) {
-    // Version 2: integer vectors on the grid of scale nrm, made unit length.
-    for (o = nor.v, nor.v = [], j = 0; j < o.length; j += 3) {
-      for (c = 0, k = j; k < j + 3; k++) {
-        e = o[k];
-        if (e % 1 || !(abs(e) <= nrm + 1)) fail('normal.vector[' + j / 3 + ']: not on the grid');
-        c += e * e;
-      }
-      for (c = M.sqrt(c), k = j; k < j + 3; k++) nor.v.push(c ? fround((o[k] + 0) / c) : 0);
-    }
-  }
-
   // dup: copy and original vertex pairs; a copy takes its original's id and leaves the
   // per-vertex arrays.
   if (dup.length % 2) fail('dup: an odd number of entries');
@@ -332,6 +325,9 @@ function decodeCodedIndexedFaceSet(f) {
   for (j = 1; j < dup.length; j += 2) if (cp[(o = dup[j])]) bad(' is a copy and an original');
   for (c = 0, j = 0; j < n; j++) rm.push(cp[j] ? 0 : c++);
   for (j = 0; j < dup.length; j += 2) rm[dup[j]] = rm[dup[j + 1]];
+
+  col = attribute(f.color, f.colorIndex || [], f.colorPerVertex !== false, 'color', 0);
+  nor = attribute(f.normal, f.normalIndex || [], f.normalPerVertex !== false, 'normal', nrm);
 
   for (k = 0; k < fv.length; k++) {
     x.push(rm[fv[k]]);
@@ -346,9 +342,9 @@ function decodeCodedIndexedFaceSet(f) {
     coord: keep(pts, 3),
     texCoord: tex && (t ? tex : keep(tex, 2)),
     texCoordIndex: w,
-    color: out(col),
+    color: col && col.v,
     colorIndex: col ? col.i : f.colorIndex || [],
-    normal: out(nor),
+    normal: nor && nor.v,
     normalIndex: nor ? nor.i : f.normalIndex || []
   };
 }
