@@ -9,7 +9,7 @@ pub const INTS_PER_LINE: usize = 24;
 /// Tokens per line in the coded lists the encoder writes (labels, residuals and anchors, bits,
 /// `dup`, permuted indices and colors/normals, interpolator keys and values). Spec §4.3's 24 is
 /// a SHOULD: long lines give gzip's LZ77 stage longer repeats (−0.011 animated, −0.017 meshes,
-/// −0.012 cad at 12/10 bits against 24, docs/coded-format.md §12). 768 keeps almost all of
+/// −0.012 cad at 12/10 bits against 24, docs/coded-format.md §11.11). 768 keeps almost all of
 /// the one-line gain while a line stays a few KB, and is a multiple of 2, 3 and 4 so a line
 /// never splits a point, a texture coordinate or a rotation.
 pub const CODED_TOKENS_PER_LINE: usize = 768;

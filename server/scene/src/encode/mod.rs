@@ -171,7 +171,7 @@ pub fn whole_file_gzip_level(len: usize) -> u32 {
     if len <= WHOLE_FILE_GZIP9_LIMIT { 9 } else { 6 }
 }
 
-/// The whole-file rule of `wrlc encode` (docs/coded-format.md §12): the coding of a file is kept
+/// The whole-file rule of `wrlc encode` (docs/coded-format.md §11.11): the coding of a file is kept
 /// only when its gzip size (at [`whole_file_gzip_level`] of the original's length) is smaller
 /// than the original's. Small files can grow, since the PROTO declarations cost a few hundred
 /// bytes. When it does not pay, the edits are dropped, every coded node reports why, and this
