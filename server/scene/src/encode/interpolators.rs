@@ -117,12 +117,18 @@ fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &Interp
     Ok((c.key, c.ks, c.key_value, vec![("pos", c.pos)], detail, r.max_error))
 }
 
+/// The rotation error of an OrientationInterpolator is the angle tolerance divided by this
+/// (docs/coded-format.md §11): rotations compose along a Transform hierarchy, so a limb's end
+/// turns by the sum of its joints' errors; a quarter keeps a chain of four animated joints (an
+/// H-Anim leg: hip, knee, ankle, toes) within the angle tolerance, which is what a normal may turn.
+pub const ROTATION_CHAIN: f64 = 4.0;
+
 fn code_orientations(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &InterpolatorArrays) -> Result<Coding, String> {
     let values: Vec<[f64; 4]> = arrays.values.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
     let opts = if ctx.options.lossless {
         OrientationOptions::lossless()
     } else {
-        OrientationOptions { keys: key_options(ctx), values: OrientationValues::Tolerance { degrees: ctx.options.angle_tolerance } }
+        OrientationOptions { keys: key_options(ctx), values: OrientationValues::Tolerance { degrees: ctx.options.angle_tolerance / ROTATION_CHAIN } }
     };
     let enc = encode_orientation_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
     let r = &enc.report;

@@ -76,7 +76,7 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let o = ctx.options;
     let lossy = match o.pos_bits {
         Some(bits) => GeometryCoding::Bits(bits),
-        None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: o.tolerance * ctx.diagonal },
+        None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: position_tolerance(o.tolerance * ctx.diagonal, &a.points) },
         None => GeometryCoding::Bits(12),
     };
     let positions = lossless_or(o.lossless, a.point_decimals, lossy);
@@ -91,6 +91,30 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let grid_normals = ctx.version_2_declared && !o.lossless && !o.raw_normals && a.normals_owned;
     let normal_scale = if grid_normals { normals::scale_for_angle(o.angle_tolerance) } else { 0 };
     MeshOptions { positions, tex_coords, predictor, normal_scale, face_constant_indices: ctx.version_2_declared, ..MeshOptions::default() }
+}
+
+/// The fewest position bits a mesh gets over its own bounding box, whatever the scene's
+/// tolerance (docs/coded-format.md §11): a small part of a large scene keeps its shape, and so
+/// its generated normals and which of its edges `creaseAngle` smooths; a Transform may scale it
+/// up.
+pub const MIN_MESH_BITS: u32 = 8;
+
+/// A mesh's position tolerance: the scene's, but no coarser than what [`MIN_MESH_BITS`] bits over
+/// the mesh's own largest extent guarantee (half a step on each axis: sqrt(3)/2 of a step).
+pub(crate) fn position_tolerance(scene_tolerance: f64, points: &[[f64; 3]]) -> f64 {
+    let mut range = 0f64;
+    for c in 0..3 {
+        let (lo, hi) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[c]), hi.max(p[c])));
+        if hi >= lo {
+            range = range.max(hi - lo);
+        }
+    }
+    let floor = range / ((1u64 << MIN_MESH_BITS) - 1) as f64 * 3f64.sqrt() / 2.0;
+    if floor > 0.0 {
+        scene_tolerance.min(floor)
+    } else {
+        scene_tolerance
+    }
 }
 
 /// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
@@ -359,5 +383,66 @@ mod tests {
             want.sort_by(f32::total_cmp);
             assert_eq!(got, want);
         }
+    }
+
+    /// A grid of `n`×`n` points over `size` at `at`, the heights a pseudo-random bump field with
+    /// six decimals, as triangles.
+    fn bumpy_grid(n: usize, size: f64, at: f64) -> String {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut pts = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                let (x, y) = (at + size * i as f64 / (n - 1) as f64, at + size * j as f64 / (n - 1) as f64);
+                pts.push(format!("{x:.6} {y:.6} {:.6}", at + size * 0.2 * next()));
+            }
+        }
+        let mut idx = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let v = i * n + j;
+                idx.push(format!("{} {} {} -1 {} {} {} -1", v, v + n, v + 1, v + 1, v + n, v + n + 1));
+            }
+        }
+        format!("Shape {{ geometry IndexedFaceSet {{ creaseAngle 0.5 coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", pts.join(", "), idx.join(" "))
+    }
+
+    /// The rule of docs/coded-format.md §11: a small mesh in a large scene keeps at least
+    /// `MIN_MESH_BITS` over its own box (the scene's tolerance alone would give it 2 or 3 bits).
+    #[test]
+    fn a_small_mesh_in_a_large_scene_keeps_its_own_bits() {
+        let src = format!("#VRML V2.0 utf8\n{}{}", bumpy_grid(12, 1000.0, 0.0), bumpy_grid(12, 0.5, 10.0));
+        let tree = wrl_syntax::parse(src.into_bytes());
+        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() });
+        let coded: Vec<_> = enc.nodes.iter().map(|n| n.result.as_ref().expect("coded")).collect();
+        assert_eq!(coded.len(), 2);
+        let bits = |detail: &str| detail.split(" position bits").next().and_then(|s| s.rsplit(' ').next()).and_then(|b| b.parse::<u32>().ok());
+        // The small mesh's extent is 0.5: its error is within what 8 bits over 0.5 guarantee.
+        let floor = 0.5 / 255.0 * 3f64.sqrt() / 2.0;
+        let small = coded[1];
+        assert!(small.max_error <= floor, "{} > {floor}: {}", small.max_error, small.detail);
+        assert!(bits(&small.detail).is_some_and(|b| b >= super::MIN_MESH_BITS), "{}", small.detail);
+        // The large mesh is still coded at the scene's tolerance (1e-4 of the diagonal).
+        let large = coded[0];
+        assert!(large.max_error > floor && large.max_error <= 1e-4 * super::super::scene_diagonal(&tree), "{}", large.detail);
+        // A mesh alone in its scene: the scene's tolerance is the finer one, the floor changes nothing.
+        assert!(super::position_tolerance(0.001, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == 0.001);
+        assert!(super::position_tolerance(1.0, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) < 0.0034);
+    }
+
+    /// Orientation keyframes are coded within a quarter of the angle tolerance
+    /// (`ROTATION_CHAIN`): four animated joints in a chain stay within it.
+    #[test]
+    fn orientation_keyframes_get_a_quarter_of_the_angle_tolerance() {
+        let values: Vec<String> = (0..40).map(|i| format!("0.{:03} 0.7 0.3 {:.5}", 100 + 17 * i, 0.0371 * i as f64)).collect();
+        let keys: Vec<String> = (0..40).map(|i| format!("{:.4}", i as f64 / 39.0)).collect();
+        let src = format!("#VRML V2.0 utf8\nDEF T Transform {{}}\nDEF O OrientationInterpolator {{ key [ {} ] keyValue [ {} ] }}\nROUTE O.value_changed TO T.set_rotation\n", keys.join(" "), values.join(", "));
+        let tree = wrl_syntax::parse(src.into_bytes());
+        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() });
+        let o = enc.nodes.iter().find(|n| n.type_name == "OrientationInterpolator").and_then(|n| n.result.as_ref().ok()).expect("coded");
+        assert!(o.max_error <= 1.0 / crate::encode::interpolators::ROTATION_CHAIN && o.max_error > 0.0, "{}", o.detail);
     }
 }
