@@ -2,6 +2,7 @@
 pub mod check;
 pub mod coded;
 pub mod decode;
+pub mod decoded_arrays;
 pub mod diagnostic;
 pub mod edit;
 pub mod encode;
