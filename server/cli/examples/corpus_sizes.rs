@@ -118,7 +118,7 @@ fn main() {
     println!("| all | {} | {} | {} |", all.2, all.0, cells.join(" | "));
     println!();
     println!(
-        "Interpolator text of animated/ (gzip -9): {} bytes plain; {} coded at 1° ({:.3}); {} coded at 0.1° ({:.3})",
+        "Interpolator text of animated/ (gzip -9): {} bytes plain; {} coded at --angle-tolerance 1 ({:.3}); {} coded at 0.1 ({:.3}); keyframes get a quarter of it",
         interp[0],
         interp[1],
         interp[1] as f64 / interp[0] as f64,

@@ -84,8 +84,8 @@ struct CodingArgs {
     /// Largest position error, as a fraction of the scene's bounding-box diagonal.
     #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
-    /// Largest rotation error of orientation keyframes, and largest turn of a mesh normal, in
-    /// degrees.
+    /// Largest turn of a mesh normal, in degrees; orientation keyframes are coded within a
+    /// quarter of it, since their errors add up along a chain of animated joints.
     #[arg(long, default_value_t = 1.0)]
     angle_tolerance: f64,
     /// Keep mesh normals exactly as written (they are otherwise stored on an integer grid

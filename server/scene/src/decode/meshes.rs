@@ -177,7 +177,9 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
     ] {
         let (Some(d), Some(c)) = (decoded, coded_attr) else { continue };
         let prop = if field == "color" { &fields.color } else { &fields.normal };
-        if d.values != c.values {
+        // Bit for bit: a `-0` that decodes to `0` (a normal on the grid) is a change.
+        let same = d.values.len() == c.values.len() && d.values.iter().flatten().zip(c.values.iter().flatten()).all(|(a, b)| a.to_bits() == b.to_bits());
+        if !same {
             if let Some(f) = array_of(prop, array) {
                 let flat: Vec<f32> = d.values.iter().flatten().copied().collect();
                 edits.push(replace_value(&f, vector_list(&flat, 3, 8, &inner(&f), eol)).ok_or_else(|| whole(span, "no value"))?);
