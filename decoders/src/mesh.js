@@ -153,7 +153,7 @@ function decodeCodedIndexedFaceSet(f) {
     return st;
   }
 
-  // A point array (docs/coded-format.md §8; mod.rs decode_points, quantize.rs, predict.rs):
+  // A point array (docs/coded-format.md §6; mod.rs decode_points, quantize.rs, predict.rs):
   // a, the flat numbers (D a point, read as f32); st, the step field; n points. With step 0
   // the numbers are the raw values. Otherwise they are the integer residuals of points
   // 0 … N−2, then the raw anchor, point N−1 at grid coordinate 0; points are rebuilt from
@@ -186,7 +186,7 @@ function decodeCodedIndexedFaceSet(f) {
     return out;
   }
 
-  // Multi-parallelogram prediction, pred 1 (docs/coded-format.md §8.2; predict.rs, edges.rs).
+  // Multi-parallelogram prediction, pred 1 (docs/coded-format.md §6.5; predict.rs, edges.rs).
   // A connected vertex i is predicted by the average of one candidate n1 + p1 − o per corner
   // at i (in increasing corner order) whose face is a triangle or a quad, where n1 and p1 are
   // the next and previous vertex of that face, o is the quad's fourth vertex or, for a
@@ -213,7 +213,7 @@ function decodeCodedIndexedFaceSet(f) {
     return k && s;
   }
 
-  // Texture indices from vertex and corner bits (docs/coded-format.md §6; rings.rs,
+  // Texture indices from vertex and corner bits (docs/coded-format.md §5; rings.rs,
   // texmap.rs). For each vertex in order: its corner ring (counter-clockwise: corner c is
   // followed by the twin of the half-edge coming into c; it starts at the boundary if there is
   // one); then a vertex bit: 0 gives the whole ring one new texture index; 1 is followed by one

@@ -536,7 +536,7 @@ fn tokens(texts: &str) -> Vec<CodedNumber> {
         .collect()
 }
 
-/// One rule for the lossless decimal grid (docs/coded-format.md §8.4): the anchor decodes on
+/// One rule for the lossless decimal grid (docs/coded-format.md §6.6): the anchor decodes on
 /// the grid as f32(rha(anchor·10^d)/10^d), as the mesh decoder does, not as its raw f32.
 #[test]
 fn the_decimal_grid_anchor_decodes_on_the_grid() {

@@ -25,7 +25,7 @@ fn scene(node: &str) -> String {
     format!("{HEADER}{node}\n")
 }
 
-/// §8.7 of the spec, the complete cube node (docs/coded-format.md §11).
+/// §8.7 of the spec, the complete cube node (docs/coded-format.md §9, §12).
 pub const CUBE: &str = "DEF Box-FACES CodedIndexedFaceSet {
   coord DEF Box-COORD Coordinate {
     point [0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0]

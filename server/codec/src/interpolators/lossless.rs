@@ -7,7 +7,7 @@
 //!    as an ordinary step (a scene on a 0.25 grid gets `pos 0.25`);
 //! 2. the decimal grid 10^(−D) written as `pos −D` (1 ≤ D ≤ 9), decoded as
 //!    f32((rha(anchor·10^D) + q)/10^D): an exact integer divided by an exact power of ten. This
-//!    is the mesh coder's lossless convention (docs/coded-format.md §8.4); with an ordinary step
+//!    is the mesh coder's lossless convention (docs/coded-format.md §6.6); with an ordinary step
 //!    0.001 the anchor's and the step's f32 rounding would move values off their f32.
 //!    D = 0 uses the ordinary step 1.0.
 //!

@@ -129,7 +129,7 @@ pub struct CodedPositionInterpolator {
     /// `[x_0 y_0 z_0 (raw), Δq_1 …, Δq_{K−1}]` (3K entries), or 3K raw floats when `pos` is 0.
     pub key_value: Vec<CodedNumber>,
     /// Position step; 0 means raw values; −d (d in 1..9) the lossless decimal grid 10^(−d), as
-    /// for meshes (docs/coded-format.md §8.4).
+    /// for meshes (docs/coded-format.md §6.6).
     pub pos: f32,
 }
 

@@ -107,7 +107,7 @@ pub(crate) fn encode_decimal(vals: &[[f32; 3]], d: u32) -> Result<Vec<CodedNumbe
 
 /// Decodes `k` values; `pos` 0 means raw, `pos −d` (d in 1..9) the decimal grid 10^(−d), on
 /// which every value, the anchor included, is f32((rha(anchor·10^d) + q)/10^d) (the mesh rule,
-/// docs/coded-format.md §8.4). Only the f32 value of each entry counts; residuals must be
+/// docs/coded-format.md §6.6). Only the f32 value of each entry counts; residuals must be
 /// integers within ±2^24.
 pub(crate) fn decode_values(
     kv: &[CodedNumber],

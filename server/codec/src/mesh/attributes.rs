@@ -162,7 +162,7 @@ pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connec
 }
 
 /// Decoder side, version 2: a per-vertex attribute whose index has one entry per face holds
-/// the entry of all the face's corners (docs/coded-format.md §13); it is given back per corner.
+/// the entry of all the face's corners (docs/coded-format.md §8.2); it is given back per corner.
 pub fn expand_face_constant(a: &Attribute, version: i32, conn: &Connectivity) -> Attribute {
     let nf = conn.num_faces();
     if version < 2 || !a.per_vertex || nf == 0 || a.index.len() != nf {

@@ -1,4 +1,4 @@
-//! Format version 2 for the attributes of a coded mesh (docs/coded-format.md §13): normals on
+//! Format version 2 for the attributes of a coded mesh (docs/coded-format.md §8.3, §11.9): normals on
 //! an integer grid (`nrm m`: every vector is stored as round(m · n/|n|), read back as the
 //! integer vector made unit length), and per-corner indices that are constant on every face
 //! stored once per face.

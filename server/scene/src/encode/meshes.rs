@@ -94,7 +94,7 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
 }
 
 /// The fewest position bits a mesh gets over its own bounding box, whatever the scene's
-/// tolerance (docs/coded-format.md §11): a small part of a large scene keeps its shape, and so
+/// tolerance (docs/coded-format.md §11.11): a small part of a large scene keeps its shape, and so
 /// its generated normals and which of its edges `creaseAngle` smooths; a Transform may scale it
 /// up.
 pub const MIN_MESH_BITS: u32 = 8;
@@ -119,7 +119,7 @@ pub(crate) fn position_tolerance(scene_tolerance: f64, points: &[[f64; 3]]) -> f
 
 /// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
 /// decimal grid may be than the lossy coding and still be chosen without `--lossless`
-/// (docs/coded-format.md §12: 0 and 0.1 measure the same on the corpus, 0.25 is worse; 0.1
+/// (docs/coded-format.md §11.11: 0 and 0.1 measure the same on the corpus, 0.25 is worse; 0.1
 /// buys exactness for a little).
 pub const LOSSLESS_MAX_GROWTH: f64 = 0.1;
 
@@ -157,7 +157,7 @@ pub(crate) fn step_text(step: f32) -> String {
 
 /// Permuted colors or normals: the numbers as a plain file prints them (grid normals are
 /// integers, which print so too), in long lines without `,` between vectors (that compresses
-/// better after gzip, docs/coded-format.md §12).
+/// better after gzip, docs/coded-format.md §11.11).
 fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
     let tokens: Vec<String> = values.iter().flatten().map(|&x| plain_f32(x)).collect();
     token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
@@ -410,7 +410,7 @@ mod tests {
         format!("Shape {{ geometry IndexedFaceSet {{ creaseAngle 0.5 coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", pts.join(", "), idx.join(" "))
     }
 
-    /// The rule of docs/coded-format.md §11: a small mesh in a large scene keeps at least
+    /// The rule of docs/coded-format.md §11.11: a small mesh in a large scene keeps at least
     /// `MIN_MESH_BITS` over its own box (the scene's tolerance alone would give it 2 or 3 bits).
     #[test]
     fn a_small_mesh_in_a_large_scene_keeps_its_own_bits() {

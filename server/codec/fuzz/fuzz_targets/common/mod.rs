@@ -113,7 +113,7 @@ pub fn small_options(r: &mut Bytes<'_>) -> MeshOptions {
     MeshOptions { positions, predictor, keep_isolated: r.bool(), ..MeshOptions::default() }
 }
 
-/// The polygons the coder must keep (docs/coded-format.md §2): faces split at `-1`,
+/// The polygons the coder must keep (docs/coded-format.md §11.1): faces split at `-1`,
 /// consecutive repeated corners dropped cyclically (the first of a run stays), faces with
 /// fewer than 3 corners dropped.
 pub fn cleaned_faces(ci: &[i32]) -> Vec<Vec<u32>> {
