@@ -89,8 +89,8 @@ const SCENES: &[Scene] = &[
         repeat: true,
         why: "interpolators driving Transforms (12 position, 18 orientation: walks towards the camera), textured meshes",
         // Open (docs/browser.md): 98.76-99.04% of the lossless render; the pixels beyond 8 lie
-        // along the edges of the checker texture and the silhouettes (positions or keyframes,
-        // not isolated yet).
+        // along the edges of the checker texture and the silhouettes (the mesh positions:
+        // with --tolerance 0.00001 it passes).
         lossy_gap: Some((0.985, "indio's lossy frames reach 98.76-99.04% of the lossless render (open, docs/browser.md)")),
     },
     Scene {

@@ -190,8 +190,8 @@ pub fn keep_if_smaller_after_gzip(encoded: &mut Encoded, gzip_before: usize, gzi
     false
 }
 
-/// The diagonal of the box around all Coordinate points and PositionInterpolator values
-/// (transforms are not applied: the tolerance is a fraction of the scene's size, not a
+/// The diagonal of the box around all Coordinate points and PositionInterpolator values of
+/// plain nodes (transforms are not applied: the tolerance is a fraction of the scene's size, not a
 /// promise in world units).
 pub fn scene_diagonal(tree: &Tree) -> f64 {
     let mut lo = [f64::INFINITY; 3];
@@ -204,8 +204,17 @@ pub fn scene_diagonal(tree: &Tree) -> f64 {
             }
         }
     };
+    // The Coordinates of coded meshes hold residuals, not positions: a file coded in part
+    // (one node at a time from the editor, or `--only`) must not measure them.
+    let coded_coords: Vec<u32> = crate::extract::find_nodes(tree, "CodedIndexedFaceSet")
+        .iter()
+        .filter_map(|f| match f.node.field("coord").and_then(|c| c.value()) {
+            Some(crate::syntax_view::Value::Node(n)) => Some(n.end()),
+            _ => None,
+        })
+        .collect();
     for (ty, field) in [("Coordinate", "point"), ("PositionInterpolator", "keyValue")] {
-        for found in crate::extract::find_nodes(tree, ty) {
+        for found in crate::extract::find_nodes(tree, ty).into_iter().filter(|f| !coded_coords.contains(&f.node.0.end())) {
             if let Some(v) = found.node.field(field).and_then(|f| f.value()) {
                 if let Ok(n) = crate::extract::floats_of(&v) {
                     add(&n.values);
@@ -217,4 +226,21 @@ pub fn scene_diagonal(tree: &Tree) -> f64 {
         return 0.0;
     }
     ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_coded_mesh_does_not_count_towards_the_scene_size() {
+        // Found on animated/indio_wurf.wrl coded with `--only meshes`, then `--only
+        // interpolators`: the residuals made the scene 500 times larger and the keyframes'
+        // step 5 instead of 0.01.
+        let plain = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n";
+        let coded = format!("{plain}Shape {{ geometry CodedIndexedFaceSet {{ coord DEF K Coordinate {{ point [ 4000 -4000 4000, 0 0 0 ] }} coordIndex [ 2 1 3 ] pos 0.001 }} }}\n");
+        let d = |t: &str| scene_diagonal(&wrl_syntax::parse(t.as_bytes().to_vec()));
+        assert_eq!(d(&coded), d(plain));
+        assert!((d(plain) - 2f64.sqrt()).abs() < 1e-12);
+    }
 }
