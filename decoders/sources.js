@@ -7,18 +7,18 @@ var path = require('path');
 var SRC = path.join(__dirname, 'src');
 
 // The CodedIndexedFaceSet decoder: numbers.js, then mesh.js and mesh-*.js in name order, then
-// the Script glue mesh-script.js.
+// the Scripts' shared glue shared-script.js and mesh-script.js.
 function meshFiles() {
   var names = fs.existsSync(SRC) ? fs.readdirSync(SRC) : [];
   var core = names.filter(function (n) {
     return /^mesh(-.*)?\.js$/.test(n) && n !== 'mesh-script.js';
   }).sort();
-  return ['numbers.js'].concat(core, ['mesh-script.js']);
+  return ['numbers.js'].concat(core, ['shared-script.js', 'mesh-script.js']);
 }
 
 // Both interpolators: one text (the Script tells the types apart by its fields).
 function interpolatorFiles() {
-  return ['numbers.js', 'keys.js', 'interpolators.js', 'interp-script.js'];
+  return ['numbers.js', 'keys.js', 'interpolators.js', 'shared-script.js', 'interp-script.js'];
 }
 
 var TYPES = {

@@ -5,14 +5,6 @@
 // carries the same text twice, which gzip stores about once. Portable VRML97 Script API first;
 // where a field has X_ITE's typed-array getValue/setValue, arrays go through them in one call.
 
-// The numbers of an MF field, flat (dims numbers an element).
-function fieldValues(m, dims) {
-  var v = m.getValue && m.getValue(), out = [], i, j;
-  if (v && v.subarray) return v.subarray(0, m.length * dims);
-  for (i = 0; i < m.length; i++) for (j = 0; j < dims; j++) out.push(dims > 1 ? m[i][j] : m[i]);
-  return out;
-}
-
 // Sends the flat values a (dims numbers an element) to the field name of the interpolator:
 // X_ITE takes a flat array; elsewhere an MF value (constructor MF) is filled element by
 // element, make(a, start) making one, and sent to set_name.
@@ -39,13 +31,6 @@ function initialize() {
       return o ? new SFRotation(a[i], a[i + 1], a[i + 2], a[i + 3]) : new SFVec3f(a[i], a[i + 1], a[i + 2]);
     });
   } catch (e) {
-    // Reported where the author sees it; nothing is thrown on, and the interpolator stays empty.
-    r = 'Coded' + (o ? 'Orientation' : 'Position') + 'Interpolator: ' + (e && e.message || e);
-    try {
-      Browser.print(r);
-    } catch (x) {}
-    try {
-      console.error(r);
-    } catch (x) {}
+    reportError('Coded' + (o ? 'Orientation' : 'Position') + 'Interpolator', e);
   }
 }

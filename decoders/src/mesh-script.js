@@ -5,14 +5,6 @@
 // Script API (MF constructors, element access); where an MF field has X_ITE's typed-array
 // getValue/setValue, whole arrays go through them in one call.
 
-// The numbers of an MF field, flat (dims numbers an element).
-function fieldValues(m, dims) {
-  var v = m.getValue && m.getValue(), out = [], i, j;
-  if (v && v.subarray) return v.subarray(0, m.length * dims);
-  for (i = 0; i < m.length; i++) for (j = 0; j < dims; j++) out.push(dims > 1 ? m[i][j] : m[i]);
-  return out;
-}
-
 // The flat numbers of field k of node n (d a value), or null for a NULL node.
 function meshNode(n, k, d) {
   return n && n[k] ? fieldValues(n[k], d) : null;
@@ -61,12 +53,6 @@ function initialize() {
     meshAttach(r, 'color', outColor, 'color', MFColor, SFColor, 3);
     meshAttach(r, 'normal', outNormal, 'vector', MFVec3f, SFVec3f, 3);
   } catch (e) {
-    r = 'CodedIndexedFaceSet: ' + (e && e.message || e);
-    try {
-      Browser.print(r);
-    } catch (x) {}
-    try {
-      console.error(r);
-    } catch (x) {}
+    reportError('CodedIndexedFaceSet', e);
   }
 }
