@@ -623,22 +623,34 @@ pub fn write_all(
 
 pub mod cases;
 
+/// The node that holds `field` (as in [`set_field`]) of the first node of `node_type`, and the
+/// field's name there; `None` when `field` is `prop.array` and `prop` holds no node.
+fn field_holder<'a, 'f>(
+    tree: &'a wrl_syntax::Tree,
+    text: &str,
+    node_type: &str,
+    field: &'f str,
+) -> Option<(NodeView<'a>, &'f str)> {
+    let node = find_nodes(tree, node_type)
+        .first()
+        .unwrap_or_else(|| panic!("no {node_type} in {text}"))
+        .node;
+    match field.split_once('.') {
+        Some((prop, array)) => match node.field(prop).and_then(|f| f.value()) {
+            Some(Value::Node(n)) => Some((NodeView(n), array)),
+            _ => None,
+        },
+        None => Some((node, field)),
+    }
+}
+
 /// Edits of a scene text: replaces the value of `field` (a field of the first node of
 /// `node_type`, or of its property node when `field` is `prop.array`) with `value`, or adds
 /// the field at the start of the node when it is not there.
 pub fn set_field(text: &str, node_type: &str, field: &str, value: &str) -> String {
     let tree = wrl_syntax::parse(text.as_bytes().to_vec());
-    let node = find_nodes(&tree, node_type)
-        .first()
-        .unwrap_or_else(|| panic!("no {node_type} in {text}"))
-        .node;
-    let (holder, name) = match field.split_once('.') {
-        Some((prop, array)) => match node.field(prop).and_then(|f| f.value()) {
-            Some(Value::Node(n)) => (NodeView(n), array),
-            _ => panic!("no node in {prop}"),
-        },
-        None => (node, field),
-    };
+    let (holder, name) =
+        field_holder(&tree, text, node_type, field).unwrap_or_else(|| panic!("no node in {field}"));
     let edit = match holder.field(name) {
         Some(f) => {
             let v = f.value().expect("a value");
@@ -679,16 +691,8 @@ pub fn remove_field(text: &str, node_type: &str, field: &str) -> String {
 /// The number words of `field` (as in [`set_field`]) of the first node of `node_type`.
 pub fn field_words(text: &str, node_type: &str, field: &str) -> Vec<String> {
     let tree = wrl_syntax::parse(text.as_bytes().to_vec());
-    let node = find_nodes(&tree, node_type)
-        .first()
-        .unwrap_or_else(|| panic!("no {node_type} in {text}"))
-        .node;
-    let (holder, name) = match field.split_once('.') {
-        Some((prop, array)) => match node.field(prop).and_then(|f| f.value()) {
-            Some(Value::Node(n)) => (NodeView(n), array),
-            _ => return Vec::new(),
-        },
-        None => (node, field),
+    let Some((holder, name)) = field_holder(&tree, text, node_type, field) else {
+        return Vec::new();
     };
     holder
         .field(name)
