@@ -35,7 +35,9 @@ fn read_examples(file: &str, text: &str) -> Vec<Example> {
             i += 1;
             continue;
         }
-        let Some(close) = (i + 1..lines.len()).find(|&j| is_line_of(lines[j], '=')) else { break };
+        let Some(close) = (i + 1..lines.len()).find(|&j| is_line_of(lines[j], '=')) else {
+            break;
+        };
         let (mut name, mut skip, mut error) = (String::new(), false, false);
         for line in &lines[i + 1..close] {
             match line.trim() {
@@ -52,7 +54,10 @@ fn read_examples(file: &str, text: &str) -> Vec<Example> {
         let body_end = headers.get(k + 1).map_or(lines.len(), |h| h.0);
         let body = &lines[*body_start..body_end];
         // The divider is the last line of dashes (an earlier one may be part of the input).
-        let divider = body.iter().rposition(|l| is_line_of(l, '-')).unwrap_or_else(|| panic!("{file}: '{name}' has no '---' line"));
+        let divider = body
+            .iter()
+            .rposition(|l| is_line_of(l, '-'))
+            .unwrap_or_else(|| panic!("{file}: '{name}' has no '---' line"));
         // Every byte between the header and the divider but the last line end, as the CLI has
         // it (so the blank line after the header is part of the input).
         let mut input: String = body[..divider].concat();
@@ -91,8 +96,15 @@ fn normalize(sexp: &str) -> String {
 /// A normalized S-expression without its field names (`name: (x)` becomes `(x)`): an expected
 /// tree that has none is compared without them.
 fn strip_fields(sexp: &str) -> String {
-    let is_field = |w: &str| w.strip_suffix(':').is_some_and(|f| !f.is_empty() && f.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_'));
-    sexp.split(' ').filter(|w| !is_field(w)).collect::<Vec<_>>().join(" ")
+    let is_field = |w: &str| {
+        w.strip_suffix(':').is_some_and(|f| {
+            !f.is_empty() && f.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_')
+        })
+    };
+    sexp.split(' ')
+        .filter(|w| !is_field(w))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn corpus_examples() -> Vec<Example> {
@@ -106,7 +118,11 @@ fn corpus_examples() -> Vec<Example> {
     let mut out = Vec::new();
     for path in files {
         let text = std::fs::read_to_string(&path).expect("corpus files are UTF-8");
-        let name = path.file_name().expect("a file name").to_string_lossy().to_string();
+        let name = path
+            .file_name()
+            .expect("a file name")
+            .to_string_lossy()
+            .to_string();
         out.extend(read_examples(&name, &text));
     }
     out
@@ -115,15 +131,26 @@ fn corpus_examples() -> Vec<Example> {
 #[test]
 fn corpus_examples_give_the_expected_trees() {
     let examples = corpus_examples();
-    assert!(examples.len() >= 30, "found only {} examples in test/corpus", examples.len());
+    assert!(
+        examples.len() >= 30,
+        "found only {} examples in test/corpus",
+        examples.len()
+    );
     let mut parser = Parser::new();
-    parser.set_language(&tree_sitter_vrml::LANGUAGE.into()).expect("the VRML grammar loads");
+    parser
+        .set_language(&tree_sitter_vrml::LANGUAGE.into())
+        .expect("the VRML grammar loads");
     let mut failures = Vec::new();
     for ex in examples.iter().filter(|e| !e.skip) {
-        let tree = parser.parse(&ex.input, None).expect("no timeout or cancellation is set");
+        let tree = parser
+            .parse(&ex.input, None)
+            .expect("no timeout or cancellation is set");
         if ex.error {
             if !tree.root_node().has_error() {
-                failures.push(format!("{} / {}: expected an error, the tree has none", ex.file, ex.name));
+                failures.push(format!(
+                    "{} / {}: expected an error, the tree has none",
+                    ex.file, ex.name
+                ));
             }
             continue;
         }
@@ -133,10 +160,19 @@ fn corpus_examples_give_the_expected_trees() {
             actual = strip_fields(&actual);
         }
         if actual != ex.expected {
-            failures.push(format!("{} / {}:\n  expected: {}\n  actual:   {}", ex.file, ex.name, ex.expected, actual));
+            failures.push(format!(
+                "{} / {}:\n  expected: {}\n  actual:   {}",
+                ex.file, ex.name, ex.expected, actual
+            ));
         }
     }
-    assert!(failures.is_empty(), "{} of {} examples differ:\n{}", failures.len(), examples.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} examples differ:\n{}",
+        failures.len(),
+        examples.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -144,10 +180,19 @@ fn the_reader_splits_examples_as_tree_sitter_does() {
     let text = "==========\nFirst\n==========\n\nGroup {}\n\n---\n\n(source_file (node (node_type) (node_body)))\n\n=====\nSecond\n:error\n=====\nGroup {\n-----\n";
     let ex = read_examples("inline", text);
     assert_eq!(ex.len(), 2);
-    assert_eq!((ex[0].name.as_str(), ex[0].input.as_str()), ("First", "\nGroup {}\n"));
-    assert_eq!(ex[0].expected, "(source_file (node (node_type) (node_body)))");
+    assert_eq!(
+        (ex[0].name.as_str(), ex[0].input.as_str()),
+        ("First", "\nGroup {}\n")
+    );
+    assert_eq!(
+        ex[0].expected,
+        "(source_file (node (node_type) (node_body)))"
+    );
     assert!(!ex[0].error && ex[1].error);
     assert_eq!(ex[1].input, "Group {");
     assert_eq!(normalize("(a\n  ; note\n  x: (b)\n)"), "(a x: (b))");
-    assert_eq!(strip_fields("(a x: (b) (MISSING \":\") (c))"), "(a (b) (MISSING \":\") (c))");
+    assert_eq!(
+        strip_fields("(a x: (b) (MISSING \":\") (c))"),
+        "(a (b) (MISSING \":\") (c))"
+    );
 }

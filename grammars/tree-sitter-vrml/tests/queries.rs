@@ -29,8 +29,12 @@ fn language() -> Language {
 
 fn parse(text: &str) -> Tree {
     let mut parser = Parser::new();
-    parser.set_language(&language()).expect("the VRML grammar loads");
-    parser.parse(text, None).expect("no timeout or cancellation is set")
+    parser
+        .set_language(&language())
+        .expect("the VRML grammar loads");
+    parser
+        .parse(text, None)
+        .expect("no timeout or cancellation is set")
 }
 
 fn query(source: &str) -> Query {
@@ -42,14 +46,23 @@ fn query(source: &str) -> Query {
 fn captures(source: &str, text: &str) -> Vec<(String, String, usize, usize)> {
     let query = query(source);
     let tree = parse(text);
-    assert!(!tree.root_node().has_error(), "{}", tree.root_node().to_sexp());
+    assert!(
+        !tree.root_node().has_error(),
+        "{}",
+        tree.root_node().to_sexp()
+    );
     let mut cursor = QueryCursor::new();
     let mut matches = cursor.matches(&query, tree.root_node(), text.as_bytes());
     let mut out = Vec::new();
     while let Some(m) = matches.next() {
         for c in m.captures() {
             let name = query.capture_names()[c.index as usize].to_string();
-            out.push((name, text[c.node.byte_range()].to_string(), m.pattern_index, c.node.start_byte()));
+            out.push((
+                name,
+                text[c.node.byte_range()].to_string(),
+                m.pattern_index,
+                c.node.start_byte(),
+            ));
         }
     }
     out
@@ -63,7 +76,10 @@ fn has(caps: &[(String, String, usize, usize)], name: &str, text: &str) -> bool 
 fn the_query_files_compile() {
     for (file, source) in [
         ("highlights.scm", tree_sitter_vrml::HIGHLIGHTS_QUERY),
-        ("helix/highlights.scm", tree_sitter_vrml::HELIX_HIGHLIGHTS_QUERY),
+        (
+            "helix/highlights.scm",
+            tree_sitter_vrml::HELIX_HIGHLIGHTS_QUERY,
+        ),
         ("folds.scm", tree_sitter_vrml::FOLDS_QUERY),
         ("locals.scm", tree_sitter_vrml::LOCALS_QUERY),
     ] {
@@ -111,12 +127,21 @@ fn highlights_capture_what_a_user_looks_at() {
 /// the files promise that no two patterns capture one node.
 #[test]
 fn no_two_highlight_patterns_capture_the_same_node() {
-    for source in [tree_sitter_vrml::HIGHLIGHTS_QUERY, tree_sitter_vrml::HELIX_HIGHLIGHTS_QUERY] {
+    for source in [
+        tree_sitter_vrml::HIGHLIGHTS_QUERY,
+        tree_sitter_vrml::HELIX_HIGHLIGHTS_QUERY,
+    ] {
         let caps = captures(source, SCENE);
         let mut seen = std::collections::BTreeMap::new();
         for (name, text, pattern, start) in &caps {
-            let first = seen.entry((*start, text.clone())).or_insert((*pattern, name.clone()));
-            assert_eq!(first.0, *pattern, "`{text}` at {start} is captured by @{} and @{name}", first.1);
+            let first = seen
+                .entry((*start, text.clone()))
+                .or_insert((*pattern, name.clone()));
+            assert_eq!(
+                first.0, *pattern,
+                "`{text}` at {start} is captured by @{} and @{name}",
+                first.1
+            );
         }
     }
 }
@@ -141,16 +166,21 @@ fn helix_highlights_use_helix_scopes() {
 #[test]
 fn folds_cover_bodies_lists_and_proto_interfaces() {
     let caps = captures(tree_sitter_vrml::FOLDS_QUERY, SCENE);
-    let folded: BTreeSet<String> =
-        caps.iter().map(|(_, t, _, _)| t.lines().next().unwrap_or_default().trim().to_string()).collect();
+    let folded: BTreeSet<String> = caps
+        .iter()
+        .map(|(_, t, _, _)| t.lines().next().unwrap_or_default().trim().to_string())
+        .collect();
     for first_line in [
         "[ field SFFloat size 1 eventIn SFBool on ]", // PROTO interface
         "{",                                          // PROTO body and Transform body
         "[",                                          // children list
         "{ children [ PointLight { on IS on } ] }",   // node body on one line
-        "[ \"a.wrl\" \"b.wrl\" ]",                   // string list
+        "[ \"a.wrl\" \"b.wrl\" ]",                    // string list
     ] {
-        assert!(folded.contains(first_line), "no fold starting `{first_line}` in {folded:?}");
+        assert!(
+            folded.contains(first_line),
+            "no fold starting `{first_line}` in {folded:?}"
+        );
     }
     assert!(caps.iter().all(|(name, _, _, _)| name == "fold"));
 }
@@ -159,12 +189,17 @@ fn folds_cover_bodies_lists_and_proto_interfaces() {
 fn locals_make_def_a_definition_and_use_and_route_references() {
     let caps = captures(tree_sitter_vrml::LOCALS_QUERY, SCENE);
     assert!(has(&caps, "local.definition", "Top") && has(&caps, "local.definition", "Clock"));
-    let top_refs = caps.iter().filter(|(n, t, _, _)| n == "local.reference" && t == "Top").count();
+    let top_refs = caps
+        .iter()
+        .filter(|(n, t, _, _)| n == "local.reference" && t == "Top")
+        .count();
     assert_eq!(top_refs, 2, "USE Top and the ROUTE's Top");
     assert!(has(&caps, "local.reference", "Clock"));
     // The PROTO's interface declares `on`, which IS refers to in its body; each PROTO is a scope.
     assert!(has(&caps, "local.definition", "on") && has(&caps, "local.reference", "on"));
-    assert!(caps.iter().any(|(n, t, _, _)| n == "local.scope" && t.starts_with("PROTO Lamp")));
+    assert!(caps
+        .iter()
+        .any(|(n, t, _, _)| n == "local.scope" && t.starts_with("PROTO Lamp")));
 }
 
 #[test]

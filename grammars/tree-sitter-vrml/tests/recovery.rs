@@ -41,7 +41,9 @@ DEF End WorldInfo { title "the end" info [ "one" "two" ] }
 
 fn parser() -> Parser {
     let mut parser = Parser::new();
-    parser.set_language(&tree_sitter_vrml::LANGUAGE.into()).expect("the VRML grammar loads");
+    parser
+        .set_language(&tree_sitter_vrml::LANGUAGE.into())
+        .expect("the VRML grammar loads");
     parser
 }
 
@@ -65,8 +67,17 @@ fn statements(text: &str) -> Vec<(String, usize, usize, String)> {
     root.named_children(&mut cursor)
         .filter(|n| !matches!(n.kind(), "comment" | "header"))
         .map(|n| {
-            let first_line = text[n.byte_range()].lines().next().unwrap_or_default().to_string();
-            (n.kind().to_string(), n.start_byte(), n.end_byte(), first_line)
+            let first_line = text[n.byte_range()]
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .to_string();
+            (
+                n.kind().to_string(),
+                n.start_byte(),
+                n.end_byte(),
+                first_line,
+            )
         })
         .collect()
 }
@@ -86,21 +97,40 @@ fn clean_nodes(node: Node<'_>, out: &mut Vec<(String, usize, usize)>) {
 /// edited one, that the parse no longer has whole and without errors, anywhere in the tree
 /// (a deleted `}` rightly puts the statements after it inside the node it leaves open).
 /// `after_may_go(i)` lets the i-th statement after the edited one go.
-fn damage(at: usize, end: usize, insert: &str, after_may_go: impl Fn(usize) -> bool) -> Vec<String> {
+fn damage(
+    at: usize,
+    end: usize,
+    insert: &str,
+    after_may_go: impl Fn(usize) -> bool,
+) -> Vec<String> {
     let edited = format!("{}{insert}{}", &SCENE[..at], &SCENE[end..]);
     let shift = insert.len() as isize - (end - at) as isize;
     let tree = parser().parse(&edited, None).expect("a tree");
     let mut clean = Vec::new();
     clean_nodes(tree.root_node(), &mut clean);
     let statements = statements(SCENE);
-    let Some(hit) = statements.iter().position(|(_, s, e, _)| *s <= end && at <= *e) else { return Vec::new() };
-    let moved = |x: usize| if x >= end { (x as isize + shift) as usize } else { x };
+    let Some(hit) = statements
+        .iter()
+        .position(|(_, s, e, _)| *s <= end && at <= *e)
+    else {
+        return Vec::new();
+    };
+    let moved = |x: usize| {
+        if x >= end {
+            (x as isize + shift) as usize
+        } else {
+            x
+        }
+    };
     let mut lost = Vec::new();
     for (i, (kind, start, stop, line)) in statements.iter().enumerate() {
         if i == hit || (i > hit && after_may_go(i - hit)) {
             continue;
         }
-        if !clean.iter().any(|(k, s, e)| k == kind && *s == moved(*start) && *e == moved(*stop)) {
+        if !clean
+            .iter()
+            .any(|(k, s, e)| k == kind && *s == moved(*start) && *e == moved(*stop))
+        {
             lost.push(line.clone());
         }
     }
@@ -121,7 +151,11 @@ fn tokens() -> Vec<(usize, usize, &'static str)> {
 #[test]
 fn the_scene_parses_cleanly() {
     let tree = parser().parse(SCENE, None).expect("a tree");
-    assert!(!tree.root_node().has_error(), "{}", tree.root_node().to_sexp());
+    assert!(
+        !tree.root_node().has_error(),
+        "{}",
+        tree.root_node().to_sexp()
+    );
     assert_eq!(statements(SCENE).len(), 8);
 }
 
@@ -158,7 +192,10 @@ fn a_doubled_word_breaks_only_its_own_statement() {
     // and field names. A doubled field name or value word is one.)
     let mut bad = Vec::new();
     for (a, b, text) in tokens() {
-        if text.starts_with(|c: char| c.is_ascii_lowercase()) && text.len() > 2 && !matches!(text, "field" | "exposedField" | "eventIn" | "eventOut") {
+        if text.starts_with(|c: char| c.is_ascii_lowercase())
+            && text.len() > 2
+            && !matches!(text, "field" | "exposedField" | "eventIn" | "eventOut")
+        {
             let lost = damage(a, b, &format!("{text} {text}"), |_| false);
             if !lost.is_empty() {
                 bad.push(format!("doubling {text:?} at {a}: lost {lost:?}"));

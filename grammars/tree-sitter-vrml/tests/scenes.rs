@@ -16,7 +16,9 @@ struct LenientUtf8;
 
 impl Decode for LenientUtf8 {
     fn decode(bytes: &[u8]) -> (i32, u32) {
-        let Some(&first) = bytes.first() else { return (-1, 0) };
+        let Some(&first) = bytes.first() else {
+            return (-1, 0);
+        };
         let len = match first {
             0x00..=0x7f => return (i32::from(first), 1),
             0xc2..=0xdf => 2,
@@ -24,7 +26,11 @@ impl Decode for LenientUtf8 {
             0xf0..=0xf4 => 4,
             _ => return (0xfffd, 1),
         };
-        match bytes.get(..len).and_then(|b| std::str::from_utf8(b).ok()).and_then(|s| s.chars().next()) {
+        match bytes
+            .get(..len)
+            .and_then(|b| std::str::from_utf8(b).ok())
+            .and_then(|s| s.chars().next())
+        {
             Some(c) => (c as i32, len as u32),
             None => (0xfffd, 1),
         }
@@ -33,9 +39,13 @@ impl Decode for LenientUtf8 {
 
 fn parse(bytes: &[u8]) -> Tree {
     let mut parser = Parser::new();
-    parser.set_language(&tree_sitter_vrml::LANGUAGE.into()).expect("the VRML grammar loads");
+    parser
+        .set_language(&tree_sitter_vrml::LANGUAGE.into())
+        .expect("the VRML grammar loads");
     let mut read = |at: usize, _: Point| bytes.get(at..).unwrap_or_default();
-    parser.parse_custom_encoding::<LenientUtf8, _, _>(&mut read, None, None).expect("no timeout or cancellation is set")
+    parser
+        .parse_custom_encoding::<LenientUtf8, _, _>(&mut read, None, None)
+        .expect("no timeout or cancellation is set")
 }
 
 /// The first ERROR or MISSING node in document order, if any.
@@ -57,7 +67,11 @@ fn describe(rel: &str, bytes: &[u8], tree: &Tree) -> String {
     let p = node.start_position();
     let end = (node.start_byte() + 60).min(bytes.len());
     let text = String::from_utf8_lossy(&bytes[node.start_byte()..end]).replace('\n', "\\n");
-    let what = if node.is_missing() { format!("MISSING {}", node.kind()) } else { node.kind().to_string() };
+    let what = if node.is_missing() {
+        format!("MISSING {}", node.kind())
+    } else {
+        node.kind().to_string()
+    };
     format!("{rel}:{}:{}: {what} at `{text}`", p.row + 1, p.column + 1)
 }
 
@@ -65,17 +79,29 @@ fn describe(rel: &str, bytes: &[u8], tree: &Tree) -> String {
 /// counts as one: the checker stops at its header (`unsupported-version`) without reading the
 /// rest, whose syntax is not VRML97's.
 fn checker_finds_syntax_error(bytes: &[u8]) -> bool {
-    wrl_scene::check(&wrl_syntax::parse(bytes.to_vec())).iter().any(|d| matches!(d.code, "syntax" | "unsupported-version"))
+    wrl_scene::check(&wrl_syntax::parse(bytes.to_vec()))
+        .iter()
+        .any(|d| matches!(d.code, "syntax" | "unsupported-version"))
 }
 
 #[test]
 fn the_sample_parses_without_errors() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../samples/sample.wrl");
     let bytes = wrl_corpus::read_maybe_gzip(&path).expect("samples/sample.wrl is readable");
-    assert!(!checker_finds_syntax_error(&bytes), "the project's checker finds a syntax error in the sample");
+    assert!(
+        !checker_finds_syntax_error(&bytes),
+        "the project's checker finds a syntax error in the sample"
+    );
     let tree = parse(&bytes);
-    assert!(!tree.root_node().has_error(), "{}", describe("samples/sample.wrl", &bytes, &tree));
-    assert!(tree.root_node().child_count() > 10, "the sample parsed to almost nothing");
+    assert!(
+        !tree.root_node().has_error(),
+        "{}",
+        describe("samples/sample.wrl", &bytes, &tree)
+    );
+    assert!(
+        tree.root_node().child_count() > 10,
+        "the sample parsed to almost nothing"
+    );
 }
 
 enum Outcome {
@@ -130,11 +156,38 @@ fn corpus_files_the_checker_passes_parse_without_errors() {
     });
     outcomes.sort_by_key(|(i, _)| *i);
     let outcomes: Vec<Outcome> = outcomes.into_iter().map(|(_, o)| o).collect();
-    let clean = outcomes.iter().filter(|o| matches!(o, Outcome::Clean)).count();
-    let pick = |f: fn(&Outcome) -> Option<&String>| outcomes.iter().filter_map(f).cloned().collect::<Vec<String>>();
-    let expected = pick(|o| if let Outcome::Expected(s) = o { Some(s) } else { None });
-    let failures = pick(|o| if let Outcome::Failure(s) = o { Some(s) } else { None });
-    let unreadable = pick(|o| if let Outcome::Unreadable(s) = o { Some(s) } else { None });
+    let clean = outcomes
+        .iter()
+        .filter(|o| matches!(o, Outcome::Clean))
+        .count();
+    let pick = |f: fn(&Outcome) -> Option<&String>| {
+        outcomes
+            .iter()
+            .filter_map(f)
+            .cloned()
+            .collect::<Vec<String>>()
+    };
+    let expected = pick(|o| {
+        if let Outcome::Expected(s) = o {
+            Some(s)
+        } else {
+            None
+        }
+    });
+    let failures = pick(|o| {
+        if let Outcome::Failure(s) = o {
+            Some(s)
+        } else {
+            None
+        }
+    });
+    let unreadable = pick(|o| {
+        if let Outcome::Unreadable(s) = o {
+            Some(s)
+        } else {
+            None
+        }
+    });
     eprintln!(
         "tree-sitter-vrml on {} corpus files: {clean} without errors; {} with errors where wrlc's checker also finds a syntax error or VRML 1.0; {} unreadable; {} failures",
         files.len(),
@@ -145,8 +198,20 @@ fn corpus_files_the_checker_passes_parse_without_errors() {
     for line in expected.iter().chain(&unreadable) {
         eprintln!("  as expected: {line}");
     }
-    assert!(failures.is_empty(), "{} files the checker finds no syntax error in have tree-sitter errors:\n{}", failures.len(), failures.join("\n"));
-    assert!(clean * 10 > files.len() * 9, "only {clean} of {} files parse without errors", files.len());
+    assert!(
+        failures.is_empty(),
+        "{} files the checker finds no syntax error in have tree-sitter errors:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    assert!(
+        clean * 10 > files.len() * 9,
+        "only {clean} of {} files parse without errors",
+        files.len()
+    );
     // A file that cannot be read (a corrupt gzip) is meant to be broken.
-    assert!(unreadable.iter().all(|u| u.starts_with("malformed/")), "unreadable corpus files: {unreadable:?}");
+    assert!(
+        unreadable.iter().all(|u| u.starts_with("malformed/")),
+        "unreadable corpus files: {unreadable:?}"
+    );
 }

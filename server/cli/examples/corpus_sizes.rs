@@ -10,9 +10,11 @@
 use std::collections::BTreeMap;
 use std::io::Write;
 
-use wrl_scene::edit::apply_edits;
 use wrl_scene::coded::protos::Decoders;
-use wrl_scene::encode::{encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions};
+use wrl_scene::edit::apply_edits;
+use wrl_scene::encode::{
+    encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions,
+};
 use wrl_scene::extract::find_nodes;
 
 fn gzip_at(bytes: &[u8], level: u32) -> usize {
@@ -28,7 +30,12 @@ fn gzip(bytes: &[u8]) -> usize {
 /// What `wrlc encode` writes for a file with `options`: the coded text, or the original when the
 /// file has syntax errors (no --force) or when coding would not shrink it after gzip (the CLI's
 /// whole-file rule, [`keep_if_smaller_after_gzip`], compared at the CLI's level).
-fn wrlc_encode(text: &[u8], tree: &wrl_syntax::Tree, has_syntax_errors: bool, options: &EncodeOptions) -> Vec<u8> {
+fn wrlc_encode(
+    text: &[u8],
+    tree: &wrl_syntax::Tree,
+    has_syntax_errors: bool,
+    options: &EncodeOptions,
+) -> Vec<u8> {
     if has_syntax_errors {
         return text.to_vec();
     }
@@ -47,7 +54,12 @@ fn wrlc_encode(text: &[u8], tree: &wrl_syntax::Tree, has_syntax_errors: bool, op
 fn interpolator_text(text: &[u8]) -> Vec<u8> {
     let tree = wrl_syntax::parse(text.to_vec());
     let mut out = Vec::new();
-    for ty in ["PositionInterpolator", "OrientationInterpolator", "CodedPositionInterpolator", "CodedOrientationInterpolator"] {
+    for ty in [
+        "PositionInterpolator",
+        "OrientationInterpolator",
+        "CodedPositionInterpolator",
+        "CodedOrientationInterpolator",
+    ] {
         for f in find_nodes(&tree, ty) {
             out.extend_from_slice(f.node.0.text());
             out.push(b'\n');
@@ -61,18 +73,32 @@ fn main() {
         eprintln!("no corpus at ../shared/corpus");
         std::process::exit(1);
     };
-    let at_12_10 = EncodeOptions { pos_bits: Some(12), tex_bits: Some(10), ..EncodeOptions::default() };
+    let at_12_10 = EncodeOptions {
+        pos_bits: Some(12),
+        tex_bits: Some(10),
+        ..EncodeOptions::default()
+    };
     // (label, options, --force): the last column codes files with syntax errors too, as
     // `wrlc encode --force` does (only the nodes whose own text parses cleanly).
     // The first two columns are `wrlc encode`'s default (decoders embedded in each file) and the
     // same without decoders (`--decoders none`, or a hosted decoder file: what the format alone
     // gives).
-    let without_decoders = EncodeOptions { decoders: Decoders::None, ..at_12_10.clone() };
+    let without_decoders = EncodeOptions {
+        decoders: Decoders::None,
+        ..at_12_10.clone()
+    };
     let settings: [(&str, EncodeOptions, bool); 5] = [
         ("12/10 bits, 1°", at_12_10.clone(), false),
         ("12/10 bits, 1°, `--decoders none`", without_decoders, false),
         ("default tolerance", EncodeOptions::default(), false),
-        ("lossless", EncodeOptions { lossless: true, ..EncodeOptions::default() }, false),
+        (
+            "lossless",
+            EncodeOptions {
+                lossless: true,
+                ..EncodeOptions::default()
+            },
+            false,
+        ),
         ("12/10 bits, 1°, --force", at_12_10, true),
     ];
     // category → (original gzip, [coded gzip per setting], files)
@@ -83,7 +109,9 @@ fn main() {
         if !["animated", "meshes", "cad", "features"].contains(&category.as_str()) {
             continue;
         }
-        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else { continue };
+        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else {
+            continue;
+        };
         let tree = wrl_syntax::parse(text.clone());
         let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
         let original = gzip(&text);
@@ -91,18 +119,34 @@ fn main() {
         entry.0 += original;
         entry.2 += 1;
         for (i, (_, opts, force)) in settings.iter().enumerate() {
-            entry.1[i] += gzip(&wrlc_encode(&text, &tree, has_syntax_errors && !force, opts));
+            entry.1[i] += gzip(&wrlc_encode(
+                &text,
+                &tree,
+                has_syntax_errors && !force,
+                opts,
+            ));
         }
         if category == "animated" && !has_syntax_errors {
             interp[0] += gzip(&interpolator_text(&text));
             for (k, degrees) in [(1, 1.0), (2, 0.1)] {
-                let opts = EncodeOptions { meshes: false, angle_tolerance: degrees, ..EncodeOptions::default() };
+                let opts = EncodeOptions {
+                    meshes: false,
+                    angle_tolerance: degrees,
+                    ..EncodeOptions::default()
+                };
                 let coded = apply_edits(&text, &encode_tree(&tree, &opts).edits);
                 interp[k] += gzip(&interpolator_text(&coded));
             }
         }
     }
-    println!("| category | files | gzip -9 original | {} |", settings.iter().map(|s| format!("coded, {} (ratio)", s.0)).collect::<Vec<_>>().join(" | "));
+    println!(
+        "| category | files | gzip -9 original | {} |",
+        settings
+            .iter()
+            .map(|s| format!("coded, {} (ratio)", s.0))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    );
     println!("|---|---:|---:|{}", "---:|".repeat(settings.len()));
     let mut all = (0usize, [0usize; 5], 0usize);
     for (cat, (orig, coded, files)) in &totals {
@@ -111,10 +155,17 @@ fn main() {
         for (sum, c) in all.1.iter_mut().zip(coded) {
             *sum += c;
         }
-        let cells: Vec<String> = coded.iter().map(|c| format!("{c} ({:.3})", *c as f64 / *orig as f64)).collect();
+        let cells: Vec<String> = coded
+            .iter()
+            .map(|c| format!("{c} ({:.3})", *c as f64 / *orig as f64))
+            .collect();
         println!("| {cat} | {files} | {orig} | {} |", cells.join(" | "));
     }
-    let cells: Vec<String> = all.1.iter().map(|c| format!("{c} ({:.3})", *c as f64 / all.0 as f64)).collect();
+    let cells: Vec<String> = all
+        .1
+        .iter()
+        .map(|c| format!("{c} ({:.3})", *c as f64 / all.0 as f64))
+        .collect();
     println!("| all | {} | {} | {} |", all.2, all.0, cells.join(" | "));
     println!();
     println!(

@@ -38,7 +38,10 @@ pub struct Job {
 pub fn plan(args: &[String], outputs: &Outputs) -> Result<Vec<Job>, String> {
     let inputs = expand_inputs(args);
     if inputs.is_empty() {
-        return Err("no input files (directories are searched for .wrl, .wrz, .wrl.gz and .x3dv files)".into());
+        return Err(
+            "no input files (directories are searched for .wrl, .wrz, .wrl.gz and .x3dv files)"
+                .into(),
+        );
     }
     let from_dir = args.iter().any(|a| Path::new(a).is_dir());
     if outputs.in_place {
@@ -48,25 +51,45 @@ pub fn plan(args: &[String], outputs: &Outputs) -> Result<Vec<Job>, String> {
         if inputs.iter().any(|i| i == "-") {
             return Err("--in-place needs files, not standard input".into());
         }
-        return Ok(inputs.into_iter().map(|i| Job { output: Some(PathBuf::from(&i)), input: i }).collect());
+        return Ok(inputs
+            .into_iter()
+            .map(|i| Job {
+                output: Some(PathBuf::from(&i)),
+                input: i,
+            })
+            .collect());
     }
     match &outputs.out {
-        None if inputs.len() == 1 && !from_dir => Ok(vec![Job { input: inputs[0].clone(), output: None }]),
+        None if inputs.len() == 1 && !from_dir => Ok(vec![Job {
+            input: inputs[0].clone(),
+            output: None,
+        }]),
         None => Err("several inputs need -o DIR or --in-place".into()),
-        Some(out) if inputs.len() == 1 && !from_dir && !out.is_dir() => {
-            Ok(vec![Job { input: inputs[0].clone(), output: Some(out.clone()) }])
-        }
+        Some(out) if inputs.len() == 1 && !from_dir && !out.is_dir() => Ok(vec![Job {
+            input: inputs[0].clone(),
+            output: Some(out.clone()),
+        }]),
         Some(dir) => {
             if dir.exists() && !dir.is_dir() {
-                return Err(format!("{} is not a directory (several inputs need -o DIR)", dir.display()));
+                return Err(format!(
+                    "{} is not a directory (several inputs need -o DIR)",
+                    dir.display()
+                ));
             }
             let base = common_base(args);
             Ok(inputs
                 .into_iter()
                 .map(|i| {
-                    let rel = base.as_ref().and_then(|b| Path::new(&i).strip_prefix(b).ok().map(Path::to_path_buf));
-                    let rel = rel.unwrap_or_else(|| PathBuf::from(Path::new(&i).file_name().unwrap_or_default()));
-                    Job { output: Some(dir.join(rel)), input: i }
+                    let rel = base
+                        .as_ref()
+                        .and_then(|b| Path::new(&i).strip_prefix(b).ok().map(Path::to_path_buf));
+                    let rel = rel.unwrap_or_else(|| {
+                        PathBuf::from(Path::new(&i).file_name().unwrap_or_default())
+                    });
+                    Job {
+                        output: Some(dir.join(rel)),
+                        input: i,
+                    }
                 })
                 .collect())
         }
@@ -103,9 +126,15 @@ pub fn gzip_at(bytes: &[u8], level: u32) -> Vec<u8> {
 
 /// Writes `bytes` to `path` through a temporary file in the same directory and a rename.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir)?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.wrlc-{}.tmp", std::process::id()));
     let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path));
     if result.is_err() {
@@ -123,7 +152,8 @@ where
     let progress = (jobs.len() > 1 && std::io::stderr().is_terminal()).then(|| {
         let bar = indicatif::ProgressBar::new(jobs.len() as u64);
         bar.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {wide_msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {wide_msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
         );
         bar
     });
@@ -143,18 +173,31 @@ where
         let bytes = read_scene(&job.input).map_err(|e| format!("{}: error: {e}", job.input))?;
         let done = transform(&job.input, &bytes)?;
         // --in-place keeps a gzip file gzip, whatever its name.
-        let was_gzip = outputs.in_place && std::fs::read(&job.input).is_ok_and(|b| b.starts_with(&[0x1f, 0x8b]));
-        let out = if was_gzip || wants_gzip(outputs, job.output.as_deref()) { gzip(&done.bytes) } else { done.bytes };
+        let was_gzip = outputs.in_place
+            && std::fs::read(&job.input).is_ok_and(|b| b.starts_with(&[0x1f, 0x8b]));
+        let out = if was_gzip || wants_gzip(outputs, job.output.as_deref()) {
+            gzip(&done.bytes)
+        } else {
+            done.bytes
+        };
         match &job.output {
             None => {
                 let mut stdout = std::io::stdout().lock();
-                stdout.write_all(&out).and_then(|_| stdout.flush()).map_err(|e| format!("{}: error: cannot write the output: {e}", job.input))?;
+                stdout
+                    .write_all(&out)
+                    .and_then(|_| stdout.flush())
+                    .map_err(|e| format!("{}: error: cannot write the output: {e}", job.input))?;
             }
-            Some(path) => write_atomically(path, &out).map_err(|e| format!("{}: error: cannot write {}: {e}", job.input, path.display()))?,
+            Some(path) => write_atomically(path, &out).map_err(|e| {
+                format!("{}: error: cannot write {}: {e}", job.input, path.display())
+            })?,
         }
         Ok(done.messages)
     };
-    let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(jobs.len()).max(1);
+    let workers = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(jobs.len())
+        .max(1);
     std::thread::scope(|scope| {
         for _ in 0..workers {
             scope.spawn(|| loop {
@@ -185,7 +228,11 @@ mod tests {
     use super::*;
 
     fn outputs(out: Option<&str>, in_place: bool) -> Outputs {
-        Outputs { out: out.map(PathBuf::from), in_place, gzip: false }
+        Outputs {
+            out: out.map(PathBuf::from),
+            in_place,
+            gzip: false,
+        }
     }
 
     #[test]
@@ -197,17 +244,37 @@ mod tests {
         }
         let d = dir.to_string_lossy().to_string();
         let single = plan(&["x.wrl".into()], &outputs(None, false)).unwrap();
-        assert_eq!(single, vec![Job { input: "x.wrl".into(), output: None }]);
+        assert_eq!(
+            single,
+            vec![Job {
+                input: "x.wrl".into(),
+                output: None
+            }]
+        );
         let to_file = plan(&["x.wrl".into()], &outputs(Some("y.wrz"), false)).unwrap();
         assert_eq!(to_file[0].output, Some(PathBuf::from("y.wrz")));
-        assert!(wants_gzip(&outputs(None, false), to_file[0].output.as_deref()));
-        let tree = plan(&[d.clone()], &outputs(Some("/tmp/out"), false)).unwrap();
+        assert!(wants_gzip(
+            &outputs(None, false),
+            to_file[0].output.as_deref()
+        ));
+        let tree = plan(std::slice::from_ref(&d), &outputs(Some("/tmp/out"), false)).unwrap();
         let outs: Vec<_> = tree.iter().map(|j| j.output.clone().unwrap()).collect();
-        assert_eq!(outs, vec![PathBuf::from("/tmp/out/a.wrl"), PathBuf::from("/tmp/out/sub/b.wrl.gz")]);
-        assert!(plan(&[d.clone()], &outputs(None, false)).is_err(), "a directory needs -o or --in-place");
+        assert_eq!(
+            outs,
+            vec![
+                PathBuf::from("/tmp/out/a.wrl"),
+                PathBuf::from("/tmp/out/sub/b.wrl.gz")
+            ]
+        );
+        assert!(
+            plan(std::slice::from_ref(&d), &outputs(None, false)).is_err(),
+            "a directory needs -o or --in-place"
+        );
         assert!(plan(&["-".into()], &outputs(None, true)).is_err());
         let in_place = plan(&[d], &outputs(None, true)).unwrap();
-        assert!(in_place.iter().all(|j| j.output.as_deref() == Some(Path::new(&j.input))));
+        assert!(in_place
+            .iter()
+            .all(|j| j.output.as_deref() == Some(Path::new(&j.input))));
         std::fs::remove_dir_all(dir).unwrap();
     }
 
@@ -218,7 +285,11 @@ mod tests {
         write_atomically(&path, b"one").unwrap();
         write_atomically(&path, b"two").unwrap();
         assert_eq!(std::fs::read(&path).unwrap(), b"two");
-        assert_eq!(std::fs::read_dir(path.parent().unwrap()).unwrap().count(), 1, "no temporary file left");
+        assert_eq!(
+            std::fs::read_dir(path.parent().unwrap()).unwrap().count(),
+            1,
+            "no temporary file left"
+        );
         std::fs::remove_dir_all(dir).unwrap();
     }
 }

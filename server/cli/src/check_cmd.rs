@@ -20,7 +20,10 @@ pub fn diagnose(path: &str) -> (Vec<u8>, Vec<Diagnostic>) {
             let diags = wrl_scene::check(&tree);
             (tree.text().to_vec(), diags)
         }
-        Err(message) => (Vec::new(), vec![Diagnostic::error("read-error", 0, 0, message)]),
+        Err(message) => (
+            Vec::new(),
+            vec![Diagnostic::error("read-error", 0, 0, message)],
+        ),
     }
 }
 
@@ -37,7 +40,12 @@ pub fn run(files: &[String], format: Format) -> i32 {
             let (end_line, end_col) = index.line_col(&text, d.end);
             match format {
                 Format::Text => {
-                    out.push_str(&format!("{path}:{line}:{col}: {}: {} [{}]\n", d.severity.as_str(), d.message, d.code));
+                    out.push_str(&format!(
+                        "{path}:{line}:{col}: {}: {} [{}]\n",
+                        d.severity.as_str(),
+                        d.message,
+                        d.code
+                    ));
                 }
                 Format::Json => {
                     let obj = serde_json::json!({

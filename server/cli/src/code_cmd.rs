@@ -28,7 +28,12 @@ fn syntax_errors(path: &str, tree: &Tree) -> Vec<String> {
         .filter(|d| d.code == "syntax")
         .map(|d| {
             let (l, c) = position(tree.text(), &index, d.start);
-            format!("{path}:{l}:{c}: {}: {} [{}]", d.severity.as_str(), d.message, d.code)
+            format!(
+                "{path}:{l}:{c}: {}: {} [{}]",
+                d.severity.as_str(),
+                d.message,
+                d.code
+            )
         })
         .collect()
 }
@@ -51,7 +56,12 @@ struct GzipSizes {
     after: usize,
 }
 
-fn size_line(path: &str, before: &[u8], after: &[u8], gz: &GzipSizes) -> (String, serde_json::Value) {
+fn size_line(
+    path: &str,
+    before: &[u8],
+    after: &[u8],
+    gz: &GzipSizes,
+) -> (String, serde_json::Value) {
     let (gb, ga, level) = (gz.before, gz.after, gz.level);
     let ratio = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
     (
@@ -69,7 +79,13 @@ fn size_line(path: &str, before: &[u8], after: &[u8], gz: &GzipSizes) -> (String
 }
 
 /// Parses and codes one file: the tree, the coding report, the coded text and its gzip size.
-fn code_scene(path: &str, bytes: &[u8], options: &EncodeOptions, force: bool, level: u32) -> Result<(Tree, wrl_scene::encode::Encoded, Vec<u8>, Option<usize>), String> {
+fn code_scene(
+    path: &str,
+    bytes: &[u8],
+    options: &EncodeOptions,
+    force: bool,
+    level: u32,
+) -> Result<(Tree, wrl_scene::encode::Encoded, Vec<u8>, Option<usize>), String> {
     let tree = wrl_syntax::parse(bytes.to_vec());
     let errors = syntax_errors(path, &tree);
     if !errors.is_empty() && !force {
@@ -83,7 +99,13 @@ fn code_scene(path: &str, bytes: &[u8], options: &EncodeOptions, force: bool, le
 }
 
 /// Runs `wrlc encode`; returns the exit code.
-pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, force: bool, report: Report) -> i32 {
+pub fn encode(
+    files: &[String],
+    outputs: &Outputs,
+    options: &EncodeOptions,
+    force: bool,
+    report: Report,
+) -> i32 {
     let jobs = match batch::plan(files, outputs) {
         Ok(j) => j,
         Err(e) => {
@@ -101,7 +123,11 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
             (result, before.join().expect("gzip does not panic"))
         });
         let (tree, mut encoded, mut coded, gzip_after) = coded_result?;
-        let mut gz = GzipSizes { level, before: gzip_before, after: gzip_after.unwrap_or(gzip_before) };
+        let mut gz = GzipSizes {
+            level,
+            before: gzip_before,
+            after: gzip_after.unwrap_or(gzip_before),
+        };
         // Small files can grow after gzip: then the file is left as it was.
         if !wrl_scene::encode::keep_if_smaller_after_gzip(&mut encoded, gz.before, gz.after) {
             gz.after = gz.before;
@@ -112,7 +138,11 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
         let mut nodes = Vec::new();
         for n in &encoded.nodes {
             let (l, c) = position(tree.text(), &index, n.start);
-            let name = n.def_name.as_ref().map(|d| format!(" '{d}'")).unwrap_or_default();
+            let name = n
+                .def_name
+                .as_ref()
+                .map(|d| format!(" '{d}'"))
+                .unwrap_or_default();
             match &n.result {
                 Ok(coded) => nodes.push(json!({"line": l, "column": c, "type": n.type_name, "def": n.def_name, "coded": true, "detail": coded.detail, "max_error": coded.max_error})),
                 Err(reason) => {
@@ -127,12 +157,20 @@ pub fn encode(files: &[String], outputs: &Outputs, options: &EncodeOptions, forc
         let (line, sizes) = size_line(path, tree.text(), &coded, &gz);
         match report {
             Report::Text if to_file => {
-                messages.push(format!("{line}; {coded_count} of {} nodes coded", encoded.nodes.len()));
+                messages.push(format!(
+                    "{line}; {coded_count} of {} nodes coded",
+                    encoded.nodes.len()
+                ));
             }
             Report::Text => {}
-            Report::Json => messages.push(json!({"path": path, "nodes": nodes, "sizes": sizes}).to_string()),
+            Report::Json => {
+                messages.push(json!({"path": path, "nodes": nodes, "sizes": sizes}).to_string())
+            }
         }
-        Ok(Transformed { bytes: coded, messages })
+        Ok(Transformed {
+            bytes: coded,
+            messages,
+        })
     })
 }
 
@@ -155,9 +193,16 @@ pub fn decode(files: &[String], outputs: &Outputs, report: Report) -> i32 {
         for n in &decoded.nodes {
             if let Err(p) = &n.result {
                 let (l, c) = position(tree.text(), &index, p.start);
-                let name = n.def_name.as_ref().map(|d| format!(" '{d}'")).unwrap_or_default();
+                let name = n
+                    .def_name
+                    .as_ref()
+                    .map(|d| format!(" '{d}'"))
+                    .unwrap_or_default();
                 failed.push(json!({"line": l, "column": c, "type": n.type_name, "def": n.def_name, "message": p.message}));
-                messages.push(format!("{path}:{l}:{c}: error: {}{name} does not decode: {}", n.type_name, p.message));
+                messages.push(format!(
+                    "{path}:{l}:{c}: error: {}{name} does not decode: {}",
+                    n.type_name, p.message
+                ));
             }
         }
         if report == Report::Json {
@@ -167,6 +212,9 @@ pub fn decode(files: &[String], outputs: &Outputs, report: Report) -> i32 {
             // The output is still written, with those nodes left coded; the exit code says so.
             return Err(messages.join("\n"));
         }
-        Ok(Transformed { bytes: out, messages })
+        Ok(Transformed {
+            bytes: out,
+            messages,
+        })
     })
 }

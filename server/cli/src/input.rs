@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 pub fn read_scene(path: &str) -> Result<Vec<u8>, String> {
     let raw = if path == "-" {
         let mut buf = Vec::new();
-        std::io::stdin().read_to_end(&mut buf).map_err(|e| format!("cannot read standard input: {e}"))?;
+        std::io::stdin()
+            .read_to_end(&mut buf)
+            .map_err(|e| format!("cannot read standard input: {e}"))?;
         buf
     } else {
         std::fs::read(path).map_err(|e| format!("cannot read the file: {e}"))?
@@ -42,11 +44,15 @@ pub fn expand_inputs(args: &[String]) -> Vec<String> {
 
 fn is_scene_name(name: &str) -> bool {
     let lower = name.to_ascii_lowercase();
-    [".wrl", ".wrz", ".wrl.gz", ".x3dv", ".x3dvz", ".x3dv.gz"].iter().any(|ext| lower.ends_with(ext))
+    [".wrl", ".wrz", ".wrl.gz", ".x3dv", ".x3dvz", ".x3dv.gz"]
+        .iter()
+        .any(|ext| lower.ends_with(ext))
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
     for entry in entries.flatten() {
         let path = entry.path();
         if path.is_dir() {

@@ -3,8 +3,8 @@
 mod batch;
 mod check_cmd;
 mod code_cmd;
-mod stats_cmd;
 mod input;
+mod stats_cmd;
 
 use std::path::PathBuf;
 
@@ -149,7 +149,11 @@ struct Io {
 
 impl Io {
     fn outputs(&self) -> batch::Outputs {
-        batch::Outputs { out: self.output.clone(), in_place: self.in_place, gzip: self.gzip }
+        batch::Outputs {
+            out: self.output.clone(),
+            in_place: self.in_place,
+            gzip: self.gzip,
+        }
     }
     fn report(&self) -> code_cmd::Report {
         if self.json {
@@ -175,9 +179,14 @@ enum Only {
 /// `wrlc decoders -o DIR`.
 fn write_decoders(dir: &std::path::Path) -> i32 {
     let path = dir.join(DECODER_FILE);
-    match std::fs::create_dir_all(dir).and_then(|()| std::fs::write(&path, wrl_scene::coded::protos::decoder_file())) {
+    match std::fs::create_dir_all(dir)
+        .and_then(|()| std::fs::write(&path, wrl_scene::coded::protos::decoder_file()))
+    {
         Ok(()) => {
-            eprintln!("wrote {} (name it with --decoders extern:URL/{DECODER_FILE})", path.display());
+            eprintln!(
+                "wrote {} (name it with --decoders extern:URL/{DECODER_FILE})",
+                path.display()
+            );
             0
         }
         Err(e) => {
@@ -194,8 +203,23 @@ fn main() {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Check { files, format } => check_cmd::run(&files, format),
-        Command::Encode { io, coding, only, force } => code_cmd::encode(&io.files, &io.outputs(), &coding.options(only), force, io.report()),
-        Command::Stats { files, coding, json } => stats_cmd::run(&files, &coding.options(None), json),
+        Command::Encode {
+            io,
+            coding,
+            only,
+            force,
+        } => code_cmd::encode(
+            &io.files,
+            &io.outputs(),
+            &coding.options(only),
+            force,
+            io.report(),
+        ),
+        Command::Stats {
+            files,
+            coding,
+            json,
+        } => stats_cmd::run(&files, &coding.options(None), json),
         Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
         Command::Decoders { output } => write_decoders(&output),
         Command::Lsp => {

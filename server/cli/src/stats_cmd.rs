@@ -18,7 +18,8 @@ fn num(v: f64) -> String {
 }
 
 fn label(def: &Option<String>, index: &LineIndex, text: &[u8], offset: u32) -> String {
-    def.clone().unwrap_or_else(|| format!("line {}", index.line_col(text, offset).0))
+    def.clone()
+        .unwrap_or_else(|| format!("line {}", index.line_col(text, offset).0))
 }
 
 /// Sizes of the plain and the coded scene, and the share of the data-heavy nodes.
@@ -31,7 +32,12 @@ struct Sizes {
     data_gzip: usize,
 }
 
-fn sizes(input: &[u8], stats: &SceneStats, options: &EncodeOptions, input_was_coded: bool) -> Sizes {
+fn sizes(
+    input: &[u8],
+    stats: &SceneStats,
+    options: &EncodeOptions,
+    input_was_coded: bool,
+) -> Sizes {
     let coded = if input_was_coded {
         input.to_vec()
     } else {
@@ -44,7 +50,11 @@ fn sizes(input: &[u8], stats: &SceneStats, options: &EncodeOptions, input_was_co
         plain_gzip: gzip(&stats.plain).len(),
         coded_gzip: gzip(&coded).len(),
         data: stats.data_bytes,
-        data_gzip: if stats.data_text.is_empty() { 0 } else { gzip(&stats.data_text).len() },
+        data_gzip: if stats.data_text.is_empty() {
+            0
+        } else {
+            gzip(&stats.data_text).len()
+        },
     }
 }
 
@@ -61,7 +71,10 @@ pub fn run(files: &[String], options: &EncodeOptions, json_out: bool) -> i32 {
             }
         };
         let tree = wrl_syntax::parse(bytes.clone());
-        let was_coded = bytes.windows(5).any(|w| w == b"Coded") && wrl_scene::coded::protos::CODED_TYPES.iter().any(|t| !wrl_scene::extract::find_nodes(&tree, t).is_empty());
+        let was_coded = bytes.windows(5).any(|w| w == b"Coded")
+            && wrl_scene::coded::protos::CODED_TYPES
+                .iter()
+                .any(|t| !wrl_scene::extract::find_nodes(&tree, t).is_empty());
         let stats = scene_stats(&tree, options);
         let s = sizes(&bytes, &stats, options, was_coded);
         let plain_tree = wrl_syntax::parse(stats.plain.clone());
@@ -94,35 +107,100 @@ pub fn run(files: &[String], options: &EncodeOptions, json_out: bool) -> i32 {
             println!("{obj}");
             continue;
         }
-        println!("{path}{}", if was_coded { " (coded; rows describe the decoded nodes)" } else { "" });
+        println!(
+            "{path}{}",
+            if was_coded {
+                " (coded; rows describe the decoded nodes)"
+            } else {
+                ""
+            }
+        );
         if !stats.meshes.is_empty() {
             println!("  Table 1: IndexedFaceSets");
-            println!("  {:<24} {:>9} {:>9} {:>7} {:>7} {:>8} {:>5} {:>5} {:>8} {:>8} {:>10}", "node", "positions", "pos.idx", "tex", "tex.idx", "polygons", "holes", "comps", "pos.bits", "tex.bits", "code words");
+            println!(
+                "  {:<24} {:>9} {:>9} {:>7} {:>7} {:>8} {:>5} {:>5} {:>8} {:>8} {:>10}",
+                "node",
+                "positions",
+                "pos.idx",
+                "tex",
+                "tex.idx",
+                "polygons",
+                "holes",
+                "comps",
+                "pos.bits",
+                "tex.bits",
+                "code words"
+            );
             for m in &stats.meshes {
                 println!(
                     "  {:<24} {:>9} {:>9} {:>7} {:>7} {:>8} {:>5} {:>5} {:>8} {:>8} {:>10}{}",
-                    name(&m.def_name, m.line_offset), m.positions, m.position_indices, m.tex_coords, m.tex_indices, m.polygons,
-                    opt(m.holes), opt(m.components), opt(m.position_bits), opt(m.tex_bits), opt(m.code_words),
-                    m.refused.as_ref().map(|r| format!("  (not codable: {r})")).unwrap_or_default()
+                    name(&m.def_name, m.line_offset),
+                    m.positions,
+                    m.position_indices,
+                    m.tex_coords,
+                    m.tex_indices,
+                    m.polygons,
+                    opt(m.holes),
+                    opt(m.components),
+                    opt(m.position_bits),
+                    opt(m.tex_bits),
+                    opt(m.code_words),
+                    m.refused
+                        .as_ref()
+                        .map(|r| format!("  (not codable: {r})"))
+                        .unwrap_or_default()
                 );
             }
         }
         if !stats.positions.is_empty() {
             println!("  Table 2: PositionInterpolators");
-            println!("  {:<24} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10}", "node", "keys", "min incr", "max incr", "x range", "y range", "z range");
+            println!(
+                "  {:<24} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10}",
+                "node", "keys", "min incr", "max incr", "x range", "y range", "z range"
+            );
             for p in &stats.positions {
-                println!("  {:<24} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10}", name(&p.def_name, p.line_offset), p.keys, opt(p.min_increment.map(num)), opt(p.max_increment.map(num)), num(p.ranges[0]), num(p.ranges[1]), num(p.ranges[2]));
+                println!(
+                    "  {:<24} {:>5} {:>10} {:>10} {:>10} {:>10} {:>10}",
+                    name(&p.def_name, p.line_offset),
+                    p.keys,
+                    opt(p.min_increment.map(num)),
+                    opt(p.max_increment.map(num)),
+                    num(p.ranges[0]),
+                    num(p.ranges[1]),
+                    num(p.ranges[2])
+                );
             }
         }
         if !stats.orientations.is_empty() {
             println!("  Table 3: OrientationInterpolators");
-            println!("  {:<24} {:>5} {:>10} {:>10} {:>4} {:>4} {:>4} {:>20}", "node", "keys", "min incr", "max incr", "x", "y", "z", "angle range");
+            println!(
+                "  {:<24} {:>5} {:>10} {:>10} {:>4} {:>4} {:>4} {:>20}",
+                "node", "keys", "min incr", "max incr", "x", "y", "z", "angle range"
+            );
             for o in &stats.orientations {
-                let range = o.angle_range.map(|(a, b)| format!("{} .. {}", num(a), num(b)));
-                println!("  {:<24} {:>5} {:>10} {:>10} {:>4} {:>4} {:>4} {:>20}", name(&o.def_name, o.line_offset), o.keys, opt(o.min_increment.map(num)), opt(o.max_increment.map(num)), o.projections[0], o.projections[1], o.projections[2], opt(range));
+                let range = o
+                    .angle_range
+                    .map(|(a, b)| format!("{} .. {}", num(a), num(b)));
+                println!(
+                    "  {:<24} {:>5} {:>10} {:>10} {:>4} {:>4} {:>4} {:>20}",
+                    name(&o.def_name, o.line_offset),
+                    o.keys,
+                    opt(o.min_increment.map(num)),
+                    opt(o.max_increment.map(num)),
+                    o.projections[0],
+                    o.projections[1],
+                    o.projections[2],
+                    opt(range)
+                );
             }
         }
-        let pct = |a: usize, b: usize| if b == 0 { 0.0 } else { 100.0 * a as f64 / b as f64 };
+        let pct = |a: usize, b: usize| {
+            if b == 0 {
+                0.0
+            } else {
+                100.0 * a as f64 / b as f64
+            }
+        };
         println!(
             "  Summary: {} bytes plain, {} coded ({:.2}); gzip -9 {} plain, {} coded ({:.2}); data-heavy nodes {:.0}% of the bytes, {:.0}% of the gzip bytes",
             s.plain,

@@ -443,7 +443,10 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
             .iter()
             .filter(|c| c["a"] == "original" && c["b"] == "coded-lossless")
             .flat_map(|c| c["frames"].as_array().unwrap().iter())
-            .map(|f| f["changed"].as_f64().unwrap_or(0.0) / f["scenePixels"].as_f64().unwrap_or(1.0).max(1.0))
+            .map(|f| {
+                f["changed"].as_f64().unwrap_or(0.0)
+                    / f["scenePixels"].as_f64().unwrap_or(1.0).max(1.0)
+            })
             .collect();
         for c in r["comparisons"].as_array().unwrap() {
             let (a, b) = (c["a"].as_str().unwrap(), c["b"].as_str().unwrap());

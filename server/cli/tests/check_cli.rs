@@ -10,9 +10,17 @@ fn run(args: &[&str], stdin: &str) -> (i32, String) {
         .stdout(Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap(), String::from_utf8(out.stdout).unwrap())
+    (
+        out.status.code().unwrap(),
+        String::from_utf8(out.stdout).unwrap(),
+    )
 }
 
 #[test]
@@ -33,23 +41,39 @@ fn json_output_has_ranges() {
     assert_eq!(code, 1);
     let d: serde_json::Value = serde_json::from_str(out.lines().next().unwrap()).unwrap();
     assert_eq!(d["code"], "value-count");
-    assert_eq!((d["line"].as_u64(), d["column"].as_u64()), (Some(2), Some(25)));
-    assert_eq!((d["end_line"].as_u64(), d["end_column"].as_u64()), (Some(2), Some(28)));
+    assert_eq!(
+        (d["line"].as_u64(), d["column"].as_u64()),
+        (Some(2), Some(25))
+    );
+    assert_eq!(
+        (d["end_line"].as_u64(), d["end_column"].as_u64()),
+        (Some(2), Some(28))
+    );
     assert_eq!(d["severity"], "error");
 }
 
 #[test]
 fn clean_file_exits_zero_and_warnings_do_not_fail() {
-    let (code, out) = run(&["check", "-"], "#VRML V2.0 utf8\nShape { geometry Box {} }\n");
+    let (code, out) = run(
+        &["check", "-"],
+        "#VRML V2.0 utf8\nShape { geometry Box {} }\n",
+    );
     assert_eq!((code, out.as_str()), (0, ""));
     let (code, out) = run(&["check", "-"], "#VRML V2.0\nShape { geometry Box {} }\n");
     assert_eq!(code, 0);
-    assert!(out.contains("warning:") && out.contains("[header-bad]"), "{out}");
+    assert!(
+        out.contains("warning:") && out.contains("[header-bad]"),
+        "{out}"
+    );
 }
 
 #[test]
 fn missing_file_is_an_error_not_a_panic() {
     let (code, out) = run(&["check", "/nonexistent/scene.wrl"], "");
     assert_eq!(code, 1);
-    assert!(out.starts_with("/nonexistent/scene.wrl:1:1: error: cannot read the file") && out.ends_with("[read-error]\n"), "{out}");
+    assert!(
+        out.starts_with("/nonexistent/scene.wrl:1:1: error: cannot read the file")
+            && out.ends_with("[read-error]\n"),
+        "{out}"
+    );
 }

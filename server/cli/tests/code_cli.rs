@@ -15,7 +15,11 @@ fn wrlc(args: &[&str], stdin: &[u8]) -> (i32, Vec<u8>, String) {
         .unwrap();
     child.stdin.take().unwrap().write_all(stdin).unwrap();
     let out = child.wait_with_output().unwrap();
-    (out.status.code().unwrap(), out.stdout, String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.code().unwrap(),
+        out.stdout,
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 fn temp(name: &str) -> PathBuf {
@@ -32,7 +36,12 @@ fn scene() -> String {
     let mut index = Vec::new();
     for i in 0..n {
         for j in 0..n {
-            points.push(format!("{} {:.3} {}", i, ((i * 7 + j * 13) % 17) as f64 / 10.0, j));
+            points.push(format!(
+                "{} {:.3} {}",
+                i,
+                ((i * 7 + j * 13) % 17) as f64 / 10.0,
+                j
+            ));
             if i + 1 < n && j + 1 < n {
                 let v = i * n + j;
                 index.push(format!("{} {} {} {} -1", v, v + 1, v + n + 1, v + n));
@@ -40,7 +49,15 @@ fn scene() -> String {
         }
     }
     let keys: Vec<String> = (0..60).map(|k| format!("{:.4}", k as f64 / 59.0)).collect();
-    let values: Vec<String> = (0..60).map(|k| format!("{:.3} {:.3} 0", (k as f64 / 9.0).sin(), (k as f64 / 9.0).cos())).collect();
+    let values: Vec<String> = (0..60)
+        .map(|k| {
+            format!(
+                "{:.3} {:.3} 0",
+                (k as f64 / 9.0).sin(),
+                (k as f64 / 9.0).cos()
+            )
+        })
+        .collect();
     format!(
         "#VRML V2.0 utf8\nDEF Shared Coordinate {{ point [ 0 0 0, 1 0 0, 1 1 0 ] }}\nShape {{ geometry IndexedFaceSet {{ coord USE Shared coordIndex [ 0 1 2 -1 ] }} }}\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\nDEF Mover PositionInterpolator {{ key [ {} ] keyValue [ {} ] }}\n",
         points.join(", "),
@@ -54,15 +71,32 @@ fn scene() -> String {
 fn encode_to_stdout_reports_refusals_and_decodes_back() {
     let (code, coded, stderr) = wrlc(&["encode", "-"], scene().as_bytes());
     assert_eq!(code, 0, "{stderr}");
-    assert!(stderr.contains("-:3:18: warning: IndexedFaceSet left uncoded: its coord node is shared (USE)"), "{stderr}");
+    assert!(
+        stderr.contains(
+            "-:3:18: warning: IndexedFaceSet left uncoded: its coord node is shared (USE)"
+        ),
+        "{stderr}"
+    );
     let coded = String::from_utf8(coded).unwrap();
-    assert!(coded.contains("CodedIndexedFaceSet") && coded.contains("DEF Mover CodedPositionInterpolator"));
-    assert!(coded.contains("DEF Shared Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }"), "what is not coded stays byte for byte");
+    assert!(
+        coded.contains("CodedIndexedFaceSet")
+            && coded.contains("DEF Mover CodedPositionInterpolator")
+    );
+    assert!(
+        coded.contains("DEF Shared Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }"),
+        "what is not coded stays byte for byte"
+    );
     let (code, decoded, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
     assert_eq!(code, 0, "{stderr}");
     let decoded = String::from_utf8(decoded).unwrap();
-    assert!(!decoded.contains("Coded") && !decoded.contains("PROTO"), "{decoded}");
-    assert_eq!(decoded.lines().take(3).collect::<Vec<_>>(), scene().lines().take(3).collect::<Vec<_>>());
+    assert!(
+        !decoded.contains("Coded") && !decoded.contains("PROTO"),
+        "{decoded}"
+    );
+    assert_eq!(
+        decoded.lines().take(3).collect::<Vec<_>>(),
+        scene().lines().take(3).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -71,10 +105,17 @@ fn a_file_with_syntax_errors_is_not_coded_unless_forced() {
     let (code, out, stderr) = wrlc(&["encode", "-"], broken.as_bytes());
     assert_eq!(code, 1);
     assert!(out.is_empty());
-    assert!(stderr.contains("-:6:23: error: expected ']' to close the value list") && stderr.contains("[syntax]") && stderr.contains("--force"), "{stderr}");
+    assert!(
+        stderr.contains("-:6:23: error: expected ']' to close the value list")
+            && stderr.contains("[syntax]")
+            && stderr.contains("--force"),
+        "{stderr}"
+    );
     let (code, out, _) = wrlc(&["encode", "--force", "-"], broken.as_bytes());
     assert_eq!(code, 0);
-    assert!(String::from_utf8(out).unwrap().contains("CodedPositionInterpolator"));
+    assert!(String::from_utf8(out)
+        .unwrap()
+        .contains("CodedPositionInterpolator"));
 }
 
 #[test]
@@ -83,9 +124,15 @@ fn gzip_by_name_in_place_and_directories() {
     let a = dir.join("a.wrl");
     std::fs::write(&a, scene()).unwrap();
     let gz = dir.join("a.wrz");
-    let (code, _, stderr) = wrlc(&["encode", a.to_str().unwrap(), "-o", gz.to_str().unwrap()], b"");
+    let (code, _, stderr) = wrlc(
+        &["encode", a.to_str().unwrap(), "-o", gz.to_str().unwrap()],
+        b"",
+    );
     assert_eq!(code, 0, "{stderr}");
-    assert!(stderr.contains("gzip -9") && stderr.contains("2 of 3 nodes coded"), "{stderr}");
+    assert!(
+        stderr.contains("gzip -9") && stderr.contains("2 of 3 nodes coded"),
+        "{stderr}"
+    );
     let raw = std::fs::read(&gz).unwrap();
     assert_eq!(&raw[..2], &[0x1f, 0x8b], "a .wrz output is gzip");
     let mut text = String::new();
@@ -103,7 +150,10 @@ fn gzip_by_name_in_place_and_directories() {
     std::fs::create_dir_all(dir.join("sub")).unwrap();
     std::fs::write(dir.join("sub/b.wrl"), scene()).unwrap();
     let out = temp("out");
-    let (code, _, stderr) = wrlc(&["encode", dir.to_str().unwrap(), "-o", out.to_str().unwrap()], b"");
+    let (code, _, stderr) = wrlc(
+        &["encode", dir.to_str().unwrap(), "-o", out.to_str().unwrap()],
+        b"",
+    );
     assert_eq!(code, 0, "{stderr}");
     assert!(out.join("a.wrl").is_file() && out.join("sub/b.wrl").is_file());
     let (code, _, stderr) = wrlc(&["encode", dir.to_str().unwrap()], b"");
@@ -122,8 +172,15 @@ fn a_corrupt_coded_node_fails_with_a_position_and_is_left_as_it_is() {
     let coded = "#VRML V2.0 utf8\nShape { geometry CodedIndexedFaceSet {\n  coord Coordinate { point [ 0 1 0 1.0 0.0 1.0 ] }\n  coordIndex [ 2 1 7 ]\n  pos 1.0 } }\n";
     let (code, out, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
     assert_eq!(code, 1);
-    assert!(out.is_empty(), "nothing is written when a node does not decode");
-    assert!(stderr.starts_with("-:4:") && stderr.contains("error: CodedIndexedFaceSet does not decode: coordIndex"), "{stderr}");
+    assert!(
+        out.is_empty(),
+        "nothing is written when a node does not decode"
+    );
+    assert!(
+        stderr.starts_with("-:4:")
+            && stderr.contains("error: CodedIndexedFaceSet does not decode: coordIndex"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -131,7 +188,16 @@ fn json_report() {
     let dir = temp("json");
     let a = dir.join("a.wrl");
     std::fs::write(&a, scene()).unwrap();
-    let (code, _, stderr) = wrlc(&["encode", "--json", a.to_str().unwrap(), "-o", dir.join("c.wrl").to_str().unwrap()], b"");
+    let (code, _, stderr) = wrlc(
+        &[
+            "encode",
+            "--json",
+            a.to_str().unwrap(),
+            "-o",
+            dir.join("c.wrl").to_str().unwrap(),
+        ],
+        b"",
+    );
     assert_eq!(code, 0);
     let report: serde_json::Value = serde_json::from_str(stderr.lines().next().unwrap()).unwrap();
     assert_eq!(report["nodes"].as_array().unwrap().len(), 3);
@@ -155,14 +221,27 @@ fn stats_gives_the_tables_and_the_sizes() {
     let meshes = s["meshes"].as_array().unwrap();
     assert_eq!(meshes.len(), 2);
     assert_eq!(meshes[0]["refused"], "its coord node is shared (USE)");
-    assert_eq!((meshes[1]["positions"].as_u64(), meshes[1]["polygons"].as_u64(), meshes[1]["holes"].as_u64(), meshes[1]["components"].as_u64()), (Some(900), Some(841), Some(1), Some(1)));
+    assert_eq!(
+        (
+            meshes[1]["positions"].as_u64(),
+            meshes[1]["polygons"].as_u64(),
+            meshes[1]["holes"].as_u64(),
+            meshes[1]["components"].as_u64()
+        ),
+        (Some(900), Some(841), Some(1), Some(1))
+    );
     assert_eq!(s["position_interpolators"][0]["keys"], 60);
     assert_eq!(s["position_interpolators"][0]["node"], "Mover");
     assert!(s["summary"]["gzip_coded"].as_u64() < s["summary"]["gzip_plain"].as_u64());
     let (code, out, _) = wrlc(&["stats", "-"], scene().as_bytes());
     assert_eq!(code, 0);
     let text = String::from_utf8(out).unwrap();
-    assert!(text.contains("Table 1: IndexedFaceSets") && text.contains("Table 2: PositionInterpolators") && text.contains("Summary:"), "{text}");
+    assert!(
+        text.contains("Table 1: IndexedFaceSets")
+            && text.contains("Table 2: PositionInterpolators")
+            && text.contains("Summary:"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -170,16 +249,30 @@ fn decoders_travel_embedded_extern_or_not_at_all() {
     let text = scene();
     let mut decoded = Vec::new();
     let mut sizes = Vec::new();
-    for (mode, must_have) in [("embed", "url \"javascript:"), ("extern:https://example.org/w/wrlc-decoders.wrl", "[ \"https://example.org/w/wrlc-decoders.wrl#CodedIndexedFaceSet\" ]"), ("none", "] { IndexedFaceSet { ccw IS ccw")] {
+    for (mode, must_have) in [
+        ("embed", "url \"javascript:"),
+        (
+            "extern:https://example.org/w/wrlc-decoders.wrl",
+            "[ \"https://example.org/w/wrlc-decoders.wrl#CodedIndexedFaceSet\" ]",
+        ),
+        ("none", "] { IndexedFaceSet { ccw IS ccw"),
+    ] {
         let (code, coded, stderr) = wrlc(&["encode", "--decoders", mode, "-"], text.as_bytes());
         assert_eq!(code, 0, "{mode}: {stderr}");
         let coded = String::from_utf8(coded).unwrap();
         assert!(coded.contains(must_have), "{mode}:\n{coded}");
-        assert_eq!(coded.contains("EXTERNPROTO"), mode.starts_with("extern:"), "{mode}");
+        assert_eq!(
+            coded.contains("EXTERNPROTO"),
+            mode.starts_with("extern:"),
+            "{mode}"
+        );
         // The declarations add no diagnostic (the scene's own top-level Coordinate is one).
         let messages = |t: &str| {
             let out = wrlc(&["check", "-"], t.as_bytes()).1;
-            String::from_utf8_lossy(&out).lines().map(|l| l.split_once(": ").map_or(l, |(_, m)| m).to_string()).collect::<Vec<_>>()
+            String::from_utf8_lossy(&out)
+                .lines()
+                .map(|l| l.split_once(": ").map_or(l, |(_, m)| m).to_string())
+                .collect::<Vec<_>>()
         };
         assert_eq!(messages(&coded), messages(&text), "{mode}");
         sizes.push(coded.len());
@@ -187,9 +280,18 @@ fn decoders_travel_embedded_extern_or_not_at_all() {
         assert_eq!(code, 0, "{mode}: {stderr}");
         decoded.push(back);
     }
-    assert!(decoded.iter().all(|d| *d == decoded[0]), "the decoders' travel changes nothing about the nodes");
-    assert!(!String::from_utf8_lossy(&decoded[0]).contains("PROTO"), "decoding removes every kind of declaration");
-    assert!(sizes[0] > sizes[2] + 4000, "embedded decoders are in the file: {sizes:?}");
+    assert!(
+        decoded.iter().all(|d| *d == decoded[0]),
+        "the decoders' travel changes nothing about the nodes"
+    );
+    assert!(
+        !String::from_utf8_lossy(&decoded[0]).contains("PROTO"),
+        "decoding removes every kind of declaration"
+    );
+    assert!(
+        sizes[0] > sizes[2] + 4000,
+        "embedded decoders are in the file: {sizes:?}"
+    );
 
     let (code, _, stderr) = wrlc(&["encode", "--decoders", "extern:", "-"], text.as_bytes());
     assert_eq!(code, 2, "an empty URL is a bad argument: {stderr}");
@@ -203,7 +305,11 @@ fn the_decoder_file_declares_what_extern_names() {
     assert_eq!(code, 0, "{stderr}");
     let file = dir.join("wrlc-decoders.wrl");
     let text = std::fs::read_to_string(&file).unwrap();
-    for t in ["CodedIndexedFaceSet", "CodedPositionInterpolator", "CodedOrientationInterpolator"] {
+    for t in [
+        "CodedIndexedFaceSet",
+        "CodedPositionInterpolator",
+        "CodedOrientationInterpolator",
+    ] {
         assert!(text.contains(&format!("PROTO {t} [")), "{t}");
     }
     assert_eq!(text.matches("url \"javascript:").count(), 3);
@@ -221,7 +327,10 @@ fn the_whole_file_rule_counts_the_embedded_decoders() {
     let mut index = Vec::new();
     for i in 0..n {
         for j in 0..n {
-            points.push(format!("{i} {:.3} {j}", ((i * 7 + j * 13) % 17) as f64 / 10.0));
+            points.push(format!(
+                "{i} {:.3} {j}",
+                ((i * 7 + j * 13) % 17) as f64 / 10.0
+            ));
             if i + 1 < n && j + 1 < n {
                 let v = i * n + j;
                 index.push(format!("{} {} {} {} -1", v, v + 1, v + n + 1, v + n));
@@ -235,5 +344,10 @@ fn the_whole_file_rule_counts_the_embedded_decoders() {
     assert!(stderr.contains("coding would make the file larger after gzip (the coded PROTO declarations and their decoders cost more than the nodes save)"), "{stderr}");
     let (code, out, stderr) = wrlc(&["encode", "--decoders", "none", "-"], text.as_bytes());
     assert_eq!(code, 0, "{stderr}");
-    assert!(String::from_utf8(out).unwrap().contains("CodedIndexedFaceSet {"), "without decoders the same node pays: {stderr}");
+    assert!(
+        String::from_utf8(out)
+            .unwrap()
+            .contains("CodedIndexedFaceSet {"),
+        "without decoders the same node pays: {stderr}"
+    );
 }

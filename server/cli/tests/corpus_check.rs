@@ -38,7 +38,9 @@ fn expectations() -> Vec<Expectation> {
 
 #[test]
 fn check_reports_exactly_the_expected_errors_on_the_corpus() {
-    let Some(corpus) = wrl_corpus::corpus_for_test() else { return };
+    let Some(corpus) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
     let table = expectations();
     assert!(table.len() > 400, "the table covers the whole corpus");
     let mut failures = Vec::new();
@@ -52,13 +54,18 @@ fn check_reports_exactly_the_expected_errors_on_the_corpus() {
         let stdout = String::from_utf8(out.stdout).unwrap();
         let errors: Vec<serde_json::Value> = stdout
             .lines()
-            .map(|l| serde_json::from_str::<serde_json::Value>(l).expect("one JSON object per line"))
+            .map(|l| {
+                serde_json::from_str::<serde_json::Value>(l).expect("one JSON object per line")
+            })
             .filter(|d| d["severity"] == "error")
             .collect();
         let code = out.status.code();
         if exp.errors.is_empty() {
             if !errors.is_empty() || code != Some(0) {
-                failures.push(format!("{}: expected no errors (exit 0), got exit {code:?}: {errors:?}", exp.path));
+                failures.push(format!(
+                    "{}: expected no errors (exit 0), got exit {code:?}: {errors:?}",
+                    exp.path
+                ));
             }
             continue;
         }
@@ -66,18 +73,31 @@ fn check_reports_exactly_the_expected_errors_on_the_corpus() {
             failures.push(format!("{}: expected exit code 1, got {code:?}", exp.path));
         }
         for (want, line) in &exp.errors {
-            let found = errors.iter().any(|d| d["code"] == want.as_str() && line.is_none_or(|l| d["line"] == l));
+            let found = errors
+                .iter()
+                .any(|d| d["code"] == want.as_str() && line.is_none_or(|l| d["line"] == l));
             if !found {
-                failures.push(format!("{}: expected {want}{}, got {errors:?}", exp.path, line.map(|l| format!(" at line {l}")).unwrap_or_default()));
+                failures.push(format!(
+                    "{}: expected {want}{}, got {errors:?}",
+                    exp.path,
+                    line.map(|l| format!(" at line {l}")).unwrap_or_default()
+                ));
             }
         }
     }
-    assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} mismatches:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
 fn corrupt_gzip_is_one_clear_error() {
-    let Some(corpus) = wrl_corpus::corpus_for_test() else { return };
+    let Some(corpus) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
     let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
         .args(["check"])
         .arg(corpus.join("malformed/FreeWRL-HEAD_sarge.wrl"))
@@ -86,5 +106,9 @@ fn corrupt_gzip_is_one_clear_error() {
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert_eq!(out.status.code(), Some(1));
     assert_eq!(stdout.lines().count(), 1, "{stdout}");
-    assert!(stdout.contains("error: cannot decompress the gzip data") && stdout.ends_with("[read-error]\n"), "{stdout}");
+    assert!(
+        stdout.contains("error: cannot decompress the gzip data")
+            && stdout.ends_with("[read-error]\n"),
+        "{stdout}"
+    );
 }

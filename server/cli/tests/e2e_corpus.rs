@@ -26,12 +26,18 @@ fn tools() -> Option<(PathBuf, PathBuf)> {
 }
 
 fn wrlc(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_wrlc")).args(args).output().expect("wrlc runs")
+    Command::new(env!("CARGO_BIN_EXE_wrlc"))
+        .args(args)
+        .output()
+        .expect("wrlc runs")
 }
 
 /// tovrmlx3d's complaints, with positions taken out (they move when nodes are coded).
 fn castle_warnings(tovrmlx3d: &Path, file: &Path) -> Vec<String> {
-    let out = Command::new(tovrmlx3d).arg(file).output().expect("tovrmlx3d runs");
+    let out = Command::new(tovrmlx3d)
+        .arg(file)
+        .output()
+        .expect("tovrmlx3d runs");
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     let mut lines: Vec<String> = stderr
         .lines()
@@ -59,7 +65,11 @@ fn castle_warnings(tovrmlx3d: &Path, file: &Path) -> Vec<String> {
 }
 
 fn three_triangles(script: &Path, file: &Path) -> Option<u64> {
-    let out = Command::new("node").arg(script).arg(file).output().expect("node runs");
+    let out = Command::new("node")
+        .arg(script)
+        .arg(file)
+        .output()
+        .expect("node runs");
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).ok()?;
     (v["ok"] == true).then(|| v["triangles"].as_u64()).flatten()
 }
@@ -78,30 +88,60 @@ fn errors(file: &Path) -> Vec<String> {
 
 #[test]
 fn encode_decode_every_corpus_file_through_independent_parsers() {
-    let Some(corpus) = wrl_corpus::corpus_for_test() else { return };
-    let Some((tovrmlx3d, three)) = tools() else { return };
+    let Some(corpus) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let Some((tovrmlx3d, three)) = tools() else {
+        return;
+    };
     let work = std::env::temp_dir().join(format!("wrlc-e2e-{}", std::process::id()));
     std::fs::create_dir_all(&work).unwrap();
     let mut failures = Vec::new();
     let (mut files, mut three_compared) = (0, 0);
     for (name, path) in wrl_corpus::scene_paths(&corpus) {
-        if !["animated/", "meshes/", "cad/", "features/"].iter().any(|c| name.starts_with(c)) {
+        if !["animated/", "meshes/", "cad/", "features/"]
+            .iter()
+            .any(|c| name.starts_with(c))
+        {
             continue;
         }
-        let Ok(original_text) = wrl_corpus::read_maybe_gzip(&path) else { continue };
+        let Ok(original_text) = wrl_corpus::read_maybe_gzip(&path) else {
+            continue;
+        };
         let stem = name.replace('/', "_").trim_end_matches(".gz").to_string();
-        let (original, coded, decoded) = (work.join(format!("o_{stem}")), work.join(format!("c_{stem}")), work.join(format!("d_{stem}")));
+        let (original, coded, decoded) = (
+            work.join(format!("o_{stem}")),
+            work.join(format!("c_{stem}")),
+            work.join(format!("d_{stem}")),
+        );
         std::fs::write(&original, &original_text).unwrap();
-        let enc = wrlc(&["encode", original.to_str().unwrap(), "-o", coded.to_str().unwrap()]);
+        let enc = wrlc(&[
+            "encode",
+            original.to_str().unwrap(),
+            "-o",
+            coded.to_str().unwrap(),
+        ]);
         if !enc.status.success() {
             // Files with syntax errors are not coded; that is checked in code_cli.rs.
-            assert!(String::from_utf8_lossy(&enc.stderr).contains("syntax errors"), "{name}: encode failed: {}", String::from_utf8_lossy(&enc.stderr));
+            assert!(
+                String::from_utf8_lossy(&enc.stderr).contains("syntax errors"),
+                "{name}: encode failed: {}",
+                String::from_utf8_lossy(&enc.stderr)
+            );
             continue;
         }
         files += 1;
-        let dec = wrlc(&["decode", coded.to_str().unwrap(), "-o", decoded.to_str().unwrap()]);
+        let dec = wrlc(&[
+            "decode",
+            coded.to_str().unwrap(),
+            "-o",
+            decoded.to_str().unwrap(),
+        ]);
         if !dec.status.success() {
-            failures.push(format!("{name}: decode failed: {}", String::from_utf8_lossy(&dec.stderr)));
+            failures.push(format!(
+                "{name}: decode failed: {}",
+                String::from_utf8_lossy(&dec.stderr)
+            ));
             continue;
         }
         let before = errors(&original);
@@ -125,12 +165,19 @@ fn encode_decode_every_corpus_file_through_independent_parsers() {
             three_compared += 1;
             match three_triangles(&three, &decoded) {
                 Some(t1) if t1 == t0 => {}
-                other => failures.push(format!("{name}: three.js counts {t0} triangles in the original, {other:?} decoded")),
+                other => failures.push(format!(
+                    "{name}: three.js counts {t0} triangles in the original, {other:?} decoded"
+                )),
             }
         }
     }
     let _ = std::fs::remove_dir_all(&work);
     eprintln!("{files} files coded and decoded; three.js compared {three_compared}");
-    assert!(failures.is_empty(), "{} problems:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} problems:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     assert!(files > 100 && three_compared > 20);
 }

@@ -25,7 +25,11 @@ Group { children USE Wheel }
 const CORPUS_SCENE: &str = "meshes/room_for_parallax.wrl";
 
 fn nvim() -> Option<PathBuf> {
-    let found = Command::new("nvim").arg("--version").output().ok().filter(|o| o.status.success());
+    let found = Command::new("nvim")
+        .arg("--version")
+        .output()
+        .ok()
+        .filter(|o| o.status.success());
     if found.is_none() {
         if std::env::var_os("CI").is_some() {
             panic!("Neovim (nvim) is missing; .ci/run installs it, and under CI its absence is a failure");
@@ -40,7 +44,11 @@ fn nvim() -> Option<PathBuf> {
 fn neovim_gets_diagnostics_hover_folding_and_definition() {
     let Some(nvim) = nvim() else { return };
     let version = Command::new(&nvim).arg("--version").output().unwrap();
-    let version = String::from_utf8_lossy(&version.stdout).lines().next().unwrap_or_default().to_string();
+    let version = String::from_utf8_lossy(&version.stdout)
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string();
     eprintln!("client: {version}");
     let wrlc = env!("CARGO_BIN_EXE_wrlc");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -59,16 +67,25 @@ fn neovim_gets_diagnostics_hover_folding_and_definition() {
         .env("XDG_CACHE_HOME", &dir);
     if let Some(corpus) = wrl_corpus::corpus_for_test() {
         let path = corpus.join(CORPUS_SCENE);
-        let check = Command::new(wrlc).args(["check", "--format", "json"]).arg(&path).output().unwrap();
+        let check = Command::new(wrlc)
+            .args(["check", "--format", "json"])
+            .arg(&path)
+            .output()
+            .unwrap();
         let count = String::from_utf8_lossy(&check.stdout).lines().count();
         assert_eq!(count, 6, "wrlc check on {CORPUS_SCENE}");
-        cmd.env("CORPUS", &path).env("CORPUS_COUNT", count.to_string()).env("OUT", dir.join("coded.wrl"));
+        cmd.env("CORPUS", &path)
+            .env("CORPUS_COUNT", count.to_string())
+            .env("OUT", dir.join("coded.wrl"));
     }
     let out = cmd.output().expect("nvim runs");
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     eprintln!("{stdout}");
-    assert!(out.status.success(), "the Neovim checks failed:\n{stdout}\n{stderr}");
+    assert!(
+        out.status.success(),
+        "the Neovim checks failed:\n{stdout}\n{stderr}"
+    );
     assert!(stdout.contains(" passed, 0 failed"), "{stdout}\n{stderr}");
     assert!(!stdout.contains("FAILED"), "{stdout}");
 
@@ -77,12 +94,26 @@ fn neovim_gets_diagnostics_hover_folding_and_definition() {
         let (saved, decoded) = (dir.join("coded.wrl"), dir.join("decoded.wrl"));
         let coded = std::fs::read(&saved).expect("Neovim saved the coded scene");
         assert!(String::from_utf8_lossy(&coded).contains("CodedIndexedFaceSet"));
-        let dec = Command::new(wrlc).arg("decode").arg(&saved).arg("-o").arg(&decoded).output().unwrap();
-        assert!(dec.status.success(), "wrlc decode: {}", String::from_utf8_lossy(&dec.stderr));
+        let dec = Command::new(wrlc)
+            .arg("decode")
+            .arg(&saved)
+            .arg("-o")
+            .arg(&decoded)
+            .output()
+            .unwrap();
+        assert!(
+            dec.status.success(),
+            "wrlc decode: {}",
+            String::from_utf8_lossy(&dec.stderr)
+        );
         let original = std::fs::read(corpus.join(CORPUS_SCENE)).unwrap();
-        let differences = common::geometry_differences(&original, &std::fs::read(&decoded).unwrap());
+        let differences =
+            common::geometry_differences(&original, &std::fs::read(&decoded).unwrap());
         assert!(differences.is_empty(), "{differences:?}");
-        assert!(common::meshes(&original).iter().flatten().count() > 0, "the scene has meshes to compare");
+        assert!(
+            common::meshes(&original).iter().flatten().count() > 0,
+            "the scene has meshes to compare"
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -39,9 +39,19 @@ fn read(path: &Path) -> String {
 /// A tool the test needs: `Some` when it runs, `None` (skip) when it is missing, a panic
 /// when it is missing under CI.
 fn tool(program: &str, args: &[&str], why: &str) -> Option<String> {
-    let out = Command::new(program).args(args).output().ok().filter(|o| o.status.success());
+    let out = Command::new(program)
+        .args(args)
+        .output()
+        .ok()
+        .filter(|o| o.status.success());
     match out {
-        Some(o) => Some(String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or_default().to_string()),
+        Some(o) => Some(
+            String::from_utf8_lossy(&o.stdout)
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .to_string(),
+        ),
         None => {
             if std::env::var_os("CI").is_some() {
                 panic!("{program} is missing ({why}); under CI its absence is a failure");
@@ -55,12 +65,19 @@ fn tool(program: &str, args: &[&str], why: &str) -> Option<String> {
 /// editors/vscode/node_modules, as `npm ci` leaves it; a panic under CI when it is missing.
 fn node_modules() -> bool {
     let dir = vscode_dir().join("node_modules");
-    let present = dir.join("@vscode/vsce/package.json").is_file() && dir.join("vscode-languageclient/package.json").is_file();
+    let present = dir.join("@vscode/vsce/package.json").is_file()
+        && dir.join("vscode-languageclient/package.json").is_file();
     if !present {
         if std::env::var_os("CI").is_some() {
-            panic!("{} is missing; tests/e2e/setup.sh runs npm ci there", dir.display());
+            panic!(
+                "{} is missing; tests/e2e/setup.sh runs npm ci there",
+                dir.display()
+            );
         }
-        eprintln!("skipping: no {} (run npm ci in editors/vscode)", dir.display());
+        eprintln!(
+            "skipping: no {} (run npm ci in editors/vscode)",
+            dir.display()
+        );
     }
     present
 }
@@ -73,14 +90,23 @@ fn temp_dir(name: &str) -> PathBuf {
 }
 
 fn get<'a>(v: &'a Value, path: &str) -> &'a Value {
-    path.split('.').fold(v, |v, k| v.get(k).unwrap_or_else(|| panic!("package.json has no {path}")))
+    path.split('.').fold(v, |v, k| {
+        v.get(k)
+            .unwrap_or_else(|| panic!("package.json has no {path}"))
+    })
 }
 
 /// The workspace's license, from the root Cargo.toml.
 fn workspace_license() -> String {
     let cargo = read(&root().join("Cargo.toml"));
-    let line = cargo.lines().find(|l| l.trim_start().starts_with("license =")).expect("a license in the root Cargo.toml");
-    line.split('"').nth(1).expect("a quoted license").to_string()
+    let line = cargo
+        .lines()
+        .find(|l| l.trim_start().starts_with("license ="))
+        .expect("a license in the root Cargo.toml");
+    line.split('"')
+        .nth(1)
+        .expect("a quoted license")
+        .to_string()
 }
 
 /// The `wrlc.*` properties of `contributes.configuration` (an object or a list of them).
@@ -92,8 +118,15 @@ fn configuration_properties(manifest: &Value) -> Map<String, Value> {
     };
     let mut all = Map::new();
     for s in sections {
-        for (k, v) in s.get("properties").and_then(Value::as_object).expect("configuration properties") {
-            assert!(all.insert(k.clone(), v.clone()).is_none(), "{k} is contributed twice");
+        for (k, v) in s
+            .get("properties")
+            .and_then(Value::as_object)
+            .expect("configuration properties")
+        {
+            assert!(
+                all.insert(k.clone(), v.clone()).is_none(),
+                "{k} is contributed twice"
+            );
         }
     }
     all
@@ -103,7 +136,11 @@ fn configuration_properties(manifest: &Value) -> Map<String, Value> {
 fn other_value(name: &str, schema: &Value) -> Value {
     let default = &schema["default"];
     if let Some(options) = schema.get("enum").and_then(Value::as_array) {
-        return options.iter().find(|o| *o != default && !o.is_null()).cloned().unwrap_or_else(|| panic!("{name}: one enum value"));
+        return options
+            .iter()
+            .find(|o| *o != default && !o.is_null())
+            .cloned()
+            .unwrap_or_else(|| panic!("{name}: one enum value"));
     }
     let types: Vec<&str> = match &schema["type"] {
         Value::String(t) => vec![t.as_str()],
@@ -113,9 +150,16 @@ fn other_value(name: &str, schema: &Value) -> Value {
     if types.contains(&"boolean") {
         json!(!default.as_bool().unwrap_or(false))
     } else if types.contains(&"integer") {
-        let (lo, hi) = (schema["minimum"].as_u64().unwrap_or(1), schema["maximum"].as_u64().unwrap_or(24));
+        let (lo, hi) = (
+            schema["minimum"].as_u64().unwrap_or(1),
+            schema["maximum"].as_u64().unwrap_or(24),
+        );
         let pick = (lo + hi) / 2;
-        json!(if default.as_u64() == Some(pick) { pick + 1 } else { pick })
+        json!(if default.as_u64() == Some(pick) {
+            pick + 1
+        } else {
+            pick
+        })
     } else if types.contains(&"number") {
         json!(default.as_f64().expect("a number default") / 2.0)
     } else if types.contains(&"string") {
@@ -134,33 +178,91 @@ fn vscode_manifest_matches_the_server() {
     // The language, its files and its configuration.
     let language = &get(&manifest, "contributes.languages")[0];
     assert_eq!(language["id"], "vrml");
-    let extensions: Vec<&str> = language["extensions"].as_array().unwrap().iter().filter_map(Value::as_str).collect();
-    assert!(extensions.contains(&".wrl") && extensions.contains(&".x3dv"), "{extensions:?}");
+    let extensions: Vec<&str> = language["extensions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert!(
+        extensions.contains(&".wrl") && extensions.contains(&".x3dv"),
+        "{extensions:?}"
+    );
     let langconf = read_json(&dir.join(language["configuration"].as_str().unwrap()));
     assert_eq!(langconf["comments"]["lineComment"], "#");
     assert_eq!(langconf["brackets"], json!([["{", "}"], ["[", "]"]]));
-    let pairs: Vec<&str> = langconf["autoClosingPairs"].as_array().unwrap().iter().filter_map(|p| p["open"].as_str()).collect();
+    let pairs: Vec<&str> = langconf["autoClosingPairs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|p| p["open"].as_str())
+        .collect();
     assert_eq!(pairs, ["{", "[", "\""]);
 
     // The grammar parses, and is the one the manifest names.
     let grammar_entry = &get(&manifest, "contributes.grammars")[0];
     assert_eq!(grammar_entry["language"], "vrml");
     let grammar = read_json(&dir.join(grammar_entry["path"].as_str().unwrap()));
-    assert_eq!(grammar["scopeName"], grammar_entry["scopeName"], "the grammar's scopeName");
-    let repository = grammar["repository"].as_object().expect("a grammar repository");
-    for rule in ["header", "comment", "string", "number", "keywords", "constants", "access", "node-type", "field-name"] {
-        assert!(repository.contains_key(rule), "the grammar has no {rule} rule");
+    assert_eq!(
+        grammar["scopeName"], grammar_entry["scopeName"],
+        "the grammar's scopeName"
+    );
+    let repository = grammar["repository"]
+        .as_object()
+        .expect("a grammar repository");
+    for rule in [
+        "header",
+        "comment",
+        "string",
+        "number",
+        "keywords",
+        "constants",
+        "access",
+        "node-type",
+        "field-name",
+    ] {
+        assert!(
+            repository.contains_key(rule),
+            "the grammar has no {rule} rule"
+        );
     }
     let text = read(&dir.join(grammar_entry["path"].as_str().unwrap()));
-    for word in ["DEF", "USE", "PROTO", "EXTERNPROTO", "IS", "ROUTE", "TO", "NULL", "TRUE", "FALSE", "exposedField", "eventIn", "eventOut", "inputOnly", "outputOnly", "initializeOnly", "inputOutput", "VRML"] {
+    for word in [
+        "DEF",
+        "USE",
+        "PROTO",
+        "EXTERNPROTO",
+        "IS",
+        "ROUTE",
+        "TO",
+        "NULL",
+        "TRUE",
+        "FALSE",
+        "exposedField",
+        "eventIn",
+        "eventOut",
+        "inputOnly",
+        "outputOnly",
+        "initializeOnly",
+        "inputOutput",
+        "VRML",
+    ] {
         assert!(text.contains(word), "the grammar does not mention {word}");
     }
 
     // The settings: exactly those the server reads, plus the extension's own.
     let properties = configuration_properties(&manifest);
-    let contributed: BTreeSet<&str> = properties.keys().map(String::as_str).filter(|k| !CLIENT_SETTINGS.contains(k)).collect();
+    let contributed: BTreeSet<&str> = properties
+        .keys()
+        .map(String::as_str)
+        .filter(|k| !CLIENT_SETTINGS.contains(k))
+        .collect();
     let served: BTreeSet<String> = SETTINGS.iter().map(|s| format!("wrlc.{s}")).collect();
-    assert_eq!(contributed, served.iter().map(String::as_str).collect(), "contributes.configuration against wrl_lsp::code_actions::SETTINGS");
+    assert_eq!(
+        contributed,
+        served.iter().map(String::as_str).collect(),
+        "contributes.configuration against wrl_lsp::code_actions::SETTINGS"
+    );
     for k in CLIENT_SETTINGS {
         assert!(properties.contains_key(k), "{k} is not contributed");
     }
@@ -168,24 +270,52 @@ fn vscode_manifest_matches_the_server() {
 
     // Their defaults are the server's (which are `wrlc encode`'s), and each of them matters.
     let reads = |v: &Value| (settings_from_json(v), wrap_from_json(v));
-    let defaults: Map<String, Value> = SETTINGS.iter().map(|s| (s.to_string(), properties[&format!("wrlc.{s}")]["default"].clone())).collect();
-    assert_eq!(reads(&Value::Object(defaults)), (EncodeOptions::default(), false), "the contributed defaults");
+    let defaults: Map<String, Value> = SETTINGS
+        .iter()
+        .map(|s| {
+            (
+                s.to_string(),
+                properties[&format!("wrlc.{s}")]["default"].clone(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        reads(&Value::Object(defaults)),
+        (EncodeOptions::default(), false),
+        "the contributed defaults"
+    );
     for s in SETTINGS {
         let value = other_value(s, &properties[&format!("wrlc.{s}")]);
-        assert_ne!(reads(&json!({ s: value })), reads(&json!({})), "wrlc.{s} = {value} changes nothing");
+        assert_ne!(
+            reads(&json!({ s: value })),
+            reads(&json!({})),
+            "wrlc.{s} = {value} changes nothing"
+        );
     }
 
     // The commands: every one the server offers is sent by the extension and the Neovim plugin.
     let extension = read(&dir.join(manifest["main"].as_str().unwrap()));
     let plugin = read(&root().join("editors/neovim/lua/wrlc/init.lua"));
     for command in wrl_lsp::server::COMMANDS {
-        assert!(extension.contains(&format!("'{command}'")), "extension.js does not send {command}");
-        assert!(plugin.contains(&format!("'{command}'")), "the Neovim plugin does not send {command}");
+        assert!(
+            extension.contains(&format!("'{command}'")),
+            "extension.js does not send {command}"
+        );
+        assert!(
+            plugin.contains(&format!("'{command}'")),
+            "the Neovim plugin does not send {command}"
+        );
     }
     for c in get(&manifest, "contributes.commands").as_array().unwrap() {
         let id = c["command"].as_str().unwrap();
-        assert!(extension.contains(&format!("registerCommand('{id}'")), "extension.js does not register {id}");
-        assert!(!wrl_lsp::server::COMMANDS.contains(&id), "{id}: the language client registers the server's own command names");
+        assert!(
+            extension.contains(&format!("registerCommand('{id}'")),
+            "extension.js does not register {id}"
+        );
+        assert!(
+            !wrl_lsp::server::COMMANDS.contains(&id),
+            "{id}: the language client registers the server's own command names"
+        );
     }
 
     // Packaging metadata.
@@ -195,39 +325,84 @@ fn vscode_manifest_matches_the_server() {
     assert!(manifest["dependencies"]["vscode-languageclient"].is_string());
     assert!(manifest["devDependencies"]["@vscode/vsce"].is_string());
     let lock = read_json(&dir.join("package-lock.json"));
-    assert_eq!(lock["name"], manifest["name"], "package-lock.json is this package's");
-    assert!(read(&dir.join(".gitignore")).lines().any(|l| l.trim_end_matches('/') == "node_modules"));
+    assert_eq!(
+        lock["name"], manifest["name"],
+        "package-lock.json is this package's"
+    );
+    assert!(read(&dir.join(".gitignore"))
+        .lines()
+        .any(|l| l.trim_end_matches('/') == "node_modules"));
 }
 
 #[test]
 fn vscode_extension_passes_its_smoke_test_and_packages() {
-    let Some(node) = tool("node", &["--version"], "the VS Code extension's tests") else { return };
-    let Some(_) = tool("npx", &["--version"], "packaging the VS Code extension") else { return };
+    let Some(node) = tool("node", &["--version"], "the VS Code extension's tests") else {
+        return;
+    };
+    let Some(_) = tool("npx", &["--version"], "packaging the VS Code extension") else {
+        return;
+    };
     if !node_modules() {
         return;
     }
     eprintln!("node {node}");
     let dir = vscode_dir();
-    let smoke = Command::new("node").arg("test/smoke.js").current_dir(&dir).output().unwrap();
-    let (stdout, stderr) = (String::from_utf8_lossy(&smoke.stdout), String::from_utf8_lossy(&smoke.stderr));
-    assert!(smoke.status.success() && stdout.contains("smoke: ok"), "the smoke test failed:\n{stdout}\n{stderr}");
+    let smoke = Command::new("node")
+        .arg("test/smoke.js")
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&smoke.stdout),
+        String::from_utf8_lossy(&smoke.stderr),
+    );
+    assert!(
+        smoke.status.success() && stdout.contains("smoke: ok"),
+        "the smoke test failed:\n{stdout}\n{stderr}"
+    );
 
     let out_dir = temp_dir("vsix");
     let vsix = out_dir.join("wrlc.vsix");
-    let out = Command::new("npx").args(["--no-install", "@vscode/vsce", "package", "--out"]).arg(&vsix).current_dir(&dir).output().unwrap();
-    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "vsce package failed:\n{stdout}\n{stderr}");
-    let bytes = std::fs::read(&vsix).unwrap_or_else(|e| panic!("no .vsix written ({e}):\n{stdout}\n{stderr}"));
+    let out = Command::new("npx")
+        .args(["--no-install", "@vscode/vsce", "package", "--out"])
+        .arg(&vsix)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(
+        out.status.success(),
+        "vsce package failed:\n{stdout}\n{stderr}"
+    );
+    let bytes = std::fs::read(&vsix)
+        .unwrap_or_else(|e| panic!("no .vsix written ({e}):\n{stdout}\n{stderr}"));
     let _ = std::fs::remove_dir_all(&out_dir);
     eprintln!("{} bytes", bytes.len());
     assert!(bytes.starts_with(b"PK\x03\x04"), "a .vsix is a zip file");
-    assert!((20_000..5_000_000).contains(&bytes.len()), "{} bytes", bytes.len());
+    assert!(
+        (20_000..5_000_000).contains(&bytes.len()),
+        "{} bytes",
+        bytes.len()
+    );
     // Names are stored uncompressed in a zip's directory.
     let has = |name: &str| bytes.windows(name.len()).any(|w| w == name.as_bytes());
-    for name in ["extension/package.json", "extension/extension.js", "extension/syntaxes/vrml.tmLanguage.json", "extension/language-configuration.json", "extension/node_modules/vscode-languageclient/lib/node/main.js"] {
+    for name in [
+        "extension/package.json",
+        "extension/extension.js",
+        "extension/syntaxes/vrml.tmLanguage.json",
+        "extension/language-configuration.json",
+        "extension/node_modules/vscode-languageclient/lib/node/main.js",
+    ] {
         assert!(has(name), "the .vsix has no {name}");
     }
-    for name in ["extension/node_modules/@vscode/vsce", "extension/test/", "extension/node_modules/vscode-languageclient/lib/browser/"] {
+    for name in [
+        "extension/node_modules/@vscode/vsce",
+        "extension/test/",
+        "extension/node_modules/vscode-languageclient/lib/browser/",
+    ] {
         assert!(!has(name), "the .vsix ships {name}");
     }
 }
@@ -238,7 +413,9 @@ const POS_BITS: &str = "9";
 
 #[test]
 fn neovim_plugin_encodes_and_decodes_the_sample() {
-    let Some(version) = tool("nvim", &["--version"], "the Neovim plugin's test") else { return };
+    let Some(version) = tool("nvim", &["--version"], "the Neovim plugin's test") else {
+        return;
+    };
     eprintln!("client: {version}");
     let wrlc = env!("CARGO_BIN_EXE_wrlc");
     let root = root();
@@ -250,7 +427,10 @@ fn neovim_plugin_encodes_and_decodes_the_sample() {
 
     let out = Command::new("nvim")
         .args(["--headless", "-u", "NONE", "-i", "NONE", "-n", "-c"])
-        .arg(format!("luafile {}", root.join("tests/editors/neovim/plugin_test.lua").display()))
+        .arg(format!(
+            "luafile {}",
+            root.join("tests/editors/neovim/plugin_test.lua").display()
+        ))
         .env("WRLC", wrlc)
         .env("PLUGIN", root.join("editors/neovim"))
         .env("SCENE", &scene)
@@ -265,24 +445,66 @@ fn neovim_plugin_encodes_and_decodes_the_sample() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     eprintln!("{stdout}");
-    assert!(out.status.success(), "the Neovim plugin checks failed:\n{stdout}\n{stderr}");
-    assert!(stdout.contains(" passed, 0 failed") && !stdout.contains("FAILED"), "{stdout}\n{stderr}");
+    assert!(
+        out.status.success(),
+        "the Neovim plugin checks failed:\n{stdout}\n{stderr}"
+    );
+    assert!(
+        stdout.contains(" passed, 0 failed") && !stdout.contains("FAILED"),
+        "{stdout}\n{stderr}"
+    );
 
     // The file Neovim wrote after :WrlcEncodeAll is coded, with the plugin's settings: what
     // `wrlc encode` gives with the same option.
     let coded = read(&scene);
-    assert!(coded.contains("CodedIndexedFaceSet"), "the written file is not coded");
-    let cli = Command::new(wrlc).args(["encode", "--pos-bits", POS_BITS]).arg(&sample).output().unwrap();
-    assert!(cli.status.success(), "{}", String::from_utf8_lossy(&cli.stderr));
-    assert!(coded == String::from_utf8_lossy(&cli.stdout), "the editor's Encode all differs from `wrlc encode --pos-bits {POS_BITS}`");
+    assert!(
+        coded.contains("CodedIndexedFaceSet"),
+        "the written file is not coded"
+    );
+    let cli = Command::new(wrlc)
+        .args(["encode", "--pos-bits", POS_BITS])
+        .arg(&sample)
+        .output()
+        .unwrap();
+    assert!(
+        cli.status.success(),
+        "{}",
+        String::from_utf8_lossy(&cli.stderr)
+    );
+    assert!(
+        coded == String::from_utf8_lossy(&cli.stdout),
+        "the editor's Encode all differs from `wrlc encode --pos-bits {POS_BITS}`"
+    );
 
     // It decodes with the CLI, to what :WrlcDecodeAll gave, and that checks clean.
-    let dec = Command::new(wrlc).arg("decode").arg(&scene).output().unwrap();
-    assert!(dec.status.success(), "wrlc decode failed on the written file: {}", String::from_utf8_lossy(&dec.stderr));
+    let dec = Command::new(wrlc)
+        .arg("decode")
+        .arg(&scene)
+        .output()
+        .unwrap();
+    assert!(
+        dec.status.success(),
+        "wrlc decode failed on the written file: {}",
+        String::from_utf8_lossy(&dec.stderr)
+    );
     let plain = String::from_utf8_lossy(&dec.stdout);
-    assert!(!plain.contains("CodedIndexedFaceSet") && plain.contains("IndexedFaceSet {"), "the decoded scene");
-    assert!(read(&decoded) == plain, "the editor's Decode all differs from `wrlc decode`");
-    let check = Command::new(wrlc).arg("check").arg(&decoded).output().unwrap();
-    assert!(check.status.success(), "wrlc check on the decoded scene: {}", String::from_utf8_lossy(&check.stdout));
+    assert!(
+        !plain.contains("CodedIndexedFaceSet") && plain.contains("IndexedFaceSet {"),
+        "the decoded scene"
+    );
+    assert!(
+        read(&decoded) == plain,
+        "the editor's Decode all differs from `wrlc decode`"
+    );
+    let check = Command::new(wrlc)
+        .arg("check")
+        .arg(&decoded)
+        .output()
+        .unwrap();
+    assert!(
+        check.status.success(),
+        "wrlc check on the decoded scene: {}",
+        String::from_utf8_lossy(&check.stdout)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

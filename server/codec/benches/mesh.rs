@@ -9,8 +9,12 @@
 
 use std::hint::black_box;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode, Throughput};
-use wrl_codec::mesh::{decode_mesh, encode_mesh, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+use criterion::{
+    criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode, Throughput,
+};
+use wrl_codec::mesh::{
+    decode_mesh, encode_mesh, GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
+};
 
 #[path = "support/inputs.rs"]
 mod inputs;
@@ -20,16 +24,25 @@ use inputs::{sphere_1m, triangles, waist};
 // ---- benchmarks -------------------------------------------------------------------------------
 
 fn options(pred: PredictorChoice) -> MeshOptions {
-    MeshOptions { positions: GeometryCoding::Bits(12), predictor: pred, ..MeshOptions::default() }
+    MeshOptions {
+        positions: GeometryCoding::Bits(12),
+        predictor: pred,
+        ..MeshOptions::default()
+    }
 }
 
-const PREDICTORS: [(&str, PredictorChoice); 3] =
-    [("delta", PredictorChoice::Delta), ("parallelogram", PredictorChoice::Parallelogram), ("auto", PredictorChoice::Auto)];
+const PREDICTORS: [(&str, PredictorChoice); 3] = [
+    ("delta", PredictorChoice::Delta),
+    ("parallelogram", PredictorChoice::Parallelogram),
+    ("auto", PredictorChoice::Auto),
+];
 
 fn bench_input(c: &mut Criterion, name: &str, input: &MeshInput) {
     let tris = triangles(&input.coord_index);
     let mut enc = c.benchmark_group(format!("mesh_encode/{name}"));
-    enc.sample_size(10).sampling_mode(SamplingMode::Flat).throughput(Throughput::Elements(tris));
+    enc.sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .throughput(Throughput::Elements(tris));
     for (pname, pred) in PREDICTORS {
         let o = options(pred);
         enc.bench_with_input(BenchmarkId::from_parameter(pname), input, |b, input| {
@@ -39,11 +52,17 @@ fn bench_input(c: &mut Criterion, name: &str, input: &MeshInput) {
     enc.finish();
 
     let mut dec = c.benchmark_group(format!("mesh_decode/{name}"));
-    dec.sample_size(10).sampling_mode(SamplingMode::Flat).throughput(Throughput::Elements(tris));
+    dec.sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .throughput(Throughput::Elements(tris));
     for (pname, pred) in PREDICTORS {
         let coded = encode_mesh(input, &options(pred)).unwrap();
         let d = decode_mesh(&coded).unwrap();
-        assert_eq!(triangles(&d.coord_index), tris, "{name}/{pname}: the decoded mesh lost triangles");
+        assert_eq!(
+            triangles(&d.coord_index),
+            tris,
+            "{name}/{pname}: the decoded mesh lost triangles"
+        );
         dec.bench_with_input(BenchmarkId::from_parameter(pname), &coded, |b, coded| {
             b.iter_with_large_drop(|| decode_mesh(black_box(coded)).unwrap())
         });

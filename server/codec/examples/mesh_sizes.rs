@@ -15,13 +15,14 @@ use std::io::Write as _;
 use std::process::{Command, Stdio};
 
 use wrl_codec::interpolators::format_f32;
-use wrl_codec::mesh::{encode_mesh_report, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+use wrl_codec::mesh::{
+    encode_mesh_report, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
+};
 
 #[path = "../benches/support/inputs.rs"]
 mod inputs;
 
 use inputs::{sphere_1m, triangles, waist};
-
 
 // ---- text and gzip ----------------------------------------------------------------------------
 
@@ -41,9 +42,14 @@ fn token_list(tokens: impl IntoIterator<Item = String>) -> String {
 fn point_tokens(c: &CodedPoints<3>) -> Vec<String> {
     match c {
         CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
-        CodedPoints::Grid { residuals, anchor, .. } => {
-            residuals.iter().flatten().map(|r| r.to_string()).chain(anchor.iter().map(|&x| format_f32(x))).collect()
-        }
+        CodedPoints::Grid {
+            residuals, anchor, ..
+        } => residuals
+            .iter()
+            .flatten()
+            .map(|r| r.to_string())
+            .chain(anchor.iter().map(|&x| format_f32(x)))
+            .collect(),
     }
 }
 
@@ -53,10 +59,18 @@ fn plain_text(input: &MeshInput) -> Vec<u8> {
     let num = |x: f32| {
         let s = format!("{:.4}", x);
         let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-        if s == "-0" { "0".to_string() } else { s }
+        if s == "-0" {
+            "0".to_string()
+        } else {
+            s
+        }
     };
     let mut out = String::from("coordIndex [");
-    for f in input.coord_index.split(|&v| v == -1).filter(|f| !f.is_empty()) {
+    for f in input
+        .coord_index
+        .split(|&v| v == -1)
+        .filter(|f| !f.is_empty())
+    {
         for v in f {
             out.push_str(&format!("{v} "));
         }
@@ -71,7 +85,13 @@ fn plain_text(input: &MeshInput) -> Vec<u8> {
 }
 
 fn gzip9(bytes: &[u8]) -> usize {
-    if let Ok(mut child) = Command::new("gzip").arg("-9").arg("-c").stdin(Stdio::piped()).stdout(Stdio::piped()).spawn() {
+    if let Ok(mut child) = Command::new("gzip")
+        .arg("-9")
+        .arg("-c")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+    {
         let mut stdin = child.stdin.take().unwrap();
         let data = bytes.to_vec();
         let writer = std::thread::spawn(move || stdin.write_all(&data));
@@ -87,23 +107,49 @@ fn gzip9(bytes: &[u8]) -> usize {
 
 fn report(name: &str, input: &MeshInput, plain: &[u8]) {
     let tris = triangles(&input.coord_index);
-    println!("\n## {name}: {} points, {tris} triangles", input.points.len());
+    println!(
+        "\n## {name}: {} points, {tris} triangles",
+        input.points.len()
+    );
     println!();
     println!("| predictor | bits | N | text bytes | gzip -9 bytes | bits/vertex | coordIndex alone | coord.point alone | max error |");
     println!("|---|---|---|---|---|---|---|---|---|");
     let mut n_ref = 0;
-    for (pname, pred) in [("delta", PredictorChoice::Delta), ("parallelogram", PredictorChoice::Parallelogram), ("auto", PredictorChoice::Auto)] {
+    for (pname, pred) in [
+        ("delta", PredictorChoice::Delta),
+        ("parallelogram", PredictorChoice::Parallelogram),
+        ("auto", PredictorChoice::Auto),
+    ] {
         for bits in [10, 12, 14] {
-            let o = MeshOptions { positions: GeometryCoding::Bits(bits), predictor: pred, ..MeshOptions::default() };
+            let o = MeshOptions {
+                positions: GeometryCoding::Bits(bits),
+                predictor: pred,
+                ..MeshOptions::default()
+            };
             let (c, rep) = encode_mesh_report(input, &o).expect("codes");
             let n = c.coord.len();
             n_ref = n;
             let ci = token_list(c.coord_index.iter().map(|v| v.to_string()));
             let pt = token_list(point_tokens(&c.coord));
             let both = format!("{ci}\n{pt}");
-            let (gz, gci, gpt) = (gzip9(both.as_bytes()), gzip9(ci.as_bytes()), gzip9(pt.as_bytes()));
+            let (gz, gci, gpt) = (
+                gzip9(both.as_bytes()),
+                gzip9(ci.as_bytes()),
+                gzip9(pt.as_bytes()),
+            );
             let bpv = |b: usize| b as f64 * 8.0 / n as f64;
-            let shown = if pred == PredictorChoice::Auto { format!("auto (chose {})", if c.pred == 1 { "parallelogram" } else { "delta" }) } else { pname.into() };
+            let shown = if pred == PredictorChoice::Auto {
+                format!(
+                    "auto (chose {})",
+                    if c.pred == 1 {
+                        "parallelogram"
+                    } else {
+                        "delta"
+                    }
+                )
+            } else {
+                pname.into()
+            };
             println!(
                 "| {shown} | {bits} | {n} | {} | {gz} | **{:.2}** | {:.2} | {:.2} | {:.2e} |",
                 both.len(),
@@ -127,7 +173,11 @@ fn report(name: &str, input: &MeshInput, plain: &[u8]) {
 fn main() {
     let sphere = sphere_1m();
     let plain = plain_text(&sphere);
-    report("sphere_1M (bumpy_sphere 501x1000, all triangles)", &sphere, &plain);
+    report(
+        "sphere_1M (bumpy_sphere 501x1000, all triangles)",
+        &sphere,
+        &plain,
+    );
     match waist() {
         Some((input, plain)) => report("meshes/WAIST.wrl", &input, &plain),
         None => eprintln!("no corpus: WAIST skipped"),

@@ -28,7 +28,15 @@ fn labels_text(l: &[Label]) -> String {
 }
 
 fn faces_text(f: &[Vec<u32>]) -> String {
-    f.iter().map(|f| f.iter().map(|v| v.to_string()).collect::<Vec<_>>().join(" ")).collect::<Vec<_>>().join(" -1 ")
+    f.iter()
+        .map(|f| {
+            f.iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect::<Vec<_>>()
+        .join(" -1 ")
 }
 
 /// Decoded faces, mapped back through new→old, are the original faces rotated.
@@ -42,15 +50,24 @@ fn assert_same_polygons(orig: &[i32], decoded: &[Vec<u32>], source: &[u32]) {
         .filter(|f| !f.is_empty())
         .map(|f| canon(&f.iter().map(|&v| v as u32).collect::<Vec<_>>()))
         .collect();
-    let mut b: Vec<Vec<u32>> =
-        decoded.iter().map(|f| canon(&f.iter().map(|&v| source[v as usize]).collect::<Vec<_>>())).collect();
+    let mut b: Vec<Vec<u32>> = decoded
+        .iter()
+        .map(|f| canon(&f.iter().map(|&v| source[v as usize]).collect::<Vec<_>>()))
+        .collect();
     a.sort();
     b.sort();
     assert_eq!(a, b);
 }
 
 pub fn cube() -> Vec<i32> {
-    flat(&[&[0, 1, 3, 2], &[4, 6, 7, 5], &[0, 4, 5, 1], &[2, 3, 7, 6], &[0, 2, 6, 4], &[1, 5, 7, 3]])
+    flat(&[
+        &[0, 1, 3, 2],
+        &[4, 6, 7, 5],
+        &[0, 4, 5, 1],
+        &[2, 3, 7, 6],
+        &[0, 2, 6, 4],
+        &[1, 5, 7, 3],
+    ])
 }
 
 #[test]
@@ -72,13 +89,22 @@ fn spec_3_8a_cube() {
 
 #[test]
 fn spec_3_8b_open_box() {
-    let ci = flat(&[&[0, 1, 3, 2], &[4, 6, 7, 5], &[0, 4, 5, 1], &[2, 3, 7, 6], &[0, 2, 6, 4]]);
+    let ci = flat(&[
+        &[0, 1, 3, 2],
+        &[4, 6, 7, 5],
+        &[0, 4, 5, 1],
+        &[2, 3, 7, 6],
+        &[0, 2, 6, 4],
+    ]);
     let c = encode_connectivity(8, &ci, false).unwrap();
     assert_eq!(labels_text(&c.labels()), "F4 F4 F4 R F4 R F4 R R H4 R R E");
     assert_eq!(c.stream, vec![2, 1, 1, -4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
     assert_eq!(c.numbering.source_of_new, vec![5, 1, 3, 7, 6, 4, 0, 2]);
     let d = decode_connectivity(&c.stream).unwrap();
-    assert_eq!(faces_text(&d.faces()), "0 5 4 3 -1 1 6 5 0 -1 2 7 6 1 -1 4 7 2 3 -1 6 7 4 5");
+    assert_eq!(
+        faces_text(&d.faces()),
+        "0 5 4 3 -1 1 6 5 0 -1 2 7 6 1 -1 4 7 2 3 -1 6 7 4 5"
+    );
     assert_eq!(d.hole(0), &[0, 3, 2, 1]);
     assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
 }
@@ -115,7 +141,10 @@ fn spec_3_8d_torus_merge() {
         labels_text(&c.labels()),
         "F4 F4 F4 F4 R F4 F4 R F4 F4 R F4 R S R R M(0,1,3) R E"
     );
-    assert_eq!(c.stream, vec![2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4]);
+    assert_eq!(
+        c.stream,
+        vec![2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4]
+    );
     let d = decode_connectivity(&c.stream).unwrap();
     assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
 }
@@ -123,13 +152,21 @@ fn spec_3_8d_torus_merge() {
 #[test]
 fn spec_3_8e_two_components() {
     let mut ci = cube();
-    ci.extend(flat(&[&[8, 9, 10], &[8, 11, 9], &[8, 10, 11], &[9, 11, 10]]));
+    ci.extend(flat(&[
+        &[8, 9, 10],
+        &[8, 11, 9],
+        &[8, 10, 11],
+        &[9, 11, 10],
+    ]));
     let c = encode_connectivity(12, &ci, false).unwrap();
     assert_eq!(
         labels_text(&c.labels()),
         "F3 F3 F3 R F3 R E F4 F4 F4 R F4 R F4 R R F4 R R E"
     );
-    assert_eq!(c.stream, vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4, 2, 1, 3, 1, 3, 3, 3]);
+    assert_eq!(
+        c.stream,
+        vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4, 2, 1, 3, 1, 3, 3, 3]
+    );
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(d.components, 2);
     assert!(c.numbering.source_of_new[..8].iter().all(|&v| v < 8));
@@ -171,7 +208,10 @@ fn rejects_first_label_not_e() {
 fn rejects_face_larger_than_loop() {
     // E makes a 2-slot loop; F3 needs 3 slots.
     let e = err(&[2, 3]);
-    assert!(e.starts_with("coordIndex[1]") && e.contains("only 2 slots"), "{e}");
+    assert!(
+        e.starts_with("coordIndex[1]") && e.contains("only 2 slots"),
+        "{e}"
+    );
     assert!(err(&[2, -2147483648]).contains("only 2 slots"));
     assert!(err(&[2, i32::MAX]).contains("only 2 slots"));
 }
@@ -204,7 +244,12 @@ fn rejects_unfinished_loops() {
 fn truncations_and_corruptions_never_panic() {
     let mut streams = vec![cube_stream(), torus_stream()];
     let mut ci = cube();
-    ci.extend(flat(&[&[8, 9, 10], &[8, 11, 9], &[8, 10, 11], &[9, 11, 10]]));
+    ci.extend(flat(&[
+        &[8, 9, 10],
+        &[8, 11, 9],
+        &[8, 10, 11],
+        &[9, 11, 10],
+    ]));
     streams.push(encode_connectivity(12, &ci, false).unwrap().stream);
     for s in &streams {
         assert!(decode_connectivity(s).is_ok());
@@ -230,5 +275,7 @@ fn cube_stream() -> Vec<i32> {
     vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4]
 }
 fn torus_stream() -> Vec<i32> {
-    vec![2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4]
+    vec![
+        2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4,
+    ]
 }

@@ -75,7 +75,12 @@ impl<'a> P<'a> {
     fn node_floats(&mut self, mut i: usize, inner: &str) -> (Option<Vec<f32>>, usize) {
         let mut def = None;
         match self.t.get(i).copied() {
-            Some("USE") => return (self.t.get(i + 1).and_then(|n| self.defs.get(*n).cloned()), i + 2),
+            Some("USE") => {
+                return (
+                    self.t.get(i + 1).and_then(|n| self.defs.get(*n).cloned()),
+                    i + 2,
+                )
+            }
             Some("NULL") => return (None, i + 1),
             Some("IS") => return (None, i + 2),
             Some("DEF") => {
@@ -98,7 +103,10 @@ impl<'a> P<'a> {
                 "}" | "]" => depth -= 1,
                 w if depth == 0 && w == inner => {
                     let (v, n) = self.numbers(i + 1).unwrap();
-                    vals = v.iter().map(|s| s.parse::<f32>().ok()).collect::<Option<Vec<f32>>>();
+                    vals = v
+                        .iter()
+                        .map(|s| s.parse::<f32>().ok())
+                        .collect::<Option<Vec<f32>>>();
                     i = n;
                     continue;
                 }
@@ -125,12 +133,18 @@ struct Ifs {
 }
 
 fn extract(text: &str) -> Vec<Ifs> {
-    let mut p = P { t: tokens(text), defs: HashMap::new() };
+    let mut p = P {
+        t: tokens(text),
+        defs: HashMap::new(),
+    };
     let mut out = Vec::new();
     let mut i = 0;
     while i < p.t.len() {
         // Record DEF'd Coordinate/TextureCoordinate nodes outside IFS too.
-        if p.t[i] == "DEF" && i + 2 < p.t.len() && ["Coordinate", "TextureCoordinate"].contains(&p.t[i + 2]) {
+        if p.t[i] == "DEF"
+            && i + 2 < p.t.len()
+            && ["Coordinate", "TextureCoordinate"].contains(&p.t[i + 2])
+        {
             let inner = "point";
             let (_, n) = p.node_floats(i, inner);
             i = n;
@@ -171,7 +185,9 @@ fn extract(text: &str) -> Vec<Ifs> {
                         i = n;
                         continue;
                     }
-                    let idx = ["coordIndex", "texCoordIndex", "colorIndex", "normalIndex"].into_iter().find(|&f| f == w);
+                    let idx = ["coordIndex", "texCoordIndex", "colorIndex", "normalIndex"]
+                        .into_iter()
+                        .find(|&f| f == w);
                     if let Some(f) = idx {
                         if p.t.get(i + 1) == Some(&"IS") {
                             ifs.bad = true;
@@ -179,7 +195,11 @@ fn extract(text: &str) -> Vec<Ifs> {
                             continue;
                         }
                         let (v, n) = p.numbers(i + 1).unwrap();
-                        match v.iter().map(|s| s.parse::<i32>().ok()).collect::<Option<Vec<i32>>>() {
+                        match v
+                            .iter()
+                            .map(|s| s.parse::<i32>().ok())
+                            .collect::<Option<Vec<i32>>>()
+                        {
                             Some(v) => {
                                 ifs.ints.insert(f, v);
                             }
@@ -188,7 +208,9 @@ fn extract(text: &str) -> Vec<Ifs> {
                         i = n;
                         continue;
                     }
-                    let flag = ["colorPerVertex", "normalPerVertex"].into_iter().find(|&f| f == w);
+                    let flag = ["colorPerVertex", "normalPerVertex"]
+                        .into_iter()
+                        .find(|&f| f == w);
                     if let Some(f) = flag {
                         ifs.bools.insert(f, p.t.get(i + 1) != Some(&"FALSE"));
                         i += 2;
@@ -226,42 +248,67 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
     let input = MeshInput {
         points,
         coord_index: ci.clone(),
-        tex_coords: ifs.tex.as_ref().map(|v| v.chunks_exact(2).map(|c| [c[0], c[1]]).collect()),
+        tex_coords: ifs
+            .tex
+            .as_ref()
+            .map(|v| v.chunks_exact(2).map(|c| [c[0], c[1]]).collect()),
         tex_coord_index: ifs.ints.get("texCoordIndex").cloned().unwrap_or_default(),
         color: attr(&ifs.color, "colorIndex", "colorPerVertex"),
         normal: attr(&ifs.normal, "normalIndex", "normalPerVertex"),
     };
-    let (c, rep) = encode_mesh_report(&input, opts).map_err(|e| format!("refused {:?}: {}", e.kind, e.message))?;
+    let (c, rep) = encode_mesh_report(&input, opts)
+        .map_err(|e| format!("refused {:?}: {}", e.kind, e.message))?;
     let d = decode_mesh_with(&c, false).map_err(|e| format!("DECODE FAILED: {e}"))?;
     if !opts.keep_isolated {
         TOTALS.with(|t| {
             let mut t = t.borrow_mut();
             let (l, s) = (&rep.labels, &rep.stats);
-            for (k, v) in [l.s, l.m, l.h, s.zipped_slits, s.fan_copies + s.face_copies, s.dropped_faces, (c.pred == 1) as u32, 1]
-                .into_iter()
-                .enumerate()
+            for (k, v) in [
+                l.s,
+                l.m,
+                l.h,
+                s.zipped_slits,
+                s.fan_copies + s.face_copies,
+                s.dropped_faces,
+                (c.pred == 1) as u32,
+                1,
+            ]
+            .into_iter()
+            .enumerate()
             {
                 t[k] += v as u64;
             }
         });
     }
     let step = |g: &Option<&CodedPoints<3>>| match g {
-        Some(CodedPoints::Grid { grid: Grid::Step(s), .. }) => *s as f64,
+        Some(CodedPoints::Grid {
+            grid: Grid::Step(s),
+            ..
+        }) => *s as f64,
         _ => 0.0,
     };
     let ps = step(&Some(&c.coord));
     let ts = match &c.tex_coord {
-        Some(CodedPoints::Grid { grid: Grid::Step(s), .. }) => *s as f64,
+        Some(CodedPoints::Grid {
+            grid: Grid::Step(s),
+            ..
+        }) => *s as f64,
         _ => 0.0,
     };
-    let close = |a: f32, b: f32, s: f64| ((a - b).abs() as f64) <= s / 2.0 * (1.0 + 1e-6) + a.abs().max(b.abs()) as f64 * 1.2e-7;
+    let close = |a: f32, b: f32, s: f64| {
+        ((a - b).abs() as f64) <= s / 2.0 * (1.0 + 1e-6) + a.abs().max(b.abs()) as f64 * 1.2e-7
+    };
     for (v, p) in d.points.iter().enumerate() {
         let o = input.points[rep.vertex_source[v] as usize];
         if !(0..3).all(|k| close(p[k], o[k], ps)) {
             return Err(format!("BAD POSITION {v}"));
         }
     }
-    let tfaces: Vec<&[i32]> = d.tex_coord_index.split(|&v| v == -1).filter(|f| !f.is_empty()).collect();
+    let tfaces: Vec<&[i32]> = d
+        .tex_coord_index
+        .split(|&v| v == -1)
+        .filter(|f| !f.is_empty())
+        .collect();
     let mut k = 0;
     for (j, f) in d.faces().iter().enumerate() {
         for (m, &v) in f.iter().enumerate() {
@@ -277,7 +324,10 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
                     // Positions align because the structures match.
                     let runs_ci: Vec<usize> = (0..ci.len()).filter(|&i| ci[i] != -1).collect();
                     let _ = runs_ci;
-                    (dt[tfaces[j][m] as usize], tc[align(&ci, &input.tex_coord_index, pos) as usize])
+                    (
+                        dt[tfaces[j][m] as usize],
+                        tc[align(&ci, &input.tex_coord_index, pos) as usize],
+                    )
                 };
                 if !(close(got[0], want[0], ts) && close(got[1], want[1], ts)) {
                     return Err("BAD TEXCOORD".into());
@@ -353,7 +403,11 @@ fn corpus_round_trip() {
     for f in &files {
         let bytes = std::fs::read(f).unwrap();
         let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
-            match std::process::Command::new("gzip").arg("-dc").arg(f).output() {
+            match std::process::Command::new("gzip")
+                .arg("-dc")
+                .arg(f)
+                .output()
+            {
                 Ok(o) => o.stdout,
                 Err(_) => continue,
             }
@@ -363,18 +417,30 @@ fn corpus_round_trip() {
         let text = String::from_utf8_lossy(&bytes);
         for (n, ifs) in extract(&text).iter().enumerate() {
             if ifs.bad || ifs.points.is_none() {
-                *reasons.entry("not extracted (IS/USE/PROTO field)".into()).or_default() += 1;
+                *reasons
+                    .entry("not extracted (IS/USE/PROTO field)".into())
+                    .or_default() += 1;
                 continue;
             }
             total += 1;
-            for opts in [MeshOptions::default(), MeshOptions { keep_isolated: true, predictor: PredictorChoice::Parallelogram, merge_equal_uv: true, ..Default::default() }] {
+            for opts in [
+                MeshOptions::default(),
+                MeshOptions {
+                    keep_isolated: true,
+                    predictor: PredictorChoice::Parallelogram,
+                    merge_equal_uv: true,
+                    ..Default::default()
+                },
+            ] {
                 match check(ifs, &opts) {
                     Ok(()) => {}
                     Err(e) if e.starts_with("refused") => {
                         if !e.contains("NoValidFace") {
                             eprintln!("  {} #{n}: {e}", f.display());
                         }
-                        *reasons.entry(e.split(':').next().unwrap().to_string()).or_default() += 1;
+                        *reasons
+                            .entry(e.split(':').next().unwrap().to_string())
+                            .or_default() += 1;
                         break;
                     }
                     Err(e) => {
@@ -386,8 +452,15 @@ fn corpus_round_trip() {
             ok += 1;
         }
     }
-    let refused: usize = reasons.iter().filter(|(k, _)| k.starts_with("refused")).map(|(_, v)| v).sum();
-    eprintln!("IFS extracted {total}; round trip or refusal checked {ok}; failures {}; refused {refused}", failures.len());
+    let refused: usize = reasons
+        .iter()
+        .filter(|(k, _)| k.starts_with("refused"))
+        .map(|(_, v)| v)
+        .sum();
+    eprintln!(
+        "IFS extracted {total}; round trip or refusal checked {ok}; failures {}; refused {refused}",
+        failures.len()
+    );
     let mut r: Vec<_> = reasons.into_iter().collect();
     r.sort();
     for (k, v) in r {

@@ -6,17 +6,46 @@ use wrl_codec::mesh::*;
 
 fn seam_mesh() -> MeshInput {
     MeshInput {
-        points: vec![[0., 0., 0.], [1., 0., 0.], [2., 0., 0.], [0., 3., 0.], [1., 3., 0.], [2., 3., 0.], [9., 9., 9.]],
+        points: vec![
+            [0., 0., 0.],
+            [1., 0., 0.],
+            [2., 0., 0.],
+            [0., 3., 0.],
+            [1., 3., 0.],
+            [2., 3., 0.],
+            [9., 9., 9.],
+        ],
         coord_index: vec![0, 1, 4, 3, -1, 1, 2, 5, 4, -1],
-        tex_coords: Some(vec![[0., 0.], [1., 0.], [1., 1.], [0., 1.], [2., 0.], [3., 0.], [3., 1.], [2., 1.]]),
+        tex_coords: Some(vec![
+            [0., 0.],
+            [1., 0.],
+            [1., 1.],
+            [0., 1.],
+            [2., 0.],
+            [3., 0.],
+            [3., 1.],
+            [2., 1.],
+        ]),
         tex_coord_index: vec![0, 1, 2, 3, -1, 4, 5, 6, 7, -1],
-        color: Some(Attribute { values: vec![[1., 0., 0.], [0., 1., 0.]], index: vec![], per_vertex: false }),
-        normal: Some(Attribute { values: vec![[0., 0., 1.]], index: vec![0, 0, 0, 0, -1, 0, 0, 0, 0, -1], per_vertex: true }),
+        color: Some(Attribute {
+            values: vec![[1., 0., 0.], [0., 1., 0.]],
+            index: vec![],
+            per_vertex: false,
+        }),
+        normal: Some(Attribute {
+            values: vec![[0., 0., 1.]],
+            index: vec![0, 0, 0, 0, -1, 0, 0, 0, 0, -1],
+            per_vertex: true,
+        }),
     }
 }
 
 fn coded() -> CodedMesh {
-    let o = MeshOptions { keep_isolated: true, predictor: PredictorChoice::Parallelogram, ..Default::default() };
+    let o = MeshOptions {
+        keep_isolated: true,
+        predictor: PredictorChoice::Parallelogram,
+        ..Default::default()
+    };
     encode_mesh(&seam_mesh(), &o).unwrap()
 }
 
@@ -40,7 +69,10 @@ fn rejects_unknown_version() {
     assert!(field_of(&c).starts_with("version|"));
     c.version = 1;
     c.nrm = 50;
-    assert!(field_of(&c).starts_with("nrm|"), "grid normals need version 2");
+    assert!(
+        field_of(&c).starts_with("nrm|"),
+        "grid normals need version 2"
+    );
 }
 
 #[test]
@@ -70,7 +102,14 @@ fn rejects_point_count_mismatch() {
 
 #[test]
 fn rejects_bad_steps_and_anchors() {
-    for (step, ok) in [(0.0, true), (f32::NAN, false), (-0.5, false), (-10.0, false), (f32::INFINITY, false), (-3.0, true)] {
+    for (step, ok) in [
+        (0.0, true),
+        (f32::NAN, false),
+        (-0.5, false),
+        (-10.0, false),
+        (f32::INFINITY, false),
+        (-3.0, true),
+    ] {
         let r = CodedPoints::<3>::from_fields(step, vec![], vec![[0.0; 3]], "coord.point");
         assert_eq!(r.is_ok(), ok, "step {step}");
     }
@@ -95,7 +134,11 @@ fn rejects_huge_residuals() {
             residuals[2][1] = r;
         }
         let e = field_of(&c);
-        assert!(e.starts_with("coord.point|coord.point[2]: residual") && e.contains("not exactly representable as f32"), "{e}");
+        assert!(
+            e.starts_with("coord.point|coord.point[2]: residual")
+                && e.contains("not exactly representable as f32"),
+            "{e}"
+        );
     }
     let mut c = coded();
     if let CodedPoints::Grid { residuals, .. } = &mut c.coord {
@@ -171,7 +214,10 @@ fn rejects_bad_dup() {
 fn error_messages_name_the_place() {
     let mut c = coded();
     c.coord_index[0] = 4;
-    assert_eq!(decode_mesh(&c).unwrap_err().to_string(), "coordIndex[0]: the stream must start with E (2), found 4");
+    assert_eq!(
+        decode_mesh(&c).unwrap_err().to_string(),
+        "coordIndex[0]: the stream must start with E (2), found 4"
+    );
 }
 
 fn mutate(c: &mut CodedMesh, rng: &mut u64) {
@@ -181,7 +227,20 @@ fn mutate(c: &mut CodedMesh, rng: &mut u64) {
         *rng ^= *rng << 17;
         *rng
     };
-    let vals = [-3i64, -2, -1, 0, 1, 2, 3, 4, 7, 1000, i32::MAX as i64, i32::MIN as i64];
+    let vals = [
+        -3i64,
+        -2,
+        -1,
+        0,
+        1,
+        2,
+        3,
+        4,
+        7,
+        1000,
+        i32::MAX as i64,
+        i32::MIN as i64,
+    ];
     let v = vals[(r() % vals.len() as u64) as usize] as i32;
     match r() % 9 {
         0 if !c.coord_index.is_empty() => {

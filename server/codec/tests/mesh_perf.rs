@@ -17,10 +17,23 @@ pub fn bumpy_grid(w: usize, h: usize) -> MeshInput {
     let mut ci = Vec::with_capacity(w * h * 8);
     for j in 0..h {
         for i in 0..w {
-            ci.extend_from_slice(&[v(i, j), v(i + 1, j), v(i + 1, j + 1), -1, v(i, j), v(i + 1, j + 1), v(i, j + 1), -1]);
+            ci.extend_from_slice(&[
+                v(i, j),
+                v(i + 1, j),
+                v(i + 1, j + 1),
+                -1,
+                v(i, j),
+                v(i + 1, j + 1),
+                v(i, j + 1),
+                -1,
+            ]);
         }
     }
-    MeshInput { points, coord_index: ci, ..Default::default() }
+    MeshInput {
+        points,
+        coord_index: ci,
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -28,8 +41,16 @@ pub fn bumpy_grid(w: usize, h: usize) -> MeshInput {
 fn throughput_1m_triangles() {
     let input = bumpy_grid(1000, 500);
     let tris = 1_000_000f64;
-    for pred in [PredictorChoice::Delta, PredictorChoice::Parallelogram, PredictorChoice::Auto] {
-        let o = MeshOptions { predictor: pred, positions: GeometryCoding::Bits(12), ..Default::default() };
+    for pred in [
+        PredictorChoice::Delta,
+        PredictorChoice::Parallelogram,
+        PredictorChoice::Auto,
+    ] {
+        let o = MeshOptions {
+            predictor: pred,
+            positions: GeometryCoding::Bits(12),
+            ..Default::default()
+        };
         let t = Instant::now();
         let c = encode_mesh(&input, &o).unwrap();
         let te = t.elapsed().as_secs_f64();
@@ -55,7 +76,8 @@ fn throughput_1m_triangles() {
 fn encoder_stages() {
     let input = bumpy_grid(1000, 500);
     let t = Instant::now();
-    let p = wrl_codec::mesh::prepare::prepare(input.points.len(), &input.coord_index, false).unwrap();
+    let p =
+        wrl_codec::mesh::prepare::prepare(input.points.len(), &input.coord_index, false).unwrap();
     eprintln!("prepare {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
     let ff = wrl_codec::mesh::facefixer_encode::encode(&p).unwrap();
@@ -92,7 +114,10 @@ fn encode_only() {
         Ok("par") => PredictorChoice::Parallelogram,
         _ => PredictorChoice::Auto,
     };
-    let o = MeshOptions { predictor: pred, ..Default::default() };
+    let o = MeshOptions {
+        predictor: pred,
+        ..Default::default()
+    };
     let c = encode_mesh(&input, &o).unwrap();
     if std::env::var("WRL_DECODE").is_ok() {
         for _ in 0..3 {

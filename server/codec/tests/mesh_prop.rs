@@ -26,7 +26,14 @@ impl Rng {
 
 /// A torus-like grid of `w`×`h` cells (w, h ≥ 3), periodic in each direction or not, with
 /// cells as quads or split into triangles; `g` extra handles are made by gluing.
-fn grid(rng: &mut Rng, base: i32, w: i32, h: i32, wrap_x: bool, wrap_y: bool) -> (Vec<Vec<i32>>, i32) {
+fn grid(
+    rng: &mut Rng,
+    base: i32,
+    w: i32,
+    h: i32,
+    wrap_x: bool,
+    wrap_y: bool,
+) -> (Vec<Vec<i32>>, i32) {
     let cols = if wrap_x { w } else { w + 1 };
     let rows = if wrap_y { h } else { h + 1 };
     let v = |i: i32, j: i32| base + (i % cols) + cols * (j % rows);
@@ -153,11 +160,14 @@ pub fn cleaned_faces(ci: &[i32]) -> Vec<Vec<u32>> {
 }
 
 pub fn canon(f: &[u32]) -> Vec<u32> {
-    (0..f.len()).map(|r| {
-        let mut g = f.to_vec();
-        g.rotate_left(r);
-        g
-    }).min().unwrap()
+    (0..f.len())
+        .map(|r| {
+            let mut g = f.to_vec();
+            g.rotate_left(r);
+            g
+        })
+        .min()
+        .unwrap()
 }
 
 fn check_connectivity(seed: u64, keep_isolated: bool) {
@@ -174,8 +184,11 @@ fn check_connectivity(seed: u64, keep_isolated: bool) {
     assert_eq!(d, c.conn);
     let src = &c.numbering.source_of_new;
     let mut a: Vec<Vec<u32>> = expected.iter().map(|f| canon(f)).collect();
-    let mut b: Vec<Vec<u32>> =
-        d.faces().iter().map(|f| canon(&f.iter().map(|&v| src[v as usize]).collect::<Vec<_>>())).collect();
+    let mut b: Vec<Vec<u32>> = d
+        .faces()
+        .iter()
+        .map(|f| canon(&f.iter().map(|&v| src[v as usize]).collect::<Vec<_>>()))
+        .collect();
     a.sort();
     b.sort();
     assert_eq!(a, b, "seed {seed}");
@@ -215,11 +228,16 @@ fn connectivity_many_seeds() {
 #[test]
 fn generator_covers_the_hard_cases() {
     use wrl_codec::mesh::labels::Label;
-    let (mut m, mut s, mut l, mut holes, mut slits, mut fan, mut facec, mut multi) = (0, 0, 0, 0, 0, 0, 0, 0);
+    let (mut m, mut s, mut l, mut holes, mut slits, mut fan, mut facec, mut multi) =
+        (0, 0, 0, 0, 0, 0, 0, 0);
     for seed in 0..3000 {
         let (n, ci) = messy_mesh(seed);
         if let Ok(c) = encode_connectivity(n, &ci, false) {
-            m += c.labels().iter().filter(|x| matches!(x, Label::M { .. })).count();
+            m += c
+                .labels()
+                .iter()
+                .filter(|x| matches!(x, Label::M { .. }))
+                .count();
             s += c.labels().iter().filter(|x| **x == Label::S).count();
             l += c.labels().iter().filter(|x| **x == Label::L).count();
             let st = &c.prepared.stats;
@@ -231,15 +249,24 @@ fn generator_covers_the_hard_cases() {
         }
     }
     eprintln!("M {m} S {s} L {l} holes {holes} slits {slits} fan copies {fan} face copies {facec} multi {multi}");
-    assert!(m > 50 && s > 50 && l > 50 && holes > 100 && slits > 5 && fan > 50 && facec > 5 && multi > 100);
+    assert!(
+        m > 50
+            && s > 50
+            && l > 50
+            && holes > 100
+            && slits > 5
+            && fan > 50
+            && facec > 5
+            && multi > 100
+    );
 }
 
 // ---------------------------------------------------------------------------------------
 // Whole-mesh round trip: connectivity, positions, texture coordinates, colors, normals.
 
 use wrl_codec::mesh::{
-    decode_mesh, decode_mesh_with, encode_mesh_report, normals, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions,
-    PredictorChoice,
+    decode_mesh, decode_mesh_with, encode_mesh_report, normals, Attribute, CodedPoints,
+    GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
 };
 
 fn rand_f32(rng: &mut Rng, scale: f32) -> f32 {
@@ -259,7 +286,9 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
                 *c = match decimals {
                     Some(d) => {
                         let k = rng.below(200_001) as i64 - 100_000;
-                        format!("{}", k as f64 / 10f64.powi(d as i32)).parse().unwrap()
+                        format!("{}", k as f64 / 10f64.powi(d as i32))
+                            .parse()
+                            .unwrap()
                     }
                     None => rand_f32(&mut rng, scale) + offset,
                 };
@@ -267,14 +296,22 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
             p
         })
         .collect();
-    let mut input = MeshInput { points, coord_index: ci.clone(), ..Default::default() };
+    let mut input = MeshInput {
+        points,
+        coord_index: ci.clone(),
+        ..Default::default()
+    };
     let nfaces = ci.split(|&v| v == -1).filter(|f| !f.is_empty()).count();
     let ncorners = ci.iter().filter(|&&v| v != -1).count();
     match rng.below(3) {
         0 => {}
         1 => {
             // Per-vertex texture coordinates.
-            input.tex_coords = Some((0..n).map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)]).collect());
+            input.tex_coords = Some(
+                (0..n)
+                    .map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)])
+                    .collect(),
+            );
         }
         _ => {
             // Per-corner: mostly shared per vertex, with seams and some shared values.
@@ -291,7 +328,9 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
                 }
             }
             input.tex_coord_index = tci;
-            let mut tc: Vec<[f32; 2]> = (0..n + 7).map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)]).collect();
+            let mut tc: Vec<[f32; 2]> = (0..n + 7)
+                .map(|_| [rand_f32(&mut rng, 1.0), rand_f32(&mut rng, 1.0)])
+                .collect();
             if rng.chance(0.3) {
                 tc[1] = tc[0];
             }
@@ -299,15 +338,34 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         }
     }
     let attr = |rng: &mut Rng| -> Option<Attribute> {
-        let rv = |rng: &mut Rng, k: usize| (0..k).map(|_| [rand_f32(rng, 1.0), rand_f32(rng, 1.0), rand_f32(rng, 1.0)]).collect::<Vec<_>>();
+        let rv = |rng: &mut Rng, k: usize| {
+            (0..k)
+                .map(|_| [rand_f32(rng, 1.0), rand_f32(rng, 1.0), rand_f32(rng, 1.0)])
+                .collect::<Vec<_>>()
+        };
         match rng.below(6) {
             0 => None,
-            1 => Some(Attribute { values: rv(rng, n), index: vec![], per_vertex: true }),
-            2 => Some(Attribute { values: rv(rng, nfaces), index: vec![], per_vertex: false }),
-            3 => Some(Attribute { values: rv(rng, 5), index: (0..nfaces).map(|_| rng.below(5) as i32).collect(), per_vertex: false }),
+            1 => Some(Attribute {
+                values: rv(rng, n),
+                index: vec![],
+                per_vertex: true,
+            }),
+            2 => Some(Attribute {
+                values: rv(rng, nfaces),
+                index: vec![],
+                per_vertex: false,
+            }),
+            3 => Some(Attribute {
+                values: rv(rng, 5),
+                index: (0..nfaces).map(|_| rng.below(5) as i32).collect(),
+                per_vertex: false,
+            }),
             4 => Some(Attribute {
                 values: rv(rng, 9),
-                index: ci.iter().map(|&v| if v == -1 { -1 } else { rng.below(9) as i32 }).collect(),
+                index: ci
+                    .iter()
+                    .map(|&v| if v == -1 { -1 } else { rng.below(9) as i32 })
+                    .collect(),
                 per_vertex: true,
             }),
             // Constant on every face (version 2 stores it once per face).
@@ -322,7 +380,11 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
                         index.push(face_value);
                     }
                 }
-                Some(Attribute { values: rv(rng, 9), index, per_vertex: true })
+                Some(Attribute {
+                    values: rv(rng, 9),
+                    index,
+                    per_vertex: true,
+                })
             }
         }
     };
@@ -333,17 +395,31 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         Some(d) => GeometryCoding::Lossless { decimals: d },
         None => match rng.below(4) {
             0 => GeometryCoding::Raw,
-            1 => GeometryCoding::AutoBits { tolerance: scale as f64 * 1e-3 },
+            1 => GeometryCoding::AutoBits {
+                tolerance: scale as f64 * 1e-3,
+            },
             _ => GeometryCoding::Bits(1 + rng.below(24) as u32),
         },
     };
     let options = MeshOptions {
         positions,
-        tex_coords: if rng.chance(0.2) { GeometryCoding::Raw } else { GeometryCoding::Bits(1 + rng.below(16) as u32) },
-        predictor: [PredictorChoice::Delta, PredictorChoice::Parallelogram, PredictorChoice::Auto][rng.below(3) as usize],
+        tex_coords: if rng.chance(0.2) {
+            GeometryCoding::Raw
+        } else {
+            GeometryCoding::Bits(1 + rng.below(16) as u32)
+        },
+        predictor: [
+            PredictorChoice::Delta,
+            PredictorChoice::Parallelogram,
+            PredictorChoice::Auto,
+        ][rng.below(3) as usize],
         keep_isolated: rng.chance(0.5),
         merge_equal_uv: rng.chance(0.3),
-        normal_scale: if rng.chance(0.3) { 1 + rng.below(300) as i32 } else { 0 },
+        normal_scale: if rng.chance(0.3) {
+            1 + rng.below(300) as i32
+        } else {
+            0
+        },
         face_constant_indices: rng.chance(0.5),
     };
     (input, options)
@@ -385,7 +461,12 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
             if decimals.is_some() {
                 assert_eq!(p[k], o[k], "seed {seed}: lossless position");
             } else {
-                assert!(close(p[k], o[k], pstep), "seed {seed}: position {v}: {} vs {} step {pstep}", p[k], o[k]);
+                assert!(
+                    close(p[k], o[k], pstep),
+                    "seed {seed}: position {v}: {} vs {} step {pstep}",
+                    p[k],
+                    o[k]
+                );
             }
         }
     }
@@ -405,7 +486,11 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
         r
     };
     let tsteps = c.tex_coord.as_ref().map(step_of).unwrap_or(0.0);
-    let tfaces: Vec<&[i32]> = d.tex_coord_index.split(|&v| v == -1).filter(|f| !f.is_empty()).collect();
+    let tfaces: Vec<&[i32]> = d
+        .tex_coord_index
+        .split(|&v| v == -1)
+        .filter(|f| !f.is_empty())
+        .collect();
     for (j, f) in faces.iter().enumerate() {
         let (rs, re) = runs[rep.face_source[j] as usize];
         let mut positions = Vec::new();
@@ -419,10 +504,18 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
                 let (got, want) = if input.tex_coord_index.is_empty() {
                     (dt[v as usize], tc[src[v as usize] as usize])
                 } else {
-                    (dt[tfaces[j][m] as usize], tc[input.tex_coord_index[pos] as usize])
+                    (
+                        dt[tfaces[j][m] as usize],
+                        tc[input.tex_coord_index[pos] as usize],
+                    )
                 };
                 for a in 0..2 {
-                    assert!(close(got[a], want[a], tsteps), "seed {seed}: tex {} vs {}", got[a], want[a]);
+                    assert!(
+                        close(got[a], want[a], tsteps),
+                        "seed {seed}: tex {} vs {}",
+                        got[a],
+                        want[a]
+                    );
                 }
             }
             // Per-corner attributes.
@@ -437,18 +530,30 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
             k += 1;
         }
         // Increasing cyclically: exactly one descent at most.
-        let descents = (0..positions.len()).filter(|&i| positions[(i + 1) % positions.len()] <= positions[i]).count();
+        let descents = (0..positions.len())
+            .filter(|&i| positions[(i + 1) % positions.len()] <= positions[i])
+            .count();
         assert_eq!(descents, 1, "seed {seed}: corner order of face {j}");
     }
     // Per-vertex / per-face attributes. Normals on a grid come back within the grid's angle.
-    let grid_angle = (3f64.sqrt() / (2.0 * options.normal_scale.max(1) as f64)).min(1.0).asin().to_degrees() + 1e-4;
-    for (name, ai, ao) in [("color", &input.color, &d.color), ("normal", &input.normal, &d.normal)] {
+    let grid_angle = (3f64.sqrt() / (2.0 * options.normal_scale.max(1) as f64))
+        .min(1.0)
+        .asin()
+        .to_degrees()
+        + 1e-4;
+    for (name, ai, ao) in [
+        ("color", &input.color, &d.color),
+        ("normal", &input.normal, &d.normal),
+    ] {
         if let (Some(ai), Some(ao)) = (ai, ao) {
             let on_grid = name == "normal" && options.normal_scale > 0;
             let same = |got: [f32; 3], want: [f32; 3]| {
                 if on_grid {
                     let angle = normals::max_angle_degrees(&[got], &[want]);
-                    assert!(angle <= grid_angle, "seed {seed}: normal {got:?} vs {want:?}: {angle}° > {grid_angle}°");
+                    assert!(
+                        angle <= grid_angle,
+                        "seed {seed}: normal {got:?} vs {want:?}: {angle}° > {grid_angle}°"
+                    );
                 } else {
                     assert_eq!(got, want, "seed {seed}: {name}");
                 }
@@ -468,9 +573,16 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
                     for j in 0..faces.len() {
                         assert_eq!(ao.index[j], ai.index[rep.face_source[j] as usize]);
                     }
-                    ai.values.iter().zip(&ao.values).for_each(|(w, g)| same(*g, *w));
+                    ai.values
+                        .iter()
+                        .zip(&ao.values)
+                        .for_each(|(w, g)| same(*g, *w));
                 }
-                (true, false) => ai.values.iter().zip(&ao.values).for_each(|(w, g)| same(*g, *w)),
+                (true, false) => ai
+                    .values
+                    .iter()
+                    .zip(&ao.values)
+                    .for_each(|(w, g)| same(*g, *w)),
             }
         }
     }
@@ -479,7 +591,10 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
     let copies = c.dup.len() / 2;
     assert_eq!(dd.points.len(), d.points.len() - copies);
     let is_copy: std::collections::HashSet<i32> = c.dup.chunks(2).map(|p| p[0]).collect();
-    let kept_src: Vec<u32> = (0..src.len()).filter(|v| !is_copy.contains(&(*v as i32))).map(|v| src[v]).collect();
+    let kept_src: Vec<u32> = (0..src.len())
+        .filter(|v| !is_copy.contains(&(*v as i32)))
+        .map(|v| src[v])
+        .collect();
     for (a, b) in dd.faces().iter().zip(&faces) {
         let a: Vec<u32> = a.iter().map(|&v| kept_src[v as usize]).collect();
         let b: Vec<u32> = b.iter().map(|&v| src[v as usize]).collect();
@@ -514,7 +629,17 @@ fn full_many_seeds() {
 
 #[test]
 fn full_generator_coverage() {
-    let (mut fallback, mut lossless, mut bits, mut p1, mut grid, mut dup, mut iso, mut attrs, mut v2) = (0, 0, 0, 0, 0, 0, 0, 0, 0);
+    let (
+        mut fallback,
+        mut lossless,
+        mut bits,
+        mut p1,
+        mut grid,
+        mut dup,
+        mut iso,
+        mut attrs,
+        mut v2,
+    ) = (0, 0, 0, 0, 0, 0, 0, 0, 0);
     for seed in 0..600 {
         for dec in [None, Some((seed % 7) as u32)] {
             let (input, options) = messy_full(seed, dec);
@@ -535,5 +660,7 @@ fn full_generator_coverage() {
     }
     eprintln!("lossless {lossless} fallback {fallback} texbits {bits} pred1 {p1} grid {grid} dup {dup} iso {iso} attrs {attrs} version2 {v2}");
     assert!(fallback * 20 < lossless, "lossless falls back too often");
-    assert!(bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300 && v2 > 200);
+    assert!(
+        bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300 && v2 > 200
+    );
 }

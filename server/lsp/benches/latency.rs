@@ -42,7 +42,12 @@ fn scene(size: usize, all_coded: bool) -> String {
 
 fn rss_bytes() -> usize {
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    status.lines().find_map(|l| l.strip_prefix("VmRSS:")).and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<usize>().ok()).unwrap_or(0) * 1024
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<usize>().ok())
+        .unwrap_or(0)
+        * 1024
 }
 
 /// The start of a line picked by a xorshift step of `seed`.
@@ -66,8 +71,13 @@ async fn run(label: &str, path: &std::path::Path) {
     let bytes = text.len();
     let lines = text.lines().count() as u64;
     // Two characters into the type name of the last coded, and of the last plain, mesh.
-    let hover_at = pos_at(&text, text.rfind("CodedIndexedFaceSet {").expect("a coded mesh") + 2);
-    let plain_at = text.rfind(" IndexedFaceSet {").map(|at| pos_at(&text, at + 1 + 2));
+    let hover_at = pos_at(
+        &text,
+        text.rfind("CodedIndexedFaceSet {").expect("a coded mesh") + 2,
+    );
+    let plain_at = text
+        .rfind(" IndexedFaceSet {")
+        .map(|at| pos_at(&text, at + 1 + 2));
     let uri = format!("file:///bench-{label}.wrl");
     let mut c = TestClient::start();
     c.initialize(json!({"textDocument": {
@@ -79,11 +89,18 @@ async fn run(label: &str, path: &std::path::Path) {
     let rss_before = rss_bytes();
 
     // Open to first diagnostics (pulled: the first request waits for the parse).
-    let open = frame(&json!({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}}}));
+    let open = frame(
+        &json!({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}}}),
+    );
     drop(text);
     let t = Instant::now();
     c.send_framed(&open).await;
-    let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": uri}})).await;
+    let r = c
+        .request(
+            "textDocument/diagnostic",
+            json!({"textDocument": {"uri": uri}}),
+        )
+        .await;
     let open_ms = ms(t.elapsed());
     drop(open);
     let n = r["result"]["items"].as_array().map_or(0, Vec::len);
@@ -94,24 +111,39 @@ async fn run(label: &str, path: &std::path::Path) {
     let mut times = Vec::new();
     for v in 0..200 {
         let p = random_line_start(&mut seed, lines);
-        let change = frame(&json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+        let change = frame(
+            &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
             "textDocument": {"uri": uri, "version": v + 2},
-            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}));
+            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}),
+        );
         let t = Instant::now();
         c.send_framed(&change).await;
-        let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": uri}})).await;
+        let r = c
+            .request(
+                "textDocument/diagnostic",
+                json!({"textDocument": {"uri": uri}}),
+            )
+            .await;
         times.push(ms(t.elapsed()));
         assert!(r["result"]["items"].is_array(), "{r}");
     }
     times.sort_by(f64::total_cmp);
-    println!("{label}: 200 one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms", quantile(&times, 0.5), quantile(&times, 0.95), times[times.len() - 1]);
+    println!(
+        "{label}: 200 one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        quantile(&times, 0.5),
+        quantile(&times, 0.95),
+        times[times.len() - 1]
+    );
 
     // Hover on the last coded mesh: the first request, then the median of 20.
     let hover = json!({"textDocument": {"uri": uri}, "position": hover_at});
     let t = Instant::now();
     let first: Value = c.request("textDocument/hover", hover.clone()).await;
     let first_ms = ms(t.elapsed());
-    let markdown = first["result"]["contents"]["value"].as_str().unwrap_or_default().to_string();
+    let markdown = first["result"]["contents"]["value"]
+        .as_str()
+        .unwrap_or_default()
+        .to_string();
     assert!(markdown.contains("CodedIndexedFaceSet"), "{first}");
     let mut hovers = Vec::new();
     for _ in 0..20 {
@@ -128,10 +160,19 @@ async fn run(label: &str, path: &std::path::Path) {
         let t = Instant::now();
         let first: Value = c.request("textDocument/hover", hover.clone()).await;
         let first_ms = ms(t.elapsed());
-        assert!(first["result"]["contents"]["value"].as_str().unwrap_or_default().contains("Table 1"), "{first}");
+        assert!(
+            first["result"]["contents"]["value"]
+                .as_str()
+                .unwrap_or_default()
+                .contains("Table 1"),
+            "{first}"
+        );
         let t = Instant::now();
         c.request("textDocument/hover", hover.clone()).await;
-        println!("{label}: hover on the last plain mesh: first {first_ms:.2} ms, again {:.2} ms", ms(t.elapsed()));
+        println!(
+            "{label}: hover on the last plain mesh: first {first_ms:.2} ms, again {:.2} ms",
+            ms(t.elapsed())
+        );
     }
 
     // Code actions at 20 random line starts, as a client asks on cursor moves (it resolves
@@ -145,7 +186,11 @@ async fn run(label: &str, path: &std::path::Path) {
         assert!(r["result"].is_array(), "{r}");
     }
     actions.sort_by(f64::total_cmp);
-    println!("{label}: code actions at 20 random places: p50 {:.2} ms, max {:.2} ms", quantile(&actions, 0.5), actions[actions.len() - 1]);
+    println!(
+        "{label}: code actions at 20 random places: p50 {:.2} ms, max {:.2} ms",
+        quantile(&actions, 0.5),
+        actions[actions.len() - 1]
+    );
 
     tokio::time::sleep(Duration::from_secs(1)).await;
     let rss = rss_bytes();
@@ -155,14 +200,21 @@ async fn run(label: &str, path: &std::path::Path) {
         rss as f64 / bytes as f64,
         rss_before as f64 / 1e6
     );
-    c.notify("textDocument/didClose", json!({"textDocument": {"uri": uri}})).await;
+    c.notify(
+        "textDocument/didClose",
+        json!({"textDocument": {"uri": uri}}),
+    )
+    .await;
 }
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if let [flag, label, path] = args.as_slice() {
         if flag == "--measure" {
-            let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("a runtime");
+            let runtime = tokio::runtime::Builder::new_multi_thread()
+                .enable_all()
+                .build()
+                .expect("a runtime");
             runtime.block_on(run(label, std::path::Path::new(path)));
             return;
         }
@@ -171,14 +223,25 @@ fn main() {
     let only: Vec<&String> = args.iter().filter(|a| !a.starts_with('-')).collect();
     // "50M-coded": the 50 MB scene with its big meshes coded too (about 12 MB of text), so
     // that the hover is on a coded mesh of millions of triangles.
-    for (label, size, all_coded) in [("5M", 5_000_000, false), ("50M", 50_000_000, false), ("50M-coded", 50_000_000, true)] {
+    for (label, size, all_coded) in [
+        ("5M", 5_000_000, false),
+        ("50M", 50_000_000, false),
+        ("50M-coded", 50_000_000, true),
+    ] {
         if !(only.is_empty() || only.iter().any(|o| *o == label)) {
             continue;
         }
-        let path = std::env::temp_dir().join(format!("wrl-lsp-latency-{label}-{}.wrl", std::process::id()));
+        let path = std::env::temp_dir().join(format!(
+            "wrl-lsp-latency-{label}-{}.wrl",
+            std::process::id()
+        ));
         std::fs::write(&path, scene(size, all_coded)).expect("a temporary file");
         let status = std::process::Command::new(std::env::current_exe().expect("this binary"))
-            .args(["--measure", label, path.to_str().expect("a UTF-8 temp path")])
+            .args([
+                "--measure",
+                label,
+                path.to_str().expect("a UTF-8 temp path"),
+            ])
             .status()
             .expect("the measuring child");
         let _ = std::fs::remove_file(&path);

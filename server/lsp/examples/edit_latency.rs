@@ -11,12 +11,18 @@ use wrl_lsp::{Change, Document};
 fn main() {
     let mut args = std::env::args().skip(1);
     let path = args.next().expect("a scene file");
-    let edits: usize = args.next().map_or(200, |n| n.parse().expect("a number of edits"));
+    let edits: usize = args
+        .next()
+        .map_or(200, |n| n.parse().expect("a number of edits"));
     let text = String::from_utf8_lossy(&std::fs::read(&path).expect("readable")).into_owned();
     let t = Instant::now();
     let mut doc = Document::new(&text, 1);
     let n = doc.diagnostics().len();
-    println!("{path}: {} bytes, open to diagnostics {:.1} ms ({n} diagnostics)", text.len(), t.elapsed().as_secs_f64() * 1e3);
+    println!(
+        "{path}: {} bytes, open to diagnostics {:.1} ms ({n} diagnostics)",
+        text.len(),
+        t.elapsed().as_secs_f64() * 1e3
+    );
     let lines = doc.lines().line_count() as u64;
     let mut seed = 0x9e3779b97f4a7c15u64;
     let mut times = Vec::with_capacity(edits);
@@ -32,10 +38,21 @@ fn main() {
         let t = Instant::now();
         // As the server does: the version before last gives its text buffer to the next one.
         let spare = retired.take().and_then(Document::into_text_buffer);
-        let next = doc.apply_reusing(&[Change { range: Some((p, p)), text: " ".into() }], v as i32 + 2, Encoding::Utf16, spare);
+        let next = doc.apply_reusing(
+            &[Change {
+                range: Some((p, p)),
+                text: " ".into(),
+            }],
+            v as i32 + 2,
+            Encoding::Utf16,
+            spare,
+        );
         let r = t.elapsed().as_secs_f64() * 1e3;
         reparse.push(r);
-        by_outcome.entry(format!("{:?}", next.last_outcome())).or_insert_with(Vec::new).push(r);
+        by_outcome
+            .entry(format!("{:?}", next.last_outcome()))
+            .or_insert_with(Vec::new)
+            .push(r);
         let _ = next.diagnostics();
         times.push(t.elapsed().as_secs_f64() * 1e3);
         retired = Some(std::mem::replace(&mut doc, next));
@@ -43,10 +60,23 @@ fn main() {
     times.sort_by(|a, b| a.total_cmp(b));
     reparse.sort_by(|a, b| a.total_cmp(b));
     let q = |v: &[f64], f: f64| v[((v.len() - 1) as f64 * f) as usize];
-    println!("{edits} one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms", q(&times, 0.5), q(&times, 0.95));
-    println!("  of which text + reparse: p50 {:.2} ms, p95 {:.2} ms", q(&reparse, 0.5), q(&reparse, 0.95));
+    println!(
+        "{edits} one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms",
+        q(&times, 0.5),
+        q(&times, 0.95)
+    );
+    println!(
+        "  of which text + reparse: p50 {:.2} ms, p95 {:.2} ms",
+        q(&reparse, 0.5),
+        q(&reparse, 0.95)
+    );
     for (outcome, mut t) in by_outcome {
         t.sort_by(|a, b| a.total_cmp(b));
-        println!("    {outcome}: {} edits, text + reparse p50 {:.2} ms, max {:.2} ms", t.len(), q(&t, 0.5), t[t.len() - 1]);
+        println!(
+            "    {outcome}: {} edits, text + reparse p50 {:.2} ms, max {:.2} ms",
+            t.len(),
+            q(&t, 0.5),
+            t[t.len() - 1]
+        );
     }
 }

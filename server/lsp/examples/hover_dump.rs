@@ -10,7 +10,10 @@ fn main() {
     let coded_text = if text.contains("CodedIndexedFaceSet {") {
         text.clone()
     } else {
-        let enc = wrl_scene::encode::encode_tree(plain.tree(), &wrl_scene::encode::EncodeOptions::default());
+        let enc = wrl_scene::encode::encode_tree(
+            plain.tree(),
+            &wrl_scene::encode::EncodeOptions::default(),
+        );
         String::from_utf8(wrl_scene::edit::apply_edits(text.as_bytes(), &enc.edits)).unwrap()
     };
     if let Some(out) = std::env::var_os("WRITE_CODED") {
@@ -19,28 +22,59 @@ fn main() {
     let coded = wrl_lsp::Document::new(&coded_text, 2);
     let t = Instant::now();
     let folds = wrl_lsp::folding::folding_ranges(&coded);
-    println!("folding: {} ranges in {:.1} ms", folds.len(), t.elapsed().as_secs_f64() * 1e3);
+    println!(
+        "folding: {} ranges in {:.1} ms",
+        folds.len(),
+        t.elapsed().as_secs_f64() * 1e3
+    );
     let t = Instant::now();
     let again = wrl_lsp::folding::folding_ranges(&coded);
-    println!("folding again (summaries known): {} ranges in {:.1} ms", again.len(), t.elapsed().as_secs_f64() * 1e3);
+    println!(
+        "folding again (summaries known): {} ranges in {:.1} ms",
+        again.len(),
+        t.elapsed().as_secs_f64() * 1e3
+    );
     let t = Instant::now();
     let hints = wrl_lsp::inlay::inlay_hints(&coded, (0, 5000));
-    println!("inlay hints in the first 5,000 bytes: {} in {:.2} ms", hints.len(), t.elapsed().as_secs_f64() * 1e3);
+    println!(
+        "inlay hints in the first 5,000 bytes: {} in {:.2} ms",
+        hints.len(),
+        t.elapsed().as_secs_f64() * 1e3
+    );
     let images = std::env::var_os("IMAGES").is_some();
     let only = std::env::var("ONLY").ok();
-    for ty in ["CodedIndexedFaceSet {", "CodedPositionInterpolator {", "CodedOrientationInterpolator {", " IndexedFaceSet {", " OrientationInterpolator {"] {
+    for ty in [
+        "CodedIndexedFaceSet {",
+        "CodedPositionInterpolator {",
+        "CodedOrientationInterpolator {",
+        " IndexedFaceSet {",
+        " OrientationInterpolator {",
+    ] {
         if only.as_deref().is_some_and(|o| !ty.contains(o)) {
             continue;
         }
-        let (doc, text) = if ty.contains("Coded") { (&coded, &coded_text) } else { (&plain, &text) };
-        let nth: usize = std::env::var("NTH").ok().and_then(|n| n.parse().ok()).unwrap_or(0);
-        let Some((at, _)) = text.match_indices(ty).nth(nth) else { continue };
+        let (doc, text) = if ty.contains("Coded") {
+            (&coded, &coded_text)
+        } else {
+            (&plain, &text)
+        };
+        let nth: usize = std::env::var("NTH")
+            .ok()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(0);
+        let Some((at, _)) = text.match_indices(ty).nth(nth) else {
+            continue;
+        };
         // The first hover, then the median of 10 more (coded-node hovers are cached by text).
         let mut times = Vec::new();
         let mut h = None;
         for _ in 0..11 {
             let t = Instant::now();
-            h = wrl_lsp::hover::hover_with(doc, at as u32 + 2, wrl_lsp::hover::HoverOptions { images });
+            h = wrl_lsp::hover::hover_with(
+                doc,
+                at as u32 + 2,
+                wrl_lsp::hover::HoverOptions { images },
+            );
             times.push(t.elapsed());
         }
         let first = times.remove(0);
@@ -51,12 +85,24 @@ fn main() {
             use base64::Engine;
             let data = &md[i + 7..md[i..].find(')').map_or(md.len(), |j| i + j)];
             let name = ty.trim().trim_end_matches(" {");
-            std::fs::write(std::path::Path::new(&dir).join(format!("{name}.png")), base64::engine::general_purpose::STANDARD.decode(data).unwrap()).unwrap();
+            std::fs::write(
+                std::path::Path::new(&dir).join(format!("{name}.png")),
+                base64::engine::general_purpose::STANDARD
+                    .decode(data)
+                    .unwrap(),
+            )
+            .unwrap();
         }
         let md = match md.find("base64,") {
             Some(i) => format!("{}…({} chars)…)", &md[..i + 27], md.len() - i),
             None => md,
         };
-        println!("==== {ty} ({} bytes file) hover took {:.2} ms, again {:.2} ms\n{}\n", text.len(), first.as_secs_f64() * 1e3, again.as_secs_f64() * 1e3, md.split("\n---\n").last().unwrap_or(""));
+        println!(
+            "==== {ty} ({} bytes file) hover took {:.2} ms, again {:.2} ms\n{}\n",
+            text.len(),
+            first.as_secs_f64() * 1e3,
+            again.as_secs_f64() * 1e3,
+            md.split("\n---\n").last().unwrap_or("")
+        );
     }
 }

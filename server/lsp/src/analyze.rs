@@ -32,7 +32,10 @@ pub struct Analysis {
 
 impl Analysis {
     pub fn count(&self, severity: Severity) -> usize {
-        self.diagnostics.iter().filter(|d| d.severity == severity).count()
+        self.diagnostics
+            .iter()
+            .filter(|d| d.severity == severity)
+            .count()
     }
 
     /// A summary for the command's answer.
@@ -57,7 +60,9 @@ pub fn analyze_file(path: &Path) -> Result<Analysis, String> {
     let gzip = raw.starts_with(&[0x1f, 0x8b]);
     let bytes = if gzip {
         let mut out = Vec::new();
-        flate2::read::MultiGzDecoder::new(&raw[..]).read_to_end(&mut out).map_err(|e| format!("{} is not valid gzip: {e}", path.display()))?;
+        flate2::read::MultiGzDecoder::new(&raw[..])
+            .read_to_end(&mut out)
+            .map_err(|e| format!("{} is not valid gzip: {e}", path.display()))?;
         out
     } else {
         raw.clone()
@@ -69,7 +74,15 @@ pub fn analyze_file(path: &Path) -> Result<Analysis, String> {
     diagnostics.extend(decode_problems(&doc));
     diagnostics.sort_by_key(|d| (d.start, d.end, d.severity));
     let coded_nodes = doc.decoded().nodes.len();
-    Ok(Analysis { file_bytes: raw.len(), text_bytes: bytes.len(), gzip, coded_nodes, lossy, diagnostics, doc })
+    Ok(Analysis {
+        file_bytes: raw.len(),
+        text_bytes: bytes.len(),
+        gzip,
+        coded_nodes,
+        lossy,
+        diagnostics,
+        doc,
+    })
 }
 
 #[cfg(test)]
@@ -89,7 +102,10 @@ mod tests {
     #[test]
     fn plain_gzip_and_latin1_files_give_the_checks_findings() {
         let plain = analyze_file(&temp("a.wrl", SCENE)).unwrap();
-        assert_eq!((plain.count(Severity::Error), plain.gzip, plain.lossy), (1, false, false));
+        assert_eq!(
+            (plain.count(Severity::Error), plain.gzip, plain.lossy),
+            (1, false, false)
+        );
         assert_eq!(plain.diagnostics[0].code, "index-range");
 
         let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
@@ -111,7 +127,9 @@ mod tests {
     fn missing_and_broken_files_are_errors_that_name_the_file() {
         let e = analyze_file(Path::new("/nonexistent/x.wrl")).err().unwrap();
         assert!(e.contains("/nonexistent/x.wrl"), "{e}");
-        let e = analyze_file(&temp("bad.wrz", &[0x1f, 0x8b, 1, 2, 3])).err().unwrap();
+        let e = analyze_file(&temp("bad.wrz", &[0x1f, 0x8b, 1, 2, 3]))
+            .err()
+            .unwrap();
         assert!(e.contains("not valid gzip"), "{e}");
     }
 }

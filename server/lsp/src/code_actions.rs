@@ -53,11 +53,20 @@ pub struct Action {
 pub const DEFER_ABOVE: usize = 1 << 20;
 
 /// The plain types encoding handles, in the order their actions are listed.
-pub const CODABLE_TYPES: [&str; 3] = ["IndexedFaceSet", "PositionInterpolator", "OrientationInterpolator"];
+pub const CODABLE_TYPES: [&str; 3] = [
+    "IndexedFaceSet",
+    "PositionInterpolator",
+    "OrientationInterpolator",
+];
 
 /// The actions for the byte range `range` (empty: the cursor), coding with `options`; with
 /// `defer`, the costly ones come [`Action::deferred`] (see [`DEFER_ABOVE`]).
-pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions, defer: bool) -> Vec<Action> {
+pub fn code_actions(
+    doc: &Document,
+    range: (u32, u32),
+    options: &EncodeOptions,
+    defer: bool,
+) -> Vec<Action> {
     let tree = doc.tree();
     let mut out = quick_fixes(doc, range, &options.decoders);
     let overlapping = |types: &[&'static str]| -> Vec<(&'static str, usize)> {
@@ -87,14 +96,20 @@ pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions, 
     }
     let big = defer && doc.text().len() > DEFER_ABOVE;
     if big && !doc.encoded_all_ready(options) {
-        if CODABLE_TYPES.iter().any(|t| !find_nodes(tree, t).is_empty()) {
+        if CODABLE_TYPES
+            .iter()
+            .any(|t| !find_nodes(tree, t).is_empty())
+        {
             out.push(deferred("Encode all".to_string(), ActionKind::EncodeAll));
         }
     } else if let Some(all) = encode_all(doc, options) {
         out.push(all);
     }
     if big && !doc.decoded_ready() {
-        if protos::CODED_TYPES.iter().any(|t| !find_nodes(tree, t).is_empty()) {
+        if protos::CODED_TYPES
+            .iter()
+            .any(|t| !find_nodes(tree, t).is_empty())
+        {
             out.push(deferred("Decode all".to_string(), ActionKind::DecodeAll));
         }
     } else if let Some(all) = decode_all(doc) {
@@ -104,24 +119,45 @@ pub fn code_actions(doc: &Document, range: (u32, u32), options: &EncodeOptions, 
 }
 
 fn deferred(title: String, kind: ActionKind) -> Action {
-    Action { title, kind, edits: Vec::new(), disabled: None, deferred: true }
+    Action {
+        title,
+        kind,
+        edits: Vec::new(),
+        disabled: None,
+        deferred: true,
+    }
 }
 
 fn encode_title(ty: &str, n: usize) -> String {
-    if n == 1 { format!("Encode {ty}") } else { format!("Encode {n} {ty}s") }
+    if n == 1 {
+        format!("Encode {ty}")
+    } else {
+        format!("Encode {n} {ty}s")
+    }
 }
 
 fn decode_title(n: usize) -> String {
-    if n == 1 { "Decode node".to_string() } else { format!("Decode {n} nodes") }
+    if n == 1 {
+        "Decode node".to_string()
+    } else {
+        format!("Decode {n} nodes")
+    }
 }
 
 /// The edits of an action that came [`Action::deferred`], for the same document version and
 /// range; `Err` says why there are none (the nodes cannot be coded, or are gone).
-pub fn resolve(doc: &Document, kind: ActionKind, range: (u32, u32), options: &EncodeOptions) -> Result<Action, String> {
+pub fn resolve(
+    doc: &Document,
+    kind: ActionKind,
+    range: (u32, u32),
+    options: &EncodeOptions,
+) -> Result<Action, String> {
     let action = match kind {
         ActionKind::EncodeAll => encode_all(doc, options),
         ActionKind::DecodeAll => decode_all(doc),
-        ActionKind::Encode(ty) => encode_here(doc, range, options).into_iter().find(|a| a.kind == ActionKind::Encode(ty)),
+        ActionKind::Encode(ty) => encode_here(doc, range, options)
+            .into_iter()
+            .find(|a| a.kind == ActionKind::Encode(ty)),
         ActionKind::Decode => decode_here(doc, range),
         ActionKind::QuickFix => None,
     };
@@ -145,15 +181,39 @@ fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Ve
         let title = encode_title(ty, nodes.len());
         let coded: Vec<&NodeOutcome> = nodes.iter().copied().filter(|n| n.result.is_ok()).collect();
         if coded.is_empty() {
-            out.push(Action { title, kind: ActionKind::Encode(ty), edits: Vec::new(), disabled: Some(refusals(&nodes)), deferred: false });
+            out.push(Action {
+                title,
+                kind: ActionKind::Encode(ty),
+                edits: Vec::new(),
+                disabled: Some(refusals(&nodes)),
+                deferred: false,
+            });
             continue;
         }
         // The edits of this type's coded nodes, and the declarations of their coded types only.
-        let mut edits: Vec<TextEdit> =
-            here.edits.iter().filter(|e| coded.iter().any(|n| n.start as usize <= e.start && e.end <= n.end as usize)).cloned().collect();
-        let types: Vec<&str> = coded.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
+        let mut edits: Vec<TextEdit> = here
+            .edits
+            .iter()
+            .filter(|e| {
+                coded
+                    .iter()
+                    .any(|n| n.start as usize <= e.start && e.end <= n.end as usize)
+            })
+            .cloned()
+            .collect();
+        let types: Vec<&str> = coded
+            .iter()
+            .filter_map(|n| n.result.as_ref().ok())
+            .map(|c| c.coded_type)
+            .collect();
         edits.extend(protos::insert_missing(tree, &types, &options.decoders));
-        out.push(Action { title, kind: ActionKind::Encode(ty), edits, disabled: None, deferred: false });
+        out.push(Action {
+            title,
+            kind: ActionKind::Encode(ty),
+            edits,
+            disabled: None,
+            deferred: false,
+        });
     }
     out
 }
@@ -161,7 +221,13 @@ fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Ve
 /// "Decode node" for the coded nodes overlapping `range`, decoded now.
 fn decode_here(doc: &Document, range: (u32, u32)) -> Option<Action> {
     let decoded = decode_selection(doc.tree(), Some(range));
-    (!decoded.nodes.is_empty()).then(|| decode_action(decode_title(decoded.nodes.len()), ActionKind::Decode, decoded))
+    (!decoded.nodes.is_empty()).then(|| {
+        decode_action(
+            decode_title(decoded.nodes.len()),
+            ActionKind::Decode,
+            decoded,
+        )
+    })
 }
 
 /// Quick fixes for the diagnostics that touch `range`: the suggested name of a misspelled node
@@ -174,18 +240,35 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32), decoders: &protos::Decoder
             out.push(Action {
                 title: format!("Change to '{s}'"),
                 kind: ActionKind::QuickFix,
-                edits: vec![TextEdit { start: d.start as usize, end: d.end as usize, insert: s.as_bytes().to_vec() }],
+                edits: vec![TextEdit {
+                    start: d.start as usize,
+                    end: d.end as usize,
+                    insert: s.as_bytes().to_vec(),
+                }],
                 disabled: None,
                 deferred: false,
             });
         }
     }
     let tree = doc.tree();
-    let used: Vec<&str> = protos::CODED_TYPES.iter().copied().filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty()).collect();
+    let used: Vec<&str> = protos::CODED_TYPES
+        .iter()
+        .copied()
+        .filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty())
+        .collect();
     if let Some(edit) = protos::insert_missing(tree, &used, decoders) {
-        let touches = used.iter().flat_map(|t| wrl_scene::extract::find_nodes(tree, t)).any(|f| f.node.0.start() <= range.1 && range.0 <= f.node.0.end());
+        let touches = used
+            .iter()
+            .flat_map(|t| wrl_scene::extract::find_nodes(tree, t))
+            .any(|f| f.node.0.start() <= range.1 && range.0 <= f.node.0.end());
         if touches {
-            out.push(Action { title: "Declare the coded node PROTOs".to_string(), kind: ActionKind::QuickFix, edits: vec![edit], disabled: None, deferred: false });
+            out.push(Action {
+                title: "Declare the coded node PROTOs".to_string(),
+                kind: ActionKind::QuickFix,
+                edits: vec![edit],
+                disabled: None,
+                deferred: false,
+            });
         }
     }
     out
@@ -193,13 +276,21 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32), decoders: &protos::Decoder
 
 /// "Encode all", when the document has a plain node to code.
 pub fn encode_all(doc: &Document, options: &EncodeOptions) -> Option<Action> {
-    encode_action("Encode all".to_string(), ActionKind::EncodeAll, &doc.encoded_all(options))
+    encode_action(
+        "Encode all".to_string(),
+        ActionKind::EncodeAll,
+        &doc.encoded_all(options),
+    )
 }
 
 /// The `wrlc.encode` command: every codable node overlapping `range`, whatever its type (the
 /// PROTO declarations included); `None` when there is none.
 pub fn encode_range(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Option<Action> {
-    encode_action("Encode".to_string(), ActionKind::Encode("node"), &encode_selection(doc.tree(), &doc.coding_options(options), Some(range)))
+    encode_action(
+        "Encode".to_string(),
+        ActionKind::Encode("node"),
+        &encode_selection(doc.tree(), &doc.coding_options(options), Some(range)),
+    )
 }
 
 /// One action for every node of `encoded`: its edits, or disabled with the reasons when none
@@ -211,14 +302,25 @@ fn encode_action(title: String, kind: ActionKind, encoded: &Encoded) -> Option<A
     }
     let refs: Vec<&NodeOutcome> = nodes.iter().collect();
     let disabled = (!nodes.iter().any(|n| n.result.is_ok())).then(|| refusals(&refs));
-    let edits = if disabled.is_some() { Vec::new() } else { edits.clone() };
-    Some(Action { title, kind, edits, disabled, deferred: false })
+    let edits = if disabled.is_some() {
+        Vec::new()
+    } else {
+        edits.clone()
+    };
+    Some(Action {
+        title,
+        kind,
+        edits,
+        disabled,
+        deferred: false,
+    })
 }
 
 /// The `wrlc.decode` command: every coded node overlapping `range`.
 pub fn decode_range(doc: &Document, range: (u32, u32)) -> Option<Action> {
     let decoded = decode_selection(doc.tree(), Some(range));
-    (!decoded.nodes.is_empty()).then(|| decode_action("Decode".to_string(), ActionKind::Decode, decoded))
+    (!decoded.nodes.is_empty())
+        .then(|| decode_action("Decode".to_string(), ActionKind::Decode, decoded))
 }
 
 /// "Decode all", when the document has a coded node.
@@ -227,15 +329,36 @@ pub fn decode_all(doc: &Document) -> Option<Action> {
     if decoded.nodes.is_empty() {
         return None;
     }
-    Some(decode_action("Decode all".to_string(), ActionKind::DecodeAll, (*decoded).clone()))
+    Some(decode_action(
+        "Decode all".to_string(),
+        ActionKind::DecodeAll,
+        (*decoded).clone(),
+    ))
 }
 
 fn decode_action(title: String, kind: ActionKind, decoded: Decoded) -> Action {
-    let problems: Vec<String> = decoded.nodes.iter().filter_map(|n| n.result.as_ref().err()).map(|p| p.message.clone()).collect();
+    let problems: Vec<String> = decoded
+        .nodes
+        .iter()
+        .filter_map(|n| n.result.as_ref().err())
+        .map(|p| p.message.clone())
+        .collect();
     if problems.len() == decoded.nodes.len() {
-        return Action { title, kind, edits: Vec::new(), disabled: Some(problems.join("; ")), deferred: false };
+        return Action {
+            title,
+            kind,
+            edits: Vec::new(),
+            disabled: Some(problems.join("; ")),
+            deferred: false,
+        };
     }
-    Action { title, kind, edits: decoded.edits, disabled: None, deferred: false }
+    Action {
+        title,
+        kind,
+        edits: decoded.edits,
+        disabled: None,
+        deferred: false,
+    }
 }
 
 /// Why none of `nodes` can be coded: the distinct reasons, each with its node's name.
@@ -269,7 +392,17 @@ pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
 /// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
 /// configuration lists exactly these; tests/editor_packages.rs compares them).
 /// `wrapArrays` is read by [`crate::formatting::wrap_from_json`].
-pub const SETTINGS: [&str; 9] = ["tolerance", "posBits", "texBits", "angleTolerance", "rawNormals", "lossless", "predictor", "decoders", "wrapArrays"];
+pub const SETTINGS: [&str; 9] = [
+    "tolerance",
+    "posBits",
+    "texBits",
+    "angleTolerance",
+    "rawNormals",
+    "lossless",
+    "predictor",
+    "decoders",
+    "wrapArrays",
+];
 
 /// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
 /// `angleTolerance`, `rawNormals`, `lossless`, `predictor`, `decoders`); anything missing or malformed keeps the
@@ -277,8 +410,17 @@ pub const SETTINGS: [&str; 9] = ["tolerance", "posBits", "texBits", "angleTolera
 pub fn settings_from_json(v: &Value) -> EncodeOptions {
     let mut o = EncodeOptions::default();
     let Some(m) = v.as_object() else { return o };
-    let float = |k: &str| m.get(k).and_then(Value::as_f64).filter(|x| x.is_finite() && *x > 0.0);
-    let bits = |k: &str| m.get(k).and_then(Value::as_u64).filter(|b| (1..=24).contains(b)).map(|b| b as u32);
+    let float = |k: &str| {
+        m.get(k)
+            .and_then(Value::as_f64)
+            .filter(|x| x.is_finite() && *x > 0.0)
+    };
+    let bits = |k: &str| {
+        m.get(k)
+            .and_then(Value::as_u64)
+            .filter(|b| (1..=24).contains(b))
+            .map(|b| b as u32)
+    };
     if let Some(t) = float("tolerance") {
         o.tolerance = t;
     }
@@ -302,7 +444,11 @@ pub fn settings_from_json(v: &Value) -> EncodeOptions {
         Some("parallelogram") => Some(Predictor::Parallelogram),
         _ => None,
     };
-    if let Some(d) = m.get("decoders").and_then(Value::as_str).and_then(|d| protos::Decoders::parse(d).ok()) {
+    if let Some(d) = m
+        .get("decoders")
+        .and_then(Value::as_str)
+        .and_then(|d| protos::Decoders::parse(d).ok())
+    {
         o.decoders = d;
     }
     o
@@ -320,7 +466,12 @@ pub(crate) mod tests {
         let mut points = Vec::new();
         for j in 0..n {
             for i in 0..n {
-                points.push(format!("{} {} {}", i as f64 * 0.5, j as f64 * 0.25, ((i * j) % 5) as f64 * 0.1));
+                points.push(format!(
+                    "{} {} {}",
+                    i as f64 * 0.5,
+                    j as f64 * 0.25,
+                    ((i * j) % 5) as f64 * 0.1
+                ));
             }
         }
         let mut index = Vec::new();
@@ -357,13 +508,25 @@ pub(crate) mod tests {
     fn encode_at_the_cursor_checks_and_decodes_back() {
         let text = scene();
         let doc = Document::new(&text, 1);
-        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "A IndexedFaceSet")), &EncodeOptions::default(), false);
+        let actions = code_actions(
+            &doc,
+            (at(&text, "A IndexedFaceSet"), at(&text, "A IndexedFaceSet")),
+            &EncodeOptions::default(),
+            false,
+        );
         let titles: Vec<&str> = actions.iter().map(|a| a.title.as_str()).collect();
-        assert_eq!(titles, ["Encode IndexedFaceSet", "Encode all"], "{actions:?}");
+        assert_eq!(
+            titles,
+            ["Encode IndexedFaceSet", "Encode all"],
+            "{actions:?}"
+        );
         let enc = &actions[0];
         assert_eq!(enc.disabled, None);
         let coded = apply(&text, enc);
-        assert!(coded.contains("DEF A CodedIndexedFaceSet") && coded.contains("DEF B IndexedFaceSet"), "{coded}");
+        assert!(
+            coded.contains("DEF A CodedIndexedFaceSet") && coded.contains("DEF B IndexedFaceSet"),
+            "{coded}"
+        );
         assert!(coded.contains("PROTO CodedIndexedFaceSet") && coded.contains("# kept"));
         let coded_doc = Document::new(&coded, 2);
         assert_eq!(wrl_scene::check(coded_doc.tree()), vec![]);
@@ -371,7 +534,10 @@ pub(crate) mod tests {
         // On the coded node: decode it; the declarations go with it.
         let p = at(&coded, "CodedIndexedFaceSet {");
         let actions = code_actions(&coded_doc, (p, p), &EncodeOptions::default(), false);
-        let dec = actions.iter().find(|a| a.kind == ActionKind::Decode).expect("a decode action");
+        let dec = actions
+            .iter()
+            .find(|a| a.kind == ActionKind::Decode)
+            .expect("a decode action");
         assert_eq!(dec.title, "Decode node");
         let back = apply(&coded, dec);
         assert!(!back.contains("PROTO") && !back.contains("Coded"), "{back}");
@@ -382,7 +548,12 @@ pub(crate) mod tests {
     fn a_selection_over_two_meshes_counts_them() {
         let text = scene();
         let doc = Document::new(&text, 1);
-        let actions = code_actions(&doc, (at(&text, "A IndexedFaceSet"), at(&text, "B IndexedFaceSet")), &EncodeOptions::default(), false);
+        let actions = code_actions(
+            &doc,
+            (at(&text, "A IndexedFaceSet"), at(&text, "B IndexedFaceSet")),
+            &EncodeOptions::default(),
+            false,
+        );
         assert_eq!(actions[0].title, "Encode 2 IndexedFaceSets");
         let coded = apply(&text, &actions[0]);
         assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 2);
@@ -397,7 +568,10 @@ pub(crate) mod tests {
         let actions = code_actions(&doc, (p, p), &EncodeOptions::default(), false);
         let enc = &actions[0];
         assert_eq!(enc.title, "Encode IndexedFaceSet");
-        assert_eq!(enc.disabled.as_deref(), Some("its coord node is shared (USE)"));
+        assert_eq!(
+            enc.disabled.as_deref(),
+            Some("its coord node is shared (USE)")
+        );
         assert!(enc.edits.is_empty());
     }
 
@@ -408,10 +582,20 @@ pub(crate) mod tests {
         let all = encode_all(&doc, &EncodeOptions::default()).unwrap();
         assert_eq!(all.disabled, None);
         let coded = apply(&text, &all);
-        assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 2, "the shared ones stay plain");
+        assert_eq!(
+            coded.matches("CodedIndexedFaceSet {").count(),
+            2,
+            "the shared ones stay plain"
+        );
         let coded_doc = Document::new(&coded, 2);
         assert_eq!(wrl_scene::check(coded_doc.tree()), vec![]);
-        assert!(encode_all(&coded_doc, &EncodeOptions::default()).unwrap().disabled.is_some(), "only the shared meshes are left");
+        assert!(
+            encode_all(&coded_doc, &EncodeOptions::default())
+                .unwrap()
+                .disabled
+                .is_some(),
+            "only the shared meshes are left"
+        );
         let dec = decode_all(&coded_doc).unwrap();
         assert_eq!(dec.disabled, None);
         let back = apply(&coded, &dec);
@@ -422,7 +606,10 @@ pub(crate) mod tests {
     #[test]
     fn a_broken_coded_node_is_a_decode_problem() {
         let text = scene();
-        let coded = apply(&text, &encode_all(&Document::new(&text, 1), &EncodeOptions::default()).unwrap());
+        let coded = apply(
+            &text,
+            &encode_all(&Document::new(&text, 1), &EncodeOptions::default()).unwrap(),
+        );
         // Cut the coded connectivity short.
         let start = coded.find("coordIndex [").unwrap() + "coordIndex [".len();
         let end = start + coded[start..].find(']').unwrap();
@@ -438,27 +625,60 @@ pub(crate) mod tests {
     #[test]
     fn quick_fixes_change_misspelled_names_and_declare_coded_protos() {
         let doc = Document::new("#VRML V2.0 utf8\nShape { apperance Appearance { } }\nShape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] } }\n", 1);
-        let at = doc.text().windows(9).position(|w| w == b"apperance").unwrap() as u32;
+        let at = doc
+            .text()
+            .windows(9)
+            .position(|w| w == b"apperance")
+            .unwrap() as u32;
         let fixes = quick_fixes(&doc, (at, at), &protos::Decoders::Embed);
         assert_eq!(fixes.len(), 1);
         assert_eq!(fixes[0].title, "Change to 'appearance'");
         let fixed = wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits);
-        assert!(String::from_utf8(fixed).unwrap().contains("Shape { appearance Appearance"));
+        assert!(String::from_utf8(fixed)
+            .unwrap()
+            .contains("Shape { appearance Appearance"));
         let at = doc.text().windows(5).position(|w| w == b"Coded").unwrap() as u32;
         let fixes = quick_fixes(&doc, (at, at), &protos::Decoders::Embed);
-        assert_eq!(fixes.iter().map(|f| f.title.as_str()).collect::<Vec<_>>(), ["Declare the coded node PROTOs"]);
+        assert_eq!(
+            fixes.iter().map(|f| f.title.as_str()).collect::<Vec<_>>(),
+            ["Declare the coded node PROTOs"]
+        );
         let declared = wrl_syntax::parse(wrl_scene::edit::apply_edits(doc.text(), &fixes[0].edits));
-        assert_eq!(wrl_scene::coded::protos::declared(&declared), ["CodedIndexedFaceSet"]);
+        assert_eq!(
+            wrl_scene::coded::protos::declared(&declared),
+            ["CodedIndexedFaceSet"]
+        );
     }
 
     #[test]
     fn settings_read_from_json_with_the_cli_defaults() {
         assert_eq!(settings_from_json(&Value::Null), EncodeOptions::default());
-        let o = settings_from_json(&json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta", "rawNormals": true}));
-        assert_eq!((o.tolerance, o.pos_bits, o.tex_bits, o.angle_tolerance, o.lossless, o.raw_normals), (0.001, Some(8), Some(12), 0.5, true, true));
+        let o = settings_from_json(
+            &json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta", "rawNormals": true}),
+        );
+        assert_eq!(
+            (
+                o.tolerance,
+                o.pos_bits,
+                o.tex_bits,
+                o.angle_tolerance,
+                o.lossless,
+                o.raw_normals
+            ),
+            (0.001, Some(8), Some(12), 0.5, true, true)
+        );
         assert_eq!(o.predictor, Some(Predictor::Delta));
-        assert_eq!(settings_from_json(&json!({"posBits": 99, "tolerance": -1, "decoders": "inline"})), EncodeOptions::default());
-        assert_eq!(settings_from_json(&json!({"decoders": "extern:../wrlc-decoders.wrl"})).decoders, protos::Decoders::Extern("../wrlc-decoders.wrl".into()));
-        assert_eq!(settings_from_json(&json!({"decoders": "none"})).decoders, protos::Decoders::None);
+        assert_eq!(
+            settings_from_json(&json!({"posBits": 99, "tolerance": -1, "decoders": "inline"})),
+            EncodeOptions::default()
+        );
+        assert_eq!(
+            settings_from_json(&json!({"decoders": "extern:../wrlc-decoders.wrl"})).decoders,
+            protos::Decoders::Extern("../wrlc-decoders.wrl".into())
+        );
+        assert_eq!(
+            settings_from_json(&json!({"decoders": "none"})).decoders,
+            protos::Decoders::None
+        );
     }
 }

@@ -9,8 +9,8 @@ use wrl_scene::syntax_view::{text_of, FieldView, NodeView, Value};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, TokenKind};
 
 use crate::document::Document;
-use wrl_scene::names::TypeRef;
 use crate::locate::{self, MemberInfo};
+use wrl_scene::names::TypeRef;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum CompletionKind {
@@ -45,13 +45,19 @@ enum Place<'a> {
     /// A statement of the file or of a PROTO body: nodes of these classes.
     Statement(NodeClasses),
     /// The value of field `field` of node `node`.
-    Value { node: SyntaxNode<'a>, field: &'a [u8] },
+    Value {
+        node: SyntaxNode<'a>,
+        field: &'a [u8],
+    },
     /// A body item of `node`: its fields.
     Fields(SyntaxNode<'a>),
     UseName,
     RouteNode,
     /// After `Node.` in a ROUTE: its eventOuts (before TO) or eventIns (after).
-    RouteEvent { node: SyntaxToken<'a>, sending: bool },
+    RouteEvent {
+        node: SyntaxToken<'a>,
+        sending: bool,
+    },
 }
 
 pub fn completions(doc: &Document, offset: u32) -> Completions {
@@ -63,17 +69,25 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
     }
     let word_start = start as u32;
     let prefix = &text[start..offset as usize];
-    let mut out = Completions { replace: (word_start, offset), entries: Vec::new() };
-    let Some((place, after_def)) = place(doc, word_start) else { return out };
+    let mut out = Completions {
+        replace: (word_start, offset),
+        entries: Vec::new(),
+    };
+    let Some((place, after_def)) = place(doc, word_start) else {
+        return out;
+    };
     match place {
         Place::Statement(classes) => {
             node_types(doc, word_start, classes, &mut out.entries);
             if !after_def {
-                out.entries.extend(["DEF", "PROTO", "EXTERNPROTO", "ROUTE"].map(keyword));
+                out.entries
+                    .extend(["DEF", "PROTO", "EXTERNPROTO", "ROUTE"].map(keyword));
             }
         }
         Place::Value { node, field } => {
-            let Some(m) = locate::member(doc, node, &String::from_utf8_lossy(field)) else { return out };
+            let Some(m) = locate::member(doc, node, &String::from_utf8_lossy(field)) else {
+                return out;
+            };
             match m.ty {
                 Some(t) if t.is_node() => {
                     node_types(doc, word_start, m.accepts, &mut out.entries);
@@ -101,12 +115,19 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
         }
         Place::RouteEvent { node, sending } => events(doc, node, sending, &mut out.entries),
     }
-    out.entries.retain(|e| e.label.as_bytes().starts_with(prefix));
+    out.entries
+        .retain(|e| e.label.as_bytes().starts_with(prefix));
     out
 }
 
 fn keyword(kw: &str) -> CompletionEntry {
-    CompletionEntry { label: kw.to_string(), kind: CompletionKind::Keyword, detail: None, doc: None, snippet: None }
+    CompletionEntry {
+        label: kw.to_string(),
+        kind: CompletionKind::Keyword,
+        detail: None,
+        doc: None,
+        snippet: None,
+    }
 }
 
 /// The place, and whether a `DEF name` stands right before it.
@@ -135,10 +156,13 @@ fn place_inner<'a>(doc: &'a Document, at: u32, after_def: &mut bool) -> Option<P
         Some(TokenKind::KwRoute | TokenKind::KwTo) => return Some(Place::RouteNode),
         Some(TokenKind::Dot) => {
             let dot = prev?;
-            let node = locate::prev_significant(root, dot.start()).filter(|t| t.kind() == TokenKind::Ident)?;
+            let node = locate::prev_significant(root, dot.start())
+                .filter(|t| t.kind() == TokenKind::Ident)?;
             let path = root.ancestors_at(dot.start());
             let route = path.iter().rev().find(|n| n.kind() == NodeKind::Route)?;
-            let sending = !route.significant_tokens().any(|t| t.kind() == TokenKind::KwTo && t.start() < dot.start());
+            let sending = !route
+                .significant_tokens()
+                .any(|t| t.kind() == TokenKind::KwTo && t.start() < dot.start());
             return Some(Place::RouteEvent { node, sending });
         }
         _ => {}
@@ -151,7 +175,10 @@ fn place_inner<'a>(doc: &'a Document, at: u32, after_def: &mut bool) -> Option<P
         let own = match n.kind() {
             NodeKind::Error => true,
             NodeKind::Field => FieldView(n).name().is_some_and(|t| t.start() == at),
-            NodeKind::Node => NodeView(n).type_name().is_some_and(|t| t.start() == at) || NodeView(n).def_name().is_some_and(|t| t.start() >= at),
+            NodeKind::Node => {
+                NodeView(n).type_name().is_some_and(|t| t.start() == at)
+                    || NodeView(n).def_name().is_some_and(|t| t.start() >= at)
+            }
             NodeKind::Route | NodeKind::Use => return None,
             _ => false,
         };
@@ -168,16 +195,24 @@ fn place_inner<'a>(doc: &'a Document, at: u32, after_def: &mut bool) -> Option<P
             let node = locate::owner_of_body(&path, i)?;
             // `field |` with the value still missing.
             if let Some(p) = prev {
-                let field = n.child_nodes().find(|f| f.kind() == NodeKind::Field && FieldView(*f).name().is_some_and(|t| t.start() == p.start()));
+                let field = n.child_nodes().find(|f| {
+                    f.kind() == NodeKind::Field
+                        && FieldView(*f).name().is_some_and(|t| t.start() == p.start())
+                });
                 if let Some(f) = field {
                     let missing = match FieldView(f).value() {
                         None => true,
                         // `field DEF name |`: the node has no type yet.
-                        Some(Value::Node(v)) => NodeView(v).type_name().is_none_or(|t| t.start() >= at),
+                        Some(Value::Node(v)) => {
+                            NodeView(v).type_name().is_none_or(|t| t.start() >= at)
+                        }
                         Some(_) => false,
                     };
                     if missing {
-                        return Some(Place::Value { node, field: p.text() });
+                        return Some(Place::Value {
+                            node,
+                            field: p.text(),
+                        });
                     }
                 }
             }
@@ -185,19 +220,31 @@ fn place_inner<'a>(doc: &'a Document, at: u32, after_def: &mut bool) -> Option<P
         }
         NodeKind::Field => {
             let node = locate::owner_of_body(&path, i.checked_sub(1)?)?;
-            Some(Place::Value { node, field: FieldView(n).name()?.text() })
+            Some(Place::Value {
+                node,
+                field: FieldView(n).name()?.text(),
+            })
         }
         NodeKind::MfValue => {
-            let field = path.get(i.checked_sub(1)?).filter(|f| f.kind() == NodeKind::Field)?;
+            let field = path
+                .get(i.checked_sub(1)?)
+                .filter(|f| f.kind() == NodeKind::Field)?;
             let node = locate::owner_of_body(&path, i.checked_sub(2)?)?;
-            Some(Place::Value { node, field: FieldView(*field).name()?.text() })
+            Some(Place::Value {
+                node,
+                field: FieldView(*field).name()?.text(),
+            })
         }
         _ => None,
     }
 }
 
 fn node_types(doc: &Document, at: u32, accepts: NodeClasses, out: &mut Vec<CompletionEntry>) {
-    let accepts = if accepts.is_empty() { NodeClasses::ANY } else { accepts };
+    let accepts = if accepts.is_empty() {
+        NodeClasses::ANY
+    } else {
+        accepts
+    };
     for def in wrl_scene::node_table::NODES {
         if def.classes.intersects(accepts) {
             out.push(CompletionEntry {
@@ -217,8 +264,18 @@ fn node_types(doc: &Document, at: u32, accepts: NodeClasses, out: &mut Vec<Compl
             out.push(CompletionEntry {
                 label: proto.name.clone(),
                 kind: CompletionKind::Proto,
-                detail: Some(if proto.external { "EXTERNPROTO" } else { "PROTO" }.to_string()),
-                doc: Some(format!("declared at line {}", doc.line_number(proto.name_span.0))),
+                detail: Some(
+                    if proto.external {
+                        "EXTERNPROTO"
+                    } else {
+                        "PROTO"
+                    }
+                    .to_string(),
+                ),
+                doc: Some(format!(
+                    "declared at line {}",
+                    doc.line_number(proto.name_span.0)
+                )),
                 snippet: Some(format!("{} {{ $0 }}", proto.name)),
             });
         }
@@ -249,7 +306,13 @@ fn member_entry(m: &MemberInfo, kind: CompletionKind) -> CompletionEntry {
     if !m.default.is_empty() {
         detail.push_str(&format!(" = {}", m.default));
     }
-    CompletionEntry { label: m.name.clone(), kind, detail: Some(detail), doc: m.doc.map(str::to_string), snippet: None }
+    CompletionEntry {
+        label: m.name.clone(),
+        kind,
+        detail: Some(detail),
+        doc: m.doc.map(str::to_string),
+        snippet: None,
+    }
 }
 
 /// The fields of `node` that can be given a value here and are not set yet (in a PROTO body,
@@ -261,10 +324,19 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
         .filter(|t| t.start() != at)
         .map(|t| t.text().to_vec())
         .collect();
-    let in_proto = doc.tree().root().ancestors_at(at).iter().any(|n| n.kind() == NodeKind::ProtoBody);
+    let in_proto = doc
+        .tree()
+        .root()
+        .ancestors_at(at)
+        .iter()
+        .any(|n| n.kind() == NodeKind::ProtoBody);
     let names: Vec<String> = match locate::type_of(doc, node) {
         TypeRef::Builtin(def) => def.fields.iter().map(|f| f.name.to_string()).collect(),
-        TypeRef::Proto(p) => doc.index().protos[p].decls.iter().map(|d| d.name.clone()).collect(),
+        TypeRef::Proto(p) => doc.index().protos[p]
+            .decls
+            .iter()
+            .map(|d| d.name.clone())
+            .collect(),
         TypeRef::Unknown => Vec::new(),
     };
     let mut seen = HashSet::new();
@@ -272,9 +344,15 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
         if set.contains(name.as_bytes()) || !seen.insert(name.clone()) {
             continue;
         }
-        let Some(m) = locate::member(doc, node, &name) else { continue };
+        let Some(m) = locate::member(doc, node, &name) else {
+            continue;
+        };
         if m.access.has_value() || in_proto {
-            let kind = if m.access.has_value() { CompletionKind::Field } else { CompletionKind::Event };
+            let kind = if m.access.has_value() {
+                CompletionKind::Field
+            } else {
+                CompletionKind::Event
+            };
             out.push(member_entry(&m, kind));
         }
     }
@@ -287,14 +365,35 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
 }
 
 /// The events of the DEF'd node `node_tok` names that a ROUTE can send from (or to).
-fn events(doc: &Document, node_tok: SyntaxToken<'_>, sending: bool, out: &mut Vec<CompletionEntry>) {
+fn events(
+    doc: &Document,
+    node_tok: SyntaxToken<'_>,
+    sending: bool,
+    out: &mut Vec<CompletionEntry>,
+) {
     let index = doc.index();
-    let Some(i) = index.visible_defs(node_tok.start() + 1).into_iter().find(|&i| index.defs[i].name == text_of(&node_tok)) else { return };
+    let Some(i) = index
+        .visible_defs(node_tok.start() + 1)
+        .into_iter()
+        .find(|&i| index.defs[i].name == text_of(&node_tok))
+    else {
+        return;
+    };
     let def = &index.defs[i];
     let root = doc.tree().root();
-    let Some(node) = root.ancestors_at(def.node_span.0).into_iter().find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0) else { return };
+    let Some(node) = root
+        .ancestors_at(def.node_span.0)
+        .into_iter()
+        .find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0)
+    else {
+        return;
+    };
     let mut push = |m: MemberInfo, name: String| {
-        let ok = if sending { m.access.can_send() } else { m.access.can_receive() };
+        let ok = if sending {
+            m.access.can_send()
+        } else {
+            m.access.can_receive()
+        };
         if ok {
             let mut e = member_entry(&m, CompletionKind::Event);
             e.label = name;
@@ -304,7 +403,9 @@ fn events(doc: &Document, node_tok: SyntaxToken<'_>, sending: bool, out: &mut Ve
     match def.ty {
         TypeRef::Builtin(d) => {
             for f in d.fields {
-                let Some(m) = locate::member(doc, node, f.name) else { continue };
+                let Some(m) = locate::member(doc, node, f.name) else {
+                    continue;
+                };
                 // An exposedField is written in its event form: `x_changed` or `set_x`.
                 let name = match (f.access, sending) {
                     (Access::ExposedField, true) => format!("{}_changed", f.name),
@@ -314,8 +415,13 @@ fn events(doc: &Document, node_tok: SyntaxToken<'_>, sending: bool, out: &mut Ve
                 push(m, name);
             }
             if d.name == "Script" {
-                for item in NodeView(node).items().filter(|n| n.kind() == NodeKind::InterfaceDecl) {
-                    if let Some(m) = locate::decl_member(doc, wrl_scene::syntax_view::DeclView(item)) {
+                for item in NodeView(node)
+                    .items()
+                    .filter(|n| n.kind() == NodeKind::InterfaceDecl)
+                {
+                    if let Some(m) =
+                        locate::decl_member(doc, wrl_scene::syntax_view::DeclView(item))
+                    {
                         let name = m.name.clone();
                         push(m, name);
                     }
@@ -342,17 +448,28 @@ mod tests {
         let at = src.find('|').unwrap();
         let text = src.replacen('|', "", 1);
         let doc = Document::new(&text, 1);
-        completions(&doc, at as u32).entries.into_iter().map(|e| e.label).collect()
+        completions(&doc, at as u32)
+            .entries
+            .into_iter()
+            .map(|e| e.label)
+            .collect()
     }
 
     #[test]
     fn node_types_fit_the_field() {
         let got = complete("#VRML V2.0 utf8\nShape { geometry | }\n");
-        assert!(got.contains(&"Box".to_string()) && got.contains(&"IndexedFaceSet".to_string()), "{got:?}");
-        assert!(!got.contains(&"Material".to_string()) && !got.contains(&"Transform".to_string()), "{got:?}");
+        assert!(
+            got.contains(&"Box".to_string()) && got.contains(&"IndexedFaceSet".to_string()),
+            "{got:?}"
+        );
+        assert!(
+            !got.contains(&"Material".to_string()) && !got.contains(&"Transform".to_string()),
+            "{got:?}"
+        );
         let got = complete("#VRML V2.0 utf8\nShape { geometry Ind| }\n");
         assert_eq!(got, ["IndexedFaceSet", "IndexedLineSet"]);
-        let got = complete("#VRML V2.0 utf8\nShape { appearance Appearance { material DEF M | } }\n");
+        let got =
+            complete("#VRML V2.0 utf8\nShape { appearance Appearance { material DEF M | } }\n");
         assert_eq!(got, ["Material"]);
         let got = complete("#VRML V2.0 utf8\nGroup { children [ Sh| ] }\n");
         assert_eq!(got, ["Shape"]);
@@ -362,12 +479,20 @@ mod tests {
     fn protos_in_scope_by_their_class() {
         let src = "#VRML V2.0 utf8\nPROTO Ball [ ] { Sphere { } }\nPROTO Lamp [ ] { PointLight { } }\nShape { geometry | }\nGroup { children [ | ] }\n";
         let geometry = complete(src);
-        assert!(geometry.contains(&"Ball".to_string()) && !geometry.contains(&"Lamp".to_string()), "{geometry:?}");
+        assert!(
+            geometry.contains(&"Ball".to_string()) && !geometry.contains(&"Lamp".to_string()),
+            "{geometry:?}"
+        );
         let second = src.replacen('|', "", 1);
         let children = complete(&second);
-        assert!(children.contains(&"Lamp".to_string()) && !children.contains(&"Ball".to_string()), "{children:?}");
+        assert!(
+            children.contains(&"Lamp".to_string()) && !children.contains(&"Ball".to_string()),
+            "{children:?}"
+        );
         // Not before its declaration.
-        let before = complete("#VRML V2.0 utf8\nGroup { children [ | ] }\nPROTO Lamp [ ] { PointLight { } }\n");
+        let before = complete(
+            "#VRML V2.0 utf8\nGroup { children [ | ] }\nPROTO Lamp [ ] { PointLight { } }\n",
+        );
         assert!(!before.contains(&"Lamp".to_string()));
     }
 
@@ -376,11 +501,21 @@ mod tests {
         let got = complete("#VRML V2.0 utf8\nTransform { translation 1 2 3 tr| }\n");
         assert!(got.is_empty(), "translation is set already: {got:?}");
         let got = complete("#VRML V2.0 utf8\nTransform { | }\n");
-        assert!(got.contains(&"children".to_string()) && got.contains(&"scale".to_string()), "{got:?}");
-        assert!(!got.contains(&"addChildren".to_string()), "eventIns take no value outside a PROTO");
+        assert!(
+            got.contains(&"children".to_string()) && got.contains(&"scale".to_string()),
+            "{got:?}"
+        );
+        assert!(
+            !got.contains(&"addChildren".to_string()),
+            "eventIns take no value outside a PROTO"
+        );
         let got = complete("#VRML V2.0 utf8\nMaterial { diffuseColor 1 0 0 | }\n");
-        assert!(got.contains(&"shininess".to_string()) && !got.contains(&"diffuseColor".to_string()), "{got:?}");
-        let got = complete("#VRML V2.0 utf8\nPROTO P [ field SFFloat size 1 ] { Box { } }\nP { s| }\n");
+        assert!(
+            got.contains(&"shininess".to_string()) && !got.contains(&"diffuseColor".to_string()),
+            "{got:?}"
+        );
+        let got =
+            complete("#VRML V2.0 utf8\nPROTO P [ field SFFloat size 1 ] { Box { } }\nP { s| }\n");
         assert_eq!(got, ["size"]);
     }
 
@@ -394,10 +529,16 @@ mod tests {
         let got = complete(&format!("{src}ROUTE Clock.fraction_changed TO |\n"));
         assert_eq!(got, ["Clock", "Later", "Mover"]);
         let got = complete(&format!("{src}ROUTE Clock.|\n"));
-        assert!(got.contains(&"fraction_changed".to_string()) && got.contains(&"isActive".to_string()), "{got:?}");
+        assert!(
+            got.contains(&"fraction_changed".to_string()) && got.contains(&"isActive".to_string()),
+            "{got:?}"
+        );
         assert!(!got.contains(&"set_startTime".to_string()), "{got:?}");
         let got = complete(&format!("{src}ROUTE Clock.fraction_changed TO Mover.|\n"));
-        assert!(got.contains(&"set_fraction".to_string()) && got.contains(&"set_key".to_string()), "{got:?}");
+        assert!(
+            got.contains(&"set_fraction".to_string()) && got.contains(&"set_key".to_string()),
+            "{got:?}"
+        );
         assert!(!got.contains(&"value_changed".to_string()), "{got:?}");
         // A DEF after the cursor is not offered.
         let got = complete("#VRML V2.0 utf8\nShape { geometry USE | }\nDEF B Box { }\n");
@@ -409,7 +550,12 @@ mod tests {
         let got = complete("#VRML V2.0 utf8\nTr|");
         assert_eq!(got, ["Transform"]);
         let got = complete("#VRML V2.0 utf8\n|");
-        assert!(got.contains(&"PROTO".to_string()) && got.contains(&"Group".to_string()) && !got.contains(&"Box".to_string()), "{got:?}");
+        assert!(
+            got.contains(&"PROTO".to_string())
+                && got.contains(&"Group".to_string())
+                && !got.contains(&"Box".to_string()),
+            "{got:?}"
+        );
         let got = complete("#VRML V2.0 utf8\nIndexedFaceSet { ccw | }\n");
         assert_eq!(got, ["TRUE", "FALSE"]);
     }

@@ -54,7 +54,9 @@ pub struct LineMap {
 
 impl LineMap {
     pub fn new(text: &str) -> LineMap {
-        LineMap { rope: Rope::from_str(text) }
+        LineMap {
+            rope: Rope::from_str(text),
+        }
     }
 
     pub fn rope(&self) -> &Rope {
@@ -114,11 +116,17 @@ impl LineMap {
         let col = match enc {
             Encoding::Utf8 => offset - start,
             Encoding::Utf16 => {
-                let (a, b) = (self.rope.byte_to_char(start), self.rope.byte_to_char(offset));
+                let (a, b) = (
+                    self.rope.byte_to_char(start),
+                    self.rope.byte_to_char(offset),
+                );
                 self.rope.char_to_utf16_cu(b) - self.rope.char_to_utf16_cu(a)
             }
         };
-        LinePos { line: line as u32, col: col as u32 }
+        LinePos {
+            line: line as u32,
+            col: col as u32,
+        }
     }
 
     /// The byte offset of a position. A line past the end gives the text's end; a column past
@@ -160,11 +168,17 @@ impl LineMap {
 // ---------------------------------------------------------------------------
 
 pub fn lsp_position(p: LinePos) -> lsp::Position {
-    lsp::Position { line: p.line, character: p.col }
+    lsp::Position {
+        line: p.line,
+        character: p.col,
+    }
 }
 
 pub fn line_pos(p: lsp::Position) -> LinePos {
-    LinePos { line: p.line, col: p.character }
+    LinePos {
+        line: p.line,
+        col: p.character,
+    }
 }
 
 pub fn range(lines: &LineMap, enc: Encoding, start: u32, end: u32) -> lsp::Range {
@@ -180,7 +194,10 @@ pub fn offset(lines: &LineMap, enc: Encoding, p: lsp::Position) -> usize {
 
 /// The byte offsets of a protocol range, in order (clients may send its ends either way).
 pub fn offsets(lines: &LineMap, enc: Encoding, r: lsp::Range) -> (u32, u32) {
-    let (a, b) = (offset(lines, enc, r.start) as u32, offset(lines, enc, r.end) as u32);
+    let (a, b) = (
+        offset(lines, enc, r.start) as u32,
+        offset(lines, enc, r.end) as u32,
+    );
     (a.min(b), a.max(b))
 }
 
@@ -205,7 +222,11 @@ pub fn diagnostic(lines: &LineMap, enc: Encoding, d: &wrl_scene::Diagnostic) -> 
 pub fn folding_range(lines: &LineMap, f: &Fold) -> Option<lsp::FoldingRange> {
     let start_line = lines.line_of(f.start as usize);
     let close_line = lines.line_of(f.end.saturating_sub(1) as usize);
-    let end_line = if f.collapsed_text.is_some() { close_line } else { close_line.saturating_sub(1) };
+    let end_line = if f.collapsed_text.is_some() {
+        close_line
+    } else {
+        close_line.saturating_sub(1)
+    };
     if end_line <= start_line {
         return None;
     }
@@ -238,11 +259,22 @@ pub fn document_symbol(lines: &LineMap, enc: Encoding, s: &Symbol) -> lsp::Docum
         deprecated: None,
         range: range(lines, enc, s.range.0, s.range.1),
         selection_range: range(lines, enc, s.selection.0, s.selection.1),
-        children: Some(s.children.iter().map(|c| document_symbol(lines, enc, c)).collect()),
+        children: Some(
+            s.children
+                .iter()
+                .map(|c| document_symbol(lines, enc, c))
+                .collect(),
+        ),
     }
 }
 
-pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &CompletionEntry, snippets: bool) -> lsp::CompletionItem {
+pub fn completion_item(
+    lines: &LineMap,
+    enc: Encoding,
+    replace: (u32, u32),
+    e: &CompletionEntry,
+    snippets: bool,
+) -> lsp::CompletionItem {
     let snippet = e.snippet.as_ref().filter(|_| snippets);
     let kind = match e.kind {
         CompletionKind::NodeType => lsp::CompletionItemKind::CLASS,
@@ -267,15 +299,30 @@ pub fn completion_item(lines: &LineMap, enc: Encoding, replace: (u32, u32), e: &
 }
 
 /// The scene layer's edits (byte ranges of the document's text) as one document's edit.
-pub fn workspace_edit(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, edits: &[wrl_scene::edit::TextEdit]) -> lsp::WorkspaceEdit {
-    lsp::WorkspaceEdit::new(std::collections::HashMap::from([(uri.clone(), text_edits(lines, enc, edits))]))
+pub fn workspace_edit(
+    lines: &LineMap,
+    enc: Encoding,
+    uri: &lsp::Uri,
+    edits: &[wrl_scene::edit::TextEdit],
+) -> lsp::WorkspaceEdit {
+    lsp::WorkspaceEdit::new(std::collections::HashMap::from([(
+        uri.clone(),
+        text_edits(lines, enc, edits),
+    )]))
 }
 
 /// The scene layer's edits as protocol text edits.
-pub fn text_edits(lines: &LineMap, enc: Encoding, edits: &[wrl_scene::edit::TextEdit]) -> Vec<lsp::TextEdit> {
+pub fn text_edits(
+    lines: &LineMap,
+    enc: Encoding,
+    edits: &[wrl_scene::edit::TextEdit],
+) -> Vec<lsp::TextEdit> {
     edits
         .iter()
-        .map(|e| lsp::TextEdit { range: range(lines, enc, e.start as u32, e.end as u32), new_text: String::from_utf8_lossy(&e.insert).into_owned() })
+        .map(|e| lsp::TextEdit {
+            range: range(lines, enc, e.start as u32, e.end as u32),
+            new_text: String::from_utf8_lossy(&e.insert).into_owned(),
+        })
         .collect()
 }
 
@@ -289,8 +336,12 @@ pub fn code_action(lines: &LineMap, enc: Encoding, uri: &lsp::Uri, a: &Action) -
     lsp::CodeAction {
         title: a.title.clone(),
         kind: Some(kind),
-        edit: (a.disabled.is_none() && !a.deferred).then(|| workspace_edit(lines, enc, uri, &a.edits)),
-        disabled: a.disabled.clone().map(|reason| lsp::CodeActionDisabled { reason }),
+        edit: (a.disabled.is_none() && !a.deferred)
+            .then(|| workspace_edit(lines, enc, uri, &a.edits)),
+        disabled: a
+            .disabled
+            .clone()
+            .map(|reason| lsp::CodeActionDisabled { reason }),
         ..Default::default()
     }
 }
@@ -307,7 +358,11 @@ mod tests {
         let idx = wrl_syntax::LineIndex::new(text.as_bytes());
         for offset in 0..=text.len() {
             if text.is_char_boundary(offset) {
-                assert_eq!(m.line_of(offset), idx.line_of(offset as u32), "offset {offset}");
+                assert_eq!(
+                    m.line_of(offset),
+                    idx.line_of(offset as u32),
+                    "offset {offset}"
+                );
             }
         }
         assert_eq!(m.position(5, Encoding::Utf8), LinePos { line: 2, col: 0 });
@@ -320,16 +375,37 @@ mod tests {
         let text = "x é𝄞 y\nz";
         let m = LineMap::new(text);
         let y = text.find('y').unwrap();
-        assert_eq!(m.position(y, Encoding::Utf8), LinePos { line: 0, col: y as u32 });
+        assert_eq!(
+            m.position(y, Encoding::Utf8),
+            LinePos {
+                line: 0,
+                col: y as u32
+            }
+        );
         assert_eq!(m.position(y, Encoding::Utf16), LinePos { line: 0, col: 6 });
         assert_eq!(m.offset(LinePos { line: 0, col: 6 }, Encoding::Utf16), y);
         // Inside the surrogate pair or inside a UTF-8 sequence: the character's start.
         let clef = text.find('𝄞').unwrap();
         assert_eq!(m.offset(LinePos { line: 0, col: 4 }, Encoding::Utf16), clef);
-        assert_eq!(m.offset(LinePos { line: 0, col: clef as u32 + 1 }, Encoding::Utf8), clef);
+        assert_eq!(
+            m.offset(
+                LinePos {
+                    line: 0,
+                    col: clef as u32 + 1
+                },
+                Encoding::Utf8
+            ),
+            clef
+        );
         // Past the line's end: the end of its content, not the next line.
-        assert_eq!(m.offset(LinePos { line: 0, col: 99 }, Encoding::Utf16), text.find('\n').unwrap());
-        assert_eq!(m.offset(LinePos { line: 7, col: 0 }, Encoding::Utf16), text.len());
+        assert_eq!(
+            m.offset(LinePos { line: 0, col: 99 }, Encoding::Utf16),
+            text.find('\n').unwrap()
+        );
+        assert_eq!(
+            m.offset(LinePos { line: 7, col: 0 }, Encoding::Utf16),
+            text.len()
+        );
     }
 
     #[test]

@@ -61,7 +61,13 @@ impl Document {
         self.tree.into_text_buffer()
     }
 
-    fn from_parts(version: i32, lines: LineMap, tree: Tree, outcome: Option<ReparseOutcome>, check_cache: Arc<wrl_scene::CheckCache>) -> Document {
+    fn from_parts(
+        version: i32,
+        lines: LineMap,
+        tree: Tree,
+        outcome: Option<ReparseOutcome>,
+        check_cache: Arc<wrl_scene::CheckCache>,
+    ) -> Document {
         Document {
             version,
             lines,
@@ -105,13 +111,23 @@ impl Document {
     /// What `wrlc check` reports for this text: the same checks (`wrl_scene::check_cached`,
     /// which reuses what earlier versions learnt about unchanged index lists).
     pub fn diagnostics(&self) -> Arc<[Diagnostic]> {
-        self.diagnostics.get_or_init(|| wrl_scene::check_cached(&self.tree, &self.check_cache).into()).clone()
+        self.diagnostics
+            .get_or_init(|| wrl_scene::check_cached(&self.tree, &self.check_cache).into())
+            .clone()
     }
 
     /// The paper's Tables 1-3 for this text (`wrl_scene::stats::scene_stats` with the CLI's
     /// default options), as `wrlc stats` shows them.
     pub fn stats(&self) -> Arc<SceneStats> {
-        self.stats.get_or_init(|| wrl_scene::stats::scene_stats(&self.tree, &self.coding_options(&EncodeOptions::default())).into()).clone()
+        self.stats
+            .get_or_init(|| {
+                wrl_scene::stats::scene_stats(
+                    &self.tree,
+                    &self.coding_options(&EncodeOptions::default()),
+                )
+                .into()
+            })
+            .clone()
     }
 
     /// Every coded node decoded (`wrl_scene::decode::decode_tree`; not applied).
@@ -122,18 +138,29 @@ impl Document {
 
     /// [`Document::encoded_all`] has been made for this version with `options`.
     pub fn encoded_all_ready(&self, options: &EncodeOptions) -> bool {
-        self.encoded_all.lock().unwrap_or_else(|e| e.into_inner()).as_ref().is_some_and(|(o, _)| o == options)
+        self.encoded_all
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .as_ref()
+            .is_some_and(|(o, _)| o == options)
     }
 
     pub fn decoded(&self) -> Arc<Decoded> {
-        self.decoded.get_or_init(|| wrl_scene::decode::decode_tree(&self.tree).into()).clone()
+        self.decoded
+            .get_or_init(|| wrl_scene::decode::decode_tree(&self.tree).into())
+            .clone()
     }
 
     /// `options` with this version's scene diagonal, measured once: coding one node, or
     /// showing what coding it would give, then costs that node, not the whole file.
     pub fn coding_options(&self, options: &EncodeOptions) -> EncodeOptions {
-        let diagonal = *self.diagonal.get_or_init(|| wrl_scene::encode::scene_diagonal(&self.tree));
-        EncodeOptions { scene_diagonal: Some(diagonal), ..options.clone() }
+        let diagonal = *self
+            .diagonal
+            .get_or_init(|| wrl_scene::encode::scene_diagonal(&self.tree));
+        EncodeOptions {
+            scene_diagonal: Some(diagonal),
+            ..options.clone()
+        }
     }
 
     /// Every codable node of this version coded with `options` (computed once per options).
@@ -142,7 +169,11 @@ impl Document {
         if let Some((_, e)) = cached.as_ref().filter(|(o, _)| o == options) {
             return e.clone();
         }
-        let encoded = Arc::new(wrl_scene::encode::encode_selection(&self.tree, &self.coding_options(options), None));
+        let encoded = Arc::new(wrl_scene::encode::encode_selection(
+            &self.tree,
+            &self.coding_options(options),
+            None,
+        ));
         *cached = Some((options.clone(), encoded.clone()));
         encoded
     }
@@ -159,7 +190,13 @@ impl Document {
 
     /// [`Document::apply`], writing the new text into `spare` when given (see
     /// [`Document::into_text_buffer`]).
-    pub fn apply_reusing(&self, changes: &[Change], version: i32, enc: Encoding, mut spare: Option<Vec<u8>>) -> Document {
+    pub fn apply_reusing(
+        &self,
+        changes: &[Change],
+        version: i32,
+        enc: Encoding,
+        mut spare: Option<Vec<u8>>,
+    ) -> Document {
         let mut lines = self.lines.clone();
         let mut tree = self.tree.clone();
         let mut outcome = None;
@@ -174,7 +211,13 @@ impl Document {
             let end = lines.offset(to, enc).max(start);
             lines.replace(start, end, &change.text);
             // From the contiguous old text (faster than gathering the rope's chunks).
-            let (edit, text) = Edit::apply_into(tree.text(), start, end, change.text.as_bytes(), spare.take().unwrap_or_default());
+            let (edit, text) = Edit::apply_into(
+                tree.text(),
+                start,
+                end,
+                change.text.as_bytes(),
+                spare.take().unwrap_or_default(),
+            );
             let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
             if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
                 // An edit inside one list: its summary is patched instead of read again.
@@ -201,19 +244,44 @@ mod tests {
         let text = "#VRML V2.0 utf8\r\nShape { geometry Box { size 1 2 3 } }\rDEF C Coordinate { point [ 0 0 0, 1 1 1 ] }\n";
         let doc = Document::new(text, 1);
         let changes = [
-            Change { range: Some((pos(1, 30), pos(1, 31))), text: "5".into() },
-            Change { range: Some((pos(2, 39), pos(2, 39))), text: " 2 2 2".into() },
+            Change {
+                range: Some((pos(1, 30), pos(1, 31))),
+                text: "5".into(),
+            },
+            Change {
+                range: Some((pos(2, 39), pos(2, 39))),
+                text: " 2 2 2".into(),
+            },
         ];
         let next = doc.apply(&changes, 2, Encoding::Utf16);
         let expected = "#VRML V2.0 utf8\r\nShape { geometry Box { size 1 5 3 } }\rDEF C Coordinate { point [ 0 0 0, 1 1 1 2 2 2 ] }\n";
         assert_eq!(std::str::from_utf8(next.text()).unwrap(), expected);
-        assert_eq!(next.tree().green(), wrl_syntax::parse(expected.as_bytes().to_vec()).green());
+        assert_eq!(
+            next.tree().green(),
+            wrl_syntax::parse(expected.as_bytes().to_vec()).green()
+        );
         assert_eq!(next.version(), 2);
-        assert!(matches!(next.last_outcome(), Some(ReparseOutcome::ArrayWords | ReparseOutcome::Array)));
+        assert!(matches!(
+            next.last_outcome(),
+            Some(ReparseOutcome::ArrayWords | ReparseOutcome::Array)
+        ));
         let codes: Vec<&str> = next.diagnostics().iter().map(|d| d.code).collect();
         assert_eq!(codes, ["node-context"], "a Coordinate at the top level");
-        let full = next.apply(&[Change { range: None, text: "#VRML V2.0 utf8\nShape { geometry Box { size 1 } }\n".into() }], 3, Encoding::Utf8);
-        assert_eq!(full.diagnostics().iter().map(|d| d.code).collect::<Vec<_>>(), ["value-count"]);
+        let full = next.apply(
+            &[Change {
+                range: None,
+                text: "#VRML V2.0 utf8\nShape { geometry Box { size 1 } }\n".into(),
+            }],
+            3,
+            Encoding::Utf8,
+        );
+        assert_eq!(
+            full.diagnostics()
+                .iter()
+                .map(|d| d.code)
+                .collect::<Vec<_>>(),
+            ["value-count"]
+        );
     }
 
     #[test]
@@ -221,8 +289,23 @@ mod tests {
         let doc = Document::new("#VRML V2.0 utf8\nWorldInfo { title \"é𝄞\" info [ ] }\n", 1);
         // After `"é𝄞"` (UTF-16 columns: é = 1, 𝄞 = 2): replace `info` with `xnfo`.
         let col = "WorldInfo { title \"é𝄞\" ".encode_utf16().count() as u32;
-        let next = doc.apply(&[Change { range: Some((pos(1, col), pos(1, col + 1))), text: "x".into() }], 2, Encoding::Utf16);
-        assert!(std::str::from_utf8(next.text()).unwrap().contains("\" xnfo ["));
-        assert_eq!(next.diagnostics().iter().map(|d| d.code).collect::<Vec<_>>(), ["unknown-field"]);
+        let next = doc.apply(
+            &[Change {
+                range: Some((pos(1, col), pos(1, col + 1))),
+                text: "x".into(),
+            }],
+            2,
+            Encoding::Utf16,
+        );
+        assert!(std::str::from_utf8(next.text())
+            .unwrap()
+            .contains("\" xnfo ["));
+        assert_eq!(
+            next.diagnostics()
+                .iter()
+                .map(|d| d.code)
+                .collect::<Vec<_>>(),
+            ["unknown-field"]
+        );
     }
 }

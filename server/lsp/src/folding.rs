@@ -43,20 +43,43 @@ pub fn folding_ranges(doc: &Document) -> Vec<Fold> {
 
 /// `owner` is the node whose body `n` is in, when `n` is a body item; `coded` the summary of
 /// the coded node `n` is inside, if any.
-fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, coded: Option<&str>, out: &mut Vec<Fold>) {
-    let own_summary = (n.kind() == NodeKind::Node && coded.is_none()).then(|| coded_summary(NodeView(n))).flatten();
+fn walk(
+    doc: &Document,
+    n: SyntaxNode<'_>,
+    owner: Option<SyntaxNode<'_>>,
+    coded: Option<&str>,
+    out: &mut Vec<Fold>,
+) {
+    let own_summary = (n.kind() == NodeKind::Node && coded.is_none())
+        .then(|| coded_summary(NodeView(n)))
+        .flatten();
     let coded = own_summary.as_deref().or(coded);
     match n.kind() {
         NodeKind::Node | NodeKind::Proto | NodeKind::ExternProto => {
             // A coded node folds to its summary too: its arrays are written on few long lines,
             // so the node is often the only fold it has.
-            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: own_summary.clone() });
+            out.push(Fold {
+                start: n.start(),
+                end: n.end(),
+                kind: FoldKind::Region,
+                collapsed_text: own_summary.clone(),
+            });
         }
         NodeKind::MfValue | NodeKind::Interface => {
-            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+            out.push(Fold {
+                start: n.start(),
+                end: n.end(),
+                kind: FoldKind::Region,
+                collapsed_text: None,
+            });
         }
         NodeKind::ProtoBody => {
-            out.push(Fold { start: n.start(), end: n.end(), kind: FoldKind::Region, collapsed_text: None });
+            out.push(Fold {
+                start: n.start(),
+                end: n.end(),
+                kind: FoldKind::Region,
+                collapsed_text: None,
+            });
         }
         NodeKind::Field | NodeKind::InterfaceDecl => {
             for c in n.children() {
@@ -64,14 +87,25 @@ fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, coded:
                     if t.kind() == TokenKind::NumArray {
                         let ty = if n.kind() == NodeKind::Field {
                             let name = FieldView(n).name().map(|t| text_of(&t));
-                            owner.zip(name).and_then(|(o, name)| locate::member(doc, o, &name)).and_then(|m| m.ty)
+                            owner
+                                .zip(name)
+                                .and_then(|(o, name)| locate::member(doc, o, &name))
+                                .and_then(|m| m.ty)
                         } else {
-                            DeclView(n).type_token().and_then(|t| FieldType::from_name(&text_of(&t)))
+                            DeclView(n)
+                                .type_token()
+                                .and_then(|t| FieldType::from_name(&text_of(&t)))
                         };
-                        let field = if n.kind() == NodeKind::Field { FieldView(n).name() } else { DeclView(n).name() };
+                        let field = if n.kind() == NodeKind::Field {
+                            FieldView(n).name()
+                        } else {
+                            DeclView(n).name()
+                        };
                         let field = field.map(|t| text_of(&t));
                         let mut fold = array_fold(&t, ty, field.as_deref().unwrap_or(""));
-                        if let Some(c) = coded.filter(|_| CODED_ARRAYS.contains(&field.as_deref().unwrap_or(""))) {
+                        if let Some(c) =
+                            coded.filter(|_| CODED_ARRAYS.contains(&field.as_deref().unwrap_or("")))
+                        {
                             fold.collapsed_text = Some(c.to_string());
                         }
                         out.push(fold);
@@ -92,7 +126,14 @@ fn walk(doc: &Document, n: SyntaxNode<'_>, owner: Option<SyntaxNode<'_>>, coded:
 }
 
 /// The arrays that hold a coded node's coded data (its colors and normals are plain).
-const CODED_ARRAYS: [&str; 6] = ["point", "coordIndex", "texCoordIndex", "dup", "key", "keyValue"];
+const CODED_ARRAYS: [&str; 6] = [
+    "point",
+    "coordIndex",
+    "texCoordIndex",
+    "dup",
+    "key",
+    "keyValue",
+];
 
 /// What a coded node decodes to, in one line: `⟨26 polygons · 17 points · 6 bits⟩`,
 /// `⟨120 keys · 12 bits⟩`, `⟨120 keys · axes 9 bits · angles 7 bits⟩`; `None` for other
@@ -124,14 +165,25 @@ pub fn coded_summary(view: NodeView<'_>) -> Option<String> {
 /// edit, and the summary decodes the node: for a big coded file that is most of a second,
 /// while hashing the text again costs a few milliseconds. A summary depends on the node's
 /// text only, so an entry is never stale.
-static SUMMARIES: LazyLock<Mutex<HashMap<TextKey, Option<String>>>> = LazyLock::new(Default::default);
+static SUMMARIES: LazyLock<Mutex<HashMap<TextKey, Option<String>>>> =
+    LazyLock::new(Default::default);
 
 /// A hash of a node's text, and its length.
 type TextKey = (u64, usize);
 
 fn summarize(view: &NodeView<'_>) -> Option<String> {
     let h = node_summary::header(view)?;
-    let count = |n: usize, unit: &str| format!("{} {}", locate::thousands(n as u64), if n == 1 { singular(unit) } else { unit.to_string() });
+    let count = |n: usize, unit: &str| {
+        format!(
+            "{} {}",
+            locate::thousands(n as u64),
+            if n == 1 {
+                singular(unit)
+            } else {
+                unit.to_string()
+            }
+        )
+    };
     let mut parts = match h.kind {
         Kind::Mesh => vec![count(h.items, "polygons"), count(h.points, "points")],
         Kind::Position | Kind::Orientation => vec![count(h.items, "keys")],
@@ -150,14 +202,22 @@ fn summarize(view: &NodeView<'_>) -> Option<String> {
         });
     }
     if h.normal_grid > 0 {
-        parts.push(format!("normals {:.1}°", wrl_scene::node_summary::normal_grid_turn_degrees(h.normal_grid)));
+        parts.push(format!(
+            "normals {:.1}°",
+            wrl_scene::node_summary::normal_grid_turn_degrees(h.normal_grid)
+        ));
     }
     Some(format!("⟨{}⟩", parts.join(" · ")))
 }
 
 fn array_fold(t: &SyntaxToken<'_>, ty: Option<FieldType>, field: &str) -> Fold {
     let count = t.array_info().count as u64;
-    Fold { start: t.start(), end: t.end(), kind: FoldKind::Array, collapsed_text: Some(summary(count, ty, field)) }
+    Fold {
+        start: t.start(),
+        end: t.end(),
+        kind: FoldKind::Array,
+        collapsed_text: Some(summary(count, ty, field)),
+    }
 }
 
 /// `⟨2,048 points⟩`: values of the field's type, or plain numbers when the count does not
@@ -168,7 +228,11 @@ pub fn summary(count: u64, ty: Option<FieldType>, field: &str) -> String {
         Some(t) if per > 0 && count.is_multiple_of(per) => (count / per, unit_name(t, field)),
         _ => (count, "numbers"),
     };
-    let unit = if n == 1 { singular(unit) } else { unit.to_string() };
+    let unit = if n == 1 {
+        singular(unit)
+    } else {
+        unit.to_string()
+    };
     format!("⟨{} {unit}⟩", locate::thousands(n))
 }
 
@@ -207,13 +271,22 @@ mod tests {
         src.push_str("    ] }\n    coordIndex [ 0 1 2 -1\n 2 3 4 -1 ]\n  }\n}\nGroup { children [\n Shape { } ] }\n");
         let doc = Document::new(&src, 1);
         let folds = folding_ranges(&doc);
-        let texts: Vec<&str> = folds.iter().filter_map(|f| f.collapsed_text.as_deref()).collect();
+        let texts: Vec<&str> = folds
+            .iter()
+            .filter_map(|f| f.collapsed_text.as_deref())
+            .collect();
         assert_eq!(texts, ["⟨2 points⟩", "⟨2,048 points⟩", "⟨8 indices⟩"]);
         let regions = folds.iter().filter(|f| f.kind == FoldKind::Region).count();
         // PROTO, its interface, its body, Group, Shape, IFS, Coordinate, Group, MF list, Shape.
         assert_eq!(regions, 10, "{folds:#?}");
-        let point = folds.iter().find(|f| f.collapsed_text.as_deref() == Some("⟨2,048 points⟩")).unwrap();
-        assert!(src[point.start as usize..point.end as usize].starts_with('[') && src[..point.end as usize].ends_with(']'));
+        let point = folds
+            .iter()
+            .find(|f| f.collapsed_text.as_deref() == Some("⟨2,048 points⟩"))
+            .unwrap();
+        assert!(
+            src[point.start as usize..point.end as usize].starts_with('[')
+                && src[..point.end as usize].ends_with(']')
+        );
     }
 
     #[test]
@@ -223,32 +296,56 @@ mod tests {
                 "#VRML V2.0 utf8\nShape {{ geometry CodedIndexedFaceSet {{\n  coord Coordinate {{ point [0 1 0 -1 0 0 0 -1 0 0 0 -1\n 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0] }}\n  coordIndex [2 1 1 4 1 1 4\n 1 4 1 4 4 4]\n  color Color {{ color [ 1 0 0,\n 0 1 0 ] }}\n  pos {pos}\n}} }}\n"
             )
         };
-        let texts = |src: String| -> Vec<String> { folding_ranges(&Document::new(&src, 1)).into_iter().filter_map(|f| f.collapsed_text).collect() };
+        let texts = |src: String| -> Vec<String> {
+            folding_ranges(&Document::new(&src, 1))
+                .into_iter()
+                .filter_map(|f| f.collapsed_text)
+                .collect()
+        };
         let s = "⟨6 polygons · 8 points · 1 bit⟩";
         // The node, then its point and coordIndex arrays; the colors are plain: they keep
         // their own count.
         assert_eq!(texts(cube("1.0")), [s, s, s, "⟨2 colors⟩"]);
-        assert_eq!(texts(cube("1.0")), [s, s, s, "⟨2 colors⟩"], "the same from the cache");
+        assert_eq!(
+            texts(cube("1.0")),
+            [s, s, s, "⟨2 colors⟩"],
+            "the same from the cache"
+        );
         let raw = "⟨6 polygons · 8 points · raw⟩";
         assert_eq!(texts(cube("0")), [raw, raw, raw, "⟨2 colors⟩"]);
         // A coded node that does not decode: plain counts.
         // (No PROTO declares the coded type here, so coordIndex has no known type.)
-        assert_eq!(texts(cube("-12")), ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]);
+        assert_eq!(
+            texts(cube("-12")),
+            ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]
+        );
     }
 
     #[test]
     fn a_version_2_mesh_says_how_far_its_normals_may_turn() {
         let src = "#VRML V2.0 utf8\nShape { geometry CodedIndexedFaceSet {\n  version 2\n  coord Coordinate { point [0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0] }\n  coordIndex [2 1 1 4 1 1 4 1 4 1 4 4 4]\n  pos 1.0\n  normal Normal { vector [50 0 0 0 50 0] }\n  nrm 50\n  normalIndex [0 1 0 1 0 1]\n} }\n";
-        let texts: Vec<String> = folding_ranges(&Document::new(src, 1)).into_iter().filter_map(|f| f.collapsed_text).collect();
-        assert_eq!(texts[0], "⟨6 polygons · 8 points · 1 bit · normals 1.0°⟩", "{texts:?}");
+        let texts: Vec<String> = folding_ranges(&Document::new(src, 1))
+            .into_iter()
+            .filter_map(|f| f.collapsed_text)
+            .collect();
+        assert_eq!(
+            texts[0], "⟨6 polygons · 8 points · 1 bit · normals 1.0°⟩",
+            "{texts:?}"
+        );
     }
 
     #[test]
     fn summaries() {
         assert_eq!(summary(7, Some(FieldType::MFVec3f), "point"), "⟨7 numbers⟩");
-        assert_eq!(summary(8, Some(FieldType::MFRotation), "keyValue"), "⟨2 rotations⟩");
+        assert_eq!(
+            summary(8, Some(FieldType::MFRotation), "keyValue"),
+            "⟨2 rotations⟩"
+        );
         assert_eq!(summary(3, Some(FieldType::MFFloat), "key"), "⟨3 keys⟩");
-        assert_eq!(summary(1, Some(FieldType::MFInt32), "coordIndex"), "⟨1 index⟩");
+        assert_eq!(
+            summary(1, Some(FieldType::MFInt32), "coordIndex"),
+            "⟨1 index⟩"
+        );
         assert_eq!(summary(3, Some(FieldType::MFColor), "color"), "⟨1 color⟩");
         assert_eq!(summary(5, None, "x"), "⟨5 numbers⟩");
     }

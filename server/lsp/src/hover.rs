@@ -14,9 +14,9 @@ use wrl_scene::syntax_view::{text_of, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken};
 
 use crate::document::Document;
-use wrl_scene::names::{ProtoEntry, Role, Symbol, TypeRef};
 use crate::locate::{self, MemberInfo};
 use crate::node_hover;
+use wrl_scene::names::{ProtoEntry, Role, Symbol, TypeRef};
 
 /// A hover: the range of the name it is about and Markdown text.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -43,7 +43,12 @@ pub fn hover_with(doc: &Document, offset: u32, options: HoverOptions) -> Option<
     let tok = locate::name_at(root, offset)?;
     let range = (tok.start(), tok.end());
     let mut markdown = from_index(doc, &tok).or_else(|| from_tree(doc, root, &tok))?;
-    if let Some(node) = root.ancestors_at(tok.start()).last().filter(|n| n.kind() == NodeKind::Node && NodeView(**n).type_name().is_some_and(|t| t.start() == tok.start())) {
+    if let Some(node) = root.ancestors_at(tok.start()).last().filter(|n| {
+        n.kind() == NodeKind::Node
+            && NodeView(**n)
+                .type_name()
+                .is_some_and(|t| t.start() == tok.start())
+    }) {
         if let Some(stats) = stats_markdown(doc, *node, options) {
             markdown.push_str("\n\n---\n\n");
             markdown.push_str(&stats);
@@ -60,10 +65,16 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -
     let ty = text_of(&view.type_name()?);
     let (kind, coded) = Kind::of_type(&ty)?;
     if coded {
-        return cached(coded_key(doc, &view, options), || coded_stats_markdown(doc, &view, kind, options));
+        return cached(coded_key(doc, &view, options), || {
+            coded_stats_markdown(doc, &view, kind, options)
+        });
     }
     cached(plain_key(doc, &view, options), || {
-        let stats = node_summary::plain_row_stats(doc.tree(), &view, &doc.coding_options(&EncodeOptions::default()));
+        let stats = node_summary::plain_row_stats(
+            doc.tree(),
+            &view,
+            &doc.coding_options(&EncodeOptions::default()),
+        );
         let mut s = row_markdown(&stats, kind, None, false)?;
         s.push_str("\n\n");
         s.push_str(&node_hover::plain_markdown(doc, &view, options.images));
@@ -71,7 +82,12 @@ fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -
     })
 }
 
-fn coded_stats_markdown(doc: &Document, view: &NodeView<'_>, kind: Kind, options: HoverOptions) -> Option<String> {
+fn coded_stats_markdown(
+    doc: &Document,
+    view: &NodeView<'_>,
+    kind: Kind,
+    options: HoverOptions,
+) -> Option<String> {
     // A big node takes a few hundred milliseconds: the decoded values and the decoded text are
     // made side by side, and then the Table row beside the sizes and the thumbnail.
     let (values, text) = std::thread::scope(|scope| {
@@ -119,7 +135,12 @@ fn coded_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 
 fn plain_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 {
     let mut h = std::hash::DefaultHasher::new();
     b"plain".hash(&mut h);
-    (doc.text().as_ptr() as usize, doc.text().len(), doc.version()).hash(&mut h);
+    (
+        doc.text().as_ptr() as usize,
+        doc.text().len(),
+        doc.version(),
+    )
+        .hash(&mut h);
     (view.0.start(), view.0.end()).hash(&mut h);
     view.0.text().hash(&mut h);
     options.images.hash(&mut h);
@@ -140,7 +161,12 @@ fn cached(key: u64, make: impl FnOnce() -> Option<String>) -> Option<String> {
 }
 
 /// The row of the node at `line_offset` (or the first of its kind) as a Markdown table.
-fn row_markdown(stats: &SceneStats, kind: Kind, line_offset: Option<u32>, coded: bool) -> Option<String> {
+fn row_markdown(
+    stats: &SceneStats,
+    kind: Kind,
+    line_offset: Option<u32>,
+    coded: bool,
+) -> Option<String> {
     let at = |o: u32| line_offset.is_none_or(|l| l == o);
     let opt = |v: Option<u32>| v.map_or("–".to_string(), |v| v.to_string());
     let num = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.4}"));
@@ -161,7 +187,10 @@ fn row_markdown(stats: &SceneStats, kind: Kind, line_offset: Option<u32>, coded:
                 r.code_words.map_or("–".to_string(), |w| w.to_string()),
             );
             if coded {
-                s.push_str(&format!("\n\nDecodes to {} points, {} faces.", r.positions, r.polygons));
+                s.push_str(&format!(
+                    "\n\nDecodes to {} points, {} faces.",
+                    r.positions, r.polygons
+                ));
             }
             Some(s)
         }
@@ -183,7 +212,9 @@ fn row_markdown(stats: &SceneStats, kind: Kind, line_offset: Option<u32>, coded:
         }
         Kind::Orientation => {
             let r = stats.orientations.iter().find(|r| at(r.line_offset))?;
-            let angles = r.angle_range.map_or("–".to_string(), |(lo, hi)| format!("{lo:.4} … {hi:.4}"));
+            let angles = r
+                .angle_range
+                .map_or("–".to_string(), |(lo, hi)| format!("{lo:.4} … {hi:.4}"));
             let mut s = format!(
                 "**Table 3** (OrientationInterpolator)\n\n| keys | min. increment | max. increment | x axes | y axes | z axes | angles |\n|---:|---:|---:|---:|---:|---:|---:|\n| {} | {} | {} | {} | {} | {} | {} |",
                 r.keys,
@@ -205,7 +236,9 @@ fn row_markdown(stats: &SceneStats, kind: Kind, line_offset: Option<u32>, coded:
 /// DEF/USE/ROUTE names, PROTO names and instances, declarations and IS targets.
 fn from_index(doc: &Document, tok: &SyntaxToken<'_>) -> Option<String> {
     let index = doc.index();
-    let o = index.occurrence_at(tok.start()).filter(|o| o.span == (tok.start(), tok.end()))?;
+    let o = index
+        .occurrence_at(tok.start())
+        .filter(|o| o.span == (tok.start(), tok.end()))?;
     match o.symbol {
         Symbol::Def(i) => {
             let d = &index.defs[i];
@@ -214,7 +247,12 @@ fn from_index(doc: &Document, tok: &SyntaxToken<'_>) -> Option<String> {
                 Role::Route => "ROUTE end",
                 _ => "USE",
             };
-            let mut s = format!("{what} **{}**: `{}` node, defined at line {}", d.name, d.type_name, doc.line_number(d.name_span.0));
+            let mut s = format!(
+                "{what} **{}**: `{}` node, defined at line {}",
+                d.name,
+                d.type_name,
+                doc.line_number(d.name_span.0)
+            );
             if let TypeRef::Builtin(def) = d.ty {
                 s.push_str(&format!("\n\n{}", def.doc));
             }
@@ -227,7 +265,9 @@ fn from_index(doc: &Document, tok: &SyntaxToken<'_>) -> Option<String> {
         Symbol::Decl(p, d) => {
             let proto = &index.protos[p];
             let decl = &proto.decls[d];
-            let default = decl.value.map(|(a, b)| String::from_utf8_lossy(&doc.text()[a as usize..b as usize]).into_owned());
+            let default = decl.value.map(|(a, b)| {
+                String::from_utf8_lossy(&doc.text()[a as usize..b as usize]).into_owned()
+            });
             let m = MemberInfo {
                 name: decl.name.clone(),
                 ty: decl.ty,
@@ -248,12 +288,22 @@ fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Opt
     let path = root.ancestors_at(tok.start());
     let parent = *path.last()?;
     match parent.kind() {
-        NodeKind::Node if NodeView(parent).type_name().is_some_and(|t| t.start() == tok.start()) => match locate::type_of(doc, parent) {
-            TypeRef::Builtin(def) => Some(builtin_markdown(def)),
-            TypeRef::Proto(p) => Some(proto_markdown(doc, &doc.index().protos[p])),
-            TypeRef::Unknown => None,
-        },
-        NodeKind::Field if FieldView(parent).name().is_some_and(|t| t.start() == tok.start()) => {
+        NodeKind::Node
+            if NodeView(parent)
+                .type_name()
+                .is_some_and(|t| t.start() == tok.start()) =>
+        {
+            match locate::type_of(doc, parent) {
+                TypeRef::Builtin(def) => Some(builtin_markdown(def)),
+                TypeRef::Proto(p) => Some(proto_markdown(doc, &doc.index().protos[p])),
+                TypeRef::Unknown => None,
+            }
+        }
+        NodeKind::Field
+            if FieldView(parent)
+                .name()
+                .is_some_and(|t| t.start() == tok.start()) =>
+        {
             let body = path.len().checked_sub(2)?;
             let node = locate::owner_of_body(&path, body)?;
             let m = locate::member(doc, node, &text_of(tok))?;
@@ -269,11 +319,20 @@ fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Opt
         }
         NodeKind::Route => {
             // An event name: the member of the DEF'd node before the dot.
-            let node_tok = locate::prev_significant(parent, tok.start()).and_then(|dot| locate::prev_significant(parent, dot.start()))?;
+            let node_tok = locate::prev_significant(parent, tok.start())
+                .and_then(|dot| locate::prev_significant(parent, dot.start()))?;
             let o = doc.index().occurrence_at(node_tok.start())?;
-            let Symbol::Def(i) = o.symbol else { return None };
+            let Symbol::Def(i) = o.symbol else {
+                return None;
+            };
             let def = &doc.index().defs[i];
-            let node = doc.tree().root().ancestors_at(def.node_span.0).into_iter().rev().find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0)?;
+            let node = doc
+                .tree()
+                .root()
+                .ancestors_at(def.node_span.0)
+                .into_iter()
+                .rev()
+                .find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0)?;
             let m = locate::member(doc, node, &text_of(tok))?;
             Some(member_markdown(doc, &m, &def.type_name))
         }
@@ -286,7 +345,12 @@ fn access_word(a: wrl_scene::field_type::Access) -> &'static str {
 }
 
 fn member_markdown(doc: &Document, m: &MemberInfo, owner: &str) -> String {
-    let mut s = format!("**{}** `{}` · {}", m.name, m.type_name, access_word(m.access));
+    let mut s = format!(
+        "**{}** `{}` · {}",
+        m.name,
+        m.type_name,
+        access_word(m.access)
+    );
     if !m.default.is_empty() {
         s.push_str(&format!(" · default `{}`", m.default));
     }
@@ -301,11 +365,25 @@ fn member_markdown(doc: &Document, m: &MemberInfo, owner: &str) -> String {
 }
 
 fn builtin_markdown(def: &NodeDef) -> String {
-    let mut s = format!("**{}** (VRML97 node)\n\n{}\n\n```vrml\n{} {{\n", def.name, def.doc, def.name);
-    let width_ty = def.fields.iter().map(|f| f.ty.name().len()).max().unwrap_or(0);
+    let mut s = format!(
+        "**{}** (VRML97 node)\n\n{}\n\n```vrml\n{} {{\n",
+        def.name, def.doc, def.name
+    );
+    let width_ty = def
+        .fields
+        .iter()
+        .map(|f| f.ty.name().len())
+        .max()
+        .unwrap_or(0);
     let width_name = def.fields.iter().map(|f| f.name.len()).max().unwrap_or(0);
     for f in def.fields {
-        let line = format!("  {:<12} {:<width_ty$} {:<width_name$} {}", f.access.keyword(), f.ty.name(), f.name, f.default);
+        let line = format!(
+            "  {:<12} {:<width_ty$} {:<width_name$} {}",
+            f.access.keyword(),
+            f.ty.name(),
+            f.name,
+            f.default
+        );
         s.push_str(line.trim_end());
         s.push('\n');
     }
@@ -315,12 +393,31 @@ fn builtin_markdown(def: &NodeDef) -> String {
 
 fn proto_markdown(doc: &Document, p: &ProtoEntry) -> String {
     let word = if p.external { "EXTERNPROTO" } else { "PROTO" };
-    let mut s = format!("**{}** ({word}, declared at line {})\n\n```vrml\n{word} {} [\n", p.name, doc.line_number(p.name_span.0), p.name);
+    let mut s = format!(
+        "**{}** ({word}, declared at line {})\n\n```vrml\n{word} {} [\n",
+        p.name,
+        doc.line_number(p.name_span.0),
+        p.name
+    );
     let width_ty = p.decls.iter().map(|d| d.type_name.len()).max().unwrap_or(0);
     let width_name = p.decls.iter().map(|d| d.name.len()).max().unwrap_or(0);
     for d in &p.decls {
-        let default = d.value.map(|(a, b)| locate::summary(&String::from_utf8_lossy(&doc.text()[a as usize..b as usize]), 40)).unwrap_or_default();
-        let line = format!("  {:<12} {:<width_ty$} {:<width_name$} {}", d.access.keyword(), d.type_name, d.name, default);
+        let default = d
+            .value
+            .map(|(a, b)| {
+                locate::summary(
+                    &String::from_utf8_lossy(&doc.text()[a as usize..b as usize]),
+                    40,
+                )
+            })
+            .unwrap_or_default();
+        let line = format!(
+            "  {:<12} {:<width_ty$} {:<width_name$} {}",
+            d.access.keyword(),
+            d.type_name,
+            d.name,
+            default
+        );
         s.push_str(line.trim_end());
         s.push('\n');
     }
@@ -364,19 +461,31 @@ ROUTE Car.translation_changed TO Car.set_scale
     #[test]
     fn field_shows_type_access_default_and_doc() {
         let h = hover_at("translation", 0);
-        let def = wrl_scene::node_table::node_def("Transform").unwrap().field("translation").unwrap();
-        assert!(h.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"), "{h}");
+        let def = wrl_scene::node_table::node_def("Transform")
+            .unwrap()
+            .field("translation")
+            .unwrap();
+        assert!(
+            h.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"),
+            "{h}"
+        );
         assert!(h.contains(def.doc), "{h}");
     }
 
     #[test]
     fn proto_instance_and_its_fields() {
         let h = hover_at("Wheel {", 0);
-        assert!(h.starts_with("**Wheel** (PROTO, declared at line 2)"), "{h}");
+        assert!(
+            h.starts_with("**Wheel** (PROTO, declared at line 2)"),
+            "{h}"
+        );
         assert!(h.contains("field        SFFloat radius 0.5"), "{h}");
         assert!(h.contains("exposedField SFColor tint   1 0 0"), "{h}");
         let f = hover_at("radius 2", 0);
-        assert!(f.starts_with("**radius** `SFFloat` · field · default `0.5`"), "{f}");
+        assert!(
+            f.starts_with("**radius** `SFFloat` · field · default `0.5`"),
+            "{f}"
+        );
         assert!(f.contains("PROTO Wheel, declared at line 2"), "{f}");
         let is = hover_at("radius }", 0);
         assert!(is.starts_with("**radius** `SFFloat`"), "{is}");
@@ -385,7 +494,10 @@ ROUTE Car.translation_changed TO Car.set_scale
     #[test]
     fn def_and_use_names() {
         let h = hover_at("Car", 1);
-        assert!(h.starts_with("USE **Car**: `Transform` node, defined at line 5"), "{h}");
+        assert!(
+            h.starts_with("USE **Car**: `Transform` node, defined at line 5"),
+            "{h}"
+        );
         let d = hover_at("Car", 0);
         assert!(d.starts_with("DEF **Car**"), "{d}");
     }
@@ -393,10 +505,16 @@ ROUTE Car.translation_changed TO Car.set_scale
     #[test]
     fn route_event_names() {
         let h = hover_at("translation_changed", 0);
-        assert!(h.starts_with("**translation** `SFVec3f` · exposedField"), "{h}");
+        assert!(
+            h.starts_with("**translation** `SFVec3f` · exposedField"),
+            "{h}"
+        );
         assert!(h.contains("of Transform"), "{h}");
         let node = hover_at("Car.set", 0);
-        assert!(node.starts_with("ROUTE end **Car**: `Transform` node, defined at line 5"), "{node}");
+        assert!(
+            node.starts_with("ROUTE end **Car**: `Transform` node, defined at line 5"),
+            "{node}"
+        );
     }
 
     #[test]
@@ -413,29 +531,65 @@ ROUTE Car.translation_changed TO Car.set_scale
             crate::code_actions::tests::grid("A")
         );
         let doc = Document::new(&text, 1);
-        let on = |doc: &Document, text: &str, needle: &str| hover(doc, text.find(needle).unwrap() as u32 + 1).unwrap().markdown;
+        let on = |doc: &Document, text: &str, needle: &str| {
+            hover(doc, text.find(needle).unwrap() as u32 + 1)
+                .unwrap()
+                .markdown
+        };
         let h = on(&doc, &text, "IndexedFaceSet");
         assert!(h.starts_with("**IndexedFaceSet** (VRML97 node)"), "{h}");
-        assert!(h.contains("**Table 1** (IndexedFaceSet)") && h.contains("\n| 49 | 144 | 0 | 0 | 36 | "), "{h}");
+        assert!(
+            h.contains("**Table 1** (IndexedFaceSet)")
+                && h.contains("\n| 49 | 144 | 0 | 0 | 36 | "),
+            "{h}"
+        );
         let p = on(&doc, &text, "PositionInterpolator");
-        assert!(p.contains("**Table 2**") && p.contains("| 3 | 0.5000 | 0.5000 | 2.0000 | 4.0000 | 3.0000 |"), "{p}");
+        assert!(
+            p.contains("**Table 2**")
+                && p.contains("| 3 | 0.5000 | 0.5000 | 2.0000 | 4.0000 | 3.0000 |"),
+            "{p}"
+        );
         let o = on(&doc, &text, "OrientationInterpolator");
-        assert!(o.contains("**Table 3**") && o.contains("| 2 | 1.0000 | 1.0000 | 1 | 1 | 0 | 0.0000 … 1.5000 |"), "{o}");
+        assert!(
+            o.contains("**Table 3**")
+                && o.contains("| 2 | 1.0000 | 1.0000 | 1 | 1 | 0 | 0.0000 … 1.5000 |"),
+            "{o}"
+        );
         // Coded: the row of the node it decodes to, and what that is.
-        let all = crate::code_actions::encode_all(&doc, &wrl_scene::encode::EncodeOptions::default()).unwrap();
-        let coded = String::from_utf8(wrl_scene::edit::apply_edits(text.as_bytes(), &all.edits)).unwrap();
+        let all =
+            crate::code_actions::encode_all(&doc, &wrl_scene::encode::EncodeOptions::default())
+                .unwrap();
+        let coded =
+            String::from_utf8(wrl_scene::edit::apply_edits(text.as_bytes(), &all.edits)).unwrap();
         let cdoc = Document::new(&coded, 2);
         let c = on(&cdoc, &coded, "CodedIndexedFaceSet {");
-        assert!(c.contains("**Table 1**") && c.contains("Decodes to 49 points, 36 faces."), "{c}");
+        assert!(
+            c.contains("**Table 1**") && c.contains("Decodes to 49 points, 36 faces."),
+            "{c}"
+        );
         // With images, a thumbnail; the cached hover of the same node without images has none.
         let at = coded.find("CodedIndexedFaceSet {").unwrap() as u32 + 1;
-        let with = hover_with(&cdoc, at, HoverOptions { images: true }).unwrap().markdown;
-        assert!(with.contains("![thumbnail](data:image/png;base64,"), "{with}");
-        assert_eq!(hover_with(&cdoc, at, HoverOptions { images: true }).unwrap().markdown, with, "the same again, from the cache");
+        let with = hover_with(&cdoc, at, HoverOptions { images: true })
+            .unwrap()
+            .markdown;
+        assert!(
+            with.contains("![thumbnail](data:image/png;base64,"),
+            "{with}"
+        );
+        assert_eq!(
+            hover_with(&cdoc, at, HoverOptions { images: true })
+                .unwrap()
+                .markdown,
+            with,
+            "the same again, from the cache"
+        );
         assert_eq!(hover(&cdoc, at).unwrap().markdown, c);
         if coded.contains("CodedPositionInterpolator {") {
             let c = on(&cdoc, &coded, "CodedPositionInterpolator {");
-            assert!(c.contains("**Table 2**") && c.contains("Decodes to 3 keys."), "{c}");
+            assert!(
+                c.contains("**Table 2**") && c.contains("Decodes to 3 keys."),
+                "{c}"
+            );
         }
     }
 }

@@ -29,9 +29,15 @@ fn walk(n: SyntaxNode<'_>, range: (u32, u32), out: &mut Vec<Hint>) {
     }
     if n.kind() == NodeKind::Node {
         let view = NodeView(n);
-        if let Some(t) = view.type_name().filter(|t| t.end() >= range.0 && t.end() <= range.1) {
+        if let Some(t) = view
+            .type_name()
+            .filter(|t| t.end() >= range.0 && t.end() <= range.1)
+        {
             if let Some(label) = coded_summary(view) {
-                out.push(Hint { offset: t.end(), label });
+                out.push(Hint {
+                    offset: t.end(),
+                    label,
+                });
                 // A coded node holds no other coded node.
                 return;
             }
@@ -51,11 +57,25 @@ mod tests {
         let cube = "CodedIndexedFaceSet { coord Coordinate { point [0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0] } coordIndex [2 1 1 4 1 1 4 1 4 1 4 4 4] pos 1.0 }";
         let text = format!("#VRML V2.0 utf8\nShape {{ geometry {cube} }}\nShape {{ geometry {cube} }}\nShape {{ geometry IndexedFaceSet {{ }} }}\n");
         let doc = Document::new(&text, 1);
-        let ends: Vec<u32> = text.match_indices("CodedIndexedFaceSet").map(|(i, s)| (i + s.len()) as u32).collect();
+        let ends: Vec<u32> = text
+            .match_indices("CodedIndexedFaceSet")
+            .map(|(i, s)| (i + s.len()) as u32)
+            .collect();
         let all = inlay_hints(&doc, (0, text.len() as u32));
-        assert_eq!(all, ends.iter().map(|&offset| Hint { offset, label: "⟨6 polygons · 8 points · 1 bit⟩".to_string() }).collect::<Vec<_>>());
+        assert_eq!(
+            all,
+            ends.iter()
+                .map(|&offset| Hint {
+                    offset,
+                    label: "⟨6 polygons · 8 points · 1 bit⟩".to_string()
+                })
+                .collect::<Vec<_>>()
+        );
         let second = inlay_hints(&doc, (ends[0] + 1, text.len() as u32));
-        assert_eq!(second.iter().map(|h| h.offset).collect::<Vec<_>>(), [ends[1]]);
+        assert_eq!(
+            second.iter().map(|h| h.offset).collect::<Vec<_>>(),
+            [ends[1]]
+        );
         assert!(inlay_hints(&doc, (0, ends[0] - 1)).is_empty());
     }
 }

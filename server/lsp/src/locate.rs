@@ -14,7 +14,10 @@ pub fn name_at<'a>(root: SyntaxNode<'a>, offset: u32) -> Option<SyntaxToken<'a>>
     if let Some(t) = root.token_at(offset).filter(is_name) {
         return Some(t);
     }
-    offset.checked_sub(1).and_then(|o| root.token_at(o)).filter(is_name)
+    offset
+        .checked_sub(1)
+        .and_then(|o| root.token_at(o))
+        .filter(is_name)
 }
 
 /// The last token that is not whitespace or a comment and ends at or before `offset`.
@@ -102,7 +105,10 @@ pub fn type_of(doc: &Document, n: SyntaxNode<'_>) -> TypeRef {
 
 /// The type name of node `n` as written.
 pub fn type_of_name(_doc: &Document, n: SyntaxNode<'_>) -> String {
-    NodeView(n).type_name().map(|t| text_of(&t)).unwrap_or_default()
+    NodeView(n)
+        .type_name()
+        .map(|t| text_of(&t))
+        .unwrap_or_default()
 }
 
 /// The member `name` of node `n`: a standard field (also `set_x` / `x_changed` forms), a PROTO
@@ -111,7 +117,10 @@ pub fn member(doc: &Document, n: SyntaxNode<'_>, name: &str) -> Option<MemberInf
     match type_of(doc, n) {
         TypeRef::Builtin(def) => {
             if def.name == "Script" {
-                for item in NodeView(n).items().filter(|i| i.kind() == NodeKind::InterfaceDecl) {
+                for item in NodeView(n)
+                    .items()
+                    .filter(|i| i.kind() == NodeKind::InterfaceDecl)
+                {
                     let d = DeclView(item);
                     if d.name().is_some_and(|t| t.text() == name.as_bytes()) {
                         return decl_member(doc, d);
@@ -126,14 +135,20 @@ pub fn member(doc: &Document, n: SyntaxNode<'_>, name: &str) -> Option<MemberInf
                 access: f.access,
                 default: f.default.to_string(),
                 doc: Some(f.doc),
-                accepts: if f.ty.is_node() { f.accepts } else { NodeClasses::NONE },
+                accepts: if f.ty.is_node() {
+                    f.accepts
+                } else {
+                    NodeClasses::NONE
+                },
                 declared_at: None,
             })
         }
         TypeRef::Proto(p) => {
             let proto = &doc.index().protos[p];
             let d = proto.decls.iter().find(|d| d.name == name)?;
-            let default = d.value.map(|(a, b)| String::from_utf8_lossy(&doc.text()[a as usize..b as usize]).into_owned());
+            let default = d.value.map(|(a, b)| {
+                String::from_utf8_lossy(&doc.text()[a as usize..b as usize]).into_owned()
+            });
             Some(MemberInfo {
                 name: d.name.clone(),
                 ty: d.ty,
@@ -141,7 +156,11 @@ pub fn member(doc: &Document, n: SyntaxNode<'_>, name: &str) -> Option<MemberInf
                 access: d.access,
                 default: summary(&default.unwrap_or_default(), 60),
                 doc: None,
-                accepts: if d.ty.is_some_and(FieldType::is_node) { NodeClasses::ANY } else { NodeClasses::NONE },
+                accepts: if d.ty.is_some_and(FieldType::is_node) {
+                    NodeClasses::ANY
+                } else {
+                    NodeClasses::NONE
+                },
                 declared_at: Some(d.name_span),
             })
         }
@@ -155,7 +174,9 @@ pub fn decl_member(doc: &Document, d: DeclView<'_>) -> Option<MemberInfo> {
     let type_name = text_of(&d.type_token()?);
     let name = d.name()?;
     let ty = FieldType::from_name(&type_name);
-    let default = d.value().map(|v| String::from_utf8_lossy(&doc.text()[v.start() as usize..v.end() as usize]).into_owned());
+    let default = d.value().map(|v| {
+        String::from_utf8_lossy(&doc.text()[v.start() as usize..v.end() as usize]).into_owned()
+    });
     Some(MemberInfo {
         name: text_of(&name),
         ty,
@@ -163,7 +184,11 @@ pub fn decl_member(doc: &Document, d: DeclView<'_>) -> Option<MemberInfo> {
         access,
         default: summary(&default.unwrap_or_default(), 60),
         doc: None,
-        accepts: if ty.is_some_and(FieldType::is_node) { NodeClasses::ANY } else { NodeClasses::NONE },
+        accepts: if ty.is_some_and(FieldType::is_node) {
+            NodeClasses::ANY
+        } else {
+            NodeClasses::NONE
+        },
         declared_at: Some((name.start(), name.end())),
     })
 }

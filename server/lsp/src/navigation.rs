@@ -24,10 +24,15 @@ pub fn definition(doc: &Document, offset: u32) -> Option<Span> {
 
 /// Every occurrence of the name at `offset` in text order, the definition included when asked.
 pub fn references(doc: &Document, offset: u32, include_definition: bool) -> Vec<Reference> {
-    let Some(symbol) = symbol_at(doc, offset) else { return Vec::new() };
+    let Some(symbol) = symbol_at(doc, offset) else {
+        return Vec::new();
+    };
     doc.index()
         .occurrences_of(symbol)
-        .map(|o| Reference { span: o.span, is_definition: o.role == Role::Definition })
+        .map(|o| Reference {
+            span: o.span,
+            is_definition: o.role == Role::Definition,
+        })
         .filter(|r| include_definition || !r.is_definition)
         .collect()
 }
@@ -68,7 +73,11 @@ pub fn is_valid_name(name: &str) -> bool {
 }
 
 /// The edits that rename the name at `offset` everywhere it refers to the same thing.
-pub fn rename(doc: &Document, offset: u32, new_name: &str) -> Result<Vec<(Span, String)>, RenameError> {
+pub fn rename(
+    doc: &Document,
+    offset: u32,
+    new_name: &str,
+) -> Result<Vec<(Span, String)>, RenameError> {
     if !is_valid_name(new_name) {
         return Err(RenameError::BadName(new_name.to_string()));
     }
@@ -76,7 +85,10 @@ pub fn rename(doc: &Document, offset: u32, new_name: &str) -> Result<Vec<(Span, 
     if refs.is_empty() {
         return Err(RenameError::NoName);
     }
-    Ok(refs.into_iter().map(|r| (r.span, new_name.to_string())).collect())
+    Ok(refs
+        .into_iter()
+        .map(|r| (r.span, new_name.to_string()))
+        .collect())
 }
 
 #[cfg(test)]
@@ -96,14 +108,23 @@ Group { children USE S }
     }
 
     fn texts(spans: impl IntoIterator<Item = Span>) -> Vec<(usize, String)> {
-        spans.into_iter().map(|(a, b)| (a as usize, SRC[a as usize..b as usize].to_string())).collect()
+        spans
+            .into_iter()
+            .map(|(a, b)| (a as usize, SRC[a as usize..b as usize].to_string()))
+            .collect()
     }
 
     #[test]
     fn definition_from_use_route_and_instance() {
         let doc = Document::new(SRC, 1);
-        assert_eq!(definition(&doc, at("USE B", 0) + 4), Some((at("B Blink", 0), at("B Blink", 0) + 1)));
-        assert_eq!(definition(&doc, at("B.on", 0)), Some((at("B Blink", 0), at("B Blink", 0) + 1)));
+        assert_eq!(
+            definition(&doc, at("USE B", 0) + 4),
+            Some((at("B Blink", 0), at("B Blink", 0) + 1))
+        );
+        assert_eq!(
+            definition(&doc, at("B.on", 0)),
+            Some((at("B Blink", 0), at("B Blink", 0) + 1))
+        );
         let blink = at("Blink [", 0);
         assert_eq!(definition(&doc, at("Blink {", 0)), Some((blink, blink + 5)));
         // The instance field and the ROUTE event name the declaration.
@@ -111,7 +132,10 @@ Group { children USE S }
         assert_eq!(definition(&doc, at("on FALSE", 0)), Some((on, on + 2)));
         assert_eq!(definition(&doc, at("on\n", 0)), Some((on, on + 2)));
         // USE S names the file's S, not the PROTO body's.
-        assert_eq!(definition(&doc, at("USE S", 0) + 4), Some((at("S Transform", 0), at("S Transform", 0) + 1)));
+        assert_eq!(
+            definition(&doc, at("USE S", 0) + 4),
+            Some((at("S Transform", 0), at("S Transform", 0) + 1))
+        );
     }
 
     #[test]
@@ -138,9 +162,22 @@ Group { children USE S }
             text.splice(*a as usize..*b as usize, new.bytes());
         }
         let renamed = Document::new(std::str::from_utf8(&text).unwrap(), 2);
-        assert!(renamed.diagnostics().is_empty(), "{:?}", renamed.diagnostics());
-        assert_eq!(rename(&doc, at("B Blink", 0), "2x"), Err(RenameError::BadName("2x".into())));
-        assert_eq!(rename(&doc, at("B Blink", 0), "USE"), Err(RenameError::BadName("USE".into())));
-        assert_eq!(rename(&doc, at("whichChoice", 0), "x"), Err(RenameError::NoName));
+        assert!(
+            renamed.diagnostics().is_empty(),
+            "{:?}",
+            renamed.diagnostics()
+        );
+        assert_eq!(
+            rename(&doc, at("B Blink", 0), "2x"),
+            Err(RenameError::BadName("2x".into()))
+        );
+        assert_eq!(
+            rename(&doc, at("B Blink", 0), "USE"),
+            Err(RenameError::BadName("USE".into()))
+        );
+        assert_eq!(
+            rename(&doc, at("whichChoice", 0), "x"),
+            Err(RenameError::NoName)
+        );
     }
 }

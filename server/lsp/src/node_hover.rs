@@ -31,10 +31,19 @@ pub const HOVER_GZIP9_LIMIT: usize = 1 << 20;
 /// The gzip sizes of some texts, all at one level (9, or 6 when one is over
 /// [`HOVER_GZIP9_LIMIT`]), one thread per text; and the level.
 fn gzip_lens(texts: &[&[u8]]) -> (Vec<usize>, u32) {
-    let level = if texts.iter().all(|t| t.len() <= HOVER_GZIP9_LIMIT) { 9 } else { 6 };
+    let level = if texts.iter().all(|t| t.len() <= HOVER_GZIP9_LIMIT) {
+        9
+    } else {
+        6
+    };
     let lens = std::thread::scope(|scope| {
-        let jobs: Vec<_> = texts.iter().map(|b| scope.spawn(move || gzip_len(b, level))).collect();
-        jobs.into_iter().map(|j| j.join().expect("gzip in memory")).collect()
+        let jobs: Vec<_> = texts
+            .iter()
+            .map(|b| scope.spawn(move || gzip_len(b, level)))
+            .collect();
+        jobs.into_iter()
+            .map(|j| j.join().expect("gzip in memory"))
+            .collect()
     });
     (lens, level)
 }
@@ -43,7 +52,11 @@ fn gzip_lens(texts: &[&[u8]]) -> (Vec<usize>, u32) {
 fn size_table(rows: &[(&str, &[u8], usize)], level: u32) -> String {
     let mut s = format!("| | bytes | gzip -{level} |\n|---|---:|---:|\n");
     for (label, bytes, gz) in rows {
-        s.push_str(&format!("| {label} | {} | {} |\n", thousands(bytes.len() as u64), thousands(*gz as u64)));
+        s.push_str(&format!(
+            "| {label} | {} | {} |\n",
+            thousands(bytes.len() as u64),
+            thousands(*gz as u64)
+        ));
     }
     s.truncate(s.trim_end().len());
     s
@@ -92,11 +105,18 @@ fn quantization_markdown(node: &CodedNode) -> String {
 }
 
 fn vector(v: &[f32]) -> String {
-    v.iter().map(|x| plain_f32(*x)).collect::<Vec<_>>().join(" ")
+    v.iter()
+        .map(|x| plain_f32(*x))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn more(n: usize, unit: &str) -> String {
-    let unit = if n == 1 { unit.strip_suffix('s').unwrap_or(unit) } else { unit };
+    let unit = if n == 1 {
+        unit.strip_suffix('s').unwrap_or(unit)
+    } else {
+        unit
+    };
     format!("  # … {} more {unit}\n", thousands(n as u64))
 }
 
@@ -121,7 +141,13 @@ pub fn preview_markdown(values: &Values) -> String {
             }
             s.push_str("] }\ncoordIndex [\n");
             for f in faces.iter().take(PREVIEW) {
-                s.push_str(&format!("  {} -1,\n", f.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")));
+                s.push_str(&format!(
+                    "  {} -1,\n",
+                    f.iter()
+                        .map(|i| i.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                ));
             }
             if faces.len() > PREVIEW {
                 s.push_str(&more(faces.len() - PREVIEW, "faces"));
@@ -151,7 +177,9 @@ pub fn preview_markdown(values: &Values) -> String {
 
 /// A mesh's faces as triangles (fans), skipping indices that name no point.
 pub fn triangles(values: &Values) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
-    let Values::Mesh { points, .. } = values else { return (Vec::new(), Vec::new()) };
+    let Values::Mesh { points, .. } = values else {
+        return (Vec::new(), Vec::new());
+    };
     let n = points.len() as i64;
     let mut tris = Vec::new();
     for f in values.faces() {
@@ -170,14 +198,31 @@ pub fn triangles(values: &Values) -> (Vec<[f32; 3]>, Vec<[u32; 3]>) {
 pub fn thumbnail_markdown(values: &Values) -> Option<String> {
     let (points, tris) = triangles(values);
     let png = wrl_thumbnail::render_png(&points, &tris, &wrl_thumbnail::Options::default()).ok()?;
-    Some(format!("![thumbnail](data:image/png;base64,{})", base64::engine::general_purpose::STANDARD.encode(png)))
+    Some(format!(
+        "![thumbnail](data:image/png;base64,{})",
+        base64::engine::general_purpose::STANDARD.encode(png)
+    ))
 }
 
 /// Sizes, error, preview and thumbnail of a coded node.
-pub fn coded_markdown(view: &NodeView<'_>, node: &CodedNode, decoded: &[u8], thumbnail: bool) -> String {
+pub fn coded_markdown(
+    view: &NodeView<'_>,
+    node: &CodedNode,
+    decoded: &[u8],
+    thumbnail: bool,
+) -> String {
     let coded = view.0.text();
     let (gz, level) = gzip_lens(&[coded, decoded]);
-    let mut s = format!("**Size**\n\n{}", size_table(&[("coded (as written)", coded, gz[0]), ("decoded", decoded, gz[1])], level));
+    let mut s = format!(
+        "**Size**\n\n{}",
+        size_table(
+            &[
+                ("coded (as written)", coded, gz[0]),
+                ("decoded", decoded, gz[1])
+            ],
+            level
+        )
+    );
     s.push_str("\n\n");
     s.push_str(&quantization_markdown(node));
     s.push_str("\n\n");
@@ -196,14 +241,35 @@ pub fn coded_markdown(view: &NodeView<'_>, node: &CodedNode, decoded: &[u8], thu
 pub fn plain_markdown(doc: &Document, view: &NodeView<'_>, thumbnail: bool) -> String {
     let now = view.0.text();
     let mut s = String::from("**Size**\n\n");
-    match node_summary::coded_text(doc.tree(), view, &doc.coding_options(&EncodeOptions::default())) {
+    match node_summary::coded_text(
+        doc.tree(),
+        view,
+        &doc.coding_options(&EncodeOptions::default()),
+    ) {
         Ok((coded, summary)) => {
             let (gz, level) = gzip_lens(&[now, &coded]);
             let (a, b) = (gz[0], gz[1]);
-            s.push_str(&size_table(&[("now", now, a), ("coded (default options)", &coded, b)], level));
-            let saved = |x: usize, y: usize| if x > 0 { format!("{:.0}%", 100.0 * (x as f64 - y as f64) / x as f64) } else { "–".to_string() };
-            s.push_str(&format!("\n\nCoding would save {} of the bytes, {} after gzip.", saved(now.len(), coded.len()), saved(a, b)));
-            let unit = if summary.coded_type == "CodedOrientationInterpolator" { "°" } else { " scene units" };
+            s.push_str(&size_table(
+                &[("now", now, a), ("coded (default options)", &coded, b)],
+                level,
+            ));
+            let saved = |x: usize, y: usize| {
+                if x > 0 {
+                    format!("{:.0}%", 100.0 * (x as f64 - y as f64) / x as f64)
+                } else {
+                    "–".to_string()
+                }
+            };
+            s.push_str(&format!(
+                "\n\nCoding would save {} of the bytes, {} after gzip.",
+                saved(now.len(), coded.len()),
+                saved(a, b)
+            ));
+            let unit = if summary.coded_type == "CodedOrientationInterpolator" {
+                "°"
+            } else {
+                " scene units"
+            };
             s.push_str(&format!("\n\n**Quantization error** (coded with the default options): at most {}{unit} (the actual largest error of the decoded values). {}", num(summary.max_error), summary.detail));
         }
         Err(why) => {
@@ -213,7 +279,11 @@ pub fn plain_markdown(doc: &Document, view: &NodeView<'_>, thumbnail: bool) -> S
         }
     }
     if thumbnail {
-        if let Some(img) = node_summary::plain_values(view).as_ref().filter(|v| matches!(v, Values::Mesh { .. })).and_then(thumbnail_markdown) {
+        if let Some(img) = node_summary::plain_values(view)
+            .as_ref()
+            .filter(|v| matches!(v, Values::Mesh { .. }))
+            .and_then(thumbnail_markdown)
+        {
             s.push_str("\n\n");
             s.push_str(&img);
         }
@@ -230,7 +300,11 @@ mod tests {
         assert_eq!(gzip_len(b"", 9), 20);
         assert!(gzip_len(&[b'a'; 10_000], 9) < 100);
         let big = vec![b'7'; HOVER_GZIP9_LIMIT + 1];
-        assert_eq!(gzip_lens(&[b"small", &big]).1, 6, "a big text is measured at level 6");
+        assert_eq!(
+            gzip_lens(&[b"small", &big]).1,
+            6,
+            "a big text is measured at level 6"
+        );
         assert_eq!(gzip_lens(&[b"small"]).1, 9);
     }
 
@@ -238,22 +312,44 @@ mod tests {
     fn preview_of_a_mesh_lists_the_first_points_and_faces() {
         let points: Vec<[f32; 3]> = (0..10).map(|i| [i as f32, 0.5, -1.0]).collect();
         let coord_index: Vec<i32> = (0..9).flat_map(|i| [0, i, i + 1, -1]).collect();
-        let p = preview_markdown(&Values::Mesh { points, coord_index });
+        let p = preview_markdown(&Values::Mesh {
+            points,
+            coord_index,
+        });
         assert!(p.starts_with("**Decoded preview** (first 8 of 10 points, first 8 of 9 faces)\n\n```vrml\ncoord Coordinate { point [\n  0 0.5 -1,\n  1 0.5 -1,\n"), "{p}");
-        assert!(p.contains("  7 0.5 -1,\n  # … 2 more points\n] }\ncoordIndex [\n  0 0 1 -1,\n"), "{p}");
+        assert!(
+            p.contains("  7 0.5 -1,\n  # … 2 more points\n] }\ncoordIndex [\n  0 0 1 -1,\n"),
+            "{p}"
+        );
         assert!(p.ends_with("  0 7 8 -1,\n  # … 1 more face\n]\n```"), "{p}");
     }
 
     #[test]
     fn quantization_says_what_each_grid_promises() {
         use wrl_scene::node_summary::Quantized;
-        let node = |field, grid, bits| CodedNode { kind: Kind::Mesh, values: Values::Mesh { points: Vec::new(), coord_index: Vec::new() }, quantized: vec![Quantized { field, grid, bits }], code_words: 0, normal_grid: 0 };
+        let node = |field, grid, bits| CodedNode {
+            kind: Kind::Mesh,
+            values: Values::Mesh {
+                points: Vec::new(),
+                coord_index: Vec::new(),
+            },
+            quantized: vec![Quantized { field, grid, bits }],
+            code_words: 0,
+            normal_grid: 0,
+        };
         let q = quantization_markdown(&node("pos", Grid::Step(0.5), Some(3)));
         assert_eq!(q, "**Quantization error**\n\n- `pos 0.5`, 3 bits: each coordinate within ±0.25 of its original (half the step, per axis); a point within 0.433013 (half-step·√3) — a bound, the original is not in the file");
-        assert!(quantization_markdown(&node("pos", Grid::Raw, None)).contains("`pos 0`: raw floats, no quantization error"));
+        assert!(quantization_markdown(&node("pos", Grid::Raw, None))
+            .contains("`pos 0`: raw floats, no quantization error"));
         assert!(quantization_markdown(&node("pos", Grid::Decimal(3), Some(11))).contains("`pos -3`: lossless decimal grid 10^-3, 11 bits: the written decimals decode exactly"));
-        assert!(quantization_markdown(&node("ang", Grid::Step(0.02), Some(8))).contains("`ang 0.02`, 8 bits: each angle within ±0.01 rad (±0.572958°)"));
-        let normals = CodedNode { normal_grid: 50, ..node("pos", Grid::Step(0.5), Some(3)) };
+        assert!(
+            quantization_markdown(&node("ang", Grid::Step(0.02), Some(8)))
+                .contains("`ang 0.02`, 8 bits: each angle within ±0.01 rad (±0.572958°)")
+        );
+        let normals = CodedNode {
+            normal_grid: 50,
+            ..node("pos", Grid::Step(0.5), Some(3))
+        };
         assert!(quantization_markdown(&normals).ends_with("\n- `nrm 50`: normals on an integer grid of scale 50, each within 0.992442° of its original direction (asin(√3/(2·50)))"), "{}", quantization_markdown(&normals));
     }
 

@@ -34,14 +34,23 @@ use crate::document::{Change, Document};
 /// code actions for a selection do). `wrlc.analyzeFile` reads the file from disk, for files too
 /// big for the client to send; it publishes the diagnostics and answers with a summary (see
 /// [`crate::analyze`]).
-pub const COMMANDS: [&str; 5] = ["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile", "wrlc.encode", "wrlc.decode"];
+pub const COMMANDS: [&str; 5] = [
+    "wrlc.encodeAll",
+    "wrlc.decodeAll",
+    "wrlc.analyzeFile",
+    "wrlc.encode",
+    "wrlc.decode",
+];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
 
 /// Runs the server on standard input and output until the client says `exit`.
 pub fn run_stdio() {
-    let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().expect("a tokio runtime");
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .expect("a tokio runtime");
     runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
 }
 
@@ -52,7 +61,10 @@ where
     I: tokio::io::AsyncRead + Unpin,
     O: tokio::io::AsyncWrite,
 {
-    let (service, socket) = LspService::new(|client| Backend { client, state: Arc::new(State::default()) });
+    let (service, socket) = LspService::new(|client| Backend {
+        client,
+        state: Arc::new(State::default()),
+    });
     crate::transport::run(input, output, service, socket).await;
 }
 
@@ -94,9 +106,19 @@ impl State {
     /// The diagnostics of a version: the check's, and the decode problems when it was saved.
     fn diagnostics(&self, uri: &Uri, doc: &Document) -> Vec<Diagnostic> {
         let enc = self.encoding();
-        let saved = self.saved.lock().expect("saved lock").get(&key(uri)).filter(|(v, _)| *v == doc.version()).map(|(_, d)| d.clone());
+        let saved = self
+            .saved
+            .lock()
+            .expect("saved lock")
+            .get(&key(uri))
+            .filter(|(v, _)| *v == doc.version())
+            .map(|(_, d)| d.clone());
         let check = doc.diagnostics();
-        check.iter().chain(saved.iter().flat_map(|d| d.iter())).map(|d| convert::diagnostic(doc.lines(), enc, d)).collect()
+        check
+            .iter()
+            .chain(saved.iter().flat_map(|d| d.iter()))
+            .map(|d| convert::diagnostic(doc.lines(), enc, d))
+            .collect()
     }
 }
 
@@ -130,7 +152,11 @@ impl Deferred {
         use crate::code_actions::{ActionKind as K, CODABLE_TYPES};
         let d = v.get("wrlc")?;
         let kind = match d.get("kind")?.as_str()? {
-            "encode" => K::Encode(CODABLE_TYPES.into_iter().find(|t| Some(*t) == d.get("type").and_then(|t| t.as_str()))?),
+            "encode" => K::Encode(
+                CODABLE_TYPES
+                    .into_iter()
+                    .find(|t| Some(*t) == d.get("type").and_then(|t| t.as_str()))?,
+            ),
             "decode" => K::Decode,
             "encodeAll" => K::EncodeAll,
             "decodeAll" => K::DecodeAll,
@@ -167,7 +193,9 @@ fn key(uri: &Uri) -> String {
 impl Backend {
     fn handle(&self, uri: &Uri) -> Result<DocHandle> {
         let docs = self.state.docs.lock().expect("documents lock");
-        docs.get(&key(uri)).cloned().ok_or_else(|| Error::invalid_params(format!("the document {} is not open", uri.as_str())))
+        docs.get(&key(uri)).cloned().ok_or_else(|| {
+            Error::invalid_params(format!("the document {} is not open", uri.as_str()))
+        })
     }
 
     /// The document with every change received so far applied.
@@ -175,7 +203,10 @@ impl Backend {
         let handle = self.handle(uri)?;
         let target = handle.queued.load(Ordering::SeqCst);
         let mut latest = handle.latest.clone();
-        let doc = latest.wait_for(|d| d.version() >= target).await.map_err(|_| Error::invalid_params("the document was closed"))?;
+        let doc = latest
+            .wait_for(|d| d.version() >= target)
+            .await
+            .map_err(|_| Error::invalid_params("the document was closed"))?;
         Ok(doc.clone())
     }
 
@@ -202,35 +233,54 @@ impl Backend {
         if !self.state.configuration.load(Ordering::SeqCst) {
             return;
         }
-        let item = ConfigurationItem { scope_uri: None, section: Some("wrlc".to_string()) };
+        let item = ConfigurationItem {
+            scope_uri: None,
+            section: Some("wrlc".to_string()),
+        };
         if let Ok(values) = self.client.configuration(vec![item]).await {
             let wrlc = values.first().unwrap_or(&serde_json::Value::Null);
-            *self.state.settings.lock().expect("settings lock") = crate::code_actions::settings_from_json(wrlc);
-            self.state.wrap_arrays.store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
+            *self.state.settings.lock().expect("settings lock") =
+                crate::code_actions::settings_from_json(wrlc);
+            self.state
+                .wrap_arrays
+                .store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
         }
     }
 
     /// `wrlc.analyzeFile`: checks and decode-validates a file read from disk, publishes the
     /// diagnostics for its URI and answers with a summary.
     async fn analyze_from_disk(&self, uri: Uri) -> std::result::Result<serde_json::Value, String> {
-        let path = uri.to_file_path().ok_or_else(|| format!("{} is not a file URI", uri.as_str()))?.into_owned();
+        let path = uri
+            .to_file_path()
+            .ok_or_else(|| format!("{} is not a file URI", uri.as_str()))?
+            .into_owned();
         let enc = self.state.encoding();
         let started = std::time::Instant::now();
         let analysed = tokio::task::spawn_blocking(move || {
             crate::analyze::analyze_file(&path).map(|a| {
-                let diags: Vec<Diagnostic> = a.diagnostics.iter().map(|d| convert::diagnostic(a.doc.lines(), enc, d)).collect();
+                let diags: Vec<Diagnostic> = a
+                    .diagnostics
+                    .iter()
+                    .map(|d| convert::diagnostic(a.doc.lines(), enc, d))
+                    .collect();
                 (a.summary(&path), diags)
             })
         })
         .await;
         crate::memory::after_work(started.elapsed());
-        let (summary, diags) = analysed.map_err(|e| format!("the analysis failed inside the server: {e}"))??;
+        let (summary, diags) =
+            analysed.map_err(|e| format!("the analysis failed inside the server: {e}"))??;
         self.client.publish_diagnostics(uri, diags, None).await;
         Ok(summary)
     }
 
     /// Formatting edits, or an error that says why the document is not formatted.
-    async fn format(&self, uri: &Uri, range: Option<Range>, options: &FormattingOptions) -> Result<Option<Vec<TextEdit>>> {
+    async fn format(
+        &self,
+        uri: &Uri,
+        range: Option<Range>,
+        options: &FormattingOptions,
+    ) -> Result<Option<Vec<TextEdit>>> {
         let (tab, spaces) = (options.tab_size, options.insert_spaces);
         let wrap = self.state.wrap_arrays.load(Ordering::SeqCst);
         self.run(uri, move |doc, enc| {
@@ -241,7 +291,11 @@ impl Backend {
         .await?
         .map(Some)
         // LSP's RequestFailed (-32803): the request was valid, the document cannot be formatted.
-        .map_err(|e: String| Error { code: tower_lsp_server::jsonrpc::ErrorCode::ServerError(-32803), message: e.into(), data: None })
+        .map_err(|e: String| Error {
+            code: tower_lsp_server::jsonrpc::ErrorCode::ServerError(-32803),
+            message: e.into(),
+            data: None,
+        })
     }
 
     async fn offset_and_run<T, F>(&self, pos: &TextDocumentPositionParams, f: F) -> Result<T>
@@ -269,19 +323,27 @@ async fn own_document(
 ) {
     let enc = state.encoding();
     let publish = |doc: Arc<Document>| {
-        let (client, uri, state, latest) = (client.clone(), uri.clone(), state.clone(), versions.subscribe());
+        let (client, uri, state, latest) = (
+            client.clone(),
+            uri.clone(),
+            state.clone(),
+            versions.subscribe(),
+        );
         tokio::spawn(async move {
             if state.pull.load(Ordering::SeqCst) {
                 return;
             }
             let (checked, uri2) = (doc.clone(), uri.clone());
-            let Ok(diags) = tokio::task::spawn_blocking(move || state.diagnostics(&uri2, &checked)).await
+            let Ok(diags) =
+                tokio::task::spawn_blocking(move || state.diagnostics(&uri2, &checked)).await
             else {
                 return;
             };
             // Stale: a newer version will publish its own.
             if latest.borrow().version() == doc.version() {
-                client.publish_diagnostics(uri, diags, Some(doc.version())).await;
+                client
+                    .publish_diagnostics(uri, diags, Some(doc.version()))
+                    .await;
             }
         });
     };
@@ -305,14 +367,21 @@ async fn own_document(
             changes.recv().await
         };
         let Some((version, batch)) = next else { break };
-        let spare = retired.take().and_then(|d| Arc::try_unwrap(d).ok()).and_then(Document::into_text_buffer);
+        let spare = retired
+            .take()
+            .and_then(|d| Arc::try_unwrap(d).ok())
+            .and_then(Document::into_text_buffer);
         let next = Arc::new(doc.apply_reusing(&batch, version, enc, spare));
         retired = Some(std::mem::replace(&mut doc, next));
         versions.send_replace(doc.clone());
         dirty = true;
     }
     // Closed: clear what was published, unless the document was opened again meanwhile.
-    let reopened = state.docs.lock().expect("documents lock").contains_key(&key(&uri));
+    let reopened = state
+        .docs
+        .lock()
+        .expect("documents lock")
+        .contains_key(&key(&uri));
     if !state.pull.load(Ordering::SeqCst) && !reopened {
         client.publish_diagnostics(uri, Vec::new(), None).await;
     }
@@ -321,29 +390,66 @@ async fn own_document(
 impl LanguageServer for Backend {
     async fn initialize(&self, params: InitializeParams) -> Result<InitializeResult> {
         let caps = &params.capabilities;
-        let markdown = caps.text_document.as_ref().and_then(|t| t.hover.as_ref()).and_then(|h| h.content_format.as_ref()).is_some_and(|f| f.contains(&MarkupKind::Markdown));
+        let markdown = caps
+            .text_document
+            .as_ref()
+            .and_then(|t| t.hover.as_ref())
+            .and_then(|h| h.content_format.as_ref())
+            .is_some_and(|f| f.contains(&MarkupKind::Markdown));
         self.state.hover_images.store(markdown, Ordering::SeqCst);
-        let offered = caps.general.as_ref().and_then(|g| g.position_encodings.as_deref());
+        let offered = caps
+            .general
+            .as_ref()
+            .and_then(|g| g.position_encodings.as_deref());
         let enc = Encoding::negotiate(offered);
         let _ = self.state.encoding.set(enc);
-        let pull = caps.text_document.as_ref().is_some_and(|t| t.diagnostic.is_some());
+        let pull = caps
+            .text_document
+            .as_ref()
+            .is_some_and(|t| t.diagnostic.is_some());
         self.state.pull.store(pull, Ordering::SeqCst);
-        let configuration = caps.workspace.as_ref().and_then(|w| w.configuration).unwrap_or(false);
-        self.state.configuration.store(configuration, Ordering::SeqCst);
-        let disabled = caps.text_document.as_ref().and_then(|t| t.code_action.as_ref()).and_then(|c| c.disabled_support).unwrap_or(false);
-        self.state.disabled_actions.store(disabled, Ordering::SeqCst);
-        let resolve = caps.text_document.as_ref().and_then(|t| t.code_action.as_ref()).and_then(|c| c.resolve_support.as_ref()).is_some_and(|r| r.properties.iter().any(|p| p == "edit"));
+        let configuration = caps
+            .workspace
+            .as_ref()
+            .and_then(|w| w.configuration)
+            .unwrap_or(false);
+        self.state
+            .configuration
+            .store(configuration, Ordering::SeqCst);
+        let disabled = caps
+            .text_document
+            .as_ref()
+            .and_then(|t| t.code_action.as_ref())
+            .and_then(|c| c.disabled_support)
+            .unwrap_or(false);
+        self.state
+            .disabled_actions
+            .store(disabled, Ordering::SeqCst);
+        let resolve = caps
+            .text_document
+            .as_ref()
+            .and_then(|t| t.code_action.as_ref())
+            .and_then(|c| c.resolve_support.as_ref())
+            .is_some_and(|r| r.properties.iter().any(|p| p == "edit"));
         self.state.resolve_edits.store(resolve, Ordering::SeqCst);
-        let snippets = caps.text_document.as_ref().and_then(|t| t.completion.as_ref()).and_then(|c| c.completion_item.as_ref()).and_then(|i| i.snippet_support).unwrap_or(false);
+        let snippets = caps
+            .text_document
+            .as_ref()
+            .and_then(|t| t.completion.as_ref())
+            .and_then(|c| c.completion_item.as_ref())
+            .and_then(|i| i.snippet_support)
+            .unwrap_or(false);
         self.state.snippets.store(snippets, Ordering::SeqCst);
         let capabilities = ServerCapabilities {
             position_encoding: Some(enc.to_lsp()),
-            text_document_sync: Some(TextDocumentSyncCapability::Options(TextDocumentSyncOptions {
-                open_close: Some(true),
-                change: Some(TextDocumentSyncKind::INCREMENTAL),
-                save: Some(TextDocumentSyncSaveOptions::Supported(true)),
-                ..Default::default()
-            })),
+            text_document_sync: Some(TextDocumentSyncCapability::Options(
+                TextDocumentSyncOptions {
+                    open_close: Some(true),
+                    change: Some(TextDocumentSyncKind::INCREMENTAL),
+                    save: Some(TextDocumentSyncSaveOptions::Supported(true)),
+                    ..Default::default()
+                },
+            )),
             hover_provider: Some(HoverProviderCapability::Simple(true)),
             inlay_hint_provider: Some(OneOf::Left(true)),
             folding_range_provider: Some(FoldingRangeProviderCapability::Simple(true)),
@@ -351,9 +457,15 @@ impl LanguageServer for Backend {
             definition_provider: Some(OneOf::Left(true)),
             references_provider: Some(OneOf::Left(true)),
             document_highlight_provider: Some(OneOf::Left(true)),
-            rename_provider: Some(OneOf::Right(RenameOptions { prepare_provider: Some(true), work_done_progress_options: Default::default() })),
+            rename_provider: Some(OneOf::Right(RenameOptions {
+                prepare_provider: Some(true),
+                work_done_progress_options: Default::default(),
+            })),
             code_action_provider: Some(CodeActionProviderCapability::Options(CodeActionOptions {
-                code_action_kinds: Some(vec![CodeActionKind::REFACTOR_REWRITE, CodeActionKind::SOURCE]),
+                code_action_kinds: Some(vec![
+                    CodeActionKind::REFACTOR_REWRITE,
+                    CodeActionKind::SOURCE,
+                ]),
                 resolve_provider: Some(true),
                 ..Default::default()
             })),
@@ -363,7 +475,10 @@ impl LanguageServer for Backend {
             }),
             document_formatting_provider: Some(OneOf::Left(true)),
             document_range_formatting_provider: Some(OneOf::Left(true)),
-            completion_provider: Some(CompletionOptions { trigger_characters: Some(vec![".".to_string()]), ..Default::default() }),
+            completion_provider: Some(CompletionOptions {
+                trigger_characters: Some(vec![".".to_string()]),
+                ..Default::default()
+            }),
             diagnostic_provider: pull.then(|| {
                 DiagnosticServerCapabilities::Options(DiagnosticOptions {
                     identifier: Some("wrlc".to_string()),
@@ -376,7 +491,10 @@ impl LanguageServer for Backend {
         };
         Ok(InitializeResult {
             capabilities,
-            server_info: Some(ServerInfo { name: "wrlc".to_string(), version: Some(env!("CARGO_PKG_VERSION").to_string()) }),
+            server_info: Some(ServerInfo {
+                name: "wrlc".to_string(),
+                version: Some(env!("CARGO_PKG_VERSION").to_string()),
+            }),
             ..Default::default()
         })
     }
@@ -393,8 +511,11 @@ impl LanguageServer for Backend {
         if self.state.configuration.load(Ordering::SeqCst) {
             self.refresh_settings().await;
         } else if let Some(wrlc) = params.settings.get("wrlc") {
-            *self.state.settings.lock().expect("settings lock") = crate::code_actions::settings_from_json(wrlc);
-            self.state.wrap_arrays.store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
+            *self.state.settings.lock().expect("settings lock") =
+                crate::code_actions::settings_from_json(wrlc);
+            self.state
+                .wrap_arrays
+                .store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
         }
     }
 
@@ -408,17 +529,30 @@ impl LanguageServer for Backend {
             return;
         };
         let checked = doc.clone();
-        let Ok(problems) = tokio::task::spawn_blocking(move || crate::code_actions::decode_problems(&checked)).await else { return };
-        self.state.saved.lock().expect("saved lock").insert(key(&uri), (doc.version(), problems.into()));
+        let Ok(problems) =
+            tokio::task::spawn_blocking(move || crate::code_actions::decode_problems(&checked))
+                .await
+        else {
+            return;
+        };
+        self.state
+            .saved
+            .lock()
+            .expect("saved lock")
+            .insert(key(&uri), (doc.version(), problems.into()));
         if self.state.pull.load(Ordering::SeqCst) {
             return;
         }
         let state = self.state.clone();
         let (u, d) = (uri.clone(), doc.clone());
-        let Ok(diags) = tokio::task::spawn_blocking(move || state.diagnostics(&u, &d)).await else { return };
+        let Ok(diags) = tokio::task::spawn_blocking(move || state.diagnostics(&u, &d)).await else {
+            return;
+        };
         let latest = self.handle(&uri).map(|h| h.latest.borrow().version());
         if latest.is_ok_and(|v| v == doc.version()) {
-            self.client.publish_diagnostics(uri, diags, Some(doc.version())).await;
+            self.client
+                .publish_diagnostics(uri, diags, Some(doc.version()))
+                .await;
         }
     }
 
@@ -432,7 +566,10 @@ impl LanguageServer for Backend {
         self.run(&params.text_document.uri, move |doc, enc| {
             let range = convert::offsets(doc.lines(), enc, r);
             let actions = crate::code_actions::code_actions(doc, range, &options, defer);
-            let wanted = |k: &CodeActionKind| only.as_ref().is_none_or(|o| o.iter().any(|w| k.as_str().starts_with(w.as_str())));
+            let wanted = |k: &CodeActionKind| {
+                only.as_ref()
+                    .is_none_or(|o| o.iter().any(|w| k.as_str().starts_with(w.as_str())))
+            };
             Some(
                 actions
                     .iter()
@@ -440,7 +577,15 @@ impl LanguageServer for Backend {
                     .map(|a| {
                         let mut action = convert::code_action(doc.lines(), enc, &uri, a);
                         if a.deferred {
-                            action.data = Some(Deferred { uri: key(&uri), version: doc.version(), kind: a.kind, range }.to_json());
+                            action.data = Some(
+                                Deferred {
+                                    uri: key(&uri),
+                                    version: doc.version(),
+                                    kind: a.kind,
+                                    range,
+                                }
+                                .to_json(),
+                            );
                         }
                         action
                     })
@@ -457,7 +602,10 @@ impl LanguageServer for Backend {
             // Not one of ours to make: it already has what it needs.
             return Ok(action);
         };
-        let uri: Uri = d.uri.parse().map_err(|_| Error::invalid_params("the action's document URI does not parse"))?;
+        let uri: Uri = d
+            .uri
+            .parse()
+            .map_err(|_| Error::invalid_params("the action's document URI does not parse"))?;
         let options = self.state.settings();
         let target = uri.clone();
         let edit = self
@@ -473,9 +621,15 @@ impl LanguageServer for Backend {
         Ok(action)
     }
 
-    async fn execute_command(&self, params: ExecuteCommandParams) -> Result<Option<serde_json::Value>> {
+    async fn execute_command(
+        &self,
+        params: ExecuteCommandParams,
+    ) -> Result<Option<serde_json::Value>> {
         let Some(i) = COMMANDS.iter().position(|c| *c == params.command) else {
-            return Err(Error::invalid_params(format!("unknown command {}", params.command)));
+            return Err(Error::invalid_params(format!(
+                "unknown command {}",
+                params.command
+            )));
         };
         let uri: Uri = params
             .arguments
@@ -484,34 +638,66 @@ impl LanguageServer for Backend {
             .and_then(|s| s.parse().ok())
             .ok_or_else(|| Error::invalid_params("the argument is the document's URI"))?;
         if i == 2 {
-            return self.analyze_from_disk(uri).await.map(Some).map_err(Error::invalid_params);
+            return self
+                .analyze_from_disk(uri)
+                .await
+                .map(Some)
+                .map_err(Error::invalid_params);
         }
-        let range: Option<Range> = params.arguments.get(1).and_then(|r| serde_json::from_value(r.clone()).ok());
+        let range: Option<Range> = params
+            .arguments
+            .get(1)
+            .and_then(|r| serde_json::from_value(r.clone()).ok());
         if i >= 3 && range.is_none() {
-            return Err(Error::invalid_params("the second argument is the range whose nodes are coded or decoded"));
+            return Err(Error::invalid_params(
+                "the second argument is the range whose nodes are coded or decoded",
+            ));
         }
         let options = self.state.settings();
         let target = uri.clone();
         let edit = self
             .run(&uri, move |doc, enc| {
-                let offsets = range.map(|r| convert::offsets(doc.lines(), enc, r)).unwrap_or((0, 0));
+                let offsets = range
+                    .map(|r| convert::offsets(doc.lines(), enc, r))
+                    .unwrap_or((0, 0));
                 let (action, none) = match i {
-                    0 => (crate::code_actions::encode_all(doc, &options), "the document has no node to encode"),
-                    1 => (crate::code_actions::decode_all(doc), "the document has no coded node"),
-                    3 => (crate::code_actions::encode_range(doc, offsets, &options), "no node to encode in the range"),
-                    _ => (crate::code_actions::decode_range(doc, offsets), "no coded node in the range"),
+                    0 => (
+                        crate::code_actions::encode_all(doc, &options),
+                        "the document has no node to encode",
+                    ),
+                    1 => (
+                        crate::code_actions::decode_all(doc),
+                        "the document has no coded node",
+                    ),
+                    3 => (
+                        crate::code_actions::encode_range(doc, offsets, &options),
+                        "no node to encode in the range",
+                    ),
+                    _ => (
+                        crate::code_actions::decode_range(doc, offsets),
+                        "no coded node in the range",
+                    ),
                 };
                 let action = action.ok_or_else(|| none.to_string())?;
                 match action.disabled {
                     Some(reason) => Err(reason),
-                    None => Ok(convert::workspace_edit(doc.lines(), enc, &target, &action.edits)),
+                    None => Ok(convert::workspace_edit(
+                        doc.lines(),
+                        enc,
+                        &target,
+                        &action.edits,
+                    )),
                 }
             })
             .await?
             .map_err(Error::invalid_params)?;
         let applied = self.client.apply_edit(edit).await?;
         if !applied.applied {
-            return Err(Error::invalid_params(applied.failure_reason.unwrap_or_else(|| "the client did not apply the edit".to_string())));
+            return Err(Error::invalid_params(
+                applied
+                    .failure_reason
+                    .unwrap_or_else(|| "the client did not apply the edit".to_string()),
+            ));
         }
         Ok(None)
     }
@@ -523,16 +709,36 @@ impl LanguageServer for Backend {
         // Parsing happens before anything awaits, so changes queued next find the handle.
         let doc = Arc::new(Document::from_string(item.text, version));
         let (versions, latest) = watch::channel(doc.clone());
-        let handle = DocHandle { changes: tx, latest, queued: Arc::new(AtomicI32::new(version)) };
-        self.state.docs.lock().expect("documents lock").insert(key(&item.uri), handle);
-        tokio::spawn(own_document(item.uri, doc, rx, versions, self.client.clone(), self.state.clone()));
+        let handle = DocHandle {
+            changes: tx,
+            latest,
+            queued: Arc::new(AtomicI32::new(version)),
+        };
+        self.state
+            .docs
+            .lock()
+            .expect("documents lock")
+            .insert(key(&item.uri), handle);
+        tokio::spawn(own_document(
+            item.uri,
+            doc,
+            rx,
+            versions,
+            self.client.clone(),
+            self.state.clone(),
+        ));
     }
 
     async fn did_change(&self, params: DidChangeTextDocumentParams) {
         let batch: Vec<Change> = params
             .content_changes
             .into_iter()
-            .map(|c| Change { range: c.range.map(|r| (convert::line_pos(r.start), convert::line_pos(r.end))), text: c.text })
+            .map(|c| Change {
+                range: c
+                    .range
+                    .map(|r| (convert::line_pos(r.start), convert::line_pos(r.end))),
+                text: c.text,
+            })
             .collect();
         let version = params.text_document.version;
         // Queued before any await: the owner sees changes in the order they came.
@@ -545,28 +751,56 @@ impl LanguageServer for Backend {
 
     async fn did_close(&self, params: DidCloseTextDocumentParams) {
         // Dropping the handle closes the channel; the owner clears the diagnostics and ends.
-        self.state.docs.lock().expect("documents lock").remove(&key(&params.text_document.uri));
-        self.state.saved.lock().expect("saved lock").remove(&key(&params.text_document.uri));
+        self.state
+            .docs
+            .lock()
+            .expect("documents lock")
+            .remove(&key(&params.text_document.uri));
+        self.state
+            .saved
+            .lock()
+            .expect("saved lock")
+            .remove(&key(&params.text_document.uri));
     }
 
-    async fn diagnostic(&self, params: DocumentDiagnosticParams) -> Result<DocumentDiagnosticReportResult> {
+    async fn diagnostic(
+        &self,
+        params: DocumentDiagnosticParams,
+    ) -> Result<DocumentDiagnosticReportResult> {
         let (state, uri) = (self.state.clone(), params.text_document.uri.clone());
-        let items = self.run(&params.text_document.uri, move |doc, _| state.diagnostics(&uri, doc)).await?;
-        Ok(DocumentDiagnosticReportResult::Report(DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
-            related_documents: None,
-            full_document_diagnostic_report: FullDocumentDiagnosticReport { result_id: None, items },
-        })))
+        let items = self
+            .run(&params.text_document.uri, move |doc, _| {
+                state.diagnostics(&uri, doc)
+            })
+            .await?;
+        Ok(DocumentDiagnosticReportResult::Report(
+            DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
+                related_documents: None,
+                full_document_diagnostic_report: FullDocumentDiagnosticReport {
+                    result_id: None,
+                    items,
+                },
+            }),
+        ))
     }
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
-        let options = crate::hover::HoverOptions { images: self.state.hover_images.load(Ordering::SeqCst) };
-        self.offset_and_run(&params.text_document_position_params, move |doc, enc, offset| {
-            let h = crate::hover::hover_with(doc, offset, options)?;
-            Some(Hover {
-                contents: HoverContents::Markup(MarkupContent { kind: MarkupKind::Markdown, value: h.markdown }),
-                range: Some(convert::range(doc.lines(), enc, h.range.0, h.range.1)),
-            })
-        })
+        let options = crate::hover::HoverOptions {
+            images: self.state.hover_images.load(Ordering::SeqCst),
+        };
+        self.offset_and_run(
+            &params.text_document_position_params,
+            move |doc, enc, offset| {
+                let h = crate::hover::hover_with(doc, offset, options)?;
+                Some(Hover {
+                    contents: HoverContents::Markup(MarkupContent {
+                        kind: MarkupKind::Markdown,
+                        value: h.markdown,
+                    }),
+                    range: Some(convert::range(doc.lines(), enc, h.range.0, h.range.1)),
+                })
+            },
+        )
         .await
     }
 
@@ -578,7 +812,9 @@ impl LanguageServer for Backend {
                 hints
                     .into_iter()
                     .map(|h| InlayHint {
-                        position: convert::lsp_position(doc.lines().position(h.offset as usize, enc)),
+                        position: convert::lsp_position(
+                            doc.lines().position(h.offset as usize, enc),
+                        ),
                         label: InlayHintLabel::String(h.label),
                         kind: None,
                         text_edits: None,
@@ -596,25 +832,50 @@ impl LanguageServer for Backend {
     async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {
         self.run(&params.text_document.uri, |doc, _| {
             let folds = crate::folding::folding_ranges(doc);
-            Some(folds.iter().filter_map(|f| convert::folding_range(doc.lines(), f)).collect())
+            Some(
+                folds
+                    .iter()
+                    .filter_map(|f| convert::folding_range(doc.lines(), f))
+                    .collect(),
+            )
         })
         .await
     }
 
-    async fn document_symbol(&self, params: DocumentSymbolParams) -> Result<Option<DocumentSymbolResponse>> {
+    async fn document_symbol(
+        &self,
+        params: DocumentSymbolParams,
+    ) -> Result<Option<DocumentSymbolResponse>> {
         self.run(&params.text_document.uri, |doc, enc| {
             let syms = crate::symbols::document_symbols(doc);
-            Some(DocumentSymbolResponse::Nested(syms.iter().map(|s| convert::document_symbol(doc.lines(), enc, s)).collect()))
+            Some(DocumentSymbolResponse::Nested(
+                syms.iter()
+                    .map(|s| convert::document_symbol(doc.lines(), enc, s))
+                    .collect(),
+            ))
         })
         .await
     }
 
-    async fn goto_definition(&self, params: GotoDefinitionParams) -> Result<Option<GotoDefinitionResponse>> {
-        let uri = params.text_document_position_params.text_document.uri.clone();
-        self.offset_and_run(&params.text_document_position_params, move |doc, enc, offset| {
-            let (a, b) = crate::navigation::definition(doc, offset)?;
-            Some(GotoDefinitionResponse::Scalar(Location { uri, range: convert::range(doc.lines(), enc, a, b) }))
-        })
+    async fn goto_definition(
+        &self,
+        params: GotoDefinitionParams,
+    ) -> Result<Option<GotoDefinitionResponse>> {
+        let uri = params
+            .text_document_position_params
+            .text_document
+            .uri
+            .clone();
+        self.offset_and_run(
+            &params.text_document_position_params,
+            move |doc, enc, offset| {
+                let (a, b) = crate::navigation::definition(doc, offset)?;
+                Some(GotoDefinitionResponse::Scalar(Location {
+                    uri,
+                    range: convert::range(doc.lines(), enc, a, b),
+                }))
+            },
+        )
         .await
     }
 
@@ -623,19 +884,11 @@ impl LanguageServer for Backend {
         let include = params.context.include_declaration;
         self.offset_and_run(&params.text_document_position, move |doc, enc, offset| {
             let refs = crate::navigation::references(doc, offset, include);
-            Some(refs.iter().map(|r| Location { uri: uri.clone(), range: convert::range(doc.lines(), enc, r.span.0, r.span.1) }).collect())
-        })
-        .await
-    }
-
-    async fn document_highlight(&self, params: DocumentHighlightParams) -> Result<Option<Vec<DocumentHighlight>>> {
-        self.offset_and_run(&params.text_document_position_params, |doc, enc, offset| {
-            let refs = crate::navigation::highlights(doc, offset);
             Some(
                 refs.iter()
-                    .map(|r| DocumentHighlight {
+                    .map(|r| Location {
+                        uri: uri.clone(),
                         range: convert::range(doc.lines(), enc, r.span.0, r.span.1),
-                        kind: Some(if r.is_definition { DocumentHighlightKind::WRITE } else { DocumentHighlightKind::READ }),
                     })
                     .collect(),
             )
@@ -643,10 +896,40 @@ impl LanguageServer for Backend {
         .await
     }
 
-    async fn prepare_rename(&self, params: TextDocumentPositionParams) -> Result<Option<PrepareRenameResponse>> {
+    async fn document_highlight(
+        &self,
+        params: DocumentHighlightParams,
+    ) -> Result<Option<Vec<DocumentHighlight>>> {
+        self.offset_and_run(&params.text_document_position_params, |doc, enc, offset| {
+            let refs = crate::navigation::highlights(doc, offset);
+            Some(
+                refs.iter()
+                    .map(|r| DocumentHighlight {
+                        range: convert::range(doc.lines(), enc, r.span.0, r.span.1),
+                        kind: Some(if r.is_definition {
+                            DocumentHighlightKind::WRITE
+                        } else {
+                            DocumentHighlightKind::READ
+                        }),
+                    })
+                    .collect(),
+            )
+        })
+        .await
+    }
+
+    async fn prepare_rename(
+        &self,
+        params: TextDocumentPositionParams,
+    ) -> Result<Option<PrepareRenameResponse>> {
         self.offset_and_run(&params, |doc, enc, offset| {
             let (a, b) = crate::navigation::prepare_rename(doc, offset)?;
-            Some(PrepareRenameResponse::Range(convert::range(doc.lines(), enc, a, b)))
+            Some(PrepareRenameResponse::Range(convert::range(
+                doc.lines(),
+                enc,
+                a,
+                b,
+            )))
         })
         .await
     }
@@ -659,7 +942,10 @@ impl LanguageServer for Backend {
                 crate::navigation::rename(doc, offset, &new_name).map(|edits| {
                     edits
                         .into_iter()
-                        .map(|((a, b), text)| TextEdit { range: convert::range(doc.lines(), enc, a, b), new_text: text })
+                        .map(|((a, b), text)| TextEdit {
+                            range: convert::range(doc.lines(), enc, a, b),
+                            new_text: text,
+                        })
                         .collect::<Vec<_>>()
                 })
             })
@@ -669,18 +955,31 @@ impl LanguageServer for Backend {
     }
 
     async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
-        self.format(&params.text_document.uri, None, &params.options).await
+        self.format(&params.text_document.uri, None, &params.options)
+            .await
     }
 
-    async fn range_formatting(&self, params: DocumentRangeFormattingParams) -> Result<Option<Vec<TextEdit>>> {
-        self.format(&params.text_document.uri, Some(params.range), &params.options).await
+    async fn range_formatting(
+        &self,
+        params: DocumentRangeFormattingParams,
+    ) -> Result<Option<Vec<TextEdit>>> {
+        self.format(
+            &params.text_document.uri,
+            Some(params.range),
+            &params.options,
+        )
+        .await
     }
 
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
         let snippets = self.state.snippets.load(Ordering::SeqCst);
         self.offset_and_run(&params.text_document_position, move |doc, enc, offset| {
             let c = crate::completion::completions(doc, offset);
-            let items = c.entries.iter().map(|e| convert::completion_item(doc.lines(), enc, c.replace, e, snippets)).collect();
+            let items = c
+                .entries
+                .iter()
+                .map(|e| convert::completion_item(doc.lines(), enc, c.replace, e, snippets))
+                .collect();
             Some(CompletionResponse::Array(items))
         })
         .await

@@ -63,7 +63,11 @@ fn collect(n: SyntaxNode<'_>, out: &mut Vec<Symbol>) {
                     .filter_map(|d| {
                         let (access, ty, decl) = (d.access_token()?, d.type_token()?, d.name()?);
                         let access = Access::from_keyword(&text_of(&access))?;
-                        let kind = if matches!(access, Access::EventIn | Access::EventOut) { SymbolKind::Event } else { SymbolKind::Field };
+                        let kind = if matches!(access, Access::EventIn | Access::EventOut) {
+                            SymbolKind::Event
+                        } else {
+                            SymbolKind::Field
+                        };
                         Some(Symbol {
                             name: text_of(&decl),
                             detail: Some(format!("{} {}", access.keyword(), text_of(&ty))),
@@ -81,16 +85,28 @@ fn collect(n: SyntaxNode<'_>, out: &mut Vec<Symbol>) {
                 out.push(Symbol {
                     name: text_of(&name),
                     detail: Some(if external { "EXTERNPROTO" } else { "PROTO" }.to_string()),
-                    kind: if external { SymbolKind::ExternProto } else { SymbolKind::Proto },
+                    kind: if external {
+                        SymbolKind::ExternProto
+                    } else {
+                        SymbolKind::Proto
+                    },
                     range: (c.start(), c.end()),
                     selection: (name.start(), name.end()),
                     children,
                 });
             }
             NodeKind::Route => {
-                let Some([a, ae, b, be]) = RouteView(c).parts() else { continue };
+                let Some([a, ae, b, be]) = RouteView(c).parts() else {
+                    continue;
+                };
                 out.push(Symbol {
-                    name: format!("{}.{} TO {}.{}", text_of(&a), text_of(&ae), text_of(&b), text_of(&be)),
+                    name: format!(
+                        "{}.{} TO {}.{}",
+                        text_of(&a),
+                        text_of(&ae),
+                        text_of(&b),
+                        text_of(&be)
+                    ),
                     detail: Some("ROUTE".to_string()),
                     kind: SymbolKind::Route,
                     range: (c.start(), c.end()),
@@ -126,13 +142,25 @@ ROUTE T.isActive TO L1.on
 ";
         let doc = Document::new(src, 1);
         let syms = document_symbols(&doc);
-        let names: Vec<(&str, SymbolKind)> = syms.iter().map(|s| (s.name.as_str(), s.kind)).collect();
-        assert_eq!(names, [("Lamp", SymbolKind::Proto), ("Room", SymbolKind::Node), ("T.isActive TO L1.on", SymbolKind::Route)]);
+        let names: Vec<(&str, SymbolKind)> =
+            syms.iter().map(|s| (s.name.as_str(), s.kind)).collect();
+        assert_eq!(
+            names,
+            [
+                ("Lamp", SymbolKind::Proto),
+                ("Room", SymbolKind::Node),
+                ("T.isActive TO L1.on", SymbolKind::Route)
+            ]
+        );
         let lamp: Vec<&str> = syms[0].children.iter().map(|s| s.name.as_str()).collect();
         assert_eq!(lamp, ["color", "on", "Bulb"]);
         assert_eq!(syms[0].children[1].kind, SymbolKind::Event);
         // The un-named Transform is not a symbol: its DEF'd children sit directly under Room.
-        let room: Vec<(&str, Option<&str>)> = syms[1].children.iter().map(|s| (s.name.as_str(), s.detail.as_deref())).collect();
+        let room: Vec<(&str, Option<&str>)> = syms[1]
+            .children
+            .iter()
+            .map(|s| (s.name.as_str(), s.detail.as_deref()))
+            .collect();
         assert_eq!(room, [("L1", Some("Lamp")), ("T", Some("TimeSensor"))]);
         let sel = syms[1].selection;
         assert_eq!(&src[sel.0 as usize..sel.1 as usize], "Room");

@@ -70,7 +70,12 @@ pub struct FrameReader<R> {
 
 impl<R: AsyncRead + Unpin> FrameReader<R> {
     pub fn new(input: R) -> FrameReader<R> {
-        FrameReader { input, buf: Vec::with_capacity(SMALL), start: 0, resync: false }
+        FrameReader {
+            input,
+            buf: Vec::with_capacity(SMALL),
+            start: 0,
+            resync: false,
+        }
     }
 
     /// The buffer's capacity (for the tests: a big message must not keep it).
@@ -94,7 +99,9 @@ impl<R: AsyncRead + Unpin> FrameReader<R> {
                 if pending.len() > MAX_HEADERS {
                     self.start = self.buf.len();
                     self.resync = true;
-                    return Ok(Some(Err(FrameError::Headers(format!("no end of the headers in {MAX_HEADERS} bytes")))));
+                    return Ok(Some(Err(FrameError::Headers(format!(
+                        "no end of the headers in {MAX_HEADERS} bytes"
+                    )))));
                 }
                 if !self.fill().await? {
                     return Ok(None);
@@ -117,7 +124,9 @@ impl<R: AsyncRead + Unpin> FrameReader<R> {
                     if !self.skip(length).await? {
                         return Ok(None);
                     }
-                    Err(FrameError::Headers(format!("a body of {length} bytes is more than the {MAX_BODY} taken")))
+                    Err(FrameError::Headers(format!(
+                        "a body of {length} bytes is more than the {MAX_BODY} taken"
+                    )))
                 }
                 Err((Some(length), why)) => {
                     if !self.skip(length).await? {
@@ -188,7 +197,10 @@ impl<R: AsyncRead + Unpin> FrameReader<R> {
     /// bytes that could be its start are kept).
     fn skip_to_marker(&mut self) -> bool {
         let pending = &self.buf[self.start..];
-        match pending.windows(MARKER.len()).position(|w| w.eq_ignore_ascii_case(MARKER)) {
+        match pending
+            .windows(MARKER.len())
+            .position(|w| w.eq_ignore_ascii_case(MARKER))
+        {
             Some(at) => {
                 self.start += at;
                 self.resync = false;
@@ -220,8 +232,12 @@ fn parse_headers(block: &[u8]) -> Result<usize, (Option<usize>, String)> {
     let mut bad_type = None;
     for line in block.split(|&b| b == b'\n') {
         let line = line.strip_suffix(b"\r").unwrap_or(line);
-        let Ok(line) = std::str::from_utf8(line) else { return Err((length, "a header is not UTF-8".into())) };
-        let Some((name, value)) = line.split_once(':') else { return Err((length, format!("not a header: {line:?}"))) };
+        let Ok(line) = std::str::from_utf8(line) else {
+            return Err((length, "a header is not UTF-8".into()));
+        };
+        let Some((name, value)) = line.split_once(':') else {
+            return Err((length, format!("not a header: {line:?}")));
+        };
         let (name, value) = (name.trim(), value.trim());
         if name.eq_ignore_ascii_case("Content-Length") {
             match value.parse::<usize>() {
@@ -230,8 +246,14 @@ fn parse_headers(block: &[u8]) -> Result<usize, (Option<usize>, String)> {
             }
         } else if name.eq_ignore_ascii_case("Content-Type") {
             // The protocol's only charset is UTF-8, also when none is named.
-            let charset = value.split(';').skip(1).find_map(|p| p.trim().strip_prefix("charset="));
-            if let Some(c) = charset.map(|c| c.trim_matches('"')).filter(|c| !c.eq_ignore_ascii_case("utf-8") && !c.eq_ignore_ascii_case("utf8")) {
+            let charset = value
+                .split(';')
+                .skip(1)
+                .find_map(|p| p.trim().strip_prefix("charset="));
+            if let Some(c) = charset
+                .map(|c| c.trim_matches('"'))
+                .filter(|c| !c.eq_ignore_ascii_case("utf-8") && !c.eq_ignore_ascii_case("utf8"))
+            {
                 bad_type = Some(format!("charset {c:?} (only UTF-8 is taken)"));
             }
         }
@@ -271,7 +293,13 @@ where
     let (calls_tx, calls_rx) = mpsc::unbounded_channel();
     let (out_tx, out_rx) = mpsc::unbounded_channel();
     tokio::join!(
-        read(FrameReader::new(input), service, from_client, calls_tx, out_tx.clone()),
+        read(
+            FrameReader::new(input),
+            service,
+            from_client,
+            calls_tx,
+            out_tx.clone()
+        ),
         drive(calls_rx, out_tx),
         write(output, out_rx, to_client),
     );
@@ -279,8 +307,13 @@ where
 
 /// The reader: starts each request and notification on the service, in order, and routes the
 /// client's responses; malformed frames are answered with an error (id null).
-async fn read<R, S, K>(mut frames: FrameReader<R>, mut service: S, mut from_client: K, calls: mpsc::UnboundedSender<S::Future>, out: mpsc::UnboundedSender<Response>)
-where
+async fn read<R, S, K>(
+    mut frames: FrameReader<R>,
+    mut service: S,
+    mut from_client: K,
+    calls: mpsc::UnboundedSender<S::Future>,
+    out: mpsc::UnboundedSender<Response>,
+) where
     R: AsyncRead + Unpin,
     S: Service<Request, Response = Option<Response>>,
     K: Sink<Response> + Unpin,
@@ -288,7 +321,10 @@ where
     while let Ok(Some(frame)) = frames.next().await {
         let error = match frame.map(message) {
             Ok(Ok(Incoming::Request(request))) => {
-                if std::future::poll_fn(|cx| service.poll_ready(cx)).await.is_err() {
+                if std::future::poll_fn(|cx| service.poll_ready(cx))
+                    .await
+                    .is_err()
+                {
                     break; // The service has exited.
                 }
                 // The protocol's exit is immediate, whether or not the client closes its end.
@@ -374,9 +410,14 @@ where
     let _ = output.shutdown().await;
 }
 
-async fn write_frame<W: AsyncWrite + Unpin, T: Serialize>(output: &mut W, message: &T) -> io::Result<()> {
+async fn write_frame<W: AsyncWrite + Unpin, T: Serialize>(
+    output: &mut W,
+    message: &T,
+) -> io::Result<()> {
     let body = serde_json::to_vec(message)?;
-    output.write_all(format!("Content-Length: {}\r\n\r\n", body.len()).as_bytes()).await?;
+    output
+        .write_all(format!("Content-Length: {}\r\n\r\n", body.len()).as_bytes())
+        .await?;
     output.write_all(&body).await?;
     output.flush().await
 }
@@ -395,7 +436,11 @@ mod tests {
     struct Chunks(VecDeque<Vec<u8>>);
 
     impl AsyncRead for Chunks {
-        fn poll_read(mut self: Pin<&mut Self>, _: &mut Context<'_>, buf: &mut ReadBuf<'_>) -> Poll<io::Result<()>> {
+        fn poll_read(
+            mut self: Pin<&mut Self>,
+            _: &mut Context<'_>,
+            buf: &mut ReadBuf<'_>,
+        ) -> Poll<io::Result<()>> {
             if let Some(mut chunk) = self.0.pop_front() {
                 let n = chunk.len().min(buf.remaining());
                 buf.put_slice(&chunk[..n]);
@@ -416,13 +461,23 @@ mod tests {
     }
 
     async fn next_value<R: AsyncRead + Unpin>(r: &mut FrameReader<R>) -> Value {
-        r.next().await.unwrap().expect("a message").expect("a good frame")
+        r.next()
+            .await
+            .unwrap()
+            .expect("a message")
+            .expect("a good frame")
     }
 
     #[tokio::test]
     async fn a_message_split_across_reads() {
         let whole = frame(r#"{"jsonrpc":"2.0","method":"initialized","params":{}}"#);
-        let chunks = vec![whole[..5].to_vec(), whole[5..17].to_vec(), whole[17..19].to_vec(), whole[19..30].to_vec(), whole[30..].to_vec()];
+        let chunks = vec![
+            whole[..5].to_vec(),
+            whole[5..17].to_vec(),
+            whole[17..19].to_vec(),
+            whole[19..30].to_vec(),
+            whole[30..].to_vec(),
+        ];
         let mut r = reader(chunks);
         assert_eq!(next_value(&mut r).await["method"], "initialized");
         assert!(r.next().await.unwrap().is_none());
@@ -452,10 +507,17 @@ mod tests {
         let body = r#"{"a":1}"#;
         let typed = format!("Content-Type: application/vscode-jsonrpc; charset=utf-8\r\ncontent-length: {}\r\nX-Other: 1\r\n\r\n{body}", body.len());
         let latin = format!("Content-Length: {}\r\nContent-Type: application/vscode-jsonrpc; charset=latin1\r\n\r\n{body}", body.len());
-        let mut r = reader(vec![typed.into_bytes(), latin.into_bytes(), frame(r#"{"b":2}"#)]);
+        let mut r = reader(vec![
+            typed.into_bytes(),
+            latin.into_bytes(),
+            frame(r#"{"b":2}"#),
+        ]);
         assert_eq!(next_value(&mut r).await, json!({"a": 1}));
         // Another charset: refused, and its body is skipped by its length.
-        assert!(matches!(r.next().await.unwrap(), Some(Err(FrameError::Headers(_)))));
+        assert!(matches!(
+            r.next().await.unwrap(),
+            Some(Err(FrameError::Headers(_)))
+        ));
         assert_eq!(next_value(&mut r).await, json!({"b": 2}));
     }
 
@@ -467,7 +529,9 @@ mod tests {
         for headers in [bad, missing] {
             let mut r = reader(vec![headers.into_bytes(), frame(r#"{"b":2}"#)]);
             match r.next().await.unwrap() {
-                Some(Err(FrameError::Headers(why))) => assert!(why.contains("Content-Length"), "{why}"),
+                Some(Err(FrameError::Headers(why))) => {
+                    assert!(why.contains("Content-Length"), "{why}")
+                }
                 other => panic!("{other:?}"),
             }
             // Without a length the body is passed over up to the next message.
@@ -476,14 +540,23 @@ mod tests {
         }
         // Garbage with no header end at all: one error, then the next message.
         let mut r = reader(vec![vec![b'x'; 3 * MAX_HEADERS], frame(r#"{"b":2}"#)]);
-        assert!(matches!(r.next().await.unwrap(), Some(Err(FrameError::Headers(_)))));
+        assert!(matches!(
+            r.next().await.unwrap(),
+            Some(Err(FrameError::Headers(_)))
+        ));
         assert_eq!(next_value(&mut r).await, json!({"b": 2}));
     }
 
     #[tokio::test]
     async fn bad_json_is_an_error_and_the_next_message_is_read() {
-        let mut r = reader(vec![frame(r#"{"jsonrpc":"2.0","method":"#), frame(r#"{"b":2}"#)]);
-        assert!(matches!(r.next().await.unwrap(), Some(Err(FrameError::Json(_)))));
+        let mut r = reader(vec![
+            frame(r#"{"jsonrpc":"2.0","method":"#),
+            frame(r#"{"b":2}"#),
+        ]);
+        assert!(matches!(
+            r.next().await.unwrap(),
+            Some(Err(FrameError::Json(_)))
+        ));
         assert_eq!(next_value(&mut r).await, json!({"b": 2}));
     }
 
@@ -497,7 +570,8 @@ mod tests {
     #[tokio::test]
     async fn a_big_message_does_not_keep_its_buffer() {
         let text = "x".repeat(3 * KEEP_AT_MOST);
-        let big = frame(&json!({"jsonrpc": "2.0", "method": "m", "params": {"text": text}}).to_string());
+        let big =
+            frame(&json!({"jsonrpc": "2.0", "method": "m", "params": {"text": text}}).to_string());
         let small = frame(r#"{"b":2}"#);
         // In pieces of 64 KiB, as a pipe gives them, with the small message behind the big one.
         let mut input = big.clone();
@@ -505,7 +579,12 @@ mod tests {
         let mut r = reader(input.chunks(64 << 10).map(<[u8]>::to_vec).collect());
         let before = r.capacity();
         assert!(before <= KEEP_AT_MOST);
-        assert_eq!(next_value(&mut r).await["params"]["text"].as_str().map(str::len), Some(text.len()));
+        assert_eq!(
+            next_value(&mut r).await["params"]["text"]
+                .as_str()
+                .map(str::len),
+            Some(text.len())
+        );
         assert!(r.capacity() <= KEEP_AT_MOST, "{} bytes kept", r.capacity());
         assert_eq!(next_value(&mut r).await, json!({"b": 2}));
         assert!(r.capacity() <= KEEP_AT_MOST);
@@ -523,7 +602,13 @@ mod tests {
             let (server_read, server_write) = tokio::io::split(server);
             let served = tokio::spawn(crate::serve(server_read, server_write));
             let (read, write) = tokio::io::split(client);
-            (Raw { write, read: BufReader::new(read) }, served)
+            (
+                Raw {
+                    write,
+                    read: BufReader::new(read),
+                },
+                served,
+            )
         }
 
         async fn send(&mut self, bytes: &[u8]) {
@@ -540,7 +625,14 @@ mod tests {
                 }
                 match line.trim_end() {
                     "" => break,
-                    l => length = Some(l.strip_prefix("Content-Length: ").expect("only Content-Length").parse::<usize>().unwrap()),
+                    l => {
+                        length = Some(
+                            l.strip_prefix("Content-Length: ")
+                                .expect("only Content-Length")
+                                .parse::<usize>()
+                                .unwrap(),
+                        )
+                    }
                 }
             }
             let mut body = vec![0; length.expect("a length")];
@@ -567,13 +659,20 @@ mod tests {
         let (mut c, _) = Raw::start();
         c.send(&frame(r#"{"jsonrpc":"2.0","method":"#)).await;
         let r = c.receive().await.unwrap();
-        assert_eq!(r, json!({"jsonrpc": "2.0", "error": {"code": -32700, "message": "Parse error"}, "id": null}));
+        assert_eq!(
+            r,
+            json!({"jsonrpc": "2.0", "error": {"code": -32700, "message": "Parse error"}, "id": null})
+        );
         c.send(b"Content-Length: x\r\n\r\n{}").await;
         assert_eq!(c.receive().await.unwrap()["error"]["code"], -32700);
         // JSON, but not a message.
-        c.send(&frame(r#"{"jsonrpc":"2.0","method":7,"id":1}"#)).await;
+        c.send(&frame(r#"{"jsonrpc":"2.0","method":7,"id":1}"#))
+            .await;
         let r = c.receive().await.unwrap();
-        assert_eq!((r["error"]["code"].clone(), r["id"].clone()), (json!(-32600), Value::Null));
+        assert_eq!(
+            (r["error"]["code"].clone(), r["id"].clone()),
+            (json!(-32600), Value::Null)
+        );
         // And the server still serves.
         c.send(&message(json!({"jsonrpc": "2.0", "id": 1, "method": "initialize", "params": {"capabilities": {}}}))).await;
         assert!(c.response(json!(1)).await["result"]["capabilities"].is_object());
@@ -584,10 +683,17 @@ mod tests {
         let (mut c, served) = Raw::start();
         c.send(&message(json!({"jsonrpc": "2.0", "id": 1, "method": "initialize", "params": {"capabilities": {}}}))).await;
         c.response(json!(1)).await;
-        c.send(&message(json!({"jsonrpc": "2.0", "method": "initialized", "params": {}}))).await;
-        c.send(&message(json!({"jsonrpc": "2.0", "id": 2, "method": "shutdown"}))).await;
+        c.send(&message(
+            json!({"jsonrpc": "2.0", "method": "initialized", "params": {}}),
+        ))
+        .await;
+        c.send(&message(
+            json!({"jsonrpc": "2.0", "id": 2, "method": "shutdown"}),
+        ))
+        .await;
         assert_eq!(c.response(json!(2)).await["result"], Value::Null);
-        c.send(&message(json!({"jsonrpc": "2.0", "method": "exit"}))).await;
+        c.send(&message(json!({"jsonrpc": "2.0", "method": "exit"})))
+            .await;
         // `c.write` stays open; the server ends and closes its output.
         served.await.unwrap();
         while c.receive().await.is_some() {}
@@ -598,10 +704,18 @@ mod tests {
         let (mut c, _) = Raw::start();
         c.send(&message(json!({"jsonrpc": "2.0", "id": 1, "method": "initialize", "params": {"capabilities": {}}}))).await;
         c.response(json!(1)).await;
-        c.send(&message(json!({"jsonrpc": "2.0", "method": "initialized", "params": {}}))).await;
+        c.send(&message(
+            json!({"jsonrpc": "2.0", "method": "initialized", "params": {}}),
+        ))
+        .await;
         let n = 6;
-        let points: Vec<String> = (0..n * n).map(|k| format!("{} {} {}", k % n, k / n, k % 3)).collect();
-        let faces: Vec<String> = (0..n - 1).flat_map(|j| (0..n - 1).map(move |i| j * n + i)).map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n)).collect();
+        let points: Vec<String> = (0..n * n)
+            .map(|k| format!("{} {} {}", k % n, k / n, k % 3))
+            .collect();
+        let faces: Vec<String> = (0..n - 1)
+            .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
+            .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
+            .collect();
         let text = format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", points.join(", "), faces.join(" "));
         let uri = "file:///grid.wrl";
         c.send(&message(json!({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}}}))).await;
@@ -616,10 +730,16 @@ mod tests {
         }
         // Meanwhile another request is answered,
         let at = json!({"textDocument": {"uri": uri}, "position": {"line": 1, "character": 3}});
-        c.send(&message(json!({"jsonrpc": "2.0", "id": 3, "method": "textDocument/hover", "params": at}))).await;
+        c.send(&message(
+            json!({"jsonrpc": "2.0", "id": 3, "method": "textDocument/hover", "params": at}),
+        ))
+        .await;
         assert!(c.response(json!(3)).await["result"]["contents"].is_object());
         // and the waiting one ends when it is cancelled.
-        c.send(&message(json!({"jsonrpc": "2.0", "method": "$/cancelRequest", "params": {"id": 2}}))).await;
+        c.send(&message(
+            json!({"jsonrpc": "2.0", "method": "$/cancelRequest", "params": {"id": 2}}),
+        ))
+        .await;
         assert_eq!(c.response(json!(2)).await["error"]["code"], -32800);
     }
 }

@@ -18,27 +18,45 @@ fn big_scene() -> String {
 async fn actions_at(c: &mut TestClient, text: &str, needle: &str) -> Vec<Value> {
     let at = pos_of(text, needle, 0);
     let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
-    r["result"].as_array().unwrap_or_else(|| panic!("{r}")).clone()
+    r["result"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{r}"))
+        .clone()
 }
 
 fn titled<'a>(actions: &'a [Value], title: &str) -> &'a Value {
-    actions.iter().find(|a| a["title"] == title).unwrap_or_else(|| panic!("no {title:?} in {actions:?}"))
+    actions
+        .iter()
+        .find(|a| a["title"] == title)
+        .unwrap_or_else(|| panic!("no {title:?} in {actions:?}"))
 }
 
 #[tokio::test]
 async fn big_actions_are_resolved_to_the_edits_given_at_once_otherwise() {
     let text = big_scene();
-    let starts: Vec<usize> = text.match_indices("IndexedFaceSet {").map(|(i, _)| i).collect();
+    let starts: Vec<usize> = text
+        .match_indices("IndexedFaceSet {")
+        .map(|(i, _)| i)
+        .collect();
     let node_len = starts.get(1).copied().unwrap_or(text.len()) - starts[0];
-    assert!(node_len > wrl_lsp::code_actions::DEFER_ABOVE, "the first mesh is big: {node_len} bytes");
+    assert!(
+        node_len > wrl_lsp::code_actions::DEFER_ABOVE,
+        "the first mesh is big: {node_len} bytes"
+    );
 
     let mut lazy = TestClient::start();
     let init = lazy.initialize(json!({"textDocument": {"codeAction": {"dataSupport": true, "resolveSupport": {"properties": ["edit"]}}}})).await;
-    assert_eq!(init["capabilities"]["codeActionProvider"]["resolveProvider"], true, "{init}");
+    assert_eq!(
+        init["capabilities"]["codeActionProvider"]["resolveProvider"], true,
+        "{init}"
+    );
     lazy.open(URI, &text).await;
     let offered = actions_at(&mut lazy, &text, "IndexedFaceSet {").await;
     let encode = titled(&offered, "Encode IndexedFaceSet");
-    assert!(encode.get("edit").is_none() && encode["data"]["wrlc"]["kind"] == "encode", "{encode}");
+    assert!(
+        encode.get("edit").is_none() && encode["data"]["wrlc"]["kind"] == "encode",
+        "{encode}"
+    );
     assert!(titled(&offered, "Encode all").get("edit").is_none());
 
     let mut eager = TestClient::start();
@@ -49,15 +67,37 @@ async fn big_actions_are_resolved_to_the_edits_given_at_once_otherwise() {
     assert!(given_edit.is_object(), "{given:?}");
 
     let resolved = lazy.request("codeAction/resolve", encode.clone()).await;
-    assert_eq!(&resolved["result"]["edit"], given_edit, "the resolved edit is the one given at once");
-    let coded = apply_lsp_edits(&text, resolved["result"]["edit"]["changes"][URI].as_array().unwrap());
-    assert_eq!(coded.matches("CodedIndexedFaceSet {").count(), 1, "one node coded");
-    assert!(wrl_scene::check(&wrl_syntax::parse(coded.into_bytes())).iter().all(|d| d.severity != wrl_scene::Severity::Error));
+    assert_eq!(
+        &resolved["result"]["edit"], given_edit,
+        "the resolved edit is the one given at once"
+    );
+    let coded = apply_lsp_edits(
+        &text,
+        resolved["result"]["edit"]["changes"][URI]
+            .as_array()
+            .unwrap(),
+    );
+    assert_eq!(
+        coded.matches("CodedIndexedFaceSet {").count(),
+        1,
+        "one node coded"
+    );
+    assert!(wrl_scene::check(&wrl_syntax::parse(coded.into_bytes()))
+        .iter()
+        .all(|d| d.severity != wrl_scene::Severity::Error));
 
     // "Encode all", resolved, codes every mesh.
-    let all = lazy.request("codeAction/resolve", titled(&offered, "Encode all").clone()).await;
-    let coded_all = apply_lsp_edits(&text, all["result"]["edit"]["changes"][URI].as_array().unwrap());
-    assert_eq!(coded_all.matches("CodedIndexedFaceSet {").count(), text.matches("IndexedFaceSet {").count());
+    let all = lazy
+        .request("codeAction/resolve", titled(&offered, "Encode all").clone())
+        .await;
+    let coded_all = apply_lsp_edits(
+        &text,
+        all["result"]["edit"]["changes"][URI].as_array().unwrap(),
+    );
+    assert_eq!(
+        coded_all.matches("CodedIndexedFaceSet {").count(),
+        text.matches("IndexedFaceSet {").count()
+    );
 
     // After an edit the offered action is out of date.
     lazy.notify(

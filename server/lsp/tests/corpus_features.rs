@@ -8,7 +8,10 @@ use wrl_lsp::{completion, folding, hover, navigation, symbols, Change, Document}
 fn check_symbols(syms: &[symbols::Symbol], len: u32) {
     for s in syms {
         assert!(!s.name.is_empty());
-        assert!(s.range.0 <= s.selection.0 && s.selection.1 <= s.range.1 && s.range.1 <= len, "{s:?}");
+        assert!(
+            s.range.0 <= s.selection.0 && s.selection.1 <= s.range.1 && s.range.1 <= len,
+            "{s:?}"
+        );
         check_symbols(&s.children, len);
     }
 }
@@ -38,10 +41,16 @@ fn features_on_every_corpus_file() {
         for at in (0..text.len()).step_by(step) {
             let at = at as u32;
             if let Some(h) = hover::hover(&doc, at) {
-                assert!(h.range.0 <= at + 1 && at <= h.range.1 + 1 && !h.markdown.is_empty(), "{name} at {at}: {h:?}");
+                assert!(
+                    h.range.0 <= at + 1 && at <= h.range.1 + 1 && !h.markdown.is_empty(),
+                    "{name} at {at}: {h:?}"
+                );
             }
             let c = completion::completions(&doc, at);
-            assert!(c.replace.0 <= c.replace.1 && c.replace.1 <= len, "{name} at {at}");
+            assert!(
+                c.replace.0 <= c.replace.1 && c.replace.1 <= len,
+                "{name} at {at}"
+            );
             if let Some(def) = navigation::definition(&doc, at) {
                 assert!(def.1 <= len);
                 assert!(!navigation::references(&doc, at, true).is_empty());
@@ -49,13 +58,27 @@ fn features_on_every_corpus_file() {
         }
         // One edit in the middle of the file, through the store, equals a fresh parse.
         let mid = doc.lines().line_count() as u32 / 2;
-        let change = Change { range: Some((LinePos { line: mid, col: 0 }, LinePos { line: mid, col: 0 })), text: "x ".into() };
+        let change = Change {
+            range: Some((LinePos { line: mid, col: 0 }, LinePos { line: mid, col: 0 })),
+            text: "x ".into(),
+        };
         let next = doc.apply(&[change], 2, Encoding::Utf16);
         let fresh = wrl_syntax::parse(next.text().to_vec());
-        assert_eq!(next.tree().green(), fresh.green(), "{name}: incremental and full parse differ");
-        assert_eq!(&*next.diagnostics(), &wrl_scene::check(&fresh)[..], "{name}");
+        assert_eq!(
+            next.tree().green(),
+            fresh.green(),
+            "{name}: incremental and full parse differ"
+        );
+        assert_eq!(
+            &*next.diagnostics(),
+            &wrl_scene::check(&fresh)[..],
+            "{name}"
+        );
     }
     if wrl_corpus::corpus_dir().is_some() {
-        assert!(summaries > 1000, "the corpus has thousands of number arrays, found {summaries}");
+        assert!(
+            summaries > 1000,
+            "the corpus has thousands of number arrays, found {summaries}"
+        );
     }
 }

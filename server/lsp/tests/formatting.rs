@@ -15,7 +15,16 @@ fn apply(text: &str, edits: &[Value]) -> String {
         let start: usize = text.split_inclusive('\n').take(line).map(str::len).sum();
         start + p["character"].as_u64().unwrap() as usize
     };
-    let mut edits: Vec<(usize, usize, &str)> = edits.iter().map(|e| (offset(&e["range"]["start"]), offset(&e["range"]["end"]), e["newText"].as_str().unwrap())).collect();
+    let mut edits: Vec<(usize, usize, &str)> = edits
+        .iter()
+        .map(|e| {
+            (
+                offset(&e["range"]["start"]),
+                offset(&e["range"]["end"]),
+                e["newText"].as_str().unwrap(),
+            )
+        })
+        .collect();
     edits.sort();
     let mut out = String::new();
     let mut at = 0;
@@ -35,25 +44,47 @@ fn scene() -> String {
 #[tokio::test]
 async fn formatting_reindents_and_wraps_only_when_asked() {
     let mut c = TestClient::start();
-    let init = c.initialize(json!({"workspace": {"configuration": true}})).await;
+    let init = c
+        .initialize(json!({"workspace": {"configuration": true}}))
+        .await;
     assert_eq!(init["capabilities"]["documentFormattingProvider"], true);
-    assert_eq!(init["capabilities"]["documentRangeFormattingProvider"], true);
+    assert_eq!(
+        init["capabilities"]["documentRangeFormattingProvider"],
+        true
+    );
     c.answer("workspace/configuration", json!([{}])).await;
     let text = scene();
     c.open(URI, &text).await;
-    let r = c.request("textDocument/formatting", json!({"textDocument": {"uri": URI}, "options": {"tabSize": 4, "insertSpaces": true}})).await;
+    let r = c
+        .request(
+            "textDocument/formatting",
+            json!({"textDocument": {"uri": URI}, "options": {"tabSize": 4, "insertSpaces": true}}),
+        )
+        .await;
     let formatted = apply(&text, r["result"].as_array().unwrap());
-    assert!(formatted.contains("\n    children [\n        Shape { geometry PointSet"), "{formatted}");
-    assert_eq!(formatted.lines().count(), text.lines().count(), "no list was re-wrapped");
+    assert!(
+        formatted.contains("\n    children [\n        Shape { geometry PointSet"),
+        "{formatted}"
+    );
+    assert_eq!(
+        formatted.lines().count(),
+        text.lines().count(),
+        "no list was re-wrapped"
+    );
 
     // Range formatting touches the lines in the range only.
     let r = c.request("textDocument/rangeFormatting", json!({"textDocument": {"uri": URI}, "range": {"start": {"line": 2, "character": 0}, "end": {"line": 2, "character": 3}}, "options": {"tabSize": 2, "insertSpaces": true}})).await;
     let edits = r["result"].as_array().unwrap();
-    assert!(!edits.is_empty() && edits.iter().all(|e| e["range"]["start"]["line"] == 2), "{r}");
+    assert!(
+        !edits.is_empty() && edits.iter().all(|e| e["range"]["start"]["line"] == 2),
+        "{r}"
+    );
 
     // With wrapArrays, the long point list is written in lines of whole points.
-    c.notify("workspace/didChangeConfiguration", json!({"settings": {}})).await;
-    c.answer("workspace/configuration", json!([{"wrapArrays": true}])).await;
+    c.notify("workspace/didChangeConfiguration", json!({"settings": {}}))
+        .await;
+    c.answer("workspace/configuration", json!([{"wrapArrays": true}]))
+        .await;
     let mut wrapped = String::new();
     for _ in 0..50 {
         let r = c.request("textDocument/formatting", json!({"textDocument": {"uri": URI}, "options": {"tabSize": 2, "insertSpaces": false}})).await;
@@ -67,9 +98,20 @@ async fn formatting_reindents_and_wraps_only_when_asked() {
     assert!(point_lines.len() > 3, "{wrapped}");
     for l in &point_lines {
         assert!(l.starts_with("\t\t\t\t\t") && l.len() <= 100, "{l:?}");
-        assert!(l.trim().trim_end_matches(',').split(", ").all(|p| p.split(' ').count() == 3), "whole points: {l}");
+        assert!(
+            l.trim()
+                .trim_end_matches(',')
+                .split(", ")
+                .all(|p| p.split(' ').count() == 3),
+            "whole points: {l}"
+        );
     }
-    let numbers = |s: &str| s.split(|c: char| c.is_whitespace() || c == ',').filter(|w| w.parse::<f64>().is_ok()).map(String::from).collect::<Vec<_>>();
+    let numbers = |s: &str| {
+        s.split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|w| w.parse::<f64>().is_ok())
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
     assert_eq!(numbers(&wrapped), numbers(&text));
 }
 
@@ -78,7 +120,18 @@ async fn a_document_with_syntax_errors_is_not_formatted() {
     let mut c = TestClient::start();
     c.initialize(json!({})).await;
     c.open(URI, "#VRML V2.0 utf8\nGroup { children [\n").await;
-    let r = c.request("textDocument/formatting", json!({"textDocument": {"uri": URI}, "options": {"tabSize": 2, "insertSpaces": true}})).await;
+    let r = c
+        .request(
+            "textDocument/formatting",
+            json!({"textDocument": {"uri": URI}, "options": {"tabSize": 2, "insertSpaces": true}}),
+        )
+        .await;
     assert_eq!(r["error"]["code"], -32803, "{r}");
-    assert!(r["error"]["message"].as_str().unwrap().contains("syntax errors"), "{r}");
+    assert!(
+        r["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("syntax errors"),
+        "{r}"
+    );
 }

@@ -25,7 +25,10 @@ async fn diagnostics_hover_folding_and_navigation() {
     let mut c = TestClient::start();
     let init = c.initialize(json!({})).await;
     assert_eq!(init["capabilities"]["positionEncoding"], "utf-16");
-    assert_eq!(init["capabilities"]["textDocumentSync"]["change"], 2, "incremental sync");
+    assert_eq!(
+        init["capabilities"]["textDocumentSync"]["change"], 2,
+        "incremental sync"
+    );
     c.open(URI, SCENE).await;
     let d = c.diagnostics(URI).await;
     assert_eq!(d["version"], 1);
@@ -35,33 +38,96 @@ async fn diagnostics_hover_folding_and_navigation() {
     assert_eq!(diags[0]["severity"], 1);
     assert_eq!(diags[0]["range"]["start"], pos_of(SCENE, "1 2 }", 0));
 
-    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "translation", 0)})).await;
+    let hover = c
+        .request(
+            "textDocument/hover",
+            json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "translation", 0)}),
+        )
+        .await;
     let md = hover["result"]["contents"]["value"].as_str().unwrap();
-    assert!(md.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"), "{md}");
-    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)})).await;
+    assert!(
+        md.starts_with("**translation** `SFVec3f` · exposedField · default `0 0 0`"),
+        "{md}"
+    );
+    let hover = c
+        .request(
+            "textDocument/hover",
+            json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)}),
+        )
+        .await;
     let md = hover["result"]["contents"]["value"].as_str().unwrap();
-    assert!(md.starts_with("USE **Wheel**: `Transform` node, defined at line 3"), "{md}");
+    assert!(
+        md.starts_with("USE **Wheel**: `Transform` node, defined at line 3"),
+        "{md}"
+    );
 
-    let folds = c.request("textDocument/foldingRange", json!({"textDocument": {"uri": URI}})).await;
-    let folds: Vec<(u64, u64)> = folds["result"].as_array().unwrap().iter().map(|f| (f["startLine"].as_u64().unwrap(), f["endLine"].as_u64().unwrap())).collect();
-    assert!(folds.contains(&(2, 6)), "the Transform folds up to the line before its brace: {folds:?}");
+    let folds = c
+        .request(
+            "textDocument/foldingRange",
+            json!({"textDocument": {"uri": URI}}),
+        )
+        .await;
+    let folds: Vec<(u64, u64)> = folds["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            (
+                f["startLine"].as_u64().unwrap(),
+                f["endLine"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert!(
+        folds.contains(&(2, 6)),
+        "the Transform folds up to the line before its brace: {folds:?}"
+    );
     assert!(folds.contains(&(4, 5)), "the children list: {folds:?}");
 
-    let def = c.request("textDocument/definition", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)})).await;
+    let def = c
+        .request(
+            "textDocument/definition",
+            json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel }", 0)}),
+        )
+        .await;
     assert_eq!(def["result"]["range"]["start"], pos_of(SCENE, "Wheel", 0));
     let refs = c.request("textDocument/references", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "context": {"includeDeclaration": true}})).await;
     assert_eq!(refs["result"].as_array().unwrap().len(), 2);
     let ren = c.request("textDocument/rename", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "newName": "Axle"})).await;
     assert_eq!(ren["result"]["changes"][URI].as_array().unwrap().len(), 2);
     let bad = c.request("textDocument/rename", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Wheel", 0), "newName": "1x"})).await;
-    assert!(bad["error"]["message"].as_str().unwrap().contains("not a valid VRML name"), "{bad}");
-    let syms = c.request("textDocument/documentSymbol", json!({"textDocument": {"uri": URI}})).await;
+    assert!(
+        bad["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("not a valid VRML name"),
+        "{bad}"
+    );
+    let syms = c
+        .request(
+            "textDocument/documentSymbol",
+            json!({"textDocument": {"uri": URI}}),
+        )
+        .await;
     assert_eq!(syms["result"][0]["name"], "Wheel");
     assert_eq!(syms["result"][0]["detail"], "Transform");
 
-    let comp = c.request("textDocument/completion", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "}\nGroup", 0)})).await;
-    let labels: Vec<&str> = comp["result"].as_array().unwrap().iter().map(|i| i["label"].as_str().unwrap()).collect();
-    assert!(labels.contains(&"rotation") && !labels.contains(&"translation"), "{labels:?}");
+    let comp = c
+        .request(
+            "textDocument/completion",
+            json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "}\nGroup", 0)}),
+        )
+        .await;
+    let labels: Vec<&str> = comp["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["label"].as_str().unwrap())
+        .collect();
+    assert!(
+        labels.contains(&"rotation") && !labels.contains(&"translation"),
+        "{labels:?}"
+    );
 
     // Fix the mistake with an incremental change; diagnostics follow after the debounce.
     let at = pos_of(SCENE, "1 2 }", 0);
@@ -72,8 +138,16 @@ async fn diagnostics_hover_folding_and_navigation() {
     )
     .await;
     // A request right after the change sees it.
-    let hover = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Box {", 0)})).await;
-    assert!(hover["result"]["contents"]["value"].as_str().unwrap().starts_with("**Box**"));
+    let hover = c
+        .request(
+            "textDocument/hover",
+            json!({"textDocument": {"uri": URI}, "position": pos_of(SCENE, "Box {", 0)}),
+        )
+        .await;
+    assert!(hover["result"]["contents"]["value"]
+        .as_str()
+        .unwrap()
+        .starts_with("**Box**"));
     let d = c.diagnostics(URI).await;
     assert_eq!(d["version"], 2);
     assert_eq!(d["diagnostics"], json!([]));
@@ -84,11 +158,24 @@ async fn errors_for_unknown_documents_and_bad_positions() {
     let mut c = TestClient::start();
     c.initialize(json!({})).await;
     let r = c.request("textDocument/hover", json!({"textDocument": {"uri": "file:///nowhere.wrl"}, "position": {"line": 0, "character": 0}})).await;
-    assert!(r["error"]["message"].as_str().unwrap().contains("not open"), "{r}");
+    assert!(
+        r["error"]["message"].as_str().unwrap().contains("not open"),
+        "{r}"
+    );
     c.open(URI, SCENE).await;
-    let r = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": {"line": 999, "character": 999}})).await;
+    let r = c
+        .request(
+            "textDocument/hover",
+            json!({"textDocument": {"uri": URI}, "position": {"line": 999, "character": 999}}),
+        )
+        .await;
     assert_eq!(r["result"], Value::Null);
-    let r = c.request("textDocument/completion", json!({"textDocument": {"uri": URI}, "position": {"line": 2, "character": 9999}})).await;
+    let r = c
+        .request(
+            "textDocument/completion",
+            json!({"textDocument": {"uri": URI}, "position": {"line": 2, "character": 9999}}),
+        )
+        .await;
     assert!(r["result"].is_array(), "{r}");
 }
 
@@ -98,26 +185,44 @@ async fn utf8_positions_and_pull_diagnostics_when_offered() {
     let caps = json!({"general": {"positionEncodings": ["utf-8", "utf-16"]}, "textDocument": {"diagnostic": {"dynamicRegistration": false}}});
     let init = c.initialize(caps).await;
     assert_eq!(init["capabilities"]["positionEncoding"], "utf-8");
-    assert_eq!(init["capabilities"]["diagnosticProvider"]["identifier"], "wrlc");
+    assert_eq!(
+        init["capabilities"]["diagnosticProvider"]["identifier"],
+        "wrlc"
+    );
     let text = "#VRML V2.0 utf8\nWorldInfo { title \"é𝄞\" infx [ ] }\n";
     c.open(URI, text).await;
-    let r = c.request("textDocument/diagnostic", json!({"textDocument": {"uri": URI}})).await;
+    let r = c
+        .request(
+            "textDocument/diagnostic",
+            json!({"textDocument": {"uri": URI}}),
+        )
+        .await;
     let items = r["result"]["items"].as_array().unwrap();
     assert_eq!(items.len(), 1);
     assert_eq!(items[0]["code"], "unknown-field");
     // UTF-8 columns count bytes: é is 2, 𝄞 is 4.
     let line = "WorldInfo { title \"é𝄞\" ";
-    assert_eq!(items[0]["range"]["start"], json!({"line": 1, "character": line.len()}));
+    assert_eq!(
+        items[0]["range"]["start"],
+        json!({"line": 1, "character": line.len()})
+    );
     // Nothing is pushed to a client that pulls.
     let _ = c.request("shutdown", Value::Null).await;
-    assert!(!c.notifications.iter().any(|n| n["method"] == "textDocument/publishDiagnostics"), "{:?}", c.notifications);
+    assert!(
+        !c.notifications
+            .iter()
+            .any(|n| n["method"] == "textDocument/publishDiagnostics"),
+        "{:?}",
+        c.notifications
+    );
 }
 
 #[tokio::test]
 async fn many_quick_changes_apply_in_order() {
     let mut c = TestClient::start();
     c.initialize(json!({})).await;
-    c.open(URI, "#VRML V2.0 utf8\nWorldInfo { info [ ] }\n").await;
+    c.open(URI, "#VRML V2.0 utf8\nWorldInfo { info [ ] }\n")
+        .await;
     let _ = c.diagnostics(URI).await;
     // Type `"abc…"` one character at a time inside the brackets.
     let word = "\"hello world\" ";
@@ -128,17 +233,43 @@ async fn many_quick_changes_apply_in_order() {
     }
     let last = 1 + word.len();
     let d = c.diagnostics(URI).await;
-    assert_eq!(d["version"], last, "only the last version is published after the debounce");
+    assert_eq!(
+        d["version"], last,
+        "only the last version is published after the debounce"
+    );
     assert_eq!(d["diagnostics"], json!([]));
-    let syms = c.request("textDocument/hover", json!({"textDocument": {"uri": URI}, "position": {"line": 1, "character": 13}})).await;
-    assert!(syms["result"]["contents"]["value"].as_str().unwrap().starts_with("**info** `MFString`"), "{syms}");
+    let syms = c
+        .request(
+            "textDocument/hover",
+            json!({"textDocument": {"uri": URI}, "position": {"line": 1, "character": 13}}),
+        )
+        .await;
+    assert!(
+        syms["result"]["contents"]["value"]
+            .as_str()
+            .unwrap()
+            .starts_with("**info** `MFString`"),
+        "{syms}"
+    );
 }
 
 /// A 6 × 6 grid of quads in a Shape: big enough that coding makes it smaller.
 fn grid_scene() -> String {
     let n = 7;
-    let points: Vec<String> = (0..n * n).map(|k| format!("{} {} {}", (k % n) as f64 * 0.5, (k / n) as f64 * 0.25, (k % 3) as f64 * 0.1)).collect();
-    let index: Vec<String> = (0..n - 1).flat_map(|j| (0..n - 1).map(move |i| j * n + i)).map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n)).collect();
+    let points: Vec<String> = (0..n * n)
+        .map(|k| {
+            format!(
+                "{} {} {}",
+                (k % n) as f64 * 0.5,
+                (k / n) as f64 * 0.25,
+                (k % 3) as f64 * 0.1
+            )
+        })
+        .collect();
+    let index: Vec<String> = (0..n - 1)
+        .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
+        .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
+        .collect();
     format!(
         "#VRML V2.0 utf8\n# comment kept\nShape {{\n  geometry DEF G IndexedFaceSet {{\n    coord Coordinate {{ point [ {} ] }}\n    coordIndex [ {} ]\n  }}\n}}\n",
         points.join(", "),
@@ -150,7 +281,16 @@ fn grid_scene() -> String {
 async fn encode_action_round_trip_through_the_protocol() {
     let mut c = TestClient::start();
     let init = c.initialize(json!({})).await;
-    assert_eq!(init["capabilities"]["executeCommandProvider"]["commands"], json!(["wrlc.encodeAll", "wrlc.decodeAll", "wrlc.analyzeFile", "wrlc.encode", "wrlc.decode"]));
+    assert_eq!(
+        init["capabilities"]["executeCommandProvider"]["commands"],
+        json!([
+            "wrlc.encodeAll",
+            "wrlc.decodeAll",
+            "wrlc.analyzeFile",
+            "wrlc.encode",
+            "wrlc.decode"
+        ])
+    );
     assert!(init["capabilities"]["codeActionProvider"].is_object());
     assert_eq!(init["capabilities"]["textDocumentSync"]["save"], true);
     let text = grid_scene();
@@ -159,23 +299,45 @@ async fn encode_action_round_trip_through_the_protocol() {
     let at = pos_of(&text, "IndexedFaceSet", 0);
     let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
     let actions = r["result"].as_array().unwrap();
-    let titles: Vec<&str> = actions.iter().map(|a| a["title"].as_str().unwrap()).collect();
+    let titles: Vec<&str> = actions
+        .iter()
+        .map(|a| a["title"].as_str().unwrap())
+        .collect();
     assert_eq!(titles, ["Encode IndexedFaceSet", "Encode all"], "{r}");
     let edits = actions[0]["edit"]["changes"][URI].as_array().unwrap();
     let coded = apply_lsp_edits(&text, edits);
-    assert!(coded.contains("DEF G CodedIndexedFaceSet") && coded.contains("PROTO CodedIndexedFaceSet") && coded.contains("# comment kept"), "{coded}");
-    c.notify("textDocument/didChange", json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"text": coded}]})).await;
+    assert!(
+        coded.contains("DEF G CodedIndexedFaceSet")
+            && coded.contains("PROTO CodedIndexedFaceSet")
+            && coded.contains("# comment kept"),
+        "{coded}"
+    );
+    c.notify(
+        "textDocument/didChange",
+        json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"text": coded}]}),
+    )
+    .await;
     let d = c.diagnostics(URI).await;
     assert_eq!(d["version"], 2);
     assert_eq!(d["diagnostics"], json!([]));
     // Saved: every coded node is decoded too, and this one decodes.
-    c.notify("textDocument/didSave", json!({"textDocument": {"uri": URI}})).await;
+    c.notify(
+        "textDocument/didSave",
+        json!({"textDocument": {"uri": URI}}),
+    )
+    .await;
     let d = c.diagnostics(URI).await;
     assert_eq!(d["diagnostics"], json!([]));
     // On the coded node: decode it, back to a plain file without the declarations.
     let at = pos_of(&coded, "CodedIndexedFaceSet {", 0);
     let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": URI}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
-    let decode = r["result"].as_array().unwrap().iter().find(|a| a["title"] == "Decode node").cloned().expect("a decode action");
+    let decode = r["result"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["title"] == "Decode node")
+        .cloned()
+        .expect("a decode action");
     let back = apply_lsp_edits(&coded, decode["edit"]["changes"][URI].as_array().unwrap());
     assert!(!back.contains("Coded") && !back.contains("PROTO"), "{back}");
 }
@@ -183,10 +345,13 @@ async fn encode_action_round_trip_through_the_protocol() {
 #[tokio::test]
 async fn settings_from_configuration_and_commands_through_apply_edit() {
     let mut c = TestClient::start();
-    c.initialize(json!({"workspace": {"configuration": true, "applyEdit": true}})).await;
+    c.initialize(json!({"workspace": {"configuration": true, "applyEdit": true}}))
+        .await;
     // The delta predictor: no `pred 1` in the coded node (`pred 0` is the default, not written)
     // says the setting was read; the default picks parallelogram here.
-    let asked = c.answer("workspace/configuration", json!([{"predictor": "delta"}])).await;
+    let asked = c
+        .answer("workspace/configuration", json!([{"predictor": "delta"}]))
+        .await;
     assert_eq!(asked["items"][0]["section"], "wrlc");
     let text = grid_scene();
     c.open(URI, &text).await;
@@ -195,7 +360,12 @@ async fn settings_from_configuration_and_commands_through_apply_edit() {
     let inserted = |r: &Value| -> String {
         let first = &r["result"][0];
         assert_eq!(first["title"], "Encode IndexedFaceSet", "{r}");
-        first["edit"]["changes"][URI].as_array().unwrap().iter().map(|e| e["newText"].as_str().unwrap().to_string()).collect()
+        first["edit"]["changes"][URI]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["newText"].as_str().unwrap().to_string())
+            .collect()
     };
     // The settings are stored once the answer has arrived, which races with the next request.
     let mut r = Value::Null;
@@ -208,7 +378,8 @@ async fn settings_from_configuration_and_commands_through_apply_edit() {
     }
     assert!(!inserted(&r).contains("pred 1"), "{r}");
     // Back to the defaults after a change of configuration.
-    c.notify("workspace/didChangeConfiguration", json!({"settings": {}})).await;
+    c.notify("workspace/didChangeConfiguration", json!({"settings": {}}))
+        .await;
     c.answer("workspace/configuration", json!([null])).await;
     for _ in 0..50 {
         r = c.request("textDocument/codeAction", params.clone()).await;
@@ -221,22 +392,56 @@ async fn settings_from_configuration_and_commands_through_apply_edit() {
     assert!(inserted(&r).contains("pred 1"), "{r}");
     // The command asks the client to apply the edit.
     c.send(json!({"jsonrpc": "2.0", "id": 99, "method": "workspace/executeCommand", "params": {"command": "wrlc.encodeAll", "arguments": [URI]}})).await;
-    let applied = c.answer("workspace/applyEdit", json!({"applied": true})).await;
+    let applied = c
+        .answer("workspace/applyEdit", json!({"applied": true}))
+        .await;
     let coded = apply_lsp_edits(&text, applied["edit"]["changes"][URI].as_array().unwrap());
     assert!(coded.contains("DEF G CodedIndexedFaceSet"), "{coded}");
-    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.decodeAll", "arguments": [URI]})).await;
-    assert!(r["error"]["message"].as_str().unwrap().contains("no coded node"), "{r}");
+    let r = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "wrlc.decodeAll", "arguments": [URI]}),
+        )
+        .await;
+    assert!(
+        r["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("no coded node"),
+        "{r}"
+    );
 
     // wrlc.encode codes the nodes in a range; outside any node it says so; without a range
     // it is a bad request.
     let range = json!({"start": at, "end": at});
     c.send(json!({"jsonrpc": "2.0", "id": 100, "method": "workspace/executeCommand", "params": {"command": "wrlc.encode", "arguments": [URI, range]}})).await;
-    let applied = c.answer("workspace/applyEdit", json!({"applied": true})).await;
+    let applied = c
+        .answer("workspace/applyEdit", json!({"applied": true}))
+        .await;
     let coded = apply_lsp_edits(&text, applied["edit"]["changes"][URI].as_array().unwrap());
-    assert!(coded.contains("DEF G CodedIndexedFaceSet") && coded.contains("PROTO CodedIndexedFaceSet"), "{coded}");
+    assert!(
+        coded.contains("DEF G CodedIndexedFaceSet") && coded.contains("PROTO CodedIndexedFaceSet"),
+        "{coded}"
+    );
     let header = json!({"start": {"line": 0, "character": 1}, "end": {"line": 0, "character": 2}});
-    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.encode", "arguments": [URI, header]})).await;
-    assert!(r["error"]["message"].as_str().unwrap().contains("no node to encode"), "{r}");
-    let r = c.request("workspace/executeCommand", json!({"command": "wrlc.decode", "arguments": [URI]})).await;
+    let r = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "wrlc.encode", "arguments": [URI, header]}),
+        )
+        .await;
+    assert!(
+        r["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("no node to encode"),
+        "{r}"
+    );
+    let r = c
+        .request(
+            "workspace/executeCommand",
+            json!({"command": "wrlc.decode", "arguments": [URI]}),
+        )
+        .await;
     assert_eq!(r["error"]["code"], -32602, "{r}");
 }

@@ -31,12 +31,32 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    pub fn error(code: &'static str, start: u32, end: u32, message: impl Into<String>) -> Diagnostic {
-        Diagnostic { start, end, severity: Severity::Error, code, message: message.into(), suggestion: None }
+    pub fn error(
+        code: &'static str,
+        start: u32,
+        end: u32,
+        message: impl Into<String>,
+    ) -> Diagnostic {
+        Diagnostic {
+            start,
+            end,
+            severity: Severity::Error,
+            code,
+            message: message.into(),
+            suggestion: None,
+        }
     }
 
-    pub fn warning(code: &'static str, start: u32, end: u32, message: impl Into<String>) -> Diagnostic {
-        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(code, start, end, message) }
+    pub fn warning(
+        code: &'static str,
+        start: u32,
+        end: u32,
+        message: impl Into<String>,
+    ) -> Diagnostic {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(code, start, end, message)
+        }
     }
 
     pub fn with_suggestion(mut self, suggestion: Option<String>) -> Diagnostic {

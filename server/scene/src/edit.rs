@@ -12,7 +12,11 @@ pub struct TextEdit {
 
 impl TextEdit {
     pub fn insert_at(at: usize, insert: impl Into<Vec<u8>>) -> TextEdit {
-        TextEdit { start: at, end: at, insert: insert.into() }
+        TextEdit {
+            start: at,
+            end: at,
+            insert: insert.into(),
+        }
     }
 }
 
@@ -26,7 +30,10 @@ pub fn apply_edits(text: &[u8], edits: &[TextEdit]) -> Vec<u8> {
     let mut out = Vec::with_capacity(text.len());
     let mut at = 0;
     for e in sorted {
-        assert!(e.start >= at && e.end >= e.start && e.end <= text.len(), "edits overlap or leave the text");
+        assert!(
+            e.start >= at && e.end >= e.start && e.end <= text.len(),
+            "edits overlap or leave the text"
+        );
         out.extend_from_slice(&text[at..e.start]);
         out.extend_from_slice(&e.insert);
         at = e.end;
@@ -51,7 +58,19 @@ mod tests {
     #[test]
     fn applies_disjoint_edits_in_any_order() {
         let text = b"abcdef";
-        let edits = [TextEdit { start: 4, end: 5, insert: b"E".to_vec() }, TextEdit::insert_at(0, "<"), TextEdit { start: 1, end: 3, insert: Vec::new() }];
+        let edits = [
+            TextEdit {
+                start: 4,
+                end: 5,
+                insert: b"E".to_vec(),
+            },
+            TextEdit::insert_at(0, "<"),
+            TextEdit {
+                start: 1,
+                end: 3,
+                insert: Vec::new(),
+            },
+        ];
         assert_eq!(apply_edits(text, &edits), b"<adEf");
         assert_eq!(line_end_of(b"#VRML V2.0 utf8\r\nx"), "\r\n");
         assert_eq!(line_end_of(b"#VRML V2.0 utf8\rx"), "\r");

@@ -23,7 +23,11 @@ pub struct FormatOptions {
 
 impl Default for FormatOptions {
     fn default() -> Self {
-        FormatOptions { indent: "  ".to_string(), wrap_arrays: false, width: 100 }
+        FormatOptions {
+            indent: "  ".to_string(),
+            wrap_arrays: false,
+            width: 100,
+        }
     }
 }
 
@@ -47,20 +51,42 @@ struct Placed {
 }
 
 /// The edits that format `tree`, or only the lines that start inside `range` (byte offsets).
-pub fn format_edits(tree: &Tree, range: Option<(usize, usize)>, options: &FormatOptions) -> Result<Vec<TextEdit>, FormatError> {
+pub fn format_edits(
+    tree: &Tree,
+    range: Option<(usize, usize)>,
+    options: &FormatOptions,
+) -> Result<Vec<TextEdit>, FormatError> {
     if let Some(e) = tree.errors().first() {
         return Err(FormatError(format!("the document has syntax errors (the first at byte {}: {}); it is formatted once they are fixed", e.start, e.message)));
     }
     let text = tree.text();
     let tokens = placed_tokens(tree);
-    let wrapped = if options.wrap_arrays { wrap_edits(tree, &tokens, range, options) } else { Vec::new() };
+    let wrapped = if options.wrap_arrays {
+        wrap_edits(tree, &tokens, range, options)
+    } else {
+        Vec::new()
+    };
     let inside_wrapped = |at: usize| wrapped.iter().any(|(s, e, _)| *s <= at && at < *e);
-    let overlaps_wrapped = |e: &TextEdit| wrapped.iter().any(|(s, end, _)| e.start < *end && *s < e.end.max(e.start + 1));
-    let mut edits: Vec<TextEdit> = wrapped.iter().map(|(s, e, insert)| TextEdit { start: *s, end: *e, insert: insert.clone() }).collect();
+    let overlaps_wrapped = |e: &TextEdit| {
+        wrapped
+            .iter()
+            .any(|(s, end, _)| e.start < *end && *s < e.end.max(e.start + 1))
+    };
+    let mut edits: Vec<TextEdit> = wrapped
+        .iter()
+        .map(|(s, e, insert)| TextEdit {
+            start: *s,
+            end: *e,
+            insert: insert.clone(),
+        })
+        .collect();
     let mut token = 0usize;
     let mut line_start = 0usize;
     while line_start <= text.len() {
-        let line_end = text[line_start..].iter().position(|&b| b == b'\n' || b == b'\r').map_or(text.len(), |i| line_start + i);
+        let line_end = text[line_start..]
+            .iter()
+            .position(|&b| b == b'\n' || b == b'\r')
+            .map_or(text.len(), |i| line_start + i);
         let next = match text.get(line_end) {
             Some(b'\r') if text.get(line_end + 1) == Some(&b'\n') => line_end + 2,
             Some(_) => line_end + 1,
@@ -68,15 +94,36 @@ pub fn format_edits(tree: &Tree, range: Option<(usize, usize)>, options: &Format
         };
         let wanted = range.is_none_or(|(a, b)| line_start <= b && next > a);
         if wanted && !inside_wrapped(line_start) {
-            let first = line_start + text[line_start..line_end].iter().take_while(|&&b| b == b' ' || b == b'\t').count();
+            let first = line_start
+                + text[line_start..line_end]
+                    .iter()
+                    .take_while(|&&b| b == b' ' || b == b'\t')
+                    .count();
             while token + 1 < tokens.len() && tokens[token].end <= first {
                 token += 1;
             }
-            let at = tokens.get(token).filter(|t| t.start <= first && first < t.end.max(t.start + 1));
+            let at = tokens
+                .get(token)
+                .filter(|t| t.start <= first && first < t.end.max(t.start + 1));
             // Blanks at the end of a line that a string goes on from are the string's.
             let string_goes_on = line_end > line_start
-                && tokens.iter().skip(token).take_while(|t| t.start < line_end).any(|t| t.end > line_end && matches!(t.kind, TokenKind::String | TokenKind::UnterminatedString));
-            if let Some(edit) = line_edit(text, line_start, first, line_end, at, !string_goes_on, options) {
+                && tokens
+                    .iter()
+                    .skip(token)
+                    .take_while(|t| t.start < line_end)
+                    .any(|t| {
+                        t.end > line_end
+                            && matches!(t.kind, TokenKind::String | TokenKind::UnterminatedString)
+                    });
+            if let Some(edit) = line_edit(
+                text,
+                line_start,
+                first,
+                line_end,
+                at,
+                !string_goes_on,
+                options,
+            ) {
                 edits.extend(edit.into_iter().filter(|e| !overlaps_wrapped(e)));
             }
         }
@@ -87,30 +134,60 @@ pub fn format_edits(tree: &Tree, range: Option<(usize, usize)>, options: &Format
 }
 
 /// The edits of one line: its indentation, and blanks at its end.
-fn line_edit(text: &[u8], line_start: usize, first: usize, line_end: usize, at: Option<&Placed>, trim_end: bool, options: &FormatOptions) -> Option<Vec<TextEdit>> {
+fn line_edit(
+    text: &[u8],
+    line_start: usize,
+    first: usize,
+    line_end: usize,
+    at: Option<&Placed>,
+    trim_end: bool,
+    options: &FormatOptions,
+) -> Option<Vec<TextEdit>> {
     let mut out = Vec::new();
     let continues = |t: &Placed| t.start < line_start;
     // A line inside a string is text of the string.
-    if at.is_some_and(|t| continues(t) && matches!(t.kind, TokenKind::String | TokenKind::UnterminatedString)) {
+    if at.is_some_and(|t| {
+        continues(t) && matches!(t.kind, TokenKind::String | TokenKind::UnterminatedString)
+    }) {
         return None;
     }
     let blank = first == line_end;
     let depth = match at {
         _ if blank => 0,
-        Some(t) if continues(t) && t.kind == TokenKind::NumArray => t.depth + usize::from(text[first] != b']'),
+        Some(t) if continues(t) && t.kind == TokenKind::NumArray => {
+            t.depth + usize::from(text[first] != b']')
+        }
         Some(t) if continues(t) => t.depth + 1,
-        Some(t) if matches!(t.kind, TokenKind::RBrace | TokenKind::RBracket) => t.depth.saturating_sub(1),
+        Some(t) if matches!(t.kind, TokenKind::RBrace | TokenKind::RBracket) => {
+            t.depth.saturating_sub(1)
+        }
         Some(t) => t.depth,
         None => 0,
     };
-    let indent = if blank { String::new() } else { options.indent.repeat(depth) };
+    let indent = if blank {
+        String::new()
+    } else {
+        options.indent.repeat(depth)
+    };
     if text[line_start..first] != *indent.as_bytes() {
-        out.push(TextEdit { start: line_start, end: first, insert: indent.into_bytes() });
+        out.push(TextEdit {
+            start: line_start,
+            end: first,
+            insert: indent.into_bytes(),
+        });
     }
     if !blank && trim_end {
-        let last = line_start + text[line_start..line_end].iter().rposition(|&b| b != b' ' && b != b'\t').map_or(0, |i| i + 1);
+        let last = line_start
+            + text[line_start..line_end]
+                .iter()
+                .rposition(|&b| b != b' ' && b != b'\t')
+                .map_or(0, |i| i + 1);
         if last < line_end {
-            out.push(TextEdit { start: last, end: line_end, insert: Vec::new() });
+            out.push(TextEdit {
+                start: last,
+                end: line_end,
+                insert: Vec::new(),
+            });
         }
     }
     Some(out)
@@ -126,10 +203,20 @@ fn placed_tokens(tree: &Tree) -> Vec<Placed> {
                     let kind = t.kind();
                     if matches!(kind, TokenKind::RBrace | TokenKind::RBracket) {
                         *depth = depth.saturating_sub(1);
-                        out.push(Placed { kind, start: t.start() as usize, end: t.end() as usize, depth: *depth + 1 });
+                        out.push(Placed {
+                            kind,
+                            start: t.start() as usize,
+                            end: t.end() as usize,
+                            depth: *depth + 1,
+                        });
                         continue;
                     }
-                    out.push(Placed { kind, start: t.start() as usize, end: t.end() as usize, depth: *depth });
+                    out.push(Placed {
+                        kind,
+                        start: t.start() as usize,
+                        end: t.end() as usize,
+                        depth: *depth,
+                    });
                     if matches!(kind, TokenKind::LBrace | TokenKind::LBracket) {
                         *depth += 1;
                     }
@@ -153,7 +240,12 @@ fn value_shape(node_type: &str, field: &str) -> Option<(usize, bool)> {
 
 /// Re-wrapped number lists: (start, end, new text) of each NumArray token that is longer than
 /// a line, has no comment inside, and belongs to a field of a known type.
-fn wrap_edits(tree: &Tree, tokens: &[Placed], range: Option<(usize, usize)>, options: &FormatOptions) -> Vec<(usize, usize, Vec<u8>)> {
+fn wrap_edits(
+    tree: &Tree,
+    tokens: &[Placed],
+    range: Option<(usize, usize)>,
+    options: &FormatOptions,
+) -> Vec<(usize, usize, Vec<u8>)> {
     let text = tree.text();
     let mut out = Vec::new();
     let mut stack = vec![tree.root()];
@@ -163,16 +255,31 @@ fn wrap_edits(tree: &Tree, tokens: &[Placed], range: Option<(usize, usize)>, opt
             continue;
         }
         let view = NodeView(node);
-        let Some(owner) = view.type_name().map(|t| text_of(&t)) else { continue };
+        let Some(owner) = view.type_name().map(|t| text_of(&t)) else {
+            continue;
+        };
         for field in view.fields() {
-            let (Some(name), Some(Value::NumArray(array))) = (field.name(), field.value()) else { continue };
+            let (Some(name), Some(Value::NumArray(array))) = (field.name(), field.value()) else {
+                continue;
+            };
             let (start, end) = (array.start() as usize, array.end() as usize);
-            if range.is_some_and(|(a, b)| end <= a || start >= b) || array.array_info().has_comment || fits_one_line(&text[start..end], options.width) {
+            if range.is_some_and(|(a, b)| end <= a || start >= b)
+                || array.array_info().has_comment
+                || fits_one_line(&text[start..end], options.width)
+            {
                 continue;
             }
-            let Some((per, faces)) = value_shape(&owner, &text_of(&name)) else { continue };
-            let Some(depth) = tokens.iter().find(|t| t.start == start).map(|t| t.depth) else { continue };
-            out.push((start, end, wrapped_array(&text[start..end], depth, per, faces, options)));
+            let Some((per, faces)) = value_shape(&owner, &text_of(&name)) else {
+                continue;
+            };
+            let Some(depth) = tokens.iter().find(|t| t.start == start).map(|t| t.depth) else {
+                continue;
+            };
+            out.push((
+                start,
+                end,
+                wrapped_array(&text[start..end], depth, per, faces, options),
+            ));
         }
     }
     out.sort_by_key(|e| e.0);
@@ -191,7 +298,13 @@ fn fits_one_line(array: &[u8], width: usize) -> bool {
 }
 
 /// `[`, the values of a number list in lines of whole values, and `]` on its own line.
-fn wrapped_array(array: &[u8], depth: usize, per: usize, faces: bool, options: &FormatOptions) -> Vec<u8> {
+fn wrapped_array(
+    array: &[u8],
+    depth: usize,
+    per: usize,
+    faces: bool,
+    options: &FormatOptions,
+) -> Vec<u8> {
     let words: Vec<&[u8]> = wrl_syntax::numbers::words(array).map(|(_, w)| w).collect();
     let mut units: Vec<Vec<u8>> = Vec::new();
     let mut unit: Vec<u8> = Vec::new();
@@ -214,7 +327,11 @@ fn wrapped_array(array: &[u8], depth: usize, per: usize, faces: bool, options: &
     let mut out = b"[\n".to_vec();
     let mut line = inner.clone().into_bytes();
     for (i, u) in units.iter().enumerate() {
-        let sep: &[u8] = if i + 1 < units.len() && !faces { b"," } else { b"" };
+        let sep: &[u8] = if i + 1 < units.len() && !faces {
+            b","
+        } else {
+            b""
+        };
         if line.len() > inner.len() && line.len() + 1 + u.len() + sep.len() > options.width {
             out.extend_from_slice(&line);
             out.push(b'\n');
@@ -242,7 +359,11 @@ mod tests {
 
     fn format(text: &str, options: &FormatOptions) -> String {
         let tree = wrl_syntax::parse(text.as_bytes());
-        String::from_utf8(apply_edits(text.as_bytes(), &format_edits(&tree, None, options).unwrap())).unwrap()
+        String::from_utf8(apply_edits(
+            text.as_bytes(),
+            &format_edits(&tree, None, options).unwrap(),
+        ))
+        .unwrap()
     }
 
     #[test]
@@ -250,46 +371,120 @@ mod tests {
         let text = "#VRML V2.0 utf8\nTransform {   \n      children [\nShape {\n geometry Box { size 1 2 3 }\n    }\n  # a comment\n\t]\n}\n";
         let want = "#VRML V2.0 utf8\nTransform {\n  children [\n    Shape {\n      geometry Box { size 1 2 3 }\n    }\n    # a comment\n  ]\n}\n";
         assert_eq!(format(text, &FormatOptions::default()), want);
-        assert_eq!(format(want, &FormatOptions::default()), want, "formatting is idempotent");
+        assert_eq!(
+            format(want, &FormatOptions::default()),
+            want,
+            "formatting is idempotent"
+        );
     }
 
     #[test]
     fn number_lists_and_strings_keep_their_text() {
         let text = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\ncoord Coordinate { point [\n0 0 0,\n   1.50 0 0,\n0 1e2 0\n] }\ncoordIndex [ 0 1 2 -1 ] } }\nWorldInfo { info [ \"two  \n   lines\" ] }\n";
-        let got = format(text, &FormatOptions { indent: "\t".into(), ..FormatOptions::default() });
+        let got = format(
+            text,
+            &FormatOptions {
+                indent: "\t".into(),
+                ..FormatOptions::default()
+            },
+        );
         // Three braces are open before `point`: its lines are one level deeper, `]` at three.
-        assert!(got.contains("point [\n\t\t\t\t0 0 0,\n\t\t\t\t1.50 0 0,\n\t\t\t\t0 1e2 0\n\t\t\t] }"), "{got}");
-        assert!(got.contains("\"two  \n   lines\""), "the string is untouched: {got}");
-        let words = |s: &str| s.split(|c: char| c.is_whitespace()).filter(|w| !w.is_empty()).map(String::from).collect::<Vec<_>>();
+        assert!(
+            got.contains("point [\n\t\t\t\t0 0 0,\n\t\t\t\t1.50 0 0,\n\t\t\t\t0 1e2 0\n\t\t\t] }"),
+            "{got}"
+        );
+        assert!(
+            got.contains("\"two  \n   lines\""),
+            "the string is untouched: {got}"
+        );
+        let words = |s: &str| {
+            s.split(|c: char| c.is_whitespace())
+                .filter(|w| !w.is_empty())
+                .map(String::from)
+                .collect::<Vec<_>>()
+        };
         assert_eq!(words(&got), words(text));
     }
 
     #[test]
     fn wraps_long_lists_into_whole_values_only_when_asked() {
         let points: Vec<String> = (0..40).map(|i| format!("{i}.5 {i} -{i}")).collect();
-        let faces: Vec<String> = (0..30).map(|i| format!("{} {} {} -1", i, i + 1, i + 2)).collect();
+        let faces: Vec<String> = (0..30)
+            .map(|i| format!("{} {} {} -1", i, i + 1, i + 2))
+            .collect();
         let text = format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", points.join(" "), faces.join(" "));
-        assert_eq!(format(&text, &FormatOptions::default()), text, "one line stays one line");
-        let got = format(&text, &FormatOptions { wrap_arrays: true, width: 60, ..FormatOptions::default() });
+        assert_eq!(
+            format(&text, &FormatOptions::default()),
+            text,
+            "one line stays one line"
+        );
+        let got = format(
+            &text,
+            &FormatOptions {
+                wrap_arrays: true,
+                width: 60,
+                ..FormatOptions::default()
+            },
+        );
         for line in got.lines().filter(|l| l.contains(".5 ")) {
             assert!(line.len() <= 60, "{line}");
-            assert_eq!(line.trim().split(", ").map(|v| v.trim_end_matches(',').split(' ').count()).collect::<Vec<_>>().iter().filter(|&&n| n != 3).count(), 0, "whole points: {line}");
+            assert_eq!(
+                line.trim()
+                    .split(", ")
+                    .map(|v| v.trim_end_matches(',').split(' ').count())
+                    .collect::<Vec<_>>()
+                    .iter()
+                    .filter(|&&n| n != 3)
+                    .count(),
+                0,
+                "whole points: {line}"
+            );
         }
-        for line in got.lines().filter(|l| l.trim().ends_with("-1") && !l.contains('[')) {
-            assert!(line.trim().split(" -1").filter(|f| !f.trim().is_empty()).all(|f| f.trim().split(' ').count() == 3), "whole faces: {line}");
+        for line in got
+            .lines()
+            .filter(|l| l.trim().ends_with("-1") && !l.contains('['))
+        {
+            assert!(
+                line.trim()
+                    .split(" -1")
+                    .filter(|f| !f.trim().is_empty())
+                    .all(|f| f.trim().split(' ').count() == 3),
+                "whole faces: {line}"
+            );
         }
-        let numbers = |s: &str| s.split(|c: char| c.is_whitespace() || c == ',').filter(|w| w.parse::<f64>().is_ok()).map(String::from).collect::<Vec<_>>();
-        assert_eq!(numbers(&got), numbers(&text), "the numbers are the same, in the same order");
+        let numbers = |s: &str| {
+            s.split(|c: char| c.is_whitespace() || c == ',')
+                .filter(|w| w.parse::<f64>().is_ok())
+                .map(String::from)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            numbers(&got),
+            numbers(&text),
+            "the numbers are the same, in the same order"
+        );
     }
 
     #[test]
     fn refuses_a_document_with_syntax_errors_and_formats_a_range() {
-        let tree = wrl_syntax::parse(&b"#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 }\n"[..]);
-        assert!(format_edits(&tree, None, &FormatOptions::default()).unwrap_err().0.contains("syntax errors"));
+        let tree =
+            wrl_syntax::parse(&b"#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 }\n"[..]);
+        assert!(format_edits(&tree, None, &FormatOptions::default())
+            .unwrap_err()
+            .0
+            .contains("syntax errors"));
         let text = "#VRML V2.0 utf8\nGroup {\nchildren [\nShape { }\n]\n}\n";
         let tree = wrl_syntax::parse(text.as_bytes());
         let line3 = text.find("Shape").unwrap();
-        let edits = format_edits(&tree, Some((line3, line3 + 3)), &FormatOptions::default()).unwrap();
-        assert_eq!(edits, vec![TextEdit { start: line3, end: line3, insert: b"    ".to_vec() }]);
+        let edits =
+            format_edits(&tree, Some((line3, line3 + 3)), &FormatOptions::default()).unwrap();
+        assert_eq!(
+            edits,
+            vec![TextEdit {
+                start: line3,
+                end: line3,
+                insert: b"    ".to_vec()
+            }]
+        );
     }
 }

@@ -18,20 +18,40 @@ pub enum Dialect {
 pub fn read_header(tree: &Tree) -> (Dialect, Option<Diagnostic>) {
     let root = tree.root();
     let Some(header) = root.first_child_of(NodeKind::Header) else {
-        let at = root.children().find(|c| c.as_token().is_none_or(|t| !t.kind().is_trivia()));
+        let at = root
+            .children()
+            .find(|c| c.as_token().is_none_or(|t| !t.kind().is_trivia()));
         let (start, end) = at.map(|c| (c.start(), c.start())).unwrap_or((0, 0));
         return (
             Dialect::Unknown,
-            Some(Diagnostic::error("header-missing", start, end, "the file does not start with the header '#VRML V2.0 utf8'")),
+            Some(Diagnostic::error(
+                "header-missing",
+                start,
+                end,
+                "the file does not start with the header '#VRML V2.0 utf8'",
+            )),
         );
     };
     let line = header.text();
     let (start, end) = (header.start(), header.end());
-    let words: Vec<&[u8]> = line.split(|b| *b == b' ' || *b == b'\t').filter(|w| !w.is_empty()).collect();
+    let words: Vec<&[u8]> = line
+        .split(|b| *b == b' ' || *b == b'\t')
+        .filter(|w| !w.is_empty())
+        .collect();
     let word = |i: usize| words.get(i).copied().unwrap_or(b"");
-    let exact = |prefix: &[u8]| line.starts_with(prefix) && matches!(line.get(prefix.len()), None | Some(b' ' | b'\t'));
+    let exact = |prefix: &[u8]| {
+        line.starts_with(prefix) && matches!(line.get(prefix.len()), None | Some(b' ' | b'\t'))
+    };
     let spacing = |dialect: Dialect, canonical: &str| {
-        (dialect, Some(Diagnostic::warning("header-bad", start, end, format!("the header should read '{canonical}' with single spaces"))))
+        (
+            dialect,
+            Some(Diagnostic::warning(
+                "header-bad",
+                start,
+                end,
+                format!("the header should read '{canonical}' with single spaces"),
+            )),
+        )
     };
     match (word(0), word(1), word(2)) {
         (b"#VRML", b"V2.0", b"utf8") if exact(b"#VRML V2.0 utf8") => (Dialect::Vrml97, None),

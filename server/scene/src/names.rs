@@ -10,7 +10,9 @@ use std::collections::HashMap;
 
 use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::node_table::{self, NodeDef};
-use crate::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
+use crate::syntax_view::{
+    is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
+};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 
 pub type Span = (u32, u32);
@@ -118,7 +120,12 @@ impl Index {
     pub fn build(tree: &Tree) -> Index {
         let root = tree.root();
         let mut b = Builder {
-            index: Index { scopes: vec![Scope { span: node_span(&root) }], ..Index::default() },
+            index: Index {
+                scopes: vec![Scope {
+                    span: node_span(&root),
+                }],
+                ..Index::default()
+            },
             defs: vec![(0, HashMap::new())],
             protos: vec![(node_span(&root), HashMap::new())],
             proto_stack: Vec::new(),
@@ -200,7 +207,8 @@ impl Index {
         let mut best = 0;
         for (i, s) in self.scopes.iter().enumerate() {
             let inside = s.span.0 <= offset && offset <= s.span.1;
-            if inside && s.span.1 - s.span.0 <= self.scopes[best].span.1 - self.scopes[best].span.0 {
+            if inside && s.span.1 - s.span.0 <= self.scopes[best].span.1 - self.scopes[best].span.0
+            {
                 best = i;
             }
         }
@@ -250,12 +258,15 @@ struct Builder {
 
 impl Builder {
     fn occur(&mut self, span: Span, symbol: Symbol, role: Role) {
-        self.index.occurrences.push(Occurrence { span, symbol, role });
+        self.index
+            .occurrences
+            .push(Occurrence { span, symbol, role });
     }
 
     fn push_scope(&mut self, span: Span) {
         self.index.scopes.push(Scope { span });
-        self.defs.push((self.index.scopes.len() - 1, HashMap::new()));
+        self.defs
+            .push((self.index.scopes.len() - 1, HashMap::new()));
     }
 
     fn lookup_def(&self, name: &str) -> Option<usize> {
@@ -263,7 +274,10 @@ impl Builder {
     }
 
     fn lookup_proto(&self, name: &str) -> Option<usize> {
-        self.protos.iter().rev().find_map(|(_, m)| m.get(name).copied())
+        self.protos
+            .iter()
+            .rev()
+            .find_map(|(_, m)| m.get(name).copied())
     }
 
     fn statements(&mut self, parent: SyntaxNode<'_>) {
@@ -287,7 +301,9 @@ impl Builder {
 
     fn node(&mut self, n: SyntaxNode<'_>) -> TypeRef {
         let view = NodeView(n);
-        let Some(type_tok) = view.type_name() else { return TypeRef::Unknown };
+        let Some(type_tok) = view.type_name() else {
+            return TypeRef::Unknown;
+        };
         let type_name = text_of(&type_tok);
         let ty = match self.lookup_proto(&type_name) {
             Some(p) => {
@@ -300,7 +316,14 @@ impl Builder {
             let name = text_of(&name_tok);
             let scope = self.defs.last().expect("a DEF scope").0;
             let i = self.index.defs.len();
-            self.index.defs.push(DefEntry { name: name.clone(), name_span: span(&name_tok), node_span: node_span(&n), type_name, ty, scope });
+            self.index.defs.push(DefEntry {
+                name: name.clone(),
+                name_span: span(&name_tok),
+                node_span: node_span(&n),
+                type_name,
+                ty,
+                scope,
+            });
             self.defs.last_mut().expect("a DEF scope").1.insert(name, i);
             self.occur(span(&name_tok), Symbol::Def(i), Role::Definition);
         }
@@ -310,7 +333,11 @@ impl Builder {
                     let f = FieldView(item);
                     if let (TypeRef::Proto(p), Some(name)) = (ty, f.name()) {
                         let field = text_of(&name);
-                        if let Some(d) = self.index.protos[p].decls.iter().position(|d| d.name == field) {
+                        if let Some(d) = self.index.protos[p]
+                            .decls
+                            .iter()
+                            .position(|d| d.name == field)
+                        {
                             self.occur(span(&name), Symbol::Decl(p, d), Role::InstanceField);
                         }
                     }
@@ -333,9 +360,15 @@ impl Builder {
             }
             Some(Value::Use(u)) => self.use_node(u),
             Some(Value::Is(is)) => {
-                let (Some(target), Some(&p)) = (is_target(is), self.proto_stack.last()) else { return };
+                let (Some(target), Some(&p)) = (is_target(is), self.proto_stack.last()) else {
+                    return;
+                };
                 let name = text_of(&target);
-                if let Some(d) = self.index.protos[p].decls.iter().position(|d| d.name == name) {
+                if let Some(d) = self.index.protos[p]
+                    .decls
+                    .iter()
+                    .position(|d| d.name == name)
+                {
                     self.occur(span(&target), Symbol::Decl(p, d), Role::Is);
                 }
             }
@@ -364,7 +397,10 @@ impl Builder {
     fn route(&mut self, r: SyntaxNode<'_>) {
         let Some([from, from_event, to, to_event]) = RouteView(r).parts() else {
             // An unfinished ROUTE still names its nodes.
-            for t in r.significant_tokens().filter(|t| t.kind() == wrl_syntax::TokenKind::Ident) {
+            for t in r
+                .significant_tokens()
+                .filter(|t| t.kind() == wrl_syntax::TokenKind::Ident)
+            {
                 if let Some(i) = self.lookup_def(&text_of(&t)) {
                     self.occur(span(&t), Symbol::Def(i), Role::Route);
                 }
@@ -372,11 +408,17 @@ impl Builder {
             return;
         };
         for (node, event) in [(from, from_event), (to, to_event)] {
-            let Some(i) = self.lookup_def(&text_of(&node)) else { continue };
+            let Some(i) = self.lookup_def(&text_of(&node)) else {
+                continue;
+            };
             self.occur(span(&node), Symbol::Def(i), Role::Route);
             if let TypeRef::Proto(p) = self.index.defs[i].ty {
                 let name = text_of(&event);
-                if let Some(d) = self.index.protos[p].decls.iter().position(|d| d.name == name) {
+                if let Some(d) = self.index.protos[p]
+                    .decls
+                    .iter()
+                    .position(|d| d.name == name)
+                {
                     self.occur(span(&event), Symbol::Decl(p, d), Role::Route);
                 }
             }
@@ -391,8 +433,14 @@ impl Builder {
         let mut decls = Vec::new();
         let mut values = Vec::new();
         for d in view.decls() {
-            let (Some(access_tok), Some(type_tok), Some(decl_name)) = (d.access_token(), d.type_token(), d.name()) else { continue };
-            let Some(access) = Access::from_keyword(&text_of(&access_tok)) else { continue };
+            let (Some(access_tok), Some(type_tok), Some(decl_name)) =
+                (d.access_token(), d.type_token(), d.name())
+            else {
+                continue;
+            };
+            let Some(access) = Access::from_keyword(&text_of(&access_tok)) else {
+                continue;
+            };
             let type_name = text_of(&type_tok);
             let value = d.value();
             decls.push(DeclEntry {
@@ -445,7 +493,11 @@ impl Builder {
             self.defs.pop();
         }
         let name = self.index.protos[i].name.clone();
-        self.protos.last_mut().expect("a PROTO scope").1.insert(name, i);
+        self.protos
+            .last_mut()
+            .expect("a PROTO scope")
+            .1
+            .insert(name, i);
     }
 }
 
@@ -481,13 +533,23 @@ ROUTE T.translation_changed TO T.set_translation
         assert_eq!((is.role, is.symbol), (Role::Is, Symbol::Decl(0, 0)));
         // The instance's field `size` is the declaration too.
         let f = idx.occurrence_at(at("size 2", 0)).unwrap();
-        assert_eq!((f.role, f.symbol), (Role::InstanceField, Symbol::Decl(0, 0)));
+        assert_eq!(
+            (f.role, f.symbol),
+            (Role::InstanceField, Symbol::Decl(0, 0))
+        );
         // The two DEF Inner are different nodes in different name spaces.
-        let inner: Vec<_> = idx.defs.iter().filter(|d| d.name == "Inner").map(|d| d.scope).collect();
+        let inner: Vec<_> = idx
+            .defs
+            .iter()
+            .filter(|d| d.name == "Inner")
+            .map(|d| d.scope)
+            .collect();
         assert_eq!(inner.len(), 2);
         assert_ne!(inner[0], inner[1]);
         // ROUTE ends name T.
-        let t = idx.occurrences_of(idx.occurrence_at(at("T Transform", 0) + 1).unwrap().symbol).count();
+        let t = idx
+            .occurrences_of(idx.occurrence_at(at("T Transform", 0) + 1).unwrap().symbol)
+            .count();
         assert_eq!(t, 3);
     }
 
@@ -495,10 +557,22 @@ ROUTE T.translation_changed TO T.set_translation
     fn visibility_follows_position_and_scope() {
         let tree = wrl_syntax::parse(SRC.as_bytes().to_vec());
         let idx = Index::build(&tree);
-        let names = |offset: u32| idx.visible_defs(offset).into_iter().map(|i| idx.defs[i].name.clone()).collect::<Vec<_>>();
+        let names = |offset: u32| {
+            idx.visible_defs(offset)
+                .into_iter()
+                .map(|i| idx.defs[i].name.clone())
+                .collect::<Vec<_>>()
+        };
         assert_eq!(names(at("ROUTE", 0)), ["B", "Inner", "T"]);
-        assert_eq!(names(at("geometry", 0)), ["Inner"], "inside the PROTO body only its own DEFs");
+        assert_eq!(
+            names(at("geometry", 0)),
+            ["Inner"],
+            "inside the PROTO body only its own DEFs"
+        );
         assert_eq!(idx.visible_protos(at("DEF T", 0)), [0]);
-        assert!(idx.visible_protos(at("Box2", 0)).is_empty(), "not before its declaration");
+        assert!(
+            idx.visible_protos(at("Box2", 0)).is_empty(),
+            "not before its declaration"
+        );
     }
 }

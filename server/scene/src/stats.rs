@@ -71,7 +71,10 @@ pub struct SceneStats {
 
 fn increments(keys: &[f64]) -> (Option<f64>, Option<f64>) {
     let d: Vec<f64> = keys.windows(2).map(|w| w[1] - w[0]).collect();
-    (d.iter().copied().reduce(f64::min), d.iter().copied().reduce(f64::max))
+    (
+        d.iter().copied().reduce(f64::min),
+        d.iter().copied().reduce(f64::max),
+    )
 }
 
 /// Tables 1-3 for `tree` (coded or plain), coding plain meshes with `options` to find their
@@ -86,7 +89,10 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
         reparsed = wrl_syntax::parse(apply_edits(tree.text(), &decoded.edits));
         &reparsed
     };
-    let mut out = SceneStats { plain: plain.text().to_vec(), ..SceneStats::default() };
+    let mut out = SceneStats {
+        plain: plain.text().to_vec(),
+        ..SceneStats::default()
+    };
     let ctx = Context::new(plain, options);
     let usage = Usage::of_tree(plain);
     for found in find_nodes(plain, "IndexedFaceSet") {
@@ -113,7 +119,11 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
                 row.position_indices = a.coord_index.iter().filter(|&&i| i >= 0).count();
                 row.tex_coords = a.tex_points.as_ref().map_or(0, |t| t.len());
                 row.tex_indices = a.tex_index.iter().filter(|&&i| i >= 0).count();
-                row.polygons = a.coord_index.split(|&i| i == -1).filter(|f| !f.is_empty()).count();
+                row.polygons = a
+                    .coord_index
+                    .split(|&i| i == -1)
+                    .filter(|f| !f.is_empty())
+                    .count();
                 match encode_mesh_report(&meshes::mesh_input(&a), &meshes::options(&ctx, &a)) {
                     Ok((coded, report)) => {
                         row.holes = Some(report.stats.holes);
@@ -133,7 +143,9 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
         for found in find_nodes(plain, ty) {
             out.data_bytes += found.node.0.text().len();
             out.data_text.extend_from_slice(found.node.0.text());
-            let Ok(a) = extract_interpolator(&found, &usage, per) else { continue };
+            let Ok(a) = extract_interpolator(&found, &usage, per) else {
+                continue;
+            };
             let keys: Vec<f64> = a.keys.iter().map(|k| k.value).collect();
             let (min_increment, max_increment) = increments(&keys);
             let line_offset = found.node.0.start();
@@ -142,21 +154,45 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
                 let mut ranges = [0.0; 3];
                 for (c, r) in ranges.iter_mut().enumerate() {
                     let vals = a.values.iter().skip(c).step_by(3).copied();
-                    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+                    let (lo, hi) = vals.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                        (l.min(v), h.max(v))
+                    });
                     *r = if lo <= hi { hi - lo } else { 0.0 };
                 }
-                out.positions.push(PositionRow { line_offset, def_name, keys: keys.len(), min_increment, max_increment, ranges });
+                out.positions.push(PositionRow {
+                    line_offset,
+                    def_name,
+                    keys: keys.len(),
+                    min_increment,
+                    max_increment,
+                    ranges,
+                });
             } else {
                 let mut projections = [0; 3];
                 let mut angles: Option<(f64, f64)> = None;
                 for r in a.values.chunks_exact(4) {
                     let axis = [r[0].abs(), r[1].abs(), r[2].abs()];
                     // The largest component; on a tie the lowest index (coding-spec §7.3).
-                    let a_max = if axis[0] >= axis[1] && axis[0] >= axis[2] { 0 } else if axis[1] >= axis[2] { 1 } else { 2 };
+                    let a_max = if axis[0] >= axis[1] && axis[0] >= axis[2] {
+                        0
+                    } else if axis[1] >= axis[2] {
+                        1
+                    } else {
+                        2
+                    };
                     projections[a_max] += 1;
-                    angles = Some(angles.map_or((r[3], r[3]), |(lo, hi)| (lo.min(r[3]), hi.max(r[3]))));
+                    angles =
+                        Some(angles.map_or((r[3], r[3]), |(lo, hi)| (lo.min(r[3]), hi.max(r[3]))));
                 }
-                out.orientations.push(OrientationRow { line_offset, def_name, keys: keys.len(), min_increment, max_increment, projections, angle_range: angles });
+                out.orientations.push(OrientationRow {
+                    line_offset,
+                    def_name,
+                    keys: keys.len(),
+                    min_increment,
+                    max_increment,
+                    projections,
+                    angle_range: angles,
+                });
             }
         }
     }

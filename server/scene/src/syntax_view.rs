@@ -27,7 +27,9 @@ impl<'a> Value<'a> {
     fn syntax_start_end(&self) -> (u32, u32) {
         match self {
             Value::NumArray(t) => (t.start(), t.end()),
-            Value::Sf(n) | Value::Mf(n) | Value::Node(n) | Value::Use(n) | Value::Is(n) => (n.start(), n.end()),
+            Value::Sf(n) | Value::Mf(n) | Value::Node(n) | Value::Use(n) | Value::Is(n) => {
+                (n.start(), n.end())
+            }
         }
     }
 
@@ -49,7 +51,8 @@ impl<'a> Value<'a> {
 }
 
 fn idents<'a>(node: SyntaxNode<'a>) -> impl Iterator<Item = SyntaxToken<'a>> + 'a {
-    node.significant_tokens().filter(|t| t.kind() == TokenKind::Ident)
+    node.significant_tokens()
+        .filter(|t| t.kind() == TokenKind::Ident)
 }
 
 /// `[DEF name] Type { body }`
@@ -59,7 +62,10 @@ pub struct NodeView<'a>(pub SyntaxNode<'a>);
 impl<'a> NodeView<'a> {
     pub fn def_name(&self) -> Option<SyntaxToken<'a>> {
         let mut toks = self.0.significant_tokens();
-        (toks.next()?.kind() == TokenKind::KwDef).then(|| toks.next()).flatten().filter(|t| t.kind() == TokenKind::Ident)
+        (toks.next()?.kind() == TokenKind::KwDef)
+            .then(|| toks.next())
+            .flatten()
+            .filter(|t| t.kind() == TokenKind::Ident)
     }
     pub fn type_name(&self) -> Option<SyntaxToken<'a>> {
         let skip = usize::from(self.def_name().is_some());
@@ -73,10 +79,14 @@ impl<'a> NodeView<'a> {
         self.body().into_iter().flat_map(|b| b.child_nodes())
     }
     pub fn fields(&self) -> impl Iterator<Item = FieldView<'a>> + 'a {
-        self.items().filter(|n| n.kind() == NodeKind::Field).map(FieldView)
+        self.items()
+            .filter(|n| n.kind() == NodeKind::Field)
+            .map(FieldView)
     }
     pub fn field(&self, name: &str) -> Option<FieldView<'a>> {
-        self.fields().filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes())).last()
+        self.fields()
+            .filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes()))
+            .last()
     }
 }
 
@@ -102,7 +112,9 @@ impl<'a> DeclView<'a> {
         self.0.significant_tokens().next()
     }
     fn idents_after_access(&self) -> impl Iterator<Item = SyntaxToken<'a>> + 'a {
-        let access_is_ident = self.access_token().is_some_and(|t| t.kind() == TokenKind::Ident);
+        let access_is_ident = self
+            .access_token()
+            .is_some_and(|t| t.kind() == TokenKind::Ident);
         idents(self.0).skip(usize::from(access_is_ident))
     }
     pub fn type_token(&self) -> Option<SyntaxToken<'a>> {

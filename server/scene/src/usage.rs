@@ -26,7 +26,10 @@ pub struct Usage {
 
 impl Usage {
     pub fn of_tree(tree: &Tree) -> Usage {
-        let mut walk = Walk { usage: Usage::default(), scopes: vec![HashMap::new()] };
+        let mut walk = Walk {
+            usage: Usage::default(),
+            scopes: vec![HashMap::new()],
+        };
         walk.statements(tree.root());
         walk.usage
     }
@@ -38,7 +41,8 @@ impl Usage {
 
     /// Whether anything but its own place in the tree refers to the node at `start`.
     pub fn is_shared_or_routed(&self, start: u32) -> bool {
-        self.node(start).is_some_and(|u| u.uses > 0 || !u.routed_in.is_empty() || !u.routed_out.is_empty())
+        self.node(start)
+            .is_some_and(|u| u.uses > 0 || !u.routed_in.is_empty() || !u.routed_out.is_empty())
     }
 }
 
@@ -61,8 +65,17 @@ impl Walk {
                 let view = NodeView(n);
                 if let Some(name) = view.def_name() {
                     let name = text_of(&name);
-                    self.scopes.last_mut().expect("scope").insert(name.clone(), n.start());
-                    self.usage.by_node.insert(n.start(), NodeUsage { name, ..NodeUsage::default() });
+                    self.scopes
+                        .last_mut()
+                        .expect("scope")
+                        .insert(name.clone(), n.start());
+                    self.usage.by_node.insert(
+                        n.start(),
+                        NodeUsage {
+                            name,
+                            ..NodeUsage::default()
+                        },
+                    );
                 }
                 for item in view.items() {
                     self.element(item);
@@ -78,9 +91,14 @@ impl Walk {
                 }
             }
             NodeKind::Route => {
-                let Some([from, from_event, to, to_event]) = RouteView(n).parts() else { return };
+                let Some([from, from_event, to, to_event]) = RouteView(n).parts() else {
+                    return;
+                };
                 let scope = self.scopes.last().expect("scope");
-                let (from, to) = (scope.get(&text_of(&from)).copied(), scope.get(&text_of(&to)).copied());
+                let (from, to) = (
+                    scope.get(&text_of(&from)).copied(),
+                    scope.get(&text_of(&to)).copied(),
+                );
                 if let Some(u) = from.and_then(|s| self.usage.by_node.get_mut(&s)) {
                     u.routed_out.push(text_of(&from_event));
                 }
@@ -102,7 +120,9 @@ impl Walk {
                 }
             }
             // Field values, declarations with values and lists hold nodes further down.
-            NodeKind::Field | NodeKind::InterfaceDecl | NodeKind::MfValue => self.element_children(n),
+            NodeKind::Field | NodeKind::InterfaceDecl | NodeKind::MfValue => {
+                self.element_children(n)
+            }
             _ => {}
         }
     }
@@ -123,12 +143,26 @@ mod tests {
         let src = b"#VRML V2.0 utf8\nDEF C Coordinate { }\nGroup { children [ Shape { geometry IndexedFaceSet { coord USE C } } ] }\nDEF T Transform { }\nROUTE T.translation_changed TO T.set_translation\nPROTO P [ ] { DEF C Coordinate { } }\n";
         let tree = wrl_syntax::parse(src.to_vec());
         let usage = Usage::of_tree(&tree);
-        let start = |needle: &[u8]| tree.text().windows(needle.len()).position(|w| w == needle).unwrap() as u32;
+        let start = |needle: &[u8]| {
+            tree.text()
+                .windows(needle.len())
+                .position(|w| w == needle)
+                .unwrap() as u32
+        };
         let c = usage.node(start(b"DEF C")).unwrap();
         assert_eq!((c.name.as_str(), c.uses), ("C", 1));
         let t = usage.node(start(b"DEF T")).unwrap();
-        assert_eq!((t.routed_in.clone(), t.routed_out.clone()), (vec!["set_translation".to_string()], vec!["translation_changed".to_string()]));
+        assert_eq!(
+            (t.routed_in.clone(), t.routed_out.clone()),
+            (
+                vec!["set_translation".to_string()],
+                vec!["translation_changed".to_string()]
+            )
+        );
         let in_proto = tree.text().windows(5).rposition(|w| w == b"DEF C").unwrap() as u32;
-        assert!(!usage.is_shared_or_routed(in_proto), "the PROTO's C is another node");
+        assert!(
+            !usage.is_shared_or_routed(in_proto),
+            "the PROTO's C is another node"
+        );
     }
 }

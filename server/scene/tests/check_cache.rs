@@ -15,7 +15,10 @@ fn files_with_index_lists() -> Vec<(String, Vec<u8>)> {
         .filter(|(_, c)| c.len() < 80_000 && c.windows(5).any(|w| w == b"Index"))
         .collect();
     if !files.is_empty() {
-        let big = ("generated ifs_scene".to_string(), wrl_scenegen::ifs_scene(400_000, 3));
+        let big = (
+            "generated ifs_scene".to_string(),
+            wrl_scenegen::ifs_scene(400_000, 3),
+        );
         files.extend(std::iter::repeat_n(big, files.len() / 4 + 1));
     }
     files
@@ -23,36 +26,80 @@ fn files_with_index_lists() -> Vec<(String, Vec<u8>)> {
 
 /// Edits that change what the index checks see: new or removed indices, face breaks, huge and
 /// negative indices, non-integers, and text outside the lists.
-const PIECES: [&str; 12] = ["", "7", " -1 ", " 0 0 ", "99999 ", "-5 ", "1.5 ", " ", "\n", "# c\n", "]", "Coordinate { point [ 0 0 0 ] }"];
+const PIECES: [&str; 12] = [
+    "",
+    "7",
+    " -1 ",
+    " 0 0 ",
+    "99999 ",
+    "-5 ",
+    "1.5 ",
+    " ",
+    "\n",
+    "# c\n",
+    "]",
+    "Coordinate { point [ 0 0 0 ] }",
+];
 
 #[test]
 fn cached_check_equals_fresh_check_through_edit_chains() {
     let files = files_with_index_lists();
-    assert!(!files.is_empty() || std::env::var_os("CI").is_none(), "no corpus files with index lists");
+    assert!(
+        !files.is_empty() || std::env::var_os("CI").is_none(),
+        "no corpus files with index lists"
+    );
     if files.is_empty() {
         return;
     }
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 200, ..ProptestConfig::default() });
-    let edit = (any::<prop::sample::Index>(), any::<bool>(), 0usize..3, 0..PIECES.len());
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+        cases: 200,
+        ..ProptestConfig::default()
+    });
+    let edit = (
+        any::<prop::sample::Index>(),
+        any::<bool>(),
+        0usize..3,
+        0..PIECES.len(),
+    );
     let strategy = (0..files.len(), prop::collection::vec(edit, 1..6));
     runner
         .run(&strategy, |(file, edits)| {
             let (name, text) = &files[file];
             let cache = CheckCache::default();
             let mut tree = wrl_syntax::parse(text.clone());
-            prop_assert_eq!(check_cached(&tree, &cache), check(&tree), "{} as read", name);
+            prop_assert_eq!(
+                check_cached(&tree, &cache),
+                check(&tree),
+                "{} as read",
+                name
+            );
             for (at, near_index, del, piece) in edits {
                 let t = tree.text();
                 // Half the edits land just after an "Index [", inside a list the cache holds.
-                let starts: Vec<usize> = t.windows(7).enumerate().filter(|(_, w)| *w == b"Index [").map(|(i, _)| i + 7).collect();
-                let start = if near_index && !starts.is_empty() { starts[at.index(starts.len())] } else { at.index(t.len() + 1) };
+                let starts: Vec<usize> = t
+                    .windows(7)
+                    .enumerate()
+                    .filter(|(_, w)| *w == b"Index [")
+                    .map(|(i, _)| i + 7)
+                    .collect();
+                let start = if near_index && !starts.is_empty() {
+                    starts[at.index(starts.len())]
+                } else {
+                    at.index(t.len() + 1)
+                };
                 let end = (start + del).min(t.len());
                 let (e, new_text) = Edit::apply(t, start, end, PIECES[piece].as_bytes());
                 let (next, _) = reparse(&tree, &e, new_text);
                 // As the language server does, whatever the reparse had to redo.
                 cache.carry_over(&tree, &e, &next);
                 tree = next;
-                prop_assert_eq!(check_cached(&tree, &cache), check(&tree), "{} after {:?}", name, e);
+                prop_assert_eq!(
+                    check_cached(&tree, &cache),
+                    check(&tree),
+                    "{} after {:?}",
+                    name,
+                    e
+                );
             }
             Ok(())
         })
@@ -73,5 +120,9 @@ fn the_cache_keeps_only_the_current_versions_lists() {
     let d = check_cached(&tree, &cache);
     assert_eq!(d.len(), 1, "{d:?}");
     assert_eq!((d[0].code, d[0].start as usize), ("index-range", at));
-    assert_eq!(format!("{cache:?}"), "CheckCache(1 index lists)", "the old list was dropped");
+    assert_eq!(
+        format!("{cache:?}"),
+        "CheckCache(1 index lists)",
+        "the old list was dropped"
+    );
 }

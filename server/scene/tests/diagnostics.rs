@@ -27,11 +27,20 @@ fn expect(body: &str, want: &[(&'static str, u32, u32)]) {
 #[test]
 fn node_and_field_names() {
     expect("Tranform { }\n", &[("unknown-node", 2, 1)]);
-    expect("Transform { trnaslation 1 2 3 }\n", &[("unknown-field", 2, 13)]);
+    expect(
+        "Transform { trnaslation 1 2 3 }\n",
+        &[("unknown-field", 2, 13)],
+    );
     expect("Transform { translation 1 2 3 }\n", &[]);
-    let d = check(&parse(b"#VRML V2.0 utf8\nShape { apperance Appearance {} }\n".to_vec()));
+    let d = check(&parse(
+        b"#VRML V2.0 utf8\nShape { apperance Appearance {} }\n".to_vec(),
+    ));
     assert_eq!(d[0].suggestion.as_deref(), Some("appearance"));
-    assert!(d[0].message.contains("did you mean 'appearance'?"), "{}", d[0].message);
+    assert!(
+        d[0].message.contains("did you mean 'appearance'?"),
+        "{}",
+        d[0].message
+    );
 }
 
 #[test]
@@ -39,18 +48,42 @@ fn value_types_and_counts() {
     expect("Transform { translation 1 2 }\n", &[("value-count", 2, 25)]);
     expect("Switch { whichChoice 1 2 3 }\n", &[("value-count", 2, 22)]);
     expect("Switch { whichChoice 1.5 }\n", &[("field-type", 2, 22)]);
-    expect("Shape { geometry Box { size \"big\" } }\n", &[("field-type", 2, 29)]);
-    expect("Coordinate { point [ 1 2 3 4 ] }\n", &[("node-context", 2, 1), ("value-count", 2, 20)]);
-    expect("Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2.5 ] } }\n", &[("field-type", 2, 52)]);
-    expect("Coordinate { point [ 1 2 3.0f ] }\n", &[("node-context", 2, 1), ("syntax", 2, 26)]);
-    expect("Shape { geometry Box { solid TRUE } }\n", &[("unknown-field", 2, 24)]);
-    expect("Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 0 0 } } }\n", &[("value-count", 2, 62)]);
-    expect("Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 255 } } }\n", &[]);
+    expect(
+        "Shape { geometry Box { size \"big\" } }\n",
+        &[("field-type", 2, 29)],
+    );
+    expect(
+        "Coordinate { point [ 1 2 3 4 ] }\n",
+        &[("node-context", 2, 1), ("value-count", 2, 20)],
+    );
+    expect(
+        "Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2.5 ] } }\n",
+        &[("field-type", 2, 52)],
+    );
+    expect(
+        "Coordinate { point [ 1 2 3.0f ] }\n",
+        &[("node-context", 2, 1), ("syntax", 2, 26)],
+    );
+    expect(
+        "Shape { geometry Box { solid TRUE } }\n",
+        &[("unknown-field", 2, 24)],
+    );
+    expect(
+        "Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 0 0 } } }\n",
+        &[("value-count", 2, 62)],
+    );
+    expect(
+        "Shape { appearance Appearance { texture PixelTexture { image 2 1 1 0 255 } } }\n",
+        &[],
+    );
 }
 
 #[test]
 fn events_given_values() {
-    expect("Group { addChildren [ Group {} ] }\n", &[("event-value", 2, 9)]);
+    expect(
+        "Group { addChildren [ Group {} ] }\n",
+        &[("event-value", 2, 9)],
+    );
     expect("TimeSensor { isActive TRUE }\n", &[("event-value", 2, 14)]);
 }
 
@@ -62,34 +95,69 @@ fn def_use_and_scopes() {
         "DEF A Group { }\nPROTO P [ ] { Group { children USE A } }\n",
         &[("use-undefined", 3, 36)],
     );
-    expect("DEF A Group { }\nDEF A Group { }\n", &[("def-duplicate", 3, 5)]);
+    expect(
+        "DEF A Group { }\nDEF A Group { }\n",
+        &[("def-duplicate", 3, 5)],
+    );
 }
 
 #[test]
 fn routes() {
     let scene = "DEF T TimeSensor { }\nDEF P PositionInterpolator { }\nDEF X Transform { }\n";
     expect(&format!("{scene}ROUTE T.fraction_changed TO P.set_fraction\nROUTE P.value_changed TO X.set_translation\n"), &[]);
-    expect(&format!("{scene}ROUTE Q.fraction_changed TO P.set_fraction\n"), &[("route-unknown-node", 5, 7)]);
-    expect(&format!("{scene}ROUTE T.fractoin_changed TO P.set_fraction\n"), &[("route-unknown-event", 5, 9)]);
-    expect(&format!("{scene}ROUTE T.fraction_changed TO X.set_translation\n"), &[("route-type", 5, 1)]);
-    expect(&format!("{scene}ROUTE P.set_fraction TO X.set_translation\n"), &[("route-direction", 5, 9)]);
+    expect(
+        &format!("{scene}ROUTE Q.fraction_changed TO P.set_fraction\n"),
+        &[("route-unknown-node", 5, 7)],
+    );
+    expect(
+        &format!("{scene}ROUTE T.fractoin_changed TO P.set_fraction\n"),
+        &[("route-unknown-event", 5, 9)],
+    );
+    expect(
+        &format!("{scene}ROUTE T.fraction_changed TO X.set_translation\n"),
+        &[("route-type", 5, 1)],
+    );
+    expect(
+        &format!("{scene}ROUTE P.set_fraction TO X.set_translation\n"),
+        &[("route-direction", 5, 9)],
+    );
 }
 
 #[test]
 fn node_context() {
     expect("Appearance { }\n", &[("node-context", 2, 1)]);
-    expect("Shape { geometry Material { } }\n", &[("node-context", 2, 18)]);
-    expect("DEF M Material { }\nShape { appearance Appearance { material USE M } }\n", &[("node-context", 2, 7)]);
+    expect(
+        "Shape { geometry Material { } }\n",
+        &[("node-context", 2, 18)],
+    );
+    expect(
+        "DEF M Material { }\nShape { appearance Appearance { material USE M } }\n",
+        &[("node-context", 2, 7)],
+    );
     expect("PROTO G [ ] { Box { } }\nShape { geometry G { } }\n", &[]);
-    expect("PROTO G [ ] { Box { } }\nG { }\n", &[("node-context", 3, 1)]);
+    expect(
+        "PROTO G [ ] { Box { } }\nG { }\n",
+        &[("node-context", 3, 1)],
+    );
 }
 
 #[test]
 fn indexed_face_sets() {
     let coord = "coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }";
-    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 3 -1 ] }} }}\n"), &[]);
-    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 4 -1 ] }} }}\n"), &[("index-range", 2, 110)]);
-    expect(&format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 1 -1 0 1 2 ] }} }}\n"), &[("face-degenerate", 2, 106)]);
+    expect(
+        &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 3 -1 ] }} }}\n"),
+        &[],
+    );
+    expect(
+        &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 4 -1 ] }} }}\n"),
+        &[("index-range", 2, 110)],
+    );
+    expect(
+        &format!(
+            "Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 1 -1 0 1 2 ] }} }}\n"
+        ),
+        &[("face-degenerate", 2, 106)],
+    );
     expect(
         &format!("Shape {{ geometry IndexedFaceSet {{ {coord} coordIndex [ 0 1 2 -1 ] texCoord TextureCoordinate {{ point [ 0 0 1 0 1 1 ] }} texCoordIndex [ 0 1 -1 ] }} }}\n"),
         &[("index-structure", 2, 170)],
@@ -106,21 +174,48 @@ fn indexed_face_sets() {
 
 #[test]
 fn interpolators() {
-    expect("PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n", &[("key-count", 2, 45)]);
-    expect("OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 0 1 0 0, 0 1 0 1, 0 1 0 2 ] }\n", &[]);
-    expect("ScalarInterpolator { key [ 0 0.6 0.5 ] keyValue [ 1 2 3 ] }\n", &[("key-order", 2, 34)]);
-    expect("CoordinateInterpolator { key [ 0 1 ] keyValue [ 0 0 0 1 1 1 2 2 2 3 3 3 ] }\n", &[]);
+    expect(
+        "PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n",
+        &[("key-count", 2, 45)],
+    );
+    expect(
+        "OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 0 1 0 0, 0 1 0 1, 0 1 0 2 ] }\n",
+        &[],
+    );
+    expect(
+        "ScalarInterpolator { key [ 0 0.6 0.5 ] keyValue [ 1 2 3 ] }\n",
+        &[("key-order", 2, 34)],
+    );
+    expect(
+        "CoordinateInterpolator { key [ 0 1 ] keyValue [ 0 0 0 1 1 1 2 2 2 3 3 3 ] }\n",
+        &[],
+    );
 }
 
 #[test]
 fn protos_and_is() {
     expect("Group { children IS x }\n", &[("is-outside-proto", 2, 18)]);
-    expect("PROTO P [ field SFBool b TRUE ] { Group { children IS b } }\n", &[("is-mismatch", 2, 55)]);
-    expect("PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Group {} ] }\n", &[]);
-    expect("PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Material {} ] }\n", &[("node-context", 3, 9)]);
-    expect("PROTO P [ field SFBool b TRUE field SFBool b FALSE ] { Group { } }\n", &[("interface-conflict", 2, 44)]);
+    expect(
+        "PROTO P [ field SFBool b TRUE ] { Group { children IS b } }\n",
+        &[("is-mismatch", 2, 55)],
+    );
+    expect(
+        "PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Group {} ] }\n",
+        &[],
+    );
+    expect(
+        "PROTO P [ field MFNode c [] ] { Group { children IS c } }\nP { c [ Material {} ] }\n",
+        &[("node-context", 3, 9)],
+    );
+    expect(
+        "PROTO P [ field SFBool b TRUE field SFBool b FALSE ] { Group { } }\n",
+        &[("interface-conflict", 2, 44)],
+    );
     expect("PROTO P [ ] { P { } }\n", &[("proto-recursive", 2, 15)]);
-    expect("DEF S Script { exposedField SFBool x TRUE }\n", &[("exposedfield-in-script", 2, 16)]);
+    expect(
+        "DEF S Script { exposedField SFBool x TRUE }\n",
+        &[("exposedfield-in-script", 2, 16)],
+    );
     expect("DEF S Script { field SFNode me USE S eventIn SFBool go eventOut SFBool done }\nROUTE S.done TO S.go\n", &[]);
 }
 
@@ -128,17 +223,38 @@ fn protos_and_is() {
 fn headers() {
     let header = |text: &str| {
         let tree = parse(text.as_bytes().to_vec());
-        check(&tree).into_iter().map(|d| (d.code, d.severity)).collect::<Vec<_>>()
+        check(&tree)
+            .into_iter()
+            .map(|d| (d.code, d.severity))
+            .collect::<Vec<_>>()
     };
     assert_eq!(header("#VRML V2.0 utf8 made by hand\n"), vec![]);
     assert_eq!(header("\u{feff}#VRML V2.0 utf8\n"), vec![]);
     assert_eq!(header("#X3D V3.2 utf8\nPROFILE Immersive\n"), vec![]);
-    assert_eq!(header("#VRML V2.0 utf8\nPROFILE Immersive\n"), vec![("x3d-statement", Severity::Error)]);
-    assert_eq!(header("# VRML V2.0 utf8\n"), vec![("header-bad", Severity::Error)]);
-    assert_eq!(header("#VRML V2.0 latin1\n"), vec![("header-bad", Severity::Error)]);
-    assert_eq!(header("#VRML V2.0\n"), vec![("header-bad", Severity::Warning)]);
-    assert_eq!(header("#VRML V1.0 ascii\nSeparator { }\n"), vec![("unsupported-version", Severity::Error)]);
-    assert_eq!(header("Shape { }\n"), vec![("header-missing", Severity::Error)]);
+    assert_eq!(
+        header("#VRML V2.0 utf8\nPROFILE Immersive\n"),
+        vec![("x3d-statement", Severity::Error)]
+    );
+    assert_eq!(
+        header("# VRML V2.0 utf8\n"),
+        vec![("header-bad", Severity::Error)]
+    );
+    assert_eq!(
+        header("#VRML V2.0 latin1\n"),
+        vec![("header-bad", Severity::Error)]
+    );
+    assert_eq!(
+        header("#VRML V2.0\n"),
+        vec![("header-bad", Severity::Warning)]
+    );
+    assert_eq!(
+        header("#VRML V1.0 ascii\nSeparator { }\n"),
+        vec![("unsupported-version", Severity::Error)]
+    );
+    assert_eq!(
+        header("Shape { }\n"),
+        vec![("header-missing", Severity::Error)]
+    );
 }
 
 #[test]
@@ -152,13 +268,20 @@ fn deep_nesting_is_checked_without_overflowing_the_stack() {
         body.push_str("] } ");
     }
     let found = diags(&body);
-    assert_eq!(found.iter().filter(|d| d.0 == "syntax").count(), 1, "one error at the nesting limit");
+    assert_eq!(
+        found.iter().filter(|d| d.0 == "syntax").count(),
+        1,
+        "one error at the nesting limit"
+    );
 }
 
 #[test]
 fn coded_nodes_are_known_without_their_declarations() {
     expect("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 0 0 1.0 0.0 1.0 ] } coordIndex [ 3 1 ] pos 1.0 } }\n", &[]);
     expect("DEF P CodedPositionInterpolator { key [ 0.0 1.0 ] ks 1 keyValue [ 0 0 0 1 1 1 ] pos 0.5 }\nDEF T Transform { }\nROUTE P.value_changed TO T.set_translation\n", &[]);
-    expect("Shape { geometry CodedIndexedFaceSet { coordIndx [ 3 1 ] } }\n", &[("unknown-field", 2, 40)]);
+    expect(
+        "Shape { geometry CodedIndexedFaceSet { coordIndx [ 3 1 ] } }\n",
+        &[("unknown-field", 2, 40)],
+    );
     expect("CodedIndexedFaceSet { }\n", &[("node-context", 2, 1)]);
 }

@@ -32,10 +32,14 @@ fn every_corpus_ifs_is_read_or_refused_for_a_known_reason() {
             match extract_ifs(&found, &usage) {
                 Ok(ifs) => {
                     read += 1;
-                    assert!(ifs.coord_index.iter().all(|&i| i >= -1), "{name}: negative index other than -1");
+                    assert!(
+                        ifs.coord_index.iter().all(|&i| i >= -1),
+                        "{name}: negative index other than -1"
+                    );
                 }
                 Err(r) => {
-                    let known = REASONS.iter().any(|k| r.reason.starts_with(k)) || r.reason == "it has no Coordinate node";
+                    let known = REASONS.iter().any(|k| r.reason.starts_with(k))
+                        || r.reason == "it has no Coordinate node";
                     assert!(known, "{name}: unexpected refusal '{}'", r.reason);
                     *refused.entry(r.reason).or_insert(0) += 1;
                 }
@@ -45,7 +49,10 @@ fn every_corpus_ifs_is_read_or_refused_for_a_known_reason() {
     let total_refused: usize = refused.values().sum();
     eprintln!("IndexedFaceSets read: {read}, refused: {total_refused}: {refused:#?}");
     if read + total_refused > 0 {
-        assert!(read * 100 >= (read + total_refused) * 95, "at least 95% can be read for coding");
+        assert!(
+            read * 100 >= (read + total_refused) * 95,
+            "at least 95% can be read for coding"
+        );
     }
 }
 
@@ -61,12 +68,19 @@ fn every_corpus_interpolator_is_read_or_refused_for_a_known_reason() {
         let Ok(bytes) = content else { continue };
         let tree = wrl_syntax::parse(bytes);
         let usage = Usage::of_tree(&tree);
-        for (i, (ty, per)) in [("PositionInterpolator", 3), ("OrientationInterpolator", 4)].into_iter().enumerate() {
+        for (i, (ty, per)) in [("PositionInterpolator", 3), ("OrientationInterpolator", 4)]
+            .into_iter()
+            .enumerate()
+        {
             for found in find_nodes(&tree, ty) {
                 match extract_interpolator(&found, &usage, per) {
                     Ok(_) => read[i] += 1,
                     Err(r) => {
-                        let known = r.reason.contains("bound with IS") || r.reason.starts_with("it has a field the coded node cannot hold") || r.reason.starts_with("a ROUTE sends to its") || r.reason.contains("numbers of keyValue");
+                        let known = r.reason.contains("bound with IS")
+                            || r.reason
+                                .starts_with("it has a field the coded node cannot hold")
+                            || r.reason.starts_with("a ROUTE sends to its")
+                            || r.reason.contains("numbers of keyValue");
                         assert!(known, "{name}: unexpected refusal '{}'", r.reason);
                         *refused.entry(r.reason).or_insert(0) += 1;
                     }
@@ -75,5 +89,8 @@ fn every_corpus_interpolator_is_read_or_refused_for_a_known_reason() {
         }
     }
     eprintln!("Position/Orientation interpolators read: {read:?}; refused: {refused:#?}");
-    assert!(read[0] + read[1] > 600, "the corpus has hundreds of interpolators");
+    assert!(
+        read[0] + read[1] > 600,
+        "the corpus has hundreds of interpolators"
+    );
 }

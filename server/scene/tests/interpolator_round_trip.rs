@@ -14,7 +14,13 @@ fn interpolators(tree: &Tree, ty: &str, per: usize) -> Vec<(u32, u32, Option<Int
     let usage = Usage::of_tree(tree);
     find_nodes(tree, ty)
         .iter()
-        .map(|f| (f.node.0.start(), f.node.0.end(), extract_interpolator(f, &usage, per).ok()))
+        .map(|f| {
+            (
+                f.node.0.start(),
+                f.node.0.end(),
+                extract_interpolator(f, &usage, per).ok(),
+            )
+        })
         .collect()
 }
 
@@ -36,7 +42,12 @@ fn outside(text: &[u8], spans: &[(u32, u32)]) -> Vec<Vec<u8>> {
 fn the_worked_example_of_the_spec() {
     let src = "#VRML V2.0 utf8\nDEF P PositionInterpolator {\n  key [ 0 0.2 0.4 0.8 1 ]\n  keyValue [ 0 0 0, 1 0 0, 2 1 0, 3 1 0, 3 0 0 ]\n}\n";
     let tree = parse(src.as_bytes().to_vec());
-    let opts = EncodeOptions { pos_bits: Some(2), meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
+    let opts = EncodeOptions {
+        pos_bits: Some(2),
+        meshes: false,
+        only_if_smaller: false,
+        ..EncodeOptions::default()
+    };
     let enc = encode_tree(&tree, &opts);
     let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
     let body = &coded[coded.find("DEF P").unwrap()..];
@@ -59,7 +70,10 @@ fn a_corrupt_coded_interpolator_reports_where() {
     let dec = decode_tree(&tree);
     let problem = dec.nodes[0].result.clone().unwrap_err();
     assert!(problem.message.contains("keyValue"), "{}", problem.message);
-    assert!(dec.edits.is_empty(), "a node that does not decode is left as it is, and so are the PROTOs");
+    assert!(
+        dec.edits.is_empty(),
+        "a node that does not decode is left as it is, and so are the PROTOs"
+    );
 }
 
 #[test]
@@ -77,7 +91,11 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
         if !wrl_scene::check(&tree).iter().all(|d| d.code != "syntax") {
             continue;
         }
-        let opts = EncodeOptions { meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
+        let opts = EncodeOptions {
+            meshes: false,
+            only_if_smaller: false,
+            ..EncodeOptions::default()
+        };
         let enc = encode_tree(&tree, &opts);
         for n in &enc.nodes {
             match &n.result {
@@ -93,9 +111,16 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
         let new_errors: Vec<_> = wrl_scene::check(&coded_tree)
             .into_iter()
             .filter(|d| d.severity == wrl_scene::Severity::Error)
-            .filter(|d| !wrl_scene::check(&tree).iter().any(|o| o.code == d.code && o.message == d.message))
+            .filter(|d| {
+                !wrl_scene::check(&tree)
+                    .iter()
+                    .any(|o| o.code == d.code && o.message == d.message)
+            })
             .collect();
-        assert!(new_errors.is_empty(), "{name}: coding added errors: {new_errors:?}");
+        assert!(
+            new_errors.is_empty(),
+            "{name}: coding added errors: {new_errors:?}"
+        );
         let dec = decode_tree(&coded_tree);
         for n in &dec.nodes {
             assert!(n.result.is_ok(), "{name}: {:?}", n.result);
@@ -110,10 +135,21 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
             if ty == "OrientationInterpolator" {
                 // Outside every interpolator the decoded file is the original, byte for byte.
                 let mut all_before = spans_before.clone();
-                all_before.extend(interpolators(&tree, "PositionInterpolator", 3).iter().map(|b| (b.0, b.1)));
+                all_before.extend(
+                    interpolators(&tree, "PositionInterpolator", 3)
+                        .iter()
+                        .map(|b| (b.0, b.1)),
+                );
                 let mut all_after = spans_after.clone();
-                all_after.extend(interpolators(&decoded, "PositionInterpolator", 3).iter().map(|a| (a.0, a.1)));
-                assert!(outside(tree.text(), &all_before) == outside(decoded.text(), &all_after), "{name}: text outside the interpolators changed");
+                all_after.extend(
+                    interpolators(&decoded, "PositionInterpolator", 3)
+                        .iter()
+                        .map(|a| (a.0, a.1)),
+                );
+                assert!(
+                    outside(tree.text(), &all_before) == outside(decoded.text(), &all_after),
+                    "{name}: text outside the interpolators changed"
+                );
             }
             for ((_, _, b), (_, _, a)) in before.iter().zip(&after) {
                 let (Some(b), Some(a)) = (b, a) else { continue };
@@ -121,20 +157,39 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
                 for (kb, ka) in b.keys.iter().zip(&a.keys) {
                     let decimals = kb.text.split_once('.').map_or(0, |(_, f)| f.len() as i32);
                     let unit = 10f64.powi(-decimals.max(1));
-                    assert!((kb.value - ka.value).abs() <= unit * 1.01 + 1e-6, "{name}: key {} came back as {}", kb.text, ka.text);
+                    assert!(
+                        (kb.value - ka.value).abs() <= unit * 1.01 + 1e-6,
+                        "{name}: key {} came back as {}",
+                        kb.text,
+                        ka.text
+                    );
                 }
                 if per == 3 {
                     let diag = wrl_scene::encode::scene_diagonal(&tree);
                     for (vb, va) in b.values.chunks(3).zip(a.values.chunks(3)) {
-                        let d = ((vb[0] - va[0]).powi(2) + (vb[1] - va[1]).powi(2) + (vb[2] - va[2]).powi(2)).sqrt();
+                        let d = ((vb[0] - va[0]).powi(2)
+                            + (vb[1] - va[1]).powi(2)
+                            + (vb[2] - va[2]).powi(2))
+                        .sqrt();
                         worst_pos = worst_pos.max(d / diag.max(1e-30));
-                        assert!(d <= opts.tolerance * diag * 1.001 + 1e-5 * (1.0 + vb.iter().map(|x| x.abs()).fold(0.0, f64::max)), "{name}: position off by {d}");
+                        assert!(
+                            d <= opts.tolerance * diag * 1.001
+                                + 1e-5 * (1.0 + vb.iter().map(|x| x.abs()).fold(0.0, f64::max)),
+                            "{name}: position off by {d}"
+                        );
                     }
                 } else {
                     for (vb, va) in b.values.chunks(4).zip(a.values.chunks(4)) {
-                        let angle = rotation_angle_between([vb[0], vb[1], vb[2], vb[3]], [va[0], va[1], va[2], va[3]]).to_degrees();
+                        let angle = rotation_angle_between(
+                            [vb[0], vb[1], vb[2], vb[3]],
+                            [va[0], va[1], va[2], va[3]],
+                        )
+                        .to_degrees();
                         worst_rot = worst_rot.max(angle);
-                        assert!(angle <= opts.angle_tolerance + 1e-3, "{name}: rotation off by {angle}°");
+                        assert!(
+                            angle <= opts.angle_tolerance + 1e-3,
+                            "{name}: rotation off by {angle}°"
+                        );
                     }
                 }
             }
@@ -150,18 +205,44 @@ fn every_corpus_interpolator_round_trips_within_tolerance() {
 fn a_lossless_step_prints_as_an_integer() {
     let src = "#VRML V2.0 utf8\nDEF P PositionInterpolator {\n  key [ 0 0.25 0.5 1 ]\n  keyValue [ 0.053 2.077 2.896, 0.053 2.096 1.602, 0.1 2.116 0.344, -1.5 7.25 0.001 ]\n}\n";
     let tree = parse(src.as_bytes().to_vec());
-    let opts = EncodeOptions { lossless: true, meshes: false, only_if_smaller: false, ..EncodeOptions::default() };
+    let opts = EncodeOptions {
+        lossless: true,
+        meshes: false,
+        only_if_smaller: false,
+        ..EncodeOptions::default()
+    };
     let enc = encode_tree(&tree, &opts);
     let coded = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
     assert!(coded.contains("\n  pos -3\n"), "{coded}");
-    assert!(enc.nodes[0].result.as_ref().unwrap().detail.contains("position step -3,"), "{:?}", enc.nodes[0].result);
+    assert!(
+        enc.nodes[0]
+            .result
+            .as_ref()
+            .unwrap()
+            .detail
+            .contains("position step -3,"),
+        "{:?}",
+        enc.nodes[0].result
+    );
     let decode = |text: &str| {
         let t = parse(text.as_bytes().to_vec());
         let dec = decode_tree(&t);
-        assert!(dec.nodes.iter().all(|n| n.result.is_ok()), "{:?}", dec.nodes);
+        assert!(
+            dec.nodes.iter().all(|n| n.result.is_ok()),
+            "{:?}",
+            dec.nodes
+        );
         String::from_utf8(apply_edits(t.text(), &dec.edits)).unwrap()
     };
     let back = decode(&coded);
-    assert!(back.contains("keyValue [0.053 2.077 2.896, 0.053 2.096 1.602, 0.1 2.116 0.344, -1.5 7.25 0.001]"), "{back}");
-    assert_eq!(decode(&coded.replace("\n  pos -3\n", "\n  pos -3.0\n")), back);
+    assert!(
+        back.contains(
+            "keyValue [0.053 2.077 2.896, 0.053 2.096 1.602, 0.1 2.116 0.344, -1.5 7.25 0.001]"
+        ),
+        "{back}"
+    );
+    assert_eq!(
+        decode(&coded.replace("\n  pos -3\n", "\n  pos -3.0\n")),
+        back
+    );
 }

@@ -55,23 +55,34 @@ fn full_parse(c: &mut Criterion) {
     let mut group = c.benchmark_group("parse_full");
     group.sample_size(10).sampling_mode(SamplingMode::Flat);
     group.throughput(Throughput::Bytes(text.len() as u64));
-    group.bench_function("ifs_scene_50MB", |b| b.iter_custom(|iters| time_parses(text, iters)));
+    group.bench_function("ifs_scene_50MB", |b| {
+        b.iter_custom(|iters| time_parses(text, iters))
+    });
 
     // The corpus is optional: without it these are skipped quietly.
     for (name, bytes) in support::largest_corpus_files(3) {
         group.throughput(Throughput::Bytes(bytes.len() as u64));
-        group.bench_function(format!("corpus/{name}"), |b| b.iter_custom(|iters| time_parses(&bytes, iters)));
+        group.bench_function(format!("corpus/{name}"), |b| {
+            b.iter_custom(|iters| time_parses(&bytes, iters))
+        });
     }
     group.finish();
 }
 
 /// Builds the edit and the new text (outside any timed code) and checks once that the
 /// reparse takes the expected path and agrees with a full parse.
-fn prepare(old: &Tree, edit: support::OneChar, expected: ReparseOutcome) -> (Edit, Option<Vec<u8>>) {
+fn prepare(
+    old: &Tree,
+    edit: support::OneChar,
+    expected: ReparseOutcome,
+) -> (Edit, Option<Vec<u8>>) {
     let (edit, new_text) = Edit::apply(old.text(), edit.at, edit.at + 1, edit.with);
     let (tree, outcome) = reparse(old, &edit, new_text.clone());
     assert_eq!(outcome, expected, "unexpected reparse path for {edit:?}");
-    assert!(tree.green() == parse(new_text.clone()).green(), "reparse differs from a full parse for {edit:?}");
+    assert!(
+        tree.green() == parse(new_text.clone()).green(),
+        "reparse differs from a full parse for {edit:?}"
+    );
     (edit, Some(new_text))
 }
 
@@ -80,18 +91,33 @@ fn incremental(c: &mut Criterion) {
     let text = old.text();
     let mut group = c.benchmark_group("reparse_50MB");
 
-    let (edit, mut new_text) = prepare(old, support::digit_in_big_array(text), ReparseOutcome::ArrayWords);
-    group.bench_function("digit_in_big_number_array", |b| b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters)));
+    let (edit, mut new_text) = prepare(
+        old,
+        support::digit_in_big_array(text),
+        ReparseOutcome::ArrayWords,
+    );
+    group.bench_function("digit_in_big_number_array", |b| {
+        b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters))
+    });
 
-    let (edit, mut new_text) =
-        prepare(old, support::digit_in_material(text), ReparseOutcome::Region(wrl_syntax::NodeKind::Body));
-    group.bench_function("digit_in_material_diffuseColor", |b| b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters)));
+    let (edit, mut new_text) = prepare(
+        old,
+        support::digit_in_material(text),
+        ReparseOutcome::Region(wrl_syntax::NodeKind::Body),
+    );
+    group.bench_function("digit_in_material_diffuseColor", |b| {
+        b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters))
+    });
 
     // The fallback is a full parse of 50 MB: few, long samples.
     let (edit, mut new_text) = prepare(old, support::brace_of_material(text), ReparseOutcome::Full);
     group.sample_size(10).sampling_mode(SamplingMode::Flat);
-    group.throughput(Throughput::Bytes(new_text.as_ref().map_or(0, Vec::len) as u64));
-    group.bench_function("delete_brace_full_fallback", |b| b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters)));
+    group.throughput(Throughput::Bytes(
+        new_text.as_ref().map_or(0, Vec::len) as u64
+    ));
+    group.bench_function("delete_brace_full_fallback", |b| {
+        b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters))
+    });
     group.finish();
 }
 

@@ -87,15 +87,36 @@ fn measure(name: &str, bytes: Vec<u8>) {
     let after = CURRENT.load(Relaxed);
     let during = peak - before;
     let retained = after - before;
-    println!("{name}: {} ({} bytes), {} errors, parsed in {:.3} s", mb(len), len, tree.errors().len(), elapsed.as_secs_f64());
-    println!("  peak heap above the text while parsing: {} = {:.2}x the file size", mb(during), during as f64 / len as f64);
-    println!("  peak heap including the text:           {} = {:.2}x the file size", mb(during + len), (during + len) as f64 / len as f64);
-    println!("  tree retained after the parse:          {} = {:.2}x the file size", mb(retained), retained as f64 / len as f64);
+    println!(
+        "{name}: {} ({} bytes), {} errors, parsed in {:.3} s",
+        mb(len),
+        len,
+        tree.errors().len(),
+        elapsed.as_secs_f64()
+    );
+    println!(
+        "  peak heap above the text while parsing: {} = {:.2}x the file size",
+        mb(during),
+        during as f64 / len as f64
+    );
+    println!(
+        "  peak heap including the text:           {} = {:.2}x the file size",
+        mb(during + len),
+        (during + len) as f64 / len as f64
+    );
+    println!(
+        "  tree retained after the parse:          {} = {:.2}x the file size",
+        mb(retained),
+        retained as f64 / len as f64
+    );
     drop(tree);
 }
 
 fn main() {
-    measure("generated IFS scene (wrl_scenegen::ifs_scene(50_000_000, 1))", support::ifs_scene());
+    measure(
+        "generated IFS scene (wrl_scenegen::ifs_scene(50_000_000, 1))",
+        support::ifs_scene(),
+    );
     match support::largest_corpus_files(1).pop() {
         Some((name, bytes)) => measure(&format!("largest corpus file {name}"), bytes),
         None => println!("corpus missing: skipped the corpus file"),

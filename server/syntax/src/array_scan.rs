@@ -153,7 +153,12 @@ pub fn scan_number_array(bytes: &[u8]) -> Option<(usize, ArrayInfo)> {
     debug_assert_eq!(bytes.first(), Some(&b'['));
     let mut c = Counts::default();
     let close = scan_content(bytes, 1, false, &mut c)?;
-    let info = ArrayInfo { count: c.count, has_fraction: c.has_fraction, has_comment: c.has_comment, has_bad: c.has_bad };
+    let info = ArrayInfo {
+        count: c.count,
+        has_fraction: c.has_fraction,
+        has_comment: c.has_comment,
+        has_bad: c.has_bad,
+    };
     Some((close + 1, info))
 }
 
@@ -176,7 +181,8 @@ mod tests {
     use super::*;
 
     fn scan(s: &str) -> Option<(usize, u32, bool, bool)> {
-        scan_number_array(s.as_bytes()).map(|(len, info)| (len, info.count, info.has_fraction, info.has_bad))
+        scan_number_array(s.as_bytes())
+            .map(|(len, info)| (len, info.count, info.has_fraction, info.has_bad))
     }
 
     #[test]
@@ -190,7 +196,16 @@ mod tests {
 
     #[test]
     fn flags_words_that_are_not_numbers() {
-        for bad in ["[ -1.5f ]", "[ 1.2.3 ]", "[ --1 ]", "[ 1e ]", "[ - ]", "[ 0x ]", "[ 1-2 ]", "[ 12x3 ]"] {
+        for bad in [
+            "[ -1.5f ]",
+            "[ 1.2.3 ]",
+            "[ --1 ]",
+            "[ 1e ]",
+            "[ - ]",
+            "[ 0x ]",
+            "[ 1-2 ]",
+            "[ 12x3 ]",
+        ] {
             assert_eq!(scan(bad).map(|s| s.3), Some(true), "{bad}");
         }
     }

@@ -24,7 +24,10 @@ pub struct Lexed {
 
 /// Bytes that may not appear in an identifier at all (VRML97 Annex A, IdRestChars).
 pub fn is_ident_rest(b: u8) -> bool {
-    !matches!(b, 0x00..=0x20 | b'"' | b'#' | b'\'' | b',' | b'.' | b'[' | b'\\' | b']' | b'{' | b'}' | 0x7f)
+    !matches!(
+        b,
+        0x00..=0x20 | b'"' | b'#' | b'\'' | b',' | b'.' | b'[' | b'\\' | b']' | b'{' | b'}' | 0x7f
+    )
 }
 
 /// Bytes that may start an identifier (IdFirstChar: IdRestChars less digits, `+` and `-`).
@@ -40,15 +43,24 @@ fn is_space(b: u8) -> bool {
 /// token boundary; offsets are relative to `text`.
 pub fn lex(text: &[u8]) -> Lexed {
     // Number arrays are one token each, so bytes per token vary from 1 to millions: start small.
-    let mut out = Lexed { tokens: Vec::with_capacity(text.len() / 64 + 16), arrays: Vec::new() };
+    let mut out = Lexed {
+        tokens: Vec::with_capacity(text.len() / 64 + 16),
+        arrays: Vec::new(),
+    };
     let mut i = 0usize;
     if text.starts_with(b"\xEF\xBB\xBF") {
-        out.tokens.push(LexToken { kind: TokenKind::Bom, len: 3 });
+        out.tokens.push(LexToken {
+            kind: TokenKind::Bom,
+            len: 3,
+        });
         i = 3;
     }
     while i < text.len() {
         let (kind, len, info) = lex_one(text, i);
-        out.tokens.push(LexToken { kind, len: len as u32 });
+        out.tokens.push(LexToken {
+            kind,
+            len: len as u32,
+        });
         if kind == TokenKind::NumArray {
             out.arrays.push(info);
         }
@@ -63,11 +75,17 @@ fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
     let rest = &text[i..];
     match b {
         b' ' | b'\t' | b'\r' | b'\n' | b',' => {
-            let n = rest.iter().position(|&c| !is_space(c)).unwrap_or(rest.len());
+            let n = rest
+                .iter()
+                .position(|&c| !is_space(c))
+                .unwrap_or(rest.len());
             (TokenKind::Whitespace, n, none)
         }
         b'#' => {
-            let n = rest.iter().position(|&c| c == b'\n' || c == b'\r').unwrap_or(rest.len());
+            let n = rest
+                .iter()
+                .position(|&c| c == b'\n' || c == b'\r')
+                .unwrap_or(rest.len());
             (TokenKind::Comment, n, none)
         }
         b'"' => {
@@ -84,7 +102,9 @@ fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
         b'0'..=b'9' | b'+' | b'-' | b'.' => match number_len(rest) {
             Some(n) => {
                 // A number glued to letters is one bad token, reported once.
-                let tail = rest[n..].iter().position(|&c| !is_ident_rest(c) || c == b'+' || c == b'-');
+                let tail = rest[n..]
+                    .iter()
+                    .position(|&c| !is_ident_rest(c) || c == b'+' || c == b'-');
                 let extra = tail.unwrap_or(rest.len() - n);
                 if extra > 0 {
                     (TokenKind::BadNumber, n + extra, none)
@@ -96,7 +116,10 @@ fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
             None => (TokenKind::Unknown, 1, none),
         },
         _ if is_ident_first(b) => {
-            let n = rest.iter().position(|&c| !is_ident_rest(c)).unwrap_or(rest.len());
+            let n = rest
+                .iter()
+                .position(|&c| !is_ident_rest(c))
+                .unwrap_or(rest.len());
             let kind = TokenKind::keyword(&rest[..n]).unwrap_or(TokenKind::Ident);
             (kind, n, none)
         }
@@ -112,8 +135,15 @@ pub fn number_len(s: &[u8]) -> Option<usize> {
         i = 1;
     }
     if s.get(i) == Some(&b'0') && matches!(s.get(i + 1), Some(b'x' | b'X')) {
-        let digits = s[i + 2..].iter().take_while(|c| c.is_ascii_hexdigit()).count();
-        return if digits > 0 { Some(i + 2 + digits) } else { None };
+        let digits = s[i + 2..]
+            .iter()
+            .take_while(|c| c.is_ascii_hexdigit())
+            .count();
+        return if digits > 0 {
+            Some(i + 2 + digits)
+        } else {
+            None
+        };
     }
     let int_digits = s[i..].iter().take_while(|c| c.is_ascii_digit()).count();
     i += int_digits;
@@ -152,7 +182,10 @@ fn lex_string(s: &[u8]) -> (TokenKind, usize) {
             _ => i += 1,
         }
     }
-    let line = s.iter().position(|&c| c == b'\n' || c == b'\r').unwrap_or(s.len());
+    let line = s
+        .iter()
+        .position(|&c| c == b'\n' || c == b'\r')
+        .unwrap_or(s.len());
     (TokenKind::UnterminatedString, line)
 }
 
@@ -179,24 +212,54 @@ mod tests {
         assert_eq!(
             kinds(r#"DEF A-1 Transform { translation -1.5e+2 .5 0x1F url "a\"b" solid FALSE }"#),
             vec![
-                (KwDef, "DEF"), (Ident, "A-1"), (Ident, "Transform"), (LBrace, "{"),
-                (Ident, "translation"), (Number, "-1.5e+2"), (Number, ".5"), (Number, "0x1F"),
-                (Ident, "url"), (String, r#""a\"b""#), (Ident, "solid"), (KwFalse, "FALSE"),
+                (KwDef, "DEF"),
+                (Ident, "A-1"),
+                (Ident, "Transform"),
+                (LBrace, "{"),
+                (Ident, "translation"),
+                (Number, "-1.5e+2"),
+                (Number, ".5"),
+                (Number, "0x1F"),
+                (Ident, "url"),
+                (String, r#""a\"b""#),
+                (Ident, "solid"),
+                (KwFalse, "FALSE"),
                 (RBrace, "}"),
             ]
         );
-        assert_eq!(kinds("ROUTE a.b TO c.d"), vec![
-            (KwRoute, "ROUTE"), (Ident, "a"), (Dot, "."), (Ident, "b"), (KwTo, "TO"),
-            (Ident, "c"), (Dot, "."), (Ident, "d"),
-        ]);
-        assert_eq!(kinds("point [1 2 3, 4 5 6]"), vec![(Ident, "point"), (NumArray, "[1 2 3, 4 5 6]")]);
-        assert_eq!(kinds("[ \"a\" ]"), vec![(LBracket, "["), (String, "\"a\""), (RBracket, "]")]);
+        assert_eq!(
+            kinds("ROUTE a.b TO c.d"),
+            vec![
+                (KwRoute, "ROUTE"),
+                (Ident, "a"),
+                (Dot, "."),
+                (Ident, "b"),
+                (KwTo, "TO"),
+                (Ident, "c"),
+                (Dot, "."),
+                (Ident, "d"),
+            ]
+        );
+        assert_eq!(
+            kinds("point [1 2 3, 4 5 6]"),
+            vec![(Ident, "point"), (NumArray, "[1 2 3, 4 5 6]")]
+        );
+        assert_eq!(
+            kinds("[ \"a\" ]"),
+            vec![(LBracket, "["), (String, "\"a\""), (RBracket, "]")]
+        );
     }
 
     #[test]
     fn bad_input_becomes_tokens_not_failures() {
-        assert_eq!(kinds("1.0f 'x"), vec![(BadNumber, "1.0f"), (Unknown, "'"), (Ident, "x")]);
-        assert_eq!(kinds("\"abc\ndef"), vec![(UnterminatedString, "\"abc"), (Ident, "def")]);
+        assert_eq!(
+            kinds("1.0f 'x"),
+            vec![(BadNumber, "1.0f"), (Unknown, "'"), (Ident, "x")]
+        );
+        assert_eq!(
+            kinds("\"abc\ndef"),
+            vec![(UnterminatedString, "\"abc"), (Ident, "def")]
+        );
         assert_eq!(kinds("- x"), vec![(Unknown, "-"), (Ident, "x")]);
     }
 

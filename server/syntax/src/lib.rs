@@ -24,7 +24,8 @@ pub use line_index::LineIndex;
 pub use reparse::{reparse, Edit, ReparseOutcome};
 pub use token::{ArrayInfo, TokenKind};
 pub use tree::{
-    GreenChild, GreenNode, GreenToken, NodeKind, SyntaxElement, SyntaxError, SyntaxNode, SyntaxToken, Tree,
+    GreenChild, GreenNode, GreenToken, NodeKind, SyntaxElement, SyntaxError, SyntaxNode,
+    SyntaxToken, Tree,
 };
 
 /// Parses a whole file. A `Vec` is taken over without a copy.
@@ -34,6 +35,9 @@ pub fn parse(text: impl Into<Vec<u8>>) -> Tree {
     let (children, done) = parser::Parser::new(&text, &lexed, Vec::new()).run(parser::Entry::Root);
     debug_assert!(done);
     let root = GreenNode::new(NodeKind::Root, children, None);
-    let unterminated = lexed.tokens.iter().any(|t| t.kind == TokenKind::UnterminatedString);
+    let unterminated = lexed
+        .tokens
+        .iter()
+        .any(|t| t.kind == TokenKind::UnterminatedString);
     Tree::from_parts(text, Arc::new(root), unterminated)
 }

@@ -45,7 +45,9 @@ impl LineIndex {
         let offset = offset.min(text.len() as u32);
         let line = self.line_of(offset);
         let start = self.starts[line] as usize;
-        let col = String::from_utf8_lossy(&text[start..offset as usize]).chars().count();
+        let col = String::from_utf8_lossy(&text[start..offset as usize])
+            .chars()
+            .count();
         (line as u32 + 1, col as u32 + 1)
     }
 }

@@ -25,7 +25,10 @@ pub fn words(text: &[u8]) -> impl Iterator<Item = (usize, &[u8])> {
                 _ => {
                     let start = i;
                     while i < text.len()
-                        && !matches!(text[i], b' ' | b'\t' | b'\r' | b'\n' | b',' | b'[' | b']' | b'#')
+                        && !matches!(
+                            text[i],
+                            b' ' | b'\t' | b'\r' | b'\n' | b',' | b'[' | b']' | b'#'
+                        )
                     {
                         i += 1;
                     }
@@ -67,7 +70,9 @@ fn parse_hex(word: &[u8]) -> Option<i64> {
         Some(b'+') => (false, &word[1..]),
         _ => (false, word),
     };
-    let digits = rest.strip_prefix(b"0x").or_else(|| rest.strip_prefix(b"0X"))?;
+    let digits = rest
+        .strip_prefix(b"0x")
+        .or_else(|| rest.strip_prefix(b"0X"))?;
     let v = i64::from_str_radix(std::str::from_utf8(digits).ok()?, 16).ok()?;
     Some(if neg { -v } else { v })
 }
@@ -87,7 +92,10 @@ pub fn ints(text: &[u8]) -> Result<Vec<i64>, BadNumber> {
 }
 
 fn bad(offset: usize, w: &[u8]) -> BadNumber {
-    BadNumber { offset, text: String::from_utf8_lossy(w).into_owned() }
+    BadNumber {
+        offset,
+        text: String::from_utf8_lossy(w).into_owned(),
+    }
 }
 
 #[cfg(test)]
@@ -96,9 +104,21 @@ mod tests {
 
     #[test]
     fn parses_all_notations() {
-        assert_eq!(floats(b"[1, -2.5e1 .5 0x10 # c 9\n +3]").unwrap(), vec![1.0, -25.0, 0.5, 16.0, 3.0]);
-        assert_eq!(ints(b"0 -1 0xFF 2147483647").unwrap(), vec![0, -1, 255, 2147483647]);
-        assert_eq!(ints(b"1 2.5").unwrap_err(), BadNumber { offset: 2, text: "2.5".into() });
+        assert_eq!(
+            floats(b"[1, -2.5e1 .5 0x10 # c 9\n +3]").unwrap(),
+            vec![1.0, -25.0, 0.5, 16.0, 3.0]
+        );
+        assert_eq!(
+            ints(b"0 -1 0xFF 2147483647").unwrap(),
+            vec![0, -1, 255, 2147483647]
+        );
+        assert_eq!(
+            ints(b"1 2.5").unwrap_err(),
+            BadNumber {
+                offset: 2,
+                text: "2.5".into()
+            }
+        );
         assert!(parse_int(b"2147483648").is_none());
         assert!(parse_float(b"1.2.3").is_none());
         assert!(parse_float(b"1e").is_none());

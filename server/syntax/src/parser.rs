@@ -42,8 +42,20 @@ pub(crate) struct Parser<'t> {
 /// levels.
 pub(crate) const MAX_DEPTH: usize = 400;
 
-const X3D_STATEMENTS: [&[u8]; 6] = [b"PROFILE", b"COMPONENT", b"META", b"UNIT", b"IMPORT", b"EXPORT"];
-const X3D_ACCESS: [&[u8]; 4] = [b"initializeOnly", b"inputOutput", b"inputOnly", b"outputOnly"];
+const X3D_STATEMENTS: [&[u8]; 6] = [
+    b"PROFILE",
+    b"COMPONENT",
+    b"META",
+    b"UNIT",
+    b"IMPORT",
+    b"EXPORT",
+];
+const X3D_ACCESS: [&[u8]; 4] = [
+    b"initializeOnly",
+    b"inputOutput",
+    b"inputOnly",
+    b"outputOnly",
+];
 
 impl<'t> Parser<'t> {
     pub(crate) fn new(text: &'t [u8], lexed: &'t Lexed, open: Vec<T>) -> Parser<'t> {
@@ -104,7 +116,11 @@ impl<'t> Parser<'t> {
     fn nth_text(&self, n: usize) -> &'t [u8] {
         match self.nth_index(n) {
             Some(i) => {
-                let start = self.offset + self.toks[self.pos..i].iter().map(|t| t.len as usize).sum::<usize>();
+                let start = self.offset
+                    + self.toks[self.pos..i]
+                        .iter()
+                        .map(|t| t.len as usize)
+                        .sum::<usize>();
                 &self.text[start..start + self.toks[i].len as usize]
             }
             None => b"",
@@ -126,8 +142,16 @@ impl<'t> Parser<'t> {
         } else {
             ArrayInfo::default()
         };
-        let green = GreenToken { kind: t.kind, len: t.len, info };
-        self.stack.last_mut().expect("open frame").1.push(GreenChild::Token(green));
+        let green = GreenToken {
+            kind: t.kind,
+            len: t.len,
+            info,
+        };
+        self.stack
+            .last_mut()
+            .expect("open frame")
+            .1
+            .push(GreenChild::Token(green));
         self.pos += 1;
         self.offset += t.len as usize;
     }
@@ -135,7 +159,10 @@ impl<'t> Parser<'t> {
     /// Scan facts of the number array that is the n-th significant token ahead.
     fn nth_array(&self, n: usize) -> ArrayInfo {
         let i = self.nth_index(n).expect("a token ahead");
-        let before = self.toks[self.pos..i].iter().filter(|t| t.kind == T::NumArray).count();
+        let before = self.toks[self.pos..i]
+            .iter()
+            .filter(|t| t.kind == T::NumArray)
+            .count();
         self.arrays[self.array + before]
     }
 
@@ -174,7 +201,11 @@ impl<'t> Parser<'t> {
     fn finish_with(&mut self, message: Option<String>) {
         let (kind, children) = self.stack.pop().expect("node to finish");
         let node = GreenNode::new(kind, children, message.map(String::into_boxed_str));
-        self.stack.last_mut().expect("parent frame").1.push(GreenChild::Node(Arc::new(node)));
+        self.stack
+            .last_mut()
+            .expect("parent frame")
+            .1
+            .push(GreenChild::Node(Arc::new(node)));
     }
 
     /// A zero-width error right after the last token taken (something is missing there).
@@ -219,7 +250,11 @@ impl<'t> Parser<'t> {
             match kind {
                 T::LBrace | T::LBracket => depth.push(kind),
                 T::RBrace | T::RBracket => {
-                    let opener = if kind == T::RBrace { T::LBrace } else { T::LBracket };
+                    let opener = if kind == T::RBrace {
+                        T::LBrace
+                    } else {
+                        T::LBracket
+                    };
                     match depth.last() {
                         Some(&top) if top == opener => {
                             depth.pop();
@@ -243,13 +278,19 @@ impl<'t> Parser<'t> {
         }
         self.start(N::Error);
         self.skip_balanced();
-        self.finish_with(Some(format!("brackets nest deeper than {MAX_DEPTH} levels")));
+        self.finish_with(Some(format!(
+            "brackets nest deeper than {MAX_DEPTH} levels"
+        )));
         true
     }
 
     /// Whether a closer of this kind belongs to a construct that is open around us.
     fn closes_outer(&self, closer: T) -> bool {
-        let opener = if closer == T::RBrace { T::LBrace } else { T::LBracket };
+        let opener = if closer == T::RBrace {
+            T::LBrace
+        } else {
+            T::LBracket
+        };
         self.open.contains(&opener)
     }
 
@@ -291,7 +332,10 @@ impl<'t> Parser<'t> {
     }
 
     fn is_statement_start(kind: T) -> bool {
-        matches!(kind, T::Ident | T::KwDef | T::KwUse | T::KwProto | T::KwExternProto | T::KwRoute)
+        matches!(
+            kind,
+            T::Ident | T::KwDef | T::KwUse | T::KwProto | T::KwExternProto | T::KwRoute
+        )
     }
 
     /// One statement: a node, USE, PROTO, EXTERNPROTO, ROUTE or X3D statement.
@@ -312,18 +356,19 @@ impl<'t> Parser<'t> {
             Some(T::KwRoute) => self.route(),
             _ => {
                 let what = self.describe_next();
-                self.error_until(format!("expected a node or statement, found {what}"), Self::is_statement_start);
+                self.error_until(
+                    format!("expected a node or statement, found {what}"),
+                    Self::is_statement_start,
+                );
             }
         }
     }
 
     fn node(&mut self) {
         self.start(N::Node);
-        if self.eat(T::KwDef) {
-            if !self.eat(T::Ident) {
-                let what = self.describe_next();
-                self.missing(format!("expected a name after DEF, found {what}"));
-            }
+        if self.eat(T::KwDef) && !self.eat(T::Ident) {
+            let what = self.describe_next();
+            self.missing(format!("expected a name after DEF, found {what}"));
         }
         if !self.eat(T::Ident) {
             let what = self.describe_next();
@@ -379,7 +424,10 @@ impl<'t> Parser<'t> {
                 Some(T::KwRoute) => self.route(),
                 Some(_) => {
                     let what = self.describe_next();
-                    self.error_until(format!("expected a field name, found {what}"), Self::is_body_sync);
+                    self.error_until(
+                        format!("expected a field name, found {what}"),
+                        Self::is_body_sync,
+                    );
                 }
             }
         }
@@ -388,12 +436,15 @@ impl<'t> Parser<'t> {
     }
 
     fn is_body_sync(kind: T) -> bool {
-        matches!(kind, T::Ident | T::KwProto | T::KwExternProto | T::KwRoute) || kind.is_access_keyword()
+        matches!(kind, T::Ident | T::KwProto | T::KwExternProto | T::KwRoute)
+            || kind.is_access_keyword()
     }
 
     /// An X3D access word (`inputOnly SFTime name`) starting an interface declaration.
     fn at_x3d_decl(&self) -> bool {
-        X3D_ACCESS.contains(&self.nth_text(0)) && self.nth(1) == Some(T::Ident) && self.nth(2) == Some(T::Ident)
+        X3D_ACCESS.contains(&self.nth_text(0))
+            && self.nth(1) == Some(T::Ident)
+            && self.nth(2) == Some(T::Ident)
     }
 
     fn field(&mut self) {
@@ -464,8 +515,18 @@ impl<'t> Parser<'t> {
         matches!(
             self.nth(n),
             Some(
-                T::Number | T::BadNumber | T::String | T::UnterminatedString | T::NumArray | T::LBracket
-                    | T::KwTrue | T::KwFalse | T::KwNull | T::KwDef | T::KwUse | T::KwIs
+                T::Number
+                    | T::BadNumber
+                    | T::String
+                    | T::UnterminatedString
+                    | T::NumArray
+                    | T::LBracket
+                    | T::KwTrue
+                    | T::KwFalse
+                    | T::KwNull
+                    | T::KwDef
+                    | T::KwUse
+                    | T::KwIs
             )
         ) || (self.nth(n) == Some(T::Ident) && self.nth(n + 1) == Some(T::LBrace))
     }
@@ -491,14 +552,18 @@ impl<'t> Parser<'t> {
                     self.missing("expected ']' to close the value list before '}'");
                     break;
                 }
-                Some(T::Number) | Some(T::String) | Some(T::KwTrue) | Some(T::KwFalse) | Some(T::KwNull) => self.bump(),
+                Some(T::Number) | Some(T::String) | Some(T::KwTrue) | Some(T::KwFalse)
+                | Some(T::KwNull) => self.bump(),
                 Some(T::BadNumber) => self.error_token("malformed number"),
                 Some(T::UnterminatedString) => self.error_token("string has no closing '\"'"),
                 Some(T::KwDef) | Some(T::KwUse) => self.mf_element(),
                 Some(T::Ident) if self.nth(1) == Some(T::LBrace) => self.node(),
                 Some(_) => {
                     let what = self.describe_next();
-                    self.error_until(format!("expected a value in the list, found {what}"), Self::is_mf_sync);
+                    self.error_until(
+                        format!("expected a value in the list, found {what}"),
+                        Self::is_mf_sync,
+                    );
                 }
             }
         }
@@ -507,7 +572,10 @@ impl<'t> Parser<'t> {
     }
 
     fn is_mf_sync(kind: T) -> bool {
-        matches!(kind, T::Number | T::String | T::KwTrue | T::KwFalse | T::KwDef | T::KwUse | T::KwNull)
+        matches!(
+            kind,
+            T::Number | T::String | T::KwTrue | T::KwFalse | T::KwDef | T::KwUse | T::KwNull
+        )
     }
 
     fn mf_element(&mut self) {
@@ -530,7 +598,9 @@ impl<'t> Parser<'t> {
             self.proto_body();
         } else {
             let what = self.describe_next();
-            self.missing(format!("expected '{{' to start the PROTO body, found {what}"));
+            self.missing(format!(
+                "expected '{{' to start the PROTO body, found {what}"
+            ));
         }
         self.finish();
     }
@@ -616,7 +686,10 @@ impl<'t> Parser<'t> {
     fn interface_decl(&mut self, values: bool) {
         self.start(N::InterfaceDecl);
         let access = self.nth_text(0);
-        let takes_value = matches!(access, b"field" | b"exposedField" | b"initializeOnly" | b"inputOutput");
+        let takes_value = matches!(
+            access,
+            b"field" | b"exposedField" | b"initializeOnly" | b"inputOutput"
+        );
         self.bump();
         for what in ["a field type", "a name"] {
             if !self.eat(T::Ident) {
@@ -681,8 +754,16 @@ impl<'t> Parser<'t> {
         let steps: &[(T, &str)] = match word {
             b"PROFILE" | b"COMPONENT" => &[(T::Ident, "a name")],
             b"META" => &[(T::String, "a string"), (T::String, "a string")],
-            b"UNIT" => &[(T::Ident, "a category"), (T::Ident, "a name"), (T::Number, "a number")],
-            b"IMPORT" => &[(T::Ident, "an Inline name"), (T::Dot, "'.'"), (T::Ident, "an exported name")],
+            b"UNIT" => &[
+                (T::Ident, "a category"),
+                (T::Ident, "a name"),
+                (T::Number, "a number"),
+            ],
+            b"IMPORT" => &[
+                (T::Ident, "an Inline name"),
+                (T::Dot, "'.'"),
+                (T::Ident, "an exported name"),
+            ],
             _ => &[(T::Ident, "a node name")],
         };
         for &(kind, what) in steps {

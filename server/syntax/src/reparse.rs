@@ -29,13 +29,26 @@ impl Edit {
 
     /// [`Edit::apply`], writing the new text into `buffer` (cleared first): a caller that keeps
     /// an old version's buffer (see [`crate::Tree::into_text_buffer`]) saves an allocation.
-    pub fn apply_into(old: &[u8], start: usize, end: usize, insert: &[u8], mut buffer: Vec<u8>) -> (Edit, Vec<u8>) {
+    pub fn apply_into(
+        old: &[u8],
+        start: usize,
+        end: usize,
+        insert: &[u8],
+        mut buffer: Vec<u8>,
+    ) -> (Edit, Vec<u8>) {
         buffer.clear();
         buffer.reserve(old.len() - (end - start) + insert.len());
         buffer.extend_from_slice(&old[..start]);
         buffer.extend_from_slice(insert);
         buffer.extend_from_slice(&old[end..]);
-        (Edit { start, old_end: end, new_end: start + insert.len() }, buffer)
+        (
+            Edit {
+                start,
+                old_end: end,
+                new_end: start + insert.len(),
+            },
+            buffer,
+        )
     }
 
     fn delta(&self) -> i64 {
@@ -60,11 +73,15 @@ pub enum ReparseOutcome {
 pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutcome) {
     // An unclosed string anywhere may take a quote added or removed by this edit as its end.
     let quote = |b: &[u8]| b.contains(&b'"');
-    let moves_quotes = quote(&old.text()[edit.start..edit.old_end]) || quote(&new_text[edit.start..edit.new_end]);
+    let moves_quotes =
+        quote(&old.text()[edit.start..edit.old_end]) || quote(&new_text[edit.start..edit.new_end]);
     if !(old.has_unterminated_string() && moves_quotes) {
         if let Some((root, outcome)) = try_regions(old, edit, &new_text) {
             // A re-parsed region never holds an unclosed string, so the flag carries over.
-            return (Tree::from_parts(Arc::new(new_text), root, old.has_unterminated_string()), outcome);
+            return (
+                Tree::from_parts(Arc::new(new_text), root, old.has_unterminated_string()),
+                outcome,
+            );
         }
     }
     (crate::parse(new_text), ReparseOutcome::Full)
@@ -78,7 +95,11 @@ struct Step<'a> {
     child: usize,
 }
 
-fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNode>, ReparseOutcome)> {
+fn try_regions(
+    old: &Tree,
+    edit: &Edit,
+    new_text: &[u8],
+) -> Option<(Arc<GreenNode>, ReparseOutcome)> {
     // Walk down to the innermost element containing the edit.
     let mut path: Vec<Step<'_>> = Vec::new();
     let mut node = old.green();
@@ -89,7 +110,11 @@ fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNod
         for (i, child) in node.children.iter().enumerate() {
             let end = at + child.len() as usize;
             if at < edit.start && edit.old_end < end {
-                path.push(Step { node, offset, child: i });
+                path.push(Step {
+                    node,
+                    offset,
+                    child: i,
+                });
                 match child {
                     GreenChild::Node(n) => {
                         node = n;
@@ -105,14 +130,20 @@ fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNod
             at = end;
         }
         // No single child holds the whole edit: this node is the innermost that does.
-        path.push(Step { node, offset, child: usize::MAX });
+        path.push(Step {
+            node,
+            offset,
+            child: usize::MAX,
+        });
         break;
     }
 
     if let Some((tok, at, _)) = token {
         // Only a field's value may hold any count; elsewhere (an empty PROTO interface, an
         // error) the count decides the tree's shape, so the region must be re-parsed.
-        let is_value = path.last().is_some_and(|s| matches!(s.node.kind, NodeKind::Field | NodeKind::InterfaceDecl));
+        let is_value = path
+            .last()
+            .is_some_and(|s| matches!(s.node.kind, NodeKind::Field | NodeKind::InterfaceDecl));
         if tok.kind == TokenKind::NumArray && is_value {
             if let Some((new_tok, outcome)) = rescan_array(old.text(), tok, at, edit, new_text) {
                 let depth = path.len() - 1;
@@ -125,7 +156,9 @@ fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNod
     // node containing the edit; its parent is `path[d - 1]`.
     for depth in (1..path.len()).rev() {
         let step = &path[depth];
-        let Some(entry) = region_entry(step.node, &path[depth - 1]) else { continue };
+        let Some(entry) = region_entry(step.node, &path[depth - 1]) else {
+            continue;
+        };
         if !is_closed(step.node) {
             continue;
         }
@@ -136,7 +169,10 @@ fn try_regions(old: &Tree, edit: &Edit, new_text: &[u8]) -> Option<(Arc<GreenNod
         }
         let open = open_delimiters(&path[..depth]);
         if let Some(child) = parse_region(&new_text[start..end], entry, open) {
-            return Some((splice(&path, depth - 1, child), ReparseOutcome::Region(step.node.kind)));
+            return Some((
+                splice(&path, depth - 1, child),
+                ReparseOutcome::Region(step.node.kind),
+            ));
         }
     }
     None
@@ -147,7 +183,9 @@ fn region_entry(node: &GreenNode, parent: &Step<'_>) -> Option<Entry> {
         NodeKind::Body => Entry::Body,
         NodeKind::ProtoBody => Entry::ProtoBody,
         NodeKind::MfValue => Entry::MfValue,
-        NodeKind::Interface => Entry::Interface { values: parent.node.kind != NodeKind::ExternProto },
+        NodeKind::Interface => Entry::Interface {
+            values: parent.node.kind != NodeKind::ExternProto,
+        },
         _ => return None,
     })
 }
@@ -191,13 +229,21 @@ fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<Green
             Entry::Interface { .. } => info.count == 0,
             _ => false,
         };
-        return ok.then_some(GreenChild::Token(GreenToken { kind: t.kind, len: t.len, info }));
+        return ok.then_some(GreenChild::Token(GreenToken {
+            kind: t.kind,
+            len: t.len,
+            info,
+        }));
     }
     let closer = match entry {
         Entry::Body | Entry::ProtoBody => TokenKind::RBrace,
         _ => TokenKind::RBracket,
     };
-    let opener = if closer == TokenKind::RBrace { TokenKind::LBrace } else { TokenKind::LBracket };
+    let opener = if closer == TokenKind::RBrace {
+        TokenKind::LBrace
+    } else {
+        TokenKind::LBracket
+    };
     if last.kind != closer || toks[0].kind != opener {
         return None;
     }
@@ -222,21 +268,45 @@ fn rescan_array(
 ) -> Option<(GreenToken, ReparseOutcome)> {
     let new_len = (tok.len as i64 + edit.delta()) as usize;
     if let Some(info) = rescan_words(old_text, tok, at, edit, new_text) {
-        return Some((GreenToken { kind: TokenKind::NumArray, len: new_len as u32, info }, ReparseOutcome::ArrayWords));
+        return Some((
+            GreenToken {
+                kind: TokenKind::NumArray,
+                len: new_len as u32,
+                info,
+            },
+            ReparseOutcome::ArrayWords,
+        ));
     }
     let (len, info) = scan_number_array(&new_text[at..])?;
-    (len == new_len).then_some((GreenToken { kind: TokenKind::NumArray, len: len as u32, info }, ReparseOutcome::Array))
+    (len == new_len).then_some((
+        GreenToken {
+            kind: TokenKind::NumArray,
+            len: len as u32,
+            info,
+        },
+        ReparseOutcome::Array,
+    ))
 }
 
 /// Re-counts only the words that touch the edit. Gives up (for a whole rescan) when comments,
 /// line ends or fractions make the local view unsafe.
-fn rescan_words(old_text: &[u8], tok: &GreenToken, at: usize, edit: &Edit, new_text: &[u8]) -> Option<ArrayInfo> {
+fn rescan_words(
+    old_text: &[u8],
+    tok: &GreenToken,
+    at: usize,
+    edit: &Edit,
+    new_text: &[u8],
+) -> Option<ArrayInfo> {
     if tok.info.has_comment {
         return None;
     }
     let removed = &old_text[edit.start..edit.old_end];
     let inserted = &new_text[edit.start..edit.new_end];
-    if inserted.iter().chain(removed).any(|&b| matches!(b, b'#' | b'[' | b']')) {
+    if inserted
+        .iter()
+        .chain(removed)
+        .any(|&b| matches!(b, b'#' | b'[' | b']'))
+    {
         return None;
     }
     let mut ws = edit.start;

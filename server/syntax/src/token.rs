@@ -46,7 +46,10 @@ pub enum TokenKind {
 
 impl TokenKind {
     pub fn is_trivia(self) -> bool {
-        matches!(self, TokenKind::Whitespace | TokenKind::Comment | TokenKind::Bom)
+        matches!(
+            self,
+            TokenKind::Whitespace | TokenKind::Comment | TokenKind::Bom
+        )
     }
 
     /// The VRML97 keyword spelled by `text`, if any.
@@ -73,7 +76,10 @@ impl TokenKind {
     pub fn is_access_keyword(self) -> bool {
         matches!(
             self,
-            TokenKind::KwField | TokenKind::KwExposedField | TokenKind::KwEventIn | TokenKind::KwEventOut
+            TokenKind::KwField
+                | TokenKind::KwExposedField
+                | TokenKind::KwEventIn
+                | TokenKind::KwEventOut
         )
     }
 

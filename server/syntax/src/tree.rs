@@ -66,6 +66,10 @@ impl GreenChild {
             GreenChild::Token(t) => t.len,
         }
     }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 #[derive(Clone, PartialEq, Eq, Debug)]
@@ -81,7 +85,12 @@ pub struct GreenNode {
 impl GreenNode {
     pub fn new(kind: NodeKind, children: Vec<GreenChild>, message: Option<Box<str>>) -> GreenNode {
         let len = children.iter().map(GreenChild::len).sum();
-        GreenNode { kind, len, children: children.into_boxed_slice(), message }
+        GreenNode {
+            kind,
+            len,
+            children: children.into_boxed_slice(),
+            message,
+        }
     }
 }
 
@@ -98,9 +107,17 @@ pub struct Tree {
 }
 
 impl Tree {
-    pub(crate) fn from_parts(text: Arc<Vec<u8>>, root: Arc<GreenNode>, unterminated_string: bool) -> Tree {
+    pub(crate) fn from_parts(
+        text: Arc<Vec<u8>>,
+        root: Arc<GreenNode>,
+        unterminated_string: bool,
+    ) -> Tree {
         debug_assert_eq!(root.len as usize, text.len());
-        Tree { text, root, unterminated_string }
+        Tree {
+            text,
+            root,
+            unterminated_string,
+        }
     }
 
     pub(crate) fn has_unterminated_string(&self) -> bool {
@@ -122,7 +139,11 @@ impl Tree {
     }
 
     pub fn root(&self) -> SyntaxNode<'_> {
-        SyntaxNode { green: &self.root, offset: 0, text: &self.text }
+        SyntaxNode {
+            green: &self.root,
+            offset: 0,
+            text: &self.text,
+        }
     }
 
     /// Prints the tree: the text of every token, in order.
@@ -152,7 +173,12 @@ fn collect_errors(node: SyntaxNode<'_>, out: &mut Vec<SyntaxError>) {
         out.push(SyntaxError {
             start: node.start(),
             end: node.end(),
-            message: node.green.message.as_deref().unwrap_or("syntax error").to_string(),
+            message: node
+                .green
+                .message
+                .as_deref()
+                .unwrap_or("syntax error")
+                .to_string(),
         });
     }
     for child in node.child_nodes() {
@@ -237,8 +263,16 @@ impl<'a> SyntaxNode<'a> {
             let at = offset;
             offset += c.len();
             match c {
-                GreenChild::Node(n) => SyntaxElement::Node(SyntaxNode { green: n, offset: at, text }),
-                GreenChild::Token(t) => SyntaxElement::Token(SyntaxToken { green: t, offset: at, text }),
+                GreenChild::Node(n) => SyntaxElement::Node(SyntaxNode {
+                    green: n,
+                    offset: at,
+                    text,
+                }),
+                GreenChild::Token(t) => SyntaxElement::Token(SyntaxToken {
+                    green: t,
+                    offset: at,
+                    text,
+                }),
             }
         })
     }
@@ -249,7 +283,9 @@ impl<'a> SyntaxNode<'a> {
 
     /// Child tokens that are not whitespace or comments.
     pub fn significant_tokens(&self) -> impl Iterator<Item = SyntaxToken<'a>> + 'a {
-        self.children().filter_map(|c| c.as_token()).filter(|t| !t.kind().is_trivia())
+        self.children()
+            .filter_map(|c| c.as_token())
+            .filter(|t| !t.kind().is_trivia())
     }
 
     pub fn first_child_of(&self, kind: NodeKind) -> Option<SyntaxNode<'a>> {

@@ -7,9 +7,16 @@ use wrl_syntax::{parse, reparse, Edit};
 /// What the `parse` fuzz target checks.
 fn check_parse(input: &[u8]) {
     let tree = parse(input.to_vec());
-    assert!(tree.print() == input, "printed tree differs from the input {:?}", String::from_utf8_lossy(input));
+    assert!(
+        tree.print() == input,
+        "printed tree differs from the input {:?}",
+        String::from_utf8_lossy(input)
+    );
     for e in tree.errors() {
-        assert!(e.start <= e.end && e.end as usize <= input.len(), "error {e:?} outside the text");
+        assert!(
+            e.start <= e.end && e.end as usize <= input.len(),
+            "error {e:?} outside the text"
+        );
     }
 }
 
@@ -26,8 +33,16 @@ fn check_reparse(text: &[u8], start: usize, end: usize, insert: &[u8]) {
             String::from_utf8_lossy(insert)
         )
     };
-    assert!(tree.print() == new_text, "reparse does not print the new text: {}", show());
-    assert!(tree.green() == full.green(), "reparse differs from a full parse: {}", show());
+    assert!(
+        tree.print() == new_text,
+        "reparse does not print the new text: {}",
+        show()
+    );
+    assert!(
+        tree.green() == full.green(),
+        "reparse differs from a full parse: {}",
+        show()
+    );
 }
 
 /// A small scene with every construct the incremental reparser treats specially: number
@@ -56,8 +71,9 @@ WorldInfo { info [ "a" "b\"c" ] title "t" }
 ROUTE T.translation_changed TO T.set_translation
 "#;
 
-const INSERTS: [&[u8]; 14] =
-    [b"", b"1", b"-", b".", b"e", b"x", b" ", b"\n", b"#", b"\"", b"{", b"}", b"[", b"]"];
+const INSERTS: [&[u8]; 14] = [
+    b"", b"1", b"-", b".", b"e", b"x", b" ", b"\n", b"#", b"\"", b"{", b"}", b"[", b"]",
+];
 
 #[test]
 fn every_one_character_edit_of_a_small_scene_reparses_like_a_full_parse() {
@@ -163,7 +179,12 @@ fn regression_quote_typed_after_an_unterminated_string() {
     // `"\na{#\n}` -> `"\na{#"\n}`: Region(Body); a full parse lexes `"\na{#"` as one string.
     check_reparse(b"\"\na{#\n}", 5, 5, b"\"");
     // The same in a file shape: an unterminated title, a quote typed into a later comment.
-    check_reparse(b"#VRML V2.0 utf8\nWorldInfo { title \"oops\n}\nGroup { # note\n}\n", 52, 52, b"\"");
+    check_reparse(
+        b"#VRML V2.0 utf8\nWorldInfo { title \"oops\n}\nGroup { # note\n}\n",
+        52,
+        52,
+        b"\"",
+    );
     // Second fuzz find (crash-719f82c9...): nine quotes, then `""` typed into a body.
     check_reparse(b"\"\"\"\"\"\"\"\"\"\na{}", 12, 12, b"\"\"");
 }

@@ -17,23 +17,39 @@ fn errors(src: &str) -> Vec<(u32, u32, String)> {
 
 fn top_level_nodes(src: &str) -> usize {
     let tree = parse(src.as_bytes().to_vec());
-    let n = tree.root().child_nodes().filter(|n| n.kind() == NodeKind::Node).count();
+    let n = tree
+        .root()
+        .child_nodes()
+        .filter(|n| n.kind() == NodeKind::Node)
+        .count();
     n
 }
 
 #[test]
 fn a_missing_bracket_is_one_error_and_later_nodes_survive() {
     let src = "#VRML V2.0 utf8\nTransform { children [ Shape { geometry Box { } }\n}\nShape { }\nGroup { }\n";
-    assert_eq!(errors(src), vec![(2, 50, "expected ']' to close the value list before '}'".to_string())]);
+    assert_eq!(
+        errors(src),
+        vec![(
+            2,
+            50,
+            "expected ']' to close the value list before '}'".to_string()
+        )]
+    );
     assert_eq!(top_level_nodes(src), 3);
 }
 
 #[test]
 fn a_missing_brace_inside_a_list_does_not_cascade() {
-    let src = "#VRML V2.0 utf8\nGroup { children [ Shape { geometry Box { size 1 1 1 } ] }\nShape {}\n";
+    let src =
+        "#VRML V2.0 utf8\nGroup { children [ Shape { geometry Box { size 1 1 1 } ] }\nShape {}\n";
     let errs = errors(src);
     assert_eq!(errs.len(), 1, "{errs:?}");
-    assert_eq!((errs[0].0, errs[0].1), (2, 55), "right after the Shape's last token");
+    assert_eq!(
+        (errs[0].0, errs[0].1),
+        (2, 55),
+        "right after the Shape's last token"
+    );
     assert_eq!(top_level_nodes(src), 2);
 }
 
@@ -41,7 +57,10 @@ fn a_missing_brace_inside_a_list_does_not_cascade() {
 fn garbage_in_a_body_is_skipped_to_the_next_field() {
     let src = "#VRML V2.0 utf8\nTransform { translation 1 2 3 \"oops\" 4 5 rotation 0 1 0 1 }\n";
     let errs = errors(src);
-    assert_eq!(errs, vec![(2, 31, "expected a field name, found a string".to_string())]);
+    assert_eq!(
+        errs,
+        vec![(2, 31, "expected a field name, found a string".to_string())]
+    );
 }
 
 #[test]

@@ -13,7 +13,24 @@ fn sample_files() -> Vec<(String, Vec<u8>)> {
         .collect()
 }
 
-const PIECES: [&str; 16] = ["", "1", "-", ".", "e", "0x", " ", "\n", "#", "\"", "{", "}", "[", "]", "a", "Shape { }"];
+const PIECES: [&str; 16] = [
+    "",
+    "1",
+    "-",
+    ".",
+    "e",
+    "0x",
+    " ",
+    "\n",
+    "#",
+    "\"",
+    "{",
+    "}",
+    "[",
+    "]",
+    "a",
+    "Shape { }",
+];
 
 #[test]
 fn random_edits_on_corpus_files_equal_a_full_parse() {
@@ -22,8 +39,16 @@ fn random_edits_on_corpus_files_equal_a_full_parse() {
         return;
     }
     let outcomes = std::cell::RefCell::new(std::collections::BTreeMap::new());
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 1500, ..ProptestConfig::default() });
-    let strategy = (0..files.len(), any::<prop::sample::Index>(), 0usize..4, 0..PIECES.len());
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+        cases: 1500,
+        ..ProptestConfig::default()
+    });
+    let strategy = (
+        0..files.len(),
+        any::<prop::sample::Index>(),
+        0usize..4,
+        0..PIECES.len(),
+    );
     runner
         .run(&strategy, |(file, at, del, piece)| {
             let (name, text) = &files[file];
@@ -32,16 +57,30 @@ fn random_edits_on_corpus_files_equal_a_full_parse() {
             let old = parse(text.clone());
             let (edit, new_text) = Edit::apply(text, start, end, PIECES[piece].as_bytes());
             let (tree, outcome) = reparse(&old, &edit, new_text.clone());
-            *outcomes.borrow_mut().entry(format!("{outcome:?}")).or_insert(0) += 1;
+            *outcomes
+                .borrow_mut()
+                .entry(format!("{outcome:?}"))
+                .or_insert(0) += 1;
             let full = parse(new_text.clone());
-            prop_assert!(tree.print() == new_text, "{name}: replacing {start}..{end} by {:?} prints wrong", PIECES[piece]);
-            prop_assert!(tree.green() == full.green(), "{name}: replacing {start}..{end} by {:?} ({outcome:?}) differs from a full parse", PIECES[piece]);
+            prop_assert!(
+                tree.print() == new_text,
+                "{name}: replacing {start}..{end} by {:?} prints wrong",
+                PIECES[piece]
+            );
+            prop_assert!(
+                tree.green() == full.green(),
+                "{name}: replacing {start}..{end} by {:?} ({outcome:?}) differs from a full parse",
+                PIECES[piece]
+            );
             Ok(())
         })
         .unwrap();
     let outcomes = outcomes.into_inner();
     eprintln!("reparse outcomes: {outcomes:?}");
-    assert!(outcomes.keys().any(|k| k.starts_with("Region")), "some edits reparse a region");
+    assert!(
+        outcomes.keys().any(|k| k.starts_with("Region")),
+        "some edits reparse a region"
+    );
 }
 
 #[test]
@@ -62,5 +101,9 @@ fn edits_inside_arrays_and_small_nodes_stay_local() {
 
     let (edit, new) = Edit::apply(&text, 16, 16, b"}");
     let (_, outcome) = reparse(&old, &edit, new);
-    assert_eq!(outcome, ReparseOutcome::Full, "an edit at the top level changes structure");
+    assert_eq!(
+        outcome,
+        ReparseOutcome::Full,
+        "an edit at the top level changes structure"
+    );
 }

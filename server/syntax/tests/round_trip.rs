@@ -18,10 +18,17 @@ fn every_corpus_file_prints_back_byte_for_byte() {
     for (name, content) in wrl_corpus::corpus_files() {
         let Ok(bytes) = content else { continue };
         let tree = parse(bytes.clone());
-        assert!(tree.print() == bytes, "{name}: printed tree differs from the input");
+        assert!(
+            tree.print() == bytes,
+            "{name}: printed tree differs from the input"
+        );
         let mut at = 0;
         check_tiling(tree.root(), &mut at);
-        assert_eq!(at as usize, bytes.len(), "{name}: tokens do not cover the input");
+        assert_eq!(
+            at as usize,
+            bytes.len(),
+            "{name}: tokens do not cover the input"
+        );
         checked += 1;
     }
     eprintln!("round trip held on {checked} files");

@@ -34,7 +34,15 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { width: 128, height: 128, azimuth_deg: 45.0, elevation_deg: 30.0, margin: 4, color: [205, 210, 225], background: [0, 0, 0, 0] }
+        Options {
+            width: 128,
+            height: 128,
+            azimuth_deg: 45.0,
+            elevation_deg: 30.0,
+            margin: 4,
+            color: [205, 210, 225],
+            background: [0, 0, 0, 0],
+        }
     }
 }
 
@@ -43,9 +51,14 @@ pub enum Error {
     /// No triangle to draw.
     Empty,
     /// A triangle names a point that is not there.
-    BadIndex { triangle: usize, index: u32 },
+    BadIndex {
+        triangle: usize,
+        index: u32,
+    },
     /// A point is NaN or infinite.
-    NotFinite { point: usize },
+    NotFinite {
+        point: usize,
+    },
     /// Width or height is 0 or too large.
     Size,
     Png(String),
@@ -55,7 +68,10 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Empty => write!(f, "there is no triangle to draw"),
-            Error::BadIndex { triangle, index } => write!(f, "triangle {triangle} names point {index}, which is not there"),
+            Error::BadIndex { triangle, index } => write!(
+                f,
+                "triangle {triangle} names point {index}, which is not there"
+            ),
             Error::NotFinite { point } => write!(f, "point {point} is not a finite number"),
             Error::Size => write!(f, "the picture must be 1 to 4096 pixels wide and high"),
             Error::Png(m) => write!(f, "PNG encoding failed: {m}"),
@@ -76,7 +92,12 @@ pub struct Image {
 impl Image {
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
         let i = ((y * self.width + x) * 4) as usize;
-        [self.rgba[i], self.rgba[i + 1], self.rgba[i + 2], self.rgba[i + 3]]
+        [
+            self.rgba[i],
+            self.rgba[i + 1],
+            self.rgba[i + 2],
+            self.rgba[i + 3],
+        ]
     }
 }
 
@@ -89,7 +110,11 @@ fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 fn cross(a: V3, b: V3) -> V3 {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 fn normalize(a: V3) -> Option<V3> {
     let l = dot(a, a).sqrt();
@@ -105,7 +130,10 @@ struct View {
 
 impl View {
     fn new(azimuth_deg: f32, elevation_deg: f32) -> View {
-        let (az, el) = ((azimuth_deg as f64).to_radians(), (elevation_deg as f64).to_radians());
+        let (az, el) = (
+            (azimuth_deg as f64).to_radians(),
+            (elevation_deg as f64).to_radians(),
+        );
         let toward = [el.cos() * az.sin(), el.sin(), el.cos() * az.cos()];
         // Straight above or below, "up" on screen is -Z instead of +Y.
         let right = normalize(cross([0.0, 1.0, 0.0], toward)).unwrap_or([1.0, 0.0, 0.0]);
@@ -150,10 +178,19 @@ pub fn render(points: &[[f32; 3]], triangles: &[[u32; 3]], opts: &Options) -> Re
     let avail_h = (h - 2.0 * opts.margin as f64).max(1.0);
     let extent = [hi[0] - lo[0], hi[1] - lo[1]];
     // One scale for both axes keeps the proportions; a mesh with no extent draws nothing.
-    let scale = [avail_w / extent[0], avail_h / extent[1]].into_iter().filter(|s| s.is_finite()).fold(f64::INFINITY, f64::min);
+    let scale = [avail_w / extent[0], avail_h / extent[1]]
+        .into_iter()
+        .filter(|s| s.is_finite())
+        .fold(f64::INFINITY, f64::min);
     let scale = if scale.is_finite() { scale } else { 1.0 };
     let center = [(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0];
-    let to_pixel = |s: [f64; 3]| [w / 2.0 + (s[0] - center[0]) * scale, h / 2.0 - (s[1] - center[1]) * scale, s[2]];
+    let to_pixel = |s: [f64; 3]| {
+        [
+            w / 2.0 + (s[0] - center[0]) * scale,
+            h / 2.0 - (s[1] - center[1]) * scale,
+            s[2],
+        ]
+    };
 
     // The light comes from over the viewer's left shoulder.
     let light = normalize([
@@ -165,13 +202,23 @@ pub fn render(points: &[[f32; 3]], triangles: &[[u32; 3]], opts: &Options) -> Re
 
     let (pw, ph) = (opts.width as usize, opts.height as usize);
     let mut depth = vec![f64::NEG_INFINITY; pw * ph];
-    let mut rgba: Vec<u8> = opts.background.iter().copied().cycle().take(pw * ph * 4).collect();
+    let mut rgba: Vec<u8> = opts
+        .background
+        .iter()
+        .copied()
+        .cycle()
+        .take(pw * ph * 4)
+        .collect();
     for tri in triangles {
         let [a, b, c] = tri.map(world);
-        let Some(n) = normalize(cross(sub(b, a), sub(c, a))) else { continue };
+        let Some(n) = normalize(cross(sub(b, a), sub(c, a))) else {
+            continue;
+        };
         // Two-sided: VRML meshes often have no consistent orientation (solid FALSE).
         let shade = 0.25 + 0.75 * dot(n, light).abs();
-        let color = opts.color.map(|c| (c as f64 * shade).round().clamp(0.0, 255.0) as u8);
+        let color = opts
+            .color
+            .map(|c| (c as f64 * shade).round().clamp(0.0, 255.0) as u8);
         let [p0, p1, p2] = [a, b, c].map(|p| to_pixel(project(p)));
         let area = edge(p0, p1, p2);
         if area == 0.0 {
@@ -184,7 +231,11 @@ pub fn render(points: &[[f32; 3]], triangles: &[[u32; 3]], opts: &Options) -> Re
         for y in y0..y1 {
             for x in x0..x1 {
                 let q = [x as f64 + 0.5, y as f64 + 0.5, 0.0];
-                let (w0, w1, w2) = (edge(p1, p2, q) / area, edge(p2, p0, q) / area, edge(p0, p1, q) / area);
+                let (w0, w1, w2) = (
+                    edge(p1, p2, q) / area,
+                    edge(p2, p0, q) / area,
+                    edge(p0, p1, q) / area,
+                );
                 if w0 < 0.0 || w1 < 0.0 || w2 < 0.0 {
                     continue;
                 }
@@ -197,7 +248,11 @@ pub fn render(points: &[[f32; 3]], triangles: &[[u32; 3]], opts: &Options) -> Re
             }
         }
     }
-    Ok(Image { width: opts.width, height: opts.height, rgba })
+    Ok(Image {
+        width: opts.width,
+        height: opts.height,
+        rgba,
+    })
 }
 
 /// Twice the signed area of (a, b, c) in screen coordinates.
@@ -212,13 +267,19 @@ pub fn encode_png(image: &Image) -> Result<Vec<u8>, Error> {
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     let mut writer = enc.write_header().map_err(|e| Error::Png(e.to_string()))?;
-    writer.write_image_data(&image.rgba).map_err(|e| Error::Png(e.to_string()))?;
+    writer
+        .write_image_data(&image.rgba)
+        .map_err(|e| Error::Png(e.to_string()))?;
     writer.finish().map_err(|e| Error::Png(e.to_string()))?;
     Ok(out)
 }
 
 /// Draws the mesh and encodes it as PNG.
-pub fn render_png(points: &[[f32; 3]], triangles: &[[u32; 3]], opts: &Options) -> Result<Vec<u8>, Error> {
+pub fn render_png(
+    points: &[[f32; 3]],
+    triangles: &[[u32; 3]],
+    opts: &Options,
+) -> Result<Vec<u8>, Error> {
     encode_png(&render(points, triangles, opts)?)
 }
 
@@ -228,11 +289,21 @@ mod tests {
 
     /// Looking straight down -Z: screen x is world x, screen y is world y.
     fn front(size: u32) -> Options {
-        Options { width: size, height: size, azimuth_deg: 0.0, elevation_deg: 0.0, margin: 0, ..Options::default() }
+        Options {
+            width: size,
+            height: size,
+            azimuth_deg: 0.0,
+            elevation_deg: 0.0,
+            margin: 0,
+            ..Options::default()
+        }
     }
 
     fn covered(img: &Image) -> Vec<(u32, u32)> {
-        (0..img.height).flat_map(|y| (0..img.width).map(move |x| (x, y))).filter(|&(x, y)| img.pixel(x, y)[3] == 255).collect()
+        (0..img.height)
+            .flat_map(|y| (0..img.width).map(move |x| (x, y)))
+            .filter(|&(x, y)| img.pixel(x, y)[3] == 255)
+            .collect()
     }
 
     #[test]
@@ -259,24 +330,60 @@ mod tests {
     fn the_nearer_triangle_wins_whatever_the_order() {
         // A square facing the viewer at z = 0 and a tilted one in front of it at z = 1.
         let points = [
-            [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0],
-            [0.25, 0.25, 1.0], [0.75, 0.25, 1.5], [0.75, 0.75, 1.5], [0.25, 0.75, 1.0],
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.25, 0.25, 1.0],
+            [0.75, 0.25, 1.5],
+            [0.75, 0.75, 1.5],
+            [0.25, 0.75, 1.0],
         ];
         let back = [[0, 1, 2], [0, 2, 3]];
         let near = [[4, 5, 6], [4, 6, 7]];
         let one: Vec<[u32; 3]> = back.iter().chain(near.iter()).copied().collect();
         let two: Vec<[u32; 3]> = near.iter().chain(back.iter()).copied().collect();
-        let (a, b) = (render(&points, &one, &front(32)).unwrap(), render(&points, &two, &front(32)).unwrap());
+        let (a, b) = (
+            render(&points, &one, &front(32)).unwrap(),
+            render(&points, &two, &front(32)).unwrap(),
+        );
         assert_eq!(a, b);
-        assert_ne!(a.pixel(16, 16), a.pixel(2, 2), "the middle shows the tilted square, shaded differently");
+        assert_ne!(
+            a.pixel(16, 16),
+            a.pixel(2, 2),
+            "the middle shows the tilted square, shaded differently"
+        );
     }
 
     #[test]
     fn empty_and_bad_input_are_errors() {
         assert_eq!(render(&[], &[], &Options::default()), Err(Error::Empty));
-        assert_eq!(render(&[[0.0; 3]], &[[0, 0, 1]], &Options::default()), Err(Error::BadIndex { triangle: 0, index: 1 }));
-        assert_eq!(render(&[[f32::NAN, 0.0, 0.0]; 3], &[[0, 1, 2]], &Options::default()), Err(Error::NotFinite { point: 0 }));
-        assert_eq!(render(&[[0.0; 3]; 3], &[[0, 1, 2]], &Options { width: 0, ..Options::default() }), Err(Error::Size));
+        assert_eq!(
+            render(&[[0.0; 3]], &[[0, 0, 1]], &Options::default()),
+            Err(Error::BadIndex {
+                triangle: 0,
+                index: 1
+            })
+        );
+        assert_eq!(
+            render(
+                &[[f32::NAN, 0.0, 0.0]; 3],
+                &[[0, 1, 2]],
+                &Options::default()
+            ),
+            Err(Error::NotFinite { point: 0 })
+        );
+        assert_eq!(
+            render(
+                &[[0.0; 3]; 3],
+                &[[0, 1, 2]],
+                &Options {
+                    width: 0,
+                    ..Options::default()
+                }
+            ),
+            Err(Error::Size)
+        );
         // All points in one place: nothing to see, a blank (transparent) picture.
         let img = render(&[[1.0; 3]; 3], &[[0, 1, 2]], &Options::default()).unwrap();
         assert!(covered(&img).is_empty());
@@ -285,9 +392,28 @@ mod tests {
     #[test]
     fn png_decodes_to_the_right_size() {
         // A unit cube in the default three-quarter view.
-        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 1.0, 1.0]];
-        let quads = [[0, 1, 2, 3], [4, 5, 6, 7], [0, 1, 5, 4], [3, 2, 6, 7], [0, 3, 7, 4], [1, 2, 6, 5]];
-        let tris: Vec<[u32; 3]> = quads.iter().flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]]).collect();
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 0.0, 1.0],
+            [1.0, 1.0, 1.0],
+            [0.0, 1.0, 1.0],
+        ];
+        let quads = [
+            [0, 1, 2, 3],
+            [4, 5, 6, 7],
+            [0, 1, 5, 4],
+            [3, 2, 6, 7],
+            [0, 3, 7, 4],
+            [1, 2, 6, 5],
+        ];
+        let tris: Vec<[u32; 3]> = quads
+            .iter()
+            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+            .collect();
         let bytes = render_png(&p, &tris, &Options::default()).unwrap();
         let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
         let mut reader = decoder.read_info().unwrap();
@@ -298,7 +424,10 @@ mod tests {
         let img = render(&p, &tris, &Options::default()).unwrap();
         assert_eq!(&buf[..info.buffer_size()], &img.rgba[..]);
         // Three faces show, with three different shades; the corners stay transparent.
-        let mut shades: Vec<[u8; 4]> = covered(&img).iter().map(|&(x, y)| img.pixel(x, y)).collect();
+        let mut shades: Vec<[u8; 4]> = covered(&img)
+            .iter()
+            .map(|&(x, y)| img.pixel(x, y))
+            .collect();
         shades.sort();
         shades.dedup();
         assert_eq!(shades.len(), 3, "{shades:?}");

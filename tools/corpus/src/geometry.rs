@@ -37,14 +37,20 @@ pub fn same_face(o: &[[f64; 3]], d: &[[f64; 3]], tol: f64) -> bool {
 
 /// Whether the decoded faces are the original ones, one to one (a bipartite matching over the
 /// faces whose centroids are near, so faces that quantization made alike still pair up).
-pub fn same_polygons(original: &[Vec<[f64; 3]>], decoded: &[Vec<[f64; 3]>], tol: f64) -> Result<(), String> {
+pub fn same_polygons(
+    original: &[Vec<[f64; 3]>],
+    decoded: &[Vec<[f64; 3]>],
+    tol: f64,
+) -> Result<(), String> {
     if original.len() != decoded.len() {
         return Err(format!("{} faces became {}", original.len(), decoded.len()));
     }
     let cell = (tol * 4.0).max(1e-9);
     let key = |f: &Vec<[f64; 3]>| {
         let n = f.len() as f64;
-        let c = f.iter().fold([0.0; 3], |s, p| [s[0] + p[0] / n, s[1] + p[1] / n, s[2] + p[2] / n]);
+        let c = f.iter().fold([0.0; 3], |s, p| {
+            [s[0] + p[0] / n, s[1] + p[1] / n, s[2] + p[2] / n]
+        });
         c.map(|x| (x / cell).floor() as i64)
     };
     let mut buckets: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
@@ -59,7 +65,10 @@ pub fn same_polygons(original: &[Vec<[f64; 3]>], decoded: &[Vec<[f64; 3]>], tol:
             for dx in -1..=1 {
                 for dy in -1..=1 {
                     for dz in -1..=1 {
-                        for &i in buckets.get(&[k[0] + dx, k[1] + dy, k[2] + dz]).map_or(&[][..], |v| v) {
+                        for &i in buckets
+                            .get(&[k[0] + dx, k[1] + dy, k[2] + dz])
+                            .map_or(&[][..], |v| v)
+                        {
                             if same_face(&original[i], d, tol) {
                                 c.push(i);
                             }
@@ -71,7 +80,10 @@ pub fn same_polygons(original: &[Vec<[f64; 3]>], decoded: &[Vec<[f64; 3]>], tol:
         })
         .collect();
     if let Some(d) = candidates.iter().position(|c| c.is_empty()) {
-        return Err(format!("decoded face {:?} matches no original face (tolerance {tol})", decoded[d]));
+        return Err(format!(
+            "decoded face {:?} matches no original face (tolerance {tol})",
+            decoded[d]
+        ));
     }
     // Kuhn's augmenting paths, iteratively, starting from the exact greedy choice.
     let mut owner: Vec<Option<usize>> = vec![None; original.len()];
@@ -82,13 +94,21 @@ pub fn same_polygons(original: &[Vec<[f64; 3]>], decoded: &[Vec<[f64; 3]>], tol:
         }
         let mut seen = vec![false; original.len()];
         if !augment(d, &candidates, &mut owner, &mut seen) {
-            return Err(format!("decoded face {:?} has no original face left to pair with", decoded[d]));
+            return Err(format!(
+                "decoded face {:?} has no original face left to pair with",
+                decoded[d]
+            ));
         }
     }
     Ok(())
 }
 
-fn augment(d: usize, candidates: &[Vec<usize>], owner: &mut [Option<usize>], seen: &mut [bool]) -> bool {
+fn augment(
+    d: usize,
+    candidates: &[Vec<usize>],
+    owner: &mut [Option<usize>],
+    seen: &mut [bool],
+) -> bool {
     for &i in &candidates[d] {
         if seen[i] {
             continue;
@@ -101,4 +121,3 @@ fn augment(d: usize, candidates: &[Vec<usize>], owner: &mut [Option<usize>], see
     }
     false
 }
-

@@ -33,7 +33,9 @@ pub fn read_maybe_gzip(path: &Path) -> Result<Vec<u8>, String> {
         return Ok(bytes);
     }
     let mut out = Vec::new();
-    flate2::read::MultiGzDecoder::new(&bytes[..]).read_to_end(&mut out).map_err(|e| e.to_string())?;
+    flate2::read::MultiGzDecoder::new(&bytes[..])
+        .read_to_end(&mut out)
+        .map_err(|e| e.to_string())?;
     Ok(out)
 }
 
@@ -44,19 +46,32 @@ pub fn scene_paths(dir: &Path) -> Vec<(String, PathBuf)> {
     walk(dir, &mut out);
     let mut named: Vec<(String, PathBuf)> = out
         .into_iter()
-        .map(|p| (p.strip_prefix(dir).unwrap_or(&p).to_string_lossy().replace('\\', "/"), p))
+        .map(|p| {
+            (
+                p.strip_prefix(dir)
+                    .unwrap_or(&p)
+                    .to_string_lossy()
+                    .replace('\\', "/"),
+                p,
+            )
+        })
         .collect();
     named.sort();
     named
 }
 
 fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
     for entry in entries.flatten() {
         let path = entry.path();
         if path.is_dir() {
             walk(&path, out);
-        } else if !matches!(path.extension().and_then(|e| e.to_str()), Some("md" | "tsv")) {
+        } else if !matches!(
+            path.extension().and_then(|e| e.to_str()),
+            Some("md" | "tsv")
+        ) {
             out.push(path);
         }
     }
@@ -65,17 +80,30 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
 /// Every corpus file for a test, decompressed; files that cannot be read or decompressed come
 /// back as `Err`. Empty when the corpus is missing outside CI.
 pub fn corpus_files() -> Vec<(String, Result<Vec<u8>, String>)> {
-    let Some(dir) = corpus_for_test() else { return Vec::new() };
-    let out: Vec<_> = scene_paths(&dir).into_iter().map(|(rel, p)| (rel, read_maybe_gzip(&p))).collect();
-    assert!(out.len() > 400, "expected the whole corpus, found {} files", out.len());
+    let Some(dir) = corpus_for_test() else {
+        return Vec::new();
+    };
+    let out: Vec<_> = scene_paths(&dir)
+        .into_iter()
+        .map(|(rel, p)| (rel, read_maybe_gzip(&p)))
+        .collect();
+    assert!(
+        out.len() > 400,
+        "expected the whole corpus, found {} files",
+        out.len()
+    );
     out
 }
 
 /// The `n` largest corpus files by decompressed size, largest first. Empty without a corpus.
 pub fn largest_corpus_files(n: usize) -> Vec<(String, Vec<u8>)> {
-    let Some(dir) = corpus_dir() else { return Vec::new() };
-    let mut files: Vec<(String, Vec<u8>)> =
-        scene_paths(&dir).into_iter().filter_map(|(rel, p)| Some((rel, read_maybe_gzip(&p).ok()?))).collect();
+    let Some(dir) = corpus_dir() else {
+        return Vec::new();
+    };
+    let mut files: Vec<(String, Vec<u8>)> = scene_paths(&dir)
+        .into_iter()
+        .filter_map(|(rel, p)| Some((rel, read_maybe_gzip(&p).ok()?)))
+        .collect();
     files.sort_by(|a, b| b.1.len().cmp(&a.1.len()).then_with(|| a.0.cmp(&b.0)));
     files.truncate(n);
     files

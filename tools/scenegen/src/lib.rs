@@ -97,21 +97,38 @@ impl Bumps {
         let waves = (0..5)
             .map(|i| {
                 let k = (i + 1) as f64;
-                (amplitude / k, rng.range(0.5, 1.5) * k, rng.range(0.5, 1.5) * k, rng.range(0.0, 2.0 * PI))
+                (
+                    amplitude / k,
+                    rng.range(0.5, 1.5) * k,
+                    rng.range(0.5, 1.5) * k,
+                    rng.range(0.0, 2.0 * PI),
+                )
             })
             .collect();
         Bumps { waves, noise }
     }
 
     fn at(&self, rng: &mut Rng, x: f64, z: f64) -> f64 {
-        let smooth: f64 = self.waves.iter().map(|&(a, kx, kz, p)| a * (kx * x + p).sin() * (kz * z + 0.7 * p).cos()).sum();
+        let smooth: f64 = self
+            .waves
+            .iter()
+            .map(|&(a, kx, kz, p)| a * (kx * x + p).sin() * (kz * z + 0.7 * p).cos())
+            .sum();
         smooth + self.noise * rng.range(-1.0, 1.0)
     }
 }
 
 /// Pushes one grid cell `a b c d` (counter-clockwise) as a quad, or sometimes as two
 /// triangles, so both face sizes appear.
-fn push_cell(faces: &mut Vec<Vec<u32>>, rng: &mut Rng, a: u32, b: u32, c: u32, d: u32, tri_share: f64) {
+fn push_cell(
+    faces: &mut Vec<Vec<u32>>,
+    rng: &mut Rng,
+    a: u32,
+    b: u32,
+    c: u32,
+    d: u32,
+    tri_share: f64,
+) {
     if rng.unit() < tri_share {
         faces.push(vec![a, b, c]);
         faces.push(vec![a, c, d]);
@@ -121,7 +138,14 @@ fn push_cell(faces: &mut Vec<Vec<u32>>, rng: &mut Rng, a: u32, b: u32, c: u32, d
 }
 
 /// A terrain grid of `nx` by `nz` cells over `size` by `size` units, centred on the origin.
-pub fn terrain(rng: &mut Rng, nx: usize, nz: usize, size: f64, height: f64, tri_share: f64) -> Mesh {
+pub fn terrain(
+    rng: &mut Rng,
+    nx: usize,
+    nz: usize,
+    size: f64,
+    height: f64,
+    tri_share: f64,
+) -> Mesh {
     let bumps = Bumps::new(rng, height, height * 0.03);
     let mut mesh = Mesh::default();
     let mut tex = Vec::new();
@@ -141,7 +165,15 @@ pub fn terrain(rng: &mut Rng, nx: usize, nz: usize, size: f64, height: f64, tri_
         for i in 0..nx as u32 {
             let a = j * row + i;
             // Counter-clockwise seen from above (+y).
-            push_cell(&mut mesh.faces, rng, a, a + row, a + row + 1, a + 1, tri_share);
+            push_cell(
+                &mut mesh.faces,
+                rng,
+                a,
+                a + row,
+                a + row + 1,
+                a + 1,
+                tri_share,
+            );
         }
     }
     mesh.tex = Some(tex);
@@ -150,7 +182,14 @@ pub fn terrain(rng: &mut Rng, nx: usize, nz: usize, size: f64, height: f64, tri_
 
 /// A bumpy sphere of `nlat` rings by `nlon` segments; the pole rows are triangles. The seam
 /// repeats its vertices so texture coordinates can wrap.
-pub fn bumpy_sphere(rng: &mut Rng, nlat: usize, nlon: usize, radius: f64, bump: f64, tri_share: f64) -> Mesh {
+pub fn bumpy_sphere(
+    rng: &mut Rng,
+    nlat: usize,
+    nlon: usize,
+    radius: f64,
+    bump: f64,
+    tri_share: f64,
+) -> Mesh {
     let bumps = Bumps::new(rng, bump, bump * 0.05);
     let mut mesh = Mesh::default();
     let mut tex = Vec::new();
@@ -159,9 +198,18 @@ pub fn bumpy_sphere(rng: &mut Rng, nlat: usize, nlon: usize, radius: f64, bump: 
         let theta = PI * i as f64 / nlat as f64;
         for j in 0..=nlon {
             let phi = 2.0 * PI * (j % nlon) as f64 / nlon as f64;
-            let n = [theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin()];
+            let n = [
+                theta.sin() * phi.cos(),
+                theta.cos(),
+                -theta.sin() * phi.sin(),
+            ];
             let pole = i == 0 || i == nlat;
-            let r = radius + if pole { 0.0 } else { bumps.at(rng, theta * 2.0, phi * 2.0) };
+            let r = radius
+                + if pole {
+                    0.0
+                } else {
+                    bumps.at(rng, theta * 2.0, phi * 2.0)
+                };
             mesh.points.push([n[0] * r, n[1] * r, n[2] * r]);
             normals.push(n);
             tex.push([j as f64 / nlon as f64, 1.0 - i as f64 / nlat as f64]);
@@ -199,7 +247,8 @@ pub fn torus(nu: usize, nv: usize, major: f64, minor: f64) -> Mesh {
         for j in 0..=nv {
             let v = 2.0 * PI * (j % nv) as f64 / nv as f64;
             let r = major + minor * v.cos();
-            mesh.points.push([r * u.cos(), minor * v.sin(), -r * u.sin()]);
+            mesh.points
+                .push([r * u.cos(), minor * v.sin(), -r * u.sin()]);
             tex.push([i as f64 / nu as f64, j as f64 / nv as f64]);
         }
     }
@@ -250,7 +299,10 @@ fn num(out: &mut String, x: f64, decimals: usize) {
     let start = out.len();
     let _ = write!(out, "{x:.decimals$}");
     if out[start..].contains('.') {
-        let trimmed = out[start..].trim_end_matches('0').trim_end_matches('.').len();
+        let trimmed = out[start..]
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .len();
         out.truncate(start + trimmed);
     }
     if &out[start..] == "-0" {
@@ -267,7 +319,14 @@ fn indent(out: &mut String, level: usize) {
 
 /// Writes `name [ v v v, v v v, ... ]`, `per_line` vectors a line, comma-separated like many
 /// exporters do.
-fn vec_field<const N: usize>(out: &mut String, level: usize, name: &str, values: &[[f64; N]], decimals: usize, per_line: usize) {
+fn vec_field<const N: usize>(
+    out: &mut String,
+    level: usize,
+    name: &str,
+    values: &[[f64; N]],
+    decimals: usize,
+    per_line: usize,
+) {
     indent(out, level);
     out.push_str(name);
     out.push_str(" [\n");
@@ -284,7 +343,11 @@ fn vec_field<const N: usize>(out: &mut String, level: usize, name: &str, values:
         if k + 1 < values.len() {
             out.push(',');
         }
-        out.push(if k % per_line == per_line - 1 || k + 1 == values.len() { '\n' } else { ' ' });
+        out.push(if k % per_line == per_line - 1 || k + 1 == values.len() {
+            '\n'
+        } else {
+            ' '
+        });
     }
     indent(out, level);
     out.push_str("]\n");
@@ -303,7 +366,11 @@ fn index_field(out: &mut String, level: usize, name: &str, faces: &[Vec<u32>], p
             let _ = write!(out, "{v} ");
         }
         out.push_str("-1");
-        out.push(if k % per_line == per_line - 1 || k + 1 == faces.len() { '\n' } else { ' ' });
+        out.push(if k % per_line == per_line - 1 || k + 1 == faces.len() {
+            '\n'
+        } else {
+            ' '
+        });
     }
     indent(out, level);
     out.push_str("]\n");
@@ -364,7 +431,11 @@ fn write_ifs(out: &mut String, level: usize, mesh: &Mesh, opts: IfsOptions) {
         }
     }
     indent(out, l);
-    out.push_str(if opts.solid { "solid TRUE\n" } else { "solid FALSE\n" });
+    out.push_str(if opts.solid {
+        "solid TRUE\n"
+    } else {
+        "solid FALSE\n"
+    });
     indent(out, l);
     out.push_str("ccw TRUE\n");
     if let Some(a) = opts.crease_angle {
@@ -379,7 +450,12 @@ fn write_ifs(out: &mut String, level: usize, mesh: &Mesh, opts: IfsOptions) {
 
 /// Colours a terrain by height: green lowlands, brown slopes, white peaks.
 fn height_colors(mesh: &Mesh) -> Vec<[f64; 3]> {
-    let (lo, hi) = mesh.points.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+    let (lo, hi) = mesh
+        .points
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+            (lo.min(p[1]), hi.max(p[1]))
+        });
     let span = (hi - lo).max(1e-9);
     mesh.points
         .iter()
@@ -405,12 +481,21 @@ fn ifs_scene_at(r: usize, seed: u64) -> String {
     let mut out = String::new();
     out.push_str(HEADER);
     out.push('\n');
-    let _ = writeln!(out, "# Generated by wrl-scenegen: ifs_scene(resolution {r}, seed {seed}).");
-    out.push_str("# Big IndexedFaceSets for parser benchmarks: terrain grids and bumpy spheres of quads\n");
-    out.push_str("# and triangles, with texture coordinates, normals and colours on some of them.\n\n");
+    let _ = writeln!(
+        out,
+        "# Generated by wrl-scenegen: ifs_scene(resolution {r}, seed {seed})."
+    );
+    out.push_str(
+        "# Big IndexedFaceSets for parser benchmarks: terrain grids and bumpy spheres of quads\n",
+    );
+    out.push_str(
+        "# and triangles, with texture coordinates, normals and colours on some of them.\n\n",
+    );
     out.push_str("WorldInfo {\n  title \"wrl-scenegen IFS benchmark scene\"\n  info [ \"generated\", \"deterministic\" ]\n}\n");
     out.push_str("NavigationInfo { type [ \"EXAMINE\", \"ANY\" ] headlight TRUE }\n");
-    out.push_str("Viewpoint { position 0 12 30 orientation 1 0 0 -0.38 description \"Overview\" }\n");
+    out.push_str(
+        "Viewpoint { position 0 12 30 orientation 1 0 0 -0.38 description \"Overview\" }\n",
+    );
     out.push_str("DirectionalLight { direction -0.4 -1 -0.3 intensity 0.8 }\n\n");
 
     // 1. A textured terrain with per-vertex colours; it defines the shared material.
@@ -420,18 +505,41 @@ fn ifs_scene_at(r: usize, seed: u64) -> String {
     out.push_str("DEF Terrain Transform {\n  translation 0 -2 0\n  children [\n    Shape {\n");
     out.push_str("      appearance Appearance {\n");
     out.push_str("        material DEF SharedMaterial Material {\n          diffuseColor 0.8 0.7 0.5\n          specularColor 0.2 0.2 0.2\n          shininess 0.15\n        }\n");
-    out.push_str("        texture ImageTexture { url [ \"terrain.png\" ] repeatS TRUE repeatT TRUE }\n");
+    out.push_str(
+        "        texture ImageTexture { url [ \"terrain.png\" ] repeatS TRUE repeatT TRUE }\n",
+    );
     out.push_str("      }\n");
-    write_ifs(&mut out, 3, &ground, IfsOptions { tex: true, colors: true, crease_angle: Some(1.2), ..Default::default() });
+    write_ifs(
+        &mut out,
+        3,
+        &ground,
+        IfsOptions {
+            tex: true,
+            colors: true,
+            crease_angle: Some(1.2),
+            ..Default::default()
+        },
+    );
     out.push_str("    }\n  ]\n}\n\n");
     drop(ground);
 
     // 2. A bumpy sphere with explicit normals.
     let ball = bumpy_sphere(&mut rng, (r / 2).max(3), r.max(3), 4.0, 0.3, 0.2);
     out.push_str("# Bumpy sphere with per-vertex normals.\n");
-    out.push_str("DEF Ball Transform {\n  translation -6 3 0\n  rotation 0 1 0 0.5\n  children Shape {\n");
+    out.push_str(
+        "DEF Ball Transform {\n  translation -6 3 0\n  rotation 0 1 0 0.5\n  children Shape {\n",
+    );
     out.push_str("    appearance Appearance {\n      material Material { diffuseColor 0.3 0.5 0.9 shininess 0.6 }\n    }\n");
-    write_ifs(&mut out, 2, &ball, IfsOptions { normals: true, solid: true, ..Default::default() });
+    write_ifs(
+        &mut out,
+        2,
+        &ball,
+        IfsOptions {
+            normals: true,
+            solid: true,
+            ..Default::default()
+        },
+    );
     out.push_str("  }\n}\n\n");
     drop(ball);
 
@@ -452,7 +560,16 @@ fn ifs_scene_at(r: usize, seed: u64) -> String {
     out.push_str("      appearance Appearance {\n        material USE SharedMaterial\n");
     out.push_str("        texture ImageTexture { url \"moon.jpg\" }\n");
     out.push_str("        textureTransform TextureTransform { scale 2 1 }\n      }\n");
-    write_ifs(&mut out, 3, &moon, IfsOptions { tex: true, crease_angle: Some(0.8), ..Default::default() });
+    write_ifs(
+        &mut out,
+        3,
+        &moon,
+        IfsOptions {
+            tex: true,
+            crease_angle: Some(0.8),
+            ..Default::default()
+        },
+    );
     out.push_str("    }\n  ]\n}\n");
     out.push_str("# end of scene\n");
     out
@@ -463,7 +580,10 @@ fn ifs_scene_at(r: usize, seed: u64) -> String {
 pub fn ifs_scene(target_bytes: usize, seed: u64) -> Vec<u8> {
     // Size is a quadratic in the resolution: fit it from three small trials, then solve.
     let trials = [8usize, 16, 32];
-    let sizes: Vec<f64> = trials.iter().map(|&r| ifs_scene_at(r, seed).len() as f64).collect();
+    let sizes: Vec<f64> = trials
+        .iter()
+        .map(|&r| ifs_scene_at(r, seed).len() as f64)
+        .collect();
     let target = target_bytes as f64;
     if target <= sizes[0] {
         return ifs_scene_at(trials[0], seed).into_bytes();
@@ -500,7 +620,13 @@ pub fn ifs_scene(target_bytes: usize, seed: u64) -> Vec<u8> {
 // ---- the sample scene -----------------------------------------------------------------------------
 
 /// A small PixelTexture: a `w` by `h` RGB image given by `pixel(x, y)`.
-fn pixel_texture(out: &mut String, level: usize, w: usize, h: usize, pixel: impl Fn(usize, usize) -> u32) {
+fn pixel_texture(
+    out: &mut String,
+    level: usize,
+    w: usize,
+    h: usize,
+    pixel: impl Fn(usize, usize) -> u32,
+) {
     indent(out, level);
     let _ = writeln!(out, "texture PixelTexture {{");
     indent(out, level + 1);
@@ -605,10 +731,25 @@ PROTO Marker [
     out.push_str("# Terrain: a 16 x 16 grid of quads and triangles with a checker texture.\n");
     out.push_str("DEF Ground Transform {\n  translation 0 -1 0\n  children Shape {\n    appearance Appearance {\n");
     out.push_str("      material DEF Matte Material {\n        diffuseColor 0.55 0.75 0.45\n        specularColor 0 0 0\n        shininess 0\n      }\n");
-    pixel_texture(&mut out, 3, 8, 8, |x, y| if (x + y) % 2 == 0 { 0x4CA03C } else { 0x8CC864 });
+    pixel_texture(&mut out, 3, 8, 8, |x, y| {
+        if (x + y) % 2 == 0 {
+            0x4CA03C
+        } else {
+            0x8CC864
+        }
+    });
     out.push_str("      textureTransform TextureTransform { scale 4 4 }\n");
     out.push_str("    }\n");
-    write_ifs(&mut out, 2, &ground, IfsOptions { tex: true, crease_angle: Some(1.0), ..Default::default() });
+    write_ifs(
+        &mut out,
+        2,
+        &ground,
+        IfsOptions {
+            tex: true,
+            crease_angle: Some(1.0),
+            ..Default::default()
+        },
+    );
     out.push_str("  }\n}\n\n");
 
     // The torus: textured with stripes, spun by an OrientationInterpolator.
@@ -616,9 +757,21 @@ PROTO Marker [
     out.push_str("# Torus: stripes texture; its rotation is animated.\n");
     out.push_str("DEF TorusSpin Transform {\n  translation 0 2 0\n  children Shape {\n    appearance Appearance {\n");
     out.push_str("      material DEF Shiny Material {\n        diffuseColor 0.9 0.85 0.8\n        specularColor 0.8 0.8 0.8\n        shininess 0.7\n      }\n");
-    pixel_texture(&mut out, 3, 4, 4, |x, _| [0xD93B2B, 0xF2C12E, 0x2B6CD9, 0xF0F0F0][x]);
+    pixel_texture(&mut out, 3, 4, 4, |x, _| {
+        [0xD93B2B, 0xF2C12E, 0x2B6CD9, 0xF0F0F0][x]
+    });
     out.push_str("    }\n");
-    write_ifs(&mut out, 2, &ring, IfsOptions { tex: true, solid: true, crease_angle: Some(0.9), ..Default::default() });
+    write_ifs(
+        &mut out,
+        2,
+        &ring,
+        IfsOptions {
+            tex: true,
+            solid: true,
+            crease_angle: Some(0.9),
+            ..Default::default()
+        },
+    );
     out.push_str("  }\n}\n\n");
 
     // The cube: untextured, one colour per face, moved by a PositionInterpolator.
@@ -640,9 +793,17 @@ PROTO Marker [
 
     // Marker posts from the PROTO.
     out.push_str("# Marker posts.\n");
-    for (k, &(x, z)) in [(-9.0, -9.0), (9.0, -9.0), (9.0, 9.0), (-9.0, 9.0)].iter().enumerate() {
+    for (k, &(x, z)) in [(-9.0, -9.0), (9.0, -9.0), (9.0, 9.0), (-9.0, 9.0)]
+        .iter()
+        .enumerate()
+    {
         let colors = ["1 0.2 0.2", "0.2 1 0.2", "0.2 0.4 1", "1 0.9 0.2"];
-        let _ = writeln!(out, "Marker {{ position {x} 0 {z} color {} height {} }}", colors[k], 1.5 + 0.25 * k as f64);
+        let _ = writeln!(
+            out,
+            "Marker {{ position {x} 0 {z} color {} height {} }}",
+            colors[k],
+            1.5 + 0.25 * k as f64
+        );
     }
     out.push('\n');
 

@@ -10,6 +10,9 @@ fn main() {
     build.compile("tree-sitter-vrml");
     println!("cargo:rerun-if-changed={}", parser.display());
     for header in ["parser.h", "alloc.h", "array.h"] {
-        println!("cargo:rerun-if-changed={}", src.join("tree_sitter").join(header).display());
+        println!(
+            "cargo:rerun-if-changed={}",
+            src.join("tree_sitter").join(header).display()
+        );
     }
 }

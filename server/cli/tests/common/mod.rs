@@ -11,7 +11,14 @@ pub type Mesh = (Vec<[f64; 3]>, Vec<i32>);
 pub fn meshes(text: &[u8]) -> Vec<Option<Mesh>> {
     let tree = wrl_syntax::parse(text.to_vec());
     let usage = Usage::of_tree(&tree);
-    find_nodes(&tree, "IndexedFaceSet").iter().map(|f| extract_ifs(f, &usage).ok().map(|a| (a.points, a.coord_index))).collect()
+    find_nodes(&tree, "IndexedFaceSet")
+        .iter()
+        .map(|f| {
+            extract_ifs(f, &usage)
+                .ok()
+                .map(|a| (a.points, a.coord_index))
+        })
+        .collect()
 }
 
 /// The differences between the meshes of an original scene and of its decoded form: same

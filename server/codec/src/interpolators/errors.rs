@@ -124,7 +124,9 @@ impl std::error::Error for DecodeError {}
 
 /// Key values as f32, as a browser reads them (3 numbers for positions, 4 for rotations);
 /// refuses NaN and infinities.
-pub(crate) fn key_values_f32<const D: usize>(values: &[[f64; D]]) -> Result<Vec<[f32; D]>, Refusal> {
+pub(crate) fn key_values_f32<const D: usize>(
+    values: &[[f64; D]],
+) -> Result<Vec<[f32; D]>, Refusal> {
     values
         .iter()
         .enumerate()
@@ -133,7 +135,10 @@ pub(crate) fn key_values_f32<const D: usize>(values: &[[f64; D]]) -> Result<Vec<
             if f.iter().all(|x| x.is_finite()) {
                 Ok(f)
             } else {
-                Err(Refusal::NotFinite { what: "key value", index })
+                Err(Refusal::NotFinite {
+                    what: "key value",
+                    index,
+                })
             }
         })
         .collect()
@@ -145,7 +150,11 @@ pub(crate) fn finite_key_value(kv: &[super::CodedNumber], i: usize) -> Result<f3
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(DecodeError::BadValue { field: "keyValue", index: i, reason: "not a finite number" })
+        Err(DecodeError::BadValue {
+            field: "keyValue",
+            index: i,
+            reason: "not a finite number",
+        })
     }
 }
 

@@ -10,8 +10,14 @@ fn extent(vals: &[[f32; 3]]) -> (f64, f64) {
     let mut range: f64 = 0.0;
     let mut max_abs: f64 = 0.0;
     for c in 0..3 {
-        let lo = vals.iter().map(|v| v[c] as f64).fold(f64::INFINITY, f64::min);
-        let hi = vals.iter().map(|v| v[c] as f64).fold(f64::NEG_INFINITY, f64::max);
+        let lo = vals
+            .iter()
+            .map(|v| v[c] as f64)
+            .fold(f64::INFINITY, f64::min);
+        let hi = vals
+            .iter()
+            .map(|v| v[c] as f64)
+            .fold(f64::NEG_INFINITY, f64::max);
         range = range.max(hi - lo);
         max_abs = max_abs.max(lo.abs()).max(hi.abs());
     }
@@ -181,7 +187,12 @@ pub(crate) fn decode_values(
 pub(crate) fn max_error(a: &[[f32; 3]], b: &[[f32; 3]]) -> f64 {
     a.iter()
         .zip(b)
-        .map(|(x, y)| (0..3).map(|c| (x[c] as f64 - y[c] as f64).powi(2)).sum::<f64>().sqrt())
+        .map(|(x, y)| {
+            (0..3)
+                .map(|c| (x[c] as f64 - y[c] as f64).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
         .fold(0.0, f64::max)
 }
 

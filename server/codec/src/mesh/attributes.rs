@@ -5,8 +5,8 @@
 
 use super::error::{DecodeError, Refusal, RefusalKind};
 use super::facefixer_decode::Connectivity;
-use super::prepare::{face_runs, Prepared, Run};
 use super::numbering::Numbering;
+use super::prepare::{face_runs, Prepared, Run};
 
 /// A Color or Normal node with its index and `…PerVertex` flag, as in the IFS.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,7 +25,12 @@ pub fn align_to_coord_index(
     field: &str,
 ) -> Result<Vec<i32>, Refusal> {
     let runs = face_runs(other);
-    let bad = || Refusal::new(RefusalKind::IndexStructure, format!("{field} does not have the face structure of coordIndex"));
+    let bad = || {
+        Refusal::new(
+            RefusalKind::IndexStructure,
+            format!("{field} does not have the face structure of coordIndex"),
+        )
+    };
     if runs.len() != coord_runs.len() {
         return Err(bad());
     }
@@ -60,20 +65,43 @@ pub fn encode(
     num: &Numbering,
     conn: &Connectivity,
 ) -> Result<Attribute, Refusal> {
-    let (node, idx) = if name == "color" { ("Color", "colorIndex") } else { ("Normal", "normalIndex") };
+    let (node, idx) = if name == "color" {
+        ("Color", "colorIndex")
+    } else {
+        ("Normal", "normalIndex")
+    };
     let too_few = |need: usize| {
-        Refusal::new(RefusalKind::TooFewValues, format!("the {node} node has {} values but {need} are needed", a.values.len()))
+        Refusal::new(
+            RefusalKind::TooFewValues,
+            format!(
+                "the {node} node has {} values but {need} are needed",
+                a.values.len()
+            ),
+        )
     };
     let nf = conn.num_faces();
     let face_src = |j: usize| p.face_source[num.face_internal[j] as usize] as usize;
     match (a.per_vertex, a.index.is_empty()) {
         (true, true) => {
-            let need = num.source_of_new.iter().map(|&v| v as usize + 1).max().unwrap_or(0);
+            let need = num
+                .source_of_new
+                .iter()
+                .map(|&v| v as usize + 1)
+                .max()
+                .unwrap_or(0);
             if a.values.len() < need {
                 return Err(too_few(need));
             }
-            let values = num.source_of_new.iter().map(|&v| a.values[v as usize]).collect();
-            Ok(Attribute { values, index: Vec::new(), per_vertex: true })
+            let values = num
+                .source_of_new
+                .iter()
+                .map(|&v| a.values[v as usize])
+                .collect();
+            Ok(Attribute {
+                values,
+                index: Vec::new(),
+                per_vertex: true,
+            })
         }
         (false, true) => {
             let need = (0..nf).map(|j| face_src(j) + 1).max().unwrap_or(0);
@@ -81,19 +109,30 @@ pub fn encode(
                 return Err(too_few(need));
             }
             let values = (0..nf).map(|j| a.values[face_src(j)]).collect();
-            Ok(Attribute { values, index: Vec::new(), per_vertex: false })
+            Ok(Attribute {
+                values,
+                index: Vec::new(),
+                per_vertex: false,
+            })
         }
         (false, false) => {
             let mut index = Vec::with_capacity(nf);
             for j in 0..nf {
                 let s = face_src(j);
                 let v = *a.index.get(s).ok_or_else(|| {
-                    Refusal::new(RefusalKind::IndexStructure, format!("{idx} has {} entries, fewer than the faces", a.index.len()))
+                    Refusal::new(
+                        RefusalKind::IndexStructure,
+                        format!("{idx} has {} entries, fewer than the faces", a.index.len()),
+                    )
                 })?;
                 check_index(idx, s, v, a.values.len())?;
                 index.push(v);
             }
-            Ok(Attribute { values: a.values.clone(), index, per_vertex: false })
+            Ok(Attribute {
+                values: a.values.clone(),
+                index,
+                per_vertex: false,
+            })
         }
         (true, false) => {
             let aligned = align_to_coord_index(coord_runs, coord_index.len(), &a.index, idx)?;
@@ -108,23 +147,46 @@ pub fn encode(
                 }
                 index.push(-1);
             }
-            Ok(Attribute { values: a.values.clone(), index, per_vertex: true })
+            Ok(Attribute {
+                values: a.values.clone(),
+                index,
+                per_vertex: true,
+            })
         }
     }
 }
 
 /// Decoder side: checks an attribute against the decoded mesh (N points, the decoded faces) of
 /// a node of format `version`.
-pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connectivity, version: i32) -> Result<(), DecodeError> {
-    let (node, idx): (&'static str, &'static str) =
-        if name == "color" { ("color", "colorIndex") } else { ("normal", "normalIndex") };
+pub fn check(
+    a: &Attribute,
+    name: &'static str,
+    num_points: usize,
+    conn: &Connectivity,
+    version: i32,
+) -> Result<(), DecodeError> {
+    let (node, idx): (&'static str, &'static str) = if name == "color" {
+        ("color", "colorIndex")
+    } else {
+        ("normal", "normalIndex")
+    };
     let nf = conn.num_faces();
     let count_err = |want: usize, what: &str| {
-        DecodeError::whole(node, format!("has {} values, expected {want} (one per {what})", a.values.len()))
+        DecodeError::whole(
+            node,
+            format!(
+                "has {} values, expected {want} (one per {what})",
+                a.values.len()
+            ),
+        )
     };
     let in_range = |pos: usize, v: i32| -> Result<(), DecodeError> {
         if v < 0 || v as usize >= a.values.len() {
-            Err(DecodeError::at(idx, pos, format!("{v} is not an index into the {} values", a.values.len())))
+            Err(DecodeError::at(
+                idx,
+                pos,
+                format!("{v} is not an index into the {} values", a.values.len()),
+            ))
         } else {
             Ok(())
         }
@@ -135,15 +197,34 @@ pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connec
         (true, true) | (false, true) => Ok(()),
         (false, false) => {
             if a.index.len() != nf {
-                return Err(DecodeError::whole(idx, format!("has {} entries, expected {nf} (one per face)", a.index.len())));
+                return Err(DecodeError::whole(
+                    idx,
+                    format!(
+                        "has {} entries, expected {nf} (one per face)",
+                        a.index.len()
+                    ),
+                ));
             }
-            a.index.iter().enumerate().try_for_each(|(p, &v)| in_range(p, v))
+            a.index
+                .iter()
+                .enumerate()
+                .try_for_each(|(p, &v)| in_range(p, v))
         }
         (true, false) => {
             let want = conn.face_verts.len() + nf;
             if a.index.len() != want {
-                let or_per_face = if version >= 2 { format!(", or {nf} (one per face, version 2)") } else { String::new() };
-                return Err(DecodeError::whole(idx, format!("has {} entries, expected {want} (corners and a -1 per face){or_per_face}", a.index.len())));
+                let or_per_face = if version >= 2 {
+                    format!(", or {nf} (one per face, version 2)")
+                } else {
+                    String::new()
+                };
+                return Err(DecodeError::whole(
+                    idx,
+                    format!(
+                        "has {} entries, expected {want} (corners and a -1 per face){or_per_face}",
+                        a.index.len()
+                    ),
+                ));
             }
             let mut pos = 0;
             for j in 0..nf {
@@ -152,7 +233,11 @@ pub fn check(a: &Attribute, name: &'static str, num_points: usize, conn: &Connec
                     pos += 1;
                 }
                 if a.index[pos] != -1 {
-                    return Err(DecodeError::at(idx, pos, format!("expected -1 at the end of face {j}")));
+                    return Err(DecodeError::at(
+                        idx,
+                        pos,
+                        format!("expected -1 at the end of face {j}"),
+                    ));
                 }
                 pos += 1;
             }
@@ -169,7 +254,11 @@ pub fn expand_face_constant(a: &Attribute, version: i32, conn: &Connectivity) ->
         return a.clone();
     }
     let degrees = conn.face_start.windows(2).map(|w| (w[1] - w[0]) as usize);
-    Attribute { values: a.values.clone(), index: super::normals::expand_faces(&a.index, degrees), per_vertex: true }
+    Attribute {
+        values: a.values.clone(),
+        index: super::normals::expand_faces(&a.index, degrees),
+        per_vertex: true,
+    }
 }
 
 /// Decoder side, version 2: the unit normals of stored grid vectors, which must be integers
@@ -179,7 +268,14 @@ pub fn normals_off_grid(values: &[[f32; 3]], scale: i32) -> Result<Vec<[f32; 3]>
     let mut grid = Vec::with_capacity(values.len());
     for (i, v) in values.iter().enumerate() {
         if v.iter().any(|x| x.fract() != 0.0 || x.abs() > limit) {
-            return Err(DecodeError::at("normal.vector", i, format!("{} {} {} is not a vector of integers on the grid of scale {scale}", v[0], v[1], v[2])));
+            return Err(DecodeError::at(
+                "normal.vector",
+                i,
+                format!(
+                    "{} {} {} is not a vector of integers on the grid of scale {scale}",
+                    v[0], v[1], v[2]
+                ),
+            ));
         }
         grid.push(v.map(|x| x as i32));
     }

@@ -53,7 +53,11 @@ impl OutEdges {
                 }
             }
             start.pop();
-            return OutEdges { start, nn, prev: Vec::new() };
+            return OutEdges {
+                start,
+                nn,
+                prev: Vec::new(),
+            };
         }
         let mut prev = vec![0u32; fv.len()];
         for w in conn.face_start.windows(2) {
@@ -78,8 +82,19 @@ impl OutEdges {
     #[inline]
     pub fn at(&self, v: u32) -> impl Iterator<Item = Out> + '_ {
         let r = self.start[v as usize] as usize..self.start[v as usize + 1] as usize;
-        let prev = if self.prev.is_empty() { &[][..] } else { &self.prev[r.clone()] };
-        self.nn[r].iter().enumerate().map(move |(k, &[next, next2])| Out { next, next2, prev: if prev.is_empty() { next2 } else { prev[k] } })
+        let prev = if self.prev.is_empty() {
+            &[][..]
+        } else {
+            &self.prev[r.clone()]
+        };
+        self.nn[r]
+            .iter()
+            .enumerate()
+            .map(move |(k, &[next, next2])| Out {
+                next,
+                next2,
+                prev: if prev.is_empty() { next2 } else { prev[k] },
+            })
     }
 
     /// `next(next(e))`'s vertex for the first corner e at a whose half-edge runs a → b.

@@ -16,7 +16,11 @@ pub struct DecodeError {
 
 impl DecodeError {
     pub fn new(field: &'static str, index: Option<usize>, message: impl Into<String>) -> Self {
-        DecodeError { field, index, message: message.into() }
+        DecodeError {
+            field,
+            index,
+            message: message.into(),
+        }
     }
     pub fn at(field: &'static str, index: usize, message: impl Into<String>) -> Self {
         DecodeError::new(field, Some(index), message)
@@ -66,7 +70,10 @@ pub struct Refusal {
 
 impl Refusal {
     pub fn new(kind: RefusalKind, message: impl Into<String>) -> Self {
-        Refusal { kind, message: message.into() }
+        Refusal {
+            kind,
+            message: message.into(),
+        }
     }
 }
 

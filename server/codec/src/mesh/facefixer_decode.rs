@@ -34,7 +34,9 @@ impl Connectivity {
     }
     /// The faces as lists.
     pub fn faces(&self) -> Vec<Vec<u32>> {
-        (0..self.num_faces()).map(|j| self.face(j).to_vec()).collect()
+        (0..self.num_faces())
+            .map(|j| self.face(j).to_vec())
+            .collect()
     }
 }
 
@@ -60,7 +62,11 @@ struct Slots {
 impl Slots {
     #[inline]
     fn add(&mut self, v: u32) -> u32 {
-        self.s.push(Slot { vert: v, next: u32::MAX, prev: u32::MAX });
+        self.s.push(Slot {
+            vert: v,
+            next: u32::MAX,
+            prev: u32::MAX,
+        });
         (self.s.len() - 1) as u32
     }
     #[inline]
@@ -87,8 +93,16 @@ impl Slots {
         let after = self.next(s);
         let w = self.s.len() as u32;
         let u2 = w + 1;
-        self.s.push(Slot { vert: nv, next: u2, prev: s });
-        self.s.push(Slot { vert: u, next: after, prev: w });
+        self.s.push(Slot {
+            vert: nv,
+            next: u2,
+            prev: s,
+        });
+        self.s.push(Slot {
+            vert: u,
+            next: after,
+            prev: w,
+        });
         self.s[s as usize].next = w;
         self.s[after as usize].prev = u2;
         w
@@ -103,8 +117,15 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
     }
     let cap = stream.len().min(1 << 24);
     // At most two slots per token; the reservation stays below 100 MB whatever the stream.
-    let mut s = Slots { s: Vec::with_capacity(2 * stream.len().min(1 << 22)) };
-    let mut out = Connectivity { face_start: vec![0], hole_start: vec![0], face_verts: Vec::with_capacity(cap * 2), ..Default::default() };
+    let mut s = Slots {
+        s: Vec::with_capacity(2 * stream.len().min(1 << 22)),
+    };
+    let mut out = Connectivity {
+        face_start: vec![0],
+        hole_start: vec![0],
+        face_verts: Vec::with_capacity(cap * 2),
+        ..Default::default()
+    };
     let mut active: Option<Lp> = None;
     let mut stack: Vec<Lp> = Vec::new();
     let mut nv: u32 = 0;
@@ -116,10 +137,18 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
     while next_at < stream.len() {
         let at = next_at;
         let v = stream[at];
-        let label = if v == -2 { labels::read_m(stream, at)? } else { labels::simple(v) };
+        let label = if v == -2 {
+            labels::read_m(stream, at)?
+        } else {
+            labels::simple(v)
+        };
         next_at = if v == -2 { at + 4 } else { at + 1 };
         if at == 0 && label != Label::E {
-            return Err(DecodeError::at(FIELD, at, format!("the stream must start with E (2), found {}", stream[at])));
+            return Err(DecodeError::at(
+                FIELD,
+                at,
+                format!("the stream must start with E (2), found {}", stream[at]),
+            ));
         }
         match label {
             Label::E => {
@@ -130,7 +159,9 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 let b = s.add(nv + 1);
                 s.link(a, b);
                 s.link(b, a);
-                nv = nv.checked_add(2).ok_or_else(|| DecodeError::at(FIELD, at, "too many vertices"))?;
+                nv = nv
+                    .checked_add(2)
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "too many vertices"))?;
                 active = Some(Lp { gate: a, len: 2 });
             }
             Label::R | Label::L => {
@@ -139,19 +170,24 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 })?;
                 let sl = s.next(a.gate);
                 let w = s.insert_pair(sl, nv);
-                nv = nv.checked_add(1).ok_or_else(|| DecodeError::at(FIELD, at, "too many vertices"))?;
+                nv = nv
+                    .checked_add(1)
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "too many vertices"))?;
                 a.len += 2;
                 a.gate = if label == Label::R { sl } else { w };
             }
             Label::F(n) | Label::H(n) => {
-                let a = active.as_mut().ok_or_else(|| {
-                    DecodeError::at(FIELD, at, "face label with no active loop")
-                })?;
+                let a = active
+                    .as_mut()
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "face label with no active loop"))?;
                 if a.len < n {
                     return Err(DecodeError::at(
                         FIELD,
                         at,
-                        format!("face of size {n} but the active loop has only {} slots", a.len),
+                        format!(
+                            "face of size {n} but the active loop has only {} slots",
+                            a.len
+                        ),
                     ));
                 }
                 // p0 = gate, p1 = pred(gate), ..., p(n-2); q = succ(gate).
@@ -187,8 +223,11 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 a.gate = top;
             }
             Label::S => {
-                let x = active.ok_or_else(|| DecodeError::at(FIELD, at, "S label with no active loop"))?;
-                let y = stack.pop().ok_or_else(|| DecodeError::at(FIELD, at, "S label with an empty stack"))?;
+                let x = active
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "S label with no active loop"))?;
+                let y = stack
+                    .pop()
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "S label with an empty stack"))?;
                 let xs = s.next(x.gate);
                 let ys = s.next(y.gate);
                 let u = s.add(s.vert(ys));
@@ -197,18 +236,37 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 s.link(x.gate, w);
                 s.link(w, ys);
                 s.link(y.gate, u);
-                active = Some(Lp { gate: u, len: x.len + y.len + 2 });
+                active = Some(Lp {
+                    gate: u,
+                    len: x.len + y.len + 2,
+                });
             }
             Label::M { depth, offset, len } => {
-                let a = active.ok_or_else(|| DecodeError::at(FIELD, at, "M label with no active loop"))?;
+                let a = active
+                    .ok_or_else(|| DecodeError::at(FIELD, at, "M label with no active loop"))?;
                 if depth as usize > stack.len() {
-                    return Err(DecodeError::at(FIELD, at + 1, format!("M depth {depth} exceeds the stack size {}", stack.len())));
+                    return Err(DecodeError::at(
+                        FIELD,
+                        at + 1,
+                        format!("M depth {depth} exceeds the stack size {}", stack.len()),
+                    ));
                 }
                 if len < 2 || len > a.len {
-                    return Err(DecodeError::at(FIELD, at + 3, format!("M length {len} is not in [2, {}] (the active loop's length)", a.len)));
+                    return Err(DecodeError::at(
+                        FIELD,
+                        at + 3,
+                        format!(
+                            "M length {len} is not in [2, {}] (the active loop's length)",
+                            a.len
+                        ),
+                    ));
                 }
                 if offset >= len {
-                    return Err(DecodeError::at(FIELD, at + 2, format!("M offset {offset} is not below its length {len}")));
+                    return Err(DecodeError::at(
+                        FIELD,
+                        at + 2,
+                        format!("M offset {offset} is not below its length {len}"),
+                    ));
                 }
                 let m = a.len;
                 let c0 = a.gate;
@@ -235,7 +293,10 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
                 let b = Lp { gate: bg, len };
                 let pos = stack.len() - depth as usize;
                 stack.insert(pos, b);
-                active = Some(Lp { gate: c1p, len: m - len + 2 });
+                active = Some(Lp {
+                    gate: c1p,
+                    len: m - len + 2,
+                });
             }
         }
     }
@@ -259,7 +320,12 @@ pub fn decode_connectivity(stream: &[i32]) -> Result<Connectivity, DecodeError> 
 /// Every vertex must be used by a real face, and no face may use a vertex twice.
 fn check_faces(c: &Connectivity) -> Result<(), DecodeError> {
     const SMALL: usize = 8;
-    let twice = |j: usize, v: u32| Err(DecodeError::whole(FIELD, format!("decoded face {j} uses vertex {v} twice")));
+    let twice = |j: usize, v: u32| {
+        Err(DecodeError::whole(
+            FIELD,
+            format!("decoded face {j} uses vertex {v} twice"),
+        ))
+    };
     let mut used = vec![false; c.vertex_count as usize];
     // For faces of more than SMALL corners: mark[v] = the last face that used v.
     let mut mark: Vec<u32> = Vec::new();
@@ -288,7 +354,10 @@ fn check_faces(c: &Connectivity) -> Result<(), DecodeError> {
         }
     }
     if let Some(v) = used.iter().position(|&u| !u) {
-        return Err(DecodeError::whole(FIELD, format!("decoded vertex {v} is used by no face")));
+        return Err(DecodeError::whole(
+            FIELD,
+            format!("decoded vertex {v} is used by no face"),
+        ));
     }
     Ok(())
 }

@@ -62,7 +62,9 @@ impl Loops {
 #[inline]
 fn push_reversed(codes: &mut Vec<i32>, l: Label) {
     match l {
-        Label::M { depth, offset, len } => codes.extend_from_slice(&[len as i32, offset as i32, depth as i32, -2]),
+        Label::M { depth, offset, len } => {
+            codes.extend_from_slice(&[len as i32, offset as i32, depth as i32, -2])
+        }
         _ => l.push_code(codes),
     }
 }
@@ -73,7 +75,17 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
     let mut processed = vec![false; nf];
     // Loop ids start at 1: loop 0 is a dummy, so that "in no loop" is 0 and the loop_of array
     // comes zeroed from the allocator.
-    let mut lp = Loops { el: vec![El { succ: NONE, pred: NONE }; nh], loop_of: vec![NO_LOOP; nh], len: vec![0] };
+    let mut lp = Loops {
+        el: vec![
+            El {
+                succ: NONE,
+                pred: NONE
+            };
+            nh
+        ],
+        loop_of: vec![NO_LOOP; nh],
+        len: vec![0],
+    };
     // Codes in forward order, each label's codes backwards; reversed at the end.
     let mut codes: Vec<i32> = Vec::with_capacity(nh / 2 + 16);
     let mut closed = Vec::new();
@@ -207,9 +219,12 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
             } else {
                 // t lies in a stacked loop B.
                 let b_id = lp.loop_of[t as usize];
-                let pos = stack.iter().rposition(|&(id, _)| id == b_id).ok_or_else(|| {
-                    Refusal::new(RefusalKind::Internal, "Face Fixer: a twin is in no loop")
-                })?;
+                let pos = stack
+                    .iter()
+                    .rposition(|&(id, _)| id == b_id)
+                    .ok_or_else(|| {
+                        Refusal::new(RefusalKind::Internal, "Face Fixer: a twin is in no loop")
+                    })?;
                 let depth = (stack.len() - 1 - pos) as u32;
                 let (_, b_gate) = stack.remove(pos);
                 let l = lp.len[b_id as usize];
@@ -219,7 +234,14 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
                     e = lp.el[e as usize].succ;
                     k += 1;
                 }
-                push_reversed(&mut codes, Label::M { depth, offset: k, len: l });
+                push_reversed(
+                    &mut codes,
+                    Label::M {
+                        depth,
+                        offset: k,
+                        len: l,
+                    },
+                );
                 let gs = lp.el[g as usize].succ;
                 let gp = lp.el[g as usize].pred;
                 let ts = lp.el[t as usize].succ;
@@ -240,6 +262,11 @@ pub fn encode(p: &Prepared) -> Result<FfEncoded, Refusal> {
         }
     }
     codes.reverse();
-    Ok(FfEncoded { stream: codes, closed, f_gates, h_gates, components })
+    Ok(FfEncoded {
+        stream: codes,
+        closed,
+        f_gates,
+        h_gates,
+        components,
+    })
 }
-

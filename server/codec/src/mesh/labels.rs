@@ -23,7 +23,11 @@ pub enum Label {
     E,
     /// Merge with the stacked loop at `depth` (0 = top); `offset` = succ steps from that loop's
     /// gate to the twin; `len` = that loop's length.
-    M { depth: u32, offset: u32, len: u32 },
+    M {
+        depth: u32,
+        offset: u32,
+        len: u32,
+    },
 }
 
 impl Label {
@@ -55,7 +59,9 @@ pub fn write_stream(forward: &[Label]) -> Vec<i32> {
 
 /// The forward label sequence of a stored stream (which must be valid).
 pub fn read_forward(stream: &[i32]) -> Vec<Label> {
-    let mut v: Vec<Label> = LabelReader::new(stream).map(|r| r.expect("a valid label stream").1).collect();
+    let mut v: Vec<Label> = LabelReader::new(stream)
+        .map(|r| r.expect("a valid label stream").1)
+        .collect();
     v.reverse();
     v
 }
@@ -90,15 +96,27 @@ pub fn simple(v: i32) -> Label {
 #[cold]
 pub fn read_m(stream: &[i32], at: usize) -> Result<Label, DecodeError> {
     if stream.len() < at + 4 {
-        return Err(DecodeError::at("coordIndex", at, "the stream ends inside the parameters of an M label (-2 i k l)"));
+        return Err(DecodeError::at(
+            "coordIndex",
+            at,
+            "the stream ends inside the parameters of an M label (-2 i k l)",
+        ));
     }
     let p = &stream[at + 1..at + 4];
     for (j, name) in ["depth i", "offset k", "length l"].iter().enumerate() {
         if p[j] < 0 {
-            return Err(DecodeError::at("coordIndex", at + 1 + j, format!("M label {name} is negative ({})", p[j])));
+            return Err(DecodeError::at(
+                "coordIndex",
+                at + 1 + j,
+                format!("M label {name} is negative ({})", p[j]),
+            ));
         }
     }
-    Ok(Label::M { depth: p[0] as u32, offset: p[1] as u32, len: p[2] as u32 })
+    Ok(Label::M {
+        depth: p[0] as u32,
+        offset: p[1] as u32,
+        len: p[2] as u32,
+    })
 }
 
 impl Iterator for LabelReader<'_> {
@@ -112,7 +130,11 @@ impl Iterator for LabelReader<'_> {
             return Some(Ok((at, simple(v))));
         }
         let r = read_m(self.stream, at);
-        self.pos = if r.is_ok() { at + 4 } else { (at + 4).min(self.stream.len()) };
+        self.pos = if r.is_ok() {
+            at + 4
+        } else {
+            (at + 4).min(self.stream.len())
+        };
         Some(r.map(|l| (at, l)))
     }
 }
@@ -129,7 +151,11 @@ mod tests {
             Label::R,
             Label::L,
             Label::S,
-            Label::M { depth: 1, offset: 2, len: 5 },
+            Label::M {
+                depth: 1,
+                offset: 2,
+                len: 5,
+            },
             Label::E,
         ];
         let s = write_stream(&fwd);

@@ -64,9 +64,17 @@ pub enum GeometryCoding {
     Lossless { decimals: u32 },
     /// Lossless on the 10^-d grid when its residuals are estimated to cost at most
     /// `1 + max_growth` times those of `Bits(bits)`; otherwise `Bits(bits)`.
-    PreferLossless { decimals: u32, bits: u32, max_growth: f64 },
+    PreferLossless {
+        decimals: u32,
+        bits: u32,
+        max_growth: f64,
+    },
     /// The same choice against `AutoBits { tolerance }` as the lossy alternative.
-    PreferLosslessWithin { decimals: u32, tolerance: f64, max_growth: f64 },
+    PreferLosslessWithin {
+        decimals: u32,
+        tolerance: f64,
+        max_growth: f64,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,7 +125,11 @@ pub enum CodedPoints<const D: usize> {
     /// Step field 0: raw values in the new order.
     Raw(Vec<[f32; D]>),
     /// `point [r_0 … r_{N−2} anchor]`; the step field holds `grid.field_value()`.
-    Grid { grid: Grid, residuals: Vec<[i32; D]>, anchor: [f32; D] },
+    Grid {
+        grid: Grid,
+        residuals: Vec<[i32; D]>,
+        anchor: [f32; D],
+    },
 }
 
 impl<const D: usize> CodedPoints<D> {
@@ -141,19 +153,34 @@ impl<const D: usize> CodedPoints<D> {
     /// Builds the value from the field contents: the step field and the point array split into
     /// its integer residual part and its raw floats. With step 0, `raw` holds every point and
     /// `residuals` must be empty; otherwise `raw` holds exactly the anchor.
-    pub fn from_fields(step: f32, residuals: Vec<[i32; D]>, raw: Vec<[f32; D]>, field: &'static str) -> Result<Self, DecodeError> {
+    pub fn from_fields(
+        step: f32,
+        residuals: Vec<[i32; D]>,
+        raw: Vec<[f32; D]>,
+        field: &'static str,
+    ) -> Result<Self, DecodeError> {
         match Grid::from_field(step).map_err(|m| DecodeError::whole(field, m))? {
             None => {
                 if !residuals.is_empty() {
-                    return Err(DecodeError::whole(field, "integer residuals given with a step of 0 (raw values)"));
+                    return Err(DecodeError::whole(
+                        field,
+                        "integer residuals given with a step of 0 (raw values)",
+                    ));
                 }
                 Ok(CodedPoints::Raw(raw))
             }
             Some(grid) => {
                 if raw.len() != 1 {
-                    return Err(DecodeError::whole(field, format!("expected exactly one raw anchor point, found {}", raw.len())));
+                    return Err(DecodeError::whole(
+                        field,
+                        format!("expected exactly one raw anchor point, found {}", raw.len()),
+                    ));
                 }
-                Ok(CodedPoints::Grid { grid, residuals, anchor: raw[0] })
+                Ok(CodedPoints::Grid {
+                    grid,
+                    residuals,
+                    anchor: raw[0],
+                })
             }
         }
     }
@@ -279,13 +306,22 @@ pub fn encode_mesh(input: &MeshInput, options: &MeshOptions) -> Result<CodedMesh
 
 /// Connectivity only: prepares the faces, runs Face Fixer and returns the stored label stream
 /// with the correspondences.
-pub fn encode_connectivity(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> Result<ConnectivityCode, Refusal> {
+pub fn encode_connectivity(
+    num_points: usize,
+    coord_index: &[i32],
+    keep_isolated: bool,
+) -> Result<ConnectivityCode, Refusal> {
     encode_connectivity_with(num_points, coord_index, keep_isolated, true)
 }
 
 /// `corners`: whether the per-corner correspondences (`prepared.corner_source`,
 /// `numbering.corner_he`, `numbering.face_internal`) are needed.
-fn encode_connectivity_with(num_points: usize, coord_index: &[i32], keep_isolated: bool, corners: bool) -> Result<ConnectivityCode, Refusal> {
+fn encode_connectivity_with(
+    num_points: usize,
+    coord_index: &[i32],
+    keep_isolated: bool,
+    corners: bool,
+) -> Result<ConnectivityCode, Refusal> {
     let prepared = prepare::prepare_with(num_points, coord_index, keep_isolated, corners)?;
     let mut ff = facefixer_encode::encode(&prepared)?;
     let stream = std::mem::take(&mut ff.stream);
@@ -295,13 +331,25 @@ fn encode_connectivity_with(num_points: usize, coord_index: &[i32], keep_isolate
     // tests and fuzzing run it.
     if cfg!(debug_assertions) {
         let decoded = facefixer_decode::decode_connectivity(&stream).map_err(|e| {
-            Refusal::new(RefusalKind::Internal, format!("the encoder's own stream does not decode: {e}"))
+            Refusal::new(
+                RefusalKind::Internal,
+                format!("the encoder's own stream does not decode: {e}"),
+            )
         })?;
         if decoded != conn {
-            return Err(Refusal::new(RefusalKind::Internal, "encoder/decoder mismatch: the decoded connectivity differs"));
+            return Err(Refusal::new(
+                RefusalKind::Internal,
+                "encoder/decoder mismatch: the decoded connectivity differs",
+            ));
         }
     }
-    Ok(ConnectivityCode { stream, prepared, ff, conn, numbering })
+    Ok(ConnectivityCode {
+        stream,
+        prepared,
+        ff,
+        conn,
+        numbering,
+    })
 }
 
 impl ConnectivityCode {
@@ -332,7 +380,10 @@ struct PointsOut<const D: usize> {
 }
 
 fn internal(e: DecodeError) -> Refusal {
-    Refusal::new(RefusalKind::Internal, format!("the decoded mesh is inconsistent: {e}"))
+    Refusal::new(
+        RefusalKind::Internal,
+        format!("the decoded mesh is inconsistent: {e}"),
+    )
 }
 
 /// Estimated gzip bits of a residual array's text, to compare two grids (`PreferLossless…`):
@@ -345,7 +396,16 @@ fn grid_cost<const D: usize>(r: &[[i32; D]]) -> f64 {
     let mut distinct: Vec<i32> = r.iter().flatten().copied().collect();
     distinct.sort_unstable();
     distinct.dedup();
-    let chars: usize = distinct.iter().map(|v| v.unsigned_abs().checked_ilog10().map_or(1, |l| l as usize + 1) + usize::from(*v < 0) + 1).sum();
+    let chars: usize = distinct
+        .iter()
+        .map(|v| {
+            v.unsigned_abs()
+                .checked_ilog10()
+                .map_or(1, |l| l as usize + 1)
+                + usize::from(*v < 0)
+                + 1
+        })
+        .sum();
     predict::cost(r) + chars as f64 * DIGIT_BITS
 }
 
@@ -357,10 +417,24 @@ fn encode_points<const D: usize>(
     choose: Choose<'_, D>,
     what: &str,
 ) -> Result<PointsOut<D>, Refusal> {
-    let raw = |fallback| PointsOut { coded: CodedPoints::Raw(values.to_vec()), pred: 0, bits: None, error: 0.0, fallback };
+    let raw = |fallback| PointsOut {
+        coded: CodedPoints::Raw(values.to_vec()),
+        pred: 0,
+        bits: None,
+        error: 0.0,
+        fallback,
+    };
     let prefer = match coding {
-        GeometryCoding::PreferLossless { decimals, bits, max_growth } => Some((decimals, GeometryCoding::Bits(bits), max_growth)),
-        GeometryCoding::PreferLosslessWithin { decimals, tolerance, max_growth } => Some((decimals, GeometryCoding::AutoBits { tolerance }, max_growth)),
+        GeometryCoding::PreferLossless {
+            decimals,
+            bits,
+            max_growth,
+        } => Some((decimals, GeometryCoding::Bits(bits), max_growth)),
+        GeometryCoding::PreferLosslessWithin {
+            decimals,
+            tolerance,
+            max_growth,
+        } => Some((decimals, GeometryCoding::AutoBits { tolerance }, max_growth)),
         _ => None,
     };
     if let Some((decimals, lossy, max_growth)) = prefer {
@@ -370,17 +444,28 @@ fn encode_points<const D: usize>(
             CodedPoints::Grid { residuals, .. } => grid_cost(residuals),
             CodedPoints::Raw(_) => f64::INFINITY,
         };
-        return Ok(if !lossless.fallback && cost(&lossless) <= cost(&lossy) * (1.0 + max_growth) { lossless } else { lossy });
+        return Ok(
+            if !lossless.fallback && cost(&lossless) <= cost(&lossy) * (1.0 + max_growth) {
+                lossless
+            } else {
+                lossy
+            },
+        );
     }
     if coding == GeometryCoding::Raw || values.is_empty() {
         return Ok(raw(false));
     }
     if values.iter().flatten().any(|x| !x.is_finite()) {
-        return Err(Refusal::new(RefusalKind::NonFinite, format!("a {what} value is not finite")));
+        return Err(Refusal::new(
+            RefusalKind::NonFinite,
+            format!("a {what} value is not finite"),
+        ));
     }
     let anchor = values[values.len() - 1];
     let (grid, q, bits) = match coding {
-        GeometryCoding::Raw | GeometryCoding::PreferLossless { .. } | GeometryCoding::PreferLosslessWithin { .. } => return Ok(raw(false)),
+        GeometryCoding::Raw
+        | GeometryCoding::PreferLossless { .. }
+        | GeometryCoding::PreferLosslessWithin { .. } => return Ok(raw(false)),
         GeometryCoding::Bits(k) => {
             let k = k.clamp(1, 24);
             let grid = Grid::Step(quantize::step_for_bits(values, k));
@@ -420,32 +505,77 @@ fn encode_points<const D: usize>(
     };
     // No predictor keeps every residual within ±2^24 (exact in the f32 of the point field):
     // raw values, which for a lossless request is a fallback.
-    let Some((pred, residuals)) = choose(&q) else { return Ok(raw(matches!(coding, GeometryCoding::Lossless { .. }))) };
+    let Some((pred, residuals)) = choose(&q) else {
+        return Ok(raw(matches!(coding, GeometryCoding::Lossless { .. })));
+    };
     let error = quantize::max_error(values, &q, anchor, grid);
-    Ok(PointsOut { coded: CodedPoints::Grid { grid, residuals, anchor }, pred, bits, error, fallback: false })
+    Ok(PointsOut {
+        coded: CodedPoints::Grid {
+            grid,
+            residuals,
+            anchor,
+        },
+        pred,
+        bits,
+        error,
+        fallback: false,
+    })
 }
 
-pub fn encode_mesh_report(input: &MeshInput, options: &MeshOptions) -> Result<(CodedMesh, EncodeReport), Refusal> {
+pub fn encode_mesh_report(
+    input: &MeshInput,
+    options: &MeshOptions,
+) -> Result<(CodedMesh, EncodeReport), Refusal> {
     encode_with(input, options, true).map(|(c, r)| (c, r.expect("report requested")))
 }
 
 /// The encoder; the report (a few arrays per corner) only when asked for.
-fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> Result<(CodedMesh, Option<EncodeReport>), Refusal> {
+fn encode_with(
+    input: &MeshInput,
+    options: &MeshOptions,
+    want_report: bool,
+) -> Result<(CodedMesh, Option<EncodeReport>), Refusal> {
     let has_tex = input.tex_coords.is_some();
     if !has_tex && !input.tex_coord_index.is_empty() {
-        return Err(Refusal::new(RefusalKind::IndexStructure, "texCoordIndex is given without a texCoord node"));
+        return Err(Refusal::new(
+            RefusalKind::IndexStructure,
+            "texCoordIndex is given without a texCoord node",
+        ));
     }
-    let corners = want_report || !input.tex_coord_index.is_empty() || input.color.is_some() || input.normal.is_some();
-    let cc = encode_connectivity_with(input.points.len(), &input.coord_index, options.keep_isolated, corners)?;
+    let corners = want_report
+        || !input.tex_coord_index.is_empty()
+        || input.color.is_some()
+        || input.normal.is_some();
+    let cc = encode_connectivity_with(
+        input.points.len(),
+        &input.coord_index,
+        options.keep_isolated,
+        corners,
+    )?;
     let (p, num, conn) = (&cc.prepared, &cc.numbering, &cc.conn);
     let n = num.source_of_new.len();
-    let positions: Vec<[f32; 3]> = num.source_of_new.iter().map(|&v| input.points[v as usize]).collect();
+    let positions: Vec<[f32; 3]> = num
+        .source_of_new
+        .iter()
+        .map(|&v| input.points[v as usize])
+        .collect();
     let needs_runs = !input.tex_coord_index.is_empty()
-        || [&input.color, &input.normal].iter().any(|a| a.as_ref().is_some_and(|a| a.per_vertex && !a.index.is_empty()));
-    let coord_runs = if needs_runs { face_runs(&input.coord_index) } else { Vec::new() };
+        || [&input.color, &input.normal].iter().any(|a| {
+            a.as_ref()
+                .is_some_and(|a| a.per_vertex && !a.index.is_empty())
+        });
+    let coord_runs = if needs_runs {
+        face_runs(&input.coord_index)
+    } else {
+        Vec::new()
+    };
 
     let tex_bits = has_tex && !input.tex_coord_index.is_empty();
-    let adj = if tex_bits { Some(rings::Adjacency::build(conn, true).map_err(internal)?) } else { None };
+    let adj = if tex_bits {
+        Some(rings::Adjacency::build(conn, true).map_err(internal)?)
+    } else {
+        None
+    };
     let edges = (options.predictor != PredictorChoice::Delta).then(|| edges::OutEdges::build(conn));
 
     // Texture coordinates (§5).
@@ -453,7 +583,12 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
     let mut tex_bits_stream = Vec::new();
     if let Some(tc) = &input.tex_coords {
         if input.tex_coord_index.is_empty() {
-            let need = num.source_of_new.iter().map(|&v| v as usize + 1).max().unwrap_or(0);
+            let need = num
+                .source_of_new
+                .iter()
+                .map(|&v| v as usize + 1)
+                .max()
+                .unwrap_or(0);
             if tc.len() < need {
                 return Err(Refusal::new(
                     RefusalKind::TooFewValues,
@@ -462,7 +597,12 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
             }
             tex_values = Some(num.source_of_new.iter().map(|&v| tc[v as usize]).collect());
         } else {
-            let aligned = attributes::align_to_coord_index(&coord_runs, input.coord_index.len(), &input.tex_coord_index, "texCoordIndex")?;
+            let aligned = attributes::align_to_coord_index(
+                &coord_runs,
+                input.coord_index.len(),
+                &input.tex_coord_index,
+                "texCoordIndex",
+            )?;
             // Optional merge of identical (u, v).
             let mut canon: Vec<u32> = (0..tc.len() as u32).collect();
             if options.merge_equal_uv {
@@ -494,7 +634,10 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
     }
 
     // Positions (§6).
-    let par = edges.as_ref().map(|e| Parallelogram { edges: e, connected: num.connected });
+    let par = edges.as_ref().map(|e| Parallelogram {
+        edges: e,
+        connected: num.connected,
+    });
     let choose_pos = |q: &[[i32; 3]]| -> Option<(i32, Vec<[i32; 3]>)> {
         let par = || par.as_ref().expect("edge table built for parallelogram");
         match options.predictor {
@@ -502,30 +645,63 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
             PredictorChoice::Parallelogram => predict::residuals(q, par()).map(|r| (1, r)),
             // The lower residual entropy wins, delta on a tie.
             PredictorChoice::Auto => match predict::delta_and_parallelogram(q, par()) {
-                predict::BothCosts { delta: Some(dc), parallelogram: Some((pc, r)) } if pc < dc => Some((1, r)),
-                predict::BothCosts { delta: Some(_), .. } => predict::residuals(q, &Delta).map(|r| (0, r)),
-                predict::BothCosts { delta: None, parallelogram } => parallelogram.map(|(_, r)| (1, r)),
+                predict::BothCosts {
+                    delta: Some(dc),
+                    parallelogram: Some((pc, r)),
+                } if pc < dc => Some((1, r)),
+                predict::BothCosts { delta: Some(_), .. } => {
+                    predict::residuals(q, &Delta).map(|r| (0, r))
+                }
+                predict::BothCosts {
+                    delta: None,
+                    parallelogram,
+                } => parallelogram.map(|(_, r)| (1, r)),
             },
         }
     };
     let choose_delta2 = |q: &[[i32; 2]]| predict::residuals(q, &Delta).map(|r| (0, r));
     let pos = encode_points(&positions, options.positions, &choose_pos, "position")?;
     let tex = match &tex_values {
-        Some(t) => Some(encode_points(t, options.tex_coords, &choose_delta2, "texture coordinate")?),
+        Some(t) => Some(encode_points(
+            t,
+            options.tex_coords,
+            &choose_delta2,
+            "texture coordinate",
+        )?),
         None => None,
     };
 
     let mut color = match &input.color {
-        Some(a) => Some(attributes::encode(a, "color", &input.coord_index, &coord_runs, p, num, conn)?),
+        Some(a) => Some(attributes::encode(
+            a,
+            "color",
+            &input.coord_index,
+            &coord_runs,
+            p,
+            num,
+            conn,
+        )?),
         None => None,
     };
     let mut normal = match &input.normal {
-        Some(a) => Some(attributes::encode(a, "normal", &input.coord_index, &coord_runs, p, num, conn)?),
+        Some(a) => Some(attributes::encode(
+            a,
+            "normal",
+            &input.coord_index,
+            &coord_runs,
+            p,
+            num,
+            conn,
+        )?),
         None => None,
     };
     let mut version = 1;
     if options.face_constant_indices {
-        for a in [&mut color, &mut normal].into_iter().flatten().filter(|a| a.per_vertex && !a.index.is_empty()) {
+        for a in [&mut color, &mut normal]
+            .into_iter()
+            .flatten()
+            .filter(|a| a.per_vertex && !a.index.is_empty())
+        {
             if let Some(per_face) = normals::collapse_constant_faces(&a.index) {
                 a.index = per_face;
                 version = 2;
@@ -534,7 +710,10 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
     }
     let mut normal_error = 0.0;
     let mut nrm = 0;
-    if let Some(a) = normal.as_mut().filter(|a| options.normal_scale > 0 && !a.values.is_empty()) {
+    if let Some(a) = normal
+        .as_mut()
+        .filter(|a| options.normal_scale > 0 && !a.values.is_empty())
+    {
         let grid = normals::quantize(&a.values, options.normal_scale);
         normal_error = normals::max_angle_degrees(&a.values, &normals::dequantize(&grid));
         a.values = grid.iter().map(|q| q.map(|x| x as f32)).collect();
@@ -549,8 +728,16 @@ fn encode_with(input: &MeshInput, options: &MeshOptions, want_report: bool) -> R
     }
     let report = want_report.then(|| EncodeReport {
         vertex_source: num.source_of_new.clone(),
-        face_source: num.face_internal.iter().map(|&f| p.face_source[f as usize]).collect(),
-        corner_source: num.corner_he.iter().map(|&h| p.corner_source[h as usize]).collect(),
+        face_source: num
+            .face_internal
+            .iter()
+            .map(|&f| p.face_source[f as usize])
+            .collect(),
+        corner_source: num
+            .corner_he
+            .iter()
+            .map(|&h| p.corner_source[h as usize])
+            .collect(),
         connected_vertices: num.connected,
         components: cc.ff.components,
         labels: LabelCounts::of_stream(&cc.stream),
@@ -586,19 +773,32 @@ fn decode_points<const D: usize, P: Predictor<D>>(
     field: &'static str,
 ) -> Result<Vec<[f32; D]>, DecodeError> {
     if c.len() != n {
-        return Err(DecodeError::whole(field, format!("holds {} points, expected {n}", c.len())));
+        return Err(DecodeError::whole(
+            field,
+            format!("holds {} points, expected {n}", c.len()),
+        ));
     }
     match c {
         CodedPoints::Raw(v) => Ok(v.clone()),
-        CodedPoints::Grid { grid, residuals, anchor } => {
+        CodedPoints::Grid {
+            grid,
+            residuals,
+            anchor,
+        } => {
             if let Grid::Step(s) = grid {
                 if !(s.is_finite() && *s > 0.0) {
-                    return Err(DecodeError::whole(field, format!("the step {s} is not a positive number")));
+                    return Err(DecodeError::whole(
+                        field,
+                        format!("the step {s} is not a positive number"),
+                    ));
                 }
             }
             if let Grid::Decimal(d) = grid {
                 if !(1..=9).contains(d) {
-                    return Err(DecodeError::whole(field, format!("decimal grid 10^-{d} is not supported")));
+                    return Err(DecodeError::whole(
+                        field,
+                        format!("decimal grid 10^-{d} is not supported"),
+                    ));
                 }
             }
             if anchor.iter().any(|x| !x.is_finite()) {
@@ -626,13 +826,26 @@ pub fn decode_mesh(c: &CodedMesh) -> Result<DecodedMesh, DecodeError> {
 /// Decodes a coded mesh; with `apply_dup` false the copy vertices stay in the output.
 pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, DecodeError> {
     if !(c.version == 1 || c.version == 2) {
-        return Err(DecodeError::whole("version", format!("version {} is not supported (only 1 and 2)", c.version)));
+        return Err(DecodeError::whole(
+            "version",
+            format!("version {} is not supported (only 1 and 2)", c.version),
+        ));
     }
     if c.nrm != 0 && c.version < 2 {
-        return Err(DecodeError::whole("nrm", "normals on a grid need version 2"));
+        return Err(DecodeError::whole(
+            "nrm",
+            "normals on a grid need version 2",
+        ));
     }
     if c.nrm < 0 || c.nrm > normals::MAX_SCALE {
-        return Err(DecodeError::whole("nrm", format!("{} is not a grid scale (1 to {})", c.nrm, normals::MAX_SCALE)));
+        return Err(DecodeError::whole(
+            "nrm",
+            format!(
+                "{} is not a grid scale (1 to {})",
+                c.nrm,
+                normals::MAX_SCALE
+            ),
+        ));
     }
     let conn = decode_connectivity(&c.coord_index)?;
     if c.iso < 0 {
@@ -643,21 +856,38 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     if c.coord.len() != n {
         return Err(DecodeError::whole(
             "coord.point",
-            format!("holds {} points, but the connectivity has {vc} vertices and iso is {}", c.coord.len(), c.iso),
+            format!(
+                "holds {} points, but the connectivity has {vc} vertices and iso is {}",
+                c.coord.len(),
+                c.iso
+            ),
         ));
     }
     let has_bits = !c.tex_coord_index.is_empty();
     if has_bits && c.tex_coord.is_none() {
-        return Err(DecodeError::whole("texCoordIndex", "bits are given but there is no texCoord"));
+        return Err(DecodeError::whole(
+            "texCoordIndex",
+            "bits are given but there is no texCoord",
+        ));
     }
     if !(c.pred == 0 || c.pred == 1) {
-        return Err(DecodeError::whole("pred", format!("{} is not a known predictor (0 or 1)", c.pred)));
+        return Err(DecodeError::whole(
+            "pred",
+            format!("{} is not a known predictor (0 or 1)", c.pred),
+        ));
     }
-    let adj = if has_bits { Some(rings::Adjacency::build(&conn, true)?) } else { None };
+    let adj = if has_bits {
+        Some(rings::Adjacency::build(&conn, true)?)
+    } else {
+        None
+    };
 
     let points = if c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }) {
         let edges = edges::OutEdges::build(&conn);
-        let par = Parallelogram { edges: &edges, connected: conn.vertex_count };
+        let par = Parallelogram {
+            edges: &edges,
+            connected: conn.vertex_count,
+        };
         decode_points(&c.coord, n, &par, "coord.point")?
     } else {
         decode_points(&c.coord, n, &Delta, "coord.point")?
@@ -677,8 +907,14 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             tex_coords = Some(decode_points(tc, n, &Delta, "texCoord.point")?);
         }
     }
-    let color = c.color.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
-    let mut normal = c.normal.as_ref().map(|a| attributes::expand_face_constant(a, c.version, &conn));
+    let color = c
+        .color
+        .as_ref()
+        .map(|a| attributes::expand_face_constant(a, c.version, &conn));
+    let mut normal = c
+        .normal
+        .as_ref()
+        .map(|a| attributes::expand_face_constant(a, c.version, &conn));
     if let Some(a) = &color {
         attributes::check(a, "color", n, &conn, c.version)?;
     }
@@ -694,24 +930,44 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         return Err(DecodeError::whole("dup", "has an odd number of entries"));
     }
     // (Without dup pairs nothing is a copy; the flags are not needed.)
-    let mut is_copy = if c.dup.is_empty() { Vec::new() } else { vec![false; n] };
+    let mut is_copy = if c.dup.is_empty() {
+        Vec::new()
+    } else {
+        vec![false; n]
+    };
     for (k, pair) in c.dup.chunks(2).enumerate() {
         for (j, &v) in pair.iter().enumerate() {
             if v < 0 || v as usize >= n {
-                return Err(DecodeError::at("dup", 2 * k + j, format!("{v} is not a vertex id (there are {n})")));
+                return Err(DecodeError::at(
+                    "dup",
+                    2 * k + j,
+                    format!("{v} is not a vertex id (there are {n})"),
+                ));
             }
         }
         if pair[0] == pair[1] {
-            return Err(DecodeError::at("dup", 2 * k, "a vertex is listed as its own copy"));
+            return Err(DecodeError::at(
+                "dup",
+                2 * k,
+                "a vertex is listed as its own copy",
+            ));
         }
         if is_copy[pair[0] as usize] {
-            return Err(DecodeError::at("dup", 2 * k, format!("vertex {} is listed as a copy twice", pair[0])));
+            return Err(DecodeError::at(
+                "dup",
+                2 * k,
+                format!("vertex {} is listed as a copy twice", pair[0]),
+            ));
         }
         is_copy[pair[0] as usize] = true;
     }
     for (k, pair) in c.dup.chunks(2).enumerate() {
         if is_copy[pair[1] as usize] {
-            return Err(DecodeError::at("dup", 2 * k + 1, format!("the original {} is itself a copy", pair[1])));
+            return Err(DecodeError::at(
+                "dup",
+                2 * k + 1,
+                format!("the original {} is itself a copy", pair[1]),
+            ));
         }
     }
     let apply = apply_dup && !c.dup.is_empty();
@@ -732,7 +988,11 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     }
     let keep = |v: usize| !apply || !is_copy[v];
     let filter3 = |vals: &[[f32; 3]]| -> Vec<[f32; 3]> {
-        vals.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()
+        vals.iter()
+            .enumerate()
+            .filter(|(i, _)| keep(*i))
+            .map(|(_, x)| *x)
+            .collect()
     };
 
     let mut coord_index = Vec::with_capacity(conn.face_verts.len() + conn.num_faces());
@@ -752,14 +1012,24 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         }
     }
     let tex_coords = match tex_coords {
-        Some(t) if !has_bits && apply => Some(t.iter().enumerate().filter(|(i, _)| keep(*i)).map(|(_, x)| *x).collect()),
+        Some(t) if !has_bits && apply => Some(
+            t.iter()
+                .enumerate()
+                .filter(|(i, _)| keep(*i))
+                .map(|(_, x)| *x)
+                .collect(),
+        ),
         other => other,
     };
     let points = if apply { filter3(&points) } else { points };
     let fix_attr = |a: &Option<Attribute>| {
         a.as_ref().map(|a| {
             if a.per_vertex && a.index.is_empty() {
-                Attribute { values: filter3(&a.values), index: Vec::new(), per_vertex: true }
+                Attribute {
+                    values: filter3(&a.values),
+                    index: Vec::new(),
+                    per_vertex: true,
+                }
             } else {
                 a.clone()
             }

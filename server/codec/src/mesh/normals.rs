@@ -17,7 +17,10 @@ pub fn scale_for_angle(degrees: f64) -> i32 {
 
 /// The largest turn, in degrees, that the grid of scale `m` can give a normal.
 pub fn max_turn_degrees(m: i32) -> f64 {
-    (3f64.sqrt() / (2.0 * f64::from(m.max(1)))).min(1.0).asin().to_degrees()
+    (3f64.sqrt() / (2.0 * f64::from(m.max(1))))
+        .min(1.0)
+        .asin()
+        .to_degrees()
 }
 
 /// The largest scale written: finer than f32 normals are printed anyway.
@@ -114,15 +117,24 @@ mod tests {
                 .collect();
             let back = dequantize(&quantize(&values, m));
             let worst = max_angle_degrees(&values, &back);
-            assert!(worst <= degrees, "{degrees}°: scale {m} turns a vector by {worst}°");
+            assert!(
+                worst <= degrees,
+                "{degrees}°: scale {m} turns a vector by {worst}°"
+            );
         }
         assert_eq!(scale_for_angle(1.0), 50);
     }
 
     #[test]
     fn zero_and_unnormalized_vectors() {
-        assert_eq!(quantize(&[[0.0, 0.0, 0.0], [0.0, 0.0, -3.0], [1.0, 1.0, 0.0]], 50), vec![[0, 0, 0], [0, 0, -50], [35, 35, 0]]);
-        assert_eq!(dequantize(&[[0, 0, 0], [0, 0, -50]]), vec![[0.0, 0.0, 0.0], [0.0, 0.0, -1.0]]);
+        assert_eq!(
+            quantize(&[[0.0, 0.0, 0.0], [0.0, 0.0, -3.0], [1.0, 1.0, 0.0]], 50),
+            vec![[0, 0, 0], [0, 0, -50], [35, 35, 0]]
+        );
+        assert_eq!(
+            dequantize(&[[0, 0, 0], [0, 0, -50]]),
+            vec![[0.0, 0.0, 0.0], [0.0, 0.0, -1.0]]
+        );
     }
 
     #[test]

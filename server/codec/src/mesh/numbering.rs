@@ -32,8 +32,17 @@ pub struct Numbering {
 /// builds; a release build trusts it, which saves a full decode.)
 /// `corners`: whether to list `corner_he` and `face_internal` (texture coordinates, attributes
 /// and reports need them; otherwise they stay empty).
-pub fn number(p: &Prepared, ff: &FfEncoded, corners: bool) -> Result<(Numbering, Connectivity), Refusal> {
-    let internal = |m: &str| Refusal::new(RefusalKind::Internal, format!("encoder/decoder mismatch: {m}"));
+pub fn number(
+    p: &Prepared,
+    ff: &FfEncoded,
+    corners: bool,
+) -> Result<(Numbering, Connectivity), Refusal> {
+    let internal = |m: &str| {
+        Refusal::new(
+            RefusalKind::Internal,
+            format!("encoder/decoder mismatch: {m}"),
+        )
+    };
     let nvi = p.vertex_source.len();
     let mut new_of_internal = vec![NONE; nvi];
     let mut internal_of_new = Vec::with_capacity(ff.closed.len() + p.isolated.len());
@@ -63,9 +72,16 @@ pub fn number(p: &Prepared, ff: &FfEncoded, corners: bool) -> Result<(Numbering,
     conn.face_start.push(0);
     conn.hole_start.push(0);
     // A face read from its gate g: g .. end of the face's range, then its start .. g.
-    let emit = |g: u32, starts: &mut Vec<u32>, verts: &mut Vec<u32>, corners: Option<&mut Vec<u32>>| -> Result<u32, Refusal> {
+    let emit = |g: u32,
+                starts: &mut Vec<u32>,
+                verts: &mut Vec<u32>,
+                corners: Option<&mut Vec<u32>>|
+     -> Result<u32, Refusal> {
         let f = p.face_of[g as usize];
-        let (fs, fe) = (p.face_start[f as usize] as usize, p.face_start[f as usize + 1] as usize);
+        let (fs, fe) = (
+            p.face_start[f as usize] as usize,
+            p.face_start[f as usize + 1] as usize,
+        );
         let g = g as usize;
         let mut closed = true;
         for part in [&p.origin[g..fe], &p.origin[fs..g]] {
@@ -86,7 +102,12 @@ pub fn number(p: &Prepared, ff: &FfEncoded, corners: bool) -> Result<(Numbering,
         Ok(f)
     };
     for &g in ff.f_gates.iter().rev() {
-        let f = emit(g, &mut conn.face_start, &mut conn.face_verts, corners.then_some(&mut corner_he))?;
+        let f = emit(
+            g,
+            &mut conn.face_start,
+            &mut conn.face_verts,
+            corners.then_some(&mut corner_he),
+        )?;
         if corners {
             face_internal.push(f);
         }
@@ -94,7 +115,10 @@ pub fn number(p: &Prepared, ff: &FfEncoded, corners: bool) -> Result<(Numbering,
     for &g in ff.h_gates.iter().rev() {
         emit(g, &mut conn.hole_start, &mut conn.hole_verts, None)?;
     }
-    let source_of_new: Vec<u32> = internal_of_new.iter().map(|&v| p.vertex_source[v as usize]).collect();
+    let source_of_new: Vec<u32> = internal_of_new
+        .iter()
+        .map(|&v| p.vertex_source[v as usize])
+        .collect();
     let mut dup = Vec::new();
     for (n, &v) in internal_of_new.iter().enumerate() {
         if v >= p.num_input_points {
@@ -105,6 +129,14 @@ pub fn number(p: &Prepared, ff: &FfEncoded, corners: bool) -> Result<(Numbering,
             dup.push((n as u32, orig));
         }
     }
-    let num = Numbering { new_of_internal, internal_of_new, source_of_new, connected, corner_he, face_internal, dup };
+    let num = Numbering {
+        new_of_internal,
+        internal_of_new,
+        source_of_new,
+        connected,
+        corner_he,
+        face_internal,
+        dup,
+    };
     Ok((num, conn))
 }

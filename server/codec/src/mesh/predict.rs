@@ -86,7 +86,10 @@ fn written(r: i64) -> Option<i32> {
 }
 
 /// Residuals r_i = q_i − P_i for i = 0..N−2. `None` if one is beyond ±2^24.
-pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(q: &[[i32; D]], pred: &P) -> Option<Vec<[i32; D]>> {
+pub fn residuals<const D: usize, P: Predictor<D> + ?Sized>(
+    q: &[[i32; D]],
+    pred: &P,
+) -> Option<Vec<[i32; D]>> {
     let n = q.len();
     let mut out = Vec::with_capacity(n.saturating_sub(1));
     for i in 0..n.saturating_sub(1) {
@@ -139,7 +142,10 @@ pub fn delta_and_parallelogram(q: &[[i32; 3]], par: &Parallelogram) -> BothCosts
         }
     }
     let n = m * 3;
-    BothCosts { delta: delta_ok.then(|| hd.bits(n)), parallelogram: par_ok.then(|| (hp.bits(n), out)) }
+    BothCosts {
+        delta: delta_ok.then(|| hd.bits(n)),
+        parallelogram: par_ok.then(|| (hp.bits(n), out)),
+    }
 }
 
 /// Rebuilds grid coordinates from residuals (N−1 of them; q_{N−1} = 0). A residual beyond
@@ -159,7 +165,10 @@ pub fn reconstruct<const D: usize, P: Predictor<D> + ?Sized>(
                 return Err(DecodeError::at(
                     field,
                     i,
-                    format!("residual {r} is {}", crate::FloatIntError::NotExact.reason()),
+                    format!(
+                        "residual {r} is {}",
+                        crate::FloatIntError::NotExact.reason()
+                    ),
                 ));
             }
             let v = p[d] + r as i64;
@@ -185,7 +194,10 @@ struct Histogram {
 impl Histogram {
     const SMALL: i32 = 1024;
     fn new() -> Self {
-        Histogram { small: vec![0u64; (2 * Self::SMALL + 1) as usize], large: std::collections::HashMap::new() }
+        Histogram {
+            small: vec![0u64; (2 * Self::SMALL + 1) as usize],
+            large: std::collections::HashMap::new(),
+        }
     }
     #[inline]
     fn add(&mut self, v: i32) {
@@ -201,9 +213,18 @@ impl Histogram {
     /// and whatever the map's iteration order.
     fn bits(&self, n: usize) -> f64 {
         let n = n as f64;
-        let mut counts: Vec<u64> = self.small.iter().copied().filter(|&c| c > 0).chain(self.large.values().copied()).collect();
+        let mut counts: Vec<u64> = self
+            .small
+            .iter()
+            .copied()
+            .filter(|&c| c > 0)
+            .chain(self.large.values().copied())
+            .collect();
         counts.sort_unstable();
-        counts.iter().map(|&c| c as f64 * (n / c as f64).log2()).sum()
+        counts
+            .iter()
+            .map(|&c| c as f64 * (n / c as f64).log2())
+            .sum()
     }
 }
 

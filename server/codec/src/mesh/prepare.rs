@@ -27,13 +27,19 @@ pub fn face_runs(index: &[i32]) -> Vec<Run> {
     for (i, &v) in index.iter().enumerate() {
         if v == -1 {
             if i > start {
-                runs.push(Run { start: start as u32, len: (i - start) as u32 });
+                runs.push(Run {
+                    start: start as u32,
+                    len: (i - start) as u32,
+                });
             }
             start = i + 1;
         }
     }
     if index.len() > start {
-        runs.push(Run { start: start as u32, len: (index.len() - start) as u32 });
+        runs.push(Run {
+            start: start as u32,
+            len: (index.len() - start) as u32,
+        });
     }
     runs
 }
@@ -113,20 +119,33 @@ impl Prepared {
     }
 }
 
-pub fn prepare(num_points: usize, coord_index: &[i32], keep_isolated: bool) -> Result<Prepared, Refusal> {
+pub fn prepare(
+    num_points: usize,
+    coord_index: &[i32],
+    keep_isolated: bool,
+) -> Result<Prepared, Refusal> {
     prepare_with(num_points, coord_index, keep_isolated, true)
 }
 
 /// `corners`: whether to fill `corner_source` (texture coordinates, attributes and reports
 /// need it; plain positions do not).
-pub fn prepare_with(num_points: usize, coord_index: &[i32], keep_isolated: bool, corners: bool) -> Result<Prepared, Refusal> {
+pub fn prepare_with(
+    num_points: usize,
+    coord_index: &[i32],
+    keep_isolated: bool,
+    corners: bool,
+) -> Result<Prepared, Refusal> {
     if coord_index.len() >= (i32::MAX as usize) / 2 || num_points >= (i32::MAX as usize) / 2 {
-        return Err(Refusal::new(RefusalKind::TooLarge, "the mesh is too large to code"));
+        return Err(Refusal::new(
+            RefusalKind::TooLarge,
+            "the mesh is too large to code",
+        ));
     }
     let mut stats = PrepareStats::default();
     let mut vertex_source: Vec<u32> = (0..num_points as u32).collect();
     let mut origin: Vec<u32> = Vec::with_capacity(coord_index.len());
-    let mut corner_source: Vec<u32> = Vec::with_capacity(if corners { coord_index.len() } else { 0 });
+    let mut corner_source: Vec<u32> =
+        Vec::with_capacity(if corners { coord_index.len() } else { 0 });
     let mut face_of: Vec<u32> = Vec::with_capacity(coord_index.len() + coord_index.len() / 8);
     let mut face_start: Vec<u32> = vec![0];
     let mut face_source: Vec<u32> = Vec::with_capacity(coord_index.len() / 4 + 1);
@@ -154,7 +173,10 @@ pub fn prepare_with(num_points: usize, coord_index: &[i32], keep_isolated: bool,
         if end == start {
             continue;
         }
-        let run = Run { start: start as u32, len: (end - start) as u32 };
+        let run = Run {
+            start: start as u32,
+            len: (end - start) as u32,
+        };
         // This run's input face number.
         let fi = runs_seen;
         runs_seen += 1;
@@ -255,7 +277,9 @@ pub fn prepare_with(num_points: usize, coord_index: &[i32], keep_isolated: bool,
     }
 
     if keep_isolated {
-        p.isolated = (0..num_points as u32).filter(|&v| mark[v as usize] == 0).collect();
+        p.isolated = (0..num_points as u32)
+            .filter(|&v| mark[v as usize] == 0)
+            .collect();
     }
     Ok(p)
 }
@@ -409,7 +433,10 @@ fn close_holes(p: &mut Prepared) -> Result<(), Refusal> {
     for &h in &boundary {
         let d = p.dest(h) as usize;
         if in_boundary[d] != NONE {
-            return Err(Refusal::new(RefusalKind::Internal, "vertex cutting left two boundary edges ending at one vertex"));
+            return Err(Refusal::new(
+                RefusalKind::Internal,
+                "vertex cutting left two boundary edges ending at one vertex",
+            ));
         }
         in_boundary[d] = h;
     }
@@ -449,7 +476,10 @@ fn close_holes(p: &mut Prepared) -> Result<(), Refusal> {
             let nxt = in_boundary[p.origin[c as usize] as usize];
             if nxt == NONE || done[nxt as usize] {
                 if nxt != h {
-                    return Err(Refusal::new(RefusalKind::Internal, "a boundary loop does not close"));
+                    return Err(Refusal::new(
+                        RefusalKind::Internal,
+                        "a boundary loop does not close",
+                    ));
                 }
                 break;
             }
@@ -457,7 +487,10 @@ fn close_holes(p: &mut Prepared) -> Result<(), Refusal> {
         }
         p.face_start.push(p.origin.len() as u32);
         if p.degree(f) < 3 {
-            return Err(Refusal::new(RefusalKind::Internal, "a hole with fewer than 3 edges remained"));
+            return Err(Refusal::new(
+                RefusalKind::Internal,
+                "a hole with fewer than 3 edges remained",
+            ));
         }
         p.stats.holes += 1;
     }

@@ -31,7 +31,9 @@ impl Grid {
         } else if v.is_finite() && v < 0.0 && v.fract() == 0.0 && v >= -9.0 {
             Ok(Some(Grid::Decimal((-v) as u32)))
         } else {
-            Err(format!("{v} is not a step: expected 0, a positive step or -d for d in 1..9"))
+            Err(format!(
+                "{v} is not a step: expected 0, a positive step or -d for d in 1..9"
+            ))
         }
     }
 }
@@ -82,7 +84,11 @@ fn pow10(d: u32) -> f64 {
 
 /// Grid coordinates of `values` relative to `anchor`. `None` if one is out of range.
 /// Grid coordinates are i32: |q| ≤ QMAX = 2^30 by the format's limit.
-pub fn to_grid<const D: usize>(values: &[[f32; D]], anchor: [f32; D], grid: Grid) -> Option<Vec<[i32; D]>> {
+pub fn to_grid<const D: usize>(
+    values: &[[f32; D]],
+    anchor: [f32; D],
+    grid: Grid,
+) -> Option<Vec<[i32; D]>> {
     let mut out = Vec::with_capacity(values.len());
     for v in values {
         let mut q = [0i32; D];
@@ -122,7 +128,12 @@ pub fn from_grid<const D: usize>(q: [i32; D], anchor: [f32; D], grid: Grid) -> [
 }
 
 /// Largest Euclidean distance between values and their decoded grid points.
-pub fn max_error<const D: usize>(values: &[[f32; D]], q: &[[i32; D]], anchor: [f32; D], grid: Grid) -> f64 {
+pub fn max_error<const D: usize>(
+    values: &[[f32; D]],
+    q: &[[i32; D]],
+    anchor: [f32; D],
+    grid: Grid,
+) -> f64 {
     let mut worst = 0f64;
     for (v, &qq) in values.iter().zip(q) {
         let y = from_grid(qq, anchor, grid);
@@ -138,6 +149,14 @@ pub fn max_error<const D: usize>(values: &[[f32; D]], q: &[[i32; D]], anchor: [f
 }
 
 /// Whether every value decodes to exactly itself (`==` on f32, so −0 matches 0).
-pub fn exact<const D: usize>(values: &[[f32; D]], q: &[[i32; D]], anchor: [f32; D], grid: Grid) -> bool {
-    values.iter().zip(q).all(|(v, &qq)| from_grid(qq, anchor, grid) == *v)
+pub fn exact<const D: usize>(
+    values: &[[f32; D]],
+    q: &[[i32; D]],
+    anchor: [f32; D],
+    grid: Grid,
+) -> bool {
+    values
+        .iter()
+        .zip(q)
+        .all(|(v, &qq)| from_grid(qq, anchor, grid) == *v)
 }

@@ -48,7 +48,13 @@ impl<'a> Adjacency<'a> {
             vcorners[fill[v as usize] as usize] = c as u32;
             fill[v as usize] += 1;
         }
-        let adj = Adjacency { conn, nextc, prevc, vstart, vcorners };
+        let adj = Adjacency {
+            conn,
+            nextc,
+            prevc,
+            vstart,
+            vcorners,
+        };
         if !check_edges {
             return Ok(adj);
         }
@@ -59,7 +65,9 @@ impl<'a> Adjacency<'a> {
                 if mark[d as usize] == v as u32 {
                     return Err(DecodeError::whole(
                         "coordIndex",
-                        format!("the decoded mesh uses the edge {v}→{d} twice in the same direction"),
+                        format!(
+                            "the decoded mesh uses the edge {v}→{d} twice in the same direction"
+                        ),
                     ));
                 }
                 mark[d as usize] = v as u32;
@@ -100,7 +108,10 @@ impl<'a> Adjacency<'a> {
     /// The corner at `a` whose half-edge runs a→b in a real face.
     #[inline]
     pub fn find_edge(&self, a: u32, b: u32) -> Option<u32> {
-        self.corners_at(a).iter().copied().find(|&c| self.vertex(self.next(c)) == b)
+        self.corners_at(a)
+            .iter()
+            .copied()
+            .find(|&c| self.vertex(self.next(c)) == b)
     }
     /// For every corner, the corner of its twin half-edge (NONE on a boundary).
     pub fn twins(&self) -> Vec<u32> {
@@ -170,11 +181,17 @@ pub fn rings(adj: &Adjacency, twins: &[u32]) -> Result<Rings, DecodeError> {
         if n != deg {
             return Err(DecodeError::whole(
                 "coordIndex",
-                format!("decoded vertex {v} is not manifold: its ring has {n} of its {deg} corners"),
+                format!(
+                    "decoded vertex {v} is not manifold: its ring has {n} of its {deg} corners"
+                ),
             ));
         }
         boundary.push(is_boundary);
         start.push(corners.len() as u32);
     }
-    Ok(Rings { start, corners, boundary })
+    Ok(Rings {
+        start,
+        corners,
+        boundary,
+    })
 }

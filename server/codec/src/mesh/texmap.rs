@@ -50,7 +50,11 @@ pub fn encode_bits(rings: &Rings, corner_tex: &[u32]) -> (Vec<i32>, Vec<u32>) {
 }
 
 /// Decodes the bits into a texture index per decoded corner. Returns (corner_t, T).
-pub fn decode_bits(rings: &Rings, bits: &[i32], num_corners: usize) -> Result<(Vec<u32>, u32), DecodeError> {
+pub fn decode_bits(
+    rings: &Rings,
+    bits: &[i32],
+    num_corners: usize,
+) -> Result<(Vec<u32>, u32), DecodeError> {
     let nv = rings.boundary.len();
     let mut corner_t = vec![u32::MAX; num_corners];
     let mut t: u32 = 0;
@@ -58,13 +62,20 @@ pub fn decode_bits(rings: &Rings, bits: &[i32], num_corners: usize) -> Result<(V
     let read = |pos: &mut usize| -> Result<bool, DecodeError> {
         let at = *pos;
         let b = *bits.get(at).ok_or_else(|| {
-            DecodeError::whole(FIELD, format!("the bit stream ends early ({} bits)", bits.len()))
+            DecodeError::whole(
+                FIELD,
+                format!("the bit stream ends early ({} bits)", bits.len()),
+            )
         })?;
         *pos += 1;
         match b {
             0 => Ok(false),
             1 => Ok(true),
-            _ => Err(DecodeError::at(FIELD, at, format!("{b} is not a bit (0 or 1)"))),
+            _ => Err(DecodeError::at(
+                FIELD,
+                at,
+                format!("{b} is not a bit (0 or 1)"),
+            )),
         }
     };
     let mut cb: Vec<bool> = Vec::new();
@@ -83,7 +94,11 @@ pub fn decode_bits(rings: &Rings, bits: &[i32], num_corners: usize) -> Result<(V
             cb.push(read(&mut pos)?);
         }
         let first = cb.iter().position(|&b| b).ok_or_else(|| {
-            DecodeError::at(FIELD, vbit_at, format!("vertex {v} is marked non-smooth but all its corner bits are 0"))
+            DecodeError::at(
+                FIELD,
+                vbit_at,
+                format!("vertex {v} is marked non-smooth but all its corner bits are 0"),
+            )
         })?;
         let m = ring.len();
         for j in 0..m {
@@ -98,7 +113,11 @@ pub fn decode_bits(rings: &Rings, bits: &[i32], num_corners: usize) -> Result<(V
         }
     }
     if pos != bits.len() {
-        return Err(DecodeError::at(FIELD, pos, format!("{} bits left over after the last vertex", bits.len() - pos)));
+        return Err(DecodeError::at(
+            FIELD,
+            pos,
+            format!("{} bits left over after the last vertex", bits.len() - pos),
+        ));
     }
     Ok((corner_t, t))
 }

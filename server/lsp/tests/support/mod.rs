@@ -4,7 +4,9 @@
 use std::time::Duration;
 
 use serde_json::{json, Value};
-use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream, ReadHalf, WriteHalf};
+use tokio::io::{
+    AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream, ReadHalf, WriteHalf,
+};
 
 pub struct TestClient {
     write: WriteHalf<DuplexStream>,
@@ -28,7 +30,12 @@ impl TestClient {
         let (server_read, server_write) = tokio::io::split(server_end);
         tokio::spawn(wrl_lsp::serve(server_read, server_write));
         let (read, write) = tokio::io::split(client_end);
-        TestClient { write, read: BufReader::new(read), next_id: 1, notifications: Vec::new() }
+        TestClient {
+            write,
+            read: BufReader::new(read),
+            next_id: 1,
+            notifications: Vec::new(),
+        }
     }
 
     pub async fn send(&mut self, msg: Value) {
@@ -62,9 +69,12 @@ impl TestClient {
     pub async fn request(&mut self, method: &str, params: Value) -> Value {
         let id = self.next_id;
         self.next_id += 1;
-        self.send(json!({"jsonrpc": "2.0", "id": id, "method": method, "params": params})).await;
+        self.send(json!({"jsonrpc": "2.0", "id": id, "method": method, "params": params}))
+            .await;
         loop {
-            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("a response in time");
+            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive())
+                .await
+                .expect("a response in time");
             if msg.get("id") == Some(&json!(id)) && msg.get("method").is_none() {
                 return msg;
             }
@@ -73,16 +83,21 @@ impl TestClient {
     }
 
     pub async fn notify(&mut self, method: &str, params: Value) {
-        self.send(json!({"jsonrpc": "2.0", "method": method, "params": params})).await;
+        self.send(json!({"jsonrpc": "2.0", "method": method, "params": params}))
+            .await;
     }
 
     /// The next `publishDiagnostics` for `uri`.
     pub async fn diagnostics(&mut self, uri: &str) -> Value {
-        if let Some(i) = self.notifications.iter().position(|n| n["method"] == "textDocument/publishDiagnostics" && n["params"]["uri"] == uri) {
+        if let Some(i) = self.notifications.iter().position(|n| {
+            n["method"] == "textDocument/publishDiagnostics" && n["params"]["uri"] == uri
+        }) {
             return self.notifications.remove(i)["params"].clone();
         }
         loop {
-            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("diagnostics in time");
+            let msg = tokio::time::timeout(Duration::from_secs(10), self.receive())
+                .await
+                .expect("diagnostics in time");
             if msg["method"] == "textDocument/publishDiagnostics" && msg["params"]["uri"] == uri {
                 return msg["params"].clone();
             }
@@ -90,13 +105,22 @@ impl TestClient {
     }
 
     pub async fn initialize(&mut self, capabilities: Value) -> Value {
-        let r = self.request("initialize", json!({"processId": null, "rootUri": null, "capabilities": capabilities})).await;
+        let r = self
+            .request(
+                "initialize",
+                json!({"processId": null, "rootUri": null, "capabilities": capabilities}),
+            )
+            .await;
         self.notify("initialized", json!({})).await;
         r["result"].clone()
     }
 
     pub async fn open(&mut self, uri: &str, text: &str) {
-        self.notify("textDocument/didOpen", json!({"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}})).await;
+        self.notify(
+            "textDocument/didOpen",
+            json!({"textDocument": {"uri": uri, "languageId": "vrml", "version": 1, "text": text}}),
+        )
+        .await;
     }
 }
 
@@ -108,7 +132,6 @@ pub fn pos_of(text: &str, needle: &str, nth: usize) -> Value {
     json!({"line": line, "character": text[start..at].encode_utf16().count()})
 }
 
-
 /// Line and UTF-16 column of a byte offset.
 pub fn pos_at(text: &str, at: usize) -> Value {
     let line = text[..at].matches('\n').count();
@@ -118,8 +141,15 @@ pub fn pos_at(text: &str, at: usize) -> Value {
 
 /// The byte offset of an LSP position (UTF-16 columns).
 pub fn offset_of(text: &str, pos: &Value) -> usize {
-    let (line, col) = (pos["line"].as_u64().unwrap() as usize, pos["character"].as_u64().unwrap() as usize);
-    let start = text.split_inclusive('\n').take(line).map(str::len).sum::<usize>();
+    let (line, col) = (
+        pos["line"].as_u64().unwrap() as usize,
+        pos["character"].as_u64().unwrap() as usize,
+    );
+    let start = text
+        .split_inclusive('\n')
+        .take(line)
+        .map(str::len)
+        .sum::<usize>();
     let mut units = 0;
     for (i, ch) in text[start..].char_indices() {
         if units >= col || ch == '\n' {
@@ -132,8 +162,16 @@ pub fn offset_of(text: &str, pos: &Value) -> usize {
 
 /// Applies a list of LSP text edits (all against the original text) as a client would.
 pub fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
-    let mut spans: Vec<(usize, usize, &str)> =
-        edits.iter().map(|e| (offset_of(text, &e["range"]["start"]), offset_of(text, &e["range"]["end"]), e["newText"].as_str().unwrap())).collect();
+    let mut spans: Vec<(usize, usize, &str)> = edits
+        .iter()
+        .map(|e| {
+            (
+                offset_of(text, &e["range"]["start"]),
+                offset_of(text, &e["range"]["end"]),
+                e["newText"].as_str().unwrap(),
+            )
+        })
+        .collect();
     spans.sort_by_key(|s| std::cmp::Reverse(s.0));
     let mut out = text.to_string();
     for (a, b, insert) in spans {
@@ -145,17 +183,24 @@ pub fn apply_lsp_edits(text: &str, edits: &[Value]) -> String {
 impl TestClient {
     /// Waits for the server's request `method` and answers it with `result`; returns its params.
     pub async fn answer(&mut self, method: &str, result: Value) -> Value {
-        let msg = match self.notifications.iter().position(|n| n["method"] == method && n.get("id").is_some()) {
+        let msg = match self
+            .notifications
+            .iter()
+            .position(|n| n["method"] == method && n.get("id").is_some())
+        {
             Some(i) => self.notifications.remove(i),
             None => loop {
-                let msg = tokio::time::timeout(Duration::from_secs(10), self.receive()).await.expect("the request in time");
+                let msg = tokio::time::timeout(Duration::from_secs(10), self.receive())
+                    .await
+                    .expect("the request in time");
                 if msg["method"] == method && msg.get("id").is_some() {
                     break msg;
                 }
                 self.notifications.push(msg);
             },
         };
-        self.send(json!({"jsonrpc": "2.0", "id": msg["id"], "result": result})).await;
+        self.send(json!({"jsonrpc": "2.0", "id": msg["id"], "result": result}))
+            .await;
         msg["params"].clone()
     }
 }

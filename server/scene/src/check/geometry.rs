@@ -14,13 +14,20 @@ use wrl_syntax::TokenKind;
 pub(super) fn count_numbers(value: &Value<'_>) -> usize {
     match value {
         Value::NumArray(t) => t.array_info().count as usize,
-        Value::Sf(n) | Value::Mf(n) => n.significant_tokens().filter(|t| t.kind() == TokenKind::Number).count(),
+        Value::Sf(n) | Value::Mf(n) => n
+            .significant_tokens()
+            .filter(|t| t.kind() == TokenKind::Number)
+            .count(),
         _ => 0,
     }
 }
 
 /// A field's index list with the field, so that offsets can be made absolute.
-fn field_list<'a>(view: &NodeView<'a>, name: &str, lists: ListSource<'_>) -> Option<(FieldView<'a>, Arc<IndexList>)> {
+fn field_list<'a>(
+    view: &NodeView<'a>,
+    name: &str,
+    lists: ListSource<'_>,
+) -> Option<(FieldView<'a>, Arc<IndexList>)> {
     let field = view.field(name)?;
     let list = lists.list(&field)?;
     Some((field, list))
@@ -28,7 +35,10 @@ fn field_list<'a>(view: &NodeView<'a>, name: &str, lists: ListSource<'_>) -> Opt
 
 fn flag(view: &NodeView<'_>, name: &str) -> bool {
     match view.field(name).and_then(|f| f.value()) {
-        Some(Value::Sf(n)) => n.significant_tokens().next().is_none_or(|t| t.kind() != TokenKind::KwFalse),
+        Some(Value::Sf(n)) => n
+            .significant_tokens()
+            .next()
+            .is_none_or(|t| t.kind() != TokenKind::KwFalse),
         _ => true,
     }
 }
@@ -43,13 +53,24 @@ fn property_count<'a>(
     resolve: &dyn Fn(&Value<'a>) -> Option<NodeView<'a>>,
 ) -> Option<usize> {
     let node = resolve(&view.field(field)?.value()?)?;
-    let count = node.field(array).and_then(|f| f.value()).map(|v| count_numbers(&v)).unwrap_or(0);
+    let count = node
+        .field(array)
+        .and_then(|f| f.value())
+        .map(|v| count_numbers(&v))
+        .unwrap_or(0);
     Some(count / per)
 }
 
 /// The first entry that is neither `-1` nor an index below `limit`, reported with the count of
 /// such entries. The list's extremes say whether there is one; only then is it read again.
-fn range_error(field: &FieldView<'_>, list: &IndexList, limit: usize, name: &str, what: &str, out: &mut Vec<Diagnostic>) {
+fn range_error(
+    field: &FieldView<'_>,
+    list: &IndexList,
+    limit: usize,
+    name: &str,
+    what: &str,
+    out: &mut Vec<Diagnostic>,
+) {
     if list.in_range(limit) {
         return;
     }
@@ -63,12 +84,19 @@ fn range_error(field: &FieldView<'_>, list: &IndexList, limit: usize, name: &str
     });
     if let Some((at, v)) = first {
         let len = numbers_len(v);
-        let more = if bad > 1 { format!(" ({bad} indices out of range in all)") } else { String::new() };
+        let more = if bad > 1 {
+            format!(" ({bad} indices out of range in all)")
+        } else {
+            String::new()
+        };
         out.push(Diagnostic::error(
             "index-range",
             at,
             at + len,
-            format!("{name} index {v} is out of range: there {} {limit} {what}{more}", if limit == 1 { "is" } else { "are" }),
+            format!(
+                "{name} index {v} is out of range: there {} {limit} {what}{more}",
+                if limit == 1 { "is" } else { "are" }
+            ),
         ));
     }
 }
@@ -92,7 +120,12 @@ pub fn check<'a>(
             let colors = property_count(view, "color", "color", 3, resolve);
             if let (Some(p), Some(c), Some(f)) = (points, colors, view.field("color")) {
                 if c < p {
-                    out.push(Diagnostic::error("index-range", f.0.start(), f.0.end(), format!("PointSet has {p} points but only {c} colors")));
+                    out.push(Diagnostic::error(
+                        "index-range",
+                        f.0.start(),
+                        f.0.end(),
+                        format!("PointSet has {p} points but only {c} colors"),
+                    ));
                 }
             }
         }
@@ -107,7 +140,9 @@ fn indexed<'a>(
     lists: ListSource<'_>,
     out: &mut Vec<Diagnostic>,
 ) {
-    let Some((coord_field, coord_index)) = field_list(view, "coordIndex", lists) else { return };
+    let Some((coord_field, coord_index)) = field_list(view, "coordIndex", lists) else {
+        return;
+    };
     let faces = coord_index.faces;
     let points = property_count(view, "coord", "point", 3, resolve);
     // An empty Coordinate is often filled at run time by a Script; there is nothing to check.
@@ -117,29 +152,74 @@ fn indexed<'a>(
     if is_face_set {
         if let Some(first) = coord_index.first_degenerate {
             let at = coord_field.0.start() + first;
-            let more = if coord_index.degenerate > 1 { format!(" ({} such faces)", coord_index.degenerate) } else { String::new() };
-            out.push(Diagnostic::warning("face-degenerate", at, at + 1, format!("face with fewer than 3 distinct vertices{more}")));
+            let more = if coord_index.degenerate > 1 {
+                format!(" ({} such faces)", coord_index.degenerate)
+            } else {
+                String::new()
+            };
+            out.push(Diagnostic::warning(
+                "face-degenerate",
+                at,
+                at + 1,
+                format!("face with fewer than 3 distinct vertices{more}"),
+            ));
         }
-        if let Some((tex_field, tex_index)) = field_list(view, "texCoordIndex", lists).filter(|(_, t)| t.len > 0) {
-            per_corner(&tex_index, &coord_index, "texCoordIndex", &tex_field, &coord_field, out);
-            if let Some(t) = property_count(view, "texCoord", "point", 2, resolve).filter(|&t| t > 0) {
-                range_error(&tex_field, &tex_index, t, "texCoordIndex", "texture coordinates", out);
+        if let Some((tex_field, tex_index)) =
+            field_list(view, "texCoordIndex", lists).filter(|(_, t)| t.len > 0)
+        {
+            per_corner(
+                &tex_index,
+                &coord_index,
+                "texCoordIndex",
+                &tex_field,
+                &coord_field,
+                out,
+            );
+            if let Some(t) =
+                property_count(view, "texCoord", "point", 2, resolve).filter(|&t| t > 0)
+            {
+                range_error(
+                    &tex_field,
+                    &tex_index,
+                    t,
+                    "texCoordIndex",
+                    "texture coordinates",
+                    out,
+                );
             }
         }
     }
-    let max_vertex = if coord_index.len == 0 { -1 } else { coord_index.max };
+    let max_vertex = if coord_index.len == 0 {
+        -1
+    } else {
+        coord_index.max
+    };
     let properties: &[(&str, &str, &str, &str, &str)] = if is_face_set {
-        &[("color", "color", "colorIndex", "colorPerVertex", "colors"), ("normal", "vector", "normalIndex", "normalPerVertex", "normals")]
+        &[
+            ("color", "color", "colorIndex", "colorPerVertex", "colors"),
+            (
+                "normal",
+                "vector",
+                "normalIndex",
+                "normalPerVertex",
+                "normals",
+            ),
+        ]
     } else {
         &[("color", "color", "colorIndex", "colorPerVertex", "colors")]
     };
     for &(field, array, index_field, per_vertex_flag, what) in properties {
-        let Some(count) = property_count(view, field, array, 3, resolve) else { continue };
+        let Some(count) = property_count(view, field, array, 3, resolve) else {
+            continue;
+        };
         if count == 0 {
             continue;
         }
         let per_vertex = flag(view, per_vertex_flag);
-        let place = view.field(field).map(|f| (f.0.start(), f.0.end())).unwrap_or((0, 0));
+        let place = view
+            .field(field)
+            .map(|f| (f.0.start(), f.0.end()))
+            .unwrap_or((0, 0));
         match field_list(view, index_field, lists).filter(|(_, l)| l.len > 0) {
             Some((f, index)) => {
                 if per_vertex {
@@ -154,16 +234,15 @@ fn indexed<'a>(
                 }
                 range_error(&f, &index, count, index_field, what, out);
             }
-            None if per_vertex => {
-                if max_vertex >= count as i64 {
-                    out.push(Diagnostic::error(
-                        "index-range",
-                        place.0,
-                        place.1,
-                        format!("coordIndex uses vertex {max_vertex} but there are only {count} {what} (one per vertex, no {index_field})"),
-                    ));
-                }
+            None if per_vertex && max_vertex >= count as i64 => {
+                out.push(Diagnostic::error(
+                    "index-range",
+                    place.0,
+                    place.1,
+                    format!("coordIndex uses vertex {max_vertex} but there are only {count} {what} (one per vertex, no {index_field})"),
+                ));
             }
+            None if per_vertex => {}
             None if count < faces => {
                 out.push(Diagnostic::error(
                     "index-range",
@@ -180,7 +259,14 @@ fn indexed<'a>(
 /// A per-corner index must have one entry per corner of every face, with `-1` where
 /// `coordIndex` has them. The summaries' fingerprints say whether the structures match; only
 /// when they do not are the lists read again to say where.
-fn per_corner(index: &IndexList, coord: &IndexList, name: &str, field: &FieldView<'_>, coord_field: &FieldView<'_>, out: &mut Vec<Diagnostic>) {
+fn per_corner(
+    index: &IndexList,
+    coord: &IndexList,
+    name: &str,
+    field: &FieldView<'_>,
+    coord_field: &FieldView<'_>,
+    out: &mut Vec<Diagnostic>,
+) {
     if index.faces == coord.faces && index.face_print == coord.face_print {
         return;
     }

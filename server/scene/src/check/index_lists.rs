@@ -43,7 +43,12 @@ struct Chunk {
 impl Chunk {
     fn shifted(&self, by: i64) -> Chunk {
         let at = |x: u32| (x as i64 + by) as u32;
-        Chunk { start: at(self.start), end: at(self.end), first_degenerate: self.first_degenerate.map(at), ..self.clone() }
+        Chunk {
+            start: at(self.start),
+            end: at(self.end),
+            first_degenerate: self.first_degenerate.map(at),
+            ..self.clone()
+        }
     }
 }
 
@@ -67,7 +72,16 @@ pub struct IndexList {
 
 impl IndexList {
     fn from_chunks(chunks: Vec<Chunk>) -> IndexList {
-        let mut list = IndexList { len: 0, min: i64::MAX, max: i64::MIN, faces: 0, face_print: 0, degenerate: 0, first_degenerate: None, chunks: Vec::new() };
+        let mut list = IndexList {
+            len: 0,
+            min: i64::MAX,
+            max: i64::MIN,
+            faces: 0,
+            face_print: 0,
+            degenerate: 0,
+            first_degenerate: None,
+            chunks: Vec::new(),
+        };
         for c in &chunks {
             list.len += c.entries as usize;
             list.min = list.min.min(c.min);
@@ -111,7 +125,18 @@ fn value_text<'a>(field: &FieldView<'a>) -> Option<(u32, &'a [u8])> {
 /// With `to_end`, a last face without `-1` is kept; without it, the text must end at a face
 /// boundary (`None` otherwise), as a re-read stretch inside a list does.
 fn read_chunks(text: &[u8], offset: u32, to_end: bool) -> Option<Vec<Chunk>> {
-    let new_chunk = |start: u32| Chunk { start, end: start, entries: 0, min: i64::MAX, max: i64::MIN, faces: 0, print: 0, power: 1, degenerate: 0, first_degenerate: None };
+    let new_chunk = |start: u32| Chunk {
+        start,
+        end: start,
+        entries: 0,
+        min: i64::MAX,
+        max: i64::MIN,
+        faces: 0,
+        print: 0,
+        power: 1,
+        degenerate: 0,
+        first_degenerate: None,
+    };
     let mut chunks = Vec::new();
     let mut chunk = new_chunk(offset);
     let mut face: Vec<i64> = Vec::new();
@@ -119,7 +144,10 @@ fn read_chunks(text: &[u8], offset: u32, to_end: bool) -> Option<Vec<Chunk>> {
     let mut face_start: Option<u32> = None;
     let close = |chunk: &mut Chunk, face: &mut Vec<i64>, at: u32| {
         chunk.faces += 1;
-        chunk.print = chunk.print.wrapping_mul(PRINT_BASE).wrapping_add(face.len() as u64 + 1);
+        chunk.print = chunk
+            .print
+            .wrapping_mul(PRINT_BASE)
+            .wrapping_add(face.len() as u64 + 1);
         chunk.power = chunk.power.wrapping_mul(PRINT_BASE);
         if !distinct_at_least_3(face) {
             chunk.degenerate += 1;
@@ -234,7 +262,11 @@ fn key(green: &Arc<GreenNode>) -> usize {
 
 /// The innermost field whose value holds `offset`.
 fn field_at(tree: &Tree, offset: u32) -> Option<SyntaxNode<'_>> {
-    tree.root().ancestors_at(offset).into_iter().rev().find(|n| n.kind() == NodeKind::Field)
+    tree.root()
+        .ancestors_at(offset)
+        .into_iter()
+        .rev()
+        .find(|n| n.kind() == NodeKind::Field)
 }
 
 impl CheckCache {
@@ -270,22 +302,36 @@ impl CheckCache {
     fn insert(&self, green: &Arc<GreenNode>, list: Option<Arc<IndexList>>) {
         let mut lists = self.lock();
         let now = lists.generation;
-        lists.entries.insert(key(green), Entry { _pinned: green.clone(), list, last_used: now });
+        lists.entries.insert(
+            key(green),
+            Entry {
+                _pinned: green.clone(),
+                list,
+                last_used: now,
+            },
+        );
     }
 
     /// Tells the cache that `new` is `old` after `edit`. When the edit stayed inside a number
     /// list whose summary is cached, the new list's summary is made from the old one by
     /// re-reading only the chunks the edit touched. Returns how many bytes were read.
     pub fn carry_over(&self, old: &Tree, edit: &Edit, new: &Tree) -> Option<usize> {
-        let (old_field, new_field) = (field_at(old, edit.start as u32)?, field_at(new, edit.start as u32)?);
+        let (old_field, new_field) = (
+            field_at(old, edit.start as u32)?,
+            field_at(new, edit.start as u32)?,
+        );
         let delta = edit.new_end as i64 - edit.old_end as i64;
-        if old_field.start() != new_field.start() || old_field.end() as i64 + delta != new_field.end() as i64 {
+        if old_field.start() != new_field.start()
+            || old_field.end() as i64 + delta != new_field.end() as i64
+        {
             return None;
         }
         let old_list = {
             let lists = self.lock();
             match lists.entries.get(&key(old_field.green())) {
-                Some(Entry { list: Some(list), .. }) => list.clone(),
+                Some(Entry {
+                    list: Some(list), ..
+                }) => list.clone(),
                 _ => return None,
             }
         };
@@ -308,14 +354,19 @@ impl CheckCache {
         let from = chunks[first].start;
         let to = (chunks[last].end as i64 + delta) as u32;
         let value_offset = new_value_start - base;
-        let stretch = new_text.get(from.checked_sub(value_offset)? as usize..to.checked_sub(value_offset)? as usize)?;
+        let stretch = new_text.get(
+            from.checked_sub(value_offset)? as usize..to.checked_sub(value_offset)? as usize,
+        )?;
         let Some(middle) = read_chunks(stretch, from, false) else {
             return Some(self.read_whole(&new_view, new_field.green()));
         };
         let mut merged = chunks[..first].to_vec();
         merged.extend(middle.into_iter().filter(|c| c.entries > 0));
         merged.extend(chunks[last + 1..].iter().map(|c| c.shifted(delta)));
-        self.insert(new_field.green(), Some(Arc::new(IndexList::from_chunks(merged))));
+        self.insert(
+            new_field.green(),
+            Some(Arc::new(IndexList::from_chunks(merged))),
+        );
         Some(stretch.len())
     }
 
@@ -347,23 +398,41 @@ mod tests {
 
     /// The summary of the only coordIndex of `text`.
     fn summary(tree: &Tree) -> IndexList {
-        let at = tree.text().windows(10).position(|w| w == b"coordIndex").unwrap() as u32;
+        let at = tree
+            .text()
+            .windows(10)
+            .position(|w| w == b"coordIndex")
+            .unwrap() as u32;
         let field = field_at(tree, at + 12).unwrap();
         IndexList::read(&FieldView(field)).unwrap()
     }
 
     fn big_scene() -> Vec<u8> {
         // Face 17,000 (in a late chunk) is degenerate: edits before it must move its position.
-        let faces: Vec<String> =
-            (0..20_000).map(|i| if i == 17_000 { "1 1 2 -1".to_string() } else { format!("{} {} {} -1", i % 7, (i + 1) % 7, (i + 2) % 7) }).collect();
-        format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coordIndex [ {} ] }} }}\n", faces.join(" ")).into_bytes()
+        let faces: Vec<String> = (0..20_000)
+            .map(|i| {
+                if i == 17_000 {
+                    "1 1 2 -1".to_string()
+                } else {
+                    format!("{} {} {} -1", i % 7, (i + 1) % 7, (i + 2) % 7)
+                }
+            })
+            .collect();
+        format!(
+            "#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ coordIndex [ {} ] }} }}\n",
+            faces.join(" ")
+        )
+        .into_bytes()
     }
 
     #[test]
     fn a_carried_over_summary_equals_a_fresh_read() {
         let text = big_scene();
         let tree = wrl_syntax::parse(text.clone());
-        assert!(summary(&tree).chunks.len() > 5, "the list spans several chunks");
+        assert!(
+            summary(&tree).chunks.len() > 5,
+            "the list spans several chunks"
+        );
         // Edits in the first, a middle and the last chunk, that add and remove faces and
         // indices, make faces degenerate, and touch a chunk boundary.
         let list_start = text.windows(12).position(|w| w == b"coordIndex [").unwrap() + 13;
@@ -372,7 +441,11 @@ mod tests {
             (170_000, 170_001, b""),
             (150_000, 150_000, b" -1 "),
             (100_000, 100_010, b" 1 1 1 -1 "),
-            (list_start + 32 * 1024 - 40, list_start + 32 * 1024 + 40, b" -1 5 "),
+            (
+                list_start + 32 * 1024 - 40,
+                list_start + 32 * 1024 + 40,
+                b" -1 5 ",
+            ),
             (list_start + 64 * 1024 - 3, list_start + 64 * 1024 + 3, b"-"),
             (text.len() - 30, text.len() - 30, b" 8 "),
             (list_start + 5, list_start + 40_000, b" "),
@@ -385,15 +458,37 @@ mod tests {
             assert!(cache.get(&FieldView(field)).is_some());
             let (edit, new_text) = Edit::apply(&text, start, end, insert);
             let (new_tree, _) = wrl_syntax::reparse(&tree, &edit, new_text.clone());
-            let read = cache.carry_over(&tree, &edit, &new_tree).expect("carried over");
+            let read = cache
+                .carry_over(&tree, &edit, &new_tree)
+                .expect("carried over");
             let new_field = field_at(&new_tree, start as u32).unwrap();
-            let carried = cache.lock().entries.get(&key(new_field.green())).map(|e| e.list.clone()).expect("an entry for the new list");
+            let carried = cache
+                .lock()
+                .entries
+                .get(&key(new_field.green()))
+                .map(|e| e.list.clone())
+                .expect("an entry for the new list");
             let fresh = IndexList::read(&FieldView(new_field)).map(Arc::new);
             // Inside the list, a valid edit costs a chunk or two; one that makes a word that is
             // not a number is read whole (it is a type error).
             let in_the_middle = start > list_start + 1000 && end < text.len() - 40_000;
-            assert!(!in_the_middle || fresh.is_none() || read < 70_000, "{read} bytes read for {edit:?}");
-            let aggregates = |l: &Option<Arc<IndexList>>| l.as_deref().map(|l| (l.len, l.faces, l.face_print, l.degenerate, l.first_degenerate, l.min, l.max));
+            assert!(
+                !in_the_middle || fresh.is_none() || read < 70_000,
+                "{read} bytes read for {edit:?}"
+            );
+            let aggregates = |l: &Option<Arc<IndexList>>| {
+                l.as_deref().map(|l| {
+                    (
+                        l.len,
+                        l.faces,
+                        l.face_print,
+                        l.degenerate,
+                        l.first_degenerate,
+                        l.min,
+                        l.max,
+                    )
+                })
+            };
             assert_eq!(aggregates(&carried), aggregates(&fresh), "edit {edit:?}");
         }
     }

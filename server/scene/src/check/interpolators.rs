@@ -19,15 +19,30 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     let key_value = view.field("keyValue").and_then(|f| f.value());
     let keys = key.as_ref().map(count_numbers).unwrap_or(0);
     let values = key_value.as_ref().map(count_numbers).unwrap_or(0) / per;
-    let counts_match = if sets { keys == 0 && values == 0 || keys > 0 && values.is_multiple_of(keys) } else { keys == values };
+    let counts_match = if sets {
+        keys == 0 && values == 0 || keys > 0 && values.is_multiple_of(keys)
+    } else {
+        keys == values
+    };
     if !counts_match {
-        let at = key_value.as_ref().or(key.as_ref()).map(|v| (v.start(), v.end())).unwrap_or((view.0.start(), view.0.end()));
-        let want = if sets { "a multiple of the key count" } else { "one per key" };
+        let at = key_value
+            .as_ref()
+            .or(key.as_ref())
+            .map(|v| (v.start(), v.end()))
+            .unwrap_or((view.0.start(), view.0.end()));
+        let want = if sets {
+            "a multiple of the key count"
+        } else {
+            "one per key"
+        };
         out.push(Diagnostic::error(
             "key-count",
             at.0,
             at.1,
-            format!("{} has {keys} keys and {values} keyValues; there must be {want}", def.name),
+            format!(
+                "{} has {keys} keys and {values} keyValues; there must be {want}",
+                def.name
+            ),
         ));
     }
     if let Some(k) = key {
@@ -43,14 +58,20 @@ fn key_order(key: &Value<'_>, out: &mut Vec<Diagnostic>) {
     };
     let mut previous: Option<f64> = None;
     for (at, word) in numbers::words(text) {
-        let Some(k) = numbers::parse_float(word) else { return };
+        let Some(k) = numbers::parse_float(word) else {
+            return;
+        };
         if previous.is_some_and(|p| k < p) {
             let at = start + at as u32;
             out.push(Diagnostic::error(
                 "key-order",
                 at,
                 at + word.len() as u32,
-                format!("key {} is smaller than the key before it ({}); keys must not decrease", String::from_utf8_lossy(word), previous.unwrap()),
+                format!(
+                    "key {} is smaller than the key before it ({}); keys must not decrease",
+                    String::from_utf8_lossy(word),
+                    previous.unwrap()
+                ),
             ));
             return;
         }

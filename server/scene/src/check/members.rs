@@ -21,14 +21,24 @@ pub struct Decl {
 
 impl Decl {
     pub fn new(name: String, ty: Option<FieldType>, access: Access, span: (u32, u32)) -> Decl {
-        Decl { name, ty, access, span, accepts: Cell::new(NodeClasses::ANY) }
+        Decl {
+            name,
+            ty,
+            access,
+            span,
+            accepts: Cell::new(NodeClasses::ANY),
+        }
     }
 
     /// Restricts what an instance may pass in this field to what an IS-bound inner field takes.
     pub fn narrow_accepts(&self, inner: NodeClasses) {
         let current = self.accepts.get();
         let narrowed = NodeClasses(current.0 & inner.0);
-        self.accepts.set(if narrowed.is_empty() { current } else { narrowed });
+        self.accepts.set(if narrowed.is_empty() {
+            current
+        } else {
+            narrowed
+        });
     }
 }
 
@@ -44,7 +54,12 @@ pub struct ProtoType {
 
 impl ProtoType {
     pub fn new(name: String, decls: Vec<Decl>, external: bool) -> ProtoType {
-        ProtoType { name, decls, external, classes: Cell::new(NodeClasses::NONE) }
+        ProtoType {
+            name,
+            decls,
+            external,
+            classes: Cell::new(NodeClasses::NONE),
+        }
     }
     pub fn set_classes(&self, classes: NodeClasses) {
         self.classes.set(classes);
@@ -81,17 +96,33 @@ fn implied_role(declared: &str, used: &str, access: Access) -> Access {
 fn decl_member(decls: &[Decl], name: &str) -> Option<Member> {
     let exact = decls.iter().find(|d| d.name == name);
     let implied = || {
-        let base = name.strip_prefix("set_").or_else(|| name.strip_suffix("_changed"))?;
-        decls.iter().find(|d| d.name == base && d.access == Access::ExposedField)
+        let base = name
+            .strip_prefix("set_")
+            .or_else(|| name.strip_suffix("_changed"))?;
+        decls
+            .iter()
+            .find(|d| d.name == base && d.access == Access::ExposedField)
     };
     let d = exact.or_else(implied)?;
-    let accepts = if d.ty.is_some_and(FieldType::is_node) { d.accepts.get() } else { NodeClasses::NONE };
-    Some(Member { ty: d.ty, role: implied_role(&d.name, name, d.access), accepts })
+    let accepts = if d.ty.is_some_and(FieldType::is_node) {
+        d.accepts.get()
+    } else {
+        NodeClasses::NONE
+    };
+    Some(Member {
+        ty: d.ty,
+        role: implied_role(&d.name, name, d.access),
+        accepts,
+    })
 }
 
 fn builtin_member(def: &NodeDef, name: &str) -> Option<Member> {
     let f = def.field(name)?;
-    Some(Member { ty: Some(f.ty), role: implied_role(f.name, name, f.access), accepts: f.accepts })
+    Some(Member {
+        ty: Some(f.ty),
+        role: implied_role(f.name, name, f.access),
+        accepts: f.accepts,
+    })
 }
 
 impl NodeType {
@@ -121,7 +152,8 @@ impl NodeType {
     pub fn member(&self, name: &str) -> Option<Member> {
         match self {
             NodeType::Builtin(d) => builtin_member(d, name),
-            NodeType::Script(decls) => decl_member(decls, name).or_else(|| builtin_member(node_table::node_def("Script")?, name)),
+            NodeType::Script(decls) => decl_member(decls, name)
+                .or_else(|| builtin_member(node_table::node_def("Script")?, name)),
             NodeType::Proto(p) => decl_member(&p.decls, name),
             NodeType::Unknown => None,
         }
@@ -131,13 +163,19 @@ impl NodeType {
     /// declared as `set_x`.
     pub fn event_in(&self, name: &str) -> Option<Member> {
         let found = self.member(name).filter(|m| m.role.can_receive());
-        found.or_else(|| self.member(&format!("set_{name}")).filter(|m| m.role.can_receive()))
+        found.or_else(|| {
+            self.member(&format!("set_{name}"))
+                .filter(|m| m.role.can_receive())
+        })
     }
 
     /// The member a ROUTE may come from; `x` also finds an eventOut declared as `x_changed`.
     pub fn event_out(&self, name: &str) -> Option<Member> {
         let found = self.member(name).filter(|m| m.role.can_send());
-        found.or_else(|| self.member(&format!("{name}_changed")).filter(|m| m.role.can_send()))
+        found.or_else(|| {
+            self.member(&format!("{name}_changed"))
+                .filter(|m| m.role.can_send())
+        })
     }
 
     pub fn member_names(&self) -> Vec<String> {
@@ -146,7 +184,11 @@ impl NodeType {
             NodeType::Script(decls) => decls
                 .iter()
                 .map(|d| d.name.clone())
-                .chain(node_table::node_def("Script").into_iter().flat_map(|d| d.fields.iter().map(|f| f.name.to_string())))
+                .chain(
+                    node_table::node_def("Script")
+                        .into_iter()
+                        .flat_map(|d| d.fields.iter().map(|f| f.name.to_string())),
+                )
                 .collect(),
             NodeType::Proto(p) => p.decls.iter().map(|d| d.name.clone()).collect(),
             NodeType::Unknown => Vec::new(),

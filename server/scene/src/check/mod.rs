@@ -18,7 +18,9 @@ use crate::diagnostic::{Diagnostic, Severity};
 use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::header::{read_header, Dialect};
 use crate::node_table::{self, NodeDef};
-use crate::syntax_view::{is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value};
+use crate::syntax_view::{
+    is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
+};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 
 pub use index_lists::CheckCache;
@@ -82,7 +84,11 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
     }
-    debug_assert!(checker.out.is_empty(), "the declarations check cleanly: {:?}", checker.out);
+    debug_assert!(
+        checker.out.is_empty(),
+        "the declarations check cleanly: {:?}",
+        checker.out
+    );
     checker.protos.pop().unwrap_or_default()
 }
 
@@ -132,8 +138,16 @@ impl<'a> Checker<'a> {
             NodeKind::ExternProto => self.extern_proto(stmt),
             NodeKind::Route => self.route(stmt),
             NodeKind::X3dStatement if self.dialect != Dialect::X3d => {
-                let word = stmt.significant_tokens().next().map(|t| text_of(&t)).unwrap_or_default();
-                self.error("x3d-statement", (stmt.start(), stmt.end()), format!("{word} is an X3D statement; it is not allowed in a VRML97 file"));
+                let word = stmt
+                    .significant_tokens()
+                    .next()
+                    .map(|t| text_of(&t))
+                    .unwrap_or_default();
+                self.error(
+                    "x3d-statement",
+                    (stmt.start(), stmt.end()),
+                    format!("{word} is an X3D statement; it is not allowed in a VRML97 file"),
+                );
             }
             _ => {}
         }
@@ -149,7 +163,11 @@ impl<'a> Checker<'a> {
             return NodeType::Proto(p);
         }
         if self.proto_stack.iter().any(|p| p.name == name) {
-            self.error("proto-recursive", span(tok), format!("PROTO {name} instantiates itself in its own body"));
+            self.error(
+                "proto-recursive",
+                span(tok),
+                format!("PROTO {name} instantiates itself in its own body"),
+            );
             return NodeType::Unknown;
         }
         if let Some(def) = node_table::node_def(&name) {
@@ -166,7 +184,10 @@ impl<'a> Checker<'a> {
             } else {
                 message.push_str(" (not a VRML97 node, and no PROTO or EXTERNPROTO declares it)");
             }
-            self.out.push(Diagnostic::error("unknown-node", tok.start(), tok.end(), message).with_suggestion(hint));
+            self.out.push(
+                Diagnostic::error("unknown-node", tok.start(), tok.end(), message)
+                    .with_suggestion(hint),
+            );
         }
         NodeType::Unknown
     }
@@ -180,7 +201,11 @@ impl<'a> Checker<'a> {
             self.error(
                 "node-context",
                 at,
-                format!("{} node cannot stand in {place}, which holds {}", ty.name(), accepts.describe()),
+                format!(
+                    "{} node cannot stand in {place}, which holds {}",
+                    ty.name(),
+                    accepts.describe()
+                ),
             );
         }
     }
@@ -188,7 +213,9 @@ impl<'a> Checker<'a> {
     /// Checks a node and everything in it; returns its type.
     fn node(&mut self, n: SyntaxNode<'a>, accepts: NodeClasses, place: &str) -> NodeType {
         let view = NodeView(n);
-        let Some(type_tok) = view.type_name() else { return NodeType::Unknown };
+        let Some(type_tok) = view.type_name() else {
+            return NodeType::Unknown;
+        };
         let mut ty = self.resolve_type(&type_tok);
         self.check_context(&ty, span(&type_tok), accepts, place);
         // Registered before the body, so a node's own fields and ROUTEs can refer to it.
@@ -196,9 +223,20 @@ impl<'a> Checker<'a> {
             let key = text_of(&name);
             let scope = self.defs.last_mut().expect("a DEF scope");
             if scope.contains_key(&key) {
-                self.out.push(Diagnostic::warning("def-duplicate", name.start(), name.end(), format!("'{key}' is defined again; later USEs refer to this node")));
+                self.out.push(Diagnostic::warning(
+                    "def-duplicate",
+                    name.start(),
+                    name.end(),
+                    format!("'{key}' is defined again; later USEs refer to this node"),
+                ));
             }
-            self.defs.last_mut().expect("a DEF scope").insert(key.clone(), Def { node: n, ty: ty.clone() });
+            self.defs.last_mut().expect("a DEF scope").insert(
+                key.clone(),
+                Def {
+                    node: n,
+                    ty: ty.clone(),
+                },
+            );
             key
         });
         if let NodeType::Builtin(def) = ty {
@@ -206,17 +244,28 @@ impl<'a> Checker<'a> {
                 let decls = self.script_decls(&view);
                 ty = NodeType::Script(Rc::new(decls));
                 if let Some(key) = &def_key {
-                    self.defs.last_mut().expect("a DEF scope").insert(key.clone(), Def { node: n, ty: ty.clone() });
+                    self.defs.last_mut().expect("a DEF scope").insert(
+                        key.clone(),
+                        Def {
+                            node: n,
+                            ty: ty.clone(),
+                        },
+                    );
                 }
             }
         }
         for item in view.items() {
             match item.kind() {
                 NodeKind::Field => self.field(FieldView(item), &ty),
-                NodeKind::InterfaceDecl => {
-                    if !matches!(ty, NodeType::Script(_)) && self.strict() {
-                        self.error("unknown-field", (item.start(), item.end()), format!("only Script nodes and PROTOs declare fields; {} does not", ty.name()));
-                    }
+                NodeKind::InterfaceDecl if !matches!(ty, NodeType::Script(_)) && self.strict() => {
+                    self.error(
+                        "unknown-field",
+                        (item.start(), item.end()),
+                        format!(
+                            "only Script nodes and PROTOs declare fields; {} does not",
+                            ty.name()
+                        ),
+                    );
                 }
                 NodeKind::Route => self.route(item),
                 NodeKind::Proto => self.proto(item),
@@ -255,8 +304,17 @@ impl<'a> Checker<'a> {
                 if decl.access == Access::ExposedField && self.strict() {
                     self.error("exposedfield-in-script", (item.start(), item.end()), format!("a Script cannot declare an exposedField ('{}'); use a field with an eventIn and eventOut", decl.name));
                 }
-                if let Some(builtin) = node_table::node_def("Script").and_then(|d| d.field(&decl.name)) {
-                    self.error("interface-conflict", decl.span, format!("'{}' is already a field of Script ({})", decl.name, builtin.name));
+                if let Some(builtin) =
+                    node_table::node_def("Script").and_then(|d| d.field(&decl.name))
+                {
+                    self.error(
+                        "interface-conflict",
+                        decl.span,
+                        format!(
+                            "'{}' is already a field of Script ({})",
+                            decl.name, builtin.name
+                        ),
+                    );
                 }
                 decls.push(decl);
             }
@@ -265,7 +323,14 @@ impl<'a> Checker<'a> {
         // Script's own exposedField url implies set_url and url_changed.
         for d in &decls {
             if d.name == "set_url" || d.name == "url_changed" {
-                self.error("interface-conflict", d.span, format!("'{}' clashes with the events of Script's exposedField url", d.name));
+                self.error(
+                    "interface-conflict",
+                    d.span,
+                    format!(
+                        "'{}' clashes with the events of Script's exposedField url",
+                        d.name
+                    ),
+                );
             }
         }
         decls
@@ -276,7 +341,15 @@ impl<'a> Checker<'a> {
         let access_tok = d.access_token()?;
         let access = Access::from_keyword(&text_of(&access_tok))?;
         if self.dialect != Dialect::X3d && access_tok.kind() == wrl_syntax::TokenKind::Ident {
-            self.error("x3d-statement", span(&access_tok), format!("'{}' is X3D; VRML97 says {}", text_of(&access_tok), access.keyword()));
+            self.error(
+                "x3d-statement",
+                span(&access_tok),
+                format!(
+                    "'{}' is X3D; VRML97 says {}",
+                    text_of(&access_tok),
+                    access.keyword()
+                ),
+            );
         }
         let type_tok = d.type_token()?;
         let name_tok = d.name()?;
@@ -284,8 +357,17 @@ impl<'a> Checker<'a> {
         if ty.is_none() {
             let names = FieldType::ALL.map(|t| t.name());
             let hint = suggest(&text_of(&type_tok), names).map(str::to_string);
-            let msg = format!("unknown field type '{}'{}", text_of(&type_tok), hint.as_ref().map(|h| format!("; did you mean '{h}'?")).unwrap_or_default());
-            self.out.push(Diagnostic::error("field-type", type_tok.start(), type_tok.end(), msg).with_suggestion(hint));
+            let msg = format!(
+                "unknown field type '{}'{}",
+                text_of(&type_tok),
+                hint.as_ref()
+                    .map(|h| format!("; did you mean '{h}'?"))
+                    .unwrap_or_default()
+            );
+            self.out.push(
+                Diagnostic::error("field-type", type_tok.start(), type_tok.end(), msg)
+                    .with_suggestion(hint),
+            );
         }
         self.bad_numbers(&d.value());
         if let (Some(ty), Some(value), true) = (ty, d.value(), values) {
@@ -297,7 +379,12 @@ impl<'a> Checker<'a> {
                     if own_scope {
                         self.defs.push(HashMap::new());
                     }
-                    self.value(&value, ty, NodeClasses::ANY, &format!("field {}", text_of(&name_tok)));
+                    self.value(
+                        &value,
+                        ty,
+                        NodeClasses::ANY,
+                        &format!("field {}", text_of(&name_tok)),
+                    );
                     if own_scope {
                         self.defs.pop();
                     }
@@ -311,7 +398,11 @@ impl<'a> Checker<'a> {
         let mut seen: HashMap<&str, &Decl> = HashMap::new();
         for d in decls {
             if seen.insert(&d.name, d).is_some() {
-                self.error("interface-conflict", d.span, format!("'{}' is declared twice", d.name));
+                self.error(
+                    "interface-conflict",
+                    d.span,
+                    format!("'{}' is declared twice", d.name),
+                );
             }
         }
         for d in decls {
@@ -319,10 +410,24 @@ impl<'a> Checker<'a> {
                 .name
                 .strip_prefix("set_")
                 .filter(|_| d.access == Access::EventIn)
-                .or_else(|| d.name.strip_suffix("_changed").filter(|_| d.access == Access::EventOut));
+                .or_else(|| {
+                    d.name
+                        .strip_suffix("_changed")
+                        .filter(|_| d.access == Access::EventOut)
+                });
             if let Some(base) = implied {
-                if seen.get(base).is_some_and(|b| b.access == Access::ExposedField) {
-                    self.error("interface-conflict", d.span, format!("'{}' clashes with the implicit event of exposedField '{base}'", d.name));
+                if seen
+                    .get(base)
+                    .is_some_and(|b| b.access == Access::ExposedField)
+                {
+                    self.error(
+                        "interface-conflict",
+                        d.span,
+                        format!(
+                            "'{}' clashes with the implicit event of exposedField '{base}'",
+                            d.name
+                        ),
+                    );
                 }
             }
         }
@@ -330,13 +435,21 @@ impl<'a> Checker<'a> {
 
     /// Words inside a number array that are not numbers: a lexical error, whatever the field.
     fn bad_numbers(&mut self, value: &Option<Value<'a>>) {
-        let Some(Value::NumArray(t)) = value else { return };
+        let Some(Value::NumArray(t)) = value else {
+            return;
+        };
         if !t.array_info().has_bad {
             return;
         }
-        if let Some((at, word)) = wrl_syntax::numbers::words(t.text()).find(|(_, w)| wrl_syntax::numbers::parse_float(w).is_none()) {
+        if let Some((at, word)) = wrl_syntax::numbers::words(t.text())
+            .find(|(_, w)| wrl_syntax::numbers::parse_float(w).is_none())
+        {
             let at = t.start() + at as u32;
-            self.error("syntax", (at, at + word.len() as u32), format!("'{}' is not a number", String::from_utf8_lossy(word)));
+            self.error(
+                "syntax",
+                (at, at + word.len() as u32),
+                format!("'{}' is not a number", String::from_utf8_lossy(word)),
+            );
         }
     }
 
@@ -354,7 +467,10 @@ impl<'a> Checker<'a> {
                 if let Some(h) = &hint {
                     message.push_str(&format!("; did you mean '{h}'?"));
                 }
-                self.out.push(Diagnostic::error("unknown-field", name_tok.start(), name_tok.end(), message).with_suggestion(hint));
+                self.out.push(
+                    Diagnostic::error("unknown-field", name_tok.start(), name_tok.end(), message)
+                        .with_suggestion(hint),
+                );
             }
             if let Some(v) = value {
                 self.walk_nodes(&v, NodeClasses::ANY, &name);
@@ -369,13 +485,22 @@ impl<'a> Checker<'a> {
             return;
         }
         if !member.role.has_value() && self.strict() {
-            let role = if member.role == Access::EventIn { "an eventIn" } else { "an eventOut" };
+            let role = if member.role == Access::EventIn {
+                "an eventIn"
+            } else {
+                "an eventOut"
+            };
             self.error("event-value", span(&name_tok), format!("'{name}' is {role} of {}; it cannot be given a value (only IS, inside a PROTO)", ty.name()));
             self.walk_nodes(&value, NodeClasses::ANY, &name);
             return;
         }
         match member.ty {
-            Some(fty) => self.value(&value, fty, member.accepts, &format!("{}.{name}", ty.name())),
+            Some(fty) => self.value(
+                &value,
+                fty,
+                member.accepts,
+                &format!("{}.{name}", ty.name()),
+            ),
             None => self.walk_nodes(&value, NodeClasses::ANY, &name),
         }
     }
@@ -420,35 +545,71 @@ impl<'a> Checker<'a> {
         match found {
             Some(def) => self.check_context(&def.ty, span(&name_tok), accepts, place),
             None => {
-                let elsewhere = self.defs.iter().rev().skip(1).any(|s| s.contains_key(&name));
+                let elsewhere = self
+                    .defs
+                    .iter()
+                    .rev()
+                    .skip(1)
+                    .any(|s| s.contains_key(&name));
                 let why = if elsewhere {
                     "; it is defined outside, but a PROTO body or default value is a name space of its own"
                 } else {
                     ""
                 };
-                self.error("use-undefined", span(&name_tok), format!("USE of '{name}', which no DEF before it defines{why}"));
+                self.error(
+                    "use-undefined",
+                    span(&name_tok),
+                    format!("USE of '{name}', which no DEF before it defines{why}"),
+                );
             }
         }
     }
 
-    fn is_ref(&mut self, is: SyntaxNode<'a>, inner_ty: FieldType, inner_access: Access, inner_name: &SyntaxToken<'a>, inner_accepts: NodeClasses) {
+    fn is_ref(
+        &mut self,
+        is: SyntaxNode<'a>,
+        inner_ty: FieldType,
+        inner_access: Access,
+        inner_name: &SyntaxToken<'a>,
+        inner_accepts: NodeClasses,
+    ) {
         let Some(target) = is_target(is) else { return };
         let Some(proto) = self.proto_stack.last().cloned() else {
-            self.error("is-outside-proto", (is.start(), is.end()), "IS can only be used inside a PROTO body".to_string());
+            self.error(
+                "is-outside-proto",
+                (is.start(), is.end()),
+                "IS can only be used inside a PROTO body".to_string(),
+            );
             return;
         };
         let tname = text_of(&target);
         let Some(decl) = proto.decls.iter().find(|d| d.name == tname) else {
-            let hint = suggest(&tname, proto.decls.iter().map(|d| d.name.as_str())).map(str::to_string);
+            let hint =
+                suggest(&tname, proto.decls.iter().map(|d| d.name.as_str())).map(str::to_string);
             self.out.push(
-                Diagnostic::error("is-mismatch", target.start(), target.end(), format!("PROTO {} declares no '{tname}'", proto.name))
-                    .with_suggestion(hint),
+                Diagnostic::error(
+                    "is-mismatch",
+                    target.start(),
+                    target.end(),
+                    format!("PROTO {} declares no '{tname}'", proto.name),
+                )
+                .with_suggestion(hint),
             );
             return;
         };
         if let Some(dty) = decl.ty {
             if dty != inner_ty {
-                self.error("is-mismatch", span(&target), format!("'{}' is {} but '{tname}' of PROTO {} is {}", text_of(inner_name), inner_ty.name(), proto.name, dty.name()));
+                self.error(
+                    "is-mismatch",
+                    span(&target),
+                    format!(
+                        "'{}' is {} but '{tname}' of PROTO {} is {}",
+                        text_of(inner_name),
+                        inner_ty.name(),
+                        proto.name,
+                        dty.name()
+                    ),
+                );
                 return;
             }
         }
@@ -466,7 +627,12 @@ impl<'a> Checker<'a> {
             self.error(
                 "is-mismatch",
                 span(&target),
-                format!("{} '{tname}' cannot be bound to {} '{}'", decl.access.keyword(), inner_access.keyword(), text_of(inner_name)),
+                format!(
+                    "{} '{tname}' cannot be bound to {} '{}'",
+                    decl.access.keyword(),
+                    inner_access.keyword(),
+                    text_of(inner_name)
+                ),
             );
         }
     }
@@ -474,7 +640,10 @@ impl<'a> Checker<'a> {
     fn proto(&mut self, p: SyntaxNode<'a>) {
         let view = ProtoView(p);
         let Some(name_tok) = view.name() else { return };
-        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, true, true)).collect();
+        let decls: Vec<Decl> = view
+            .decls()
+            .filter_map(|d| self.decl(d, true, true))
+            .collect();
         self.check_conflicts(&decls);
         let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, false));
         if let Some(body) = view.body() {
@@ -495,20 +664,31 @@ impl<'a> Checker<'a> {
             self.defs.pop();
             self.proto_stack.pop();
         }
-        self.protos.last_mut().expect("a PROTO scope").insert(proto.name.clone(), proto);
+        self.protos
+            .last_mut()
+            .expect("a PROTO scope")
+            .insert(proto.name.clone(), proto);
     }
 
     fn extern_proto(&mut self, p: SyntaxNode<'a>) {
         let view = ProtoView(p);
         let Some(name_tok) = view.name() else { return };
-        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, false, true)).collect();
+        let decls: Vec<Decl> = view
+            .decls()
+            .filter_map(|d| self.decl(d, false, true))
+            .collect();
         self.check_conflicts(&decls);
         let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, true));
-        self.protos.last_mut().expect("a PROTO scope").insert(proto.name.clone(), proto);
+        self.protos
+            .last_mut()
+            .expect("a PROTO scope")
+            .insert(proto.name.clone(), proto);
     }
 
     fn route(&mut self, r: SyntaxNode<'a>) {
-        let Some([from_node, from_event, to_node, to_event]) = RouteView(r).parts() else { return };
+        let Some([from_node, from_event, to_node, to_event]) = RouteView(r).parts() else {
+            return;
+        };
         let from = self.route_end(&from_node, &from_event, true);
         let to = self.route_end(&to_node, &to_event, false);
         if let (Some(a), Some(b)) = (from, to) {
@@ -516,33 +696,60 @@ impl<'a> Checker<'a> {
                 self.error(
                     "route-type",
                     (r.start(), r.end()),
-                    format!("ROUTE from {} ({}) to {} ({}): the types differ", text_of(&from_event), a.name(), text_of(&to_event), b.name()),
+                    format!(
+                        "ROUTE from {} ({}) to {} ({}): the types differ",
+                        text_of(&from_event),
+                        a.name(),
+                        text_of(&to_event),
+                        b.name()
+                    ),
                 );
             }
         }
     }
 
     /// Resolves one end of a ROUTE; returns its type when known.
-    fn route_end(&mut self, node_tok: &SyntaxToken<'a>, event_tok: &SyntaxToken<'a>, sending: bool) -> Option<FieldType> {
+    fn route_end(
+        &mut self,
+        node_tok: &SyntaxToken<'a>,
+        event_tok: &SyntaxToken<'a>,
+        sending: bool,
+    ) -> Option<FieldType> {
         let node_name = text_of(node_tok);
         let Some(def) = self.defs.last().and_then(|s| s.get(&node_name)).cloned() else {
-            self.error("route-unknown-node", span(node_tok), format!("ROUTE names '{node_name}', which no DEF before it defines"));
+            self.error(
+                "route-unknown-node",
+                span(node_tok),
+                format!("ROUTE names '{node_name}', which no DEF before it defines"),
+            );
             return None;
         };
         if def.ty.is_unknown() || !self.strict() {
             return None;
         }
         let event = text_of(event_tok);
-        let found = if sending { def.ty.event_out(&event) } else { def.ty.event_in(&event) };
+        let found = if sending {
+            def.ty.event_out(&event)
+        } else {
+            def.ty.event_in(&event)
+        };
         if let Some(m) = found {
             return m.ty;
         }
-        let (dir, want) = if sending { ("from", "an eventOut or exposedField") } else { ("to", "an eventIn or exposedField") };
+        let (dir, want) = if sending {
+            ("from", "an eventOut or exposedField")
+        } else {
+            ("to", "an eventIn or exposedField")
+        };
         if let Some(m) = def.ty.member(&event) {
             self.error(
                 "route-direction",
                 span(event_tok),
-                format!("ROUTE {dir} '{event}' of {} ({}), but a ROUTE {dir} needs {want}", def.ty.name(), m.role.keyword()),
+                format!(
+                    "ROUTE {dir} '{event}' of {} ({}), but a ROUTE {dir} needs {want}",
+                    def.ty.name(),
+                    m.role.keyword()
+                ),
             );
             return None;
         }
@@ -552,7 +759,15 @@ impl<'a> Checker<'a> {
         if let Some(h) = &hint {
             message.push_str(&format!("; did you mean '{h}'?"));
         }
-        self.out.push(Diagnostic::error("route-unknown-event", event_tok.start(), event_tok.end(), message).with_suggestion(hint));
+        self.out.push(
+            Diagnostic::error(
+                "route-unknown-event",
+                event_tok.start(),
+                event_tok.end(),
+                message,
+            )
+            .with_suggestion(hint),
+        );
         None
     }
 }

@@ -11,7 +11,8 @@ pub fn one_edit_apart(a: &str, b: &str) -> bool {
     let (ra, rb) = (&a[prefix..], &b[prefix..]);
     match ra.len() as i64 - rb.len() as i64 {
         0 => {
-            ra[1..] == rb[1..] || (ra.len() >= 2 && ra[0] == rb[1] && ra[1] == rb[0] && ra[2..] == rb[2..])
+            ra[1..] == rb[1..]
+                || (ra.len() >= 2 && ra[0] == rb[1] && ra[1] == rb[0] && ra[2..] == rb[2..])
         }
         1 => ra[1..] == *rb,
         -1 => *ra == rb[1..],

@@ -28,7 +28,12 @@ fn mismatch(value: &Value<'_>, ty: FieldType) -> Diagnostic {
         "field-type",
         value.start(),
         value.end(),
-        format!("expected {} ({}), found {}", expected_words(ty), ty.name(), describe(value)),
+        format!(
+            "expected {} ({}), found {}",
+            expected_words(ty),
+            ty.name(),
+            describe(value)
+        ),
     )
 }
 
@@ -81,7 +86,11 @@ pub fn check_value(value: &Value<'_>, ty: FieldType, text: &[u8]) -> Option<Diag
                     "value-count",
                     t.start(),
                     t.end(),
-                    format!("{} holds {} numbers, which is not a multiple of {per}", ty.name(), info.count),
+                    format!(
+                        "{} holds {} numbers, which is not a multiple of {per}",
+                        ty.name(),
+                        info.count
+                    ),
                 ));
             }
             None
@@ -103,11 +112,20 @@ fn integer_error(text: &[u8], start: u32, ty: FieldType) -> Option<Diagnostic> {
         "field-type",
         at,
         at + bad.1.len() as u32,
-        format!("{} takes integers, found '{}'", ty.name(), String::from_utf8_lossy(bad.1)),
+        format!(
+            "{} takes integers, found '{}'",
+            ty.name(),
+            String::from_utf8_lossy(bad.1)
+        ),
     ))
 }
 
-fn check_scalar_run(n: SyntaxNode<'_>, value: &Value<'_>, ty: FieldType, _text: &[u8]) -> Option<Diagnostic> {
+fn check_scalar_run(
+    n: SyntaxNode<'_>,
+    value: &Value<'_>,
+    ty: FieldType,
+    _text: &[u8],
+) -> Option<Diagnostic> {
     if n.child_nodes().any(|c| c.kind() == NodeKind::Error) {
         return None; // a syntax error inside the value says it already
     }
@@ -140,33 +158,61 @@ fn check_scalar_run(n: SyntaxNode<'_>, value: &Value<'_>, ty: FieldType, _text: 
     }
     let count = toks.len();
     if ty == FieldType::SFImage {
-        return check_image(&toks.iter().map(|t| numbers::parse_int(t.text()).unwrap_or(0)).collect::<Vec<_>>(), value);
+        return check_image(
+            &toks
+                .iter()
+                .map(|t| numbers::parse_int(t.text()).unwrap_or(0))
+                .collect::<Vec<_>>(),
+            value,
+        );
     }
     let per = ty.numbers_per_value();
     if count != per {
-        let what = if ty.is_mf() { format!("one {} value without brackets", ty.single().name()) } else { ty.name().to_string() };
+        let what = if ty.is_mf() {
+            format!("one {} value without brackets", ty.single().name())
+        } else {
+            ty.name().to_string()
+        };
         return Some(Diagnostic::error(
             "value-count",
             value.start(),
             value.end(),
-            format!("{what} takes {per} number{}, found {count}", if per == 1 { "" } else { "s" }),
+            format!(
+                "{what} takes {per} number{}, found {count}",
+                if per == 1 { "" } else { "s" }
+            ),
         ));
     }
     None
 }
 
 fn check_image(values: &[i64], value: &Value<'_>) -> Option<Diagnostic> {
-    let err = |m: String| Some(Diagnostic::error("value-count", value.start(), value.end(), m));
+    let err = |m: String| {
+        Some(Diagnostic::error(
+            "value-count",
+            value.start(),
+            value.end(),
+            m,
+        ))
+    };
     if values.len() < 3 {
-        return err(format!("SFImage needs width, height and components, found {} numbers", values.len()));
+        return err(format!(
+            "SFImage needs width, height and components, found {} numbers",
+            values.len()
+        ));
     }
     let (w, h, c) = (values[0], values[1], values[2]);
     if w < 0 || h < 0 || !(0..=4).contains(&c) {
-        return err(format!("SFImage header {w} {h} {c} is not valid (components must be 0 to 4)"));
+        return err(format!(
+            "SFImage header {w} {h} {c} is not valid (components must be 0 to 4)"
+        ));
     }
     let pixels = (values.len() - 3) as i64;
     if pixels != w * h {
-        return err(format!("SFImage of {w}x{h} needs {} pixels, found {pixels}", w * h));
+        return err(format!(
+            "SFImage of {w}x{h} needs {} pixels, found {pixels}",
+            w * h
+        ));
     }
     None
 }
@@ -182,7 +228,9 @@ fn check_list(n: SyntaxNode<'_>, ty: FieldType) -> Option<Diagnostic> {
                 _ => continue,
             },
             wrl_syntax::SyntaxElement::Node(c) => match c.kind() {
-                NodeKind::Node | NodeKind::Use => (c.start(), c.end(), ty == FieldType::MFNode, "a node"),
+                NodeKind::Node | NodeKind::Use => {
+                    (c.start(), c.end(), ty == FieldType::MFNode, "a node")
+                }
                 _ => continue,
             },
         };
@@ -191,18 +239,29 @@ fn check_list(n: SyntaxNode<'_>, ty: FieldType) -> Option<Diagnostic> {
                 "field-type",
                 start,
                 end,
-                format!("expected {} ({}), found {what}", expected_words(ty), ty.name()),
+                format!(
+                    "expected {} ({}), found {what}",
+                    expected_words(ty),
+                    ty.name()
+                ),
             ));
         }
     }
     if ty.numbers_per_value() > 0 {
-        let count = n.significant_tokens().filter(|t| t.kind() == TokenKind::Number).count();
+        let count = n
+            .significant_tokens()
+            .filter(|t| t.kind() == TokenKind::Number)
+            .count();
         if count % ty.numbers_per_value() != 0 {
             return Some(Diagnostic::error(
                 "value-count",
                 n.start(),
                 n.end(),
-                format!("{} holds {count} numbers, which is not a multiple of {}", ty.name(), ty.numbers_per_value()),
+                format!(
+                    "{} holds {count} numbers, which is not a multiple of {}",
+                    ty.name(),
+                    ty.numbers_per_value()
+                ),
             ));
         }
     }

@@ -6,7 +6,11 @@ use crate::syntax_view::ProtoView;
 use wrl_syntax::{NodeKind, Tree};
 
 /// The coded node types.
-pub const CODED_TYPES: [&str; 3] = ["CodedIndexedFaceSet", "CodedPositionInterpolator", "CodedOrientationInterpolator"];
+pub const CODED_TYPES: [&str; 3] = [
+    "CodedIndexedFaceSet",
+    "CodedPositionInterpolator",
+    "CodedOrientationInterpolator",
+];
 
 /// How the coded PROTOs reach a browser (docs/coded-format.md, "Decoding in a browser").
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -27,8 +31,12 @@ impl Decoders {
             "embed" => Ok(Decoders::Embed),
             "none" => Ok(Decoders::None),
             _ => match s.strip_prefix("extern:") {
-                Some(url) if !url.is_empty() && !url.contains('"') && !url.contains('\\') => Ok(Decoders::Extern(url.to_string())),
-                Some(_) => Err(format!("`{s}`: extern: takes a URL without quotes or backslashes")),
+                Some(url) if !url.is_empty() && !url.contains('"') && !url.contains('\\') => {
+                    Ok(Decoders::Extern(url.to_string()))
+                }
+                Some(_) => Err(format!(
+                    "`{s}`: extern: takes a URL without quotes or backslashes"
+                )),
                 None => Err(format!("`{s}`: expected embed, extern:URL or none")),
             },
         }
@@ -90,7 +98,10 @@ const OLD_BEGIN: &str = "# wrlc coded nodes (coding-spec version 1): decode with
 
 /// The interface lines of a declaration (between `[` and `]`), in VRML97 words.
 fn interface_lines(i: usize) -> impl Iterator<Item = &'static str> {
-    DECLARATIONS[i].lines().skip(1).take_while(|l| !l.starts_with(']'))
+    DECLARATIONS[i]
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.starts_with(']'))
 }
 
 /// The real node each decoder Script fills, and the Script's own fields (before the IS'd
@@ -126,7 +137,12 @@ fn script_url(i: usize) -> String {
 
 /// An interface line with the X3D access words, for X3D files.
 fn x3d_line(l: &str) -> String {
-    for (vrml, x3d_word) in [("  field    ", "  initializeOnly "), ("  field ", "  initializeOnly "), ("  eventIn  ", "  inputOnly "), ("  eventOut ", "  outputOnly ")] {
+    for (vrml, x3d_word) in [
+        ("  field    ", "  initializeOnly "),
+        ("  field ", "  initializeOnly "),
+        ("  eventIn  ", "  inputOnly "),
+        ("  eventOut ", "  outputOnly "),
+    ] {
         if let Some(rest) = l.strip_prefix(vrml) {
             return format!("{x3d_word}{rest}");
         }
@@ -138,7 +154,14 @@ fn x3d_line(l: &str) -> String {
 fn interface(i: usize, x3d: bool, defaults: bool) -> String {
     let mut out = String::new();
     for l in interface_lines(i) {
-        let l = if defaults || !l.trim_start().starts_with("field") { l.trim_end() } else { l.trim_end().rsplit_once(' ').map_or(l, |(head, _)| head).trim_end() };
+        let l = if defaults || !l.trim_start().starts_with("field") {
+            l.trim_end()
+        } else {
+            l.trim_end()
+                .rsplit_once(' ')
+                .map_or(l, |(head, _)| head)
+                .trim_end()
+        };
         out.push_str(&if x3d { x3d_line(l) } else { l.to_string() });
         out.push('\n');
     }
@@ -168,15 +191,27 @@ fn decoded_body(i: usize, x3d: bool) -> String {
 
 /// The declaration of one coded type as `decoders` asks, with the file's line ends; with the
 /// X3D access words (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files.
-pub fn declaration_with(type_name: &str, line_end: &str, x3d: bool, decoders: &Decoders) -> Option<String> {
+pub fn declaration_with(
+    type_name: &str,
+    line_end: &str,
+    x3d: bool,
+    decoders: &Decoders,
+) -> Option<String> {
     let i = CODED_TYPES.iter().position(|t| *t == type_name)?;
     let text = match decoders {
-        Decoders::Embed => format!("PROTO {type_name} [\n{}] {}", interface(i, x3d, true), decoded_body(i, x3d)),
+        Decoders::Embed => format!(
+            "PROTO {type_name} [\n{}] {}",
+            interface(i, x3d, true),
+            decoded_body(i, x3d)
+        ),
         Decoders::None => {
             let body = DECLARATIONS[i].lines().last().expect("a body line");
             format!("PROTO {type_name} [\n{}{body}", interface(i, x3d, true))
         }
-        Decoders::Extern(url) => format!("EXTERNPROTO {type_name} [\n{}] [ \"{url}#{type_name}\" ]", interface(i, x3d, false)),
+        Decoders::Extern(url) => format!(
+            "EXTERNPROTO {type_name} [\n{}] [ \"{url}#{type_name}\" ]",
+            interface(i, x3d, false)
+        ),
     };
     Some(text.replace('\n', line_end))
 }
@@ -188,7 +223,11 @@ pub fn declaration(type_name: &str, line_end: &str, x3d: bool) -> Option<String>
 
 /// All three declarations as one VRML text (for readers that meet coded nodes without them).
 pub fn all_declarations() -> String {
-    CODED_TYPES.iter().map(|t| declaration(t, "\n", false).expect("a coded type")).collect::<Vec<_>>().join("\n")
+    CODED_TYPES
+        .iter()
+        .map(|t| declaration(t, "\n", false).expect("a coded type"))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The decoder file that `extern:URL` names: a VRML97 scene that declares the three coded
@@ -225,14 +264,21 @@ pub fn allows_version_2(tree: &Tree) -> bool {
         .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
         .map(ProtoView)
         .filter(|p| p.name().is_some_and(|t| t.text() == b"CodedIndexedFaceSet"))
-        .all(|p| p.decls().any(|d| d.name().is_some_and(|t| t.text() == b"nrm")))
+        .all(|p| {
+            p.decls()
+                .any(|d| d.name().is_some_and(|t| t.text() == b"nrm"))
+        })
 }
 
 /// The edit that declares the `needed` coded types the file does not declare yet, as
 /// `decoders` asks: one block right after the header line (or at the start when there is none).
 pub fn insert_missing(tree: &Tree, needed: &[&str], decoders: &Decoders) -> Option<TextEdit> {
     let have = declared(tree);
-    let missing: Vec<&str> = CODED_TYPES.iter().copied().filter(|t| needed.contains(t) && !have.iter().any(|h| h == t)).collect();
+    let missing: Vec<&str> = CODED_TYPES
+        .iter()
+        .copied()
+        .filter(|t| needed.contains(t) && !have.iter().any(|h| h == t))
+        .collect();
     if missing.is_empty() {
         return None;
     }
@@ -245,12 +291,22 @@ pub fn insert_missing(tree: &Tree, needed: &[&str], decoders: &Decoders) -> Opti
     let last_head = root
         .child_nodes()
         .take_while(|n| matches!(n.kind(), NodeKind::Header | NodeKind::X3dStatement))
-        .filter(|n| n.kind() == NodeKind::Header || n.significant_tokens().next().is_some_and(|t| matches!(t.text(), b"PROFILE" | b"COMPONENT" | b"META" | b"UNIT")))
+        .filter(|n| {
+            n.kind() == NodeKind::Header
+                || n.significant_tokens().next().is_some_and(|t| {
+                    matches!(t.text(), b"PROFILE" | b"COMPONENT" | b"META" | b"UNIT")
+                })
+        })
         .last();
     let at = match last_head {
         Some(h) => {
             let end = h.end() as usize;
-            end + text[end..].iter().take(2).take_while(|&&b| b == b'\r' || b == b'\n').count().min(eol.len())
+            end + text[end..]
+                .iter()
+                .take(2)
+                .take_while(|&&b| b == b'\r' || b == b'\n')
+                .count()
+                .min(eol.len())
         }
         None => 0,
     };
@@ -277,19 +333,38 @@ fn is_marker(text: &[u8]) -> bool {
 pub fn remove_all(tree: &Tree) -> Vec<TextEdit> {
     let text = tree.text();
     let mut edits = Vec::new();
-    let line_after = |end: usize| end + text[end..].iter().take(2).take_while(|&&b| b == b'\r' || b == b'\n').count().min(line_end_of(text).len());
+    let line_after = |end: usize| {
+        end + text[end..]
+            .iter()
+            .take(2)
+            .take_while(|&&b| b == b'\r' || b == b'\n')
+            .count()
+            .min(line_end_of(text).len())
+    };
     for n in tree.root().children() {
         let remove = match n {
-            wrl_syntax::SyntaxElement::Node(node) if matches!(node.kind(), NodeKind::Proto | NodeKind::ExternProto) => {
-                ProtoView(node).name().is_some_and(|t| CODED_TYPES.iter().any(|c| c.as_bytes() == t.text()))
+            wrl_syntax::SyntaxElement::Node(node)
+                if matches!(node.kind(), NodeKind::Proto | NodeKind::ExternProto) =>
+            {
+                ProtoView(node)
+                    .name()
+                    .is_some_and(|t| CODED_TYPES.iter().any(|c| c.as_bytes() == t.text()))
             }
             // The marker comment; at the very start of a file without header it reads as one.
-            wrl_syntax::SyntaxElement::Token(t) if t.kind() == wrl_syntax::TokenKind::Comment => is_marker(t.text()),
-            wrl_syntax::SyntaxElement::Node(node) if node.kind() == NodeKind::Header => is_marker(node.text()),
+            wrl_syntax::SyntaxElement::Token(t) if t.kind() == wrl_syntax::TokenKind::Comment => {
+                is_marker(t.text())
+            }
+            wrl_syntax::SyntaxElement::Node(node) if node.kind() == NodeKind::Header => {
+                is_marker(node.text())
+            }
             _ => false,
         };
         if remove {
-            edits.push(TextEdit { start: n.start() as usize, end: line_after(n.end() as usize), insert: Vec::new() });
+            edits.push(TextEdit {
+                start: n.start() as usize,
+                end: line_after(n.end() as usize),
+                insert: Vec::new(),
+            });
         }
     }
     // The blank line the writer put after the block.
@@ -316,16 +391,28 @@ mod tests {
 
     #[test]
     fn declarations_are_valid_vrml97_and_x3d() {
-        for decoders in [Decoders::Embed, Decoders::None, Decoders::Extern("https://example.org/wrlc-decoders.wrl".into())] {
+        for decoders in [
+            Decoders::Embed,
+            Decoders::None,
+            Decoders::Extern("https://example.org/wrlc-decoders.wrl".into()),
+        ] {
             for x3d in [false, true] {
-                let mut text = String::from(if x3d { "#X3D V3.3 utf8\nPROFILE Immersive\n" } else { "#VRML V2.0 utf8\n" });
+                let mut text = String::from(if x3d {
+                    "#X3D V3.3 utf8\nPROFILE Immersive\n"
+                } else {
+                    "#VRML V2.0 utf8\n"
+                });
                 for t in CODED_TYPES {
                     text.push_str(&declaration_with(t, "\n", x3d, &decoders).unwrap());
                     text.push('\n');
                 }
                 text.push_str("Shape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] pos 0.5 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
                 let tree = wrl_syntax::parse(text.clone().into_bytes());
-                assert_eq!(crate::check(&tree), vec![], "{decoders:?} x3d {x3d}:\n{text}");
+                assert_eq!(
+                    crate::check(&tree),
+                    vec![],
+                    "{decoders:?} x3d {x3d}:\n{text}"
+                );
                 assert_eq!(declared(&tree), CODED_TYPES, "{decoders:?}");
                 assert!(allows_version_2(&tree));
             }
@@ -335,9 +422,21 @@ mod tests {
     #[test]
     fn embedded_declarations_carry_their_decoder_scripts() {
         let d = declaration_with("CodedIndexedFaceSet", "\n", false, &Decoders::Embed).unwrap();
-        assert!(d.contains("DEF F IndexedFaceSet") && d.contains("field SFNode ifs USE F") && d.contains("field MFInt32 coordIndex IS coordIndex") && d.contains("url \"javascript:"), "{d}");
+        assert!(
+            d.contains("DEF F IndexedFaceSet")
+                && d.contains("field SFNode ifs USE F")
+                && d.contains("field MFInt32 coordIndex IS coordIndex")
+                && d.contains("url \"javascript:"),
+            "{d}"
+        );
         // The decoder text is in the string with its quotes and backslashes escaped.
-        let url = d.split_once("url \"").unwrap().1.rsplit_once("\"\n").unwrap().0;
+        let url = d
+            .split_once("url \"")
+            .unwrap()
+            .1
+            .rsplit_once("\"\n")
+            .unwrap()
+            .0;
         let mut unescaped = String::new();
         let mut chars = url.chars();
         while let Some(c) = chars.next() {
@@ -346,8 +445,17 @@ mod tests {
             }
             unescaped.push(if c == '\\' { chars.next().unwrap() } else { c });
         }
-        assert_eq!(unescaped, format!("javascript:{}", DECODER_SCRIPTS[0].trim_end()));
-        let e = declaration_with("CodedOrientationInterpolator", "\n", true, &Decoders::Extern("d.wrl".into())).unwrap();
+        assert_eq!(
+            unescaped,
+            format!("javascript:{}", DECODER_SCRIPTS[0].trim_end())
+        );
+        let e = declaration_with(
+            "CodedOrientationInterpolator",
+            "\n",
+            true,
+            &Decoders::Extern("d.wrl".into()),
+        )
+        .unwrap();
         assert!(e.starts_with("EXTERNPROTO CodedOrientationInterpolator [\n  inputOnly SFFloat    set_fraction\n  initializeOnly SFInt32    version\n") && e.ends_with("] [ \"d.wrl#CodedOrientationInterpolator\" ]"), "{e}");
     }
 
@@ -365,7 +473,12 @@ mod tests {
         let edit = insert_missing(&tree, &["CodedPositionInterpolator"], &Decoders::None).unwrap();
         assert_eq!(edit.start, src.find("Shape").unwrap());
         let block = String::from_utf8(edit.insert.clone()).unwrap();
-        assert!(block.contains("  inputOnly SFFloat    set_fraction") && block.contains("  initializeOnly SFInt32    version   1") && !block.contains("field"), "{block}");
+        assert!(
+            block.contains("  inputOnly SFFloat    set_fraction")
+                && block.contains("  initializeOnly SFInt32    version   1")
+                && !block.contains("field"),
+            "{block}"
+        );
         let coded = apply_edits(tree.text(), &[edit]);
         assert_eq!(crate::check(&wrl_syntax::parse(coded)), vec![]);
     }
@@ -373,19 +486,47 @@ mod tests {
     #[test]
     fn inserting_then_removing_restores_the_file() {
         // (A header with no line end after it holds no node, so nothing is ever coded there.)
-        for (original, decoders) in ["#VRML V2.0 utf8\nMETA \"k\" \"v\"\nShape { }\n", "#VRML V2.0 utf8\nShape { }\n", "#VRML V2.0 utf8\r\n\r\nShape { }\r\n", "#VRML V2.0 utf8\rShape { }", "Shape { }\n"]
-            .into_iter()
-            .flat_map(|o| [Decoders::Embed, Decoders::None, Decoders::Extern("d.wrl".into())].map(|d| (o, d)))
-        {
+        for (original, decoders) in [
+            "#VRML V2.0 utf8\nMETA \"k\" \"v\"\nShape { }\n",
+            "#VRML V2.0 utf8\nShape { }\n",
+            "#VRML V2.0 utf8\r\n\r\nShape { }\r\n",
+            "#VRML V2.0 utf8\rShape { }",
+            "Shape { }\n",
+        ]
+        .into_iter()
+        .flat_map(|o| {
+            [
+                Decoders::Embed,
+                Decoders::None,
+                Decoders::Extern("d.wrl".into()),
+            ]
+            .map(|d| (o, d))
+        }) {
             let tree = wrl_syntax::parse(original.as_bytes().to_vec());
-            let edit = insert_missing(&tree, &["CodedIndexedFaceSet", "CodedOrientationInterpolator"], &decoders).unwrap();
+            let edit = insert_missing(
+                &tree,
+                &["CodedIndexedFaceSet", "CodedOrientationInterpolator"],
+                &decoders,
+            )
+            .unwrap();
             let coded = apply_edits(tree.text(), &[edit]);
             let coded_tree = wrl_syntax::parse(coded.clone());
-            assert_eq!(declared(&coded_tree), vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]);
-            assert!(insert_missing(&coded_tree, &["CodedIndexedFaceSet"], &decoders).is_none(), "declared once");
+            assert_eq!(
+                declared(&coded_tree),
+                vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]
+            );
+            assert!(
+                insert_missing(&coded_tree, &["CodedIndexedFaceSet"], &decoders).is_none(),
+                "declared once"
+            );
             assert!(allows_version_2(&coded_tree) && allows_version_2(&tree));
             let back = apply_edits(&coded, &remove_all(&coded_tree));
-            assert_eq!(String::from_utf8(back).unwrap(), original, "from {:?}", String::from_utf8_lossy(&coded));
+            assert_eq!(
+                String::from_utf8(back).unwrap(),
+                original,
+                "from {:?}",
+                String::from_utf8_lossy(&coded)
+            );
         }
     }
 }

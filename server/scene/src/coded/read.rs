@@ -16,7 +16,11 @@ pub struct ReadError {
 }
 
 fn err(start: u32, end: u32, message: impl Into<String>) -> ReadError {
-    ReadError { start, end, message: message.into() }
+    ReadError {
+        start,
+        end,
+        message: message.into(),
+    }
 }
 
 /// Numbers of a coded array: integers, then (when the array is quantized) `anchor_len` raw
@@ -96,23 +100,37 @@ fn words_of<'a>(value: &Value<'a>) -> Option<(u32, &'a [u8])> {
 
 fn field_value<'a>(f: &FieldView<'a>, name: &str) -> Result<Value<'a>, ReadError> {
     let at = f.0;
-    f.value().ok_or_else(|| err(at.start(), at.end(), format!("{name} has no value")))
+    f.value()
+        .ok_or_else(|| err(at.start(), at.end(), format!("{name} has no value")))
 }
 
 fn int_list(f: &FieldView<'_>, name: &str) -> Result<Vec<i64>, ReadError> {
     let value = field_value(f, name)?;
-    let (start, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{name} must hold integers")))?;
+    let (start, text) = words_of(&value).ok_or_else(|| {
+        err(
+            value.start(),
+            value.end(),
+            format!("{name} must hold integers"),
+        )
+    })?;
     numbers::words(text)
         .map(|(at, w)| {
             numbers::parse_int(w).ok_or_else(|| {
                 let s = start + at as u32;
-                err(s, s + w.len() as u32, format!("{name}: '{}' is not an integer", String::from_utf8_lossy(w)))
+                err(
+                    s,
+                    s + w.len() as u32,
+                    format!("{name}: '{}' is not an integer", String::from_utf8_lossy(w)),
+                )
             })
         })
         .collect()
 }
 
-fn single_word<'a>(f: &FieldView<'a>, name: &str) -> Result<(SyntaxToken<'a>, &'a [u8]), ReadError> {
+fn single_word<'a>(
+    f: &FieldView<'a>,
+    name: &str,
+) -> Result<(SyntaxToken<'a>, &'a [u8]), ReadError> {
     let value = field_value(f, name)?;
     let tokens: Vec<_> = match value {
         Value::Sf(n) => n.significant_tokens().collect(),
@@ -120,13 +138,23 @@ fn single_word<'a>(f: &FieldView<'a>, name: &str) -> Result<(SyntaxToken<'a>, &'
     };
     match tokens.as_slice() {
         [t] => Ok((*t, t.text())),
-        _ => Err(err(value.start(), value.end(), format!("{name} must hold one value"))),
+        _ => Err(err(
+            value.start(),
+            value.end(),
+            format!("{name} must hold one value"),
+        )),
     }
 }
 
 fn int_field(f: &FieldView<'_>, name: &str) -> Result<i64, ReadError> {
     let (t, w) = single_word(f, name)?;
-    numbers::parse_int(w).ok_or_else(|| err(t.start(), t.end(), format!("{name} must be an integer, found '{}'", t.text_lossy())))
+    numbers::parse_int(w).ok_or_else(|| {
+        err(
+            t.start(),
+            t.end(),
+            format!("{name} must be an integer, found '{}'", t.text_lossy()),
+        )
+    })
 }
 
 /// A number of a float-typed field: the f32 nearest to its text (directly, not through f64),
@@ -144,10 +172,22 @@ pub(crate) fn float_token(w: &[u8]) -> Option<f32> {
 fn f32_field(f: &FieldView<'_>, name: &str) -> Result<f32, ReadError> {
     let (t, w) = single_word(f, name)?;
     let v = float_token(w);
-    let v = v.ok_or_else(|| err(t.start(), t.end(), format!("{name} must be a number, found '{}'", t.text_lossy())))?;
+    let v = v.ok_or_else(|| {
+        err(
+            t.start(),
+            t.end(),
+            format!("{name} must be a number, found '{}'", t.text_lossy()),
+        )
+    })?;
     // A negative step -d names the lossless decimal grid 10^-d (docs/coded-format.md).
     if v < 0.0 && !(v.fract() == 0.0 && (-9.0..=-1.0).contains(&v)) {
-        return Err(err(t.start(), t.end(), format!("{name} must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid")));
+        return Err(err(
+            t.start(),
+            t.end(),
+            format!(
+                "{name} must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid"
+            ),
+        ));
     }
     Ok(v)
 }
@@ -157,36 +197,78 @@ fn bool_field(f: &FieldView<'_>, name: &str) -> Result<bool, ReadError> {
     match t.kind() {
         TokenKind::KwTrue => Ok(true),
         TokenKind::KwFalse => Ok(false),
-        _ => Err(err(t.start(), t.end(), format!("{name} must be TRUE or FALSE"))),
+        _ => Err(err(
+            t.start(),
+            t.end(),
+            format!("{name} must be TRUE or FALSE"),
+        )),
     }
 }
 
-fn node_field<'a>(f: &FieldView<'a>, name: &str, type_name: &str) -> Result<Option<PropertyNode<'a>>, ReadError> {
+fn node_field<'a>(
+    f: &FieldView<'a>,
+    name: &str,
+    type_name: &str,
+) -> Result<Option<PropertyNode<'a>>, ReadError> {
     match field_value(f, name)? {
         Value::Node(n) => {
             let view = NodeView(n);
-            if view.type_name().is_some_and(|t| t.text() == type_name.as_bytes()) {
+            if view
+                .type_name()
+                .is_some_and(|t| t.text() == type_name.as_bytes())
+            {
                 Ok(Some(PropertyNode { node: view }))
             } else {
-                Err(err(n.start(), n.end(), format!("{name} must hold a {type_name} node")))
+                Err(err(
+                    n.start(),
+                    n.end(),
+                    format!("{name} must hold a {type_name} node"),
+                ))
             }
         }
-        Value::Sf(n) if n.significant_tokens().any(|t| t.kind() == TokenKind::KwNull) => Ok(None),
-        other => Err(err(other.start(), other.end(), format!("{name} must hold a {type_name} node (USE is not allowed in a coded node)"))),
+        Value::Sf(n)
+            if n.significant_tokens()
+                .any(|t| t.kind() == TokenKind::KwNull) =>
+        {
+            Ok(None)
+        }
+        other => Err(err(
+            other.start(),
+            other.end(),
+            format!("{name} must hold a {type_name} node (USE is not allowed in a coded node)"),
+        )),
     }
 }
 
 /// The numbers of `array` of a property node: integers then `anchor` raw floats when `step`
 /// is not 0, else raw floats. The array is float-typed (MFVec3f, MFVec2f): a residual is
 /// any number whose f32 is an integer (`3`, `3.0`, `3e0`), and must be within ±2^24.
-fn coded_array(prop: &PropertyNode<'_>, holder: &str, array: &str, step: f32, anchor: usize) -> Result<CodedArray, ReadError> {
-    let Some(f) = prop.node.field(array) else { return Ok(CodedArray::default()) };
+fn coded_array(
+    prop: &PropertyNode<'_>,
+    holder: &str,
+    array: &str,
+    step: f32,
+    anchor: usize,
+) -> Result<CodedArray, ReadError> {
+    let Some(f) = prop.node.field(array) else {
+        return Ok(CodedArray::default());
+    };
     let value = field_value(&f, array)?;
-    let (start, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{array} must hold numbers")))?;
+    let (start, text) = words_of(&value).ok_or_else(|| {
+        err(
+            value.start(),
+            value.end(),
+            format!("{array} must hold numbers"),
+        )
+    })?;
     let words: Vec<(usize, &[u8])> = numbers::words(text).collect();
     let bad = |at: usize, w: &[u8], what: &str| {
         let s = start + at as u32;
-        err(s, s + w.len() as u32, format!("{array}: '{}' is not {what}", String::from_utf8_lossy(w)))
+        err(
+            s,
+            s + w.len() as u32,
+            format!("{array}: '{}' is not {what}", String::from_utf8_lossy(w)),
+        )
     };
     let parse_f32 = |at: usize, w: &[u8]| float_token(w).ok_or_else(|| bad(at, w, "a number"));
     let residual = |i: usize, at: usize, w: &[u8]| -> Result<i64, ReadError> {
@@ -195,28 +277,61 @@ fn coded_array(prop: &PropertyNode<'_>, holder: &str, array: &str, step: f32, an
             wrl_codec::FloatIntError::NotInteger => bad(at, w, "an integer residual"),
             wrl_codec::FloatIntError::NotExact => {
                 let s = start + at as u32;
-                err(s, s + w.len() as u32, format!("{holder}.{array}, number {i}: '{}' is {}", String::from_utf8_lossy(w), e.reason()))
+                err(
+                    s,
+                    s + w.len() as u32,
+                    format!(
+                        "{holder}.{array}, number {i}: '{}' is {}",
+                        String::from_utf8_lossy(w),
+                        e.reason()
+                    ),
+                )
             }
         })
     };
     if step == 0.0 {
-        let raw = words.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
-        return Ok(CodedArray { raw, ..CodedArray::default() });
+        let raw = words
+            .iter()
+            .map(|&(at, w)| parse_f32(at, w))
+            .collect::<Result<_, _>>()?;
+        return Ok(CodedArray {
+            raw,
+            ..CodedArray::default()
+        });
     }
     if words.len() < anchor {
-        return Err(err(value.start(), value.end(), format!("{array} must end with a raw anchor of {anchor} numbers")));
+        return Err(err(
+            value.start(),
+            value.end(),
+            format!("{array} must end with a raw anchor of {anchor} numbers"),
+        ));
     }
     let (residuals, tail) = words.split_at(words.len() - anchor);
-    let ints = residuals.iter().enumerate().map(|(i, &(at, w))| residual(i, at, w)).collect::<Result<_, _>>()?;
-    let anchor = tail.iter().map(|&(at, w)| parse_f32(at, w)).collect::<Result<_, _>>()?;
-    Ok(CodedArray { ints, anchor, raw: Vec::new() })
+    let ints = residuals
+        .iter()
+        .enumerate()
+        .map(|(i, &(at, w))| residual(i, at, w))
+        .collect::<Result<_, _>>()?;
+    let anchor = tail
+        .iter()
+        .map(|&(at, w)| parse_f32(at, w))
+        .collect::<Result<_, _>>()?;
+    Ok(CodedArray {
+        ints,
+        anchor,
+        raw: Vec::new(),
+    })
 }
 
 fn check_version(f: &FieldView<'_>, known: &[i64]) -> Result<i64, ReadError> {
     let v = int_field(f, "version")?;
     if !known.contains(&v) {
         let t = f.0;
-        let reads = known.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(" and ");
+        let reads = known
+            .iter()
+            .map(|k| k.to_string())
+            .collect::<Vec<_>>()
+            .join(" and ");
         return Err(err(t.start(), t.end(), format!("coded format version {v} is not known to this decoder (it reads version {reads} of this node)")));
     }
     Ok(v)
@@ -230,7 +345,11 @@ fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
             continue;
         }
         if let Some(Value::Is(is)) = f.value() {
-            return Err(err(is.start(), is.end(), "a coded field bound with IS cannot be decoded here"));
+            return Err(err(
+                is.start(),
+                is.end(),
+                "a coded field bound with IS cannot be decoded here",
+            ));
         }
     }
     if let Some(e) = view.body().and_then(|b| first_error(b)) {
@@ -240,7 +359,10 @@ fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
 }
 
 fn is_bound_event(f: &FieldView<'_>) -> bool {
-    matches!(f.name().map(|n| n.text()), Some(b"set_fraction" | b"value_changed")) && matches!(f.value(), Some(Value::Is(_)))
+    matches!(
+        f.name().map(|n| n.text()),
+        Some(b"set_fraction" | b"value_changed")
+    ) && matches!(f.value(), Some(Value::Is(_)))
 }
 
 fn first_error(n: wrl_syntax::SyntaxNode<'_>) -> Option<(u32, u32)> {
@@ -297,7 +419,14 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             // Passed through unchanged by the decoder.
             b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
             other => {
-                return Err(err(name.start(), name.end(), format!("CodedIndexedFaceSet has no field '{}'", String::from_utf8_lossy(other))));
+                return Err(err(
+                    name.start(),
+                    name.end(),
+                    format!(
+                        "CodedIndexedFaceSet has no field '{}'",
+                        String::from_utf8_lossy(other)
+                    ),
+                ));
             }
         }
     }
@@ -312,14 +441,35 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
 
 /// Reads a CodedPositionInterpolator (`steps` = [pos]) or CodedOrientationInterpolator
 /// (`steps` = [axs, ang]).
-pub fn read_coded_interpolator(view: &NodeView<'_>, orientation: bool) -> Result<CodedInterpolatorFields, ReadError> {
+pub fn read_coded_interpolator(
+    view: &NodeView<'_>,
+    orientation: bool,
+) -> Result<CodedInterpolatorFields, ReadError> {
     reject_is(view)?;
-    let step_names: &[&str] = if orientation { &["axs", "ang"] } else { &["pos"] };
-    let mut out = CodedInterpolatorFields { version: 1, key: Vec::new(), ks: 0, key_value: Vec::new(), steps: vec![0.0; step_names.len()] };
+    let step_names: &[&str] = if orientation {
+        &["axs", "ang"]
+    } else {
+        &["pos"]
+    };
+    let mut out = CodedInterpolatorFields {
+        version: 1,
+        key: Vec::new(),
+        ks: 0,
+        key_value: Vec::new(),
+        steps: vec![0.0; step_names.len()],
+    };
     let texts = |f: &FieldView<'_>, name: &str| -> Result<Vec<String>, ReadError> {
         let value = field_value(f, name)?;
-        let (_, text) = words_of(&value).ok_or_else(|| err(value.start(), value.end(), format!("{name} must hold numbers")))?;
-        Ok(numbers::words(text).map(|(_, w)| String::from_utf8_lossy(w).into_owned()).collect())
+        let (_, text) = words_of(&value).ok_or_else(|| {
+            err(
+                value.start(),
+                value.end(),
+                format!("{name} must hold numbers"),
+            )
+        })?;
+        Ok(numbers::words(text)
+            .map(|(_, w)| String::from_utf8_lossy(w).into_owned())
+            .collect())
     };
     for f in view.fields().filter(|f| !is_bound_event(f)) {
         let Some(name) = f.name() else { continue };
@@ -330,11 +480,20 @@ pub fn read_coded_interpolator(view: &NodeView<'_>, orientation: bool) -> Result
             "ks" => out.ks = int_field(&f, "ks")?,
             "keyValue" => out.key_value = texts(&f, "keyValue")?,
             other if step_names.contains(&other) => {
-                let i = step_names.iter().position(|s| *s == other).expect("a step name");
+                let i = step_names
+                    .iter()
+                    .position(|s| *s == other)
+                    .expect("a step name");
                 out.steps[i] = f32_field(&f, other)?;
             }
             // Events are routed, not given values; nothing else belongs here.
-            other => return Err(err(name.start(), name.end(), format!("this coded interpolator has no field '{other}'"))),
+            other => {
+                return Err(err(
+                    name.start(),
+                    name.end(),
+                    format!("this coded interpolator has no field '{other}'"),
+                ))
+            }
         }
     }
     if out.ks < 0 {
@@ -349,7 +508,9 @@ mod tests {
     use crate::extract::find_nodes;
 
     fn with_ifs<R>(body: &str, f: impl FnOnce(Result<CodedIfsFields<'_>, ReadError>) -> R) -> R {
-        let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\nShape {{ geometry {body} }}\n").into_bytes());
+        let tree = wrl_syntax::parse(
+            format!("#VRML V2.0 utf8\nShape {{ geometry {body} }}\n").into_bytes(),
+        );
         let found = find_nodes(&tree, "CodedIndexedFaceSet");
         f(read_coded_ifs(&found[0].node))
     }
@@ -380,15 +541,30 @@ mod tests {
     fn malformed_fields_say_what_and_where() {
         let message = |body: &str| with_ifs(body, |r| r.unwrap_err().message);
         assert_eq!(message("CodedIndexedFaceSet { version 3 }"), "coded format version 3 is not known to this decoder (it reads version 1 and 2 of this node)");
-        assert_eq!(message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"), "coordIndex: '1.5' is not an integer");
-        assert_eq!(message("CodedIndexedFaceSet { pos -0.5 }"), "pos must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid");
+        assert_eq!(
+            message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"),
+            "coordIndex: '1.5' is not an integer"
+        );
+        assert_eq!(
+            message("CodedIndexedFaceSet { pos -0.5 }"),
+            "pos must be a step (> 0), 0 for raw values, or -1 to -9 for a decimal grid"
+        );
         assert_eq!(
             message("CodedIndexedFaceSet { coord Coordinate { point [ 0 0.5 0 1 2 3 ] } pos 0.1 }"),
             "point: '0.5' is not an integer residual"
         );
-        assert_eq!(message("CodedIndexedFaceSet { coord Coordinate { point [ 1 2 ] } pos 0.1 }"), "point must end with a raw anchor of 3 numbers");
-        assert_eq!(message("CodedIndexedFaceSet { coord USE C }"), "coord must hold a Coordinate node (USE is not allowed in a coded node)");
-        assert_eq!(message("CodedIndexedFaceSet { points [ 1 ] }"), "CodedIndexedFaceSet has no field 'points'");
+        assert_eq!(
+            message("CodedIndexedFaceSet { coord Coordinate { point [ 1 2 ] } pos 0.1 }"),
+            "point must end with a raw anchor of 3 numbers"
+        );
+        assert_eq!(
+            message("CodedIndexedFaceSet { coord USE C }"),
+            "coord must hold a Coordinate node (USE is not allowed in a coded node)"
+        );
+        assert_eq!(
+            message("CodedIndexedFaceSet { points [ 1 ] }"),
+            "CodedIndexedFaceSet has no field 'points'"
+        );
     }
 
     #[test]
@@ -398,16 +574,34 @@ mod tests {
         let floats = "CodedIndexedFaceSet { coord Coordinate { point [ 3.0 -1e2 -0.0 16777217 0 0 1.5 0 0 ] } pos 0.1 }";
         let a = with_ifs(ints, |r| r.unwrap().points);
         assert_eq!(a.ints, vec![3, -100, 0, 16_777_216, 0, 0]);
-        assert_eq!(with_ifs(floats, |r| r.unwrap().points), a, "16777217 reads as the f32 2^24");
+        assert_eq!(
+            with_ifs(floats, |r| r.unwrap().points),
+            a,
+            "16777217 reads as the f32 2^24"
+        );
         let src = "CodedIndexedFaceSet { coord Coordinate { point [ 3 0 0 0 16777218 0 1.5 0 0 ] } pos 0.1 }";
         let e = with_ifs(src, |r| r.unwrap_err());
         assert_eq!(e.message, "coord.point, number 4: '16777218' is not exactly representable as f32 (an integer in a float field must be within ±2^24)");
-        let at = format!("#VRML V2.0 utf8\nShape {{ geometry {src} }}\n").find("16777218").unwrap() as u32;
+        let at = format!("#VRML V2.0 utf8\nShape {{ geometry {src} }}\n")
+            .find("16777218")
+            .unwrap() as u32;
         assert_eq!((e.start, e.end), (at, at + 8));
         let e = with_ifs("CodedIndexedFaceSet { texCoord TextureCoordinate { point [ -3e9 0 0.5 0.5 ] } tex -4 }", |r| r.unwrap_err());
-        assert!(e.message.starts_with("texCoord.point, number 0: '-3e9' is not exactly representable as f32"), "{}", e.message);
+        assert!(
+            e.message.starts_with(
+                "texCoord.point, number 0: '-3e9' is not exactly representable as f32"
+            ),
+            "{}",
+            e.message
+        );
         // A lossless step written `-6.0` (before the step became the integer `-6`) still reads.
-        assert_eq!(with_ifs("CodedIndexedFaceSet { pos -6.0 tex -6 }", |r| { let f = r.unwrap(); (f.pos, f.tex) }), (-6.0, -6.0));
+        assert_eq!(
+            with_ifs("CodedIndexedFaceSet { pos -6.0 tex -6 }", |r| {
+                let f = r.unwrap();
+                (f.pos, f.tex)
+            }),
+            (-6.0, -6.0)
+        );
     }
 
     #[test]
@@ -418,7 +612,10 @@ mod tests {
         assert_eq!(float_token(w), Some(1.000_000_1));
         assert_eq!(numbers::parse_float(w).map(|v| v as f32), Some(1.0));
         assert_eq!(float_token(b"0x10"), Some(16.0));
-        assert_eq!(float_token(b"-0").map(f32::to_bits), Some((-0.0f32).to_bits()));
+        assert_eq!(
+            float_token(b"-0").map(f32::to_bits),
+            Some((-0.0f32).to_bits())
+        );
         for bad in [&b"1e39"[..], b"inf", b"nan", b"1.2.3", b""] {
             assert_eq!(float_token(bad), None, "{}", String::from_utf8_lossy(bad));
         }

@@ -7,12 +7,24 @@ use crate::syntax_view::{FieldView, NodeView};
 
 /// The whitespace at the start of the line that `offset` is on (for continuation lines).
 pub fn indent_at(text: &[u8], offset: usize) -> String {
-    let line_start = text[..offset].iter().rposition(|&b| b == b'\n' || b == b'\r').map_or(0, |i| i + 1);
-    text[line_start..].iter().take_while(|&&b| b == b' ' || b == b'\t').map(|&b| b as char).collect()
+    let line_start = text[..offset]
+        .iter()
+        .rposition(|&b| b == b'\n' || b == b'\r')
+        .map_or(0, |i| i + 1);
+    text[line_start..]
+        .iter()
+        .take_while(|&&b| b == b' ' || b == b'\t')
+        .map(|&b| b as char)
+        .collect()
 }
 
 /// Tokens as a bracketed list, `per_line` tokens a line, continued lines indented.
-pub fn token_list<T: std::fmt::Display>(values: &[T], per_line: usize, indent: &str, line_end: &str) -> String {
+pub fn token_list<T: std::fmt::Display>(
+    values: &[T],
+    per_line: usize,
+    indent: &str,
+    line_end: &str,
+) -> String {
     let mut out = String::with_capacity(values.len() * 4 + 2);
     out.push('[');
     for (i, v) in values.iter().enumerate() {
@@ -31,7 +43,13 @@ pub fn token_list<T: std::fmt::Display>(values: &[T], per_line: usize, indent: &
 }
 
 /// Vectors as a bracketed list, `x y z, x y z`, `per_line` vectors a line.
-pub fn vector_list(values: &[f32], dims: usize, per_line: usize, indent: &str, line_end: &str) -> String {
+pub fn vector_list(
+    values: &[f32],
+    dims: usize,
+    per_line: usize,
+    indent: &str,
+    line_end: &str,
+) -> String {
     let mut out = String::with_capacity(values.len() * 8 + 2);
     out.push('[');
     for (i, v) in values.chunks(dims).enumerate() {
@@ -68,18 +86,32 @@ pub fn plain_f32(x: f32) -> String {
 /// Renames the node's type.
 pub fn rename_type(node: &NodeView<'_>, new_type: &str) -> Option<TextEdit> {
     let t = node.type_name()?;
-    Some(TextEdit { start: t.start() as usize, end: t.end() as usize, insert: new_type.as_bytes().to_vec() })
+    Some(TextEdit {
+        start: t.start() as usize,
+        end: t.end() as usize,
+        insert: new_type.as_bytes().to_vec(),
+    })
 }
 
 /// Replaces the value of `field` (the text after its name).
 pub fn replace_value(field: &FieldView<'_>, text: String) -> Option<TextEdit> {
     let v = field.value()?;
-    Some(TextEdit { start: v.start() as usize, end: v.end() as usize, insert: text.into_bytes() })
+    Some(TextEdit {
+        start: v.start() as usize,
+        end: v.end() as usize,
+        insert: text.into_bytes(),
+    })
 }
 
 /// Adds `name value` after the end of `after` (a field or the node's type name), on its own
 /// line with the indentation of `after`'s line.
-pub fn insert_field_after(text: &[u8], after_end: usize, name: &str, value: &str, line_end: &str) -> TextEdit {
+pub fn insert_field_after(
+    text: &[u8],
+    after_end: usize,
+    name: &str,
+    value: &str,
+    line_end: &str,
+) -> TextEdit {
     let indent = indent_at(text, after_end);
     TextEdit::insert_at(after_end, format!("{line_end}{indent}{name} {value}"))
 }
@@ -87,8 +119,16 @@ pub fn insert_field_after(text: &[u8], after_end: usize, name: &str, value: &str
 /// Removes a field together with the whitespace before it (so no blank line is left).
 pub fn remove_field(text: &[u8], field: &FieldView<'_>) -> TextEdit {
     let start = field.0.start() as usize;
-    let ws = text[..start].iter().rev().take_while(|b| matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b',')).count();
-    TextEdit { start: start - ws, end: field.0.end() as usize, insert: Vec::new() }
+    let ws = text[..start]
+        .iter()
+        .rev()
+        .take_while(|b| matches!(b, b' ' | b'\t' | b'\r' | b'\n' | b','))
+        .count();
+    TextEdit {
+        start: start - ws,
+        end: field.0.end() as usize,
+        insert: Vec::new(),
+    }
 }
 
 #[cfg(test)]

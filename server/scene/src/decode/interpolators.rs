@@ -3,23 +3,35 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
-use crate::coded::read::{float_token, read_coded_interpolator, CodedInterpolatorFields, ReadError};
-use crate::coded::write::{indent_at, plain_f32, remove_field, rename_type, replace_value, token_list, vector_list};
+use crate::coded::read::{
+    float_token, read_coded_interpolator, CodedInterpolatorFields, ReadError,
+};
+use crate::coded::write::{
+    indent_at, plain_f32, remove_field, rename_type, replace_value, token_list, vector_list,
+};
 use crate::extract::{find_nodes, Found};
 use crate::syntax_view::NodeView;
 use wrl_codec::interpolators::{
-    decode_orientation_interpolator, decode_position_interpolator, CodedNumber, CodedOrientationInterpolator,
-    CodedPositionInterpolator,
+    decode_orientation_interpolator, decode_position_interpolator, CodedNumber,
+    CodedOrientationInterpolator, CodedPositionInterpolator,
 };
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
     for (coded, plain, orientation) in [
         ("CodedPositionInterpolator", "PositionInterpolator", false),
-        ("CodedOrientationInterpolator", "OrientationInterpolator", true),
+        (
+            "CodedOrientationInterpolator",
+            "OrientationInterpolator",
+            true,
+        ),
     ] {
-        for found in find_nodes(ctx.tree, coded).into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
+        for found in find_nodes(ctx.tree, coded)
+            .into_iter()
+            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
+        {
             let node = found.node.0;
-            let result = decode_one(ctx, &found, plain, orientation).map(|edits| out.edits.extend(edits));
+            let result =
+                decode_one(ctx, &found, plain, orientation).map(|edits| out.edits.extend(edits));
             out.nodes.push(DecodeOutcome {
                 start: node.start(),
                 end: node.end(),
@@ -32,24 +44,44 @@ pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
 }
 
 fn problem(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {
-    DecodeProblem { start: at.0, end: at.1, message: message.into() }
+    DecodeProblem {
+        start: at.0,
+        end: at.1,
+        message: message.into(),
+    }
 }
 
 fn from_read(e: ReadError) -> DecodeProblem {
-    DecodeProblem { start: e.start, end: e.end, message: e.message }
+    DecodeProblem {
+        start: e.start,
+        end: e.end,
+        message: e.message,
+    }
 }
 
-fn numbers(texts: &[String], field: &str, at: (u32, u32)) -> Result<Vec<CodedNumber>, DecodeProblem> {
+fn numbers(
+    texts: &[String],
+    field: &str,
+    at: (u32, u32),
+) -> Result<Vec<CodedNumber>, DecodeProblem> {
     texts
         .iter()
         // (A hexadecimal integer, which CodedNumber does not read, as the mesh reader does.)
-        .map(|t| CodedNumber::parse(t).or_else(|| float_token(t.as_bytes()).map(CodedNumber::Raw)).ok_or_else(|| problem(at, format!("{field}: '{t}' is not a number"))))
+        .map(|t| {
+            CodedNumber::parse(t)
+                .or_else(|| float_token(t.as_bytes()).map(CodedNumber::Raw))
+                .ok_or_else(|| problem(at, format!("{field}: '{t}' is not a number")))
+        })
         .collect()
 }
 
 /// The keys and the values (flat, 4 or 3 numbers each) a coded interpolator decodes to, each
 /// error on the field it is about.
-pub(crate) fn decoded_values(view: &NodeView<'_>, fields: &CodedInterpolatorFields, orientation: bool) -> Result<(Vec<f32>, Vec<f32>, usize), DecodeProblem> {
+pub(crate) fn decoded_values(
+    view: &NodeView<'_>,
+    fields: &CodedInterpolatorFields,
+    orientation: bool,
+) -> Result<(Vec<f32>, Vec<f32>, usize), DecodeProblem> {
     let span = (view.0.start(), view.0.end());
     let field_span = |name: &str| view.field(name).map_or(span, |f| (f.0.start(), f.0.end()));
     let key = numbers(&fields.key, "key", field_span("key"))?;
@@ -57,25 +89,50 @@ pub(crate) fn decoded_values(view: &NodeView<'_>, fields: &CodedInterpolatorFiel
     let version = fields.version as i32;
     let ks = i32::try_from(fields.ks).map_err(|_| problem(field_span("ks"), "ks is too large"))?;
     if orientation {
-        let coded = CodedOrientationInterpolator { version, key, ks, key_value, axs: fields.steps[0], ang: fields.steps[1] };
-        let (k, v) = decode_orientation_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
+        let coded = CodedOrientationInterpolator {
+            version,
+            key,
+            ks,
+            key_value,
+            axs: fields.steps[0],
+            ang: fields.steps[1],
+        };
+        let (k, v) =
+            decode_orientation_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
         Ok((k, v.into_iter().flatten().collect(), 4))
     } else {
-        let coded = CodedPositionInterpolator { version, key, ks, key_value, pos: fields.steps[0] };
-        let (k, v) = decode_position_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
+        let coded = CodedPositionInterpolator {
+            version,
+            key,
+            ks,
+            key_value,
+            pos: fields.steps[0],
+        };
+        let (k, v) =
+            decode_position_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
         Ok((k, v.into_iter().flatten().collect(), 3))
     }
 }
 
-fn decode_one(ctx: &Context<'_>, found: &Found<'_>, plain: &str, orientation: bool) -> Result<Vec<crate::edit::TextEdit>, DecodeProblem> {
+fn decode_one(
+    ctx: &Context<'_>,
+    found: &Found<'_>,
+    plain: &str,
+    orientation: bool,
+) -> Result<Vec<crate::edit::TextEdit>, DecodeProblem> {
     let view = found.node;
     let span = (view.0.start(), view.0.end());
     let fields = read_coded_interpolator(&view, orientation).map_err(from_read)?;
     let (keys, values, dims) = decoded_values(&view, &fields, orientation)?;
     let text = ctx.tree.text();
     let mut edits = vec![rename_type(&view, plain).ok_or_else(|| problem(span, "no type name"))?];
-    for (name, values, dims, per_line) in [("key", &keys, 1, INTS_PER_LINE / 2), ("keyValue", &values, dims, 4)] {
-        let indent = |f: &crate::syntax_view::FieldView<'_>| format!("{}  ", indent_at(text, f.0.start() as usize));
+    for (name, values, dims, per_line) in [
+        ("key", &keys, 1, INTS_PER_LINE / 2),
+        ("keyValue", &values, dims, 4),
+    ] {
+        let indent = |f: &crate::syntax_view::FieldView<'_>| {
+            format!("{}  ", indent_at(text, f.0.start() as usize))
+        };
         match view.field(name) {
             Some(f) => {
                 let list = if dims == 1 {
@@ -84,15 +141,25 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>, plain: &str, orientation: bo
                 } else {
                     vector_list(values, dims, per_line, &indent(&f), ctx.line_end)
                 };
-                edits.push(replace_value(&f, list).ok_or_else(|| problem(span, format!("{name} has no value")))?)
+                edits.push(
+                    replace_value(&f, list)
+                        .ok_or_else(|| problem(span, format!("{name} has no value")))?,
+                )
             }
             None if values.is_empty() => {}
             None => return Err(problem(span, format!("{name} is missing"))),
         }
     }
-    let step_names: &[&str] = if orientation { &["ks", "axs", "ang", "version"] } else { &["ks", "pos", "version"] };
+    let step_names: &[&str] = if orientation {
+        &["ks", "axs", "ang", "version"]
+    } else {
+        &["ks", "pos", "version"]
+    };
     for name in step_names {
-        for f in view.fields().filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes())) {
+        for f in view
+            .fields()
+            .filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes()))
+        {
             edits.push(remove_field(text, &f));
         }
     }

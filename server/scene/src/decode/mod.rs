@@ -58,12 +58,19 @@ pub fn decode_tree(tree: &Tree) -> Decoded {
 /// Decodes the coded nodes whose span overlaps `selection`, or all with `None`; the PROTO
 /// declarations go when no coded node is left.
 pub fn decode_selection(tree: &Tree, selection: Option<(u32, u32)>) -> Decoded {
-    let ctx = Context { tree, line_end: crate::edit::line_end_of(tree.text()), selection };
+    let ctx = Context {
+        tree,
+        line_end: crate::edit::line_end_of(tree.text()),
+        selection,
+    };
     let mut out = Decoded::default();
     meshes::decode_all(&ctx, &mut out);
     interpolators::decode_all(&ctx, &mut out);
     out.nodes.sort_by_key(|n| n.start);
-    let remaining = CODED_TYPES.iter().map(|t| crate::extract::find_nodes(tree, t).len()).sum::<usize>()
+    let remaining = CODED_TYPES
+        .iter()
+        .map(|t| crate::extract::find_nodes(tree, t).len())
+        .sum::<usize>()
         - out.nodes.iter().filter(|n| n.result.is_ok()).count();
     if remaining == 0 {
         out.edits.extend(protos::remove_all(tree));

@@ -8,8 +8,9 @@ use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
 use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays};
 use wrl_codec::interpolators::{
-    encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber, KeyOptions, OrientationOptions,
-    OrientationValues, PositionOptions, PositionValues, PrintedNumber,
+    encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber,
+    KeyOptions, OrientationOptions, OrientationValues, PositionOptions, PositionValues,
+    PrintedNumber,
 };
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
@@ -17,13 +18,20 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
         ("PositionInterpolator", "CodedPositionInterpolator", 3),
         ("OrientationInterpolator", "CodedOrientationInterpolator", 4),
     ] {
-        for found in find_nodes(ctx.tree, plain).into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
+        for found in find_nodes(ctx.tree, plain)
+            .into_iter()
+            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
+        {
             let result = encode_one(ctx, &found, per).and_then(|(edits, coded_summary)| {
                 super::shrinks(ctx, &edits)?;
                 out.edits.extend(edits);
                 Ok(coded_summary)
             });
-            let result = result.map(|(detail, max_error)| Coded { coded_type: coded, detail, max_error });
+            let result = result.map(|(detail, max_error)| Coded {
+                coded_type: coded,
+                detail,
+                max_error,
+            });
             out.nodes.push(NodeOutcome {
                 start: found.node.0.start(),
                 end: found.node.0.end(),
@@ -45,14 +53,22 @@ fn key_options(ctx: &Context<'_>) -> KeyOptions {
 
 type Edits = Vec<crate::edit::TextEdit>;
 
-fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits, (String, f64)), String> {
+fn encode_one(
+    ctx: &Context<'_>,
+    found: &Found<'_>,
+    per: usize,
+) -> Result<(Edits, (String, f64)), String> {
     let arrays = extract_interpolator(found, &ctx.usage, per).map_err(|r| r.reason)?;
     let view = found.node;
     let (key_field, value_field) = match (view.field("key"), view.field("keyValue")) {
         (Some(k), Some(v)) => (k, v),
         _ => return Err("it has no key or no keyValue".into()),
     };
-    let keys: Vec<PrintedNumber<'_>> = arrays.keys.iter().map(|k| PrintedNumber::new(k.text.as_str(), k.value)).collect();
+    let keys: Vec<PrintedNumber<'_>> = arrays
+        .keys
+        .iter()
+        .map(|k| PrintedNumber::new(k.text.as_str(), k.value))
+        .collect();
     let (key, ks, key_value, steps, detail, max_error) = if per == 3 {
         code_positions(ctx, &keys, &arrays)?
     } else {
@@ -62,14 +78,34 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits
     // Continued lines of coded lists start at column 0 (as for meshes).
     let list = |values: &[CodedNumber]| token_list(values, CODED_TOKENS_PER_LINE, "", ctx.line_end);
     let mut edits = vec![
-        rename_type(&view, if per == 3 { "CodedPositionInterpolator" } else { "CodedOrientationInterpolator" }).ok_or("no type name")?,
+        rename_type(
+            &view,
+            if per == 3 {
+                "CodedPositionInterpolator"
+            } else {
+                "CodedOrientationInterpolator"
+            },
+        )
+        .ok_or("no type name")?,
         replace_value(&key_field, list(&key)).ok_or("no key value")?,
         replace_value(&value_field, list(&key_value)).ok_or("no keyValue value")?,
-        insert_field_after(text, key_field.0.end() as usize, "ks", &ks.to_string(), ctx.line_end),
+        insert_field_after(
+            text,
+            key_field.0.end() as usize,
+            "ks",
+            &ks.to_string(),
+            ctx.line_end,
+        ),
     ];
     for (name, step) in steps {
         // A lossless step is the integer -d (`pos -6`), as for meshes.
-        edits.push(insert_field_after(text, value_field.0.end() as usize, name, &step_text(step), ctx.line_end));
+        edits.push(insert_field_after(
+            text,
+            value_field.0.end() as usize,
+            name,
+            &step_text(step),
+            ctx.line_end,
+        ));
     }
     // Two fields inserted at one offset must come out in order: merge them.
     merge_inserts(&mut edits);
@@ -80,7 +116,10 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>, per: usize) -> Result<(Edits
 fn merge_inserts(edits: &mut Edits) {
     let mut merged: Edits = Vec::with_capacity(edits.len());
     for e in edits.drain(..) {
-        match merged.iter_mut().find(|m| m.start == e.start && m.end == e.start && e.end == e.start) {
+        match merged
+            .iter_mut()
+            .find(|m| m.start == e.start && m.end == e.start && e.end == e.start)
+        {
             Some(m) => m.insert.extend_from_slice(&e.insert),
             None => merged.push(e),
         }
@@ -88,19 +127,39 @@ fn merge_inserts(edits: &mut Edits) {
     *edits = merged;
 }
 
-type Coding = (Vec<CodedNumber>, i32, Vec<CodedNumber>, Vec<(&'static str, f32)>, String, f64);
+type Coding = (
+    Vec<CodedNumber>,
+    i32,
+    Vec<CodedNumber>,
+    Vec<(&'static str, f32)>,
+    String,
+    f64,
+);
 
-fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &InterpolatorArrays) -> Result<Coding, String> {
-    let values: Vec<[f64; 3]> = arrays.values.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+fn code_positions(
+    ctx: &Context<'_>,
+    keys: &[PrintedNumber<'_>],
+    arrays: &InterpolatorArrays,
+) -> Result<Coding, String> {
+    let values: Vec<[f64; 3]> = arrays
+        .values
+        .chunks_exact(3)
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
     let opts = if ctx.options.lossless {
         PositionOptions::lossless()
     } else {
         let values_opt = match ctx.options.pos_bits {
             Some(b) => PositionValues::Bits(b),
-            None if ctx.diagonal > 0.0 => PositionValues::Tolerance(ctx.options.tolerance * ctx.diagonal),
+            None if ctx.diagonal > 0.0 => {
+                PositionValues::Tolerance(ctx.options.tolerance * ctx.diagonal)
+            }
             None => PositionValues::Bits(12),
         };
-        PositionOptions { keys: key_options(ctx), values: values_opt }
+        PositionOptions {
+            keys: key_options(ctx),
+            values: values_opt,
+        }
     };
     let enc = encode_position_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
     let r = &enc.report;
@@ -114,7 +173,14 @@ fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &Interp
         r.max_error
     );
     let c = enc.coded;
-    Ok((c.key, c.ks, c.key_value, vec![("pos", c.pos)], detail, r.max_error))
+    Ok((
+        c.key,
+        c.ks,
+        c.key_value,
+        vec![("pos", c.pos)],
+        detail,
+        r.max_error,
+    ))
 }
 
 /// The rotation error of an OrientationInterpolator is the angle tolerance divided by this
@@ -123,17 +189,33 @@ fn code_positions(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &Interp
 /// H-Anim leg: hip, knee, ankle, toes) within the angle tolerance, which is what a normal may turn.
 pub const ROTATION_CHAIN: f64 = 4.0;
 
-fn code_orientations(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &InterpolatorArrays) -> Result<Coding, String> {
-    let values: Vec<[f64; 4]> = arrays.values.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect();
+fn code_orientations(
+    ctx: &Context<'_>,
+    keys: &[PrintedNumber<'_>],
+    arrays: &InterpolatorArrays,
+) -> Result<Coding, String> {
+    let values: Vec<[f64; 4]> = arrays
+        .values
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect();
     let opts = if ctx.options.lossless {
         OrientationOptions::lossless()
     } else {
-        OrientationOptions { keys: key_options(ctx), values: OrientationValues::Tolerance { degrees: ctx.options.angle_tolerance / ROTATION_CHAIN } }
+        OrientationOptions {
+            keys: key_options(ctx),
+            values: OrientationValues::Tolerance {
+                degrees: ctx.options.angle_tolerance / ROTATION_CHAIN,
+            },
+        }
     };
     let enc = encode_orientation_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
     let r = &enc.report;
     let c = enc.coded;
-    let max_error = r.values.max_key_error_deg.max(r.values.max_interpolated_error_deg);
+    let max_error = r
+        .values
+        .max_key_error_deg
+        .max(r.values.max_interpolated_error_deg);
     let detail = format!(
         "{} keys, key scale {}{}, axis step {}, angle step {}, largest error {:.3}°",
         keys.len(),
@@ -143,7 +225,14 @@ fn code_orientations(ctx: &Context<'_>, keys: &[PrintedNumber<'_>], arrays: &Int
         format_f32(c.ang),
         max_error
     );
-    Ok((c.key, c.ks, c.key_value, vec![("axs", c.axs), ("ang", c.ang)], detail, max_error))
+    Ok((
+        c.key,
+        c.ks,
+        c.key_value,
+        vec![("axs", c.axs), ("ang", c.ang)],
+        detail,
+        max_error,
+    ))
 }
 
 fn repaired(n: &usize) -> String {

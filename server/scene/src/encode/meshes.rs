@@ -4,12 +4,17 @@
 
 use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
-use crate::coded::write::{indent_at, insert_field_after, plain_f32, rename_type, replace_value, token_list};
+use crate::coded::write::{
+    indent_at, insert_field_after, plain_f32, rename_type, replace_value, token_list,
+};
 use crate::edit::TextEdit;
 use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays};
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::interpolators::format_f32;
-use wrl_codec::mesh::{encode_mesh_report, normals, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+use wrl_codec::mesh::{
+    encode_mesh_report, normals, Attribute, CodedPoints, GeometryCoding, MeshInput, MeshOptions,
+    PredictorChoice,
+};
 
 /// Fields an IndexedFaceSet may have that its coded node can hold.
 const HOLDABLE: [&str; 14] = [
@@ -37,7 +42,10 @@ pub enum Predictor {
 }
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
-    for found in find_nodes(ctx.tree, "IndexedFaceSet").into_iter().filter(|f| ctx.selected(f.node.0.start(), f.node.0.end())) {
+    for found in find_nodes(ctx.tree, "IndexedFaceSet")
+        .into_iter()
+        .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
+    {
         let result = encode_one(ctx, &found).and_then(|(edits, coded)| {
             super::shrinks(ctx, &edits)?;
             out.edits.extend(edits);
@@ -58,7 +66,11 @@ fn f32s<const N: usize>(v: &[[f64; N]]) -> Vec<[f32; N]> {
 }
 
 fn attribute(values: &Option<Vec<[f64; 3]>>, index: &[i32], per_vertex: bool) -> Option<Attribute> {
-    values.as_ref().map(|v| Attribute { values: f32s(v), index: index.to_vec(), per_vertex })
+    values.as_ref().map(|v| Attribute {
+        values: f32s(v),
+        index: index.to_vec(),
+        per_vertex,
+    })
 }
 
 pub(crate) fn mesh_input(a: &IfsArrays) -> MeshInput {
@@ -76,11 +88,17 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let o = ctx.options;
     let lossy = match o.pos_bits {
         Some(bits) => GeometryCoding::Bits(bits),
-        None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits { tolerance: position_tolerance(o.tolerance * ctx.diagonal, &a.points) },
+        None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits {
+            tolerance: position_tolerance(o.tolerance * ctx.diagonal, &a.points),
+        },
         None => GeometryCoding::Bits(12),
     };
     let positions = lossless_or(o.lossless, a.point_decimals, lossy);
-    let tex_coords = lossless_or(o.lossless, a.tex_decimals, GeometryCoding::Bits(o.tex_bits.unwrap_or(10)));
+    let tex_coords = lossless_or(
+        o.lossless,
+        a.tex_decimals,
+        GeometryCoding::Bits(o.tex_bits.unwrap_or(10)),
+    );
     let predictor = match o.predictor {
         Some(Predictor::Delta) => PredictorChoice::Delta,
         Some(Predictor::Parallelogram) => PredictorChoice::Parallelogram,
@@ -89,8 +107,19 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     // Version 2 only where the file's declaration (if it has one) knows it; normals go on the
     // grid only where nothing else sees the Normal node, and not in lossless mode.
     let grid_normals = ctx.version_2_declared && !o.lossless && !o.raw_normals && a.normals_owned;
-    let normal_scale = if grid_normals { normals::scale_for_angle(o.angle_tolerance) } else { 0 };
-    MeshOptions { positions, tex_coords, predictor, normal_scale, face_constant_indices: ctx.version_2_declared, ..MeshOptions::default() }
+    let normal_scale = if grid_normals {
+        normals::scale_for_angle(o.angle_tolerance)
+    } else {
+        0
+    };
+    MeshOptions {
+        positions,
+        tex_coords,
+        predictor,
+        normal_scale,
+        face_constant_indices: ctx.version_2_declared,
+        ..MeshOptions::default()
+    }
 }
 
 /// The fewest position bits a mesh gets over its own bounding box, whatever the scene's
@@ -104,7 +133,11 @@ pub const MIN_MESH_BITS: u32 = 8;
 pub(crate) fn position_tolerance(scene_tolerance: f64, points: &[[f64; 3]]) -> f64 {
     let mut range = 0f64;
     for c in 0..3 {
-        let (lo, hi) = points.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[c]), hi.max(p[c])));
+        let (lo, hi) = points
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[c]), hi.max(p[c]))
+            });
         if hi >= lo {
             range = range.max(hi - lo);
         }
@@ -129,19 +162,38 @@ fn lossless_or(lossless: bool, decimals: Option<u32>, lossy: GeometryCoding) -> 
     match (lossless, decimals.filter(|&d| d <= 9), lossy) {
         (true, Some(decimals), _) => GeometryCoding::Lossless { decimals },
         (true, None, _) => GeometryCoding::Raw,
-        (false, Some(decimals), GeometryCoding::Bits(bits)) => GeometryCoding::PreferLossless { decimals, bits, max_growth: LOSSLESS_MAX_GROWTH },
-        (false, Some(decimals), GeometryCoding::AutoBits { tolerance }) => GeometryCoding::PreferLosslessWithin { decimals, tolerance, max_growth: LOSSLESS_MAX_GROWTH },
+        (false, Some(decimals), GeometryCoding::Bits(bits)) => GeometryCoding::PreferLossless {
+            decimals,
+            bits,
+            max_growth: LOSSLESS_MAX_GROWTH,
+        },
+        (false, Some(decimals), GeometryCoding::AutoBits { tolerance }) => {
+            GeometryCoding::PreferLosslessWithin {
+                decimals,
+                tolerance,
+                max_growth: LOSSLESS_MAX_GROWTH,
+            }
+        }
         (false, _, lossy) => lossy,
     }
 }
 
 /// The text of a coded point array: residuals, then the raw anchor; or raw points.
-pub(crate) fn points_text<const D: usize>(points: &CodedPoints<D>, indent: &str, line_end: &str) -> String {
+pub(crate) fn points_text<const D: usize>(
+    points: &CodedPoints<D>,
+    indent: &str,
+    line_end: &str,
+) -> String {
     let tokens: Vec<String> = match points {
         CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
-        CodedPoints::Grid { residuals, anchor, .. } => {
-            residuals.iter().flatten().map(|r| r.to_string()).chain(anchor.iter().map(|&x| format_f32(x))).collect()
-        }
+        CodedPoints::Grid {
+            residuals, anchor, ..
+        } => residuals
+            .iter()
+            .flatten()
+            .map(|r| r.to_string())
+            .chain(anchor.iter().map(|&x| format_f32(x)))
+            .collect(),
     };
     token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
 }
@@ -168,22 +220,39 @@ fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
 fn version_edit(view: &NodeView<'_>, text: &[u8], version: i32, eol: &str) -> Option<TextEdit> {
     let first = view.fields().next()?;
     let at = first.0.start() as usize;
-    let line_start = text[..at].iter().rposition(|&b| b == b'\n' || b == b'\r').map_or(0, |i| i + 1);
-    let starts_line = text[line_start..at].iter().all(|&b| b == b' ' || b == b'\t');
-    let after = if starts_line { format!("{eol}{}", indent_at(text, at)) } else { " ".to_string() };
+    let line_start = text[..at]
+        .iter()
+        .rposition(|&b| b == b'\n' || b == b'\r')
+        .map_or(0, |i| i + 1);
+    let starts_line = text[line_start..at]
+        .iter()
+        .all(|&b| b == b' ' || b == b'\t');
+    let after = if starts_line {
+        format!("{eol}{}", indent_at(text, at))
+    } else {
+        " ".to_string()
+    };
     Some(TextEdit::insert_at(at, format!("version {version}{after}")))
 }
 
 fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), String> {
     let view = found.node;
-    if let Some(f) = view.fields().filter_map(|f| f.name()).find(|n| !HOLDABLE.iter().any(|h| h.as_bytes() == n.text())) {
-        return Err(format!("it has a field the coded node cannot hold: {}", f.text_lossy()));
+    if let Some(f) = view
+        .fields()
+        .filter_map(|f| f.name())
+        .find(|n| !HOLDABLE.iter().any(|h| h.as_bytes() == n.text()))
+    {
+        return Err(format!(
+            "it has a field the coded node cannot hold: {}",
+            f.text_lossy()
+        ));
     }
     let arrays = extract_ifs(found, &ctx.usage).map_err(|r| r.reason)?;
     if arrays.points.is_empty() {
         return Err("its Coordinate has no points (filled at run time?)".into());
     }
-    let (coded, report) = encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays)).map_err(|r| r.message)?;
+    let (coded, report) =
+        encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays)).map_err(|r| r.message)?;
     let text = ctx.tree.text();
     let eol = ctx.line_end;
     // Continued lines of coded lists start at column 0: indentation there costs 2-3% after
@@ -194,14 +263,34 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         edits.push(version_edit(&view, text, coded.version, eol).ok_or("no field")?);
     }
 
-    let coord_point = property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
-    edits.push(replace_value(&coord_point, points_text(&coded.coord, &inner(&coord_point), eol)).ok_or("no point value")?);
+    let coord_point =
+        property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
+    edits.push(
+        replace_value(
+            &coord_point,
+            points_text(&coded.coord, &inner(&coord_point), eol),
+        )
+        .ok_or("no point value")?,
+    );
     let coord_index = view.field("coordIndex").ok_or("it has no coordIndex")?;
     let labels: Vec<i64> = coded.coord_index.iter().map(|&v| v as i64).collect();
-    edits.push(replace_value(&coord_index, token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol)).ok_or("no coordIndex value")?);
-    let mut after_index = format!("{eol}{}pos {}", indent_at(text, coord_index.0.start() as usize), step_text(coded.coord.step_field()));
+    edits.push(
+        replace_value(
+            &coord_index,
+            token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
+        )
+        .ok_or("no coordIndex value")?,
+    );
+    let mut after_index = format!(
+        "{eol}{}pos {}",
+        indent_at(text, coord_index.0.start() as usize),
+        step_text(coded.coord.step_field())
+    );
     let mut more = |name: &str, value: String| {
-        after_index.push_str(&format!("{eol}{}{name} {value}", indent_at(text, coord_index.0.start() as usize)));
+        after_index.push_str(&format!(
+            "{eol}{}{name} {value}",
+            indent_at(text, coord_index.0.start() as usize)
+        ));
     };
     if coded.pred != 0 {
         more("pred", coded.pred.to_string());
@@ -211,49 +300,114 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     }
     if !coded.dup.is_empty() {
         let dup: Vec<i64> = coded.dup.iter().map(|&v| v as i64).collect();
-        more("dup", token_list(&dup, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol));
+        more(
+            "dup",
+            token_list(&dup, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
+        );
     }
-    edits.push(TextEdit::insert_at(coord_index.0.end() as usize, after_index));
+    edits.push(TextEdit::insert_at(
+        coord_index.0.end() as usize,
+        after_index,
+    ));
 
     if let Some(tex) = &coded.tex_coord {
-        let tex_point = property_array(&view, "texCoord", "point").ok_or("its TextureCoordinate has no point field")?;
-        edits.push(replace_value(&tex_point, points_text(tex, &inner(&tex_point), eol)).ok_or("no texCoord point value")?);
+        let tex_point = property_array(&view, "texCoord", "point")
+            .ok_or("its TextureCoordinate has no point field")?;
+        edits.push(
+            replace_value(&tex_point, points_text(tex, &inner(&tex_point), eol))
+                .ok_or("no texCoord point value")?,
+        );
         let after = match view.field("texCoordIndex") {
             Some(ti) => {
                 let bits: Vec<i64> = coded.tex_coord_index.iter().map(|&v| v as i64).collect();
-                edits.push(replace_value(&ti, token_list(&bits, CODED_TOKENS_PER_LINE, &inner(&ti), eol)).ok_or("no texCoordIndex value")?);
+                edits.push(
+                    replace_value(
+                        &ti,
+                        token_list(&bits, CODED_TOKENS_PER_LINE, &inner(&ti), eol),
+                    )
+                    .ok_or("no texCoordIndex value")?,
+                );
                 ti.0.end()
             }
             None => view.field("texCoord").expect("texCoord present").0.end(),
         };
-        edits.push(insert_field_after(text, after as usize, "tex", &step_text(tex.step_field()), eol));
+        edits.push(insert_field_after(
+            text,
+            after as usize,
+            "tex",
+            &step_text(tex.step_field()),
+            eol,
+        ));
     }
     for (field, array, index_field, coded_attr, original) in [
-        ("color", "color", "colorIndex", &coded.color, attribute(&arrays.colors, &arrays.color_index, arrays.color_per_vertex)),
-        ("normal", "vector", "normalIndex", &coded.normal, attribute(&arrays.normals, &arrays.normal_index, arrays.normal_per_vertex)),
+        (
+            "color",
+            "color",
+            "colorIndex",
+            &coded.color,
+            attribute(&arrays.colors, &arrays.color_index, arrays.color_per_vertex),
+        ),
+        (
+            "normal",
+            "vector",
+            "normalIndex",
+            &coded.normal,
+            attribute(
+                &arrays.normals,
+                &arrays.normal_index,
+                arrays.normal_per_vertex,
+            ),
+        ),
     ] {
-        let (Some(c), Some(o)) = (coded_attr, original) else { continue };
+        let (Some(c), Some(o)) = (coded_attr, original) else {
+            continue;
+        };
         if c.values != o.values {
-            let f = property_array(&view, field, array).ok_or_else(|| format!("its {field} node has no {array} field"))?;
-            edits.push(replace_value(&f, vectors_text(&c.values, &inner(&f), eol)).ok_or("no value")?);
+            let f = property_array(&view, field, array)
+                .ok_or_else(|| format!("its {field} node has no {array} field"))?;
+            edits.push(
+                replace_value(&f, vectors_text(&c.values, &inner(&f), eol)).ok_or("no value")?,
+            );
         }
         if field == "normal" && coded.nrm != 0 {
             let after = view.field("normal").expect("normal field present");
-            edits.push(insert_field_after(text, after.0.end() as usize, "nrm", &coded.nrm.to_string(), eol));
+            edits.push(insert_field_after(
+                text,
+                after.0.end() as usize,
+                "nrm",
+                &coded.nrm.to_string(),
+                eol,
+            ));
         }
         if c.index != o.index {
             let index: Vec<i64> = c.index.iter().map(|&v| v as i64).collect();
             match view.field(index_field) {
-                Some(f) => edits.push(replace_value(&f, token_list(&index, CODED_TOKENS_PER_LINE, &inner(&f), eol)).ok_or("no value")?),
+                Some(f) => edits.push(
+                    replace_value(
+                        &f,
+                        token_list(&index, CODED_TOKENS_PER_LINE, &inner(&f), eol),
+                    )
+                    .ok_or("no value")?,
+                ),
                 None => {
                     let after = view.field(field).expect("attribute field present");
-                    edits.push(insert_field_after(text, after.0.end() as usize, index_field, &token_list(&index, CODED_TOKENS_PER_LINE, &inner(&after), eol), eol));
+                    edits.push(insert_field_after(
+                        text,
+                        after.0.end() as usize,
+                        index_field,
+                        &token_list(&index, CODED_TOKENS_PER_LINE, &inner(&after), eol),
+                        eol,
+                    ));
                 }
             }
         }
     }
     let faces = report.face_source.len();
-    let normals_note = if coded.nrm != 0 { format!(", normals within {:.2}°", report.normal_error) } else { String::new() };
+    let normals_note = if coded.nrm != 0 {
+        format!(", normals within {:.2}°", report.normal_error)
+    } else {
+        String::new()
+    };
     let detail = format!(
         "{} points, {} faces, {} components, {}, {}, largest error {:.3e}{normals_note}",
         coded.coord.len(),
@@ -265,10 +419,21 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             (None, s) if s != 0.0 => "lossless".to_string(),
             _ => "raw positions".to_string(),
         },
-        if coded.pred == 1 { "parallelogram" } else { "delta" },
+        if coded.pred == 1 {
+            "parallelogram"
+        } else {
+            "delta"
+        },
         report.position_error
     );
-    Ok((edits, Coded { coded_type: "CodedIndexedFaceSet", detail, max_error: report.position_error }))
+    Ok((
+        edits,
+        Coded {
+            coded_type: "CodedIndexedFaceSet",
+            detail,
+            max_error: report.position_error,
+        },
+    ))
 }
 
 /// The array field of a property node held (not USE'd) by `field`.
@@ -289,7 +454,11 @@ mod tests {
     /// Normal node `normal` (inline, or DEF'd and USE'd by a second shape).
     fn cube_with_normals(shared: bool) -> String {
         let normal = if shared { "DEF N Normal" } else { "Normal" };
-        let other = if shared { "Shape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 -1] normal USE N normalIndex [0 0 0 -1] } }\n" } else { "" };
+        let other = if shared {
+            "Shape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0, 0 1 0] } coordIndex [0 1 2 -1] normal USE N normalIndex [0 0 0 -1] } }\n"
+        } else {
+            ""
+        };
         format!(
             "#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{\n  coord Coordinate {{ point [ 0 0 0, 0 0 1, 0 1 0, 0 1 1, 1 0 0, 1 0 1, 1 1 0, 1 1 1 ] }}\n  coordIndex [ 0 1 3 2 -1 4 6 7 5 -1 0 4 5 1 -1 2 3 7 6 -1 0 2 6 4 -1 1 5 7 3 -1 ]\n  normal {normal} {{ vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ] }}\n  normalIndex [ 0 0 0 0 -1 1 1 1 1 -1 2 2 2 2 -1 3 3 3 3 -1 4 4 4 4 -1 5 5 5 5 -1 ]\n}} }}\n{other}"
         )
@@ -297,54 +466,119 @@ mod tests {
 
     fn code(src: &str, opts: &EncodeOptions) -> (String, String) {
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
-        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..opts.clone() });
+        let enc = encode_tree(
+            &tree,
+            &EncodeOptions {
+                only_if_smaller: false,
+                ..opts.clone()
+            },
+        );
         // (The IndexedFaceSet in a declaration's body is refused: its fields are bound with IS.)
-        assert!(enc.nodes.iter().filter(|n| n.type_name == "IndexedFaceSet").any(|n| n.result.is_ok()), "{:?}", enc.nodes);
+        assert!(
+            enc.nodes
+                .iter()
+                .filter(|n| n.type_name == "IndexedFaceSet")
+                .any(|n| n.result.is_ok()),
+            "{:?}",
+            enc.nodes
+        );
         let coded = apply_edits(tree.text(), &enc.edits);
         let coded_tree = wrl_syntax::parse(coded.clone());
         assert_eq!(crate::check(&coded_tree), vec![]);
         let back = apply_edits(coded_tree.text(), &decode_tree(&coded_tree).edits);
-        (String::from_utf8(coded).unwrap(), String::from_utf8(back).unwrap())
+        (
+            String::from_utf8(coded).unwrap(),
+            String::from_utf8(back).unwrap(),
+        )
     }
 
     #[test]
     fn version_2_puts_owned_normals_on_the_grid_and_keeps_face_constant_indices_once() {
         let (coded, back) = code(&cube_with_normals(false), &EncodeOptions::default());
-        assert!(coded.contains("IndexedFaceSet {\n  version 2\n  coord"), "{coded}");
-        assert!(coded.contains("vector [-50 0 0 50 0 0 0 -50 2 0 50 0 0 0 -50 0 0 50]"), "{coded}");
+        assert!(
+            coded.contains("IndexedFaceSet {\n  version 2\n  coord"),
+            "{coded}"
+        );
+        assert!(
+            coded.contains("vector [-50 0 0 50 0 0 0 -50 2 0 50 0 0 0 -50 0 0 50]"),
+            "{coded}"
+        );
         assert!(coded.contains("\n  nrm 50\n"), "{coded}");
         let index = &coded[coded.find("normalIndex [").unwrap() + 13..];
-        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 6, "one entry per face: {index}");
+        assert_eq!(
+            index[..index.find(']').unwrap()].split_whitespace().count(),
+            6,
+            "one entry per face: {index}"
+        );
         // Decoded: unit vectors within 1° of the written ones, the per-corner index again.
-        assert!(back.contains("vector [-1 0 0, 1 0 0, 0 -0.99920094 0.03996804, 0 1 0, 0 0 -1, 0 0 1]"), "{back}");
+        assert!(
+            back.contains("vector [-1 0 0, 1 0 0, 0 -0.99920094 0.03996804, 0 1 0, 0 0 -1, 0 0 1]"),
+            "{back}"
+        );
         assert!(!back.contains("nrm") && !back.contains("version"));
         let index = &back[back.find("normalIndex [").unwrap() + 13..];
-        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 30, "{index}");
+        assert_eq!(
+            index[..index.find(']').unwrap()].split_whitespace().count(),
+            30,
+            "{index}"
+        );
     }
 
     #[test]
     fn a_file_declared_before_version_2_gets_version_1_nodes() {
-        let declaration = crate::coded::protos::declaration("CodedIndexedFaceSet", "\n", false).unwrap().replace("  field SFInt32  nrm             0\n", "");
-        let src = cube_with_normals(false).replacen("#VRML V2.0 utf8\n", &format!("#VRML V2.0 utf8\n{declaration}\n"), 1);
+        let declaration = crate::coded::protos::declaration("CodedIndexedFaceSet", "\n", false)
+            .unwrap()
+            .replace("  field SFInt32  nrm             0\n", "");
+        let src = cube_with_normals(false).replacen(
+            "#VRML V2.0 utf8\n",
+            &format!("#VRML V2.0 utf8\n{declaration}\n"),
+            1,
+        );
         let (coded, back) = code(&src, &EncodeOptions::default());
-        assert!(!coded.contains("version 2") && !coded.contains("\n  nrm "), "{coded}");
+        assert!(
+            !coded.contains("version 2") && !coded.contains("\n  nrm "),
+            "{coded}"
+        );
         assert!(coded.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]"));
         let index = &back[back.find("normalIndex [").unwrap() + 13..];
-        assert_eq!(index[..index.find(']').unwrap()].split_whitespace().count(), 30, "{index}");
+        assert_eq!(
+            index[..index.find(']').unwrap()].split_whitespace().count(),
+            30,
+            "{index}"
+        );
     }
 
     #[test]
     fn shared_normals_lossless_and_raw_normals_stay_as_written() {
         for (src, opts) in [
             (cube_with_normals(true), EncodeOptions::default()),
-            (cube_with_normals(false), EncodeOptions { lossless: true, ..EncodeOptions::default() }),
-            (cube_with_normals(false), EncodeOptions { raw_normals: true, ..EncodeOptions::default() }),
+            (
+                cube_with_normals(false),
+                EncodeOptions {
+                    lossless: true,
+                    ..EncodeOptions::default()
+                },
+            ),
+            (
+                cube_with_normals(false),
+                EncodeOptions {
+                    raw_normals: true,
+                    ..EncodeOptions::default()
+                },
+            ),
         ] {
             let (coded, back) = code(&src, &opts);
-            assert!(coded.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]") && !coded.contains("\n  nrm "), "{coded}");
+            assert!(
+                coded.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]")
+                    && !coded.contains("\n  nrm "),
+                "{coded}"
+            );
             // The face-constant index is still stored once per face (lossless), so version 2.
             assert!(coded.contains("version 2"), "{coded}");
-            assert!(back.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]"), "{back}");
+            assert!(
+                back.contains("vector [ -1 0 0, 1 0 0, 0 -0.999 0.0447, 0 1 0, 0 0 -1, 0 0 1 ]"),
+                "{back}"
+            );
         }
     }
 
@@ -356,7 +590,12 @@ mod tests {
         let mut points = Vec::new();
         for j in 0..11 {
             for i in 0..11 {
-                points.push(format!("{:.3} {:.3} {:.3}", i as f64 * 0.981 + 0.125, j as f64 * 1.007 - 3.5, ((i * 7 + j * 3) % 11) as f64 * 0.011));
+                points.push(format!(
+                    "{:.3} {:.3} {:.3}",
+                    i as f64 * 0.981 + 0.125,
+                    j as f64 * 1.007 - 3.5,
+                    ((i * 7 + j * 3) % 11) as f64 * 0.011
+                ));
             }
         }
         let mut index = Vec::new();
@@ -367,17 +606,41 @@ mod tests {
             }
         }
         let src = format!("#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{\n  coord Coordinate {{ point [ {} ] }}\n  coordIndex [ {} ]\n}} }}\n", points.join(", "), index.join(" "));
-        for opts in [EncodeOptions { pos_bits: Some(12), ..EncodeOptions::default() }, EncodeOptions::default()] {
+        for opts in [
+            EncodeOptions {
+                pos_bits: Some(12),
+                ..EncodeOptions::default()
+            },
+            EncodeOptions::default(),
+        ] {
             let tree = wrl_syntax::parse(src.clone().into_bytes());
             let enc = encode_tree(&tree, &opts);
-            assert!(enc.nodes[0].result.as_ref().is_ok_and(|c| c.detail.contains("lossless")), "{:?}", enc.nodes[0].result);
+            assert!(
+                enc.nodes[0]
+                    .result
+                    .as_ref()
+                    .is_ok_and(|c| c.detail.contains("lossless")),
+                "{:?}",
+                enc.nodes[0].result
+            );
             let coded = apply_edits(tree.text(), &enc.edits);
             assert!(String::from_utf8_lossy(&coded).contains("\n  pos -3\n"));
             let coded_tree = wrl_syntax::parse(coded);
-            let back = String::from_utf8(apply_edits(coded_tree.text(), &decode_tree(&coded_tree).edits)).unwrap();
+            let back = String::from_utf8(apply_edits(
+                coded_tree.text(),
+                &decode_tree(&coded_tree).edits,
+            ))
+            .unwrap();
             let decoded = &back[back.find("point [").unwrap() + 7..];
-            let mut got: Vec<f32> = decoded[..decoded.find(']').unwrap()].split([' ', ',', '\n']).filter(|t| !t.is_empty()).map(|t| t.parse().unwrap()).collect();
-            let mut want: Vec<f32> = points.iter().flat_map(|p| p.split(' ').map(|t| t.parse::<f32>().unwrap())).collect();
+            let mut got: Vec<f32> = decoded[..decoded.find(']').unwrap()]
+                .split([' ', ',', '\n'])
+                .filter(|t| !t.is_empty())
+                .map(|t| t.parse().unwrap())
+                .collect();
+            let mut want: Vec<f32> = points
+                .iter()
+                .flat_map(|p| p.split(' ').map(|t| t.parse::<f32>().unwrap()))
+                .collect();
             // The decoded array is in the coder's vertex order: compare as sorted multisets.
             got.sort_by(f32::total_cmp);
             want.sort_by(f32::total_cmp);
@@ -390,13 +653,18 @@ mod tests {
     fn bumpy_grid(n: usize, size: f64, at: f64) -> String {
         let mut seed = 12345u64;
         let mut next = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut pts = Vec::new();
         for i in 0..n {
             for j in 0..n {
-                let (x, y) = (at + size * i as f64 / (n - 1) as f64, at + size * j as f64 / (n - 1) as f64);
+                let (x, y) = (
+                    at + size * i as f64 / (n - 1) as f64,
+                    at + size * j as f64 / (n - 1) as f64,
+                );
                 pts.push(format!("{x:.6} {y:.6} {:.6}", at + size * 0.2 * next()));
             }
         }
@@ -404,7 +672,15 @@ mod tests {
         for i in 0..n - 1 {
             for j in 0..n - 1 {
                 let v = i * n + j;
-                idx.push(format!("{} {} {} -1 {} {} {} -1", v, v + n, v + 1, v + 1, v + n, v + n + 1));
+                idx.push(format!(
+                    "{} {} {} -1 {} {} {} -1",
+                    v,
+                    v + n,
+                    v + 1,
+                    v + 1,
+                    v + n,
+                    v + n + 1
+                ));
             }
         }
         format!("Shape {{ geometry IndexedFaceSet {{ creaseAngle 0.5 coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n", pts.join(", "), idx.join(" "))
@@ -414,20 +690,54 @@ mod tests {
     /// `MIN_MESH_BITS` over its own box (the scene's tolerance alone would give it 2 or 3 bits).
     #[test]
     fn a_small_mesh_in_a_large_scene_keeps_its_own_bits() {
-        let src = format!("#VRML V2.0 utf8\n{}{}", bumpy_grid(12, 1000.0, 0.0), bumpy_grid(12, 0.5, 10.0));
+        let src = format!(
+            "#VRML V2.0 utf8\n{}{}",
+            bumpy_grid(12, 1000.0, 0.0),
+            bumpy_grid(12, 0.5, 10.0)
+        );
         let tree = wrl_syntax::parse(src.into_bytes());
-        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() });
-        let coded: Vec<_> = enc.nodes.iter().map(|n| n.result.as_ref().expect("coded")).collect();
+        let enc = encode_tree(
+            &tree,
+            &EncodeOptions {
+                only_if_smaller: false,
+                ..EncodeOptions::default()
+            },
+        );
+        let coded: Vec<_> = enc
+            .nodes
+            .iter()
+            .map(|n| n.result.as_ref().expect("coded"))
+            .collect();
         assert_eq!(coded.len(), 2);
-        let bits = |detail: &str| detail.split(" position bits").next().and_then(|s| s.rsplit(' ').next()).and_then(|b| b.parse::<u32>().ok());
+        let bits = |detail: &str| {
+            detail
+                .split(" position bits")
+                .next()
+                .and_then(|s| s.rsplit(' ').next())
+                .and_then(|b| b.parse::<u32>().ok())
+        };
         // The small mesh's extent is 0.5: its error is within what 8 bits over 0.5 guarantee.
         let floor = 0.5 / 255.0 * 3f64.sqrt() / 2.0;
         let small = coded[1];
-        assert!(small.max_error <= floor, "{} > {floor}: {}", small.max_error, small.detail);
-        assert!(bits(&small.detail).is_some_and(|b| b >= super::MIN_MESH_BITS), "{}", small.detail);
+        assert!(
+            small.max_error <= floor,
+            "{} > {floor}: {}",
+            small.max_error,
+            small.detail
+        );
+        assert!(
+            bits(&small.detail).is_some_and(|b| b >= super::MIN_MESH_BITS),
+            "{}",
+            small.detail
+        );
         // The large mesh is still coded at the scene's tolerance (1e-4 of the diagonal).
         let large = coded[0];
-        assert!(large.max_error > floor && large.max_error <= 1e-4 * super::super::scene_diagonal(&tree), "{}", large.detail);
+        assert!(
+            large.max_error > floor
+                && large.max_error <= 1e-4 * super::super::scene_diagonal(&tree),
+            "{}",
+            large.detail
+        );
         // A mesh alone in its scene: the scene's tolerance is the finer one, the floor changes nothing.
         assert!(super::position_tolerance(0.001, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == 0.001);
         assert!(super::position_tolerance(1.0, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) < 0.0034);
@@ -437,12 +747,29 @@ mod tests {
     /// (`ROTATION_CHAIN`): four animated joints in a chain stay within it.
     #[test]
     fn orientation_keyframes_get_a_quarter_of_the_angle_tolerance() {
-        let values: Vec<String> = (0..40).map(|i| format!("0.{:03} 0.7 0.3 {:.5}", 100 + 17 * i, 0.0371 * i as f64)).collect();
+        let values: Vec<String> = (0..40)
+            .map(|i| format!("0.{:03} 0.7 0.3 {:.5}", 100 + 17 * i, 0.0371 * i as f64))
+            .collect();
         let keys: Vec<String> = (0..40).map(|i| format!("{:.4}", i as f64 / 39.0)).collect();
         let src = format!("#VRML V2.0 utf8\nDEF T Transform {{}}\nDEF O OrientationInterpolator {{ key [ {} ] keyValue [ {} ] }}\nROUTE O.value_changed TO T.set_rotation\n", keys.join(" "), values.join(", "));
         let tree = wrl_syntax::parse(src.into_bytes());
-        let enc = encode_tree(&tree, &EncodeOptions { only_if_smaller: false, ..EncodeOptions::default() });
-        let o = enc.nodes.iter().find(|n| n.type_name == "OrientationInterpolator").and_then(|n| n.result.as_ref().ok()).expect("coded");
-        assert!(o.max_error <= 1.0 / crate::encode::interpolators::ROTATION_CHAIN && o.max_error > 0.0, "{}", o.detail);
+        let enc = encode_tree(
+            &tree,
+            &EncodeOptions {
+                only_if_smaller: false,
+                ..EncodeOptions::default()
+            },
+        );
+        let o = enc
+            .nodes
+            .iter()
+            .find(|n| n.type_name == "OrientationInterpolator")
+            .and_then(|n| n.result.as_ref().ok())
+            .expect("coded");
+        assert!(
+            o.max_error <= 1.0 / crate::encode::interpolators::ROTATION_CHAIN && o.max_error > 0.0,
+            "{}",
+            o.detail
+        );
     }
 }

@@ -45,7 +45,20 @@ pub struct EncodeOptions {
 
 impl Default for EncodeOptions {
     fn default() -> Self {
-        EncodeOptions { meshes: true, interpolators: true, pos_bits: None, tex_bits: None, predictor: None, tolerance: DEFAULT_TOLERANCE, angle_tolerance: 1.0, raw_normals: false, lossless: false, only_if_smaller: true, scene_diagonal: None, decoders: protos::Decoders::Embed }
+        EncodeOptions {
+            meshes: true,
+            interpolators: true,
+            pos_bits: None,
+            tex_bits: None,
+            predictor: None,
+            tolerance: DEFAULT_TOLERANCE,
+            angle_tolerance: 1.0,
+            raw_normals: false,
+            lossless: false,
+            only_if_smaller: true,
+            scene_diagonal: None,
+            decoders: protos::Decoders::Embed,
+        }
     }
 }
 
@@ -109,13 +122,17 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
     if added < removed {
         Ok(())
     } else {
-        Err(format!("coding would not make it smaller ({removed} bytes would become {added})"))
+        Err(format!(
+            "coding would not make it smaller ({removed} bytes would become {added})"
+        ))
     }
 }
 
 impl<'a> Context<'a> {
     pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
-        let diagonal = options.scene_diagonal.unwrap_or_else(|| scene_diagonal(tree));
+        let diagonal = options
+            .scene_diagonal
+            .unwrap_or_else(|| scene_diagonal(tree));
         Context {
             tree,
             usage: Usage::of_tree(tree),
@@ -141,7 +158,11 @@ pub fn encode_tree(tree: &Tree, options: &EncodeOptions) -> Encoded {
 /// Codes the codable nodes whose span overlaps `selection` (a byte range; an empty range at
 /// an offset selects the nodes around it), or all with `None`. The PROTO declarations are
 /// added when a coded type is used and not declared yet.
-pub fn encode_selection(tree: &Tree, options: &EncodeOptions, selection: Option<(u32, u32)>) -> Encoded {
+pub fn encode_selection(
+    tree: &Tree,
+    options: &EncodeOptions,
+    selection: Option<(u32, u32)>,
+) -> Encoded {
     let mut ctx = Context::new(tree, options);
     ctx.selection = selection;
     let ctx = ctx;
@@ -152,7 +173,12 @@ pub fn encode_selection(tree: &Tree, options: &EncodeOptions, selection: Option<
     if options.interpolators {
         interpolators::encode_all(&ctx, &mut out);
     }
-    let coded_types: Vec<&str> = out.nodes.iter().filter_map(|n| n.result.as_ref().ok()).map(|c| c.coded_type).collect();
+    let coded_types: Vec<&str> = out
+        .nodes
+        .iter()
+        .filter_map(|n| n.result.as_ref().ok())
+        .map(|c| c.coded_type)
+        .collect();
     if let Some(decls) = protos::insert_missing(tree, &coded_types, &options.decoders) {
         out.edits.push(decls);
     }
@@ -168,7 +194,11 @@ pub const WHOLE_FILE_GZIP9_LIMIT: usize = 16 << 20;
 
 /// The deflate level at which a file of `len` bytes and its coded form are compared.
 pub fn whole_file_gzip_level(len: usize) -> u32 {
-    if len <= WHOLE_FILE_GZIP9_LIMIT { 9 } else { 6 }
+    if len <= WHOLE_FILE_GZIP9_LIMIT {
+        9
+    } else {
+        6
+    }
 }
 
 /// The whole-file rule of `wrlc encode` (docs/coded-format.md §11.11): the coding of a file is kept
@@ -176,7 +206,11 @@ pub fn whole_file_gzip_level(len: usize) -> u32 {
 /// than the original's. Small files can grow, since the PROTO declarations cost a few hundred
 /// bytes. When it does not pay, the edits are dropped, every coded node reports why, and this
 /// returns `false` (also when nothing was coded).
-pub fn keep_if_smaller_after_gzip(encoded: &mut Encoded, gzip_before: usize, gzip_after: usize) -> bool {
+pub fn keep_if_smaller_after_gzip(
+    encoded: &mut Encoded,
+    gzip_before: usize,
+    gzip_after: usize,
+) -> bool {
     if !encoded.edits.is_empty() && gzip_after < gzip_before {
         return true;
     }
@@ -213,8 +247,14 @@ pub fn scene_diagonal(tree: &Tree) -> f64 {
             _ => None,
         })
         .collect();
-    for (ty, field) in [("Coordinate", "point"), ("PositionInterpolator", "keyValue")] {
-        for found in crate::extract::find_nodes(tree, ty).into_iter().filter(|f| !coded_coords.contains(&f.node.0.end())) {
+    for (ty, field) in [
+        ("Coordinate", "point"),
+        ("PositionInterpolator", "keyValue"),
+    ] {
+        for found in crate::extract::find_nodes(tree, ty)
+            .into_iter()
+            .filter(|f| !coded_coords.contains(&f.node.0.end()))
+        {
             if let Some(v) = found.node.field(field).and_then(|f| f.value()) {
                 if let Ok(n) = crate::extract::floats_of(&v) {
                     add(&n.values);

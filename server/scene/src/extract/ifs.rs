@@ -29,14 +29,23 @@ pub struct IfsArrays {
 
 fn chunks<const N: usize>(values: &[f64], what: &str) -> Result<Vec<[f64; N]>, Refusal> {
     if !values.len().is_multiple_of(N) {
-        return Err(Refusal::new(format!("{what} holds {} numbers, not a multiple of {N}", values.len())));
+        return Err(Refusal::new(format!(
+            "{what} holds {} numbers, not a multiple of {N}",
+            values.len()
+        )));
     }
-    Ok(values.chunks_exact(N).map(|c| std::array::from_fn(|i| c[i])).collect())
+    Ok(values
+        .chunks_exact(N)
+        .map(|c| std::array::from_fn(|i| c[i]))
+        .collect())
 }
 
 fn flag(view: &NodeView<'_>, name: &str) -> bool {
     match view.field(name).and_then(|f| f.value()) {
-        Some(Value::Sf(n)) => n.significant_tokens().next().is_none_or(|t| t.kind() != TokenKind::KwFalse),
+        Some(Value::Sf(n)) => n
+            .significant_tokens()
+            .next()
+            .is_none_or(|t| t.kind() != TokenKind::KwFalse),
         _ => true,
     }
 }
@@ -58,22 +67,41 @@ fn property<'a>(
     usage: &Usage,
     must_own: bool,
 ) -> Result<Option<super::Numbers>, Refusal> {
-    let Some(value) = view.field(field).and_then(|f| f.value()) else { return Ok(None) };
+    let Some(value) = view.field(field).and_then(|f| f.value()) else {
+        return Ok(None);
+    };
     let node = match value {
         Value::Node(n) => NodeView(n),
-        Value::Use(_) if must_own => return Err(Refusal::new(format!("its {field} node is shared (USE)"))),
+        Value::Use(_) if must_own => {
+            return Err(Refusal::new(format!("its {field} node is shared (USE)")))
+        }
         Value::Use(_) => return Ok(None),
-        Value::Sf(n) if n.significant_tokens().any(|t| t.kind() == TokenKind::KwNull) => return Ok(None),
+        Value::Sf(n)
+            if n.significant_tokens()
+                .any(|t| t.kind() == TokenKind::KwNull) =>
+        {
+            return Ok(None)
+        }
         _ => return Err(Refusal::new(format!("{field} does not hold a node"))),
     };
     if must_own && usage.is_shared_or_routed(node.0.start()) {
-        let name = usage.node(node.0.start()).map(|u| u.name.clone()).unwrap_or_default();
-        return Err(Refusal::new(format!("its {field} node '{name}' is USE'd elsewhere or routed")));
+        let name = usage
+            .node(node.0.start())
+            .map(|u| u.name.clone())
+            .unwrap_or_default();
+        return Err(Refusal::new(format!(
+            "its {field} node '{name}' is USE'd elsewhere or routed"
+        )));
     }
     match node.field(array).and_then(|f| f.value()) {
-        None => Ok(Some(super::Numbers { values: Vec::new(), decimals: Some(0) })),
+        None => Ok(Some(super::Numbers {
+            values: Vec::new(),
+            decimals: Some(0),
+        })),
         Some(Value::Is(_)) => Err(Refusal::new(format!("{field}.{array} is bound with IS"))),
-        Some(v) => floats(&v).map(Some).map_err(|e| Refusal::new(format!("{field}.{array}: {}", e.message))),
+        Some(v) => floats(&v)
+            .map(Some)
+            .map_err(|e| Refusal::new(format!("{field}.{array}: {}", e.message))),
     }
 }
 
@@ -88,7 +116,10 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
     }
     if let Some(u) = usage.node(view.0.start()) {
         if !u.routed_in.is_empty() {
-            return Err(Refusal::new(format!("a ROUTE sends to its {}", u.routed_in[0])));
+            return Err(Refusal::new(format!(
+                "a ROUTE sends to its {}",
+                u.routed_in[0]
+            )));
         }
     }
     let coord = property(&view, "coord", "point", usage, true)?
@@ -110,18 +141,23 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         point_decimals: coord.decimals,
         coord_index,
         tex_decimals: tex.as_ref().and_then(|t| t.decimals),
-        tex_points: tex.map(|t| chunks::<2>(&t.values, "TextureCoordinate.point")).transpose()?,
+        tex_points: tex
+            .map(|t| chunks::<2>(&t.values, "TextureCoordinate.point"))
+            .transpose()?,
         tex_index,
-        colors: colors.map(|c| chunks::<3>(&c.values, "Color.color")).transpose()?,
+        colors: colors
+            .map(|c| chunks::<3>(&c.values, "Color.color"))
+            .transpose()?,
         color_index,
         color_per_vertex: flag(&view, "colorPerVertex"),
-        normals: normals.map(|n| chunks::<3>(&n.values, "Normal.vector")).transpose()?,
+        normals: normals
+            .map(|n| chunks::<3>(&n.values, "Normal.vector"))
+            .transpose()?,
         normal_index,
         normal_per_vertex: flag(&view, "normalPerVertex"),
         normals_owned,
     })
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -131,14 +167,20 @@ mod tests {
     fn extract(src: &str) -> Vec<Result<IfsArrays, Refusal>> {
         let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\n{src}").into_bytes());
         let usage = Usage::of_tree(&tree);
-        find_nodes(&tree, "IndexedFaceSet").iter().map(|f| extract_ifs(f, &usage)).collect()
+        find_nodes(&tree, "IndexedFaceSet")
+            .iter()
+            .map(|f| extract_ifs(f, &usage))
+            .collect()
     }
 
     #[test]
     fn reads_the_arrays_and_printed_precision() {
         let got = extract("Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1.25 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] solid FALSE } }");
         let ifs = got[0].as_ref().unwrap();
-        assert_eq!(ifs.points, vec![[0.0, 0.0, 0.0], [1.25, 0.0, 0.0], [0.0, 1.0, 0.0]]);
+        assert_eq!(
+            ifs.points,
+            vec![[0.0, 0.0, 0.0], [1.25, 0.0, 0.0], [0.0, 1.0, 0.0]]
+        );
         assert_eq!(ifs.point_decimals, Some(2));
         assert_eq!(ifs.coord_index, vec![0, 1, 2, -1]);
         assert!(ifs.tex_points.is_none() && ifs.color_per_vertex);
@@ -152,8 +194,14 @@ mod tests {
             "its coord node is shared (USE)"
         );
         let both = extract("Shape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nShape { geometry IndexedFaceSet { coord USE C } }\n");
-        assert_eq!(both[0].as_ref().unwrap_err().reason, "its coord node 'C' is USE'd elsewhere or routed");
-        assert_eq!(both[1].as_ref().unwrap_err().reason, "its coord node is shared (USE)");
+        assert_eq!(
+            both[0].as_ref().unwrap_err().reason,
+            "its coord node 'C' is USE'd elsewhere or routed"
+        );
+        assert_eq!(
+            both[1].as_ref().unwrap_err().reason,
+            "its coord node is shared (USE)"
+        );
         assert_eq!(
             reason("DEF I CoordinateInterpolator { }\nShape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nROUTE I.value_changed TO C.set_point"),
             "its coord node 'C' is USE'd elsewhere or routed"
@@ -162,7 +210,10 @@ mod tests {
             reason("PROTO P [ field MFInt32 i [] ] { Shape { geometry IndexedFaceSet { coord Coordinate { } coordIndex IS i } } }"),
             "a field is bound with IS inside a PROTO body"
         );
-        assert_eq!(reason("Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2 ] } }"), "it has no Coordinate node");
+        assert_eq!(
+            reason("Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2 ] } }"),
+            "it has no Coordinate node"
+        );
         assert_eq!(
             reason("DEF F IndexedFaceSet { coord Coordinate { } }\nDEF S Script { eventOut MFInt32 o }\nROUTE S.o TO F.set_coordIndex"),
             "a ROUTE sends to its set_coordIndex"
@@ -174,6 +225,9 @@ mod tests {
         let src = "DEF K Color { color [ 1 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K colorIndex [ 0 0 0 ] } }";
         assert!(extract(src)[0].is_ok());
         let src = "DEF K Color { color [ 1 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K } }";
-        assert_eq!(extract(src)[0].as_ref().unwrap_err().reason, "its color node is shared (USE)");
+        assert_eq!(
+            extract(src)[0].as_ref().unwrap_err().reason,
+            "its color node is shared (USE)"
+        );
     }
 }

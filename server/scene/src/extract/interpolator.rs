@@ -25,16 +25,27 @@ pub struct InterpolatorArrays {
 }
 
 /// Reads an interpolator whose values have `per_value` numbers each.
-pub fn extract_interpolator(found: &Found<'_>, usage: &Usage, per_value: usize) -> Result<InterpolatorArrays, Refusal> {
+pub fn extract_interpolator(
+    found: &Found<'_>,
+    usage: &Usage,
+    per_value: usize,
+) -> Result<InterpolatorArrays, Refusal> {
     let view = found.node;
     if has_kind(view.0, NodeKind::Error) {
         return Err(Refusal::new("the node has syntax errors"));
     }
     if found.in_proto && has_kind(view.0, NodeKind::Is) {
-        let bound = view.fields().filter(|f| matches!(f.value(), Some(Value::Is(_)))).filter_map(|f| f.name()).map(|n| n.text_lossy().into_owned());
+        let bound = view
+            .fields()
+            .filter(|f| matches!(f.value(), Some(Value::Is(_))))
+            .filter_map(|f| f.name())
+            .map(|n| n.text_lossy().into_owned());
         let bound: Vec<String> = bound.collect();
         if bound.iter().any(|b| b == "key" || b == "keyValue") {
-            return Err(Refusal::new(format!("{} is bound with IS inside a PROTO body", bound.join(", "))));
+            return Err(Refusal::new(format!(
+                "{} is bound with IS inside a PROTO body",
+                bound.join(", ")
+            )));
         }
     }
     // The coded PROTOs have key and keyValue, and the events (which a PROTO body may bind).
@@ -44,10 +55,17 @@ pub fn extract_interpolator(found: &Found<'_>, usage: &Usage, per_value: usize) 
         _ => false,
     };
     if let Some(other) = view.fields().find(|f| !holdable(f)).and_then(|f| f.name()) {
-        return Err(Refusal::new(format!("it has a field the coded node cannot hold: {}", other.text_lossy())));
+        return Err(Refusal::new(format!(
+            "it has a field the coded node cannot hold: {}",
+            other.text_lossy()
+        )));
     }
     if let Some(u) = usage.node(view.0.start()) {
-        if let Some(e) = u.routed_in.iter().find(|e| matches!(e.as_str(), "key" | "set_key" | "keyValue" | "set_keyValue")) {
+        if let Some(e) = u
+            .routed_in
+            .iter()
+            .find(|e| matches!(e.as_str(), "key" | "set_key" | "keyValue" | "set_keyValue"))
+        {
             return Err(Refusal::new(format!("a ROUTE sends to its {e}")));
         }
     }
@@ -56,7 +74,10 @@ pub fn extract_interpolator(found: &Found<'_>, usage: &Usage, per_value: usize) 
         Some(v) => printed_keys(&v)?,
     };
     let values = match view.field("keyValue").and_then(|f| f.value()) {
-        None => super::Numbers { values: Vec::new(), decimals: Some(0) },
+        None => super::Numbers {
+            values: Vec::new(),
+            decimals: Some(0),
+        },
         Some(v) => floats(&v).map_err(|e| Refusal::new(format!("keyValue: {}", e.message)))?,
     };
     if values.values.len() != keys.len() * per_value {
@@ -67,7 +88,11 @@ pub fn extract_interpolator(found: &Found<'_>, usage: &Usage, per_value: usize) 
             per_value
         )));
     }
-    Ok(InterpolatorArrays { keys, values: values.values, value_decimals: values.decimals })
+    Ok(InterpolatorArrays {
+        keys,
+        values: values.values,
+        value_decimals: values.decimals,
+    })
 }
 
 fn printed_keys(value: &Value<'_>) -> Result<Vec<PrintedKey>, Refusal> {
@@ -78,12 +103,19 @@ fn printed_keys(value: &Value<'_>) -> Result<Vec<PrintedKey>, Refusal> {
     };
     numbers::words(text)
         .map(|(_, w)| {
-            let value = numbers::parse_float(w).ok_or_else(|| Refusal::new(format!("key '{}' is not a number", String::from_utf8_lossy(w))))?;
-            Ok(PrintedKey { text: String::from_utf8_lossy(w).into_owned(), value })
+            let value = numbers::parse_float(w).ok_or_else(|| {
+                Refusal::new(format!(
+                    "key '{}' is not a number",
+                    String::from_utf8_lossy(w)
+                ))
+            })?;
+            Ok(PrintedKey {
+                text: String::from_utf8_lossy(w).into_owned(),
+                value,
+            })
         })
         .collect()
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -93,25 +125,51 @@ mod tests {
     fn extract(src: &str, ty: &str, per: usize) -> Vec<Result<InterpolatorArrays, Refusal>> {
         let tree = wrl_syntax::parse(format!("#VRML V2.0 utf8\n{src}").into_bytes());
         let usage = Usage::of_tree(&tree);
-        find_nodes(&tree, ty).iter().map(|f| extract_interpolator(f, &usage, per)).collect()
+        find_nodes(&tree, ty)
+            .iter()
+            .map(|f| extract_interpolator(f, &usage, per))
+            .collect()
     }
 
     #[test]
     fn keeps_the_printed_keys() {
-        let got = extract("PositionInterpolator { key [ 0 0.333334 1 ] keyValue [ 0 0 0, 1 1 1, 2 2 2.5 ] }", "PositionInterpolator", 3);
+        let got = extract(
+            "PositionInterpolator { key [ 0 0.333334 1 ] keyValue [ 0 0 0, 1 1 1, 2 2 2.5 ] }",
+            "PositionInterpolator",
+            3,
+        );
         let arrays = got[0].as_ref().unwrap();
-        assert_eq!(arrays.keys.iter().map(|k| k.text.as_str()).collect::<Vec<_>>(), ["0", "0.333334", "1"]);
+        assert_eq!(
+            arrays
+                .keys
+                .iter()
+                .map(|k| k.text.as_str())
+                .collect::<Vec<_>>(),
+            ["0", "0.333334", "1"]
+        );
         assert_eq!(arrays.keys[1].value, 0.333334);
         assert_eq!(arrays.value_decimals, Some(1));
     }
 
     #[test]
     fn refuses_routed_or_bound_arrays_and_count_mismatches() {
-        let r = |src: &str| extract(src, "OrientationInterpolator", 4).pop().unwrap().unwrap_err().reason;
+        let r = |src: &str| {
+            extract(src, "OrientationInterpolator", 4)
+                .pop()
+                .unwrap()
+                .unwrap_err()
+                .reason
+        };
         assert_eq!(r("DEF O OrientationInterpolator { }\nDEF S Script { eventOut MFFloat k }\nROUTE S.k TO O.set_key"), "a ROUTE sends to its set_key");
         assert_eq!(r("PROTO P [ field MFRotation v [] ] { OrientationInterpolator { key [ 0 ] keyValue IS v } }"), "keyValue is bound with IS inside a PROTO body");
-        assert_eq!(r("OrientationInterpolator { key [ 0 1 ] keyValue [ 0 1 0 0 ] }"), "2 keys but 4 numbers of keyValue (expected 4 per key)");
-        assert_eq!(r("OrientationInterpolator { key [ 0 ] keyValue [ 0 1 0 0 ] metadata NULL }"), "it has a field the coded node cannot hold: metadata");
+        assert_eq!(
+            r("OrientationInterpolator { key [ 0 1 ] keyValue [ 0 1 0 0 ] }"),
+            "2 keys but 4 numbers of keyValue (expected 4 per key)"
+        );
+        assert_eq!(
+            r("OrientationInterpolator { key [ 0 ] keyValue [ 0 1 0 0 ] metadata NULL }"),
+            "it has a field the coded node cannot hold: metadata"
+        );
         // Routing set_fraction and value_changed is what interpolators are for.
         let ok = extract("DEF O OrientationInterpolator { key [ 0 1 ] keyValue [ 0 1 0 0, 0 1 0 1 ] }\nDEF T TimeSensor { }\nDEF X Transform { }\nROUTE T.fraction_changed TO O.set_fraction\nROUTE O.value_changed TO X.set_rotation", "OrientationInterpolator", 4);
         assert!(ok[0].is_ok());

@@ -20,7 +20,9 @@ pub struct Refusal {
 
 impl Refusal {
     pub fn new(reason: impl Into<String>) -> Refusal {
-        Refusal { reason: reason.into() }
+        Refusal {
+            reason: reason.into(),
+        }
     }
 }
 
@@ -45,7 +47,10 @@ fn walk<'a>(n: SyntaxNode<'a>, type_name: &[u8], in_proto: bool, out: &mut Vec<F
         if child.kind() == NodeKind::Node {
             let view = NodeView(child);
             if view.type_name().is_some_and(|t| t.text() == type_name) {
-                out.push(Found { node: view, in_proto: inside });
+                out.push(Found {
+                    node: view,
+                    in_proto: inside,
+                });
             }
         }
         walk(child, type_name, inside, out);

@@ -2,7 +2,6 @@
 //! IndexedFaceSet scene, the largest corpus files, and the one-character edits.
 #![allow(dead_code)]
 
-
 /// Size of the generated benchmark scene.
 pub const IFS_BYTES: usize = 50_000_000;
 /// Seed of the generated benchmark scene.
@@ -16,7 +15,10 @@ pub fn ifs_scene() -> Vec<u8> {
 pub use wrl_corpus::largest_corpus_files;
 
 fn find(hay: &[u8], needle: &[u8], from: usize) -> Option<usize> {
-    hay[from..].windows(needle.len()).position(|w| w == needle).map(|i| i + from)
+    hay[from..]
+        .windows(needle.len())
+        .position(|w| w == needle)
+        .map(|i| i + from)
 }
 
 /// A one-character edit: replace `text[at]` with `with` (or delete it when `with` is empty).
@@ -36,13 +38,17 @@ pub fn digit_in_big_array(text: &[u8]) -> OneChar {
         at += 1;
     }
     const NEXT: [&[u8]; 10] = [b"1", b"2", b"3", b"4", b"5", b"6", b"7", b"8", b"9", b"0"];
-    OneChar { at, with: NEXT[(text[at] - b'0') as usize] }
+    OneChar {
+        at,
+        with: NEXT[(text[at] - b'0') as usize],
+    }
 }
 
 /// The first digit of the sphere Material's `diffuseColor` (a small node body).
 pub fn digit_in_material(text: &[u8]) -> OneChar {
     let ball = find(text, b"DEF Ball", 0).expect("the Ball shape");
-    let at = find(text, b"diffuseColor 0.3", ball).expect("the Ball material") + b"diffuseColor 0.".len();
+    let at = find(text, b"diffuseColor 0.3", ball).expect("the Ball material")
+        + b"diffuseColor 0.".len();
     OneChar { at, with: b"4" }
 }
 
@@ -50,7 +56,8 @@ pub fn digit_in_material(text: &[u8]) -> OneChar {
 /// region stops balancing, and reparse falls back to a full parse.
 pub fn brace_of_material(text: &[u8]) -> OneChar {
     let ball = find(text, b"DEF Ball", 0).expect("the Ball shape");
-    let at = find(text, b"material Material {", ball).expect("the Ball material") + b"material Material ".len();
+    let at = find(text, b"material Material {", ball).expect("the Ball material")
+        + b"material Material ".len();
     assert_eq!(text[at], b'{');
     OneChar { at, with: b"" }
 }
