@@ -13,7 +13,7 @@ fi
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
   npm ci --no-audit --no-fund --loglevel=error >/dev/null
 fi
-echo "chromium: $(/usr/bin/chromium --version 2>/dev/null | head -1); node: $(node --version);" \
+echo "chromium: $(dpkg-query -W -f='${Version}' chromium 2>/dev/null); node: $(node --version);" \
   "x_ite: $(node -p "require('./node_modules/x_ite/package.json').version");" \
   "puppeteer-core: $(node -p "require('./node_modules/puppeteer-core/package.json').version");" \
   "pngjs: $(node -p "require('./node_modules/pngjs/package.json').version")"
