@@ -16,8 +16,14 @@
 //! - no decoder reports an error in the console (`CodedIndexedFaceSet: ...`), and the coded scene
 //!   gives no Script error that the original does not give.
 //!
+//! - coded with `--decoders extern:wrlc-decoders.wrl` beside the file `wrlc decoders` writes, the
+//!   scene renders like the embedded one (exactly, but where coded interpolators get events while
+//!   the scene loads, which an EXTERNPROTO not yet loaded drops: `events_at_load`).
+//!
 //! Negative controls prove that the comparisons can fail: a plain scene with one coordinate
-//! changed, and a coded scene with one residual changed, must both be caught.
+//! changed, and a coded scene with one residual changed, must both be caught. A coded mesh with a
+//! corrupt label stream must be reported in the console by its decoder, throw nothing through, and
+//! render exactly as the same scene with that node empty.
 //!
 //! Two tests share one run: `coded_scenes_decode_in_xite_exactly_like_wrlc_decode` (decoders,
 //! clock, console, negative controls) and the lossy threshold, which the default options miss on
@@ -64,9 +70,11 @@ struct Scene {
     repeat: bool,
     /// What the scene stands for.
     why: &'static str,
-    /// The share of pixels the lossy check requires, when a scene is known to fall short of
-    /// LOSSY_FRACTION, with the reason; `None`: LOSSY_FRACTION.
-    lossy_gap: Option<(f64, &'static str)>,
+    /// Its coded interpolators receive events while the scene loads. With `--decoders extern:`
+    /// those arrive before the decoder file and are lost (as for any EXTERNPROTO instance not yet
+    /// loaded), so the interpolators' targets keep the file's values until the next event: the
+    /// extern render is held to the lossy bound, not to exactness. The reason, or `None`.
+    events_at_load: Option<&'static str>,
 }
 
 const SCENES: &[Scene] = &[
@@ -78,7 +86,7 @@ const SCENES: &[Scene] = &[
         fit: false,
         repeat: true,
         why: "animated H-Anim character: 24 meshes, orientation interpolators on the joints (walking)",
-        lossy_gap: None,
+        events_at_load: None,
     },
     Scene {
         name: "indio",
@@ -88,10 +96,7 @@ const SCENES: &[Scene] = &[
         fit: true,
         repeat: true,
         why: "interpolators driving Transforms (12 position, 18 orientation: walks towards the camera), textured meshes",
-        // Open (docs/browser.md): 98.76-99.04% of the lossless render; the pixels beyond 8 lie
-        // along the edges of the checker texture and the silhouettes (the mesh positions:
-        // with --tolerance 0.00001 it passes).
-        lossy_gap: Some((0.985, "indio's lossy frames reach 98.76-99.04% of the lossless render (open, docs/browser.md)")),
+        events_at_load: None,
     },
     Scene {
         name: "hangar",
@@ -101,7 +106,7 @@ const SCENES: &[Scene] = &[
         fit: false,
         repeat: false,
         why: "textured meshes (texCoord, texCoordIndex), 53 meshes",
-        lossy_gap: None,
+        events_at_load: Some("TimeSensor Time_1 sends its fraction to four coded interpolators at load, before the decoder file has loaded"),
     },
     Scene {
         name: "soic8",
@@ -111,7 +116,7 @@ const SCENES: &[Scene] = &[
         fit: true,
         repeat: true,
         why: "CAD model, 156 small meshes (KiCad)",
-        lossy_gap: None,
+        events_at_load: None,
     },
     Scene {
         name: "chassis",
@@ -121,7 +126,7 @@ const SCENES: &[Scene] = &[
         fit: true,
         repeat: true,
         why: "per-face colours (colorPerVertex FALSE) and explicit normals",
-        lossy_gap: None,
+        events_at_load: None,
     },
     Scene {
         name: "pipes",
@@ -131,9 +136,17 @@ const SCENES: &[Scene] = &[
         fit: true,
         repeat: false,
         why: "normals generated with creaseAngle (0.5 to 0.785), colours",
-        lossy_gap: None,
+        events_at_load: None,
     },
 ];
+
+/// The file that `wrlc decoders -o DIR` writes, named by `--decoders extern:` as a relative URL.
+const DECODER_FILE: &str = "wrlc-decoders.wrl";
+
+/// The first Face Fixer label of the corrupt coded node (the stream must start with E, 2), and
+/// what its decoder must report.
+const CORRUPT_LABEL: &str = "77";
+const CORRUPT_REPORT: &str = "CodedIndexedFaceSet: coordIndex[0]: not E (2)";
 
 /// The scene whose coded and plain forms the negative controls change.
 const NEGATIVE_SCENE: &str = "chassis";
@@ -265,6 +278,51 @@ fn changed_residual(text: &str, delta: i64) -> String {
     format!("{}{}{}", &text[..s], v + delta, &text[e..])
 }
 
+/// In a coded scene: the byte range of its largest CodedIndexedFaceSet instance (from the type
+/// name to its closing brace) and of the first label of its `coordIndex`.
+fn largest_coded_mesh(text: &str) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+    let after = text
+        .rfind("PROTO CodedIndexedFaceSet")
+        .map(|i| i + text[i..].find("\n}\n").unwrap_or(0))
+        .unwrap_or(0);
+    let mut best: Option<std::ops::Range<usize>> = None;
+    let mut from = after;
+    while let Some(i) = text[from..].find("CodedIndexedFaceSet {") {
+        let start = from + i;
+        let mut depth = 0;
+        let mut end = start;
+        for (k, c) in text[start..].char_indices() {
+            match c {
+                '{' => depth += 1,
+                '}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        end = start + k + 1;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        assert!(end > start, "a coded node ends");
+        if best.as_ref().is_none_or(|b| end - start > b.len()) {
+            best = Some(start..end);
+        }
+        from = end;
+    }
+    let node = best.expect("a coded mesh in the scene");
+    let list = node.start
+        + text[node.clone()]
+            .find("coordIndex [")
+            .expect("a coded mesh has labels")
+        + "coordIndex [".len();
+    let first = list + text[list..].find(|c: char| !c.is_whitespace()).unwrap();
+    let len = text[first..]
+        .find(|c: char| !c.is_ascii_digit())
+        .expect("labels are integers");
+    (node, first..first + len)
+}
+
 fn console_lines(render: &Value, pred: impl Fn(&str) -> bool) -> Vec<String> {
     render["console"]
         .as_array()
@@ -322,6 +380,14 @@ fn run() -> Option<Value> {
             "-o",
             path("lossless").to_str().unwrap(),
         ]);
+        // The decoders hosted once beside the scene (EXTERNPROTO), written below.
+        wrlc(&[
+            "encode",
+            &format!("--decoders=extern:{DECODER_FILE}"),
+            original_str,
+            "-o",
+            path("extern").to_str().unwrap(),
+        ]);
         for v in ["default", "lossless"] {
             wrlc(&[
                 "decode",
@@ -340,8 +406,11 @@ fn run() -> Option<Value> {
                 json!({"label": format!("decoded-{v}"), "file": path(&format!("{v}-decoded"))}),
             );
         }
+        renders.push(json!({"label": "coded-extern", "file": path("extern")}));
         let mut comparisons = vec![
             json!({"a": "decoded-default", "b": "coded-default", "threshold": 0}),
+            json!({"a": "decoded-default", "b": "coded-extern",
+                   "threshold": if s.events_at_load.is_some() { LOSSY_THRESHOLD } else { 0 }}),
             json!({"a": "decoded-lossless", "b": "coded-lossless", "threshold": 0}),
             json!({"a": "original", "b": "coded-default", "threshold": LOSSY_THRESHOLD}),
             json!({"a": "original", "b": "coded-lossless", "threshold": 0}),
@@ -359,6 +428,19 @@ fn run() -> Option<Value> {
             std::fs::write(path("moved"), moved_coordinate(&plain, 0.2)).unwrap();
             let coded = std::fs::read_to_string(path("default")).unwrap();
             std::fs::write(path("wrong-residual"), changed_residual(&coded, 4000)).unwrap();
+            // A corrupt coded node: the decoder reports it and leaves it empty, and the rest of
+            // the scene renders as the coded scene with that node replaced by an empty one.
+            let (node, labels) = largest_coded_mesh(&coded);
+            let mut corrupt = coded.clone();
+            corrupt.replace_range(labels.clone(), CORRUPT_LABEL);
+            std::fs::write(path("corrupt"), corrupt).unwrap();
+            let mut emptied = coded.clone();
+            emptied.replace_range(node, "IndexedFaceSet { }");
+            std::fs::write(path("emptied"), emptied).unwrap();
+            renders.push(json!({"label": "corrupt-coded", "file": path("corrupt")}));
+            renders.push(json!({"label": "emptied", "file": path("emptied")}));
+            comparisons.push(json!({"a": "emptied", "b": "corrupt-coded", "threshold": 0}));
+            comparisons.push(json!({"a": "decoded-default", "b": "emptied", "threshold": 0}));
             renders.push(json!({"label": "negative-plain", "file": path("moved")}));
             renders.push(json!({"label": "negative-coded", "file": path("wrong-residual")}));
             comparisons.push(json!({"a": "original", "b": "negative-plain", "threshold": 0}));
@@ -373,6 +455,11 @@ fn run() -> Option<Value> {
             "renders": renders, "comparisons": comparisons,
         }));
     }
+    wrlc(&["decoders", "-o", work.to_str().unwrap()]);
+    assert!(
+        work.join(DECODER_FILE).is_file(),
+        "wrlc decoders wrote {DECODER_FILE}"
+    );
     let spec = work.join("spec.json");
     std::fs::write(
         &spec,
@@ -434,6 +521,33 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
                 }
             }
         }
+        if check == Check::Exact && s.name == NEGATIVE_SCENE {
+            let corrupt = &renders["corrupt-coded"];
+            let reports = console_lines(corrupt, |t| t.contains(CORRUPT_REPORT));
+            if reports.is_empty() {
+                failures.push(format!(
+                    "{} corrupt-coded: no \"{CORRUPT_REPORT}\" in the console: {:?}",
+                    s.name,
+                    console_lines(corrupt, |_| true)
+                ));
+            }
+            for line in console_lines(corrupt, |t| {
+                decoder_error(t) && !t.contains(CORRUPT_REPORT) || t.contains("JavaScript Error")
+            }) {
+                failures.push(format!("{} corrupt-coded: {line}", s.name));
+            }
+            for m in corrupt["console"].as_array().into_iter().flatten() {
+                if m["type"] == "pageerror" {
+                    failures.push(format!(
+                        "{} corrupt-coded: thrown through: {}",
+                        s.name, m["text"]
+                    ));
+                }
+            }
+            if let Some(e) = corrupt["error"].as_str() {
+                failures.push(format!("{} corrupt-coded: {e}", s.name));
+            }
+        }
         // Per frame, the share of the scene's pixels that the lossless coding already changes
         // (face order, and the corner each polygon starts at: a non-planar polygon, whose
         // rendering VRML97 leaves undefined, is split into other triangles).
@@ -454,10 +568,6 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
             if lossy != (check == Check::Lossy) {
                 continue;
             }
-            let required = s.lossy_gap.map_or(LOSSY_FRACTION, |(f, why)| {
-                eprintln!("  known gap: {why}; required {:.1}%", 100.0 * f);
-                f
-            });
             for (k, f) in c["frames"].as_array().unwrap().iter().enumerate() {
                 let t = f["t"].as_f64().unwrap();
                 if let Some(e) = f["error"].as_str() {
@@ -483,8 +593,20 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
                     ("original", "original-again") if changed != 0 => {
                         Some(format!("{changed} pixels differ, none may"))
                     }
+                    ("decoded-default", "coded-extern") if s.events_at_load.is_some() => {
+                        (within < LOSSY_FRACTION).then(|| {
+                            format!(
+                                "{:.2}% of the scene's pixels within {LOSSY_THRESHOLD}, fewer than {}% ({})",
+                                100.0 * within,
+                                100.0 * LOSSY_FRACTION,
+                                s.events_at_load.unwrap_or_default()
+                            )
+                        })
+                    }
                     ("decoded-default", "coded-default")
+                    | ("decoded-default", "coded-extern")
                     | ("decoded-lossless", "coded-lossless")
+                    | ("emptied", "corrupt-coded")
                         if changed > slack =>
                     {
                         Some(format!("{changed} pixels differ, at most {slack} may"))
@@ -493,21 +615,23 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
                     // it does not (more than REORDERED_LIMIT of the pixels), the figure is
                     // reported and the quantization is judged against the lossless render.
                     ("original", "coded-default")
-                        if within < required
+                        if within < LOSSY_FRACTION
                             && reordered.get(k).is_some_and(|&x| x <= REORDERED_LIMIT) =>
                     {
                         Some(format!(
                             "{:.2}% of the scene's pixels within {LOSSY_THRESHOLD}, fewer than {}%",
                             100.0 * within,
-                            100.0 * required
+                            100.0 * LOSSY_FRACTION
                         ))
                     }
-                    ("coded-lossless", "coded-default") if within < required => Some(format!(
+                    ("coded-lossless", "coded-default") if within < LOSSY_FRACTION => Some(format!(
                         "{:.2}% of the scene's pixels within {LOSSY_THRESHOLD} of the lossless render, fewer than {}%",
                         100.0 * within,
-                        100.0 * required
+                        100.0 * LOSSY_FRACTION
                     )),
-                    ("original", "negative-plain") | ("decoded-default", "negative-coded")
+                    ("original", "negative-plain")
+                    | ("decoded-default", "negative-coded")
+                    | ("decoded-default", "emptied")
                         if changed <= slack =>
                     {
                         Some("the negative control was not caught".to_owned())

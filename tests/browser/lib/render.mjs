@@ -82,6 +82,7 @@ export async function renderScene(browser, server, url, times, { start = [], cam
     if (timeScripts) result.scriptTimes = await page.evaluate(() => wrlcScriptTimes);
     // The prelude frame at FRAME_BASE: from here on the clock moves only to the frame times.
     await page.evaluate((s) => wrlcFrameAt(s), FRAME_BASE);
+    result.restartedSensors = await page.evaluate(() => wrlcRestartActiveSensors());
     if (camera) {
       const c = camera === "fit" ? await page.evaluate(() => wrlcCamera(null)) : camera;
       result.camera = await page.evaluate((c) => wrlcCamera(c), c);

@@ -89,7 +89,7 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
     let lossy = match o.pos_bits {
         Some(bits) => GeometryCoding::Bits(bits),
         None if ctx.diagonal > 0.0 => GeometryCoding::AutoBits {
-            tolerance: position_tolerance(o.tolerance * ctx.diagonal, &a.points),
+            tolerance: position_tolerance(o.tolerance * ctx.diagonal, a, o.angle_tolerance),
         },
         None => GeometryCoding::Bits(12),
     };
@@ -128,9 +128,40 @@ pub(crate) fn options(ctx: &Context<'_>, a: &IfsArrays) -> MeshOptions {
 /// up.
 pub const MIN_MESH_BITS: u32 = 8;
 
-/// A mesh's position tolerance: the scene's, but no coarser than what [`MIN_MESH_BITS`] bits over
-/// the mesh's own largest extent guarantee (half a step on each axis: sqrt(3)/2 of a step).
-pub(crate) fn position_tolerance(scene_tolerance: f64, points: &[[f64; 3]]) -> f64 {
+/// The most bits over its own extent that [`GENERATED_NORMAL_SHARE`]'s rule gives a mesh: the
+/// paper's default precision, so that a dense mesh (whose short edges are tiny against its box)
+/// is not driven to lossless by it.
+pub const MAX_SHAPE_BITS: u32 = 12;
+
+/// Which share of a mesh's edges (the shortest ones) may turn its faces by more than the angle
+/// tolerance when the browser generates its normals: the 5th percentile of the edge lengths sets
+/// the step, so a few sliver edges do not set it alone.
+pub const GENERATED_NORMAL_SHARE: f64 = 0.05;
+
+/// A mesh's position tolerance (docs/coded-format.md §11.11): the scene's, but no coarser than
+/// what [`MIN_MESH_BITS`] bits over the mesh's own largest extent guarantee (half a step on each
+/// axis: sqrt(3)/2 of a step); and, where the browser generates the normals (no Normal node),
+/// no coarser than what turns a face by the angle tolerance across its short edges (an error e
+/// across an edge of length l turns the face by about e / l), down to [`MAX_SHAPE_BITS`].
+pub(crate) fn position_tolerance(scene_tolerance: f64, a: &IfsArrays, angle_degrees: f64) -> f64 {
+    let range = largest_extent(&a.points);
+    if range <= 0.0 {
+        return scene_tolerance;
+    }
+    let step_tolerance = |bits: u32| range / ((1u64 << bits) - 1) as f64 * 3f64.sqrt() / 2.0;
+    let mut tolerance = scene_tolerance.min(step_tolerance(MIN_MESH_BITS));
+    if a.normals.is_none() {
+        if let Some(short) = short_edge(&a.points, &a.coord_index) {
+            let shape =
+                (short * angle_degrees.to_radians().sin()).max(step_tolerance(MAX_SHAPE_BITS));
+            tolerance = tolerance.min(shape);
+        }
+    }
+    tolerance
+}
+
+/// The largest per-coordinate extent of the points.
+fn largest_extent(points: &[[f64; 3]]) -> f64 {
     let mut range = 0f64;
     for c in 0..3 {
         let (lo, hi) = points
@@ -142,12 +173,32 @@ pub(crate) fn position_tolerance(scene_tolerance: f64, points: &[[f64; 3]]) -> f
             range = range.max(hi - lo);
         }
     }
-    let floor = range / ((1u64 << MIN_MESH_BITS) - 1) as f64 * 3f64.sqrt() / 2.0;
-    if floor > 0.0 {
-        scene_tolerance.min(floor)
-    } else {
-        scene_tolerance
+    range
+}
+
+/// The [`GENERATED_NORMAL_SHARE`] percentile of the lengths of the faces' edges (zero-length
+/// ones left out: they make no face), or `None` when there is no such edge.
+fn short_edge(points: &[[f64; 3]], coord_index: &[i32]) -> Option<f64> {
+    let at = |i: i32| usize::try_from(i).ok().and_then(|i| points.get(i));
+    let mut lengths = Vec::new();
+    for face in coord_index.split(|&i| i < 0) {
+        for (k, &i) in face.iter().enumerate() {
+            let j = face[(k + 1) % face.len()];
+            if let (Some(p), Some(q)) = (at(i), at(j)) {
+                let l =
+                    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt();
+                if l > 0.0 {
+                    lengths.push(l);
+                }
+            }
+        }
     }
+    if lengths.is_empty() {
+        return None;
+    }
+    let k = ((lengths.len() as f64 * GENERATED_NORMAL_SHARE) as usize).min(lengths.len() - 1);
+    let (_, short, _) = lengths.select_nth_unstable_by(k, f64::total_cmp);
+    Some(*short)
 }
 
 /// How much larger (in the codec's estimate of the residual text's gzip size) the lossless
@@ -449,6 +500,7 @@ mod tests {
     use crate::decode::decode_tree;
     use crate::edit::apply_edits;
     use crate::encode::{encode_tree, EncodeOptions};
+    use crate::extract::IfsArrays;
 
     /// A cube whose faces each have one normal, written per corner (as KiCad does), in a
     /// Normal node `normal` (inline, or DEF'd and USE'd by a second shape).
@@ -739,8 +791,51 @@ mod tests {
             large.detail
         );
         // A mesh alone in its scene: the scene's tolerance is the finer one, the floor changes nothing.
-        assert!(super::position_tolerance(0.001, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == 0.001);
-        assert!(super::position_tolerance(1.0, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) < 0.0034);
+        let diagonal = IfsArrays {
+            points: vec![[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]],
+            ..IfsArrays::default()
+        };
+        assert!(super::position_tolerance(0.001, &diagonal, 1.0) == 0.001);
+        assert!(super::position_tolerance(1.0, &diagonal, 1.0) < 0.0034);
+    }
+
+    /// A unit square fan whose rim has short edges: with generated normals (no Normal node) the
+    /// short edges set the tolerance, within the 12 bits over its extent that bound the rule;
+    /// with a Normal node only the 8-bit floor holds.
+    #[test]
+    fn generated_normals_keep_the_short_edges_within_the_angle_tolerance() {
+        let n = 64;
+        let mut points = vec![[0.0, 0.0, 0.0]];
+        let mut coord_index = Vec::new();
+        for k in 0..=n {
+            let a = std::f64::consts::FRAC_PI_2 * k as f64 / n as f64;
+            points.push([a.cos(), a.sin(), 0.0]);
+            if k > 0 {
+                coord_index.extend([0, k as i32, k as i32 + 1, -1]);
+            }
+        }
+        let rim = 2.0 * (std::f64::consts::FRAC_PI_4 / n as f64).sin();
+        let generated = IfsArrays {
+            points,
+            coord_index,
+            ..IfsArrays::default()
+        };
+        let floor = 1.0 / 255.0 * 3f64.sqrt() / 2.0;
+        let twelve_bits = 1.0 / 4095.0 * 3f64.sqrt() / 2.0;
+        let t = super::position_tolerance(1.0, &generated, 1.0);
+        let expected = rim * 1f64.to_radians().sin();
+        assert!(t < floor / 5.0 && t > twelve_bits, "{t}");
+        assert!((t - expected).abs() < expected * 0.01, "{t} vs {expected}");
+        // A coarser angle tolerance: the rule gives way to the floor.
+        assert!(super::position_tolerance(1.0, &generated, 60.0) == floor);
+        // Normals given: the shape of the faces does not shade them.
+        let given = IfsArrays {
+            normals: Some(vec![[0.0, 0.0, 1.0]]),
+            ..generated.clone()
+        };
+        assert!(super::position_tolerance(1.0, &given, 1.0) == floor);
+        // A tiny angle tolerance: the rule goes no finer than 12 bits over the extent.
+        assert!(super::position_tolerance(1.0, &generated, 0.001) == twelve_bits);
     }
 
     /// Orientation keyframes are coded within a quarter of the angle tolerance
