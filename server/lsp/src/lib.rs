@@ -7,6 +7,9 @@
 //! appear only in [`server`] (the tower-lsp-server glue), [`transport`] (the base protocol's
 //! frames) and [`convert`] (positions and the conversion of results).
 
+// Standard output is the protocol's channel: nothing in the server prints to it.
+#![deny(clippy::print_stdout)]
+
 pub mod analyze;
 pub mod code_actions;
 pub mod completion;

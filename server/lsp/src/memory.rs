@@ -26,6 +26,7 @@ pub fn after_work(elapsed: Duration) {
 }
 
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
+#[allow(unsafe_code)] // the crate's one unsafe call (Cargo.toml denies the rest)
 fn trim() {
     // SAFETY: malloc_trim only walks the allocator's own free lists; it takes no pointers.
     unsafe {

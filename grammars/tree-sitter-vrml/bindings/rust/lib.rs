@@ -18,6 +18,7 @@ extern "C" {
 }
 
 /// The VRML language for a `tree_sitter::Parser` (`parser.set_language(&LANGUAGE.into())`).
+#[allow(unsafe_code)] // the C function is the generated parser; it takes no arguments
 pub const LANGUAGE: LanguageFn = unsafe { LanguageFn::from_raw(tree_sitter_vrml) };
 
 /// The node kinds and their fields, as `tree-sitter generate` describes them.

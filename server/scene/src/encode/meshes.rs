@@ -811,7 +811,7 @@ mod tests {
             let a = std::f64::consts::FRAC_PI_2 * k as f64 / n as f64;
             points.push([a.cos(), a.sin(), 0.0]);
             if k > 0 {
-                coord_index.extend([0, k as i32, k as i32 + 1, -1]);
+                coord_index.extend([0, k, k + 1, -1]);
             }
         }
         let rim = 2.0 * (std::f64::consts::FRAC_PI_4 / n as f64).sin();
