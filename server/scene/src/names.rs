@@ -1,5 +1,7 @@
-//! The names of a scene and what refers to them: DEF'd nodes, PROTOs and their interface
-//! declarations, with every occurrence (USE, ROUTE ends, instances, IS, instance fields).
+//! The scene index: the names of a scene and what refers to them: DEF'd nodes, PROTOs and
+//! their interface declarations, with every occurrence (USE, ROUTE ends, instances, IS,
+//! instance fields), and the ROUTEs. It is the one place that resolves names: the checker, the
+//! encoder (who else sees a node, [`crate::usage`]) and the language server's features ask it.
 //!
 //! Resolution follows the checker's rules (docs/diagnostics.md): the file is one DEF name
 //! space, each PROTO body and each PROTO field's default value another; a USE or ROUTE names
@@ -74,6 +76,19 @@ pub struct DefEntry {
     pub ty: TypeRef,
     /// Index into [`Index::scopes`].
     pub scope: usize,
+    /// The earlier DEF of the same name in the same name space, which this one hides.
+    pub hides: Option<usize>,
+}
+
+/// A ROUTE whose four parts are all there: each end's DEF (when a DEF before it in its name
+/// space has that name) and event name as written.
+#[derive(Clone, Debug)]
+pub struct RouteEntry {
+    pub span: Span,
+    pub from: Option<usize>,
+    pub from_event: String,
+    pub to: Option<usize>,
+    pub to_event: String,
 }
 
 #[derive(Clone, Debug)]
@@ -86,6 +101,9 @@ pub struct DeclEntry {
     pub span: Span,
     /// The default value's span (PROTO fields and exposedFields).
     pub value: Option<Span>,
+    /// For node fields: the classes of the inner fields the body binds it to with IS (what an
+    /// instance may pass in it); [`NodeClasses::ANY`] when nothing narrows it.
+    pub accepts: NodeClasses,
 }
 
 #[derive(Clone, Debug)]
@@ -114,6 +132,8 @@ pub struct Index {
     pub scopes: Vec<Scope>,
     /// Every occurrence of a name, sorted by position.
     pub occurrences: Vec<Occurrence>,
+    /// Every complete ROUTE, in file order.
+    pub routes: Vec<RouteEntry>,
 }
 
 impl Index {
@@ -151,6 +171,46 @@ impl Index {
             }
         }
         found
+    }
+
+    /// The DEF that the name token starting at `start` stands for (a DEF name, a USE or a
+    /// ROUTE end).
+    pub fn def_at(&self, start: u32) -> Option<usize> {
+        match self.occurrence_at(start)? {
+            Occurrence {
+                span,
+                symbol: Symbol::Def(i),
+                ..
+            } if span.0 == start => Some(*i),
+            _ => None,
+        }
+    }
+
+    /// The PROTO whose declared name token starts at `start`.
+    pub fn proto_declared_at(&self, start: u32) -> Option<usize> {
+        match self.occurrence_at(start)? {
+            Occurrence {
+                span,
+                symbol: Symbol::Proto(p),
+                role: Role::Definition,
+            } if span.0 == start => Some(*p),
+            _ => None,
+        }
+    }
+
+    /// Whether a DEF of `name` in a name space around `offset` other than its innermost one
+    /// comes before `offset` (a USE that does not see it, since a PROTO body or default value is a
+    /// name space of its own).
+    pub fn defined_outside(&self, name: &str, offset: u32) -> bool {
+        let scope = self.scope_at(offset);
+        self.defs.iter().any(|d| {
+            let s = self.scopes[d.scope].span;
+            d.scope != scope
+                && d.name == name
+                && d.name_span.1 <= offset
+                && s.0 <= offset
+                && offset <= s.1
+        })
     }
 
     pub fn occurrences_of(&self, symbol: Symbol) -> impl Iterator<Item = &Occurrence> + '_ {
@@ -314,7 +374,8 @@ impl Builder {
         };
         if let Some(name_tok) = view.def_name() {
             let name = text_of(&name_tok);
-            let scope = self.defs.last().expect("a DEF scope").0;
+            let (scope, names) = self.defs.last().expect("a DEF scope");
+            let (scope, hides) = (*scope, names.get(&name).copied());
             let i = self.index.defs.len();
             self.index.defs.push(DefEntry {
                 name: name.clone(),
@@ -323,6 +384,7 @@ impl Builder {
                 type_name,
                 ty,
                 scope,
+                hides,
             });
             self.defs.last_mut().expect("a DEF scope").1.insert(name, i);
             self.occur(span(&name_tok), Symbol::Def(i), Role::Definition);
@@ -331,19 +393,23 @@ impl Builder {
             match item.kind() {
                 NodeKind::Field => {
                     let f = FieldView(item);
-                    if let (TypeRef::Proto(p), Some(name)) = (ty, f.name()) {
+                    let mut inner = None;
+                    if let Some(name) = f.name() {
                         let field = text_of(&name);
-                        if let Some(d) = self.index.protos[p]
-                            .decls
-                            .iter()
-                            .position(|d| d.name == field)
-                        {
-                            self.occur(span(&name), Symbol::Decl(p, d), Role::InstanceField);
+                        inner = self.inner_field(ty, &field);
+                        if let TypeRef::Proto(p) = ty {
+                            if let Some(d) = self.index.protos[p]
+                                .decls
+                                .iter()
+                                .position(|d| d.name == field)
+                            {
+                                self.occur(span(&name), Symbol::Decl(p, d), Role::InstanceField);
+                            }
                         }
                     }
-                    self.value(f.value());
+                    self.value(f.value(), inner);
                 }
-                NodeKind::InterfaceDecl => self.value(DeclView(item).value()),
+                NodeKind::InterfaceDecl => self.value(DeclView(item).value(), None),
                 NodeKind::Route => self.route(item),
                 NodeKind::Proto => self.proto(item, false),
                 NodeKind::ExternProto => self.proto(item, true),
@@ -353,7 +419,40 @@ impl Builder {
         ty
     }
 
-    fn value(&mut self, v: Option<Value<'_>>) {
+    /// The type and accepted classes of field `name` of a node of type `ty`, where a value bound
+    /// to it with IS would end up.
+    fn inner_field(&self, ty: TypeRef, name: &str) -> Option<(Option<FieldType>, NodeClasses)> {
+        match ty {
+            TypeRef::Builtin(def) => def.field(name).map(|f| (Some(f.ty), f.accepts)),
+            TypeRef::Proto(p) => {
+                let decls = &self.index.protos[p].decls;
+                let exact = decls.iter().find(|d| d.name == name);
+                let implied = || {
+                    let base = name
+                        .strip_prefix("set_")
+                        .or_else(|| name.strip_suffix("_changed"))?;
+                    decls
+                        .iter()
+                        .find(|d| d.name == base && d.access == Access::ExposedField)
+                };
+                exact.or_else(implied).map(|d| {
+                    (
+                        d.ty,
+                        if d.ty.is_some_and(FieldType::is_node) {
+                            d.accepts
+                        } else {
+                            NodeClasses::NONE
+                        },
+                    )
+                })
+            }
+            TypeRef::Unknown => None,
+        }
+    }
+
+    /// `inner`: the type and classes of the field the value stands in (for IS: a node given to
+    /// the PROTO ends up there, so the declaration accepts no more than it).
+    fn value(&mut self, v: Option<Value<'_>>, inner: Option<(Option<FieldType>, NodeClasses)>) {
         match v {
             Some(Value::Node(n)) => {
                 self.node(n);
@@ -370,6 +469,16 @@ impl Builder {
                     .position(|d| d.name == name)
                 {
                     self.occur(span(&target), Symbol::Decl(p, d), Role::Is);
+                    let decl = &mut self.index.protos[p].decls[d];
+                    if let Some((Some(inner_ty), accepts)) = inner {
+                        let same_type = decl.ty.is_none_or(|t| t == inner_ty);
+                        if same_type && inner_ty.is_node() && !accepts.is_empty() {
+                            let narrowed = NodeClasses(decl.accepts.0 & accepts.0);
+                            if !narrowed.is_empty() {
+                                decl.accepts = narrowed;
+                            }
+                        }
+                    }
                 }
             }
             Some(Value::Mf(list)) => {
@@ -407,6 +516,13 @@ impl Builder {
             }
             return;
         };
+        self.index.routes.push(RouteEntry {
+            span: node_span(&r),
+            from: self.lookup_def(&text_of(&from)),
+            from_event: text_of(&from_event),
+            to: self.lookup_def(&text_of(&to)),
+            to_event: text_of(&to_event),
+        });
         for (node, event) in [(from, from_event), (to, to_event)] {
             let Some(i) = self.lookup_def(&text_of(&node)) else {
                 continue;
@@ -451,6 +567,7 @@ impl Builder {
                 name_span: span(&decl_name),
                 span: node_span(&d.0),
                 value: value.map(|v| (v.start(), v.end())),
+                accepts: NodeClasses::ANY,
             });
             values.push(value);
         }
@@ -470,7 +587,7 @@ impl Builder {
             // Each default value is a DEF name space of its own.
             if let Some(v) = value {
                 self.push_scope((v.start(), v.end()));
-                self.value(Some(v));
+                self.value(Some(v), None);
                 self.defs.pop();
             }
         }
@@ -551,6 +668,35 @@ ROUTE T.translation_changed TO T.set_translation
             .occurrences_of(idx.occurrence_at(at("T Transform", 0) + 1).unwrap().symbol)
             .count();
         assert_eq!(t, 3);
+    }
+
+    #[test]
+    fn routes_hidden_defs_and_what_a_proto_node_field_accepts() {
+        let tree = wrl_syntax::parse(SRC.as_bytes().to_vec());
+        let idx = Index::build(&tree);
+        // `appearance IS app`: an instance may pass only what Shape.appearance takes.
+        let app = &idx.protos[0].decls[1];
+        assert_eq!(app.name, "app");
+        assert_eq!(
+            app.accepts,
+            node_table::node_def("Shape")
+                .and_then(|d| d.field("appearance"))
+                .unwrap()
+                .accepts
+        );
+        assert_eq!(idx.protos[0].decls[0].accepts, NodeClasses::ANY);
+        let r = &idx.routes[0];
+        let t = idx.defs.iter().position(|d| d.name == "T");
+        assert_eq!((r.from, r.to), (t, t));
+        assert_eq!(
+            (r.from_event.as_str(), r.to_event.as_str()),
+            ("translation_changed", "set_translation")
+        );
+        let again = "#VRML V2.0 utf8\nDEF A Group { }\nDEF A Group { }\nUSE A\n";
+        let idx = Index::build(&wrl_syntax::parse(again.as_bytes().to_vec()));
+        assert_eq!(idx.defs[1].hides, Some(0));
+        assert_eq!(idx.defs[0].hides, None);
+        assert_eq!(idx.def_at(again.rfind('A').unwrap() as u32), Some(1));
     }
 
     #[test]

@@ -1,10 +1,11 @@
 //! Who refers to a DEF'd node: how often it is USE'd and which of its events are ROUTEd.
-//! The encoder needs this to refuse nodes whose arrays it would reorder for other users.
+//! The encoder needs this to refuse nodes whose arrays it would reorder for other users. It is
+//! read off the scene index ([`crate::names`]), which resolves the names.
 
 use std::collections::HashMap;
 
-use crate::syntax_view::{text_of, use_name, NodeView, ProtoView, RouteView};
-use wrl_syntax::{NodeKind, SyntaxNode, Tree};
+use crate::names::{Index, Role, Symbol};
+use wrl_syntax::Tree;
 
 /// The references to one DEF'd node.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -17,8 +18,8 @@ pub struct NodeUsage {
     pub routed_out: Vec<String>,
 }
 
-/// References to every DEF'd node, keyed by the node's start offset. USE and ROUTE resolve to
-/// the latest DEF of the name before them in the same name space (file or PROTO body).
+/// References to every DEF'd node, keyed by the node's start offset, as the scene index
+/// resolves them (a USE or ROUTE names the latest DEF of the name before it in its name space).
 #[derive(Clone, Debug, Default)]
 pub struct Usage {
     by_node: HashMap<u32, NodeUsage>,
@@ -26,12 +27,36 @@ pub struct Usage {
 
 impl Usage {
     pub fn of_tree(tree: &Tree) -> Usage {
-        let mut walk = Walk {
-            usage: Usage::default(),
-            scopes: vec![HashMap::new()],
-        };
-        walk.statements(tree.root());
-        walk.usage
+        Usage::of_index(&Index::build(tree))
+    }
+
+    pub fn of_index(index: &Index) -> Usage {
+        let mut by_def: Vec<NodeUsage> = index
+            .defs
+            .iter()
+            .map(|d| NodeUsage {
+                name: d.name.clone(),
+                ..NodeUsage::default()
+            })
+            .collect();
+        for o in &index.occurrences {
+            if let (Symbol::Def(i), Role::Use) = (o.symbol, o.role) {
+                by_def[i].uses += 1;
+            }
+        }
+        for r in &index.routes {
+            if let Some(i) = r.from {
+                by_def[i].routed_out.push(r.from_event.clone());
+            }
+            if let Some(i) = r.to {
+                by_def[i].routed_in.push(r.to_event.clone());
+            }
+        }
+        let mut by_node = HashMap::with_capacity(by_def.len());
+        for (d, u) in index.defs.iter().zip(by_def) {
+            by_node.insert(d.node_span.0, u);
+        }
+        Usage { by_node }
     }
 
     /// References to the node starting at `start`, if it is DEF'd.
@@ -43,94 +68,6 @@ impl Usage {
     pub fn is_shared_or_routed(&self, start: u32) -> bool {
         self.node(start)
             .is_some_and(|u| u.uses > 0 || !u.routed_in.is_empty() || !u.routed_out.is_empty())
-    }
-}
-
-struct Walk {
-    usage: Usage,
-    /// DEF name → node start, innermost name space last.
-    scopes: Vec<HashMap<String, u32>>,
-}
-
-impl Walk {
-    fn statements(&mut self, parent: SyntaxNode<'_>) {
-        for n in parent.child_nodes() {
-            self.element(n);
-        }
-    }
-
-    fn element(&mut self, n: SyntaxNode<'_>) {
-        match n.kind() {
-            NodeKind::Node => {
-                let view = NodeView(n);
-                if let Some(name) = view.def_name() {
-                    let name = text_of(&name);
-                    self.scopes
-                        .last_mut()
-                        .expect("scope")
-                        .insert(name.clone(), n.start());
-                    self.usage.by_node.insert(
-                        n.start(),
-                        NodeUsage {
-                            name,
-                            ..NodeUsage::default()
-                        },
-                    );
-                }
-                for item in view.items() {
-                    self.element(item);
-                }
-            }
-            NodeKind::Use => {
-                if let Some(name) = use_name(n) {
-                    if let Some(start) = self.scopes.last().and_then(|s| s.get(&text_of(&name))) {
-                        if let Some(u) = self.usage.by_node.get_mut(start) {
-                            u.uses += 1;
-                        }
-                    }
-                }
-            }
-            NodeKind::Route => {
-                let Some([from, from_event, to, to_event]) = RouteView(n).parts() else {
-                    return;
-                };
-                let scope = self.scopes.last().expect("scope");
-                let (from, to) = (
-                    scope.get(&text_of(&from)).copied(),
-                    scope.get(&text_of(&to)).copied(),
-                );
-                if let Some(u) = from.and_then(|s| self.usage.by_node.get_mut(&s)) {
-                    u.routed_out.push(text_of(&from_event));
-                }
-                if let Some(u) = to.and_then(|s| self.usage.by_node.get_mut(&s)) {
-                    u.routed_in.push(text_of(&to_event));
-                }
-            }
-            NodeKind::Proto => {
-                let view = ProtoView(n);
-                for decl in view.decls() {
-                    self.scopes.push(HashMap::new());
-                    self.element_children(decl.0);
-                    self.scopes.pop();
-                }
-                if let Some(body) = view.body() {
-                    self.scopes.push(HashMap::new());
-                    self.statements(body);
-                    self.scopes.pop();
-                }
-            }
-            // Field values, declarations with values and lists hold nodes further down.
-            NodeKind::Field | NodeKind::InterfaceDecl | NodeKind::MfValue => {
-                self.element_children(n)
-            }
-            _ => {}
-        }
-    }
-
-    fn element_children(&mut self, n: SyntaxNode<'_>) {
-        for c in n.child_nodes() {
-            self.element(c);
-        }
     }
 }
 

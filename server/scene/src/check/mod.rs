@@ -1,5 +1,6 @@
-//! Validation: walks the tree once with the node table, the PROTO and DEF scopes, and reports
-//! what a VRML97 browser would reject or silently get wrong.
+//! Validation: walks the tree once with the node table and the scene index (which resolves every
+//! DEF, USE, ROUTE end and PROTO name: [`crate::names`]), and reports what a VRML97 browser would
+//! reject or silently get wrong.
 //!
 //! X3D classic files are checked for syntax, DEF/USE and header only: this project carries
 //! the VRML97 node table, not X3D's, and guessing would give false errors.
@@ -17,6 +18,7 @@ use std::rc::Rc;
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::header::{read_header, Dialect};
+use crate::names::{Index, TypeRef};
 use crate::node_table::{self, NodeDef};
 use crate::syntax_view::{
     is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
@@ -54,8 +56,10 @@ fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>) -> Vec<Diagnostic> {
     let mut checker = Checker {
         dialect,
         out: Vec::new(),
-        protos: vec![coded_node_types(), HashMap::new()],
-        defs: vec![HashMap::new()],
+        index: Index::build(tree),
+        coded: coded_node_types(),
+        protos: HashMap::new(),
+        defs: HashMap::new(),
         proto_stack: Vec::new(),
         lists,
     };
@@ -76,8 +80,10 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
     let mut checker = Checker {
         dialect: Dialect::Vrml97,
         out: Vec::new(),
-        protos: vec![HashMap::new()],
-        defs: vec![HashMap::new()],
+        index: Index::build(&prelude),
+        coded: HashMap::new(),
+        protos: HashMap::new(),
+        defs: HashMap::new(),
         proto_stack: Vec::new(),
         lists: ListSource::Fresh,
     };
@@ -89,7 +95,11 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         "the declarations check cleanly: {:?}",
         checker.out
     );
-    checker.protos.pop().unwrap_or_default()
+    let Checker { index, protos, .. } = checker;
+    protos
+        .into_iter()
+        .map(|(p, ty)| (index.protos[p].name.clone(), ty))
+        .collect()
 }
 
 /// Whether any diagnostic is an error.
@@ -106,10 +116,14 @@ struct Def<'a> {
 struct Checker<'a> {
     dialect: Dialect,
     out: Vec<Diagnostic>,
-    /// PROTO names in scope, innermost last.
-    protos: Vec<HashMap<String, Rc<ProtoType>>>,
-    /// DEF names, innermost name space last (the file, a PROTO body, a PROTO default value).
-    defs: Vec<HashMap<String, Def<'a>>>,
+    /// Which DEF each name stands for, and which PROTO each type name.
+    index: Index,
+    /// The coded node types, known in every file unless it declares them itself.
+    coded: HashMap<String, Rc<ProtoType>>,
+    /// The checked PROTO declarations, by index into [`Index::protos`].
+    protos: HashMap<usize, Rc<ProtoType>>,
+    /// The DEF'd nodes met so far with their types, by index into [`Index::defs`].
+    defs: HashMap<usize, Def<'a>>,
     /// PROTOs whose body is being walked, innermost last.
     proto_stack: Vec<Rc<ProtoType>>,
     lists: ListSource<'a>,
@@ -153,14 +167,16 @@ impl<'a> Checker<'a> {
         }
     }
 
-    fn lookup_proto(&self, name: &str) -> Option<Rc<ProtoType>> {
-        self.protos.iter().rev().find_map(|s| s.get(name).cloned())
-    }
-
     fn resolve_type(&mut self, tok: &SyntaxToken<'a>) -> NodeType {
         let name = text_of(tok);
-        if let Some(p) = self.lookup_proto(&name) {
-            return NodeType::Proto(p);
+        let indexed = self.index.node_type(tok);
+        if let TypeRef::Proto(p) = indexed {
+            if let Some(proto) = self.protos.get(&p) {
+                return NodeType::Proto(proto.clone());
+            }
+        }
+        if let Some(proto) = self.coded.get(&name) {
+            return NodeType::Proto(proto.clone());
         }
         if self.proto_stack.iter().any(|p| p.name == name) {
             self.error(
@@ -170,11 +186,19 @@ impl<'a> Checker<'a> {
             );
             return NodeType::Unknown;
         }
-        if let Some(def) = node_table::node_def(&name) {
+        if let TypeRef::Builtin(def) = indexed {
             return NodeType::Builtin(def);
         }
         if self.strict() {
-            let protos: Vec<String> = self.protos.iter().flat_map(|s| s.keys().cloned()).collect();
+            let mut coded: Vec<&String> = self.coded.keys().collect();
+            coded.sort();
+            let protos: Vec<String> = self
+                .index
+                .visible_protos(tok.start())
+                .into_iter()
+                .map(|p| self.index.protos[p].name.clone())
+                .chain(coded.into_iter().cloned())
+                .collect();
             let mut candidates: Vec<&str> = node_table::node_names().collect();
             candidates.extend(protos.iter().map(String::as_str));
             let hint = suggest(&name, candidates).map(str::to_string);
@@ -219,33 +243,35 @@ impl<'a> Checker<'a> {
         let mut ty = self.resolve_type(&type_tok);
         self.check_context(&ty, span(&type_tok), accepts, place);
         // Registered before the body, so a node's own fields and ROUTEs can refer to it.
-        let def_key = view.def_name().map(|name| {
-            let key = text_of(&name);
-            let scope = self.defs.last_mut().expect("a DEF scope");
-            if scope.contains_key(&key) {
+        let def_key = view.def_name().and_then(|name| {
+            let i = self.index.def_at(name.start())?;
+            if self.index.defs[i].hides.is_some() {
                 self.out.push(Diagnostic::warning(
                     "def-duplicate",
                     name.start(),
                     name.end(),
-                    format!("'{key}' is defined again; later USEs refer to this node"),
+                    format!(
+                        "'{}' is defined again; later USEs refer to this node",
+                        text_of(&name)
+                    ),
                 ));
             }
-            self.defs.last_mut().expect("a DEF scope").insert(
-                key.clone(),
+            self.defs.insert(
+                i,
                 Def {
                     node: n,
                     ty: ty.clone(),
                 },
             );
-            key
+            Some(i)
         });
         if let NodeType::Builtin(def) = ty {
             if def.name == "Script" {
                 let decls = self.script_decls(&view);
                 ty = NodeType::Script(Rc::new(decls));
-                if let Some(key) = &def_key {
-                    self.defs.last_mut().expect("a DEF scope").insert(
-                        key.clone(),
+                if let Some(i) = def_key {
+                    self.defs.insert(
+                        i,
                         Def {
                             node: n,
                             ty: ty.clone(),
@@ -290,8 +316,8 @@ impl<'a> Checker<'a> {
         match v {
             Value::Node(n) => Some(NodeView(*n)),
             Value::Use(u) => {
-                let name = text_of(&use_name(*u)?);
-                self.defs.last()?.get(&name).map(|d| NodeView(d.node))
+                let i = self.index.def_at(use_name(*u)?.start())?;
+                self.defs.get(&i).map(|d| NodeView(d.node))
             }
             _ => None,
         }
@@ -300,7 +326,7 @@ impl<'a> Checker<'a> {
     fn script_decls(&mut self, view: &NodeView<'a>) -> Vec<Decl> {
         let mut decls = Vec::new();
         for item in view.items().filter(|i| i.kind() == NodeKind::InterfaceDecl) {
-            if let Some(decl) = self.decl(DeclView(item), true, false) {
+            if let Some(decl) = self.decl(DeclView(item), true) {
                 if decl.access == Access::ExposedField && self.strict() {
                     self.error("exposedfield-in-script", (item.start(), item.end()), format!("a Script cannot declare an exposedField ('{}'); use a field with an eventIn and eventOut", decl.name));
                 }
@@ -337,7 +363,7 @@ impl<'a> Checker<'a> {
     }
 
     /// Reads one interface declaration; checks its type name and its value.
-    fn decl(&mut self, d: DeclView<'a>, values: bool, own_scope: bool) -> Option<Decl> {
+    fn decl(&mut self, d: DeclView<'a>, values: bool) -> Option<Decl> {
         let access_tok = d.access_token()?;
         let access = Access::from_keyword(&text_of(&access_tok))?;
         if self.dialect != Dialect::X3d && access_tok.kind() == wrl_syntax::TokenKind::Ident {
@@ -374,20 +400,14 @@ impl<'a> Checker<'a> {
             match value {
                 Value::Is(is) => self.is_ref(is, ty, access, &name_tok, NodeClasses::ANY),
                 _ => {
-                    // Each PROTO default value is a DEF name space of its own; a Script's
-                    // field values belong to the scene around the Script.
-                    if own_scope {
-                        self.defs.push(HashMap::new());
-                    }
+                    // (Each PROTO default value is a DEF name space of its own, a Script's field
+                    // values belong to the scene around the Script: the index knows.)
                     self.value(
                         &value,
                         ty,
                         NodeClasses::ANY,
                         &format!("field {}", text_of(&name_tok)),
                     );
-                    if own_scope {
-                        self.defs.pop();
-                    }
                 }
             }
         }
@@ -541,16 +561,15 @@ impl<'a> Checker<'a> {
     fn use_node(&mut self, u: SyntaxNode<'a>, accepts: NodeClasses, place: &str) {
         let Some(name_tok) = use_name(u) else { return };
         let name = text_of(&name_tok);
-        let found = self.defs.last().and_then(|s| s.get(&name)).cloned();
+        let found = self
+            .index
+            .def_at(name_tok.start())
+            .map(|i| self.defs.get(&i).cloned());
         match found {
-            Some(def) => self.check_context(&def.ty, span(&name_tok), accepts, place),
+            Some(Some(def)) => self.check_context(&def.ty, span(&name_tok), accepts, place),
+            Some(None) => {}
             None => {
-                let elsewhere = self
-                    .defs
-                    .iter()
-                    .rev()
-                    .skip(1)
-                    .any(|s| s.contains_key(&name));
+                let elsewhere = self.index.defined_outside(&name, name_tok.start());
                 let why = if elsewhere {
                     "; it is defined outside, but a PROTO body or default value is a name space of its own"
                 } else {
@@ -640,16 +659,11 @@ impl<'a> Checker<'a> {
     fn proto(&mut self, p: SyntaxNode<'a>) {
         let view = ProtoView(p);
         let Some(name_tok) = view.name() else { return };
-        let decls: Vec<Decl> = view
-            .decls()
-            .filter_map(|d| self.decl(d, true, true))
-            .collect();
+        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, true)).collect();
         self.check_conflicts(&decls);
         let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, false));
         if let Some(body) = view.body() {
             self.proto_stack.push(proto.clone());
-            self.defs.push(HashMap::new());
-            self.protos.push(HashMap::new());
             let mut first = true;
             for stmt in body.child_nodes() {
                 if stmt.kind() == NodeKind::Node && first {
@@ -660,29 +674,22 @@ impl<'a> Checker<'a> {
                     self.statement(stmt, NodeClasses::ANY, "a PROTO body");
                 }
             }
-            self.protos.pop();
-            self.defs.pop();
             self.proto_stack.pop();
         }
-        self.protos
-            .last_mut()
-            .expect("a PROTO scope")
-            .insert(proto.name.clone(), proto);
+        if let Some(p) = self.index.proto_declared_at(name_tok.start()) {
+            self.protos.insert(p, proto);
+        }
     }
 
     fn extern_proto(&mut self, p: SyntaxNode<'a>) {
         let view = ProtoView(p);
         let Some(name_tok) = view.name() else { return };
-        let decls: Vec<Decl> = view
-            .decls()
-            .filter_map(|d| self.decl(d, false, true))
-            .collect();
+        let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, false)).collect();
         self.check_conflicts(&decls);
         let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, true));
-        self.protos
-            .last_mut()
-            .expect("a PROTO scope")
-            .insert(proto.name.clone(), proto);
+        if let Some(p) = self.index.proto_declared_at(name_tok.start()) {
+            self.protos.insert(p, proto);
+        }
     }
 
     fn route(&mut self, r: SyntaxNode<'a>) {
@@ -716,7 +723,12 @@ impl<'a> Checker<'a> {
         sending: bool,
     ) -> Option<FieldType> {
         let node_name = text_of(node_tok);
-        let Some(def) = self.defs.last().and_then(|s| s.get(&node_name)).cloned() else {
+        let def = self
+            .index
+            .def_at(node_tok.start())
+            .and_then(|i| self.defs.get(&i))
+            .cloned();
+        let Some(def) = def else {
             self.error(
                 "route-unknown-node",
                 span(node_tok),
