@@ -12,9 +12,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use serde_json::{json, Map, Value};
-use wrl_lsp::code_actions::{settings_from_json, SETTINGS};
-use wrl_lsp::formatting::wrap_from_json;
-use wrl_scene::encode::EncodeOptions;
+use wrl_lsp::commands::Command as ServerCommand;
+use wrl_lsp::settings::{Settings, SETTINGS};
 
 /// Settings of the extension itself, which the server does not read.
 const CLIENT_SETTINGS: [&str; 2] = ["wrlc.server.path", "wrlc.trace.server"];
@@ -261,7 +260,7 @@ fn vscode_manifest_matches_the_server() {
     assert_eq!(
         contributed,
         served.iter().map(String::as_str).collect(),
-        "contributes.configuration against wrl_lsp::code_actions::SETTINGS"
+        "contributes.configuration against wrl_lsp::settings::SETTINGS"
     );
     for k in CLIENT_SETTINGS {
         assert!(properties.contains_key(k), "{k} is not contributed");
@@ -269,7 +268,7 @@ fn vscode_manifest_matches_the_server() {
     assert_eq!(properties["wrlc.server.path"]["default"], "wrlc");
 
     // Their defaults are the server's (which are `wrlc encode`'s), and each of them matters.
-    let reads = |v: &Value| (settings_from_json(v), wrap_from_json(v));
+    let reads = Settings::from_json;
     let defaults: Map<String, Value> = SETTINGS
         .iter()
         .map(|s| {
@@ -281,7 +280,7 @@ fn vscode_manifest_matches_the_server() {
         .collect();
     assert_eq!(
         reads(&Value::Object(defaults)),
-        (EncodeOptions::default(), false),
+        Settings::default(),
         "the contributed defaults"
     );
     for s in SETTINGS {
@@ -296,7 +295,7 @@ fn vscode_manifest_matches_the_server() {
     // The commands: every one the server offers is sent by the extension and the Neovim plugin.
     let extension = read(&dir.join(manifest["main"].as_str().unwrap()));
     let plugin = read(&root().join("editors/neovim/lua/wrlc/init.lua"));
-    for command in wrl_lsp::server::COMMANDS {
+    for command in ServerCommand::ALL.map(ServerCommand::name) {
         assert!(
             extension.contains(&format!("'{command}'")),
             "extension.js does not send {command}"
@@ -313,7 +312,7 @@ fn vscode_manifest_matches_the_server() {
             "extension.js does not register {id}"
         );
         assert!(
-            !wrl_lsp::server::COMMANDS.contains(&id),
+            ServerCommand::parse(id).is_none(),
             "{id}: the language client registers the server's own command names"
         );
     }

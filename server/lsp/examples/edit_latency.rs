@@ -5,7 +5,7 @@
 
 use std::time::Instant;
 
-use wrl_lsp::convert::{Encoding, LinePos};
+use wrl_lsp::lines::{Encoding, LinePos};
 use wrl_lsp::{Change, Document};
 
 fn main() {

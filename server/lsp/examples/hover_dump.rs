@@ -20,22 +20,24 @@ fn main() {
         std::fs::write(out, &coded_text).unwrap();
     }
     let coded = wrl_lsp::Document::new(&coded_text, 2);
+    // As the server keeps them for one open document.
+    let cache = wrl_lsp::document_cache::DocumentCache::default();
     let t = Instant::now();
-    let folds = wrl_lsp::folding::folding_ranges(&coded);
+    let folds = wrl_lsp::folding::folding_ranges_with(&coded, &cache);
     println!(
         "folding: {} ranges in {:.1} ms",
         folds.len(),
         t.elapsed().as_secs_f64() * 1e3
     );
     let t = Instant::now();
-    let again = wrl_lsp::folding::folding_ranges(&coded);
+    let again = wrl_lsp::folding::folding_ranges_with(&coded, &cache);
     println!(
         "folding again (summaries known): {} ranges in {:.1} ms",
         again.len(),
         t.elapsed().as_secs_f64() * 1e3
     );
     let t = Instant::now();
-    let hints = wrl_lsp::inlay::inlay_hints(&coded, (0, 5000));
+    let hints = wrl_lsp::inlay::inlay_hints_with(&coded, (0, 5000), &cache);
     println!(
         "inlay hints in the first 5,000 bytes: {} in {:.2} ms",
         hints.len(),
@@ -74,6 +76,7 @@ fn main() {
                 doc,
                 at as u32 + 2,
                 wrl_lsp::hover::HoverOptions { images },
+                &cache,
             );
             times.push(t.elapsed());
         }

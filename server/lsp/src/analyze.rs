@@ -11,7 +11,7 @@ use std::path::Path;
 
 use wrl_scene::{Diagnostic, Severity};
 
-use crate::code_actions::decode_problems;
+use crate::diagnostics::decode_problems;
 use crate::document::Document;
 
 /// What analysing one file found.

@@ -8,17 +8,12 @@
 //! ([`Action::deferred`]): a client asks for code actions on every cursor move, and coding a
 //! 50 MB scene takes more than a second, so the edits are made by [`resolve`] when the client
 //! resolves the action that was picked (`codeAction/resolve`).
-//!
-//! Also: the coding settings (`wrlc.*`) read from the client's configuration, and the
-//! decode problems reported on save.
 
-use serde_json::Value;
 use wrl_scene::coded::protos;
 use wrl_scene::decode::{decode_selection, Decoded};
 use wrl_scene::edit::TextEdit;
-use wrl_scene::encode::{encode_selection, EncodeOptions, Encoded, NodeOutcome, Predictor};
+use wrl_scene::encode::{encode_selection, EncodeOptions, Encoded, NodeOutcome};
 use wrl_scene::extract::find_nodes;
-use wrl_scene::Diagnostic;
 
 use crate::document::Document;
 
@@ -378,86 +373,10 @@ fn refusals(nodes: &[&NodeOutcome]) -> String {
     reasons.join("; ")
 }
 
-/// An error per coded node that does not decode (the check run on save): code
-/// `coded-decode`, on the problem's range.
-pub fn decode_problems(doc: &Document) -> Vec<Diagnostic> {
-    doc.decoded()
-        .nodes
-        .iter()
-        .filter_map(|n| n.result.as_ref().err())
-        .map(|p| Diagnostic::error("coded-decode", p.start, p.end, p.message.clone()))
-        .collect()
-}
-
-/// The names of the `wrlc` settings that [`settings_from_json`] reads (the editor packages'
-/// configuration lists exactly these; tests/editor_packages.rs compares them).
-/// `wrapArrays` is read by [`crate::formatting::wrap_from_json`].
-pub const SETTINGS: [&str; 9] = [
-    "tolerance",
-    "posBits",
-    "texBits",
-    "angleTolerance",
-    "rawNormals",
-    "lossless",
-    "predictor",
-    "decoders",
-    "wrapArrays",
-];
-
-/// The coding options from the client's `wrlc` settings (`tolerance`, `posBits`, `texBits`,
-/// `angleTolerance`, `rawNormals`, `lossless`, `predictor`, `decoders`); anything missing or malformed keeps the
-/// default, which is the CLI's.
-pub fn settings_from_json(v: &Value) -> EncodeOptions {
-    let mut o = EncodeOptions::default();
-    let Some(m) = v.as_object() else { return o };
-    let float = |k: &str| {
-        m.get(k)
-            .and_then(Value::as_f64)
-            .filter(|x| x.is_finite() && *x > 0.0)
-    };
-    let bits = |k: &str| {
-        m.get(k)
-            .and_then(Value::as_u64)
-            .filter(|b| (1..=24).contains(b))
-            .map(|b| b as u32)
-    };
-    if let Some(t) = float("tolerance") {
-        o.tolerance = t;
-    }
-    if let Some(t) = float("angleTolerance") {
-        o.angle_tolerance = t;
-    }
-    if let Some(b) = bits("posBits") {
-        o.pos_bits = Some(b);
-    }
-    if let Some(b) = bits("texBits") {
-        o.tex_bits = Some(b);
-    }
-    if let Some(l) = m.get("lossless").and_then(Value::as_bool) {
-        o.lossless = l;
-    }
-    if let Some(r) = m.get("rawNormals").and_then(Value::as_bool) {
-        o.raw_normals = r;
-    }
-    o.predictor = match m.get("predictor").and_then(Value::as_str) {
-        Some("delta") => Some(Predictor::Delta),
-        Some("parallelogram") => Some(Predictor::Parallelogram),
-        _ => None,
-    };
-    if let Some(d) = m
-        .get("decoders")
-        .and_then(Value::as_str)
-        .and_then(|d| protos::Decoders::parse(d).ok())
-    {
-        o.decoders = d;
-    }
-    o
-}
-
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use serde_json::json;
+    use crate::diagnostics::decode_problems;
     use wrl_scene::edit::apply_edits;
 
     /// A 6 × 6 grid of quads: big enough that coding makes it smaller.
@@ -647,38 +566,6 @@ pub(crate) mod tests {
         assert_eq!(
             wrl_scene::coded::protos::declared(&declared),
             ["CodedIndexedFaceSet"]
-        );
-    }
-
-    #[test]
-    fn settings_read_from_json_with_the_cli_defaults() {
-        assert_eq!(settings_from_json(&Value::Null), EncodeOptions::default());
-        let o = settings_from_json(
-            &json!({"tolerance": 0.001, "posBits": 8, "texBits": 12, "angleTolerance": 0.5, "lossless": true, "predictor": "delta", "rawNormals": true}),
-        );
-        assert_eq!(
-            (
-                o.tolerance,
-                o.pos_bits,
-                o.tex_bits,
-                o.angle_tolerance,
-                o.lossless,
-                o.raw_normals
-            ),
-            (0.001, Some(8), Some(12), 0.5, true, true)
-        );
-        assert_eq!(o.predictor, Some(Predictor::Delta));
-        assert_eq!(
-            settings_from_json(&json!({"posBits": 99, "tolerance": -1, "decoders": "inline"})),
-            EncodeOptions::default()
-        );
-        assert_eq!(
-            settings_from_json(&json!({"decoders": "extern:../wrlc-decoders.wrl"})).decoders,
-            protos::Decoders::Extern("../wrlc-decoders.wrl".into())
-        );
-        assert_eq!(
-            settings_from_json(&json!({"decoders": "none"})).decoders,
-            protos::Decoders::None
         );
     }
 }

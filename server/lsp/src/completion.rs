@@ -9,7 +9,8 @@ use wrl_scene::syntax_view::{text_of, FieldView, NodeView, Value};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, TokenKind};
 
 use crate::document::Document;
-use crate::locate::{self, MemberInfo};
+use crate::locate;
+use crate::members::{self, MemberInfo};
 use wrl_scene::names::TypeRef;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -85,7 +86,7 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
             }
         }
         Place::Value { node, field } => {
-            let Some(m) = locate::member(doc, node, &String::from_utf8_lossy(field)) else {
+            let Some(m) = members::member(doc, node, &String::from_utf8_lossy(field)) else {
                 return out;
             };
             match m.ty {
@@ -330,7 +331,7 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
         .ancestors_at(at)
         .iter()
         .any(|n| n.kind() == NodeKind::ProtoBody);
-    let names: Vec<String> = match locate::type_of(doc, node) {
+    let names: Vec<String> = match members::type_of(doc, node) {
         TypeRef::Builtin(def) => def.fields.iter().map(|f| f.name.to_string()).collect(),
         TypeRef::Proto(p) => doc.index().protos[p]
             .decls
@@ -344,7 +345,7 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
         if set.contains(name.as_bytes()) || !seen.insert(name.clone()) {
             continue;
         }
-        let Some(m) = locate::member(doc, node, &name) else {
+        let Some(m) = members::member(doc, node, &name) else {
             continue;
         };
         if m.access.has_value() || in_proto {
@@ -356,7 +357,7 @@ fn fields(doc: &Document, node: SyntaxNode<'_>, at: u32, out: &mut Vec<Completio
             out.push(member_entry(&m, kind));
         }
     }
-    if matches!(locate::type_of(doc, node), TypeRef::Builtin(d) if d.name == "Script") {
+    if matches!(members::type_of(doc, node), TypeRef::Builtin(d) if d.name == "Script") {
         for kw in ["field", "eventIn", "eventOut"] {
             out.push(keyword(kw));
         }
@@ -403,7 +404,7 @@ fn events(
     match def.ty {
         TypeRef::Builtin(d) => {
             for f in d.fields {
-                let Some(m) = locate::member(doc, node, f.name) else {
+                let Some(m) = members::member(doc, node, f.name) else {
                     continue;
                 };
                 // An exposedField is written in its event form: `x_changed` or `set_x`.
@@ -420,7 +421,7 @@ fn events(
                     .filter(|n| n.kind() == NodeKind::InterfaceDecl)
                 {
                     if let Some(m) =
-                        locate::decl_member(doc, wrl_scene::syntax_view::DeclView(item))
+                        members::decl_member(doc, wrl_scene::syntax_view::DeclView(item))
                     {
                         let name = m.name.clone();
                         push(m, name);
@@ -430,7 +431,7 @@ fn events(
         }
         TypeRef::Proto(p) => {
             for d in &index.protos[p].decls {
-                if let Some(m) = locate::member(doc, node, &d.name) {
+                if let Some(m) = members::member(doc, node, &d.name) {
                     push(m, d.name.clone());
                 }
             }

@@ -12,7 +12,7 @@ use wrl_scene::stats::SceneStats;
 use wrl_scene::Diagnostic;
 use wrl_syntax::{Edit, ReparseOutcome, Tree};
 
-use crate::convert::{Encoding, LineMap, LinePos};
+use crate::lines::{Encoding, LineMap, LinePos};
 use wrl_scene::names::Index;
 
 /// A change as the client sends it: a range in the current text (none: the whole text) and

@@ -4,17 +4,17 @@
 //! arrays, fold to the node's summary instead, such as `⟨26 polygons · 17 points · 6 bits⟩`:
 //! what it decodes to, from the node alone.
 
-use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
-use std::sync::{LazyLock, Mutex};
 
 use wrl_scene::field_type::FieldType;
 use wrl_scene::node_summary::{self, Grid, Kind};
 use wrl_scene::syntax_view::{text_of, DeclView, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxElement, SyntaxNode, SyntaxToken, TokenKind};
 
+use crate::display::thousands;
 use crate::document::Document;
-use crate::locate;
+use crate::document_cache::DocumentCache;
+use crate::members;
 
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum FoldKind {
@@ -35,9 +35,15 @@ pub struct Fold {
     pub collapsed_text: Option<String>,
 }
 
+/// The folds of a document, every coded node summarized afresh.
 pub fn folding_ranges(doc: &Document) -> Vec<Fold> {
+    folding_ranges_with(doc, &DocumentCache::default())
+}
+
+/// The folds of a document, with the coded-node summaries kept in the document's `cache`.
+pub fn folding_ranges_with(doc: &Document, cache: &DocumentCache) -> Vec<Fold> {
     let mut out = Vec::new();
-    walk(doc, doc.tree().root(), None, None, &mut out);
+    walk(doc, cache, doc.tree().root(), None, None, &mut out);
     out
 }
 
@@ -45,13 +51,14 @@ pub fn folding_ranges(doc: &Document) -> Vec<Fold> {
 /// the coded node `n` is inside, if any.
 fn walk(
     doc: &Document,
+    cache: &DocumentCache,
     n: SyntaxNode<'_>,
     owner: Option<SyntaxNode<'_>>,
     coded: Option<&str>,
     out: &mut Vec<Fold>,
 ) {
     let own_summary = (n.kind() == NodeKind::Node && coded.is_none())
-        .then(|| coded_summary(NodeView(n)))
+        .then(|| coded_summary(NodeView(n), cache))
         .flatten();
     let coded = own_summary.as_deref().or(coded);
     match n.kind() {
@@ -89,7 +96,7 @@ fn walk(
                             let name = FieldView(n).name().map(|t| text_of(&t));
                             owner
                                 .zip(name)
-                                .and_then(|(o, name)| locate::member(doc, o, &name))
+                                .and_then(|(o, name)| members::member(doc, o, &name))
                                 .and_then(|m| m.ty)
                         } else {
                             DeclView(n)
@@ -121,7 +128,7 @@ fn walk(
         _ => None,
     };
     for c in n.child_nodes() {
-        walk(doc, c, child_owner, coded, out);
+        walk(doc, cache, c, child_owner, coded, out);
     }
 }
 
@@ -138,7 +145,11 @@ const CODED_ARRAYS: [&str; 6] = [
 /// What a coded node decodes to, in one line: `⟨26 polygons · 17 points · 6 bits⟩`,
 /// `⟨120 keys · 12 bits⟩`, `⟨120 keys · axes 9 bits · angles 7 bits⟩`; `None` for other
 /// nodes and for a coded node that does not decode.
-pub fn coded_summary(view: NodeView<'_>) -> Option<String> {
+///
+/// Folds are asked for after every edit, and the summary decodes the node: for a big coded
+/// file that is most of a second, while hashing the text again costs a few milliseconds. So
+/// summaries are kept in `cache` by the node's text, on which alone they depend.
+pub fn coded_summary(view: NodeView<'_>, cache: &DocumentCache) -> Option<String> {
     let ty = text_of(&view.type_name()?);
     if !matches!(Kind::of_type(&ty), Some((_, true))) {
         return None;
@@ -149,34 +160,15 @@ pub fn coded_summary(view: NodeView<'_>) -> Option<String> {
         text.hash(&mut h);
         (h.finish(), text.len())
     };
-    if let Some(hit) = SUMMARIES.lock().expect("summaries lock").get(&key) {
-        return hit.clone();
-    }
-    let summary = summarize(&view);
-    let mut cache = SUMMARIES.lock().expect("summaries lock");
-    if cache.len() >= 4096 {
-        cache.clear();
-    }
-    cache.insert(key, summary.clone());
-    summary
+    cache.summary(key, || summarize(&view))
 }
-
-/// Summaries already made, by a hash of the coded node's text. Folds are asked for after every
-/// edit, and the summary decodes the node: for a big coded file that is most of a second,
-/// while hashing the text again costs a few milliseconds. A summary depends on the node's
-/// text only, so an entry is never stale.
-static SUMMARIES: LazyLock<Mutex<HashMap<TextKey, Option<String>>>> =
-    LazyLock::new(Default::default);
-
-/// A hash of a node's text, and its length.
-type TextKey = (u64, usize);
 
 fn summarize(view: &NodeView<'_>) -> Option<String> {
     let h = node_summary::header(view)?;
     let count = |n: usize, unit: &str| {
         format!(
             "{} {}",
-            locate::thousands(n as u64),
+            thousands(n as u64),
             if n == 1 {
                 singular(unit)
             } else {
@@ -233,7 +225,7 @@ pub fn summary(count: u64, ty: Option<FieldType>, field: &str) -> String {
     } else {
         unit.to_string()
     };
-    format!("⟨{} {unit}⟩", locate::thousands(n))
+    format!("⟨{} {unit}⟩", thousands(n))
 }
 
 fn unit_name(ty: FieldType, field: &str) -> &'static str {

@@ -1,5 +1,6 @@
 //! Document and range formatting: `wrl_scene::format` with the client's indentation, and
-//! re-wrapping of long number lists when the `wrlc.wrapArrays` setting asks for it.
+//! re-wrapping of long number lists when the `wrlc.wrapArrays` setting asks for it
+//! ([`crate::settings::Settings::wrap_arrays`]).
 
 use wrl_scene::edit::TextEdit;
 use wrl_scene::format::{format_edits, FormatOptions};
@@ -33,13 +34,6 @@ pub fn format(
     .map_err(|e| e.0)
 }
 
-/// The `wrapArrays` entry of the client's `wrlc` settings (off unless set).
-pub fn wrap_from_json(v: &serde_json::Value) -> bool {
-    v.get("wrapArrays")
-        .and_then(serde_json::Value::as_bool)
-        .unwrap_or(false)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -58,9 +52,5 @@ mod tests {
         assert!(format(&broken, None, 2, true, false)
             .unwrap_err()
             .contains("syntax errors"));
-        assert!(
-            wrap_from_json(&serde_json::json!({"wrapArrays": true}))
-                && !wrap_from_json(&serde_json::json!({}))
-        );
     }
 }

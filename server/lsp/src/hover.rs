@@ -2,9 +2,7 @@
 //! name of a mesh or interpolator, plain or coded, also what its data is and what coding
 //! makes of it ([`crate::node_hover`]).
 
-use std::collections::HashMap;
 use std::hash::{Hash, Hasher};
-use std::sync::{LazyLock, Mutex};
 
 use wrl_scene::encode::EncodeOptions;
 use wrl_scene::node_summary::{self, Kind};
@@ -13,8 +11,11 @@ use wrl_scene::stats::SceneStats;
 use wrl_scene::syntax_view::{text_of, FieldView, NodeView};
 use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken};
 
+use crate::display::summary;
 use crate::document::Document;
-use crate::locate::{self, MemberInfo};
+use crate::document_cache::DocumentCache;
+use crate::locate;
+use crate::members::{self, MemberInfo};
 use crate::node_hover;
 use wrl_scene::names::{ProtoEntry, Role, Symbol, TypeRef};
 
@@ -33,12 +34,23 @@ pub struct HoverOptions {
     pub images: bool,
 }
 
-/// The hover at `offset`, with no images.
+/// The hover at `offset`, with no images, made afresh.
 pub fn hover(doc: &Document, offset: u32) -> Option<HoverInfo> {
-    hover_with(doc, offset, HoverOptions::default())
+    hover_with(
+        doc,
+        offset,
+        HoverOptions::default(),
+        &DocumentCache::default(),
+    )
 }
 
-pub fn hover_with(doc: &Document, offset: u32, options: HoverOptions) -> Option<HoverInfo> {
+/// The hover at `offset`; mesh and interpolator hovers are kept in the document's `cache`.
+pub fn hover_with(
+    doc: &Document,
+    offset: u32,
+    options: HoverOptions,
+    cache: &DocumentCache,
+) -> Option<HoverInfo> {
     let root = doc.tree().root();
     let tok = locate::name_at(root, offset)?;
     let range = (tok.start(), tok.end());
@@ -49,7 +61,7 @@ pub fn hover_with(doc: &Document, offset: u32, options: HoverOptions) -> Option<
                 .type_name()
                 .is_some_and(|t| t.start() == tok.start())
     }) {
-        if let Some(stats) = stats_markdown(doc, *node, options) {
+        if let Some(stats) = stats_markdown(doc, *node, options, cache) {
             markdown.push_str("\n\n---\n\n");
             markdown.push_str(&stats);
         }
@@ -60,16 +72,25 @@ pub fn hover_with(doc: &Document, offset: u32, options: HoverOptions) -> Option<
 /// The Table 1/2/3 row of a mesh or interpolator, plain or coded (the row of the node it
 /// decodes to), then its sizes, quantization error, and for a coded node a preview of what
 /// it decodes to. A coded node is decoded and measured alone, never the whole document.
-fn stats_markdown(doc: &Document, node: SyntaxNode<'_>, options: HoverOptions) -> Option<String> {
+///
+/// A big node takes most of a second to decode or code and gzip, and a client asks again
+/// whenever the pointer rests on it: the hover is kept in `cache`, by a hash of what it
+/// depends on. Errors (None) are not kept.
+fn stats_markdown(
+    doc: &Document,
+    node: SyntaxNode<'_>,
+    options: HoverOptions,
+    cache: &DocumentCache,
+) -> Option<String> {
     let view = NodeView(node);
     let ty = text_of(&view.type_name()?);
     let (kind, coded) = Kind::of_type(&ty)?;
     if coded {
-        return cached(coded_key(doc, &view, options), || {
+        return cache.hover(coded_key(doc, &view, options), || {
             coded_stats_markdown(doc, &view, kind, options)
         });
     }
-    cached(plain_key(doc, &view, options), || {
+    cache.hover(plain_key(doc, &view, options), || {
         let stats = node_summary::plain_row_stats(
             doc.tree(),
             &view,
@@ -110,11 +131,6 @@ fn coded_stats_markdown(
     Some(s)
 }
 
-/// Mesh and interpolator hovers already made, by a hash of what they depend on. A big node
-/// takes most of a second to decode or code and gzip, and a client asks again whenever the
-/// pointer rests on it; then it is free. Errors (None) are not kept.
-static STATS_HOVERS: LazyLock<Mutex<HashMap<u64, String>>> = LazyLock::new(Default::default);
-
 /// A coded node's hover depends on its text, its line's indentation and the file's line end
 /// (the decoded text follows both), and whether images are shown: another copy of the node,
 /// or the same node after edits elsewhere, hits too.
@@ -130,34 +146,16 @@ fn coded_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 
 }
 
 /// A plain node's hover also depends on the rest of the document (whether its Coordinate is
-/// shared, the scene's diagonal): it is kept for this version of this document only (its text
-/// buffer, length and version), for the node's span and text.
+/// shared, the scene's diagonal): it is kept for this version only (the cache is this
+/// document's own, so its version names its text), for the node's span and text.
 fn plain_key(doc: &Document, view: &NodeView<'_>, options: HoverOptions) -> u64 {
     let mut h = std::hash::DefaultHasher::new();
     b"plain".hash(&mut h);
-    (
-        doc.text().as_ptr() as usize,
-        doc.text().len(),
-        doc.version(),
-    )
-        .hash(&mut h);
+    (doc.text().len(), doc.version()).hash(&mut h);
     (view.0.start(), view.0.end()).hash(&mut h);
     view.0.text().hash(&mut h);
     options.images.hash(&mut h);
     h.finish()
-}
-
-fn cached(key: u64, make: impl FnOnce() -> Option<String>) -> Option<String> {
-    if let Some(hit) = STATS_HOVERS.lock().expect("hover cache lock").get(&key) {
-        return Some(hit.clone());
-    }
-    let made = make()?;
-    let mut cache = STATS_HOVERS.lock().expect("hover cache lock");
-    if cache.len() >= 64 {
-        cache.clear();
-    }
-    cache.insert(key, made.clone());
-    Some(made)
 }
 
 /// The row of the node at `line_offset` (or the first of its kind) as a Markdown table.
@@ -273,7 +271,7 @@ fn from_index(doc: &Document, tok: &SyntaxToken<'_>) -> Option<String> {
                 ty: decl.ty,
                 type_name: decl.type_name.clone(),
                 access: decl.access,
-                default: locate::summary(&default.unwrap_or_default(), 60),
+                default: summary(&default.unwrap_or_default(), 60),
                 doc: None,
                 accepts: wrl_scene::field_type::NodeClasses::NONE,
                 declared_at: Some(decl.name_span),
@@ -293,7 +291,7 @@ fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Opt
                 .type_name()
                 .is_some_and(|t| t.start() == tok.start()) =>
         {
-            match locate::type_of(doc, parent) {
+            match members::type_of(doc, parent) {
                 TypeRef::Builtin(def) => Some(builtin_markdown(def)),
                 TypeRef::Proto(p) => Some(proto_markdown(doc, &doc.index().protos[p])),
                 TypeRef::Unknown => None,
@@ -306,13 +304,13 @@ fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Opt
         {
             let body = path.len().checked_sub(2)?;
             let node = locate::owner_of_body(&path, body)?;
-            let m = locate::member(doc, node, &text_of(tok))?;
-            Some(member_markdown(doc, &m, &locate::type_of_name(doc, node)))
+            let m = members::member(doc, node, &text_of(tok))?;
+            Some(member_markdown(doc, &m, &members::type_of_name(doc, node)))
         }
         NodeKind::InterfaceDecl => {
             let d = wrl_scene::syntax_view::DeclView(parent);
             if d.name().is_some_and(|t| t.start() == tok.start()) {
-                let m = locate::decl_member(doc, d)?;
+                let m = members::decl_member(doc, d)?;
                 return Some(member_markdown(doc, &m, "this node's interface"));
             }
             None
@@ -333,7 +331,7 @@ fn from_tree(doc: &Document, root: SyntaxNode<'_>, tok: &SyntaxToken<'_>) -> Opt
                 .into_iter()
                 .rev()
                 .find(|n| n.kind() == NodeKind::Node && n.start() == def.node_span.0)?;
-            let m = locate::member(doc, node, &text_of(tok))?;
+            let m = members::member(doc, node, &text_of(tok))?;
             Some(member_markdown(doc, &m, &def.type_name))
         }
         _ => None,
@@ -405,7 +403,7 @@ fn proto_markdown(doc: &Document, p: &ProtoEntry) -> String {
         let default = d
             .value
             .map(|(a, b)| {
-                locate::summary(
+                summary(
                     &String::from_utf8_lossy(&doc.text()[a as usize..b as usize]),
                     40,
                 )
@@ -569,7 +567,8 @@ ROUTE Car.translation_changed TO Car.set_scale
         );
         // With images, a thumbnail; the cached hover of the same node without images has none.
         let at = coded.find("CodedIndexedFaceSet {").unwrap() as u32 + 1;
-        let with = hover_with(&cdoc, at, HoverOptions { images: true })
+        let cache = DocumentCache::default();
+        let with = hover_with(&cdoc, at, HoverOptions { images: true }, &cache)
             .unwrap()
             .markdown;
         assert!(
@@ -577,7 +576,7 @@ ROUTE Car.translation_changed TO Car.set_scale
             "{with}"
         );
         assert_eq!(
-            hover_with(&cdoc, at, HoverOptions { images: true })
+            hover_with(&cdoc, at, HoverOptions { images: true }, &cache)
                 .unwrap()
                 .markdown,
             with,

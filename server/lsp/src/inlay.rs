@@ -6,6 +6,7 @@ use wrl_scene::syntax_view::NodeView;
 use wrl_syntax::{NodeKind, SyntaxNode};
 
 use crate::document::Document;
+use crate::document_cache::DocumentCache;
 use crate::folding::coded_summary;
 
 /// A hint: the byte offset it goes at and its text.
@@ -15,14 +16,19 @@ pub struct Hint {
     pub label: String,
 }
 
-/// The hints whose place is inside `range` (byte offsets, ends included).
+/// The hints whose place is inside `range` (byte offsets, ends included), summarized afresh.
 pub fn inlay_hints(doc: &Document, range: (u32, u32)) -> Vec<Hint> {
+    inlay_hints_with(doc, range, &DocumentCache::default())
+}
+
+/// The hints whose place is inside `range`, with the summaries the folds keep in `cache`.
+pub fn inlay_hints_with(doc: &Document, range: (u32, u32), cache: &DocumentCache) -> Vec<Hint> {
     let mut out = Vec::new();
-    walk(doc.tree().root(), range, &mut out);
+    walk(doc.tree().root(), range, cache, &mut out);
     out
 }
 
-fn walk(n: SyntaxNode<'_>, range: (u32, u32), out: &mut Vec<Hint>) {
+fn walk(n: SyntaxNode<'_>, range: (u32, u32), cache: &DocumentCache, out: &mut Vec<Hint>) {
     // Nothing after the range's end or before its start can hold a hint in it.
     if n.end() < range.0 || n.start() > range.1 {
         return;
@@ -33,7 +39,7 @@ fn walk(n: SyntaxNode<'_>, range: (u32, u32), out: &mut Vec<Hint>) {
             .type_name()
             .filter(|t| t.end() >= range.0 && t.end() <= range.1)
         {
-            if let Some(label) = coded_summary(view) {
+            if let Some(label) = coded_summary(view, cache) {
                 out.push(Hint {
                     offset: t.end(),
                     label,
@@ -44,7 +50,7 @@ fn walk(n: SyntaxNode<'_>, range: (u32, u32), out: &mut Vec<Hint>) {
         }
     }
     for c in n.child_nodes() {
-        walk(c, range, out);
+        walk(c, range, cache, out);
     }
 }
 

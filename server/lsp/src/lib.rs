@@ -1,29 +1,53 @@
 //! wrl-lsp: the VRML97 language server (`wrlc lsp`).
 //!
 //! Features are plain functions of a [`Document`] and a byte offset that return this crate's
-//! own types, one file per feature: [`hover`], [`folding`], [`symbols`], [`navigation`],
-//! [`code_actions`] (encode and decode in place, the decode check on save),
-//! [`completion`]; diagnostics are `wrl_scene::check`, as in `wrlc check`. Protocol types
-//! appear only in [`server`] (the tower-lsp-server glue), [`transport`] (the base protocol's
-//! frames) and [`convert`] (positions and the conversion of results).
+//! own types, one file per feature: [`hover`] (with [`node_hover`] for meshes and
+//! interpolators), [`folding`], [`inlay`], [`symbols`], [`navigation`], [`completion`],
+//! [`formatting`], [`code_actions`] (encode and decode in place) and [`diagnostics`] (the
+//! decode check on save; the rest is `wrl_scene::check`, as in `wrlc check`); [`analyze`]
+//! checks a file read from disk.
+//!
+//! What they share: [`document`] (one version of an open document), [`lines`] (lines,
+//! columns and byte offsets), [`locate`] (the tokens and nodes at an offset), [`members`]
+//! (node types and the fields and events of a node), [`display`] (counts and VRML text for
+//! people), [`document_cache`] (what features keep between requests on one document) over
+//! [`bounded_cache`].
+//!
+//! Protocol types appear only in [`server`] (the tower-lsp-server glue, thin over the
+//! features), [`convert`] (the conversion of positions and results), [`open_documents`] (the
+//! server's state of each open document, by URI) and [`transport`] (the base protocol's
+//! frames). The server also uses [`settings`] (the `wrlc.*` settings, parsed in one place),
+//! [`commands`] (the commands of `workspace/executeCommand`), [`deferred_action`] (the data
+//! of a code action whose edit is made on resolve) and [`memory`] (memory given back after
+//! big requests).
 
 // Standard output is the protocol's channel: nothing in the server prints to it.
 #![deny(clippy::print_stdout)]
 
 pub mod analyze;
+pub mod bounded_cache;
 pub mod code_actions;
+pub mod commands;
 pub mod completion;
 pub mod convert;
+pub mod deferred_action;
+pub mod diagnostics;
+pub mod display;
 pub mod document;
+pub mod document_cache;
 pub mod folding;
 pub mod formatting;
 pub mod hover;
 pub mod inlay;
+pub mod lines;
 pub mod locate;
+pub mod members;
 pub mod memory;
 pub mod navigation;
 pub mod node_hover;
+pub mod open_documents;
 pub mod server;
+pub mod settings;
 pub mod symbols;
 pub mod transport;
 

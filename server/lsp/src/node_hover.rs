@@ -10,8 +10,8 @@ use wrl_scene::encode::EncodeOptions;
 use wrl_scene::node_summary::{self, CodedNode, Grid, Kind, Values};
 use wrl_scene::syntax_view::NodeView;
 
+use crate::display::thousands;
 use crate::document::Document;
-use crate::locate::thousands;
 
 /// How many values the preview shows.
 pub const PREVIEW: usize = 8;

@@ -15,7 +15,7 @@
 //! `didChangeConfiguration`'s own settings; code actions use the cached copy.
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
@@ -24,23 +24,14 @@ use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer, LspService};
 
-use wrl_scene::encode::EncodeOptions;
-
-use crate::convert::{self, Encoding};
+use crate::commands::Command;
+use crate::convert;
+use crate::deferred_action::Deferred;
 use crate::document::{Change, Document};
-
-/// The commands of `workspace/executeCommand`; the first argument is the document's URI.
-/// `wrlc.encode` and `wrlc.decode` take a range as the second (the nodes it overlaps, as the
-/// code actions for a selection do). `wrlc.analyzeFile` reads the file from disk, for files too
-/// big for the client to send; it publishes the diagnostics and answers with a summary (see
-/// [`crate::analyze`]).
-pub const COMMANDS: [&str; 5] = [
-    "wrlc.encodeAll",
-    "wrlc.decodeAll",
-    "wrlc.analyzeFile",
-    "wrlc.encode",
-    "wrlc.decode",
-];
+use crate::document_cache::DocumentCache;
+use crate::lines::Encoding;
+use crate::open_documents::{self, Changes, DocHandle, OpenDocuments};
+use crate::settings::Settings;
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
@@ -73,7 +64,7 @@ struct State {
     encoding: OnceLock<Encoding>,
     /// The client pulls diagnostics (`textDocument/diagnostic`), so they are not pushed.
     pull: AtomicBool,
-    docs: Mutex<HashMap<String, DocHandle>>,
+    documents: OpenDocuments,
     /// The client answers `workspace/configuration`.
     configuration: AtomicBool,
     /// The client shows disabled code actions with their reason (`disabledSupport`); to other
@@ -82,14 +73,10 @@ struct State {
     /// The client resolves a code action's edit when it is picked (`resolveSupport` with
     /// `edit`): costly actions are then sent without it (`code_actions::DEFER_ABOVE`).
     resolve_edits: AtomicBool,
-    /// The coding options from the `wrlc.*` settings (the CLI's defaults until read).
-    settings: Mutex<EncodeOptions>,
+    /// The `wrlc.*` settings (their defaults until read).
+    settings: Mutex<Settings>,
     /// The client takes snippets in completions.
     snippets: AtomicBool,
-    /// `wrlc.wrapArrays`: formatting re-wraps long number lists.
-    wrap_arrays: AtomicBool,
-    /// Per document, the decode problems found on save and the version they are of.
-    saved: Mutex<HashMap<String, Saved>>,
     /// The client renders Markdown hovers, so mesh hovers may carry a thumbnail image.
     hover_images: AtomicBool,
 }
@@ -99,20 +86,18 @@ impl State {
         self.encoding.get().copied().unwrap_or_default()
     }
 
-    fn settings(&self) -> EncodeOptions {
+    fn settings(&self) -> Settings {
         self.settings.lock().expect("settings lock").clone()
+    }
+
+    fn set_settings(&self, wrlc: &serde_json::Value) {
+        *self.settings.lock().expect("settings lock") = Settings::from_json(wrlc);
     }
 
     /// The diagnostics of a version: the check's, and the decode problems when it was saved.
     fn diagnostics(&self, uri: &Uri, doc: &Document) -> Vec<Diagnostic> {
         let enc = self.encoding();
-        let saved = self
-            .saved
-            .lock()
-            .expect("saved lock")
-            .get(&key(uri))
-            .filter(|(v, _)| *v == doc.version())
-            .map(|(_, d)| d.clone());
+        let saved = self.documents.saved(uri, doc.version());
         let check = doc.diagnostics();
         check
             .iter()
@@ -122,80 +107,21 @@ impl State {
     }
 }
 
-/// The decode problems found on save, and the version they are of.
-type Saved = (i32, Arc<[wrl_scene::Diagnostic]>);
-
-/// What a code action sent without its edit needs to make it on resolve (its `data`): the
-/// document and version it was offered for, what it does, and the byte range it was asked for.
-#[derive(Clone, Debug)]
-struct Deferred {
-    uri: String,
-    version: i32,
-    kind: crate::code_actions::ActionKind,
-    range: (u32, u32),
-}
-
-impl Deferred {
-    fn to_json(&self) -> serde_json::Value {
-        use crate::code_actions::ActionKind as K;
-        let (kind, ty) = match self.kind {
-            K::Encode(ty) => ("encode", ty),
-            K::Decode => ("decode", ""),
-            K::EncodeAll => ("encodeAll", ""),
-            K::DecodeAll => ("decodeAll", ""),
-            K::QuickFix => ("quickFix", ""),
-        };
-        serde_json::json!({"wrlc": {"uri": self.uri, "version": self.version, "kind": kind, "type": ty, "range": [self.range.0, self.range.1]}})
-    }
-
-    fn from_json(v: &serde_json::Value) -> Option<Deferred> {
-        use crate::code_actions::{ActionKind as K, CODABLE_TYPES};
-        let d = v.get("wrlc")?;
-        let kind = match d.get("kind")?.as_str()? {
-            "encode" => K::Encode(
-                CODABLE_TYPES
-                    .into_iter()
-                    .find(|t| Some(*t) == d.get("type").and_then(|t| t.as_str()))?,
-            ),
-            "decode" => K::Decode,
-            "encodeAll" => K::EncodeAll,
-            "decodeAll" => K::DecodeAll,
-            _ => return None,
-        };
-        let range = d.get("range")?.as_array()?;
-        let offset = |i: usize| range.get(i)?.as_u64().and_then(|x| u32::try_from(x).ok());
-        Some(Deferred {
-            uri: d.get("uri")?.as_str()?.to_string(),
-            version: i32::try_from(d.get("version")?.as_i64()?).ok()?,
-            kind,
-            range: (offset(0)?, offset(1)?),
-        })
-    }
-}
-
-#[derive(Clone)]
-struct DocHandle {
-    changes: mpsc::UnboundedSender<(i32, Vec<Change>)>,
-    latest: watch::Receiver<Arc<Document>>,
-    /// The last version queued for the owner.
-    queued: Arc<AtomicI32>,
-}
-
 struct Backend {
     client: Client,
     state: Arc<State>,
 }
 
-fn key(uri: &Uri) -> String {
-    uri.as_str().to_string()
-}
-
 impl Backend {
     fn handle(&self, uri: &Uri) -> Result<DocHandle> {
-        let docs = self.state.docs.lock().expect("documents lock");
-        docs.get(&key(uri)).cloned().ok_or_else(|| {
+        self.state.documents.handle(uri).ok_or_else(|| {
             Error::invalid_params(format!("the document {} is not open", uri.as_str()))
         })
+    }
+
+    /// What the features keep between requests on this document.
+    fn cache(&self, uri: &Uri) -> Result<Arc<DocumentCache>> {
+        Ok(self.handle(uri)?.cache)
     }
 
     /// The document with every change received so far applied.
@@ -239,11 +165,7 @@ impl Backend {
         };
         if let Ok(values) = self.client.configuration(vec![item]).await {
             let wrlc = values.first().unwrap_or(&serde_json::Value::Null);
-            *self.state.settings.lock().expect("settings lock") =
-                crate::code_actions::settings_from_json(wrlc);
-            self.state
-                .wrap_arrays
-                .store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
+            self.state.set_settings(wrlc);
         }
     }
 
@@ -282,7 +204,7 @@ impl Backend {
         options: &FormattingOptions,
     ) -> Result<Option<Vec<TextEdit>>> {
         let (tab, spaces) = (options.tab_size, options.insert_spaces);
-        let wrap = self.state.wrap_arrays.load(Ordering::SeqCst);
+        let wrap = self.state.settings().wrap_arrays;
         self.run(uri, move |doc, enc| {
             let range = range.map(|r| convert::offsets(doc.lines(), enc, r));
             let edits = crate::formatting::format(doc, range, tab, spaces, wrap)?;
@@ -316,7 +238,7 @@ impl Backend {
 async fn own_document(
     uri: Uri,
     mut doc: Arc<Document>,
-    mut changes: mpsc::UnboundedReceiver<(i32, Vec<Change>)>,
+    mut changes: mpsc::UnboundedReceiver<Changes>,
     versions: watch::Sender<Arc<Document>>,
     client: Client,
     state: Arc<State>,
@@ -377,11 +299,7 @@ async fn own_document(
         dirty = true;
     }
     // Closed: clear what was published, unless the document was opened again meanwhile.
-    let reopened = state
-        .docs
-        .lock()
-        .expect("documents lock")
-        .contains_key(&key(&uri));
+    let reopened = state.documents.is_open(&uri);
     if !state.pull.load(Ordering::SeqCst) && !reopened {
         client.publish_diagnostics(uri, Vec::new(), None).await;
     }
@@ -401,7 +319,7 @@ impl LanguageServer for Backend {
             .general
             .as_ref()
             .and_then(|g| g.position_encodings.as_deref());
-        let enc = Encoding::negotiate(offered);
+        let enc = convert::negotiate_encoding(offered);
         let _ = self.state.encoding.set(enc);
         let pull = caps
             .text_document
@@ -441,7 +359,7 @@ impl LanguageServer for Backend {
             .unwrap_or(false);
         self.state.snippets.store(snippets, Ordering::SeqCst);
         let capabilities = ServerCapabilities {
-            position_encoding: Some(enc.to_lsp()),
+            position_encoding: Some(convert::position_encoding(enc)),
             text_document_sync: Some(TextDocumentSyncCapability::Options(
                 TextDocumentSyncOptions {
                     open_close: Some(true),
@@ -470,7 +388,7 @@ impl LanguageServer for Backend {
                 ..Default::default()
             })),
             execute_command_provider: Some(ExecuteCommandOptions {
-                commands: COMMANDS.iter().map(|c| c.to_string()).collect(),
+                commands: Command::ALL.map(|c| c.name().to_string()).to_vec(),
                 ..Default::default()
             }),
             document_formatting_provider: Some(OneOf::Left(true)),
@@ -511,11 +429,7 @@ impl LanguageServer for Backend {
         if self.state.configuration.load(Ordering::SeqCst) {
             self.refresh_settings().await;
         } else if let Some(wrlc) = params.settings.get("wrlc") {
-            *self.state.settings.lock().expect("settings lock") =
-                crate::code_actions::settings_from_json(wrlc);
-            self.state
-                .wrap_arrays
-                .store(crate::formatting::wrap_from_json(wrlc), Ordering::SeqCst);
+            self.state.set_settings(wrlc);
         }
     }
 
@@ -530,16 +444,14 @@ impl LanguageServer for Backend {
         };
         let checked = doc.clone();
         let Ok(problems) =
-            tokio::task::spawn_blocking(move || crate::code_actions::decode_problems(&checked))
+            tokio::task::spawn_blocking(move || crate::diagnostics::decode_problems(&checked))
                 .await
         else {
             return;
         };
         self.state
-            .saved
-            .lock()
-            .expect("saved lock")
-            .insert(key(&uri), (doc.version(), problems.into()));
+            .documents
+            .set_saved(&uri, doc.version(), problems.into());
         if self.state.pull.load(Ordering::SeqCst) {
             return;
         }
@@ -558,7 +470,7 @@ impl LanguageServer for Backend {
 
     async fn code_action(&self, params: CodeActionParams) -> Result<Option<CodeActionResponse>> {
         let uri = params.text_document.uri.clone();
-        let options = self.state.settings();
+        let options = self.state.settings().coding;
         let r = params.range;
         let only = params.context.only.clone();
         let show_disabled = self.state.disabled_actions.load(Ordering::SeqCst);
@@ -579,7 +491,7 @@ impl LanguageServer for Backend {
                         if a.deferred {
                             action.data = Some(
                                 Deferred {
-                                    uri: key(&uri),
+                                    uri: open_documents::key(&uri),
                                     version: doc.version(),
                                     kind: a.kind,
                                     range,
@@ -606,7 +518,7 @@ impl LanguageServer for Backend {
             .uri
             .parse()
             .map_err(|_| Error::invalid_params("the action's document URI does not parse"))?;
-        let options = self.state.settings();
+        let options = self.state.settings().coding;
         let target = uri.clone();
         let edit = self
             .run(&uri, move |doc, enc| {
@@ -625,7 +537,7 @@ impl LanguageServer for Backend {
         &self,
         params: ExecuteCommandParams,
     ) -> Result<Option<serde_json::Value>> {
-        let Some(i) = COMMANDS.iter().position(|c| *c == params.command) else {
+        let Some(command) = Command::parse(&params.command) else {
             return Err(Error::invalid_params(format!(
                 "unknown command {}",
                 params.command
@@ -637,7 +549,7 @@ impl LanguageServer for Backend {
             .and_then(|a| a.as_str())
             .and_then(|s| s.parse().ok())
             .ok_or_else(|| Error::invalid_params("the argument is the document's URI"))?;
-        if i == 2 {
+        if command == Command::AnalyzeFile {
             return self
                 .analyze_from_disk(uri)
                 .await
@@ -648,35 +560,36 @@ impl LanguageServer for Backend {
             .arguments
             .get(1)
             .and_then(|r| serde_json::from_value(r.clone()).ok());
-        if i >= 3 && range.is_none() {
+        if command.takes_range() && range.is_none() {
             return Err(Error::invalid_params(
                 "the second argument is the range whose nodes are coded or decoded",
             ));
         }
-        let options = self.state.settings();
+        let options = self.state.settings().coding;
         let target = uri.clone();
         let edit = self
             .run(&uri, move |doc, enc| {
                 let offsets = range
                     .map(|r| convert::offsets(doc.lines(), enc, r))
                     .unwrap_or((0, 0));
-                let (action, none) = match i {
-                    0 => (
+                let (action, none) = match command {
+                    Command::EncodeAll => (
                         crate::code_actions::encode_all(doc, &options),
                         "the document has no node to encode",
                     ),
-                    1 => (
+                    Command::DecodeAll => (
                         crate::code_actions::decode_all(doc),
                         "the document has no coded node",
                     ),
-                    3 => (
+                    Command::Encode => (
                         crate::code_actions::encode_range(doc, offsets, &options),
                         "no node to encode in the range",
                     ),
-                    _ => (
+                    Command::Decode => (
                         crate::code_actions::decode_range(doc, offsets),
                         "no coded node in the range",
                     ),
+                    Command::AnalyzeFile => unreachable!("answered above, from disk"),
                 };
                 let action = action.ok_or_else(|| none.to_string())?;
                 match action.disabled {
@@ -704,21 +617,10 @@ impl LanguageServer for Backend {
 
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
         let item = params.text_document;
-        let version = item.version;
-        let (tx, rx) = mpsc::unbounded_channel();
         // Parsing happens before anything awaits, so changes queued next find the handle.
-        let doc = Arc::new(Document::from_string(item.text, version));
-        let (versions, latest) = watch::channel(doc.clone());
-        let handle = DocHandle {
-            changes: tx,
-            latest,
-            queued: Arc::new(AtomicI32::new(version)),
-        };
-        self.state
-            .docs
-            .lock()
-            .expect("documents lock")
-            .insert(key(&item.uri), handle);
+        let doc = Arc::new(Document::from_string(item.text, item.version));
+        let (handle, rx, versions) = DocHandle::new(doc.clone());
+        self.state.documents.open(&item.uri, handle);
         tokio::spawn(own_document(
             item.uri,
             doc,
@@ -742,25 +644,13 @@ impl LanguageServer for Backend {
             .collect();
         let version = params.text_document.version;
         // Queued before any await: the owner sees changes in the order they came.
-        let docs = self.state.docs.lock().expect("documents lock");
-        if let Some(h) = docs.get(&key(&params.text_document.uri)) {
-            h.queued.store(version, Ordering::SeqCst);
-            let _ = h.changes.send((version, batch));
-        }
+        self.state
+            .documents
+            .queue(&params.text_document.uri, version, batch);
     }
 
     async fn did_close(&self, params: DidCloseTextDocumentParams) {
-        // Dropping the handle closes the channel; the owner clears the diagnostics and ends.
-        self.state
-            .docs
-            .lock()
-            .expect("documents lock")
-            .remove(&key(&params.text_document.uri));
-        self.state
-            .saved
-            .lock()
-            .expect("saved lock")
-            .remove(&key(&params.text_document.uri));
+        self.state.documents.close(&params.text_document.uri);
     }
 
     async fn diagnostic(
@@ -788,10 +678,11 @@ impl LanguageServer for Backend {
         let options = crate::hover::HoverOptions {
             images: self.state.hover_images.load(Ordering::SeqCst),
         };
+        let cache = self.cache(&params.text_document_position_params.text_document.uri)?;
         self.offset_and_run(
             &params.text_document_position_params,
             move |doc, enc, offset| {
-                let h = crate::hover::hover_with(doc, offset, options)?;
+                let h = crate::hover::hover_with(doc, offset, options, &cache)?;
                 Some(Hover {
                     contents: HoverContents::Markup(MarkupContent {
                         kind: MarkupKind::Markdown,
@@ -806,8 +697,10 @@ impl LanguageServer for Backend {
 
     async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
         let r = params.range;
+        let cache = self.cache(&params.text_document.uri)?;
         self.run(&params.text_document.uri, move |doc, enc| {
-            let hints = crate::inlay::inlay_hints(doc, convert::offsets(doc.lines(), enc, r));
+            let range = convert::offsets(doc.lines(), enc, r);
+            let hints = crate::inlay::inlay_hints_with(doc, range, &cache);
             Some(
                 hints
                     .into_iter()
@@ -830,8 +723,9 @@ impl LanguageServer for Backend {
     }
 
     async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {
-        self.run(&params.text_document.uri, |doc, _| {
-            let folds = crate::folding::folding_ranges(doc);
+        let cache = self.cache(&params.text_document.uri)?;
+        self.run(&params.text_document.uri, move |doc, _| {
+            let folds = crate::folding::folding_ranges_with(doc, &cache);
             Some(
                 folds
                     .iter()

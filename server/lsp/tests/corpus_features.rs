@@ -2,7 +2,7 @@
 //! every number-array fold has a summary counted from its token, and an edit applied through
 //! the document store gives the same tree as parsing the edited text whole.
 
-use wrl_lsp::convert::{Encoding, LinePos};
+use wrl_lsp::lines::{Encoding, LinePos};
 use wrl_lsp::{completion, folding, hover, navigation, symbols, Change, Document};
 
 fn check_symbols(syms: &[symbols::Symbol], len: u32) {
