@@ -14,9 +14,8 @@
 use std::io::Write as _;
 use std::process::{Command, Stdio};
 
-use wrl_codec::interpolators::format_f32;
 use wrl_codec::mesh::{
-    encode_mesh_report, CodedPoints, GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
+    encode_mesh_report, GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
 };
 
 #[path = "../benches/support/inputs.rs"]
@@ -37,20 +36,6 @@ fn token_list(tokens: impl IntoIterator<Item = String>) -> String {
     }
     out.push(']');
     out
-}
-
-fn point_tokens(c: &CodedPoints<3>) -> Vec<String> {
-    match c {
-        CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
-        CodedPoints::Grid {
-            residuals, anchor, ..
-        } => residuals
-            .iter()
-            .flatten()
-            .map(|r| r.to_string())
-            .chain(anchor.iter().map(|&x| format_f32(x)))
-            .collect(),
-    }
 }
 
 /// The plain IFS text of the sphere: `coordIndex [a b c -1, …]` and `point [x y z, …]` with
@@ -130,7 +115,7 @@ fn report(name: &str, input: &MeshInput, plain: &[u8]) {
             let n = c.coord.len();
             n_ref = n;
             let ci = token_list(c.coord_index.iter().map(|v| v.to_string()));
-            let pt = token_list(point_tokens(&c.coord));
+            let pt = token_list(c.coord.point_tokens());
             let both = format!("{ci}\n{pt}");
             let (gz, gci, gpt) = (
                 gzip9(both.as_bytes()),

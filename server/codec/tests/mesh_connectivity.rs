@@ -1,7 +1,9 @@
 //! Connectivity reference vectors of coding-spec §3.8 and §8.7, and decoder validation (§3.7).
 
-use wrl_codec::mesh::labels::Label;
-use wrl_codec::mesh::{decode_connectivity, encode_connectivity};
+mod support;
+
+use support::{canon, index_faces};
+use wrl_codec::mesh::{decode_connectivity, encode_connectivity, Label};
 
 fn flat(faces: &[&[i32]]) -> Vec<i32> {
     let mut v = Vec::new();
@@ -41,13 +43,8 @@ fn faces_text(f: &[Vec<u32>]) -> String {
 
 /// Decoded faces, mapped back through new→old, are the original faces rotated.
 fn assert_same_polygons(orig: &[i32], decoded: &[Vec<u32>], source: &[u32]) {
-    fn canon(f: &[u32]) -> Vec<u32> {
-        let m = (0..f.len()).min_by_key(|&i| f[i]).unwrap();
-        (0..f.len()).map(|i| f[(m + i) % f.len()]).collect()
-    }
-    let mut a: Vec<Vec<u32>> = orig
-        .split(|&v| v == -1)
-        .filter(|f| !f.is_empty())
+    let mut a: Vec<Vec<u32>> = index_faces(orig)
+        .into_iter()
         .map(|f| canon(&f.iter().map(|&v| v as u32).collect::<Vec<_>>()))
         .collect();
     let mut b: Vec<Vec<u32>> = decoded
@@ -76,7 +73,7 @@ fn spec_3_8a_cube() {
     let c = encode_connectivity(8, &ci, false).unwrap();
     assert_eq!(labels_text(&c.labels()), "F4 F4 F4 R F4 R F4 R R F4 R R E");
     assert_eq!(c.stream, vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
-    assert_eq!(c.numbering.source_of_new, vec![2, 0, 4, 6, 7, 3, 1, 5]);
+    assert_eq!(c.vertex_source(), vec![2, 0, 4, 6, 7, 3, 1, 5]);
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(
         faces_text(&d.faces()),
@@ -84,7 +81,7 @@ fn spec_3_8a_cube() {
     );
     assert_eq!(d.vertex_count, 8);
     assert_eq!(d.components, 1);
-    assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
+    assert_same_polygons(&ci, &d.faces(), c.vertex_source());
 }
 
 #[test]
@@ -99,14 +96,14 @@ fn spec_3_8b_open_box() {
     let c = encode_connectivity(8, &ci, false).unwrap();
     assert_eq!(labels_text(&c.labels()), "F4 F4 F4 R F4 R F4 R R H4 R R E");
     assert_eq!(c.stream, vec![2, 1, 1, -4, 1, 1, 4, 1, 4, 1, 4, 4, 4]);
-    assert_eq!(c.numbering.source_of_new, vec![5, 1, 3, 7, 6, 4, 0, 2]);
+    assert_eq!(c.vertex_source(), vec![5, 1, 3, 7, 6, 4, 0, 2]);
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(
         faces_text(&d.faces()),
         "0 5 4 3 -1 1 6 5 0 -1 2 7 6 1 -1 4 7 2 3 -1 6 7 4 5"
     );
     assert_eq!(d.hole(0), &[0, 3, 2, 1]);
-    assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
+    assert_same_polygons(&ci, &d.faces(), c.vertex_source());
 }
 
 #[test]
@@ -115,11 +112,11 @@ fn spec_3_8c_two_quads_split() {
     let c = encode_connectivity(6, &ci, false).unwrap();
     assert_eq!(labels_text(&c.labels()), "F4 H6 R F4 R S E E");
     assert_eq!(c.stream, vec![2, 2, 0, 1, 4, 1, -6, 4]);
-    assert_eq!(c.numbering.source_of_new, vec![0, 3, 5, 4, 1, 2]);
+    assert_eq!(c.vertex_source(), vec![0, 3, 5, 4, 1, 2]);
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(faces_text(&d.faces()), "0 4 3 1 -1 4 5 2 3");
     assert_eq!(d.components, 1);
-    assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
+    assert_same_polygons(&ci, &d.faces(), c.vertex_source());
 }
 
 pub fn torus3() -> Vec<i32> {
@@ -146,7 +143,7 @@ fn spec_3_8d_torus_merge() {
         vec![2, 1, -2, 0, 1, 3, 1, 1, 0, 1, 4, 1, 4, 4, 1, 4, 4, 1, 4, 4, 4, 4]
     );
     let d = decode_connectivity(&c.stream).unwrap();
-    assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
+    assert_same_polygons(&ci, &d.faces(), c.vertex_source());
 }
 
 #[test]
@@ -169,9 +166,9 @@ fn spec_3_8e_two_components() {
     );
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(d.components, 2);
-    assert!(c.numbering.source_of_new[..8].iter().all(|&v| v < 8));
-    assert!(c.numbering.source_of_new[8..].iter().all(|&v| v >= 8));
-    assert_same_polygons(&ci, &d.faces(), &c.numbering.source_of_new);
+    assert!(c.vertex_source()[..8].iter().all(|&v| v < 8));
+    assert!(c.vertex_source()[8..].iter().all(|&v| v >= 8));
+    assert_same_polygons(&ci, &d.faces(), c.vertex_source());
 }
 
 #[test]
@@ -180,8 +177,9 @@ fn identities_3_4() {
         let c = encode_connectivity(n, &ci, false).unwrap();
         let l = &c.labels();
         let count = |p: fn(&Label) -> bool| l.iter().filter(|x| p(x)).count();
-        let e = c.prepared.origin.len() / 2;
-        assert_eq!(l.len(), e + c.ff.components as usize);
+        // Every edge has two half-edges, each a corner of a face or a hole.
+        let e = (c.conn.face_verts.len() + c.conn.hole_verts.len()) / 2;
+        assert_eq!(l.len(), e + c.components() as usize);
         let v = count(|x| matches!(x, Label::R | Label::L)) + 2 * count(|x| *x == Label::E);
         assert_eq!(v, n);
     }

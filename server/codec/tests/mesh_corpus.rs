@@ -6,8 +6,11 @@
 //! extracted IFS must round trip (same polygons and corner order, positions and texture
 //! coordinates within half a step, attributes exact) or be refused with a reason.
 
+mod support;
+
 use std::collections::HashMap;
 use std::path::Path;
+use support::index_faces;
 use wrl_codec::mesh::*;
 
 fn tokens(text: &str) -> Vec<&str> {
@@ -304,11 +307,7 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
             return Err(format!("BAD POSITION {v}"));
         }
     }
-    let tfaces: Vec<&[i32]> = d
-        .tex_coord_index
-        .split(|&v| v == -1)
-        .filter(|f| !f.is_empty())
-        .collect();
+    let tfaces = index_faces(&d.tex_coord_index);
     let mut k = 0;
     for (j, f) in d.faces().iter().enumerate() {
         for (m, &v) in f.iter().enumerate() {

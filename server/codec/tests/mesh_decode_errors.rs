@@ -1,43 +1,26 @@
 //! Decoder validation of whole coded meshes (spec §3.7, §5.3, §6, §8.3, §8.5): every corrupt
 //! field gives an error naming the field, and no mutation makes the decoder panic.
 
+mod support;
+
 use proptest::prelude::*;
 use wrl_codec::mesh::*;
 
+/// The seam mesh with an isolated point, per-face colors and a per-corner normal index.
 fn seam_mesh() -> MeshInput {
-    MeshInput {
-        points: vec![
-            [0., 0., 0.],
-            [1., 0., 0.],
-            [2., 0., 0.],
-            [0., 3., 0.],
-            [1., 3., 0.],
-            [2., 3., 0.],
-            [9., 9., 9.],
-        ],
-        coord_index: vec![0, 1, 4, 3, -1, 1, 2, 5, 4, -1],
-        tex_coords: Some(vec![
-            [0., 0.],
-            [1., 0.],
-            [1., 1.],
-            [0., 1.],
-            [2., 0.],
-            [3., 0.],
-            [3., 1.],
-            [2., 1.],
-        ]),
-        tex_coord_index: vec![0, 1, 2, 3, -1, 4, 5, 6, 7, -1],
-        color: Some(Attribute {
-            values: vec![[1., 0., 0.], [0., 1., 0.]],
-            index: vec![],
-            per_vertex: false,
-        }),
-        normal: Some(Attribute {
-            values: vec![[0., 0., 1.]],
-            index: vec![0, 0, 0, 0, -1, 0, 0, 0, 0, -1],
-            per_vertex: true,
-        }),
-    }
+    let mut m = support::two_quads_seam();
+    m.points.push([9., 9., 9.]);
+    m.color = Some(Attribute {
+        values: vec![[1., 0., 0.], [0., 1., 0.]],
+        index: vec![],
+        per_vertex: false,
+    });
+    m.normal = Some(Attribute {
+        values: vec![[0., 0., 1.]],
+        index: vec![0, 0, 0, 0, -1, 0, 0, 0, 0, -1],
+        per_vertex: true,
+    });
+    m
 }
 
 fn coded() -> CodedMesh {
@@ -145,9 +128,8 @@ fn rejects_huge_residuals() {
         residuals[2][1] = 1 << 24;
     }
     decode_mesh(&c).unwrap();
-    // Residuals within 2^24 can still sum to grid coordinates beyond the format's ±2^30.
-    let e = predict::reconstruct(&vec![[1 << 24]; 65], &predict::Delta, "coord.point").unwrap_err();
-    assert!(e.message.contains("outside"), "{e}");
+    // (Residuals within 2^24 that sum to grid coordinates beyond ±2^30: the unit test
+    // `sums_beyond_the_grid_limit_are_rejected` of src/mesh/predict.rs.)
 }
 
 #[test]

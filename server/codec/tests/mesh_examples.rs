@@ -1,5 +1,8 @@
 //! Worked examples of coding-spec §5.5, §6.8 and §8.7 as exact test vectors.
 
+mod support;
+
+use support::{index_faces, two_quads_seam};
 use wrl_codec::mesh::*;
 
 fn cube_input() -> MeshInput {
@@ -108,32 +111,6 @@ fn spec_8_7_complete_cube() {
     assert_eq!(d.points, want);
 }
 
-pub fn two_quads_seam() -> MeshInput {
-    MeshInput {
-        points: vec![
-            [0., 0., 0.],
-            [1., 0., 0.],
-            [2., 0., 0.],
-            [0., 3., 0.],
-            [1., 3., 0.],
-            [2., 3., 0.],
-        ],
-        coord_index: vec![0, 1, 4, 3, -1, 1, 2, 5, 4, -1],
-        tex_coords: Some(vec![
-            [0., 0.],
-            [1., 0.],
-            [1., 1.],
-            [0., 1.],
-            [2., 0.],
-            [3., 0.],
-            [3., 1.],
-            [2., 1.],
-        ]),
-        tex_coord_index: vec![0, 1, 2, 3, -1, 4, 5, 6, 7, -1],
-        ..Default::default()
-    }
-}
-
 #[test]
 fn spec_5_5_texture_seam() {
     let o = MeshOptions {
@@ -160,11 +137,7 @@ fn spec_5_5_texture_seam() {
     let tc = d.tex_coords.as_ref().unwrap();
     let src_tc = input.tex_coords.as_ref().unwrap();
     let faces = d.faces();
-    let tfaces: Vec<&[i32]> = d
-        .tex_coord_index
-        .split(|&v| v == -1)
-        .filter(|f| !f.is_empty())
-        .collect();
+    let tfaces = index_faces(&d.tex_coord_index);
     for (j, f) in faces.iter().enumerate() {
         let inface = rep.face_source[j] as usize;
         let orig = &input.coord_index[inface * 5..inface * 5 + 4];
@@ -254,9 +227,18 @@ fn residuals_beyond_2_pow_24_fall_back() {
         (c.coord.step_field() > 0.0, rep.position_bits),
         (true, Some(12))
     );
-    // Without the limit this grid would have been used: its grid coordinates are within 2^30.
-    let q = quantize::to_grid(&input.points, input.points[7], Grid::Decimal(9)).unwrap();
-    assert!(q.iter().flatten().any(|x| x.abs() > 1 << 24));
+    // Without the limit this grid would have been used: its grid coordinates,
+    // rha(x·10^9) − rha(anchor·10^9) with the last point as anchor, are within 2^30.
+    let anchor = input.points[input.points.len() - 1];
+    let q: Vec<f64> = input
+        .points
+        .iter()
+        .flat_map(|p| {
+            (0..3).map(move |c| (p[c] as f64 * 1e9).round() - (anchor[c] as f64 * 1e9).round())
+        })
+        .collect();
+    assert!(q.iter().all(|x| x.abs() <= (1u32 << 30) as f64));
+    assert!(q.iter().any(|x| x.abs() > (1u32 << 24) as f64));
     // 24 bits with the parallelogram predictor would exceed 2^24 too; delta does not.
     for predictor in [
         PredictorChoice::Auto,

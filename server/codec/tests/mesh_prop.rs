@@ -1,6 +1,9 @@
 //! Property tests: random messy polygon meshes round trip through the mesh coder.
 
+mod support;
+
 use proptest::prelude::*;
+use support::{canon, cleaned_faces, index_faces};
 use wrl_codec::mesh::{decode_connectivity, encode_connectivity};
 
 /// A small deterministic generator (xorshift64*).
@@ -139,37 +142,6 @@ pub fn messy_mesh(seed: u64) -> (usize, Vec<i32>) {
     ((nv + extra) as usize, ci)
 }
 
-/// The polygons the coder must keep (§2.1): consecutive duplicates removed, < 3 corners dropped.
-pub fn cleaned_faces(ci: &[i32]) -> Vec<Vec<u32>> {
-    let mut out = Vec::new();
-    for f in ci.split(|&v| v == -1) {
-        let mut k: Vec<u32> = Vec::new();
-        for &v in f {
-            if k.last() != Some(&(v as u32)) {
-                k.push(v as u32);
-            }
-        }
-        while k.len() >= 2 && k[0] == k[k.len() - 1] {
-            k.pop();
-        }
-        if k.len() >= 3 {
-            out.push(k);
-        }
-    }
-    out
-}
-
-pub fn canon(f: &[u32]) -> Vec<u32> {
-    (0..f.len())
-        .map(|r| {
-            let mut g = f.to_vec();
-            g.rotate_left(r);
-            g
-        })
-        .min()
-        .unwrap()
-}
-
 fn check_connectivity(seed: u64, keep_isolated: bool) {
     let (n, ci) = messy_mesh(seed);
     let expected = cleaned_faces(&ci);
@@ -182,7 +154,7 @@ fn check_connectivity(seed: u64, keep_isolated: bool) {
     };
     let d = decode_connectivity(&c.stream).unwrap();
     assert_eq!(d, c.conn);
-    let src = &c.numbering.source_of_new;
+    let src = c.vertex_source();
     let mut a: Vec<Vec<u32>> = expected.iter().map(|f| canon(f)).collect();
     let mut b: Vec<Vec<u32>> = d
         .faces()
@@ -193,20 +165,19 @@ fn check_connectivity(seed: u64, keep_isolated: bool) {
     b.sort();
     assert_eq!(a, b, "seed {seed}");
     // Each decoded corner maps to an input corner holding the same vertex.
-    for (k, &h) in c.numbering.corner_he.iter().enumerate() {
-        let pos = c.prepared.corner_source[h as usize] as usize;
-        assert_eq!(ci[pos] as u32, src[d.face_verts[k] as usize]);
+    for (k, &pos) in c.corner_source().iter().enumerate() {
+        assert_eq!(ci[pos as usize] as u32, src[d.face_verts[k] as usize]);
     }
     // dup pairs point at a connected original with the same source vertex.
-    for &(copy, orig) in &c.numbering.dup {
+    for &(copy, orig) in c.dup_pairs() {
         assert_eq!(src[copy as usize], src[orig as usize]);
-        assert!(orig < c.numbering.connected);
+        assert!(orig < c.connected_vertices());
     }
     if keep_isolated {
         let used: std::collections::HashSet<u32> = expected.iter().flatten().copied().collect();
-        assert_eq!(src.len() - c.numbering.connected as usize + used.len(), n);
+        assert_eq!(src.len() - c.connected_vertices() as usize + used.len(), n);
     } else {
-        assert_eq!(src.len(), c.numbering.connected as usize);
+        assert_eq!(src.len(), c.connected_vertices() as usize);
     }
 }
 
@@ -227,7 +198,7 @@ fn connectivity_many_seeds() {
 
 #[test]
 fn generator_covers_the_hard_cases() {
-    use wrl_codec::mesh::labels::Label;
+    use wrl_codec::mesh::Label;
     let (mut m, mut s, mut l, mut holes, mut slits, mut fan, mut facec, mut multi) =
         (0, 0, 0, 0, 0, 0, 0, 0);
     for seed in 0..3000 {
@@ -240,12 +211,12 @@ fn generator_covers_the_hard_cases() {
                 .count();
             s += c.labels().iter().filter(|x| **x == Label::S).count();
             l += c.labels().iter().filter(|x| **x == Label::L).count();
-            let st = &c.prepared.stats;
+            let st = c.stats();
             holes += st.holes;
             slits += st.zipped_slits;
             fan += st.fan_copies;
             facec += st.face_copies;
-            multi += (c.ff.components > 1) as u32;
+            multi += (c.components() > 1) as u32;
         }
     }
     eprintln!("M {m} S {s} L {l} holes {holes} slits {slits} fan copies {fan} face copies {facec} multi {multi}");
@@ -301,7 +272,7 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         coord_index: ci.clone(),
         ..Default::default()
     };
-    let nfaces = ci.split(|&v| v == -1).filter(|f| !f.is_empty()).count();
+    let nfaces = index_faces(&ci).len();
     let ncorners = ci.iter().filter(|&&v| v != -1).count();
     match rng.below(3) {
         0 => {}
@@ -486,11 +457,7 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
         r
     };
     let tsteps = c.tex_coord.as_ref().map(step_of).unwrap_or(0.0);
-    let tfaces: Vec<&[i32]> = d
-        .tex_coord_index
-        .split(|&v| v == -1)
-        .filter(|f| !f.is_empty())
-        .collect();
+    let tfaces = index_faces(&d.tex_coord_index);
     for (j, f) in faces.iter().enumerate() {
         let (rs, re) = runs[rep.face_source[j] as usize];
         let mut positions = Vec::new();

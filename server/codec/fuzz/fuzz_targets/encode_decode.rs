@@ -7,8 +7,11 @@
 #![no_main]
 
 mod common;
+#[path = "../../tests/support/mod.rs"]
+mod support;
 
-use common::{canon, cleaned_faces, Bytes};
+use common::Bytes;
+use support::{canon, cleaned_faces};
 use libfuzzer_sys::fuzz_target;
 use wrl_codec::mesh::{decode_mesh, encode_mesh_report, CodedPoints, Grid, RefusalKind};
 

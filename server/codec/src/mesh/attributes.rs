@@ -83,12 +83,7 @@ pub fn encode(
     let face_src = |j: usize| p.face_source[num.face_internal[j] as usize] as usize;
     match (a.per_vertex, a.index.is_empty()) {
         (true, true) => {
-            let need = num
-                .source_of_new
-                .iter()
-                .map(|&v| v as usize + 1)
-                .max()
-                .unwrap_or(0);
+            let need = num.source_points_needed();
             if a.values.len() < need {
                 return Err(too_few(need));
             }

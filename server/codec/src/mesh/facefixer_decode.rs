@@ -26,9 +26,6 @@ impl Connectivity {
     pub fn face(&self, j: usize) -> &[u32] {
         &self.face_verts[self.face_start[j] as usize..self.face_start[j + 1] as usize]
     }
-    pub fn num_holes(&self) -> usize {
-        self.hole_start.len() - 1
-    }
     pub fn hole(&self, j: usize) -> &[u32] {
         &self.hole_verts[self.hole_start[j] as usize..self.hole_start[j + 1] as usize]
     }

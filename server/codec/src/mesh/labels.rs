@@ -33,7 +33,7 @@ pub enum Label {
 impl Label {
     /// Appends this label's integer code(s).
     #[inline]
-    pub fn push_code(self, out: &mut Vec<i32>) {
+    pub(crate) fn push_code(self, out: &mut Vec<i32>) {
         match self {
             Label::F(n) => out.push(n as i32),
             Label::H(n) => out.push(-(n as i32)),
@@ -46,15 +46,6 @@ impl Label {
             }
         }
     }
-}
-
-/// Writes the forward label sequence as the stored stream: reversed, as integers.
-pub fn write_stream(forward: &[Label]) -> Vec<i32> {
-    let mut out = Vec::with_capacity(forward.len() + 8);
-    for &l in forward.iter().rev() {
-        l.push_code(&mut out);
-    }
-    out
 }
 
 /// The forward label sequence of a stored stream (which must be valid).
@@ -142,6 +133,16 @@ impl Iterator for LabelReader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The stored stream of a forward label sequence: reversed, as integers (the encoder
+    /// writes its stream directly).
+    fn write_stream(forward: &[Label]) -> Vec<i32> {
+        let mut out = Vec::new();
+        for &l in forward.iter().rev() {
+            l.push_code(&mut out);
+        }
+        out
+    }
 
     #[test]
     fn codes_round_trip() {

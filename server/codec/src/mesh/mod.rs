@@ -7,26 +7,32 @@
 //! that the format stores raw (anchors, steps) are kept as f32, which is what a reader gets
 //! back from their shortest round-trip decimal text.
 
-pub mod attributes;
-pub mod edges;
-pub mod error;
-pub mod facefixer_decode;
-pub mod facefixer_encode;
-pub mod labels;
+// The algorithms stay inside the crate: callers see the entry points and types re-exported
+// below, and `normals` for the angle of a normal grid.
+mod attributes;
+mod edges;
+mod error;
+mod facefixer_decode;
+mod facefixer_encode;
+mod labels;
 pub mod normals;
-pub mod numbering;
-pub mod predict;
-pub mod prepare;
-pub mod quantize;
-pub mod rings;
-pub mod texmap;
+mod numbering;
+#[cfg(test)]
+mod perf_tests;
+mod predict;
+mod prepare;
+mod quantize;
+mod rings;
+mod texmap;
 
 pub use attributes::Attribute;
 pub use error::{DecodeError, Refusal, RefusalKind};
 pub use facefixer_decode::{decode_connectivity, Connectivity};
+pub use labels::Label;
 pub use prepare::PrepareStats;
 pub use quantize::Grid;
 
+use crate::interpolators::format_f32;
 use predict::{Delta, Parallelogram, Predictor};
 use prepare::face_runs;
 
@@ -148,6 +154,21 @@ impl<const D: usize> CodedPoints<D> {
         match self {
             CodedPoints::Raw(_) => 0.0,
             CodedPoints::Grid { grid, .. } => grid.field_value(),
+        }
+    }
+    /// The numbers of the `point` field as text, in order: the integer residuals then the
+    /// anchor, or the raw values (floats in their shortest round-trip form).
+    pub fn point_tokens(&self) -> Vec<String> {
+        match self {
+            CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
+            CodedPoints::Grid {
+                residuals, anchor, ..
+            } => residuals
+                .iter()
+                .flatten()
+                .map(|r| r.to_string())
+                .chain(anchor.iter().map(|&x| format_f32(x)))
+                .collect(),
         }
     }
     /// Builds the value from the field contents: the step field and the point array split into
@@ -352,23 +373,59 @@ fn encode_connectivity_with(
     })
 }
 
-impl ConnectivityCode {
-    /// The forward labels (the stream reversed).
-    pub fn labels(&self) -> Vec<labels::Label> {
-        labels::read_forward(&self.stream)
-    }
-}
-
 /// Everything the connectivity stage produces.
 pub struct ConnectivityCode {
     /// The stored stream (field `coordIndex` of the coded node).
     pub stream: Vec<i32>,
-    pub prepared: prepare::Prepared,
+    pub(crate) prepared: prepare::Prepared,
     /// (Its `stream` is moved to the field above.)
-    pub ff: facefixer_encode::FfEncoded,
+    pub(crate) ff: facefixer_encode::FfEncoded,
     /// The decoded connectivity (what the decoder will see).
     pub conn: Connectivity,
-    pub numbering: numbering::Numbering,
+    pub(crate) numbering: numbering::Numbering,
+}
+
+impl ConnectivityCode {
+    /// The forward labels (the stream reversed).
+    pub fn labels(&self) -> Vec<Label> {
+        labels::read_forward(&self.stream)
+    }
+    /// New vertex id → input vertex (copies repeat their original's input vertex).
+    pub fn vertex_source(&self) -> &[u32] {
+        &self.numbering.source_of_new
+    }
+    /// The number of vertices on faces (new ids below it); isolated ones follow.
+    pub fn connected_vertices(&self) -> u32 {
+        self.numbering.connected
+    }
+    /// `(copy, original)` pairs of new vertex ids, sorted by copy.
+    pub fn dup_pairs(&self) -> &[(u32, u32)] {
+        &self.numbering.dup
+    }
+    /// Decoded corner (in decoded face order) → its position in the input `coordIndex`.
+    pub fn corner_source(&self) -> Vec<u32> {
+        self.numbering
+            .corner_he
+            .iter()
+            .map(|&h| self.prepared.corner_source[h as usize])
+            .collect()
+    }
+    /// Decoded face → input face (counting the non-empty runs of `coordIndex`).
+    fn face_source(&self) -> Vec<u32> {
+        self.numbering
+            .face_internal
+            .iter()
+            .map(|&f| self.prepared.face_source[f as usize])
+            .collect()
+    }
+    /// What preparing the faces repaired and added.
+    pub fn stats(&self) -> &PrepareStats {
+        &self.prepared.stats
+    }
+    /// The number of connected components.
+    pub fn components(&self) -> u32 {
+        self.ff.components
+    }
 }
 
 struct PointsOut<const D: usize> {
@@ -535,132 +592,39 @@ fn encode_with(
     options: &MeshOptions,
     want_report: bool,
 ) -> Result<(CodedMesh, Option<EncodeReport>), Refusal> {
-    let has_tex = input.tex_coords.is_some();
-    if !has_tex && !input.tex_coord_index.is_empty() {
+    if input.tex_coords.is_none() && !input.tex_coord_index.is_empty() {
         return Err(Refusal::new(
             RefusalKind::IndexStructure,
             "texCoordIndex is given without a texCoord node",
         ));
     }
-    let corners = want_report
-        || !input.tex_coord_index.is_empty()
-        || input.color.is_some()
-        || input.normal.is_some();
     let cc = encode_connectivity_with(
         input.points.len(),
         &input.coord_index,
         options.keep_isolated,
-        corners,
+        needs_corner_correspondences(input, want_report),
     )?;
-    let (p, num, conn) = (&cc.prepared, &cc.numbering, &cc.conn);
-    let n = num.source_of_new.len();
+    let num = &cc.numbering;
     let positions: Vec<[f32; 3]> = num
         .source_of_new
         .iter()
         .map(|&v| input.points[v as usize])
         .collect();
-    let needs_runs = !input.tex_coord_index.is_empty()
-        || [&input.color, &input.normal].iter().any(|a| {
-            a.as_ref()
-                .is_some_and(|a| a.per_vertex && !a.index.is_empty())
-        });
-    let coord_runs = if needs_runs {
-        face_runs(&input.coord_index)
-    } else {
-        Vec::new()
-    };
+    let coord_runs = input_face_runs_if_needed(input);
 
-    let tex_bits = has_tex && !input.tex_coord_index.is_empty();
-    let adj = if tex_bits {
-        Some(rings::Adjacency::build(conn, true).map_err(internal)?)
-    } else {
-        None
-    };
-    let edges = (options.predictor != PredictorChoice::Delta).then(|| edges::OutEdges::build(conn));
-
-    // Texture coordinates (§5).
-    let mut tex_values: Option<Vec<[f32; 2]>> = None;
-    let mut tex_bits_stream = Vec::new();
-    if let Some(tc) = &input.tex_coords {
-        if input.tex_coord_index.is_empty() {
-            let need = num
-                .source_of_new
-                .iter()
-                .map(|&v| v as usize + 1)
-                .max()
-                .unwrap_or(0);
-            if tc.len() < need {
-                return Err(Refusal::new(
-                    RefusalKind::TooFewValues,
-                    format!("the TextureCoordinate node has {} points but per-vertex texture coordinates need {need}", tc.len()),
-                ));
-            }
-            tex_values = Some(num.source_of_new.iter().map(|&v| tc[v as usize]).collect());
-        } else {
-            let aligned = attributes::align_to_coord_index(
-                &coord_runs,
-                input.coord_index.len(),
-                &input.tex_coord_index,
-                "texCoordIndex",
-            )?;
-            // Optional merge of identical (u, v).
-            let mut canon: Vec<u32> = (0..tc.len() as u32).collect();
-            if options.merge_equal_uv {
-                let mut first = std::collections::HashMap::new();
-                for (i, uv) in tc.iter().enumerate() {
-                    let key = (uv[0].to_bits(), uv[1].to_bits());
-                    canon[i] = *first.entry(key).or_insert(i as u32);
-                }
-            }
-            let mut corner_tex = Vec::with_capacity(conn.face_verts.len());
-            for &h in &num.corner_he {
-                let pos = p.corner_source[h as usize] as usize;
-                let t = aligned[pos];
-                if t < 0 || t as usize >= tc.len() {
-                    return Err(Refusal::new(
-                        RefusalKind::BadIndex,
-                        format!("texCoordIndex entry {t} for coordIndex[{pos}] is not an index into the {} texture coordinates", tc.len()),
-                    ));
-                }
-                corner_tex.push(canon[t as usize]);
-            }
-            let adj = adj.as_ref().expect("adjacency built for texture bits");
-            let twins = adj.twins();
-            let rg = rings::rings(adj, &twins).map_err(internal)?;
-            let (bits, order) = texmap::encode_bits(&rg, &corner_tex);
-            tex_bits_stream = bits;
-            tex_values = Some(order.iter().map(|&t| tc[t as usize]).collect());
+    let (tex_values, tex_bits_stream) = match &input.tex_coords {
+        None => (None, Vec::new()),
+        Some(tc) if input.tex_coord_index.is_empty() => {
+            (Some(per_vertex_tex_coords(tc, num)?), Vec::new())
         }
-    }
-
-    // Positions (§6).
-    let par = edges.as_ref().map(|e| Parallelogram {
-        edges: e,
-        connected: num.connected,
-    });
-    let choose_pos = |q: &[[i32; 3]]| -> Option<(i32, Vec<[i32; 3]>)> {
-        let par = || par.as_ref().expect("edge table built for parallelogram");
-        match options.predictor {
-            PredictorChoice::Delta => predict::residuals(q, &Delta).map(|r| (0, r)),
-            PredictorChoice::Parallelogram => predict::residuals(q, par()).map(|r| (1, r)),
-            // The lower residual entropy wins, delta on a tie.
-            PredictorChoice::Auto => match predict::delta_and_parallelogram(q, par()) {
-                predict::BothCosts {
-                    delta: Some(dc),
-                    parallelogram: Some((pc, r)),
-                } if pc < dc => Some((1, r)),
-                predict::BothCosts { delta: Some(_), .. } => {
-                    predict::residuals(q, &Delta).map(|r| (0, r))
-                }
-                predict::BothCosts {
-                    delta: None,
-                    parallelogram,
-                } => parallelogram.map(|(_, r)| (1, r)),
-            },
+        Some(tc) => {
+            let (bits, values) = tex_coords_with_seams(tc, input, options, &coord_runs, &cc)?;
+            (Some(values), bits)
         }
     };
+
+    let pos = encode_positions(&positions, options, &cc)?;
     let choose_delta2 = |q: &[[i32; 2]]| predict::residuals(q, &Delta).map(|r| (0, r));
-    let pos = encode_points(&positions, options.positions, &choose_pos, "position")?;
     let tex = match &tex_values {
         Some(t) => Some(encode_points(
             t,
@@ -671,42 +635,11 @@ fn encode_with(
         None => None,
     };
 
-    let mut color = match &input.color {
-        Some(a) => Some(attributes::encode(
-            a,
-            "color",
-            &input.coord_index,
-            &coord_runs,
-            p,
-            num,
-            conn,
-        )?),
-        None => None,
-    };
-    let mut normal = match &input.normal {
-        Some(a) => Some(attributes::encode(
-            a,
-            "normal",
-            &input.coord_index,
-            &coord_runs,
-            p,
-            num,
-            conn,
-        )?),
-        None => None,
-    };
+    let mut color = encode_attribute(&input.color, "color", input, &coord_runs, &cc)?;
+    let mut normal = encode_attribute(&input.normal, "normal", input, &coord_runs, &cc)?;
     let mut version = 1;
-    if options.face_constant_indices {
-        for a in [&mut color, &mut normal]
-            .into_iter()
-            .flatten()
-            .filter(|a| a.per_vertex && !a.index.is_empty())
-        {
-            if let Some(per_face) = normals::collapse_constant_faces(&a.index) {
-                a.index = per_face;
-                version = 2;
-            }
-        }
+    if options.face_constant_indices && collapse_face_constant_indices([&mut color, &mut normal]) {
+        version = 2;
     }
     let mut normal_error = 0.0;
     let mut nrm = 0;
@@ -714,56 +647,235 @@ fn encode_with(
         .as_mut()
         .filter(|a| options.normal_scale > 0 && !a.values.is_empty())
     {
-        let grid = normals::quantize(&a.values, options.normal_scale);
-        normal_error = normals::max_angle_degrees(&a.values, &normals::dequantize(&grid));
-        a.values = grid.iter().map(|q| q.map(|x| x as f32)).collect();
+        normal_error = put_normals_on_grid(a, options.normal_scale);
         nrm = options.normal_scale;
         version = 2;
     }
 
-    let mut dup = Vec::with_capacity(num.dup.len() * 2);
-    for &(c, o) in &num.dup {
-        dup.push(c as i32);
-        dup.push(o as i32);
-    }
-    let report = want_report.then(|| EncodeReport {
-        vertex_source: num.source_of_new.clone(),
-        face_source: num
-            .face_internal
-            .iter()
-            .map(|&f| p.face_source[f as usize])
-            .collect(),
-        corner_source: num
-            .corner_he
-            .iter()
-            .map(|&h| p.corner_source[h as usize])
-            .collect(),
-        connected_vertices: num.connected,
-        components: cc.ff.components,
-        labels: LabelCounts::of_stream(&cc.stream),
-        stats: p.stats.clone(),
-        position_bits: pos.bits,
-        tex_bits: tex.as_ref().and_then(|t| t.bits),
-        position_error: pos.error,
-        tex_error: tex.as_ref().map_or(0.0, |t| t.error),
-        position_lossless_fallback: pos.fallback,
-        tex_lossless_fallback: tex.as_ref().is_some_and(|t| t.fallback),
-        normal_error,
-    });
+    let report = want_report.then(|| encode_report(&cc, &pos, tex.as_ref(), normal_error));
     let coded = CodedMesh {
         version,
+        iso: (num.source_of_new.len() - num.connected as usize) as i32,
+        dup: num
+            .dup
+            .iter()
+            .flat_map(|&(c, o)| [c as i32, o as i32])
+            .collect(),
         coord_index: cc.stream,
         coord: pos.coded,
         pred: pos.pred,
         tex_coord: tex.map(|t| t.coded),
         tex_coord_index: tex_bits_stream,
-        iso: (n - num.connected as usize) as i32,
-        dup,
         color,
         normal,
         nrm,
     };
     Ok((coded, report))
+}
+
+/// Whether the connectivity stage must list per-corner correspondences: the report and every
+/// per-corner array (texCoordIndex, colors, normals) need them.
+fn needs_corner_correspondences(input: &MeshInput, want_report: bool) -> bool {
+    want_report
+        || !input.tex_coord_index.is_empty()
+        || input.color.is_some()
+        || input.normal.is_some()
+}
+
+/// The input faces of `coordIndex`, when a per-corner index array must be laid over them;
+/// otherwise empty.
+fn input_face_runs_if_needed(input: &MeshInput) -> Vec<prepare::Run> {
+    let needs_runs = !input.tex_coord_index.is_empty()
+        || [&input.color, &input.normal].iter().any(|a| {
+            a.as_ref()
+                .is_some_and(|a| a.per_vertex && !a.index.is_empty())
+        });
+    if needs_runs {
+        face_runs(&input.coord_index)
+    } else {
+        Vec::new()
+    }
+}
+
+/// Per-vertex texture coordinates (§5 without texCoordIndex), in the new vertex order.
+fn per_vertex_tex_coords(
+    tc: &[[f32; 2]],
+    num: &numbering::Numbering,
+) -> Result<Vec<[f32; 2]>, Refusal> {
+    let need = num.source_points_needed();
+    if tc.len() < need {
+        return Err(Refusal::new(
+            RefusalKind::TooFewValues,
+            format!("the TextureCoordinate node has {} points but per-vertex texture coordinates need {need}", tc.len()),
+        ));
+    }
+    Ok(num.source_of_new.iter().map(|&v| tc[v as usize]).collect())
+}
+
+/// Texture coordinates with a texCoordIndex (§5): the vertex and corner bits of the seams and
+/// the texture coordinates in the order the bits hand them out.
+fn tex_coords_with_seams(
+    tc: &[[f32; 2]],
+    input: &MeshInput,
+    options: &MeshOptions,
+    coord_runs: &[prepare::Run],
+    cc: &ConnectivityCode,
+) -> Result<(Vec<i32>, Vec<[f32; 2]>), Refusal> {
+    let adj = rings::Adjacency::build(&cc.conn, true).map_err(internal)?;
+    let aligned = attributes::align_to_coord_index(
+        coord_runs,
+        input.coord_index.len(),
+        &input.tex_coord_index,
+        "texCoordIndex",
+    )?;
+    let canon = canonical_tex_coords(tc, options.merge_equal_uv);
+    let mut corner_tex = Vec::with_capacity(cc.conn.face_verts.len());
+    for &h in &cc.numbering.corner_he {
+        let pos = cc.prepared.corner_source[h as usize] as usize;
+        let t = aligned[pos];
+        if t < 0 || t as usize >= tc.len() {
+            return Err(Refusal::new(
+                RefusalKind::BadIndex,
+                format!("texCoordIndex entry {t} for coordIndex[{pos}] is not an index into the {} texture coordinates", tc.len()),
+            ));
+        }
+        corner_tex.push(canon[t as usize]);
+    }
+    let twins = adj.twins();
+    let rg = rings::rings(&adj, &twins).map_err(internal)?;
+    let (bits, order) = texmap::encode_bits(&rg, &corner_tex);
+    Ok((bits, order.iter().map(|&t| tc[t as usize]).collect()))
+}
+
+/// For each texture coordinate, the one that stands for it: itself, or with `merge_equal_uv`
+/// the first with bit-identical (u, v).
+fn canonical_tex_coords(tc: &[[f32; 2]], merge_equal_uv: bool) -> Vec<u32> {
+    let mut canon: Vec<u32> = (0..tc.len() as u32).collect();
+    if merge_equal_uv {
+        let mut first = std::collections::HashMap::new();
+        for (i, uv) in tc.iter().enumerate() {
+            let key = (uv[0].to_bits(), uv[1].to_bits());
+            canon[i] = *first.entry(key).or_insert(i as u32);
+        }
+    }
+    canon
+}
+
+/// Positions (§6), in the new vertex order, with the predictor `options` ask for.
+fn encode_positions(
+    positions: &[[f32; 3]],
+    options: &MeshOptions,
+    cc: &ConnectivityCode,
+) -> Result<PointsOut<3>, Refusal> {
+    let edges =
+        (options.predictor != PredictorChoice::Delta).then(|| edges::OutEdges::build(&cc.conn));
+    let par = edges.as_ref().map(|e| Parallelogram {
+        edges: e,
+        connected: cc.numbering.connected,
+    });
+    let choose = |q: &[[i32; 3]]| choose_position_predictor(q, options.predictor, par.as_ref());
+    encode_points(positions, options.positions, &choose, "position")
+}
+
+/// `(pred, residuals)` of the grid coordinates `q` for `choice`; `par` is given unless the
+/// choice is delta.
+fn choose_position_predictor(
+    q: &[[i32; 3]],
+    choice: PredictorChoice,
+    par: Option<&Parallelogram>,
+) -> Option<(i32, Vec<[i32; 3]>)> {
+    let par = || par.expect("edge table built for parallelogram");
+    match choice {
+        PredictorChoice::Delta => predict::residuals(q, &Delta).map(|r| (0, r)),
+        PredictorChoice::Parallelogram => predict::residuals(q, par()).map(|r| (1, r)),
+        // The lower residual entropy wins, delta on a tie.
+        PredictorChoice::Auto => match predict::delta_and_parallelogram(q, par()) {
+            predict::BothCosts {
+                delta: Some(dc),
+                parallelogram: Some((pc, r)),
+            } if pc < dc => Some((1, r)),
+            predict::BothCosts { delta: Some(_), .. } => {
+                predict::residuals(q, &Delta).map(|r| (0, r))
+            }
+            predict::BothCosts {
+                delta: None,
+                parallelogram,
+            } => parallelogram.map(|(_, r)| (1, r)),
+        },
+    }
+}
+
+/// A Color or Normal node as the coded node stores it (§8.3).
+fn encode_attribute(
+    a: &Option<Attribute>,
+    name: &str,
+    input: &MeshInput,
+    coord_runs: &[prepare::Run],
+    cc: &ConnectivityCode,
+) -> Result<Option<Attribute>, Refusal> {
+    a.as_ref()
+        .map(|a| {
+            attributes::encode(
+                a,
+                name,
+                &input.coord_index,
+                coord_runs,
+                &cc.prepared,
+                &cc.numbering,
+                &cc.conn,
+            )
+        })
+        .transpose()
+}
+
+/// Format version 2: stores each per-corner index that is constant on every face once per
+/// face; whether any was.
+fn collapse_face_constant_indices(attributes: [&mut Option<Attribute>; 2]) -> bool {
+    let mut collapsed = false;
+    for a in attributes
+        .into_iter()
+        .flatten()
+        .filter(|a| a.per_vertex && !a.index.is_empty())
+    {
+        if let Some(per_face) = normals::collapse_constant_faces(&a.index) {
+            a.index = per_face;
+            collapsed = true;
+        }
+    }
+    collapsed
+}
+
+/// Format version 2: replaces the normals by their integer vectors on the grid of `scale`;
+/// the largest angle, in degrees, by which that turns one.
+fn put_normals_on_grid(a: &mut Attribute, scale: i32) -> f64 {
+    let grid = normals::quantize(&a.values, scale);
+    let error = normals::max_angle_degrees(&a.values, &normals::dequantize(&grid));
+    a.values = grid.iter().map(|q| q.map(|x| x as f32)).collect();
+    error
+}
+
+fn encode_report(
+    cc: &ConnectivityCode,
+    pos: &PointsOut<3>,
+    tex: Option<&PointsOut<2>>,
+    normal_error: f64,
+) -> EncodeReport {
+    EncodeReport {
+        vertex_source: cc.numbering.source_of_new.clone(),
+        face_source: cc.face_source(),
+        corner_source: cc.corner_source(),
+        connected_vertices: cc.numbering.connected,
+        components: cc.ff.components,
+        labels: LabelCounts::of_stream(&cc.stream),
+        stats: cc.prepared.stats.clone(),
+        position_bits: pos.bits,
+        tex_bits: tex.and_then(|t| t.bits),
+        position_error: pos.error,
+        tex_error: tex.map_or(0.0, |t| t.error),
+        position_lossless_fallback: pos.fallback,
+        tex_lossless_fallback: tex.is_some_and(|t| t.fallback),
+        normal_error,
+    }
 }
 
 fn decode_points<const D: usize, P: Predictor<D>>(
@@ -825,6 +937,64 @@ pub fn decode_mesh(c: &CodedMesh) -> Result<DecodedMesh, DecodeError> {
 
 /// Decodes a coded mesh; with `apply_dup` false the copy vertices stay in the output.
 pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, DecodeError> {
+    check_version_and_normal_grid(c)?;
+    let conn = decode_connectivity(&c.coord_index)?;
+    let n = point_count(c, &conn)?;
+    let has_bits = !c.tex_coord_index.is_empty();
+    check_tex_bits_and_predictor(c, has_bits)?;
+    let adj = if has_bits {
+        Some(rings::Adjacency::build(&conn, true)?)
+    } else {
+        None
+    };
+    let points = decode_positions(c, n, &conn)?;
+    let TexCoords {
+        values: tex_coords,
+        corner_tex,
+    } = decode_tex_coords(c, n, &conn, adj.as_ref())?;
+    let (color, normal) = decode_attributes(c, n, &conn)?;
+    let is_copy = copy_flags(&c.dup, n)?;
+
+    // dup (§8.3) maps copies to their originals; without copies to drop, vertex ids and
+    // per-vertex arrays stay as they are.
+    let apply = apply_dup && !c.dup.is_empty();
+    let remap = if apply {
+        vertex_ids_without_copies(&c.dup, &is_copy)
+    } else {
+        Vec::new()
+    };
+    let (coord_index, tex_coord_index) =
+        face_indices(&conn, &remap, has_bits.then_some(&corner_tex[..]));
+    let drop_copies = |vals: &[[f32; 3]]| without_copies(vals, &is_copy);
+    let tex_coords = match tex_coords {
+        Some(t) if !has_bits && apply => Some(without_copies(&t, &is_copy)),
+        other => other,
+    };
+    let points = if apply { drop_copies(&points) } else { points };
+    let per_vertex_without_copies = |a: Option<Attribute>| {
+        a.map(|a| {
+            if apply && a.per_vertex && a.index.is_empty() {
+                Attribute {
+                    values: drop_copies(&a.values),
+                    index: Vec::new(),
+                    per_vertex: true,
+                }
+            } else {
+                a
+            }
+        })
+    };
+    Ok(DecodedMesh {
+        points,
+        coord_index,
+        tex_coords,
+        tex_coord_index,
+        color: per_vertex_without_copies(color),
+        normal: per_vertex_without_copies(normal),
+    })
+}
+
+fn check_version_and_normal_grid(c: &CodedMesh) -> Result<(), DecodeError> {
     if !(c.version == 1 || c.version == 2) {
         return Err(DecodeError::whole(
             "version",
@@ -847,7 +1017,12 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             ),
         ));
     }
-    let conn = decode_connectivity(&c.coord_index)?;
+    Ok(())
+}
+
+/// The number of points N: the connectivity's vertices and `iso` isolated ones, which
+/// `coord.point` must hold.
+fn point_count(c: &CodedMesh, conn: &Connectivity) -> Result<usize, DecodeError> {
     if c.iso < 0 {
         return Err(DecodeError::whole("iso", format!("{} is negative", c.iso)));
     }
@@ -863,7 +1038,10 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             ),
         ));
     }
-    let has_bits = !c.tex_coord_index.is_empty();
+    Ok(n)
+}
+
+fn check_tex_bits_and_predictor(c: &CodedMesh, has_bits: bool) -> Result<(), DecodeError> {
     if has_bits && c.tex_coord.is_none() {
         return Err(DecodeError::whole(
             "texCoordIndex",
@@ -876,66 +1054,104 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             format!("{} is not a known predictor (0 or 1)", c.pred),
         ));
     }
-    let adj = if has_bits {
-        Some(rings::Adjacency::build(&conn, true)?)
-    } else {
-        None
-    };
+    Ok(())
+}
 
-    let points = if c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }) {
-        let edges = edges::OutEdges::build(&conn);
+fn decode_positions(
+    c: &CodedMesh,
+    n: usize,
+    conn: &Connectivity,
+) -> Result<Vec<[f32; 3]>, DecodeError> {
+    if c.pred == 1 && matches!(c.coord, CodedPoints::Grid { .. }) {
+        let edges = edges::OutEdges::build(conn);
         let par = Parallelogram {
             edges: &edges,
             connected: conn.vertex_count,
         };
-        decode_points(&c.coord, n, &par, "coord.point")?
+        decode_points(&c.coord, n, &par, "coord.point")
     } else {
-        decode_points(&c.coord, n, &Delta, "coord.point")?
-    };
+        decode_points(&c.coord, n, &Delta, "coord.point")
+    }
+}
 
-    let mut tex_coords = None;
-    let mut corner_t: Vec<u32> = Vec::new();
-    if let Some(tc) = &c.tex_coord {
-        if has_bits {
-            let adj = adj.as_ref().unwrap();
+/// Decoded texture coordinates.
+struct TexCoords {
+    values: Option<Vec<[f32; 2]>>,
+    /// With texture bits: each decoded corner's texture coordinate (otherwise empty).
+    corner_tex: Vec<u32>,
+}
+
+/// The texture coordinates, through the texture bits when `adj` is given.
+fn decode_tex_coords(
+    c: &CodedMesh,
+    n: usize,
+    conn: &Connectivity,
+    adj: Option<&rings::Adjacency>,
+) -> Result<TexCoords, DecodeError> {
+    let Some(tc) = &c.tex_coord else {
+        return Ok(TexCoords {
+            values: None,
+            corner_tex: Vec::new(),
+        });
+    };
+    match adj {
+        Some(adj) => {
             let twins = adj.twins();
             let rg = rings::rings(adj, &twins)?;
-            let (ct, t) = texmap::decode_bits(&rg, &c.tex_coord_index, conn.face_verts.len())?;
-            corner_t = ct;
-            tex_coords = Some(decode_points(tc, t as usize, &Delta, "texCoord.point")?);
-        } else {
-            tex_coords = Some(decode_points(tc, n, &Delta, "texCoord.point")?);
+            let (corner_tex, t) =
+                texmap::decode_bits(&rg, &c.tex_coord_index, conn.face_verts.len())?;
+            let values = decode_points(tc, t as usize, &Delta, "texCoord.point")?;
+            Ok(TexCoords {
+                values: Some(values),
+                corner_tex,
+            })
         }
+        None => Ok(TexCoords {
+            values: Some(decode_points(tc, n, &Delta, "texCoord.point")?),
+            corner_tex: Vec::new(),
+        }),
     }
+}
+
+/// Colors and normals, checked, with version 2's per-face indices given back per corner and
+/// grid normals made unit length.
+fn decode_attributes(
+    c: &CodedMesh,
+    n: usize,
+    conn: &Connectivity,
+) -> Result<(Option<Attribute>, Option<Attribute>), DecodeError> {
     let color = c
         .color
         .as_ref()
-        .map(|a| attributes::expand_face_constant(a, c.version, &conn));
+        .map(|a| attributes::expand_face_constant(a, c.version, conn));
     let mut normal = c
         .normal
         .as_ref()
-        .map(|a| attributes::expand_face_constant(a, c.version, &conn));
+        .map(|a| attributes::expand_face_constant(a, c.version, conn));
     if let Some(a) = &color {
-        attributes::check(a, "color", n, &conn, c.version)?;
+        attributes::check(a, "color", n, conn, c.version)?;
     }
     if let Some(a) = &mut normal {
-        attributes::check(a, "normal", n, &conn, c.version)?;
+        attributes::check(a, "normal", n, conn, c.version)?;
         if c.nrm > 0 {
             a.values = attributes::normals_off_grid(&a.values, c.nrm)?;
         }
     }
+    Ok((color, normal))
+}
 
-    // dup (§8.3): validate, then map copies to their originals.
-    if !c.dup.len().is_multiple_of(2) {
+/// Validates the `copy original` pairs of `dup` (§8.3) and flags the copies (all `false`, or
+/// empty without pairs, where nothing is a copy).
+fn copy_flags(dup: &[i32], n: usize) -> Result<Vec<bool>, DecodeError> {
+    if !dup.len().is_multiple_of(2) {
         return Err(DecodeError::whole("dup", "has an odd number of entries"));
     }
-    // (Without dup pairs nothing is a copy; the flags are not needed.)
-    let mut is_copy = if c.dup.is_empty() {
+    let mut is_copy = if dup.is_empty() {
         Vec::new()
     } else {
         vec![false; n]
     };
-    for (k, pair) in c.dup.chunks(2).enumerate() {
+    for (k, pair) in dup.chunks(2).enumerate() {
         for (j, &v) in pair.iter().enumerate() {
             if v < 0 || v as usize >= n {
                 return Err(DecodeError::at(
@@ -961,7 +1177,7 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
         }
         is_copy[pair[0] as usize] = true;
     }
-    for (k, pair) in c.dup.chunks(2).enumerate() {
+    for (k, pair) in dup.chunks(2).enumerate() {
         if is_copy[pair[1] as usize] {
             return Err(DecodeError::at(
                 "dup",
@@ -970,77 +1186,57 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             ));
         }
     }
-    let apply = apply_dup && !c.dup.is_empty();
-    // Without copies to drop, vertex ids and per-vertex arrays stay as they are.
-    let mut remap: Vec<u32> = Vec::new();
-    if apply {
-        remap = (0..n as u32).collect();
-        let mut next = 0u32;
-        for v in 0..n {
-            if !is_copy[v] {
-                remap[v] = next;
-                next += 1;
-            }
-        }
-        for pair in c.dup.chunks(2) {
-            remap[pair[0] as usize] = remap[pair[1] as usize];
+    Ok(is_copy)
+}
+
+/// Vertex id → its id once the copies are dropped (a copy gets its original's).
+fn vertex_ids_without_copies(dup: &[i32], is_copy: &[bool]) -> Vec<u32> {
+    let mut remap: Vec<u32> = (0..is_copy.len() as u32).collect();
+    let mut next = 0u32;
+    for (v, &copy) in is_copy.iter().enumerate() {
+        if !copy {
+            remap[v] = next;
+            next += 1;
         }
     }
-    let keep = |v: usize| !apply || !is_copy[v];
-    let filter3 = |vals: &[[f32; 3]]| -> Vec<[f32; 3]> {
-        vals.iter()
-            .enumerate()
-            .filter(|(i, _)| keep(*i))
-            .map(|(_, x)| *x)
-            .collect()
-    };
+    for pair in dup.chunks(2) {
+        remap[pair[0] as usize] = remap[pair[1] as usize];
+    }
+    remap
+}
 
+/// `coordIndex` with `-1` after every face, its vertex ids through `remap` unless that is
+/// empty; and `texCoordIndex` likewise from the corners' texture coordinates, if given.
+fn face_indices(
+    conn: &Connectivity,
+    remap: &[u32],
+    corner_tex: Option<&[u32]>,
+) -> (Vec<i32>, Vec<i32>) {
     let mut coord_index = Vec::with_capacity(conn.face_verts.len() + conn.num_faces());
     let mut tex_coord_index = Vec::new();
     for w in conn.face_start.windows(2) {
         let (s, e) = (w[0] as usize, w[1] as usize);
         let face = &conn.face_verts[s..e];
-        if apply {
-            coord_index.extend(face.iter().map(|&v| remap[v as usize] as i32));
-        } else {
+        if remap.is_empty() {
             coord_index.extend(face.iter().map(|&v| v as i32));
+        } else {
+            coord_index.extend(face.iter().map(|&v| remap[v as usize] as i32));
         }
         coord_index.push(-1);
-        if has_bits {
-            tex_coord_index.extend(corner_t[s..e].iter().map(|&t| t as i32));
+        if let Some(corner_tex) = corner_tex {
+            tex_coord_index.extend(corner_tex[s..e].iter().map(|&t| t as i32));
             tex_coord_index.push(-1);
         }
     }
-    let tex_coords = match tex_coords {
-        Some(t) if !has_bits && apply => Some(
-            t.iter()
-                .enumerate()
-                .filter(|(i, _)| keep(*i))
-                .map(|(_, x)| *x)
-                .collect(),
-        ),
-        other => other,
-    };
-    let points = if apply { filter3(&points) } else { points };
-    let fix_attr = |a: &Option<Attribute>| {
-        a.as_ref().map(|a| {
-            if a.per_vertex && a.index.is_empty() {
-                Attribute {
-                    values: filter3(&a.values),
-                    index: Vec::new(),
-                    per_vertex: true,
-                }
-            } else {
-                a.clone()
-            }
-        })
-    };
-    Ok(DecodedMesh {
-        points,
-        coord_index,
-        tex_coords,
-        tex_coord_index,
-        color: fix_attr(&color),
-        normal: fix_attr(&normal),
-    })
+    (coord_index, tex_coord_index)
+}
+
+/// The values of the vertices that are not copies.
+fn without_copies<T: Copy>(values: &[T], is_copy: &[bool]) -> Vec<T> {
+    values
+        .iter()
+        .zip(is_copy)
+        .filter(|(_, &copy)| !copy)
+        .map(|(x, _)| *x)
+        .collect()
 }

@@ -27,7 +27,7 @@ pub fn max_turn_degrees(m: i32) -> f64 {
 pub const MAX_SCALE: i32 = 1 << 20;
 
 /// The integer vectors of `values` on the grid of scale `m`; a zero vector stays zero.
-pub fn quantize(values: &[[f32; 3]], m: i32) -> Vec<[i32; 3]> {
+pub(crate) fn quantize(values: &[[f32; 3]], m: i32) -> Vec<[i32; 3]> {
     values
         .iter()
         .map(|v| {
@@ -42,7 +42,7 @@ pub fn quantize(values: &[[f32; 3]], m: i32) -> Vec<[i32; 3]> {
 }
 
 /// The unit vectors of stored integer vectors (a zero vector stays zero).
-pub fn dequantize(stored: &[[i32; 3]]) -> Vec<[f32; 3]> {
+pub(crate) fn dequantize(stored: &[[i32; 3]]) -> Vec<[f32; 3]> {
     stored
         .iter()
         .map(|q| {
@@ -77,7 +77,7 @@ pub fn max_angle_degrees(a: &[[f32; 3]], b: &[[f32; 3]]) -> f64 {
 
 /// A per-corner index (`-1` after every face) as one entry per face, when every face's
 /// corners share one entry; `None` otherwise.
-pub fn collapse_constant_faces(per_corner: &[i32]) -> Option<Vec<i32>> {
+pub(crate) fn collapse_constant_faces(per_corner: &[i32]) -> Option<Vec<i32>> {
     let mut out = Vec::new();
     for face in per_corner.split(|&v| v == -1).filter(|f| !f.is_empty()) {
         if face.iter().any(|&v| v != face[0]) {
@@ -89,7 +89,7 @@ pub fn collapse_constant_faces(per_corner: &[i32]) -> Option<Vec<i32>> {
 }
 
 /// Undoes [`collapse_constant_faces`] for faces of the given degrees.
-pub fn expand_faces(per_face: &[i32], degrees: impl Iterator<Item = usize>) -> Vec<i32> {
+pub(crate) fn expand_faces(per_face: &[i32], degrees: impl Iterator<Item = usize>) -> Vec<i32> {
     let mut out = Vec::new();
     for (&v, d) in per_face.iter().zip(degrees) {
         out.extend(std::iter::repeat_n(v, d));

@@ -9,10 +9,6 @@ use super::facefixer_encode::FfEncoded;
 use super::prepare::{Prepared, NONE};
 
 pub struct Numbering {
-    /// Internal (prepared) vertex → new id; NONE for vertices that are not coded.
-    pub new_of_internal: Vec<u32>,
-    /// New id → internal vertex, connected vertices then isolated ones.
-    pub internal_of_new: Vec<u32>,
     /// New id → input vertex.
     pub source_of_new: Vec<u32>,
     /// Number of connected vertices V_c.
@@ -24,6 +20,18 @@ pub struct Numbering {
     pub face_internal: Vec<u32>,
     /// `copy original` pairs of new ids, sorted by copy.
     pub dup: Vec<(u32, u32)>,
+}
+
+impl Numbering {
+    /// How many input values a per-vertex array must have: one past the largest input vertex
+    /// that is coded.
+    pub fn source_points_needed(&self) -> usize {
+        self.source_of_new
+            .iter()
+            .map(|&v| v as usize + 1)
+            .max()
+            .unwrap_or(0)
+    }
 }
 
 /// Numbers the vertices and derives the decoded connectivity from the encoder's records: the
@@ -130,8 +138,6 @@ pub fn number(
         }
     }
     let num = Numbering {
-        new_of_internal,
-        internal_of_new,
         source_of_new,
         connected,
         corner_he,

@@ -236,3 +236,15 @@ pub fn cost<const D: usize>(r: &[[i32; D]]) -> f64 {
     }
     h.bits(r.len() * D)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sums_beyond_the_grid_limit_are_rejected() {
+        // Each residual fits an f32 field exactly, but 65 of them add up beyond ±2^30.
+        let e = reconstruct(&vec![[1 << 24]; 65], &Delta, "coord.point").unwrap_err();
+        assert!(e.message.contains("outside"), "{e}");
+    }
+}

@@ -119,14 +119,6 @@ impl Prepared {
     }
 }
 
-pub fn prepare(
-    num_points: usize,
-    coord_index: &[i32],
-    keep_isolated: bool,
-) -> Result<Prepared, Refusal> {
-    prepare_with(num_points, coord_index, keep_isolated, true)
-}
-
 /// `corners`: whether to fill `corner_source` (texture coordinates, attributes and reports
 /// need it; plain positions do not).
 pub fn prepare_with(

@@ -160,3 +160,19 @@ pub fn exact<const D: usize>(
         .zip(q)
         .all(|(v, &qq)| from_grid(qq, anchor, grid) == *v)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The values the position interpolator's decoder gives for the same anchor and grid
+    /// coordinates (tests/interp_examples.rs): one rule for the decimal grid, where the anchor
+    /// itself decodes on the grid.
+    #[test]
+    fn the_decimal_grid_anchor_decodes_on_the_grid() {
+        let anchor = [0.1237f32, -2.0004, 5.0];
+        let grid = Grid::Decimal(3);
+        assert_eq!(from_grid([0, 0, 0], anchor, grid), [0.124, -2.0, 5.0]);
+        assert_eq!(from_grid([1, -1, 0], anchor, grid), [0.125, -2.001, 5.0]);
+    }
+}

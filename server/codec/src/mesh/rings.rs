@@ -92,19 +92,6 @@ impl<'a> Adjacency<'a> {
     pub fn prev(&self, c: u32) -> u32 {
         self.prevc[c as usize]
     }
-    /// The degree of c's face if it is 3 or 4; 5 stands for "5 or more".
-    #[inline]
-    pub fn small_degree(&self, c: u32) -> u32 {
-        let n2 = self.next(self.next(c));
-        let p = self.prev(c);
-        if n2 == p {
-            3
-        } else if self.next(n2) == p {
-            4
-        } else {
-            5
-        }
-    }
     /// The corner at `a` whose half-edge runs a→b in a real face.
     #[inline]
     pub fn find_edge(&self, a: u32, b: u32) -> Option<u32> {

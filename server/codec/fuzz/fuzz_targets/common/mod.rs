@@ -1,5 +1,6 @@
 //! Shared by the fuzz targets: a byte reader that never fails (it reads zeros past the end)
-//! and a small random polygon mesh built from bytes.
+//! and a small random polygon mesh built from bytes. The face oracles are the tests' own
+//! (tests/support/mod.rs).
 #![allow(dead_code)]
 
 use wrl_codec::mesh::{GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
@@ -111,38 +112,4 @@ pub fn small_options(r: &mut Bytes<'_>) -> MeshOptions {
         _ => PredictorChoice::Auto,
     };
     MeshOptions { positions, predictor, keep_isolated: r.bool(), ..MeshOptions::default() }
-}
-
-/// The polygons the coder must keep (docs/coded-format.md §11.1): faces split at `-1`,
-/// consecutive repeated corners dropped cyclically (the first of a run stays), faces with
-/// fewer than 3 corners dropped.
-pub fn cleaned_faces(ci: &[i32]) -> Vec<Vec<u32>> {
-    let mut out = Vec::new();
-    for f in ci.split(|&v| v == -1) {
-        let mut k: Vec<u32> = Vec::new();
-        for &v in f {
-            if k.last() != Some(&(v as u32)) {
-                k.push(v as u32);
-            }
-        }
-        while k.len() >= 2 && k[0] == k[k.len() - 1] {
-            k.pop();
-        }
-        if k.len() >= 3 {
-            out.push(k);
-        }
-    }
-    out
-}
-
-/// The smallest rotation of a face (faces compare up to a cyclic shift).
-pub fn canon(f: &[u32]) -> Vec<u32> {
-    (0..f.len())
-        .map(|r| {
-            let mut g = f.to_vec();
-            g.rotate_left(r);
-            g
-        })
-        .min()
-        .unwrap_or_default()
 }

@@ -1,8 +1,9 @@
 //! Rough throughput check on a generated 1M-triangle mesh (ignored by default; run with
-//! `cargo test --release -p wrl-codec --test mesh_perf -- --ignored --nocapture`).
+//! `cargo test --release -p wrl-codec --lib perf_tests -- --ignored --nocapture`). A unit test
+//! module because the stage timings call the crate's private algorithms.
 
+use super::*;
 use std::time::Instant;
-use wrl_codec::mesh::*;
 
 /// A bumpy w×h grid of quads split into triangles: 2·w·h triangles.
 pub fn bumpy_grid(w: usize, h: usize) -> MeshInput {
@@ -76,29 +77,28 @@ fn throughput_1m_triangles() {
 fn encoder_stages() {
     let input = bumpy_grid(1000, 500);
     let t = Instant::now();
-    let p =
-        wrl_codec::mesh::prepare::prepare(input.points.len(), &input.coord_index, false).unwrap();
+    let p = prepare::prepare_with(input.points.len(), &input.coord_index, false, true).unwrap();
     eprintln!("prepare {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
-    let ff = wrl_codec::mesh::facefixer_encode::encode(&p).unwrap();
+    let ff = facefixer_encode::encode(&p).unwrap();
     eprintln!("facefixer {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
     let s = ff.stream.clone();
     let conn = decode_connectivity(&s).unwrap();
     eprintln!("decode {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
-    let (_n, derived) = wrl_codec::mesh::numbering::number(&p, &ff, true).unwrap();
+    let (_n, derived) = numbering::number(&p, &ff, true).unwrap();
     eprintln!("numbering {:.3}s", t.elapsed().as_secs_f64());
     assert_eq!(derived, conn);
     let t = Instant::now();
-    let _e = wrl_codec::mesh::edges::OutEdges::build(&conn);
+    let _e = edges::OutEdges::build(&conn);
     eprintln!("out-edge table {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
-    let adj = wrl_codec::mesh::rings::Adjacency::build(&conn, true).unwrap();
+    let adj = rings::Adjacency::build(&conn, true).unwrap();
     eprintln!("adjacency {:.3}s", t.elapsed().as_secs_f64());
     let t = Instant::now();
     let tw = adj.twins();
-    let _r = wrl_codec::mesh::rings::rings(&adj, &tw).unwrap();
+    let _r = rings::rings(&adj, &tw).unwrap();
     eprintln!("twins+rings {:.3}s", t.elapsed().as_secs_f64());
 }
 
