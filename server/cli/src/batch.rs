@@ -174,7 +174,7 @@ where
         let done = transform(&job.input, &bytes)?;
         // --in-place keeps a gzip file gzip, whatever its name.
         let was_gzip = outputs.in_place
-            && std::fs::read(&job.input).is_ok_and(|b| b.starts_with(&[0x1f, 0x8b]));
+            && std::fs::read(&job.input).is_ok_and(|b| wrl_scene::gzip::is_gzip(&b));
         let out = if was_gzip || wants_gzip(outputs, job.output.as_deref()) {
             gzip(&done.bytes)
         } else {

@@ -149,7 +149,7 @@ pub fn encode(
                     if report == Report::Text {
                         messages.push(format!("{path}:{l}:{c}: warning: {}{name} left uncoded: {reason}", n.type_name));
                     }
-                    nodes.push(json!({"line": l, "column": c, "type": n.type_name, "def": n.def_name, "coded": false, "reason": reason}));
+                    nodes.push(json!({"line": l, "column": c, "type": n.type_name, "def": n.def_name, "coded": false, "reason": reason.to_string(), "code": reason.code()}));
                 }
             }
         }

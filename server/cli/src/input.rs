@@ -15,14 +15,8 @@ pub fn read_scene(path: &str) -> Result<Vec<u8>, String> {
     } else {
         std::fs::read(path).map_err(|e| format!("cannot read the file: {e}"))?
     };
-    if raw.starts_with(&[0x1f, 0x8b]) {
-        let mut out = Vec::new();
-        flate2::read::MultiGzDecoder::new(&raw[..])
-            .read_to_end(&mut out)
-            .map_err(|e| format!("cannot decompress the gzip data: {e}"))?;
-        return Ok(out);
-    }
-    Ok(raw)
+    wrl_scene::gzip::decompress_if_gzip(raw)
+        .map_err(|e| format!("cannot decompress the gzip data: {e}"))
 }
 
 /// Expands directories into the scene files below them, sorted; other arguments pass through.

@@ -400,18 +400,8 @@ fn corpus_round_trip() {
     let (mut ok, mut total) = (0, 0);
     let mut failures = Vec::new();
     for f in &files {
-        let bytes = std::fs::read(f).unwrap();
-        let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
-            match std::process::Command::new("gzip")
-                .arg("-dc")
-                .arg(f)
-                .output()
-            {
-                Ok(o) => o.stdout,
-                Err(_) => continue,
-            }
-        } else {
-            bytes
+        let Ok(bytes) = wrl_corpus::read_maybe_gzip(f) else {
+            continue;
         };
         let text = String::from_utf8_lossy(&bytes);
         for (n, ifs) in extract(&text).iter().enumerate() {

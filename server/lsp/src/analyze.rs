@@ -6,7 +6,6 @@
 //! does. Bytes that are not UTF-8 are read as U+FFFD: lines stay where they are, and columns
 //! after such a byte on its line are off by two per byte.
 
-use std::io::Read;
 use std::path::Path;
 
 use wrl_scene::{Diagnostic, Severity};
@@ -57,16 +56,9 @@ impl Analysis {
 /// Reads, checks and decode-validates a scene file.
 pub fn analyze_file(path: &Path) -> Result<Analysis, String> {
     let raw = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let gzip = raw.starts_with(&[0x1f, 0x8b]);
-    let bytes = if gzip {
-        let mut out = Vec::new();
-        flate2::read::MultiGzDecoder::new(&raw[..])
-            .read_to_end(&mut out)
-            .map_err(|e| format!("{} is not valid gzip: {e}", path.display()))?;
-        out
-    } else {
-        raw.clone()
-    };
+    let gzip = wrl_scene::gzip::is_gzip(&raw);
+    let bytes = wrl_scene::gzip::decompress_if_gzip(raw.clone())
+        .map_err(|e| format!("{} is not valid gzip: {e}", path.display()))?;
     let text = String::from_utf8_lossy(&bytes);
     let lossy = matches!(text, std::borrow::Cow::Owned(_));
     let doc = Document::new(&text, 0);

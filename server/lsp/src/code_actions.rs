@@ -363,7 +363,7 @@ fn refusals(nodes: &[&NodeOutcome]) -> String {
         if let Err(r) = &n.result {
             let r = match &n.def_name {
                 Some(name) if nodes.len() > 1 => format!("{name}: {r}"),
-                _ => r.clone(),
+                _ => r.to_string(),
             };
             if !reasons.contains(&r) {
                 reasons.push(r);

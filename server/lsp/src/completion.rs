@@ -476,6 +476,28 @@ mod tests {
         assert_eq!(got, ["Shape"]);
     }
 
+    /// A PROTO's node field takes what the field it is bound to with IS takes (the scene
+    /// index's answer, which the checker uses too): before, any node type was offered.
+    #[test]
+    fn a_proto_node_field_offers_what_its_is_binding_takes() {
+        let src = "#VRML V2.0 utf8\nPROTO Box2 [ field SFNode app NULL ] { Shape { appearance IS app geometry Box { } } }\nBox2 { app | }\n";
+        let got = complete(src);
+        assert!(got.contains(&"Appearance".to_string()), "{got:?}");
+        assert!(
+            !got.contains(&"Transform".to_string()) && !got.contains(&"Box".to_string()),
+            "{got:?}"
+        );
+        // The checker agrees: an instance given a Transform there is an error.
+        let bad = src.replace('|', "Transform { }");
+        let tree = wrl_syntax::parse(bad.into_bytes());
+        assert!(
+            wrl_scene::check(&tree)
+                .iter()
+                .any(|d| d.code == "node-context"),
+            "the checker flags the same node"
+        );
+    }
+
     #[test]
     fn protos_in_scope_by_their_class() {
         let src = "#VRML V2.0 utf8\nPROTO Ball [ ] { Sphere { } }\nPROTO Lamp [ ] { PointLight { } }\nShape { geometry | }\nGroup { children [ | ] }\n";

@@ -86,8 +86,9 @@ pub fn member(doc: &Document, n: SyntaxNode<'_>, name: &str) -> Option<MemberInf
                 access: d.access,
                 default: summary(&default.unwrap_or_default(), 60),
                 doc: None,
+                // What the body's IS bindings accept, as the checker sees it (the index).
                 accepts: if d.ty.is_some_and(FieldType::is_node) {
-                    NodeClasses::ANY
+                    d.accepts
                 } else {
                     NodeClasses::NONE
                 },

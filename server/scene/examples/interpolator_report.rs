@@ -201,7 +201,7 @@ fn main() {
                 let arrays = match extract_interpolator(&found, &usage, per) {
                     Ok(a) => a,
                     Err(r) => {
-                        *extraction_refusals.entry(r.reason).or_default() += 1;
+                        *extraction_refusals.entry(r.to_string()).or_default() += 1;
                         continue;
                     }
                 };
@@ -365,7 +365,7 @@ fn main() {
                 n.result
                     .as_ref()
                     .err()
-                    .is_some_and(|e| e.contains("would not make it smaller"))
+                    .is_some_and(|e| matches!(e, wrl_scene::encode::Refusal::NotSmaller { .. }))
             })
             .count();
     }

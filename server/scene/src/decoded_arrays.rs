@@ -2,6 +2,7 @@
 //! into the plain node, before printing (so `-0` stays `-0`). For comparing other decoders with
 //! this one value for value (server/cli/tests/js_decoders.rs checks the JavaScript decoders).
 
+use crate::coded::kind::CodedKind;
 use crate::decode::{coded_mesh, decoded_values, DecodeProblem};
 use crate::syntax_view::{text_of, NodeView};
 use wrl_codec::mesh::{decode_mesh, Attribute};
@@ -62,8 +63,8 @@ pub fn decoded_arrays(view: &NodeView<'_>) -> Result<DecodedArrays, DecodeProble
         end: view.0.end(),
         message,
     };
-    match ty.as_str() {
-        "CodedIndexedFaceSet" => {
+    match CodedKind::from_coded(&ty) {
+        Some(CodedKind::IndexedFaceSet) => {
             let fields = crate::coded::read::read_coded_ifs(view).map_err(from_read)?;
             let coded = coded_mesh(view, &fields, true)?;
             let mesh = decode_mesh(&coded).map_err(|e| whole(e.to_string()))?;
@@ -88,13 +89,13 @@ pub fn decoded_arrays(view: &NodeView<'_>) -> Result<DecodedArrays, DecodeProble
                 normal_index,
             }))
         }
-        "CodedPositionInterpolator" | "CodedOrientationInterpolator" => {
-            let orientation = ty == "CodedOrientationInterpolator";
+        Some(kind) => {
+            let orientation = kind == CodedKind::OrientationInterpolator;
             let fields = crate::coded::read::read_coded_interpolator(view, orientation)
                 .map_err(from_read)?;
             let (key, key_value, _) = decoded_values(view, &fields, orientation)?;
             Ok(DecodedArrays::Interpolator { key, key_value })
         }
-        other => Err(whole(format!("{other} is not a coded node"))),
+        None => Err(whole(format!("{ty} is not a coded node"))),
     }
 }

@@ -9,6 +9,7 @@ pub mod encode;
 pub mod extract;
 pub mod field_type;
 pub mod format;
+pub mod gzip;
 pub mod header;
 pub mod names;
 pub mod node_summary;

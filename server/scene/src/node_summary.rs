@@ -322,7 +322,7 @@ pub fn coded_text(
         .iter()
         .find(|n| n.start == start)
         .ok_or("not a node the coder knows")?;
-    let coded = outcome.result.clone()?;
+    let coded = outcome.result.clone().map_err(|r| r.to_string())?;
     let inside: Vec<_> = encoded
         .edits
         .iter()

@@ -3,6 +3,7 @@
 //! A coded scene is decoded first: its rows describe the plain nodes it stands for, coded
 //! with the given options (which `wrlc stats` takes like `wrlc encode`).
 
+use crate::coded::kind::CodedKind;
 use crate::decode::decode_tree;
 use crate::edit::apply_edits;
 use crate::encode::{meshes, Context, EncodeOptions};
@@ -95,7 +96,7 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
     };
     let ctx = Context::new(plain, options);
     let usage = Usage::of_tree(plain);
-    for found in find_nodes(plain, "IndexedFaceSet") {
+    for found in find_nodes(plain, CodedKind::IndexedFaceSet.plain()) {
         out.data_bytes += found.node.0.text().len();
         out.data_text.extend_from_slice(found.node.0.text());
         let mut row = MeshRow {
@@ -135,12 +136,13 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
                     Err(r) => row.refused = Some(r.message),
                 }
             }
-            Err(r) => row.refused = Some(r.reason),
+            Err(r) => row.refused = Some(r.to_string()),
         }
         out.meshes.push(row);
     }
-    for (ty, per) in [("PositionInterpolator", 3), ("OrientationInterpolator", 4)] {
-        for found in find_nodes(plain, ty) {
+    for kind in CodedKind::INTERPOLATORS {
+        let per = kind.values_per_key().expect("an interpolator");
+        for found in find_nodes(plain, kind.plain()) {
             out.data_bytes += found.node.0.text().len();
             out.data_text.extend_from_slice(found.node.0.text());
             let Ok(a) = extract_interpolator(&found, &usage, per) else {

@@ -38,10 +38,10 @@ fn every_corpus_ifs_is_read_or_refused_for_a_known_reason() {
                     );
                 }
                 Err(r) => {
-                    let known = REASONS.iter().any(|k| r.reason.starts_with(k))
-                        || r.reason == "it has no Coordinate node";
-                    assert!(known, "{name}: unexpected refusal '{}'", r.reason);
-                    *refused.entry(r.reason).or_insert(0) += 1;
+                    let known = REASONS.iter().any(|k| r.to_string().starts_with(k))
+                        || r.to_string() == "it has no Coordinate node";
+                    assert!(known, "{name}: unexpected refusal '{r}'");
+                    *refused.entry(r.to_string()).or_insert(0) += 1;
                 }
             }
         }
@@ -76,13 +76,13 @@ fn every_corpus_interpolator_is_read_or_refused_for_a_known_reason() {
                 match extract_interpolator(&found, &usage, per) {
                     Ok(_) => read[i] += 1,
                     Err(r) => {
-                        let known = r.reason.contains("bound with IS")
-                            || r.reason
+                        let known = r.to_string().contains("bound with IS")
+                            || r.to_string()
                                 .starts_with("it has a field the coded node cannot hold")
-                            || r.reason.starts_with("a ROUTE sends to its")
-                            || r.reason.contains("numbers of keyValue");
-                        assert!(known, "{name}: unexpected refusal '{}'", r.reason);
-                        *refused.entry(r.reason).or_insert(0) += 1;
+                            || r.to_string().starts_with("a ROUTE sends to its")
+                            || r.to_string().contains("numbers of keyValue");
+                        assert!(known, "{name}: unexpected refusal '{r}'");
+                        *refused.entry(r.to_string()).or_insert(0) += 1;
                     }
                 }
             }

@@ -2,6 +2,7 @@
 //! fields are formatted.
 
 pub mod format;
+pub mod kind;
 pub mod protos;
 pub mod read;
 pub mod write;

@@ -1,15 +1,16 @@
 //! The PROTO declarations of the coded nodes (coding-spec §8.2): written once, after the
 //! header, when a file gets its first coded node, and removed when its last one is decoded.
 
+use crate::coded::kind::CodedKind;
 use crate::edit::{line_end_of, TextEdit};
 use crate::syntax_view::ProtoView;
 use wrl_syntax::{NodeKind, Tree};
 
 /// The coded node types.
 pub const CODED_TYPES: [&str; 3] = [
-    "CodedIndexedFaceSet",
-    "CodedPositionInterpolator",
-    "CodedOrientationInterpolator",
+    CodedKind::IndexedFaceSet.coded(),
+    CodedKind::PositionInterpolator.coded(),
+    CodedKind::OrientationInterpolator.coded(),
 ];
 
 /// How the coded PROTOs reach a browser (docs/coded-format.md, "Decoding in a browser").
@@ -263,7 +264,10 @@ pub fn allows_version_2(tree: &Tree) -> bool {
         .child_nodes()
         .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
         .map(ProtoView)
-        .filter(|p| p.name().is_some_and(|t| t.text() == b"CodedIndexedFaceSet"))
+        .filter(|p| {
+            p.name()
+                .is_some_and(|t| t.text() == CodedKind::IndexedFaceSet.coded().as_bytes())
+        })
         .all(|p| {
             p.decls()
                 .any(|d| d.name().is_some_and(|t| t.text() == b"nrm"))

@@ -3,6 +3,7 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
+use crate::coded::kind::CodedKind;
 use crate::coded::read::{
     float_token, read_coded_interpolator, CodedInterpolatorFields, ReadError,
 };
@@ -17,14 +18,12 @@ use wrl_codec::interpolators::{
 };
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
-    for (coded, plain, orientation) in [
-        ("CodedPositionInterpolator", "PositionInterpolator", false),
-        (
-            "CodedOrientationInterpolator",
-            "OrientationInterpolator",
-            true,
-        ),
-    ] {
+    for kind in CodedKind::INTERPOLATORS {
+        let (coded, plain, orientation) = (
+            kind.coded(),
+            kind.plain(),
+            kind == CodedKind::OrientationInterpolator,
+        );
         for found in find_nodes(ctx.tree, coded)
             .into_iter()
             .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))

@@ -4,6 +4,7 @@
 
 use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
+use crate::coded::kind::CodedKind;
 use crate::coded::read::{float_token, read_coded_ifs, CodedArray, CodedIfsFields, PropertyNode};
 use crate::coded::write::{
     indent_at, insert_field_after, remove_field, rename_type, replace_value, token_list,
@@ -15,7 +16,7 @@ use crate::syntax_view::FieldView;
 use wrl_codec::mesh::{decode_mesh, Attribute, CodedMesh, CodedPoints, DecodeError};
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
-    for found in find_nodes(ctx.tree, "CodedIndexedFaceSet")
+    for found in find_nodes(ctx.tree, CodedKind::IndexedFaceSet.coded())
         .into_iter()
         .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
     {
@@ -24,7 +25,7 @@ pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
         out.nodes.push(DecodeOutcome {
             start: node.start(),
             end: node.end(),
-            type_name: "CodedIndexedFaceSet",
+            type_name: CodedKind::IndexedFaceSet.coded(),
             def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
             result,
         });
@@ -272,8 +273,8 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
     let eol = ctx.line_end;
     let inner = |f: &FieldView<'_>| format!("{}  ", indent_at(text, f.0.start() as usize));
     let span = (view.0.start(), view.0.end());
-    let mut edits =
-        vec![rename_type(&view, "IndexedFaceSet").ok_or_else(|| whole(span, "no type name"))?];
+    let mut edits = vec![rename_type(&view, CodedKind::IndexedFaceSet.plain())
+        .ok_or_else(|| whole(span, "no type name"))?];
 
     let flat3: Vec<f32> = mesh.points.iter().flatten().copied().collect();
     if let Some(f) = array_of(&fields.coord, "point") {

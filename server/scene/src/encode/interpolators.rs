@@ -5,8 +5,9 @@
 use super::meshes::step_text;
 use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
+use crate::coded::kind::CodedKind;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
-use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays};
+use crate::extract::{extract_interpolator, find_nodes, Found, InterpolatorArrays, Refusal};
 use wrl_codec::interpolators::{
     encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber,
     KeyOptions, OrientationOptions, OrientationValues, PositionOptions, PositionValues,
@@ -14,10 +15,12 @@ use wrl_codec::interpolators::{
 };
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
-    for (plain, coded, per) in [
-        ("PositionInterpolator", "CodedPositionInterpolator", 3),
-        ("OrientationInterpolator", "CodedOrientationInterpolator", 4),
-    ] {
+    for kind in CodedKind::INTERPOLATORS {
+        let (plain, coded, per) = (
+            kind.plain(),
+            kind.coded(),
+            kind.values_per_key().expect("an interpolator"),
+        );
         for found in find_nodes(ctx.tree, plain)
             .into_iter()
             .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
@@ -57,12 +60,12 @@ fn encode_one(
     ctx: &Context<'_>,
     found: &Found<'_>,
     per: usize,
-) -> Result<(Edits, (String, f64)), String> {
-    let arrays = extract_interpolator(found, &ctx.usage, per).map_err(|r| r.reason)?;
+) -> Result<(Edits, (String, f64)), Refusal> {
+    let arrays = extract_interpolator(found, &ctx.usage, per)?;
     let view = found.node;
     let (key_field, value_field) = match (view.field("key"), view.field("keyValue")) {
         (Some(k), Some(v)) => (k, v),
-        _ => return Err("it has no key or no keyValue".into()),
+        _ => return Err(Refusal::NoKeyOrValue),
     };
     let keys: Vec<PrintedNumber<'_>> = arrays
         .keys
@@ -81,14 +84,15 @@ fn encode_one(
         rename_type(
             &view,
             if per == 3 {
-                "CodedPositionInterpolator"
+                CodedKind::PositionInterpolator.coded()
             } else {
-                "CodedOrientationInterpolator"
+                CodedKind::OrientationInterpolator.coded()
             },
         )
-        .ok_or("no type name")?,
-        replace_value(&key_field, list(&key)).ok_or("no key value")?,
-        replace_value(&value_field, list(&key_value)).ok_or("no keyValue value")?,
+        .ok_or(Refusal::MissingText("no type name"))?,
+        replace_value(&key_field, list(&key)).ok_or(Refusal::MissingText("no key value"))?,
+        replace_value(&value_field, list(&key_value))
+            .ok_or(Refusal::MissingText("no keyValue value"))?,
         insert_field_after(
             text,
             key_field.0.end() as usize,
@@ -140,7 +144,7 @@ fn code_positions(
     ctx: &Context<'_>,
     keys: &[PrintedNumber<'_>],
     arrays: &InterpolatorArrays,
-) -> Result<Coding, String> {
+) -> Result<Coding, Refusal> {
     let values: Vec<[f64; 3]> = arrays
         .values
         .chunks_exact(3)
@@ -161,7 +165,7 @@ fn code_positions(
             values: values_opt,
         }
     };
-    let enc = encode_position_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
+    let enc = encode_position_interpolator(keys, &values, &opts)?;
     let r = &enc.report;
     let detail = format!(
         "{} keys, key scale {}{}, position step {}{}, largest error {:.3e}",
@@ -193,7 +197,7 @@ fn code_orientations(
     ctx: &Context<'_>,
     keys: &[PrintedNumber<'_>],
     arrays: &InterpolatorArrays,
-) -> Result<Coding, String> {
+) -> Result<Coding, Refusal> {
     let values: Vec<[f64; 4]> = arrays
         .values
         .chunks_exact(4)
@@ -209,7 +213,7 @@ fn code_orientations(
             },
         }
     };
-    let enc = encode_orientation_interpolator(keys, &values, &opts).map_err(|e| e.to_string())?;
+    let enc = encode_orientation_interpolator(keys, &values, &opts)?;
     let r = &enc.report;
     let c = enc.coded;
     let max_error = r

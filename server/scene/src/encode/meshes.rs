@@ -4,11 +4,12 @@
 
 use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
+use crate::coded::kind::CodedKind;
 use crate::coded::write::{
     indent_at, insert_field_after, plain_f32, rename_type, replace_value, token_list,
 };
 use crate::edit::TextEdit;
-use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays};
+use crate::extract::{extract_ifs, find_nodes, Found, IfsArrays, Refusal};
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::interpolators::format_f32;
 use wrl_codec::mesh::{
@@ -42,7 +43,7 @@ pub enum Predictor {
 }
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
-    for found in find_nodes(ctx.tree, "IndexedFaceSet")
+    for found in find_nodes(ctx.tree, CodedKind::IndexedFaceSet.plain())
         .into_iter()
         .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
     {
@@ -54,7 +55,7 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
         out.nodes.push(NodeOutcome {
             start: found.node.0.start(),
             end: found.node.0.end(),
-            type_name: "IndexedFaceSet",
+            type_name: CodedKind::IndexedFaceSet.plain(),
             def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
             result,
         });
@@ -235,18 +236,12 @@ pub(crate) fn points_text<const D: usize>(
     indent: &str,
     line_end: &str,
 ) -> String {
-    let tokens: Vec<String> = match points {
-        CodedPoints::Raw(raw) => raw.iter().flatten().map(|&x| format_f32(x)).collect(),
-        CodedPoints::Grid {
-            residuals, anchor, ..
-        } => residuals
-            .iter()
-            .flatten()
-            .map(|r| r.to_string())
-            .chain(anchor.iter().map(|&x| format_f32(x)))
-            .collect(),
-    };
-    token_list(&tokens, CODED_TOKENS_PER_LINE, indent, line_end)
+    token_list(
+        &points.point_tokens(),
+        CODED_TOKENS_PER_LINE,
+        indent,
+        line_end,
+    )
 }
 
 /// A step field's text: a float, or the integer -d of the decimal grid.
@@ -286,51 +281,55 @@ fn version_edit(view: &NodeView<'_>, text: &[u8], version: i32, eol: &str) -> Op
     Some(TextEdit::insert_at(at, format!("version {version}{after}")))
 }
 
-fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), String> {
+fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Coded), Refusal> {
     let view = found.node;
     if let Some(f) = view
         .fields()
         .filter_map(|f| f.name())
         .find(|n| !HOLDABLE.iter().any(|h| h.as_bytes() == n.text()))
     {
-        return Err(format!(
-            "it has a field the coded node cannot hold: {}",
-            f.text_lossy()
-        ));
+        return Err(Refusal::UnholdableField {
+            name: f.text_lossy().into_owned(),
+        });
     }
-    let arrays = extract_ifs(found, &ctx.usage).map_err(|r| r.reason)?;
+    let arrays = extract_ifs(found, &ctx.usage)?;
     if arrays.points.is_empty() {
-        return Err("its Coordinate has no points (filled at run time?)".into());
+        return Err(Refusal::NoPoints);
     }
-    let (coded, report) =
-        encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays)).map_err(|r| r.message)?;
+    let (coded, report) = encode_mesh_report(&mesh_input(&arrays), &options(ctx, &arrays))?;
     let text = ctx.tree.text();
     let eol = ctx.line_end;
     // Continued lines of coded lists start at column 0: indentation there costs 2-3% after
     // gzip and helps nobody read residuals.
     let inner = |_: &FieldView<'_>| String::new();
-    let mut edits = vec![rename_type(&view, "CodedIndexedFaceSet").ok_or("no type name")?];
+    let mut edits = vec![rename_type(&view, CodedKind::IndexedFaceSet.coded())
+        .ok_or(Refusal::MissingText("no type name"))?];
     if coded.version != 1 {
-        edits.push(version_edit(&view, text, coded.version, eol).ok_or("no field")?);
+        edits.push(
+            version_edit(&view, text, coded.version, eol)
+                .ok_or(Refusal::MissingText("no field"))?,
+        );
     }
 
-    let coord_point =
-        property_array(&view, "coord", "point").ok_or("its Coordinate has no point field")?;
+    let coord_point = property_array(&view, "coord", "point")
+        .ok_or(Refusal::MissingText("its Coordinate has no point field"))?;
     edits.push(
         replace_value(
             &coord_point,
             points_text(&coded.coord, &inner(&coord_point), eol),
         )
-        .ok_or("no point value")?,
+        .ok_or(Refusal::MissingText("no point value"))?,
     );
-    let coord_index = view.field("coordIndex").ok_or("it has no coordIndex")?;
+    let coord_index = view
+        .field("coordIndex")
+        .ok_or(Refusal::MissingText("it has no coordIndex"))?;
     let labels: Vec<i64> = coded.coord_index.iter().map(|&v| v as i64).collect();
     edits.push(
         replace_value(
             &coord_index,
             token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
         )
-        .ok_or("no coordIndex value")?,
+        .ok_or(Refusal::MissingText("no coordIndex value"))?,
     );
     let mut after_index = format!(
         "{eol}{}pos {}",
@@ -362,11 +361,12 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     ));
 
     if let Some(tex) = &coded.tex_coord {
-        let tex_point = property_array(&view, "texCoord", "point")
-            .ok_or("its TextureCoordinate has no point field")?;
+        let tex_point = property_array(&view, "texCoord", "point").ok_or(Refusal::MissingText(
+            "its TextureCoordinate has no point field",
+        ))?;
         edits.push(
             replace_value(&tex_point, points_text(tex, &inner(&tex_point), eol))
-                .ok_or("no texCoord point value")?,
+                .ok_or(Refusal::MissingText("no texCoord point value"))?,
         );
         let after = match view.field("texCoordIndex") {
             Some(ti) => {
@@ -376,7 +376,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
                         &ti,
                         token_list(&bits, CODED_TOKENS_PER_LINE, &inner(&ti), eol),
                     )
-                    .ok_or("no texCoordIndex value")?,
+                    .ok_or(Refusal::MissingText("no texCoordIndex value"))?,
                 );
                 ti.0.end()
             }
@@ -414,10 +414,13 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             continue;
         };
         if c.values != o.values {
-            let f = property_array(&view, field, array)
-                .ok_or_else(|| format!("its {field} node has no {array} field"))?;
+            let f = property_array(&view, field, array).ok_or_else(|| Refusal::MissingArray {
+                field: field.to_string(),
+                array: array.to_string(),
+            })?;
             edits.push(
-                replace_value(&f, vectors_text(&c.values, &inner(&f), eol)).ok_or("no value")?,
+                replace_value(&f, vectors_text(&c.values, &inner(&f), eol))
+                    .ok_or(Refusal::MissingText("no value"))?,
             );
         }
         if field == "normal" && coded.nrm != 0 {
@@ -438,7 +441,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
                         &f,
                         token_list(&index, CODED_TOKENS_PER_LINE, &inner(&f), eol),
                     )
-                    .ok_or("no value")?,
+                    .ok_or(Refusal::MissingText("no value"))?,
                 ),
                 None => {
                     let after = view.field(field).expect("attribute field present");
@@ -480,7 +483,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     Ok((
         edits,
         Coded {
-            coded_type: "CodedIndexedFaceSet",
+            coded_type: CodedKind::IndexedFaceSet.coded(),
             detail,
             max_error: report.position_error,
         },

@@ -7,8 +7,10 @@ pub(crate) mod meshes;
 
 pub use meshes::Predictor;
 
+use crate::coded::kind::CodedKind;
 use crate::coded::protos;
 use crate::edit::TextEdit;
+pub use crate::extract::Refusal;
 use crate::usage::Usage;
 use wrl_syntax::Tree;
 
@@ -75,7 +77,7 @@ pub struct NodeOutcome {
     pub type_name: &'static str,
     pub def_name: Option<String>,
     /// What coding did, or why the node was left as it is.
-    pub result: Result<Coded, String>,
+    pub result: Result<Coded, Refusal>,
 }
 
 /// A coded node's summary for reports.
@@ -113,7 +115,7 @@ pub(crate) struct Context<'a> {
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
 /// node can grow, since its coded form has more fields).
-pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), String> {
+pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Refusal> {
     if !ctx.options.only_if_smaller {
         return Ok(());
     }
@@ -122,9 +124,10 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Strin
     if added < removed {
         Ok(())
     } else {
-        Err(format!(
-            "coding would not make it smaller ({removed} bytes would become {added})"
-        ))
+        Err(Refusal::NotSmaller {
+            before: removed,
+            after: added,
+        })
     }
 }
 
@@ -215,9 +218,8 @@ pub fn keep_if_smaller_after_gzip(
         return true;
     }
     if !encoded.edits.is_empty() {
-        let why = "coding would make the file larger after gzip (the coded PROTO declarations and their decoders cost more than the nodes save)";
         for n in encoded.nodes.iter_mut().filter(|n| n.result.is_ok()) {
-            n.result = Err(why.to_string());
+            n.result = Err(Refusal::FileLarger);
         }
         encoded.edits.clear();
     }
@@ -240,16 +242,17 @@ pub fn scene_diagonal(tree: &Tree) -> f64 {
     };
     // The Coordinates of coded meshes hold residuals, not positions: a file coded in part
     // (one node at a time from the editor, or `--only`) must not measure them.
-    let coded_coords: Vec<u32> = crate::extract::find_nodes(tree, "CodedIndexedFaceSet")
-        .iter()
-        .filter_map(|f| match f.node.field("coord").and_then(|c| c.value()) {
-            Some(crate::syntax_view::Value::Node(n)) => Some(n.end()),
-            _ => None,
-        })
-        .collect();
+    let coded_coords: Vec<u32> =
+        crate::extract::find_nodes(tree, CodedKind::IndexedFaceSet.coded())
+            .iter()
+            .filter_map(|f| match f.node.field("coord").and_then(|c| c.value()) {
+                Some(crate::syntax_view::Value::Node(n)) => Some(n.end()),
+                _ => None,
+            })
+            .collect();
     for (ty, field) in [
         ("Coordinate", "point"),
-        ("PositionInterpolator", "keyValue"),
+        (CodedKind::PositionInterpolator.plain(), "keyValue"),
     ] {
         for found in crate::extract::find_nodes(tree, ty)
             .into_iter()

@@ -27,12 +27,13 @@ pub struct IfsArrays {
     pub normals_owned: bool,
 }
 
-fn chunks<const N: usize>(values: &[f64], what: &str) -> Result<Vec<[f64; N]>, Refusal> {
+fn chunks<const N: usize>(values: &[f64], what: &'static str) -> Result<Vec<[f64; N]>, Refusal> {
     if !values.len().is_multiple_of(N) {
-        return Err(Refusal::new(format!(
-            "{what} holds {} numbers, not a multiple of {N}",
-            values.len()
-        )));
+        return Err(Refusal::NotAMultiple {
+            what,
+            count: values.len(),
+            per: N,
+        });
     }
     Ok(values
         .chunks_exact(N)
@@ -53,7 +54,10 @@ fn flag(view: &NodeView<'_>, name: &str) -> bool {
 fn index_field(view: &NodeView<'_>, name: &str) -> Result<Vec<i32>, Refusal> {
     match view.field(name).and_then(|f| f.value()) {
         None => Ok(Vec::new()),
-        Some(v) => ints(&v).map_err(|e| Refusal::new(format!("{name}: {}", e.message))),
+        Some(v) => ints(&v).map_err(|e| Refusal::BadNumbers {
+            field: name.to_string(),
+            message: e.message,
+        }),
     }
 }
 
@@ -73,7 +77,9 @@ fn property<'a>(
     let node = match value {
         Value::Node(n) => NodeView(n),
         Value::Use(_) if must_own => {
-            return Err(Refusal::new(format!("its {field} node is shared (USE)")))
+            return Err(Refusal::SharedByUse {
+                field: field.to_string(),
+            })
         }
         Value::Use(_) => return Ok(None),
         Value::Sf(n)
@@ -82,26 +88,35 @@ fn property<'a>(
         {
             return Ok(None)
         }
-        _ => return Err(Refusal::new(format!("{field} does not hold a node"))),
+        _ => {
+            return Err(Refusal::NotANode {
+                field: field.to_string(),
+            })
+        }
     };
     if must_own && usage.is_shared_or_routed(node.0.start()) {
         let name = usage
             .node(node.0.start())
             .map(|u| u.name.clone())
             .unwrap_or_default();
-        return Err(Refusal::new(format!(
-            "its {field} node '{name}' is USE'd elsewhere or routed"
-        )));
+        return Err(Refusal::SharedOrRouted {
+            field: field.to_string(),
+            name,
+        });
     }
     match node.field(array).and_then(|f| f.value()) {
         None => Ok(Some(super::Numbers {
             values: Vec::new(),
             decimals: Some(0),
         })),
-        Some(Value::Is(_)) => Err(Refusal::new(format!("{field}.{array} is bound with IS"))),
-        Some(v) => floats(&v)
-            .map(Some)
-            .map_err(|e| Refusal::new(format!("{field}.{array}: {}", e.message))),
+        Some(Value::Is(_)) => Err(Refusal::ArrayBoundWithIs {
+            field: field.to_string(),
+            array: array.to_string(),
+        }),
+        Some(v) => floats(&v).map(Some).map_err(|e| Refusal::BadNumbers {
+            field: format!("{field}.{array}"),
+            message: e.message,
+        }),
     }
 }
 
@@ -109,21 +124,19 @@ fn property<'a>(
 pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusal> {
     let view = found.node;
     if view.0.text().is_empty() || has_kind(view.0, NodeKind::Error) {
-        return Err(Refusal::new("the node has syntax errors"));
+        return Err(Refusal::SyntaxErrors);
     }
     if found.in_proto && has_kind(view.0, NodeKind::Is) {
-        return Err(Refusal::new("a field is bound with IS inside a PROTO body"));
+        return Err(Refusal::BoundWithIs { fields: None });
     }
     if let Some(u) = usage.node(view.0.start()) {
         if !u.routed_in.is_empty() {
-            return Err(Refusal::new(format!(
-                "a ROUTE sends to its {}",
-                u.routed_in[0]
-            )));
+            return Err(Refusal::RoutedTo {
+                event: u.routed_in[0].clone(),
+            });
         }
     }
-    let coord = property(&view, "coord", "point", usage, true)?
-        .ok_or_else(|| Refusal::new("it has no Coordinate node"))?;
+    let coord = property(&view, "coord", "point", usage, true)?.ok_or(Refusal::NoCoordinate)?;
     let coord_index = index_field(&view, "coordIndex")?;
     let tex = property(&view, "texCoord", "point", usage, true)?;
     let tex_index = index_field(&view, "texCoordIndex")?;
@@ -188,18 +201,18 @@ mod tests {
 
     #[test]
     fn refuses_what_cannot_be_coded_safely() {
-        let reason = |src: &str| extract(src).pop().unwrap().unwrap_err().reason;
+        let reason = |src: &str| extract(src).pop().unwrap().unwrap_err().to_string();
         assert_eq!(
             reason("DEF C Coordinate { point [ 0 0 0 ] }\nShape { geometry IndexedFaceSet { coord USE C coordIndex [ 0 0 0 ] } }"),
             "its coord node is shared (USE)"
         );
         let both = extract("Shape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nShape { geometry IndexedFaceSet { coord USE C } }\n");
         assert_eq!(
-            both[0].as_ref().unwrap_err().reason,
+            both[0].as_ref().unwrap_err().to_string(),
             "its coord node 'C' is USE'd elsewhere or routed"
         );
         assert_eq!(
-            both[1].as_ref().unwrap_err().reason,
+            both[1].as_ref().unwrap_err().to_string(),
             "its coord node is shared (USE)"
         );
         assert_eq!(
@@ -226,7 +239,7 @@ mod tests {
         assert!(extract(src)[0].is_ok());
         let src = "DEF K Color { color [ 1 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K } }";
         assert_eq!(
-            extract(src)[0].as_ref().unwrap_err().reason,
+            extract(src)[0].as_ref().unwrap_err().to_string(),
             "its color node is shared (USE)"
         );
     }

@@ -32,7 +32,7 @@ pub fn extract_interpolator(
 ) -> Result<InterpolatorArrays, Refusal> {
     let view = found.node;
     if has_kind(view.0, NodeKind::Error) {
-        return Err(Refusal::new("the node has syntax errors"));
+        return Err(Refusal::SyntaxErrors);
     }
     if found.in_proto && has_kind(view.0, NodeKind::Is) {
         let bound = view
@@ -42,10 +42,9 @@ pub fn extract_interpolator(
             .map(|n| n.text_lossy().into_owned());
         let bound: Vec<String> = bound.collect();
         if bound.iter().any(|b| b == "key" || b == "keyValue") {
-            return Err(Refusal::new(format!(
-                "{} is bound with IS inside a PROTO body",
-                bound.join(", ")
-            )));
+            return Err(Refusal::BoundWithIs {
+                fields: Some(bound.join(", ")),
+            });
         }
     }
     // The coded PROTOs have key and keyValue, and the events (which a PROTO body may bind).
@@ -55,10 +54,9 @@ pub fn extract_interpolator(
         _ => false,
     };
     if let Some(other) = view.fields().find(|f| !holdable(f)).and_then(|f| f.name()) {
-        return Err(Refusal::new(format!(
-            "it has a field the coded node cannot hold: {}",
-            other.text_lossy()
-        )));
+        return Err(Refusal::UnholdableField {
+            name: other.text_lossy().into_owned(),
+        });
     }
     if let Some(u) = usage.node(view.0.start()) {
         if let Some(e) = u
@@ -66,7 +64,7 @@ pub fn extract_interpolator(
             .iter()
             .find(|e| matches!(e.as_str(), "key" | "set_key" | "keyValue" | "set_keyValue"))
         {
-            return Err(Refusal::new(format!("a ROUTE sends to its {e}")));
+            return Err(Refusal::RoutedTo { event: e.clone() });
         }
     }
     let keys = match view.field("key").and_then(|f| f.value()) {
@@ -78,15 +76,17 @@ pub fn extract_interpolator(
             values: Vec::new(),
             decimals: Some(0),
         },
-        Some(v) => floats(&v).map_err(|e| Refusal::new(format!("keyValue: {}", e.message)))?,
+        Some(v) => floats(&v).map_err(|e| Refusal::BadNumbers {
+            field: "keyValue".to_string(),
+            message: e.message,
+        })?,
     };
     if values.values.len() != keys.len() * per_value {
-        return Err(Refusal::new(format!(
-            "{} keys but {} numbers of keyValue (expected {} per key)",
-            keys.len(),
-            values.values.len(),
-            per_value
-        )));
+        return Err(Refusal::KeyCount {
+            keys: keys.len(),
+            numbers: values.values.len(),
+            per: per_value,
+        });
     }
     Ok(InterpolatorArrays {
         keys,
@@ -99,15 +99,12 @@ fn printed_keys(value: &Value<'_>) -> Result<Vec<PrintedKey>, Refusal> {
     let text = match value {
         Value::NumArray(t) => t.text(),
         Value::Sf(n) | Value::Mf(n) => n.text(),
-        _ => return Err(Refusal::new("key does not hold numbers")),
+        _ => return Err(Refusal::KeyNotNumbers),
     };
     numbers::words(text)
         .map(|(_, w)| {
-            let value = numbers::parse_float(w).ok_or_else(|| {
-                Refusal::new(format!(
-                    "key '{}' is not a number",
-                    String::from_utf8_lossy(w)
-                ))
+            let value = numbers::parse_float(w).ok_or_else(|| Refusal::KeyNotANumber {
+                word: String::from_utf8_lossy(w).into_owned(),
             })?;
             Ok(PrintedKey {
                 text: String::from_utf8_lossy(w).into_owned(),
@@ -158,7 +155,7 @@ mod tests {
                 .pop()
                 .unwrap()
                 .unwrap_err()
-                .reason
+                .to_string()
         };
         assert_eq!(r("DEF O OrientationInterpolator { }\nDEF S Script { eventOut MFFloat k }\nROUTE S.k TO O.set_key"), "a ROUTE sends to its set_key");
         assert_eq!(r("PROTO P [ field MFRotation v [] ] { OrientationInterpolator { key [ 0 ] keyValue IS v } }"), "keyValue is bound with IS inside a PROTO body");

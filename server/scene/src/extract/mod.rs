@@ -4,27 +4,15 @@
 mod ifs;
 mod interpolator;
 mod numbers;
+mod refusal;
 
 pub use ifs::{extract_ifs, IfsArrays};
 pub use interpolator::{extract_interpolator, InterpolatorArrays, PrintedKey};
 pub use numbers::{floats as floats_of, ints as ints_of, Numbers, NumbersError};
+pub use refusal::Refusal;
 
 use crate::syntax_view::NodeView;
 use wrl_syntax::{NodeKind, SyntaxNode, Tree};
-
-/// Why a node is left as it is.
-#[derive(Clone, PartialEq, Eq, Debug)]
-pub struct Refusal {
-    pub reason: String,
-}
-
-impl Refusal {
-    pub fn new(reason: impl Into<String>) -> Refusal {
-        Refusal {
-            reason: reason.into(),
-        }
-    }
-}
 
 /// A node of a given type found in the tree, and whether it lies in a PROTO body.
 #[derive(Clone, Copy, Debug)]
