@@ -10,7 +10,7 @@
 
 use std::collections::HashMap;
 
-use crate::field_type::{Access, FieldType, NodeClasses};
+use crate::field_type::{find_declared, Access, FieldType, NodeClasses};
 use crate::node_table::{self, NodeDef};
 use crate::syntax_view::{
     is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
@@ -426,16 +426,7 @@ impl Builder {
             TypeRef::Builtin(def) => def.field(name).map(|f| (Some(f.ty), f.accepts)),
             TypeRef::Proto(p) => {
                 let decls = &self.index.protos[p].decls;
-                let exact = decls.iter().find(|d| d.name == name);
-                let implied = || {
-                    let base = name
-                        .strip_prefix("set_")
-                        .or_else(|| name.strip_suffix("_changed"))?;
-                    decls
-                        .iter()
-                        .find(|d| d.name == base && d.access == Access::ExposedField)
-                };
-                exact.or_else(implied).map(|d| {
+                find_declared(decls, name, |d| &d.name, |d| d.access).map(|d| {
                     (
                         d.ty,
                         if d.ty.is_some_and(FieldType::is_node) {

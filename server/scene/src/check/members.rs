@@ -4,7 +4,7 @@
 use std::cell::Cell;
 use std::rc::Rc;
 
-use crate::field_type::{Access, FieldType, NodeClasses};
+use crate::field_type::{find_declared, Access, FieldType, NodeClasses};
 use crate::node_table::{self, NodeDef};
 
 /// A field, eventIn or eventOut declared by a PROTO, EXTERNPROTO or Script.
@@ -94,16 +94,7 @@ fn implied_role(declared: &str, used: &str, access: Access) -> Access {
 }
 
 fn decl_member(decls: &[Decl], name: &str) -> Option<Member> {
-    let exact = decls.iter().find(|d| d.name == name);
-    let implied = || {
-        let base = name
-            .strip_prefix("set_")
-            .or_else(|| name.strip_suffix("_changed"))?;
-        decls
-            .iter()
-            .find(|d| d.name == base && d.access == Access::ExposedField)
-    };
-    let d = exact.or_else(implied)?;
+    let d = find_declared(decls, name, |d| &d.name, |d| d.access)?;
     let accepts = if d.ty.is_some_and(FieldType::is_node) {
         d.accepts.get()
     } else {
