@@ -2,6 +2,8 @@
 //! coded file checks cleanly, and decoding gives back the keys and values within the
 //! tolerances (every interpolator of animated/ and features/, or a checked refusal).
 
+mod support;
+
 use wrl_codec::interpolators::rotation_angle_between;
 use wrl_scene::decode::decode_tree;
 use wrl_scene::edit::apply_edits;
@@ -224,16 +226,7 @@ fn a_lossless_step_prints_as_an_integer() {
         "{:?}",
         enc.nodes[0].result
     );
-    let decode = |text: &str| {
-        let t = parse(text.as_bytes().to_vec());
-        let dec = decode_tree(&t);
-        assert!(
-            dec.nodes.iter().all(|n| n.result.is_ok()),
-            "{:?}",
-            dec.nodes
-        );
-        String::from_utf8(apply_edits(t.text(), &dec.edits)).unwrap()
-    };
+    let decode = support::decode_text;
     let back = decode(&coded);
     assert!(
         back.contains(

@@ -4,6 +4,8 @@
 //! Ignored by default (about 25 s in release):
 //! `cargo test --release -p wrl-scene --test lossless_corpus -- --ignored --nocapture`.
 
+mod support;
+
 use wrl_scene::decode::decode_tree;
 use wrl_scene::edit::apply_edits;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
@@ -107,18 +109,11 @@ fn interps(tree: &Tree) -> Vec<Option<(Vec<u32>, Vec<u32>)>> {
 #[ignore]
 fn the_lossless_corpus_decodes_to_the_same_f32_values() {
     let (mut meshes, mut ints, mut fails) = (0, 0, Vec::new());
-    let files = wrl_corpus::corpus_files();
+    let files = support::coded_category_files();
     if files.is_empty() {
         return;
     }
-    for (name, content) in files {
-        if !["animated/", "meshes/", "cad/", "features/"]
-            .iter()
-            .any(|c| name.starts_with(c))
-        {
-            continue;
-        }
-        let Ok(bytes) = content else { continue };
+    for (name, bytes) in files {
         let tree = parse(bytes);
         if wrl_scene::check(&tree).iter().any(|d| d.code == "syntax") {
             continue;

@@ -3,6 +3,8 @@
 //! corpus decodes to the same polygons (same cyclic corner order) within the tolerance, or is
 //! refused for a reason.
 
+mod support;
+
 use std::collections::HashMap;
 
 use wrl_corpus::geometry::{faces, same_polygons};
@@ -109,14 +111,7 @@ fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
     let mut normals_checked = 0;
     let mut coded = 0;
     let mut refused = Vec::new();
-    for (name, content) in wrl_corpus::corpus_files() {
-        if !["animated/", "meshes/", "cad/", "features/"]
-            .iter()
-            .any(|c| name.starts_with(c))
-        {
-            continue;
-        }
-        let Ok(bytes) = content else { continue };
+    for (name, bytes) in support::coded_category_files() {
         let tree = parse(bytes);
         let before_diags = wrl_scene::check(&tree);
         if before_diags.iter().any(|d| d.code == "syntax") {
@@ -317,16 +312,7 @@ Shape { geometry IndexedFaceSet {
             as_floats.contains(".0 ") && as_floats.contains("e0 "),
             "{as_floats}"
         );
-        let decode = |text: &str| {
-            let t = parse(text.as_bytes().to_vec());
-            let dec = decode_tree(&t);
-            assert!(
-                dec.nodes.iter().all(|n| n.result.is_ok()),
-                "{:?}",
-                dec.nodes
-            );
-            String::from_utf8(apply_edits(t.text(), &dec.edits)).unwrap()
-        };
+        let decode = support::decode_text;
         assert_eq!(decode(&as_floats), decode(&coded));
     }
 }

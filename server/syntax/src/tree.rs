@@ -153,6 +153,33 @@ impl Tree {
         out
     }
 
+    /// Whether the tokens tile the text: each starts where the one before it ends and the last
+    /// ends at the end. The parser's guarantee, checked by the round-trip tests and the fuzzer;
+    /// the error names the first byte where it breaks.
+    pub fn check_tiling(&self) -> Result<(), String> {
+        fn walk(node: SyntaxNode<'_>, at: &mut u32) -> Result<(), String> {
+            for child in node.children() {
+                if child.start() != *at {
+                    return Err(format!("gap or overlap at byte {at}"));
+                }
+                match child {
+                    SyntaxElement::Node(n) => walk(n, at)?,
+                    SyntaxElement::Token(t) => *at = t.end(),
+                }
+            }
+            Ok(())
+        }
+        let mut at = 0;
+        walk(self.root(), &mut at)?;
+        if at as usize != self.text.len() {
+            return Err(format!(
+                "tokens end at byte {at}, the text at {}",
+                self.text.len()
+            ));
+        }
+        Ok(())
+    }
+
     /// Every error node with its byte range and message, in text order.
     pub fn errors(&self) -> Vec<SyntaxError> {
         let mut out = Vec::new();

@@ -1,16 +1,6 @@
 //! The tree prints back byte for byte on every corpus file, and its tokens tile the input.
 
-use wrl_syntax::{parse, SyntaxElement, SyntaxNode};
-
-fn check_tiling(node: SyntaxNode<'_>, at: &mut u32) {
-    for child in node.children() {
-        assert_eq!(child.start(), *at, "gap or overlap at byte {at}");
-        match child {
-            SyntaxElement::Node(n) => check_tiling(n, at),
-            SyntaxElement::Token(t) => *at = t.end(),
-        }
-    }
-}
+use wrl_syntax::parse;
 
 #[test]
 fn every_corpus_file_prints_back_byte_for_byte() {
@@ -22,13 +12,9 @@ fn every_corpus_file_prints_back_byte_for_byte() {
             tree.print() == bytes,
             "{name}: printed tree differs from the input"
         );
-        let mut at = 0;
-        check_tiling(tree.root(), &mut at);
-        assert_eq!(
-            at as usize,
-            bytes.len(),
-            "{name}: tokens do not cover the input"
-        );
+        if let Err(e) = tree.check_tiling() {
+            panic!("{name}: {e}");
+        }
         checked += 1;
     }
     eprintln!("round trip held on {checked} files");
