@@ -372,6 +372,24 @@ impl std::ops::BitOr for NodeClasses {
 // Tests
 // ---------------------------------------------------------------------------
 
+/// The declaration among `decls` that the name `used` refers to: the one of that name, or the
+/// exposedField whose event it is (`set_x` and `x_changed` are the events of exposedField `x`).
+pub fn find_declared<'a, D>(
+    decls: &'a [D],
+    used: &str,
+    name_of: impl Fn(&D) -> &str,
+    access_of: impl Fn(&D) -> Access,
+) -> Option<&'a D> {
+    decls.iter().find(|d| name_of(d) == used).or_else(|| {
+        let base = used
+            .strip_prefix("set_")
+            .or_else(|| used.strip_suffix("_changed"))?;
+        decls
+            .iter()
+            .find(|d| name_of(d) == base && access_of(d) == Access::ExposedField)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -563,22 +581,4 @@ mod tests {
             assert_eq!(c.describe(), w);
         }
     }
-}
-
-/// The declaration among `decls` that the name `used` refers to: the one of that name, or the
-/// exposedField whose event it is (`set_x` and `x_changed` are the events of exposedField `x`).
-pub fn find_declared<'a, D>(
-    decls: &'a [D],
-    used: &str,
-    name_of: impl Fn(&D) -> &str,
-    access_of: impl Fn(&D) -> Access,
-) -> Option<&'a D> {
-    decls.iter().find(|d| name_of(d) == used).or_else(|| {
-        let base = used
-            .strip_prefix("set_")
-            .or_else(|| used.strip_suffix("_changed"))?;
-        decls
-            .iter()
-            .find(|d| name_of(d) == base && access_of(d) == Access::ExposedField)
-    })
 }
