@@ -1,5 +1,5 @@
 //! Peak heap use of a full parse, as a multiple of the file size, measured by a counting
-//! global allocator (peak_alloc). Parses the generated 50 MB IndexedFaceSet scene and the largest corpus
+//! global allocator. Parses the generated 50 MB IndexedFaceSet scene and the largest corpus
 //! file (when the corpus is there).
 //!
 //! Run: `cargo run --release -p wrl-syntax --example peak_memory`
@@ -7,14 +7,63 @@
 #[path = "../benches/support/mod.rs"]
 mod support;
 
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 use std::time::Instant;
 
-use peak_alloc::PeakAlloc;
+/// Counts live heap bytes and their high-water mark.
+struct Counting;
 
-/// Counts live heap bytes and their high-water mark (the crate keeps the allocator's unsafe
-/// code out of this workspace, which forbids it).
+static CURRENT: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+fn grew(n: usize) {
+    let now = CURRENT.fetch_add(n, Relaxed) + n;
+    PEAK.fetch_max(now, Relaxed);
+}
+
+fn shrank(n: usize) {
+    CURRENT.fetch_sub(n, Relaxed);
+}
+
+// The one unsafe code of this crate (Cargo.toml denies it elsewhere): a global allocator is an
+// unsafe trait. It forwards realloc to the system's, so a buffer that grows in place counts
+// only its growth, as it costs.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let p = System.alloc(layout);
+        if !p.is_null() {
+            grew(layout.size());
+        }
+        p
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        let p = System.alloc_zeroed(layout);
+        if !p.is_null() {
+            grew(layout.size());
+        }
+        p
+    }
+    unsafe fn dealloc(&self, p: *mut u8, layout: Layout) {
+        System.dealloc(p, layout);
+        shrank(layout.size());
+    }
+    unsafe fn realloc(&self, p: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let q = System.realloc(p, layout, new_size);
+        if !q.is_null() {
+            if new_size >= layout.size() {
+                grew(new_size - layout.size());
+            } else {
+                shrank(layout.size() - new_size);
+            }
+        }
+        q
+    }
+}
+
 #[global_allocator]
-static ALLOCATOR: PeakAlloc = PeakAlloc;
+static ALLOCATOR: Counting = Counting;
 
 fn mb(n: usize) -> String {
     format!("{:.1} MB", n as f64 / 1e6)
@@ -23,23 +72,23 @@ fn mb(n: usize) -> String {
 /// Peak heap during a parse, text included, as a multiple of the file size.
 fn peak_ratio(bytes: Vec<u8>) -> f64 {
     let len = bytes.len();
-    let before = ALLOCATOR.current_usage(); // includes the text, which the tree takes over
-    ALLOCATOR.reset_peak_usage();
+    let before = CURRENT.load(Relaxed); // includes the text, which the tree takes over
+    PEAK.store(before, Relaxed);
     let tree = wrl_syntax::parse(bytes);
-    let ratio = (ALLOCATOR.peak_usage() - before + len) as f64 / len as f64;
+    let ratio = (PEAK.load(Relaxed) - before + len) as f64 / len as f64;
     drop(tree);
     ratio
 }
 
 fn measure(name: &str, bytes: Vec<u8>) {
     let len = bytes.len();
-    let before = ALLOCATOR.current_usage(); // includes the text, which the tree takes over
-    ALLOCATOR.reset_peak_usage();
+    let before = CURRENT.load(Relaxed); // includes the text, which the tree takes over
+    PEAK.store(before, Relaxed);
     let started = Instant::now();
     let tree = wrl_syntax::parse(bytes);
     let elapsed = started.elapsed();
-    let peak = ALLOCATOR.peak_usage();
-    let after = ALLOCATOR.current_usage();
+    let peak = PEAK.load(Relaxed);
+    let after = CURRENT.load(Relaxed);
     let during = peak - before;
     let retained = after - before;
     println!(
