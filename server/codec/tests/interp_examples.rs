@@ -110,15 +110,8 @@ fn figure_3_key_scale_160() {
     let texts = figure_3_key_texts();
     assert_eq!(&texts[1..4], ["0.0188", "0.1125", "0.1312"]);
     assert_eq!(texts[33], "0.9937");
-    let keys: Vec<PrintedNumber> = texts
-        .iter()
-        .map(|t| PrintedNumber::parse(t).unwrap())
-        .collect();
-    let values: Vec<[f64; 4]> = (0..35).map(|i| [0.0, 1.0, 0.0, i as f64 * 0.01]).collect();
-    let enc =
-        encode_orientation_interpolator(&keys, &values, &OrientationOptions::default()).unwrap();
-    assert_eq!(enc.coded.ks, 160);
-    assert_eq!(enc.report.keys.source, ScaleSource::Strict);
+    // The worked example of docs/interpolator-coding.md §6(c): this field decodes to frame/160
+    // (0.0188 comes back as 3/160 = 0.01875).
     let mut expect = vec!["0.0".to_string(), "-1".into(), "11".into()];
     expect.extend(std::iter::repeat_n("-1".to_string(), 9));
     expect.extend(std::iter::repeat_n("-2".to_string(), 8));
@@ -128,17 +121,38 @@ fn figure_3_key_scale_160() {
     ] {
         expect.push(r.to_string());
     }
-    assert_eq!(format_numbers(&enc.coded.key), expect.join(" "));
-    // The repair: 0.0188 comes back as 3/160 = 0.01875, and every key as frame/160.
-    let (k, _) = decode_orientation_interpolator(&enc.coded).unwrap();
+    let coded = CodedOrientationInterpolator {
+        version: 1,
+        key: tokens(&expect.join(" ")),
+        ks: 160,
+        key_value: (0..35 * 4).map(|_| CodedNumber::Raw(0.0)).collect(),
+        axs: 0.0,
+        ang: 0.0,
+    };
+    let (k, _) = decode_orientation_interpolator(&coded).unwrap();
     assert_eq!(k[1], 0.01875);
     let frames: Vec<f32> = texts
         .iter()
         .map(|t| (t.parse::<f64>().unwrap() * 160.0).round() as f32 / 160.0)
         .collect();
     assert_eq!(k, frames);
-    assert!(enc.report.keys.repaired.iter().any(|r| r.index == 1));
-    assert!(enc.report.keys.max_error <= 0.5e-4 + 1e-9);
+    // The encoder does not make that repair: the printed keys are exact on their common
+    // denominator 10^4, and an exact scale wins over one that moves keys.
+    let keys: Vec<PrintedNumber> = texts
+        .iter()
+        .map(|t| PrintedNumber::parse(t).unwrap())
+        .collect();
+    let values: Vec<[f64; 4]> = (0..35).map(|i| [0.0, 1.0, 0.0, i as f64 * 0.01]).collect();
+    let enc =
+        encode_orientation_interpolator(&keys, &values, &OrientationOptions::default()).unwrap();
+    assert_eq!(
+        (enc.coded.ks, enc.report.keys.source),
+        (10_000, ScaleSource::Exact)
+    );
+    let (k, _) = decode_orientation_interpolator(&enc.coded).unwrap();
+    let printed: Vec<f32> = texts.iter().map(|t| t.parse().unwrap()).collect();
+    assert_eq!(k, printed);
+    assert!(enc.report.keys.repaired.is_empty());
 }
 
 #[test]

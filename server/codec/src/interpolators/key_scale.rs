@@ -11,9 +11,11 @@
 //!   with fewer significant digits than the longest key (P digits) is taken to have had trailing
 //!   zeros stripped (`%g` prints 0.1 for 0.100000), and never finer than 10^(−D).
 //!
-//! A scale that changes a key (a *repair*) must also be plausible: the chance that keys this
-//! precise fit some scale ≤ S by accident must be below 10% (see `plausible`). A scale that fits
-//! every key exactly changes nothing and is always accepted.
+//! A scale that fits every key exactly changes nothing and wins: it is the smallest one, the
+//! common denominator of the printed keys, whenever it is within the search. Only when there is
+//! none may a scale change keys (a *repair*), and then by at most the key tolerance τ (the one
+//! of the lossy fallback), and it must be plausible: the chance that keys this precise fit some
+//! scale ≤ S by accident must be below 10% (see `plausible`).
 
 use super::printed::{parse_decimal, pow10, Decimal};
 
@@ -131,6 +133,13 @@ fn exact_search(keys: &[KeyInput], opts: SearchOptions) -> Option<ScaleFit> {
         .collect();
     let is_integer: Vec<bool> = a.iter().map(|&x| x % pow == 0).collect();
     let s_max = pow.min(SEARCH_LIMIT);
+    if !opts.lossless {
+        if let Some(fit) = common_denominator(&a, pow).filter(|f| f.scale as i128 <= s_max) {
+            return Some(fit);
+        }
+    }
+    // No exact scale in the search: a repair may move a key by τ at most (0: no repairs).
+    let tau = key_tolerance(keys, opts.fallback_tolerance).unwrap_or(0.0);
     let mut ints = vec![0i64; a.len()];
     let mut errs = vec![0i128; a.len()];
 
@@ -149,26 +158,19 @@ fn exact_search(keys: &[KeyInput], opts: SearchOptions) -> Option<ScaleFit> {
             }
             continue;
         }
+        // |key − I/S| = err/(S·10^D) must stay within τ.
+        let moved_max = tau * s as f64 * pow as f64;
         let ok = if opts.last_digit_repair {
             fits(&a, &order, pow, s, &mut ints, &mut errs, |j, _, e| {
-                e <= s * tol_units[j]
+                e <= s * tol_units[j] && e as f64 <= moved_max
             })
         } else {
             fits(&a, &order, pow, s, &mut ints, &mut errs, |_, _, e| {
-                2 * e <= s
+                2 * e <= s && e as f64 <= moved_max
             })
         };
         if !ok {
             continue;
-        }
-        if errs.iter().all(|&e| e == 0) {
-            return Some(ScaleFit {
-                scale: s as i64,
-                ints,
-                source: ScaleSource::Exact,
-                bound: 0.0,
-                exact_f32: false,
-            });
         }
         let strict = errs.iter().all(|&e| 2 * e <= s);
         // Chance per key of an accidental fit: 2·ε_j·S (ε_j in units of 10^(−D): half or tol).
@@ -176,7 +178,7 @@ fn exact_search(keys: &[KeyInput], opts: SearchOptions) -> Option<ScaleFit> {
             .map(|j| if strict { 0.5 } else { tol_units[j] as f64 })
             .collect();
         if plausible(&a, &is_integer, &per_key_units, pow, s) {
-            let bound = if strict {
+            let digit_bound = if strict {
                 0.5 / pow as f64
             } else {
                 (0..a.len())
@@ -184,6 +186,7 @@ fn exact_search(keys: &[KeyInput], opts: SearchOptions) -> Option<ScaleFit> {
                     .fold(0.0, f64::max)
                     / pow as f64
             };
+            let bound = digit_bound.min(tau);
             let source = if strict {
                 ScaleSource::Strict
             } else {
@@ -210,6 +213,51 @@ fn exact_search(keys: &[KeyInput], opts: SearchOptions) -> Option<ScaleFit> {
         });
     }
     None
+}
+
+/// The smallest scale on which every key is exact: the least common multiple of the keys'
+/// denominators 10^D / gcd(A_j, 10^D). `None` if it or an integer overflows the limits.
+fn common_denominator(a: &[i128], pow: i128) -> Option<ScaleFit> {
+    let mut scale: i128 = 1;
+    for &x in a {
+        let den = pow / gcd(x.abs(), pow);
+        scale = scale.checked_mul(den / gcd(scale, den))?;
+        if scale > i64::MAX as i128 {
+            return None;
+        }
+    }
+    let ints = a
+        .iter()
+        .map(|&x| {
+            let i = x.checked_mul(scale)? / pow;
+            (i.abs() < INT_LIMIT).then_some(i as i64)
+        })
+        .collect::<Option<Vec<i64>>>()?;
+    Some(ScaleFit {
+        scale: scale as i64,
+        ints,
+        source: ScaleSource::Exact,
+        bound: 0.0,
+        exact_f32: false,
+    })
+}
+
+fn gcd(mut a: i128, mut b: i128) -> i128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The key tolerance τ: as set, or 1e−4 of the key span. `None` if it is not a positive number.
+fn key_tolerance(keys: &[KeyInput], tolerance: Option<f64>) -> Option<f64> {
+    let lo = keys.iter().map(|k| k.value).fold(f64::INFINITY, f64::min);
+    let hi = keys
+        .iter()
+        .map(|k| k.value)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let tau = tolerance.unwrap_or(1e-4 * (hi - lo));
+    (tau > 0.0 && tau.is_finite()).then_some(tau)
 }
 
 /// Checks scale `s`: computes I_j = rha(A_j·s/10^D) and err_j = |A_j·s − I_j·10^D|, asks
@@ -262,15 +310,7 @@ fn plausible(a: &[i128], is_integer: &[bool], eps_units: &[f64], pow: i128, s: i
 
 /// Spec §7.1 fallback: S = ⌈1/(2τ)⌉, doubled until the integers keep the order of the keys.
 fn lossy_fallback(keys: &[KeyInput], tolerance: Option<f64>) -> Option<ScaleFit> {
-    let lo = keys.iter().map(|k| k.value).fold(f64::INFINITY, f64::min);
-    let hi = keys
-        .iter()
-        .map(|k| k.value)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let tau = tolerance.unwrap_or(1e-4 * (hi - lo));
-    if !(tau > 0.0) || !tau.is_finite() {
-        return None;
-    }
+    let tau = key_tolerance(keys, tolerance)?;
     let s0 = (1.0 / (2.0 * tau)).ceil().max(1.0);
     if s0 > LOSSY_LIMIT as f64 {
         return None;
@@ -338,9 +378,52 @@ mod tests {
         // 0.34 is within half a unit of 10/29 but nothing suggests 29 frames: keep 34/100.
         let fit = recover_scale(&inputs(&["0", "0.34", "1"]), DEFAULT).unwrap();
         assert_eq!((fit.scale, fit.source), (50, ScaleSource::Exact));
-        // 0.33 for 1/3 is a plausible repair.
+        // 0.33 would be a plausible repair for 1/3, but 33/100 is exact and moving the key by
+        // 0.0033 is beyond the key tolerance (1e-4 of the span).
         let fit = recover_scale(&inputs(&["0", "0.33", "1"]), DEFAULT).unwrap();
+        assert_eq!((fit.scale, fit.source), (100, ScaleSource::Exact));
+        // Six %g digits of i/3 have no exact scale in the search: the repair moves them by 3.3e-7.
+        let fit = recover_scale(&inputs(&["0", "0.333333", "0.666667", "1"]), DEFAULT).unwrap();
         assert_eq!((fit.scale, fit.source), (3, ScaleSource::Strict));
+    }
+
+    #[test]
+    fn an_exact_scale_wins_over_a_repair() {
+        // animated/bicman.wrl: S = 30 fits within half a unit (0.03 → 1/30) but 100 is exact.
+        let keys = inputs(&["0", "0.03", "0.1", "0.13", "0.5", "0.7", "1"]);
+        for last_digit_repair in [true, false] {
+            let opts = SearchOptions {
+                last_digit_repair,
+                ..DEFAULT
+            };
+            let fit = recover_scale(&keys, opts).unwrap();
+            assert_eq!((fit.scale, fit.source), (100, ScaleSource::Exact));
+            assert_eq!(fit.ints, vec![0, 3, 10, 13, 50, 70, 100]);
+        }
+        // The smallest exact scale is the common denominator, not 10^D.
+        let fit = recover_scale(&inputs(&["0", "0.125", "0.5", "0.75", "1"]), DEFAULT).unwrap();
+        assert_eq!((fit.scale, fit.source), (8, ScaleSource::Exact));
+    }
+
+    #[test]
+    fn a_repair_never_moves_a_key_beyond_the_key_tolerance() {
+        // i/7 printed with 7 digits: S = 7 moves each key by < 5e-8, fine at the default τ, but
+        // not when τ is set below that.
+        let keys = inputs(&["0", "0.1428571", "0.2857143", "0.4285714", "1"]);
+        let fit = recover_scale(&keys, DEFAULT).unwrap();
+        assert_eq!(fit.scale, 7);
+        let tight = SearchOptions {
+            fallback_tolerance: Some(1e-8),
+            ..DEFAULT
+        };
+        let fit = recover_scale(&keys, tight).unwrap();
+        assert_eq!(
+            (fit.scale, fit.source),
+            (10_000_000, ScaleSource::DecimalGrid)
+        );
+        for (k, i) in keys.iter().zip(&fit.ints) {
+            assert!((*i as f64 / fit.scale as f64 - k.value).abs() <= fit.bound.max(1e-8));
+        }
     }
 
     #[test]

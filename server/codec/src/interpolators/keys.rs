@@ -18,7 +18,8 @@ pub struct KeyOptions {
     /// Allow repairs of one unit in each key's last printed digit (§11 item 10), not only the
     /// spec's half unit of the longest key's last decimal.
     pub last_digit_repair: bool,
-    /// Largest key error of the lossy fallback; default 1e−4 times the key span.
+    /// The key tolerance: the most a repair or the lossy fallback may move a key; default 1e−4
+    /// times the key span.
     pub fallback_tolerance: Option<f64>,
 }
 
