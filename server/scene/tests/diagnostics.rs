@@ -277,11 +277,16 @@ fn deep_nesting_is_checked_without_overflowing_the_stack() {
 
 #[test]
 fn coded_nodes_are_known_without_their_declarations() {
-    expect("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 0 0 1.0 0.0 1.0 ] } coordIndex [ 3 1 ] pos 1.0 } }\n", &[]);
+    expect("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0 ] } coordIndex [ 2 1 1 4 1 1 4 1 4 1 4 4 4 ] pos 1.0 } }\n", &[]);
+    // What `decode` refuses, `check` reports too.
+    expect("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 0 0 1.0 0.0 1.0 ] } coordIndex [ 3 1 ] pos 1.0 } }\n", &[("coded-decode", 2, 102)]);
     expect("DEF P CodedPositionInterpolator { key [ 0.0 1.0 ] ks 1 keyValue [ 0 0 0 1 1 1 ] pos 0.5 }\nDEF T Transform { }\nROUTE P.value_changed TO T.set_translation\n", &[]);
     expect(
         "Shape { geometry CodedIndexedFaceSet { coordIndx [ 3 1 ] } }\n",
         &[("unknown-field", 2, 40)],
     );
-    expect("CodedIndexedFaceSet { }\n", &[("node-context", 2, 1)]);
+    expect(
+        "CodedIndexedFaceSet { }\n",
+        &[("node-context", 2, 1), ("coded-decode", 2, 1)],
+    );
 }

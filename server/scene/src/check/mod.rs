@@ -30,21 +30,24 @@ use index_lists::ListSource;
 pub use members::{Decl, Member, NodeType, ProtoType};
 pub use suggest::{one_edit_apart, suggest};
 
-/// Everything `wrlc check` reports for a parsed file, sorted by position.
+/// Everything `wrlc check` reports for a parsed file, sorted by position, including a
+/// `coded-decode` error for every coded node that `wrlc decode` would refuse.
 pub fn check(tree: &Tree) -> Vec<Diagnostic> {
-    check_with(tree, ListSource::Fresh)
+    check_with(tree, ListSource::Fresh, true)
 }
 
 /// [`check`] for one version of a document that changes: what it learnt about the previous
 /// versions' unchanged index lists is reused from `cache`, and kept for the next version.
+/// Coded nodes are not decoded here: decoding them on every edit costs too much, so the
+/// editor decodes them on save (the language server's `coded-decode` errors).
 pub fn check_cached(tree: &Tree, cache: &CheckCache) -> Vec<Diagnostic> {
     cache.begin();
-    let out = check_with(tree, ListSource::Cached(cache));
+    let out = check_with(tree, ListSource::Cached(cache), false);
     cache.end();
     out
 }
 
-fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>) -> Vec<Diagnostic> {
+fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>, decode_coded: bool) -> Vec<Diagnostic> {
     let (dialect, header) = read_header(tree);
     let mut out: Vec<Diagnostic> = header.into_iter().collect();
     if dialect == Dialect::Unsupported {
@@ -62,14 +65,38 @@ fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>) -> Vec<Diagnostic> {
         defs: HashMap::new(),
         proto_stack: Vec::new(),
         lists,
+        saw_coded: false,
     };
     let root = tree.root();
     for stmt in root.child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the top level of the scene");
     }
+    // The interfaces above do not say everything `decode` requires (a USE where a coded node
+    // must hold its own Color, residuals that overflow, ...): decoding is the check.
     out.extend(checker.out);
+    if decode_coded && checker.saw_coded {
+        // One error per place: an unknown field, say, is already reported by the walk.
+        for p in coded_decode_problems(tree) {
+            let known = out
+                .iter()
+                .any(|d| d.severity == Severity::Error && (d.start, d.end) == (p.start, p.end));
+            if !known {
+                out.push(p);
+            }
+        }
+    }
     out.sort_by_key(|d| (d.start, d.end, d.severity));
     out
+}
+
+/// An error (`coded-decode`) for every coded node that `wrlc decode` would refuse.
+fn coded_decode_problems(tree: &Tree) -> Vec<Diagnostic> {
+    crate::decode::decode_tree(tree)
+        .nodes
+        .into_iter()
+        .filter_map(|n| n.result.err())
+        .map(|p| Diagnostic::error("coded-decode", p.start, p.end, p.message))
+        .collect()
 }
 
 /// The coded node types with their normative interfaces: known in every file, so coded nodes
@@ -86,6 +113,7 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         defs: HashMap::new(),
         proto_stack: Vec::new(),
         lists: ListSource::Fresh,
+        saw_coded: false,
     };
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
@@ -127,6 +155,8 @@ struct Checker<'a> {
     /// PROTOs whose body is being walked, innermost last.
     proto_stack: Vec<Rc<ProtoType>>,
     lists: ListSource<'a>,
+    /// A node of a coded type was met (so the scene is decoded as part of the check).
+    saw_coded: bool,
 }
 
 fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
@@ -169,6 +199,7 @@ impl<'a> Checker<'a> {
 
     fn resolve_type(&mut self, tok: &SyntaxToken<'a>) -> NodeType {
         let name = text_of(tok);
+        self.saw_coded |= crate::coded::protos::CODED_TYPES.contains(&name.as_str());
         let indexed = self.index.node_type(tok);
         if let TypeRef::Proto(p) = indexed {
             if let Some(proto) = self.protos.get(&p) {
@@ -787,4 +818,42 @@ impl<'a> Checker<'a> {
 /// The built-in node definition for a type name (re-exported for the features that hover).
 pub fn builtin(name: &str) -> Option<&'static NodeDef> {
     node_table::node_def(name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check;
+
+    fn coded_decode_errors(src: &str) -> Vec<String> {
+        let tree = wrl_syntax::parse(src.as_bytes().to_vec());
+        check(&tree)
+            .into_iter()
+            .filter(|d| d.code == "coded-decode")
+            .map(|d| d.message)
+            .collect()
+    }
+
+    /// What `decode` refuses, `check` reports: a USE where a coded node must hold its node.
+    #[test]
+    fn a_coded_node_that_does_not_decode_is_an_error() {
+        let mesh = |fields: &str| {
+            format!("#VRML V2.0 utf8\nDEF K Color {{ color [ 1 0 0 ] }}\nDEF N Normal {{ vector [ 0 0 1 ] }}\nDEF T TextureCoordinate {{ point [ 0 0 ] }}\nShape {{ geometry CodedIndexedFaceSet {{ coord Coordinate {{ point [ 0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0 ] }} coordIndex [ 2 1 1 4 1 1 4 1 4 1 4 4 4 ] pos 1.0 {fields} }} }}\n")
+        };
+        assert_eq!(coded_decode_errors(&mesh("")), Vec::<String>::new());
+        for (fields, field) in [
+            ("color USE K colorIndex [ 0 0 0 ]", "color"),
+            ("normal USE N normalIndex [ 0 0 0 ]", "normal"),
+            ("texCoord USE T texCoordIndex [ 0 0 0 ]", "texCoord"),
+        ] {
+            let errors = coded_decode_errors(&mesh(fields));
+            assert_eq!(errors.len(), 1, "{fields}: {errors:?}");
+            assert!(
+                errors[0].starts_with(&format!("{field} must hold a")),
+                "{errors:?}"
+            );
+        }
+        // The same holds for the interpolators.
+        let bad = "#VRML V2.0 utf8\nCodedPositionInterpolator { key [ 0.0 1.0 ] ks 1 keyValue [ 0 0 0 1 ] pos 0.1 }\n";
+        assert_eq!(coded_decode_errors(bad).len(), 1);
+    }
 }

@@ -410,7 +410,8 @@ mod tests {
                     text.push_str(&declaration_with(t, "\n", x3d, &decoders).unwrap());
                     text.push('\n');
                 }
-                text.push_str("Shape { geometry CodedIndexedFaceSet { coordIndex [ 3 1 ] pos 0.5 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
+                // A mesh that decodes: `check` reports what `decode` refuses.
+                text.push_str("Shape { geometry CodedIndexedFaceSet { coord Coordinate { point [ 0 1 0 -1 0 0 0 -1 0 0 0 -1 1 0 0 0 1 0 -1 0 0 1.0 0.0 1.0 ] } coordIndex [ 2 1 1 4 1 1 4 1 4 1 4 4 4 ] pos 1.0 } }\nDEF P CodedPositionInterpolator { }\nDEF T TimeSensor { }\nROUTE T.fraction_changed TO P.set_fraction\n");
                 let tree = wrl_syntax::parse(text.clone().into_bytes());
                 assert_eq!(
                     crate::check(&tree),

@@ -63,7 +63,8 @@ fn index_field(view: &NodeView<'_>, name: &str) -> Result<Vec<i32>, Refusal> {
 
 /// The property node held by `field` (Coordinate, TextureCoordinate, Color, Normal) and its
 /// array `array`, refusing a node that is shared or routed when `must_own` (its order will
-/// change).
+/// change), and a USE always: a coded node must hold its property nodes (coded-format.md), so
+/// the decoder refuses `color USE C` even where coding would not touch its values.
 fn property<'a>(
     view: &NodeView<'a>,
     field: &str,
@@ -76,12 +77,11 @@ fn property<'a>(
     };
     let node = match value {
         Value::Node(n) => NodeView(n),
-        Value::Use(_) if must_own => {
+        Value::Use(_) => {
             return Err(Refusal::SharedByUse {
                 field: field.to_string(),
             })
         }
-        Value::Use(_) => return Ok(None),
         Value::Sf(n)
             if n.significant_tokens()
                 .any(|t| t.kind() == TokenKind::KwNull) =>
@@ -234,13 +234,44 @@ mod tests {
     }
 
     #[test]
-    fn a_shared_color_is_fine_when_an_index_refers_into_it() {
-        let src = "DEF K Color { color [ 1 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K colorIndex [ 0 0 0 ] } }";
-        assert!(extract(src)[0].is_ok());
-        let src = "DEF K Color { color [ 1 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K } }";
+    fn a_used_property_node_is_refused_even_when_an_index_refers_into_it() {
+        // Coding would not reorder these values, but a coded node must hold its own nodes:
+        // `decode` refuses a USE there.
+        let mesh = |fields: &str| {
+            format!("DEF K Color {{ color [ 1 0 0 ] }}\nDEF N Normal {{ vector [ 0 0 1 ] }}\nDEF T TextureCoordinate {{ point [ 0 0 ] }}\nShape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ 0 0 0 1 0 0 0 1 0 ] }} coordIndex [ 0 1 2 ] {fields} }} }}")
+        };
+        for (fields, reason) in [
+            (
+                "color USE K colorIndex [ 0 0 0 ]",
+                "its color node is shared (USE)",
+            ),
+            ("color USE K", "its color node is shared (USE)"),
+            (
+                "normal USE N normalIndex [ 0 0 0 ]",
+                "its normal node is shared (USE)",
+            ),
+            (
+                "texCoord USE T texCoordIndex [ 0 0 0 ]",
+                "its texCoord node is shared (USE)",
+            ),
+        ] {
+            let got = extract(&mesh(fields)).pop().unwrap();
+            let err = got.expect_err(fields);
+            assert_eq!((err.to_string().as_str(), err.code()), (reason, "shared"));
+        }
+    }
+
+    #[test]
+    fn the_owner_of_a_shared_color_is_coded_when_an_index_refers_into_it() {
+        let src = "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color DEF K Color { color [ 1 0 0 ] } colorIndex [ 0 0 0 ] } }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0 1 0 0 0 1 0 ] } coordIndex [ 0 1 2 ] color USE K colorIndex [ 0 0 0 ] } }";
+        let got = extract(src);
+        assert_eq!(got[0].as_ref().unwrap().colors, Some(vec![[1.0, 0.0, 0.0]]));
+        assert!(got[1].is_err());
+        // Without an index the owner's colors would be permuted for the other user too.
+        let src = src.replace(" colorIndex [ 0 0 0 ]", "");
         assert_eq!(
-            extract(src)[0].as_ref().unwrap_err().to_string(),
-            "its color node is shared (USE)"
+            extract(&src)[0].as_ref().unwrap_err().to_string(),
+            "its color node 'K' is USE'd elsewhere or routed"
         );
     }
 }
