@@ -429,7 +429,7 @@ impl<'a> Checker<'a> {
         self.bad_numbers(&d.value());
         if let (Some(ty), Some(value), true) = (ty, d.value(), values) {
             match value {
-                Value::Is(is) => self.is_ref(is, ty, access, &name_tok, NodeClasses::ANY),
+                Value::Is(is) => self.is_ref(is, ty, access, &name_tok),
                 _ => {
                     // (Each PROTO default value is a DEF name space of its own, a Script's field
                     // values belong to the scene around the Script: the index knows.)
@@ -531,7 +531,7 @@ impl<'a> Checker<'a> {
         let Some(value) = value else { return };
         if let Value::Is(is) = value {
             if let Some(ty) = member.ty {
-                self.is_ref(is, ty, member.role, &name_tok, member.accepts);
+                self.is_ref(is, ty, member.role, &name_tok);
             }
             return;
         }
@@ -621,7 +621,6 @@ impl<'a> Checker<'a> {
         inner_ty: FieldType,
         inner_access: Access,
         inner_name: &SyntaxToken<'a>,
-        inner_accepts: NodeClasses,
     ) {
         let Some(target) = is_target(is) else { return };
         let Some(proto) = self.proto_stack.last().cloned() else {
@@ -663,10 +662,6 @@ impl<'a> Checker<'a> {
                 return;
             }
         }
-        if inner_ty.is_node() && !inner_accepts.is_empty() {
-            // A node given to the PROTO ends up in this field: it must fit it.
-            decl.narrow_accepts(inner_accepts);
-        }
         let compatible = match decl.access {
             Access::Field => matches!(inner_access, Access::Field | Access::ExposedField),
             Access::EventIn => matches!(inner_access, Access::EventIn | Access::ExposedField),
@@ -692,6 +687,16 @@ impl<'a> Checker<'a> {
         let Some(name_tok) = view.name() else { return };
         let decls: Vec<Decl> = view.decls().filter_map(|d| self.decl(d, true)).collect();
         self.check_conflicts(&decls);
+        // A node given to the PROTO ends up in the fields its node fields are bound to with IS:
+        // what those accept, the index has worked out.
+        let index_entry = self.index.proto_declared_at(name_tok.start());
+        if let Some(entry) = index_entry.map(|p| &self.index.protos[p]) {
+            for d in &decls {
+                if let Some(e) = entry.decls.iter().find(|e| e.name == d.name) {
+                    d.narrow_accepts(e.accepts);
+                }
+            }
+        }
         let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, false));
         if let Some(body) = view.body() {
             self.proto_stack.push(proto.clone());
@@ -707,7 +712,7 @@ impl<'a> Checker<'a> {
             }
             self.proto_stack.pop();
         }
-        if let Some(p) = self.index.proto_declared_at(name_tok.start()) {
+        if let Some(p) = index_entry {
             self.protos.insert(p, proto);
         }
     }
