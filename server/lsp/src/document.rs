@@ -109,10 +109,18 @@ impl Document {
     }
 
     /// What `wrlc check` reports for this text: the same checks (`wrl_scene::check_cached`,
-    /// which reuses what earlier versions learnt about unchanged index lists).
+    /// which reuses what earlier versions learnt about unchanged index lists), over this
+    /// version's scene index, which the features share.
     pub fn diagnostics(&self) -> Arc<[Diagnostic]> {
         self.diagnostics
-            .get_or_init(|| wrl_scene::check_cached(&self.tree, &self.check_cache).into())
+            .get_or_init(|| {
+                wrl_scene::check::check_cached_with_index(
+                    &self.tree,
+                    self.index(),
+                    &self.check_cache,
+                )
+                .into()
+            })
             .clone()
     }
 

@@ -33,7 +33,7 @@ pub use suggest::{one_edit_apart, suggest};
 /// Everything `wrlc check` reports for a parsed file, sorted by position, including a
 /// `coded-decode` error for every coded node that `wrlc decode` would refuse.
 pub fn check(tree: &Tree) -> Vec<Diagnostic> {
-    check_with(tree, ListSource::Fresh, true)
+    check_with(tree, &Index::build(tree), ListSource::Fresh, true)
 }
 
 /// [`check`] for one version of a document that changes: what it learnt about the previous
@@ -41,13 +41,24 @@ pub fn check(tree: &Tree) -> Vec<Diagnostic> {
 /// Coded nodes are not decoded here: decoding them on every edit costs too much, so the
 /// editor decodes them on save (the language server's `coded-decode` errors).
 pub fn check_cached(tree: &Tree, cache: &CheckCache) -> Vec<Diagnostic> {
+    check_cached_with_index(tree, &Index::build(tree), cache)
+}
+
+/// [`check_cached`] with the document's scene index, when the caller has built it already (the
+/// language server keeps one per version for its features).
+pub fn check_cached_with_index(tree: &Tree, index: &Index, cache: &CheckCache) -> Vec<Diagnostic> {
     cache.begin();
-    let out = check_with(tree, ListSource::Cached(cache), false);
+    let out = check_with(tree, index, ListSource::Cached(cache), false);
     cache.end();
     out
 }
 
-fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>, decode_coded: bool) -> Vec<Diagnostic> {
+fn check_with<'a>(
+    tree: &'a Tree,
+    index: &'a Index,
+    lists: ListSource<'a>,
+    decode_coded: bool,
+) -> Vec<Diagnostic> {
     let (dialect, header) = read_header(tree);
     let mut out: Vec<Diagnostic> = header.into_iter().collect();
     if dialect == Dialect::Unsupported {
@@ -59,7 +70,7 @@ fn check_with<'a>(tree: &'a Tree, lists: ListSource<'a>, decode_coded: bool) -> 
     let mut checker = Checker {
         dialect,
         out: Vec::new(),
-        index: Index::build(tree),
+        index,
         coded: coded_node_types(),
         protos: HashMap::new(),
         defs: HashMap::new(),
@@ -104,10 +115,11 @@ fn coded_decode_problems(tree: &Tree) -> Vec<Diagnostic> {
 /// file's own declarations of them take precedence.
 fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
     let prelude = wrl_syntax::parse(crate::coded::protos::all_declarations().into_bytes());
+    let prelude_index = Index::build(&prelude);
     let mut checker = Checker {
         dialect: Dialect::Vrml97,
         out: Vec::new(),
-        index: Index::build(&prelude),
+        index: &prelude_index,
         coded: HashMap::new(),
         protos: HashMap::new(),
         defs: HashMap::new(),
@@ -145,7 +157,7 @@ struct Checker<'a> {
     dialect: Dialect,
     out: Vec<Diagnostic>,
     /// Which DEF each name stands for, and which PROTO each type name.
-    index: Index,
+    index: &'a Index,
     /// The coded node types, known in every file unless it declares them itself.
     coded: HashMap<String, Rc<ProtoType>>,
     /// The checked PROTO declarations, by index into [`Index::protos`].
