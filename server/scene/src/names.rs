@@ -364,7 +364,8 @@ impl Builder {
         let Some(type_tok) = view.type_name() else {
             return TypeRef::Unknown;
         };
-        let type_name = text_of(&type_tok);
+        // Borrowed: a file has a type name per node, and most nodes have no DEF.
+        let type_name = type_tok.text_lossy();
         let ty = match self.lookup_proto(&type_name) {
             Some(p) => {
                 self.occur(span(&type_tok), Symbol::Proto(p), Role::Instance);
@@ -381,7 +382,7 @@ impl Builder {
                 name: name.clone(),
                 name_span: span(&name_tok),
                 node_span: node_span(&n),
-                type_name,
+                type_name: type_name.into_owned(),
                 ty,
                 scope,
                 hides,
