@@ -60,6 +60,18 @@ fn idents<'a>(node: SyntaxNode<'a>) -> impl Iterator<Item = SyntaxToken<'a>> + '
 pub struct NodeView<'a>(pub SyntaxNode<'a>);
 
 impl<'a> NodeView<'a> {
+    /// An SFBool field whose default is TRUE (`colorPerVertex`, `normalPerVertex`, `ccw`, ...):
+    /// false only when it is written FALSE.
+    pub fn flag_true_unless_false(&self, name: &str) -> bool {
+        match self.field(name).and_then(|f| f.value()) {
+            Some(Value::Sf(n)) => n
+                .significant_tokens()
+                .next()
+                .is_none_or(|t| t.kind() != TokenKind::KwFalse),
+            _ => true,
+        }
+    }
+
     pub fn def_name(&self) -> Option<SyntaxToken<'a>> {
         let mut toks = self.0.significant_tokens();
         (toks.next()?.kind() == TokenKind::KwDef)

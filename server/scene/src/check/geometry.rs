@@ -33,16 +33,6 @@ fn field_list<'a>(
     Some((field, list))
 }
 
-fn flag(view: &NodeView<'_>, name: &str) -> bool {
-    match view.field(name).and_then(|f| f.value()) {
-        Some(Value::Sf(n)) => n
-            .significant_tokens()
-            .next()
-            .is_none_or(|t| t.kind() != TokenKind::KwFalse),
-        _ => true,
-    }
-}
-
 /// Number of values in a property node's array (`Coordinate.point` and the like), or `None`
 /// when the field holds no node or the node cannot be found.
 fn property_count<'a>(
@@ -215,7 +205,7 @@ fn indexed<'a>(
         if count == 0 {
             continue;
         }
-        let per_vertex = flag(view, per_vertex_flag);
+        let per_vertex = view.flag_true_unless_false(per_vertex_flag);
         let place = view
             .field(field)
             .map(|f| (f.0.start(), f.0.end()))

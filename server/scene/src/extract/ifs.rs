@@ -41,16 +41,6 @@ fn chunks<const N: usize>(values: &[f64], what: &'static str) -> Result<Vec<[f64
         .collect())
 }
 
-fn flag(view: &NodeView<'_>, name: &str) -> bool {
-    match view.field(name).and_then(|f| f.value()) {
-        Some(Value::Sf(n)) => n
-            .significant_tokens()
-            .next()
-            .is_none_or(|t| t.kind() != TokenKind::KwFalse),
-        _ => true,
-    }
-}
-
 fn index_field(view: &NodeView<'_>, name: &str) -> Result<Vec<i32>, Refusal> {
     match view.field(name).and_then(|f| f.value()) {
         None => Ok(Vec::new()),
@@ -162,12 +152,12 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
             .map(|c| chunks::<3>(&c.values, "Color.color"))
             .transpose()?,
         color_index,
-        color_per_vertex: flag(&view, "colorPerVertex"),
+        color_per_vertex: view.flag_true_unless_false("colorPerVertex"),
         normals: normals
             .map(|n| chunks::<3>(&n.values, "Normal.vector"))
             .transpose()?,
         normal_index,
-        normal_per_vertex: flag(&view, "normalPerVertex"),
+        normal_per_vertex: view.flag_true_unless_false("normalPerVertex"),
         normals_owned,
     })
 }
