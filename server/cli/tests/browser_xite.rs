@@ -264,13 +264,18 @@ fn moved_coordinate(text: &str, delta: f64) -> String {
     format!("{}{}{}", &text[..s], v + delta, &text[e..])
 }
 
+/// Where the coded scene's own nodes start: after its CodedIndexedFaceSet declaration (whose
+/// body holds a plain IndexedFaceSet and a Coordinate), or 0 when it has none.
+fn after_coded_declarations(text: &str) -> usize {
+    text.rfind("PROTO CodedIndexedFaceSet")
+        .map(|i| i + text[i..].find("\n}\n").unwrap_or(0))
+        .unwrap_or(0)
+}
+
 /// The coded scene with one residual of its largest coded mesh changed by `delta` grid steps
 /// (the second number of the point list: a residual, not the anchor, which comes last).
 fn changed_residual(text: &str, delta: i64) -> String {
-    let after = text
-        .rfind("PROTO CodedIndexedFaceSet")
-        .map(|i| i + text[i..].find("\n}\n").unwrap_or(0))
-        .unwrap_or(0);
+    let after = after_coded_declarations(text);
     let list = longest_point_list(text, after);
     assert!(list.len() > 3, "no coded mesh with points");
     let (s, e) = list[1];
@@ -281,10 +286,7 @@ fn changed_residual(text: &str, delta: i64) -> String {
 /// In a coded scene: the byte range of its largest CodedIndexedFaceSet instance (from the type
 /// name to its closing brace) and of the first label of its `coordIndex`.
 fn largest_coded_mesh(text: &str) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
-    let after = text
-        .rfind("PROTO CodedIndexedFaceSet")
-        .map(|i| i + text[i..].find("\n}\n").unwrap_or(0))
-        .unwrap_or(0);
+    let after = after_coded_declarations(text);
     let mut best: Option<std::ops::Range<usize>> = None;
     let mut from = after;
     while let Some(i) = text[from..].find("CodedIndexedFaceSet {") {
