@@ -1,7 +1,9 @@
 //! Language-server latency through the protocol, with an in-process client (the protocol
-//! tests' client over a duplex pipe): open to first diagnostics, one-character edit to
-//! diagnostics, hover on a coded node, code actions at random places, and resident memory
-//! with the scene open.
+//! tests' client over a duplex pipe): open to first diagnostics, one-character edits to
+//! diagnostics at each kind of place (inside number lists, between top-level statements, in
+//! a PROTO interface, the header, the last line, the end of the file), a burst of 100
+//! keystrokes then diagnostics or a hover, hover on a coded node, code actions at random
+//! places, and resident memory with the scene open.
 //!
 //! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene, and the latter coded
 //! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (5M, 50M, 50M-coded)
@@ -58,6 +60,90 @@ fn random_line_start(seed: &mut u64, lines: u64) -> Value {
     json!({"line": *seed % lines, "character": 0})
 }
 
+/// Edits per kind of place, and keystrokes in a burst.
+const EDITS_PER_PLACE: usize = 50;
+const BURST: usize = 100;
+
+/// A kind of place to type at: a line and a starting column; `typing` moves the column on
+/// with each character typed (typing along), else every edit goes to the same place.
+struct Place {
+    name: &'static str,
+    line: usize,
+    col: usize,
+    typing: bool,
+    random_lines: Option<u64>,
+}
+
+impl Place {
+    fn at(&self, i: usize) -> Value {
+        if let Some(lines) = self.random_lines {
+            let mut seed = 0x9e3779b97f4a7c15u64 ^ (i as u64 + 1).wrapping_mul(0x2545f4914f6cdd1d);
+            return random_line_start(&mut seed, lines);
+        }
+        let col = if self.typing { self.col + i } else { self.col };
+        json!({"line": self.line, "character": col})
+    }
+
+    fn typed(&self, i: usize) -> &'static str {
+        // Typing along writes a word; typing in place inserts spaces.
+        if self.typing {
+            ["R", "O", "U", "T", "E", " "][i % 6]
+        } else {
+            " "
+        }
+    }
+}
+
+/// The places: inside number lists (random line starts, most of which are), between two
+/// top-level statements, in a PROTO interface, the header line, the last line (typing at its
+/// end, and at its column 0), and a new line at the end of the file.
+fn places(text: &str) -> Vec<Place> {
+    let lines: Vec<&str> = text.lines().collect();
+    let last = lines
+        .iter()
+        .rposition(|l| !l.trim().is_empty())
+        .unwrap_or(0);
+    let statement = (1..lines.len())
+        .find(|&i| lines[i].starts_with(|c: char| c.is_ascii_uppercase()))
+        .unwrap_or(1);
+    let interface = lines
+        .iter()
+        .position(|l| l.starts_with("PROTO "))
+        .map_or(1, |i| i + 1);
+    let place = |name, line, col, typing| Place {
+        name,
+        line,
+        col,
+        typing,
+        random_lines: None,
+    };
+    vec![
+        Place {
+            name: "at random line starts (most inside number lists)",
+            line: 0,
+            col: 0,
+            typing: false,
+            random_lines: Some(lines.len() as u64),
+        },
+        place("between two top-level statements", statement, 0, false),
+        place("in a PROTO interface", interface, 0, false),
+        place("on the header line", 0, 5, true),
+        place(
+            "typing at the end of the last line",
+            last,
+            lines[last].len(),
+            true,
+        ),
+        place("at column 0 of the last line", last, 0, false),
+        place(
+            "typing on a new line at the end of the file",
+            lines.len(),
+            0,
+            true,
+        ),
+    ]
+}
+
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
@@ -70,6 +156,7 @@ async fn run(label: &str, path: &std::path::Path) {
     let text = std::fs::read_to_string(path).expect("the scene file");
     let bytes = text.len();
     let lines = text.lines().count() as u64;
+    let places = places(&text);
     // Two characters into the type name of the last coded, and of the last plain, mesh.
     let hover_at = pos_at(
         &text,
@@ -106,34 +193,99 @@ async fn run(label: &str, path: &std::path::Path) {
     let n = r["result"]["items"].as_array().map_or(0, Vec::len);
     println!("{label}: {bytes} bytes, open to first diagnostics {open_ms:.1} ms ({n} diagnostics)");
 
-    // One-character edits at random line starts, each followed by a diagnostics request.
-    let mut seed = 0x9e3779b97f4a7c15u64;
-    let mut times = Vec::new();
-    for v in 0..200 {
-        let p = random_line_start(&mut seed, lines);
-        let change = frame(
-            &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
-            "textDocument": {"uri": uri, "version": v + 2},
-            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}),
+    // One-character edits, each followed by a diagnostics request, at each kind of place a
+    // user types: reported one by one, since an edit between statements and one inside a list
+    // take different paths.
+    let mut version = 1;
+    for place in &places {
+        let mut times = Vec::new();
+        for i in 0..EDITS_PER_PLACE {
+            let p = place.at(i);
+            version += 1;
+            let change = frame(
+                &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+                "textDocument": {"uri": uri, "version": version},
+                "contentChanges": [{"range": {"start": p, "end": p}, "text": place.typed(i)}]}}),
+            );
+            let t = Instant::now();
+            c.send_framed(&change).await;
+            let r = c
+                .request(
+                    "textDocument/diagnostic",
+                    json!({"textDocument": {"uri": uri}}),
+                )
+                .await;
+            times.push(ms(t.elapsed()));
+            assert!(r["result"]["items"].is_array(), "{r}");
+        }
+        times.sort_by(f64::total_cmp);
+        println!(
+            "{label}: {EDITS_PER_PLACE} one-character edits {}, to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+            place.name,
+            quantile(&times, 0.5),
+            quantile(&times, 0.95),
+            times[times.len() - 1]
         );
+    }
+
+    // A burst: 100 keystrokes typing at the end of the file, sent without waiting, then
+    // diagnostics and a hover; measured from the last keystroke.
+    // After the last place's typing, on a line of its own.
+    let typed_line = places.last().map_or(0, |p| p.line);
+    version += 1;
+    let p = json!({"line": typed_line, "character": EDITS_PER_PLACE});
+    c.send_framed(&frame(
+        &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+        "textDocument": {"uri": uri, "version": version},
+        "contentChanges": [{"range": {"start": p, "end": p}, "text": "\n"}]}}),
+    ))
+    .await;
+    for (end_line, then) in (typed_line + 1..).zip(["diagnostics", "hover"]) {
+        let mut frames = Vec::new();
+        for i in 0..BURST {
+            version += 1;
+            let p = json!({"line": end_line, "character": i});
+            frames.push(frame(
+                &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+                "textDocument": {"uri": uri, "version": version},
+                "contentChanges": [{"range": {"start": p, "end": p}, "text": "x"}]}}),
+            ));
+        }
+        for f in &frames[..BURST - 1] {
+            c.send_framed(f).await;
+        }
         let t = Instant::now();
-        c.send_framed(&change).await;
-        let r = c
-            .request(
+        c.send_framed(&frames[BURST - 1]).await;
+        let r = if then == "diagnostics" {
+            c.request(
                 "textDocument/diagnostic",
                 json!({"textDocument": {"uri": uri}}),
             )
-            .await;
-        times.push(ms(t.elapsed()));
-        assert!(r["result"]["items"].is_array(), "{r}");
+            .await
+        } else {
+            c.request(
+                "textDocument/hover",
+                json!({"textDocument": {"uri": uri}, "position": hover_at}),
+            )
+            .await
+        };
+        assert!(r.get("result").is_some(), "{r}");
+        println!(
+            "{label}: a burst of {BURST} keystrokes at the end, then {then}: {:.2} ms after the last keystroke",
+            ms(t.elapsed())
+        );
+        // The burst's text stays on its own line.
+        version += 1;
+        let p = json!({"line": end_line, "character": BURST});
+        c.send_framed(&frame(
+            &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+            "textDocument": {"uri": uri, "version": version},
+            "contentChanges": [{"range": {"start": p, "end": p}, "text": "\n"}]}}),
+        ))
+        .await;
     }
-    times.sort_by(f64::total_cmp);
-    println!(
-        "{label}: 200 one-character edits to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
-        quantile(&times, 0.5),
-        quantile(&times, 0.95),
-        times[times.len() - 1]
-    );
+
+    let mut seed = 0x9e3779b97f4a7c15u64;
 
     // Hover on the last coded mesh: the first request, then the median of 20.
     let hover = json!({"textDocument": {"uri": uri}, "position": hover_at});

@@ -1,7 +1,9 @@
 //! Rough timings, not a benchmark suite: open (parse + check) and one-character edits
 //! (reparse + check) on a scene file, through the same `Document` the server uses.
 //!
-//! cargo run --release -p wrl-lsp --example edit_latency -- SCENE.wrl [EDITS]
+//! cargo run --release -p wrl-lsp --example edit_latency -- SCENE.wrl [EDITS] [LINE]
+//!
+//! Edits go to random line starts, or all to the start of LINE when given.
 
 use std::time::Instant;
 
@@ -14,6 +16,7 @@ fn main() {
     let edits: usize = args
         .next()
         .map_or(200, |n| n.parse().expect("a number of edits"));
+    let at: Option<u32> = args.next().map(|l| l.parse().expect("a line"));
     let text = String::from_utf8_lossy(&std::fs::read(&path).expect("readable")).into_owned();
     let t = Instant::now();
     let mut doc = Document::new(&text, 1);
@@ -33,11 +36,11 @@ fn main() {
         seed ^= seed << 13;
         seed ^= seed >> 7;
         seed ^= seed << 17;
-        let line = (seed % lines) as u32;
+        let line = at.map_or((seed % lines) as u32, |l| l.min(lines as u32 - 1));
         let p = LinePos { line, col: 0 };
         let t = Instant::now();
         // As the server does: the version before last gives its text buffer to the next one.
-        let spare = retired.take().and_then(Document::into_text_buffer);
+        let spare = retired.take().and_then(Document::into_spare);
         let next = doc.apply_reusing(
             &[Change {
                 range: Some((p, p)),

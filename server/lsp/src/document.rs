@@ -40,7 +40,15 @@ pub struct Document {
     encoded_all: std::sync::Mutex<Option<(EncodeOptions, Arc<Encoded>)>>,
     /// Shared by all versions of the document: what the checks learnt about unchanged lists.
     check_cache: Arc<wrl_scene::CheckCache>,
+    /// This version's identity, and the version it was made from with the byte edit that
+    /// made it: the previous version's text buffer then becomes this one's next by patching
+    /// the two edits in place, instead of copying the whole text.
+    id: u64,
+    made_from: Option<(u64, Edit)>,
 }
+
+/// Identities of document versions, unique within the process.
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl Document {
     pub fn new(text: &str, version: i32) -> Document {
@@ -59,6 +67,15 @@ impl Document {
     /// file, the page faults of a fresh allocation cost more than copying the text).
     pub fn into_text_buffer(self) -> Option<Vec<u8>> {
         self.tree.into_text_buffer()
+    }
+
+    /// This version's text buffer as a spare for the version after the next one (see
+    /// [`Document::apply_reusing`]), when no other version shares it.
+    pub fn into_spare(self) -> Option<Spare> {
+        let id = self.id;
+        self.tree
+            .into_text_buffer()
+            .map(|text| Spare { text, holds: id })
     }
 
     fn from_parts(
@@ -80,6 +97,8 @@ impl Document {
             diagonal: OnceLock::new(),
             encoded_all: std::sync::Mutex::new(None),
             check_cache,
+            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            made_from: None,
         }
     }
 
@@ -191,52 +210,140 @@ impl Document {
         self.lines.line_of(offset as usize) + 1
     }
 
-    /// The next version: `changes` applied one after the other, each re-parsed incrementally.
+    /// The next version: `changes` applied one after the other, and re-parsed once.
     pub fn apply(&self, changes: &[Change], version: i32, enc: Encoding) -> Document {
         self.apply_reusing(changes, version, enc, None)
     }
 
     /// [`Document::apply`], writing the new text into `spare` when given (see
-    /// [`Document::into_text_buffer`]).
+    /// [`Document::into_spare`]). When `spare` holds the version this one was made from, only
+    /// the bytes that the two edits changed are written (and the rest moved when the length
+    /// changed): typing at the end of a big file copies next to nothing.
+    ///
+    /// However many changes come (a burst of keystrokes the client sent before the server
+    /// caught up), the text is built once and the tree re-parsed once, over the one byte range
+    /// that holds them all: changes one after the other would each copy the whole text.
     pub fn apply_reusing(
         &self,
         changes: &[Change],
         version: i32,
         enc: Encoding,
-        mut spare: Option<Vec<u8>>,
+        spare: Option<Spare>,
     ) -> Document {
         let mut lines = self.lines.clone();
-        let mut tree = self.tree.clone();
-        let mut outcome = None;
+        let mut edit: Option<Edit> = None;
+        let mut whole = false;
         for change in changes {
             let Some((from, to)) = change.range else {
                 lines = LineMap::new(&change.text);
-                tree = wrl_syntax::parse(change.text.as_bytes());
-                outcome = Some(ReparseOutcome::Full);
+                whole = true;
                 continue;
             };
             let start = lines.offset(from, enc);
             let end = lines.offset(to, enc).max(start);
             lines.replace(start, end, &change.text);
-            // From the contiguous old text (faster than gathering the rope's chunks).
-            let (edit, text) = Edit::apply_into(
-                tree.text(),
-                start,
-                end,
-                change.text.as_bytes(),
-                spare.take().unwrap_or_default(),
-            );
-            let (next, how) = wrl_syntax::reparse(&tree, &edit, text);
-            if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
-                // An edit inside one list: its summary is patched instead of read again.
-                self.check_cache.carry_over(&tree, &edit, &next);
-            }
-            // An intermediate version of this batch is used by no one: its buffer is spare.
-            spare = std::mem::replace(&mut tree, next).into_text_buffer();
-            outcome = Some(how);
+            edit = Some(compose(edit, start, end, change.text.len()));
         }
-        Document::from_parts(version, lines, tree, outcome, self.check_cache.clone())
+        if whole {
+            let tree = wrl_syntax::parse(lines.bytes());
+            let outcome = Some(ReparseOutcome::Full);
+            return Document::from_parts(version, lines, tree, outcome, self.check_cache.clone());
+        }
+        let Some(edit) = edit else {
+            return Document::from_parts(
+                version,
+                lines,
+                self.tree.clone(),
+                self.outcome,
+                self.check_cache.clone(),
+            );
+        };
+        let text = match (spare, self.made_from) {
+            (Some(spare), Some((from, last))) if spare.holds == from => {
+                let both = compose(
+                    Some(last),
+                    edit.start,
+                    edit.old_end,
+                    edit.new_end - edit.start,
+                );
+                patched_text(spare.text, &both, &lines)
+            }
+            (spare, _) => spliced_text(
+                self.tree.text(),
+                &edit,
+                &lines,
+                spare.map(|s| s.text).unwrap_or_default(),
+            ),
+        };
+        let (tree, how) = wrl_syntax::reparse(&self.tree, &edit, text);
+        if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
+            // An edit inside one list: its summary is patched instead of read again.
+            self.check_cache.carry_over(&self.tree, &edit, &tree);
+        }
+        let mut next =
+            Document::from_parts(version, lines, tree, Some(how), self.check_cache.clone());
+        next.made_from = Some((self.id, edit));
+        next
     }
+}
+
+/// A retired version's text buffer, and which version's text it holds.
+#[derive(Debug)]
+pub struct Spare {
+    text: Vec<u8>,
+    holds: u64,
+}
+
+/// `edit` (from the old text to the current one) followed by replacing `start..end` of the
+/// current text with `inserted` bytes: one edit from the old text to the new one.
+fn compose(edit: Option<Edit>, start: usize, end: usize, inserted: usize) -> Edit {
+    let Some(e) = edit else {
+        return Edit {
+            start,
+            old_end: end,
+            new_end: start + inserted,
+        };
+    };
+    // Past the edited range, the current text is the old one shifted.
+    let old_end = e.old_end + end.saturating_sub(e.new_end);
+    let new_end = e.new_end.max(end) + inserted - (end - start);
+    Edit {
+        start: e.start.min(start),
+        old_end,
+        new_end,
+    }
+}
+
+/// `old` turned into the new text in place: `edit` is from `old` to the new text, whose
+/// changed range `lines` holds.
+fn patched_text(mut text: Vec<u8>, edit: &Edit, lines: &LineMap) -> Vec<u8> {
+    let (old_len, tail) = (text.len(), text.len() - edit.old_end);
+    let new_len = edit.new_end + tail;
+    // The unchanged tail moves once, to where it belongs.
+    if new_len > old_len {
+        text.resize(new_len, 0);
+    }
+    text.copy_within(edit.old_end..edit.old_end + tail, edit.new_end);
+    text.truncate(new_len);
+    let mut at = edit.start;
+    for chunk in lines.rope().byte_slice(edit.start..edit.new_end).chunks() {
+        text[at..at + chunk.len()].copy_from_slice(chunk.as_bytes());
+        at += chunk.len();
+    }
+    text
+}
+
+/// The new text: `old` outside `edit`, the changed range taken from `lines` (which holds the
+/// new text), written into `buffer`.
+fn spliced_text(old: &[u8], edit: &Edit, lines: &LineMap, mut buffer: Vec<u8>) -> Vec<u8> {
+    buffer.clear();
+    buffer.reserve(edit.start + (edit.new_end - edit.start) + (old.len() - edit.old_end));
+    buffer.extend_from_slice(&old[..edit.start]);
+    for chunk in lines.rope().byte_slice(edit.start..edit.new_end).chunks() {
+        buffer.extend_from_slice(chunk.as_bytes());
+    }
+    buffer.extend_from_slice(&old[edit.old_end..]);
+    buffer
 }
 
 #[cfg(test)]
@@ -269,10 +376,11 @@ mod tests {
             wrl_syntax::parse(expected.as_bytes().to_vec()).green()
         );
         assert_eq!(next.version(), 2);
-        assert!(matches!(
+        assert_eq!(
             next.last_outcome(),
-            Some(ReparseOutcome::ArrayWords | ReparseOutcome::Array)
-        ));
+            Some(ReparseOutcome::Statements),
+            "two changes in two statements re-parse those two"
+        );
         let codes: Vec<&str> = next.diagnostics().iter().map(|d| d.code).collect();
         assert_eq!(codes, ["node-context"], "a Coordinate at the top level");
         let full = next.apply(
@@ -289,6 +397,81 @@ mod tests {
                 .map(|d| d.code)
                 .collect::<Vec<_>>(),
             ["value-count"]
+        );
+    }
+
+    /// A burst as a client sends it while the server is busy: keystrokes typing a ROUTE at the
+    /// end, backspaces, and edits elsewhere, all applied at once.
+    #[test]
+    fn a_burst_of_changes_applied_at_once_equals_a_fresh_parse() {
+        let text = "#VRML V2.0 utf8\nDEF T Transform { children [ Shape { geometry Box { size 1 2 3 } } ] }\nDEF C Coordinate { point [ 0 0 0, 1 1 1 ] }\n";
+        let doc = Document::new(text, 1);
+        let mut expected = text.to_string();
+        let mut changes = Vec::new();
+        let mut line = 3;
+        let mut col = 0;
+        for ch in "ROUTE T.translation_changed TO T.set_translation\n".chars() {
+            changes.push(Change {
+                range: Some((pos(line, col), pos(line, col))),
+                text: ch.to_string(),
+            });
+            expected.push(ch);
+            if ch == '\n' {
+                (line, col) = (line + 1, 0);
+            } else {
+                col += 1;
+            }
+        }
+        // Three backspaces on the last line, then a change on the first statement's line.
+        changes.push(Change {
+            range: Some((pos(3, 45), pos(3, 48))),
+            text: String::new(),
+        });
+        expected.replace_range(expected.len() - 4..expected.len() - 1, "");
+        changes.push(Change {
+            range: Some((pos(1, 59), pos(1, 60))),
+            text: "9".into(),
+        });
+        expected.replace_range(16 + 59..16 + 60, "9");
+        let next = doc.apply(&changes, 2, Encoding::Utf16);
+        assert_eq!(std::str::from_utf8(next.text()).unwrap(), expected);
+        assert_eq!(
+            next.tree().green(),
+            wrl_syntax::parse(expected.as_bytes().to_vec()).green()
+        );
+        assert_ne!(next.last_outcome(), Some(ReparseOutcome::Full));
+    }
+
+    /// The version before last's buffer is patched into the next text; any other buffer is
+    /// only reused as memory.
+    #[test]
+    fn a_spare_buffer_is_patched_only_when_it_holds_the_previous_version() {
+        let text = "#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 } }\n# end\n";
+        let type_at = |doc: &Document, line, col, s: &str, version, spare| {
+            doc.apply_reusing(
+                &[Change {
+                    range: Some((pos(line, col), pos(line, col))),
+                    text: s.into(),
+                }],
+                version,
+                Encoding::Utf8,
+                spare,
+            )
+        };
+        let first = Document::new(text, 1);
+        let second = type_at(&first, 2, 5, "x", 2, None);
+        let unrelated = Document::new("#VRML V2.0 utf8\nGroup { }\n", 1).into_spare();
+        let third = type_at(&second, 0, 5, "y", 3, first.into_spare());
+        let fourth = type_at(&third, 1, 0, " ", 4, unrelated);
+        let expected = "#VRMLy V2.0 utf8\n Shape { geometry Box { size 1 2 3 } }\n# endx\n";
+        assert_eq!(std::str::from_utf8(fourth.text()).unwrap(), expected);
+        assert_eq!(
+            std::str::from_utf8(third.text()).unwrap(),
+            expected.replacen(" Shape", "Shape", 1)
+        );
+        assert_eq!(
+            fourth.tree().green(),
+            wrl_syntax::parse(expected.as_bytes().to_vec()).green()
         );
     }
 

@@ -51,5 +51,5 @@ pub mod settings;
 pub mod symbols;
 pub mod transport;
 
-pub use document::{Change, Document};
+pub use document::{Change, Document, Spare};
 pub use server::{run_stdio, serve};

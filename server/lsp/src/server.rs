@@ -294,11 +294,19 @@ async fn own_document(
         } else {
             changes.recv().await
         };
-        let Some((version, batch)) = next else { break };
+        let Some((mut version, mut batch)) = next else {
+            break;
+        };
+        // Changes that queued up while the last ones were applied are applied together: a
+        // burst of keystrokes costs one text and one reparse, not one each.
+        while let Ok((later, more)) = changes.try_recv() {
+            version = later;
+            batch.extend(more);
+        }
         let spare = retired
             .take()
             .and_then(|d| Arc::try_unwrap(d).ok())
-            .and_then(Document::into_text_buffer);
+            .and_then(Document::into_spare);
         let next = Arc::new(doc.apply_reusing(&batch, version, enc, spare));
         retired = Some(std::mem::replace(&mut doc, next));
         versions.send_replace(doc.clone());

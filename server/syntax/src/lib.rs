@@ -12,6 +12,7 @@ pub mod line_index;
 pub mod numbers;
 mod parser;
 mod reparse;
+mod reparse_statements;
 pub mod strings;
 mod token;
 mod tree;

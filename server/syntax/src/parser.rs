@@ -18,10 +18,14 @@ use crate::tree::{GreenChild, GreenNode, GreenToken, NodeKind as N};
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub(crate) enum Entry {
     Root,
+    /// Top-level statements from a statement boundary after the header.
+    Statements,
     Body,
     ProtoBody,
     MfValue,
-    Interface { values: bool },
+    Interface {
+        values: bool,
+    },
 }
 
 pub(crate) struct Parser<'t> {
@@ -76,6 +80,7 @@ impl<'t> Parser<'t> {
     pub(crate) fn run(mut self, entry: Entry) -> (Vec<GreenChild>, bool) {
         match entry {
             Entry::Root => self.root_items(),
+            Entry::Statements => self.statements(),
             Entry::Body => self.body(),
             Entry::ProtoBody => self.proto_body(),
             Entry::MfValue => self.mf_value(),
@@ -315,6 +320,11 @@ impl<'t> Parser<'t> {
             self.bump_trivia_one();
             self.finish();
         }
+        self.statements();
+    }
+
+    /// The top-level loop after the header.
+    fn statements(&mut self) {
         loop {
             match self.peek() {
                 None => break,

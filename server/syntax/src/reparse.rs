@@ -3,7 +3,8 @@
 //! An edit strictly inside a number array re-counts only the words around the edit; an edit
 //! strictly inside a `{...}` or `[...]` re-lexes and re-parses that region alone. When neither
 //! works (the edit touches a bracket, or the region no longer balances) the next enclosing
-//! region is tried, and finally the whole file. The result always equals a full parse.
+//! region is tried, then the top-level statements around the edit
+//! ([`crate::reparse_statements`]), and finally the whole file. The result always equals a full parse.
 
 use std::sync::Arc;
 
@@ -65,6 +66,8 @@ pub enum ReparseOutcome {
     Array,
     /// One balanced region of this kind was re-parsed.
     Region(NodeKind),
+    /// The top-level statements around the edit were re-parsed.
+    Statements,
     /// The whole file was parsed again.
     Full,
 }
@@ -81,6 +84,14 @@ pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutc
             return (
                 Tree::from_parts(Arc::new(new_text), root, old.has_unterminated_string()),
                 outcome,
+            );
+        }
+        if let Some((root, unterminated)) =
+            crate::reparse_statements::reparse_statements(old, edit, &new_text)
+        {
+            return (
+                Tree::from_parts(Arc::new(new_text), root, unterminated),
+                ReparseOutcome::Statements,
             );
         }
     }

@@ -13,7 +13,7 @@ fn sample_files() -> Vec<(String, Vec<u8>)> {
         .collect()
 }
 
-const PIECES: [&str; 16] = [
+const PIECES: [&str; 21] = [
     "",
     "1",
     "-",
@@ -30,6 +30,11 @@ const PIECES: [&str; 16] = [
     "]",
     "a",
     "Shape { }",
+    "DEF A ",
+    "USE",
+    "ROUTE a.b TO c.d\n",
+    "PROTO P [ field SFInt32 x 1 ] { Group { } }",
+    "EXPORT",
 ];
 
 #[test]
@@ -100,10 +105,102 @@ fn edits_inside_arrays_and_small_nodes_stay_local() {
     assert!(tree.green() == parse(new).green());
 
     let (edit, new) = Edit::apply(&text, 16, 16, b"}");
-    let (_, outcome) = reparse(&old, &edit, new);
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
     assert_eq!(
         outcome,
-        ReparseOutcome::Full,
-        "an edit at the top level changes structure"
+        ReparseOutcome::Statements,
+        "an edit at the top level re-parses the statements around it"
     );
+    assert!(tree.green() == parse(new).green());
+}
+
+/// A scene whose last statement before the edits is big, as a 50 MB export is.
+fn big_scene() -> Vec<u8> {
+    let mut text = b"#VRML V2.0 utf8\nPROTO P [ field SFFloat size 1 ] { Group {} }\nDEF T Transform { children [ Shape { geometry IndexedFaceSet { coord Coordinate { point [".to_vec();
+    for i in 0..20_000 {
+        text.extend_from_slice(format!(" {i} {i}.5 1,").as_bytes());
+    }
+    text.extend_from_slice(
+        b" ] } } } ] }\nROUTE T.translation_changed TO T.set_translation\n# end of scene\n",
+    );
+    text
+}
+
+fn reparse_at(text: &[u8], start: usize, end: usize, insert: &str) -> (ReparseOutcome, bool) {
+    let old = parse(text.to_vec());
+    let (edit, new) = Edit::apply(text, start, end, insert.as_bytes());
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
+    (outcome, tree.green() == parse(new).green())
+}
+
+#[test]
+fn edits_between_top_level_statements_reparse_only_the_statements_around_them() {
+    let text = big_scene();
+    let find = |s: &str| {
+        text.windows(s.len())
+            .position(|w| w == s.as_bytes())
+            .unwrap()
+    };
+    let end = text.len();
+    let last_line = find("# end of scene");
+    let route = find("ROUTE");
+    let cases: Vec<(&str, usize, usize, &str)> = vec![
+        ("typing on the last line", end - 1, end - 1, "x"),
+        (
+            "a space at column 0 of the last line",
+            last_line,
+            last_line,
+            " ",
+        ),
+        ("a new statement at the end", end, end, "ROUTE T.a TO T.b\n"),
+        ("half a ROUTE at the end", end, end, "ROUTE T."),
+        ("a character into the ROUTE", route + 6, route + 6, "x"),
+        ("the ROUTE deleted", route, last_line, ""),
+        ("the header line", 10, 10, "x"),
+        (
+            "a node before the big one",
+            find("DEF T"),
+            find("DEF T"),
+            "Group { }\n",
+        ),
+        (
+            "DEF before the big one",
+            find("DEF T"),
+            find("DEF T"),
+            "DEF A ",
+        ),
+        (
+            "inside the PROTO interface",
+            find("size"),
+            find("size"),
+            "x",
+        ),
+        ("a brace after the big node", last_line, last_line, "}"),
+        (
+            "a comment start at column 0 of the ROUTE",
+            route,
+            route,
+            "#",
+        ),
+    ];
+    for (what, start, stop, insert) in cases {
+        let (outcome, same) = reparse_at(&text, start, stop, insert);
+        assert!(same, "{what}: differs from a full parse ({outcome:?})");
+        assert_ne!(
+            outcome,
+            ReparseOutcome::Full,
+            "{what}: parsed the whole file again"
+        );
+    }
+}
+
+#[test]
+fn an_edit_that_changes_the_rest_of_the_file_still_equals_a_full_parse() {
+    let text = big_scene();
+    let at = text.windows(5).position(|w| w == b"DEF T").unwrap();
+    // An open brace before the big node swallows everything after it.
+    for insert in ["Group {", "\"", "[", "DEF", "USE", "ROUTE A.b TO"] {
+        let (outcome, same) = reparse_at(&text, at, at, insert);
+        assert!(same, "{insert:?}: differs from a full parse ({outcome:?})");
+    }
 }
