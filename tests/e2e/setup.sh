@@ -15,9 +15,10 @@ fi
 echo "tovrmlx3d: $(.tools/usr/bin/tovrmlx3d --version 2>&1 | head -1); three: $(node -p "require('./node_modules/three/package.json').version")"
 
 # The editor packages' test (server/cli/tests/editor_packages.rs) loads the VS Code extension
-# with vscode-languageclient and packages it with vsce: both from editors/vscode/package-lock.json.
+# with vscode-languageclient, packages it with vsce and tokenizes with its grammar under
+# vscode-textmate (with tm-grammars' JavaScript grammar): all from editors/vscode/package-lock.json.
 vscode=../../editors/vscode
-if [ ! -f "$vscode/node_modules/@vscode/vsce/package.json" ] || [ "$vscode/package-lock.json" -nt "$vscode/node_modules/.package-lock.json" ]; then
+if [ ! -f "$vscode/node_modules/@vscode/vsce/package.json" ] || [ ! -f "$vscode/node_modules/vscode-textmate/package.json" ] || [ "$vscode/package-lock.json" -nt "$vscode/node_modules/.package-lock.json" ]; then
   (cd "$vscode" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
-echo "vsce: $(node -p "require('$vscode/node_modules/@vscode/vsce/package.json').version"); vscode-languageclient: $(node -p "require('$vscode/node_modules/vscode-languageclient/package.json').version")"
+echo "vsce: $(node -p "require('$vscode/node_modules/@vscode/vsce/package.json').version"); vscode-languageclient: $(node -p "require('$vscode/node_modules/vscode-languageclient/package.json').version"); vscode-textmate: $(node -p "require('$vscode/node_modules/vscode-textmate/package.json').version")"

@@ -1,6 +1,7 @@
 //! The editor packages in editors/: the VS Code extension's manifest against the server (its
-//! settings and commands), its grammar and language configuration, its smoke test and its
-//! packaging into a .vsix; and the Neovim plugin driven by headless Neovim through
+//! settings and commands), its grammar and language configuration, the grammar's scopes under
+//! VS Code's tokenizer (editors/vscode/test/grammar.js), its smoke test and its packaging into a
+//! .vsix; and the Neovim plugin driven by headless Neovim through
 //! tests/editors/neovim/plugin_test.lua, coding and decoding the sample scene.
 //!
 //! The tests that need Node (with editors/vscode/node_modules, which tests/e2e/setup.sh
@@ -64,8 +65,15 @@ fn tool(program: &str, args: &[&str], why: &str) -> Option<String> {
 /// editors/vscode/node_modules, as `npm ci` leaves it; a panic under CI when it is missing.
 fn node_modules() -> bool {
     let dir = vscode_dir().join("node_modules");
-    let present = dir.join("@vscode/vsce/package.json").is_file()
-        && dir.join("vscode-languageclient/package.json").is_file();
+    let present = [
+        "@vscode/vsce",
+        "vscode-languageclient",
+        "vscode-textmate",
+        "vscode-oniguruma",
+        "tm-grammars",
+    ]
+    .iter()
+    .all(|package| dir.join(package).join("package.json").is_file());
     if !present {
         if std::env::var_os("CI").is_some() {
             panic!(
@@ -404,6 +412,53 @@ fn vscode_extension_passes_its_smoke_test_and_packages() {
     ] {
         assert!(!has(name), "the .vsix ships {name}");
     }
+}
+
+#[test]
+fn vscode_grammar_scopes_what_a_user_sees() {
+    let Some(node) = tool("node", &["--version"], "the TextMate grammar's test") else {
+        return;
+    };
+    if !node_modules() {
+        return;
+    }
+    eprintln!("node {node}");
+    // A scene as `wrlc encode` writes it: its coded PROTOs carry their JavaScript decoders in
+    // Script urls, which the grammar hands to the JavaScript grammar.
+    let dir = temp_dir("grammar");
+    let coded = dir.join("coded.wrl");
+    let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
+        .arg("encode")
+        .arg(root().join("samples/sample.wrl"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::write(&coded, &out.stdout).unwrap();
+
+    let test = Command::new("node")
+        .arg("test/grammar.js")
+        .arg(&coded)
+        .current_dir(vscode_dir())
+        .output()
+        .unwrap();
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&test.stdout),
+        String::from_utf8_lossy(&test.stderr),
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    eprintln!("{stdout}");
+    assert!(
+        test.status.success() && stdout.contains(" passed, 0 failed"),
+        "the grammar's test failed:\n{stdout}\n{stderr}"
+    );
+    assert!(
+        stdout.contains("ok - the decoders in coded.wrl"),
+        "the coded scene was not checked:\n{stdout}"
+    );
 }
 
 /// The posBits setting the Neovim test gives the plugin; the CLI's default is chosen by
