@@ -123,6 +123,49 @@ fn highlights_capture_what_a_user_looks_at() {
     assert!(!has(&caps, "type", "Top") && !has(&caps, "property", "Transform"));
 }
 
+/// What the VS Code grammar's test checks of ROUTE and the X3D statements, under these queries:
+/// a ROUTE split over lines with a comment inside, PROFILE, COMPONENT, IMPORT, EXPORT and AS,
+/// and an X3D 4 header.
+#[test]
+fn highlights_follow_a_split_route_and_the_x3d_statements() {
+    let text = "#X3D V4.0 utf8
+PROFILE Immersive
+COMPONENT H-Anim:1
+DEF Inl Inline { url \"other.x3dv\" }
+IMPORT Inl.Light AS OtherLight
+DEF Local Transform {}
+EXPORT Local AS Shared
+ROUTE Local.translation_changed # c
+  TO OtherLight.set_location
+";
+    let caps = captures(tree_sitter_vrml::HIGHLIGHTS_QUERY, text);
+    for (name, text) in [
+        ("keyword.directive", "#X3D V4.0 utf8"),
+        ("keyword", "PROFILE"),
+        ("module", "Immersive"),
+        ("keyword", "COMPONENT"),
+        // The level is part of the component's word, as the project's parser reads it.
+        ("module", "H-Anim:1"),
+        ("keyword", "IMPORT"),
+        ("variable", "Inl"),
+        ("variable", "Light"),
+        ("keyword", "AS"),
+        ("variable", "OtherLight"),
+        ("keyword", "EXPORT"),
+        ("variable", "Local"),
+        ("variable", "Shared"),
+        ("keyword", "ROUTE"),
+        ("property", "translation_changed"),
+        ("comment", "# c"),
+        ("keyword", "TO"),
+        ("property", "set_location"),
+    ] {
+        assert!(has(&caps, name, text), "no @{name} on `{text}`");
+    }
+    let bare = captures(tree_sitter_vrml::HIGHLIGHTS_QUERY, "#VRML V2.0\nShape {}\n");
+    assert!(has(&bare, "keyword.directive", "#VRML V2.0"));
+}
+
 /// Neovim lets the last matching pattern win and tree-sitter-highlight and Helix the first, so
 /// the files promise that no two patterns capture one node.
 #[test]
