@@ -193,7 +193,9 @@ const coded = process.argv[2];
 if (coded) {
   test(`the decoders in ${path.basename(coded)} are JavaScript, the rest VRML`, (g) => {
     const text = fs.readFileSync(coded, 'utf8');
+    const start = process.hrtime.bigint();
     const tokens = tokenize(g, text);
+    const ms = Number(process.hrtime.bigint() - start) / 1e6;
     const lines = text.split('\n');
     const scripts = lines.map((l, n) => [l, n]).filter(([l]) => /^\s*url "javascript:/.test(l)).map(([, n]) => n);
     assert(scripts.length >= 1, 'the coded scene has no javascript: url');
@@ -216,6 +218,8 @@ if (coded) {
     for (const s of ['entity.name.type.node.vrml', 'variable.other.property.vrml', 'constant.numeric.vrml', 'storage.type.proto.vrml']) {
       assert(types.has(s), `no ${s} outside the scripts`);
     }
+    const longest = Math.max(...scripts.map((n) => lines[n].length));
+    return `${scripts.length} decoders (the longest ${longest} characters), ${text.length} characters in ${ms.toFixed(0)} ms`;
   });
 }
 
