@@ -220,6 +220,8 @@ Interactively, those in the region, or the one around point."
   (setq-local font-lock-defaults '(wrlc-font-lock-keywords))
   (setq-local indent-line-function #'wrlc-indent-line)
   (setq-local indent-tabs-mode nil)
+  ;; Eglot's formatting request sends `tab-width' as the indentation step.
+  (setq-local tab-width wrlc-indent-offset)
   (setq-local electric-indent-chars (append '(?\} ?\]) electric-indent-chars)))
 
 ;;;###autoload

@@ -183,6 +183,17 @@ user would in the completion prompt; return the titles that were offered."
                          "no diagnostic is left"
                          (mapcar #'flymake-diagnostic-text (wrlc-test-diagnostics)))
 
+        ;; Formatting through the server indents as the mode does: two spaces.
+        (save-excursion
+          (goto-char (point-min))
+          (search-forward "  title \"wrlc sample scene\"")
+          (delete-region (line-beginning-position) (+ (line-beginning-position) 2)))
+        (eglot-format-buffer)
+        (wrlc-test-check (= (wrlc-test-count "\n  title \"wrlc sample scene\"\n") 1)
+                         "eglot-format-buffer indents with two spaces"
+                         (buffer-substring (point-min) (min (point-max) 300)))
+        (wrlc-test-check (zerop (wrlc-test-count "\t")) "and no tab")
+
         (eglot-shutdown server))
       (wrlc-test-finish))
   (error
