@@ -1,10 +1,12 @@
 // The VS Code side of wrlc: starts `wrlc lsp` for VRML97 documents and offers the server's
 // commands (encode all, decode all, analyze a file) on the active document or a file in the
-// explorer, and encode / decode of the nodes under the active editor's selection. Everything
+// explorer, and encode / decode of the nodes under the active editor's selection. A status bar
+// item shows the active document's state (plain, coded nodes, checking, server down). Everything
 // else (diagnostics, hover, folding, symbols, navigation, completion, code actions) comes from
 // the server through vscode-languageclient.
 'use strict';
 
+const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const vscode = require('vscode');
@@ -22,12 +24,33 @@ const SERVER_COMMANDS = {
   decode: 'wrlc.decode',
 };
 
+/** The server's own request for the status bar: `{ version, codedNodes }` of a document. */
+const DOCUMENT_STATE = 'wrlc/documentState';
+
+/** Where a platform package carries its server (editors/vscode/package.sh puts it there). */
+const BUNDLED_SERVER = path.join('server', process.platform === 'win32' ? 'wrlc.exe' : 'wrlc');
+
+/** How to get a server when there is none: shown with every failure to start one. */
+const INSTALL_HINT =
+  'Install wrlc with "cargo install --path server/cli" from the wrlc sources, or set wrlc.server.path to a wrlc binary.';
+
+/** Typing pauses this long before the status bar asks the server again. */
+const STATUS_DELAY_MS = 300;
+
 let client;
 let output;
+let extensionContext;
+let statusItem;
+let statusTimer;
+// Counts the status bar's questions, so that only the latest answer is shown.
+let statusTicket = 0;
 
-/** The configured server binary: `~` expanded, a relative path taken from the workspace. */
-function serverPath() {
-  const configured = (vscode.workspace.getConfiguration('wrlc').get('server.path') || 'wrlc').trim();
+/** The `wrlc.server.path` setting: `~` expanded, a relative path taken from the workspace. */
+function configuredServer() {
+  const configured = (vscode.workspace.getConfiguration('wrlc').get('server.path') || '').trim();
+  if (!configured) {
+    return undefined;
+  }
   let p = configured.replace(/^~(?=$|[\\/])/, os.homedir());
   const bare = !p.includes('/') && !p.includes('\\');
   if (!bare && !path.isAbsolute(p)) {
@@ -39,8 +62,44 @@ function serverPath() {
   return p;
 }
 
-function makeClient() {
-  const command = serverPath();
+/**
+ * The server binary and where it came from: the setting when it is set, else the server this
+ * package carries, else `wrlc` on the PATH. A bundled server is made executable here, since
+ * unpacking a .vsix does not always keep the file's mode.
+ */
+function chooseServer() {
+  const configured = configuredServer();
+  if (configured) {
+    return { command: configured, source: 'setting' };
+  }
+  const bundled = extensionContext && extensionContext.asAbsolutePath(BUNDLED_SERVER);
+  if (bundled && fs.existsSync(bundled)) {
+    try {
+      fs.accessSync(bundled, fs.constants.X_OK);
+    } catch {
+      try {
+        fs.chmodSync(bundled, 0o755);
+      } catch (e) {
+        output.appendLine(`could not make ${bundled} executable: ${e}`);
+      }
+    }
+    return { command: bundled, source: 'bundled' };
+  }
+  return { command: 'wrlc', source: 'PATH' };
+}
+
+/** The error message for a server that did not start. */
+function startFailure(server, error) {
+  const why = error && error.message ? error.message : String(error);
+  const what = {
+    setting: `the server set in wrlc.server.path, "${server.command}", did not start`,
+    bundled: `the server that came with the extension, ${server.command}, did not start`,
+    PATH: 'this extension has no bundled server and "wrlc" was not found on the PATH',
+  }[server.source];
+  return `wrlc: ${what} (${why}). ${INSTALL_HINT}`;
+}
+
+function makeClient(command) {
   const serverOptions = {
     run: { command, args: ['lsp'] },
     debug: { command, args: ['lsp'] },
@@ -59,18 +118,23 @@ function makeClient() {
 }
 
 async function start() {
-  client = makeClient();
+  const server = chooseServer();
+  output.appendLine(`starting ${server.command} lsp (${server.source === 'setting' ? 'wrlc.server.path' : server.source === 'bundled' ? 'the bundled server' : 'from the PATH'})`);
+  client = makeClient(server.command);
+  client.onDidChangeState(() => refreshStatus());
   try {
     await client.start();
   } catch (e) {
-    const choice = await vscode.window.showErrorMessage(
-      `wrlc: could not start the language server "${serverPath()} lsp": ${e && e.message ? e.message : e}`,
-      'Open settings',
-    );
+    refreshStatus();
+    const choice = await vscode.window.showErrorMessage(startFailure(server, e), 'Open settings', 'Show output');
     if (choice === 'Open settings') {
       vscode.commands.executeCommand('workbench.action.openSettings', 'wrlc.server.path');
+    } else if (choice === 'Show output') {
+      output.show(true);
     }
+    return;
   }
+  refreshStatus();
 }
 
 async function stop() {
@@ -176,9 +240,90 @@ function showAnalysis(uri, result) {
   output.show(true);
 }
 
+/** The active editor's document when it is a VRML one. */
+function activeVrmlDocument() {
+  const editor = vscode.window.activeTextEditor;
+  return editor && editor.document.languageId === 'vrml' ? editor.document : undefined;
+}
+
+function showStatus(text, tooltip) {
+  statusItem.text = text;
+  statusItem.tooltip = `${tooltip}\nClick for the wrlc output.`;
+  statusItem.show();
+}
+
+function serverRunning() {
+  return client !== undefined && client.state === State.Running;
+}
+
+/** The count of coded nodes, as the status bar shows it. */
+function codedText(n) {
+  if (n === 0) {
+    return { text: 'wrlc: plain', tooltip: 'No coded nodes in this document.' };
+  }
+  const nodes = n === 1 ? '1 coded node' : `${n} coded nodes`;
+  return { text: `wrlc: ${nodes}`, tooltip: `${nodes} in this document.` };
+}
+
+/**
+ * Asks the server for the active document's state and shows it; hidden for other documents.
+ * Only the answer to the latest question is shown.
+ */
+async function refreshStatus() {
+  if (!statusItem) {
+    return;
+  }
+  clearTimeout(statusTimer);
+  const ticket = ++statusTicket;
+  const doc = activeVrmlDocument();
+  if (!doc) {
+    statusItem.hide();
+    return;
+  }
+  if (client && client.state === State.Starting) {
+    showStatus('$(sync~spin) wrlc: starting…', 'The wrlc language server is starting.');
+    return;
+  }
+  if (!serverRunning()) {
+    showStatus('$(error) wrlc: server down', 'The wrlc language server is not running.');
+    return;
+  }
+  showStatus('$(sync~spin) wrlc: checking…', 'The server is reading this version of the document.');
+  let state;
+  try {
+    state = await client.sendRequest(DOCUMENT_STATE, { textDocument: { uri: doc.uri.toString() } });
+  } catch (e) {
+    if (ticket === statusTicket) {
+      const down = !serverRunning();
+      showStatus(down ? '$(error) wrlc: server down' : 'wrlc', down ? 'The wrlc language server is not running.' : `The server did not report the document's state: ${e && e.message ? e.message : e}`);
+    }
+    return;
+  }
+  if (ticket === statusTicket && state && typeof state.codedNodes === 'number') {
+    const shown = codedText(state.codedNodes);
+    showStatus(shown.text, shown.tooltip);
+  }
+}
+
+/** After an edit: "checking…" until typing pauses, then the server's answer. */
+function statusAfterEdit(event) {
+  const doc = activeVrmlDocument();
+  if (!statusItem || !doc || event.document !== doc || !serverRunning()) {
+    return;
+  }
+  statusTicket++;
+  showStatus('$(sync~spin) wrlc: checking…', 'The server is reading this version of the document.');
+  clearTimeout(statusTimer);
+  statusTimer = setTimeout(refreshStatus, STATUS_DELAY_MS);
+}
+
 function activate(context) {
+  extensionContext = context;
   output = vscode.window.createOutputChannel('wrlc');
-  context.subscriptions.push(output);
+  statusItem = vscode.window.createStatusBarItem(vscode.StatusBarAlignment.Right, 100);
+  statusItem.name = 'wrlc';
+  statusItem.command = 'wrlc.client.showOutput';
+  context.subscriptions.push(output, statusItem);
 
   context.subscriptions.push(
     vscode.commands.registerCommand('wrlc.client.encodeAll', (arg) =>
@@ -195,6 +340,9 @@ function activate(context) {
       await stop();
       await start();
     }),
+    vscode.commands.registerCommand('wrlc.client.showOutput', () => output.show(true)),
+    vscode.window.onDidChangeActiveTextEditor(() => refreshStatus()),
+    vscode.workspace.onDidChangeTextDocument(statusAfterEdit),
     vscode.workspace.onDidChangeConfiguration(async (e) => {
       if (e.affectsConfiguration('wrlc.server.path')) {
         await stop();
@@ -207,6 +355,7 @@ function activate(context) {
 }
 
 function deactivate() {
+  clearTimeout(statusTimer);
   return stop();
 }
 

@@ -14,10 +14,12 @@ if [ ! -d node_modules/three ]; then
 fi
 echo "tovrmlx3d: $(.tools/usr/bin/tovrmlx3d --version 2>&1 | head -1); three: $(node -p "require('./node_modules/three/package.json').version")"
 
-# The editor packages' test (server/cli/tests/editor_packages.rs) loads the VS Code extension
-# with vscode-languageclient and packages it with vsce: both from editors/vscode/package-lock.json.
+# The editor packages' tests (server/cli/tests/editor_packages.rs and vscode_bundle) load the
+# VS Code extension with vscode-languageclient, bundle it with esbuild and package it with vsce:
+# all from editors/vscode/package-lock.json.
 vscode=../../editors/vscode
-if [ ! -f "$vscode/node_modules/@vscode/vsce/package.json" ] || [ "$vscode/package-lock.json" -nt "$vscode/node_modules/.package-lock.json" ]; then
+if [ ! -f "$vscode/node_modules/@vscode/vsce/package.json" ] || [ ! -f "$vscode/node_modules/esbuild/package.json" ] || [ "$vscode/package-lock.json" -nt "$vscode/node_modules/.package-lock.json" ]; then
   (cd "$vscode" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
-echo "vsce: $(node -p "require('$vscode/node_modules/@vscode/vsce/package.json').version"); vscode-languageclient: $(node -p "require('$vscode/node_modules/vscode-languageclient/package.json').version")"
+version() { node -p "require('$vscode/node_modules/$1/package.json').version"; }
+echo "vsce: $(version @vscode/vsce); esbuild: $(version esbuild); vscode-languageclient: $(version vscode-languageclient)"

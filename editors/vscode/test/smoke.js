@@ -1,12 +1,15 @@
-// A smoke test of extension.js without VS Code: `node test/smoke.js` (run by
-// server/cli/tests/editor_packages.rs). The `vscode` module is a small fake that records what
-// the extension registers; the language client is the real vscode-languageclient for the
-// require check, then a fake that records how the server would be started and what requests
-// the commands send. Prints "smoke: ok" or throws.
+// A smoke test of extension.js (the source, not the bundle) without VS Code: `node
+// test/smoke.js` (run by server/cli/tests/editor_packages.rs). The `vscode` module is a small
+// fake that records what the extension registers and shows; the language client is the real
+// vscode-languageclient for the require check, then a fake that records how the server would
+// be started (which binary: the setting, the bundled one, the PATH) and what requests the
+// commands and the status bar send. Prints "smoke: ok" or throws.
 'use strict';
 
 const assert = require('assert');
+const fs = require('fs');
 const Module = require('module');
+const os = require('os');
 const path = require('path');
 
 const root = path.join(__dirname, '..');
@@ -15,6 +18,9 @@ const manifest = require(path.join(root, 'package.json'));
 // ---- A fake `vscode` ----------------------------------------------------------------------
 const registered = new Map();
 const messages = [];
+const listeners = {};
+const outputShown = [];
+let statusItem;
 const settings = { 'server.path': '/opt/wrlc/bin/wrlc' };
 
 class Uri {
@@ -37,6 +43,7 @@ const selection = (a, b) => ({ start: a, end: b, anchor: b, active: a, isEmpty: 
 const editor = { document, selection: selection(position(93, 4), position(95, 12)) };
 const api = {
   Uri,
+  StatusBarAlignment: { Left: 1, Right: 2 },
   commands: {
     registerCommand(id, fn) {
       assert(!registered.has(id), `command ${id} registered twice`);
@@ -49,7 +56,12 @@ const api = {
   },
   window: {
     activeTextEditor: editor,
-    createOutputChannel: () => ({ appendLine() {}, show() {}, dispose() {} }),
+    createOutputChannel: () => ({ appendLine() {}, show: () => outputShown.push(true), dispose() {} }),
+    createStatusBarItem: (alignment, priority) => {
+      statusItem = { alignment, priority, text: '', visible: false, show() { this.visible = true; }, hide() { this.visible = false; }, dispose() {} };
+      return statusItem;
+    },
+    onDidChangeActiveTextEditor: (fn) => { listeners.activeEditor = fn; return disposable; },
     showErrorMessage: (m) => { messages.push(['error', m]); return Promise.resolve(undefined); },
     showWarningMessage: (m) => { messages.push(['warning', m]); return Promise.resolve(undefined); },
     showTextDocument: () => Promise.resolve(),
@@ -62,6 +74,7 @@ const api = {
       return { get: (k) => settings[k] };
     },
     onDidChangeConfiguration: () => disposable,
+    onDidChangeTextDocument: (fn) => { listeners.textChange = fn; return disposable; },
     openTextDocument: (uri) => Promise.resolve({ ...document, uri }),
   },
 };
@@ -87,19 +100,49 @@ assert.strictEqual(typeof real.LanguageClient, 'function', 'vscode-languageclien
 // ---- Then a fake one, to see how the extension uses it ------------------------------------
 const started = [];
 const requests = [];
+// The status bar's `wrlc/documentState` requests, answered with `server.codedNodes` (or held
+// until `release` when `server.hold` is set).
+const server = { codedNodes: 0, hold: false, held: [], startError: undefined };
+const stateRequests = [];
+let stateWaiters = [];
+const nextStateRequest = () => new Promise((resolve) => stateWaiters.push(resolve));
+// Lets the extension's pending promise callbacks run (no timers involved).
+const settle = () => new Promise((resolve) => setImmediate(resolve));
 class FakeClient {
   constructor(id, name, serverOptions, clientOptions) {
-    Object.assign(this, { id, name, serverOptions, clientOptions, state: real.State.Stopped });
+    Object.assign(this, { id, name, serverOptions, clientOptions, state: real.State.Stopped, stateListeners: [] });
     started.push(this);
   }
+  onDidChangeState(fn) {
+    this.stateListeners.push(fn);
+    return disposable;
+  }
+  setState(state) {
+    const oldState = this.state;
+    this.state = state;
+    this.stateListeners.forEach((fn) => fn({ oldState, newState: state }));
+  }
   async start() {
-    this.state = real.State.Running;
+    if (server.startError) {
+      throw new Error(server.startError);
+    }
+    this.setState(real.State.Running);
     this.initializeResult = { capabilities: { executeCommandProvider: { commands: ['wrlc.encodeAll', 'wrlc.decodeAll'] } } };
   }
   async stop() {
-    this.state = real.State.Stopped;
+    this.setState(real.State.Stopped);
   }
   async sendRequest(type, params) {
+    if (type === 'wrlc/documentState') {
+      stateRequests.push(params);
+      const waiters = stateWaiters;
+      stateWaiters = [];
+      waiters.forEach((w) => w(params));
+      if (server.hold) {
+        return new Promise((resolve) => server.held.push(resolve));
+      }
+      return { version: 1, codedNodes: server.codedNodes };
+    }
     requests.push({ method: type.method, params });
     if (this.failWith) {
       throw Object.assign(new Error(this.failWith), { code: -32602 });
@@ -111,9 +154,13 @@ const fakePath = require.resolve('vscode-languageclient/node');
 require.cache[fakePath] = { id: fakePath, filename: fakePath, loaded: true, exports: { ...real, LanguageClient: FakeClient } };
 
 (async () => {
-  const extension = require(path.join(root, manifest.main));
-  const context = { subscriptions: [] };
+  // manifest.main is the bundle (package.sh makes it); this tests the source it is made from.
+  assert.strictEqual(manifest.main, './dist/extension.js');
+  const extension = require(path.join(root, 'extension.js'));
+  const extensionPath = fs.mkdtempSync(path.join(os.tmpdir(), 'wrlc-smoke-'));
+  const context = { subscriptions: [], extensionPath, asAbsolutePath: (p) => path.join(extensionPath, p) };
   await extension.activate(context);
+  await settle();
 
   // Every command of package.json is registered, and nothing else.
   const contributed = manifest.contributes.commands.map((c) => c.command).sort();
@@ -183,12 +230,89 @@ require.cache[fakePath] = { id: fakePath, filename: fakePath, loaded: true, expo
   assert(messages.some(([kind, m]) => kind === 'warning' && m.includes('VRML editor')), JSON.stringify(messages));
   api.window.activeTextEditor = editor;
 
+  // The status bar: the active VRML document's state, from the server; a click shows the
+  // output channel.
+  assert.strictEqual(statusItem.command, 'wrlc.client.showOutput');
+  assert.deepStrictEqual(stateRequests[0], { textDocument: { uri: 'file:///scenes/a.wrl' } });
+  assert(statusItem.visible && statusItem.text.endsWith('wrlc: plain'), statusItem.text);
+  await registered.get('wrlc.client.showOutput')();
+  assert.strictEqual(outputShown.length, 1);
+  // An edit: "checking…" at once, then, when typing pauses, the server's count.
+  server.codedNodes = 3;
+  listeners.textChange({ document, contentChanges: [] });
+  assert(statusItem.text.includes('checking'), statusItem.text);
+  await nextStateRequest();
+  await settle();
+  assert(statusItem.text.endsWith('wrlc: 3 coded nodes'), statusItem.text);
+  server.codedNodes = 1;
+  await listeners.activeEditor(editor);
+  assert(statusItem.text.endsWith('wrlc: 1 coded node'), statusItem.text);
+  // An answer overtaken by an edit is not shown: the status stays "checking…".
+  server.hold = true;
+  const answered = listeners.activeEditor(editor);
+  await settle();
+  listeners.textChange({ document, contentChanges: [] });
+  server.held.shift()({ version: 1, codedNodes: 7 });
+  await answered;
+  assert(statusItem.text.includes('checking'), statusItem.text);
+  server.hold = false;
+  await nextStateRequest();
+  await settle();
+  assert(statusItem.text.endsWith('wrlc: 1 coded node'), statusItem.text);
+  // Edits of another document leave it alone; another kind of editor hides it.
+  listeners.textChange({ document: { uri: Uri.file('/notes.txt'), languageId: 'plaintext' }, contentChanges: [] });
+  assert(statusItem.text.endsWith('wrlc: 1 coded node'), statusItem.text);
+  api.window.activeTextEditor = { document: { uri: Uri.file('/notes.txt'), languageId: 'plaintext' }, selection: editor.selection };
+  await listeners.activeEditor(api.window.activeTextEditor);
+  assert(!statusItem.visible);
+  api.window.activeTextEditor = editor;
+  // The server stops: "server down".
+  await client.stop();
+  await settle();
+  assert(statusItem.visible && statusItem.text.includes('server down'), statusItem.text);
+
   // Restart stops the client and starts a new one.
   await registered.get('wrlc.client.restart')();
   assert.strictEqual(started.length, 2);
   assert.strictEqual(client.state, real.State.Stopped);
+  await settle();
+  assert(statusItem.text.endsWith('wrlc: 1 coded node'), statusItem.text);
+
+  // Which server: with wrlc.server.path empty, the one the package carries, made executable
+  // (unpacking a .vsix may lose the mode) ...
+  settings['server.path'] = '';
+  const bundled = path.join(extensionPath, 'server', 'wrlc');
+  fs.mkdirSync(path.dirname(bundled));
+  fs.writeFileSync(bundled, '#!/bin/sh\n', { mode: 0o644 });
+  await registered.get('wrlc.client.restart')();
+  assert.deepStrictEqual(started[2].serverOptions.run, { command: bundled, args: ['lsp'] });
+  assert.notStrictEqual(fs.statSync(bundled).mode & 0o111, 0, 'the bundled server is executable');
+  // ... and without one, `wrlc` from the PATH; when that does not start, the error says how to
+  // install a server or set the path, and the status bar says the server is down.
+  fs.rmSync(path.join(extensionPath, 'server'), { recursive: true });
+  server.startError = 'spawn wrlc ENOENT';
+  const errorsBefore2 = messages.filter(([kind]) => kind === 'error').length;
+  await registered.get('wrlc.client.restart')();
+  assert.deepStrictEqual(started[3].serverOptions.run, { command: 'wrlc', args: ['lsp'] });
+  const startErrors = messages.filter(([kind]) => kind === 'error');
+  assert.strictEqual(startErrors.length, errorsBefore2 + 1, JSON.stringify(messages));
+  const startError = startErrors[startErrors.length - 1][1];
+  for (const part of ['spawn wrlc ENOENT', 'cargo install --path server/cli', 'wrlc.server.path', 'PATH']) {
+    assert(startError.includes(part), `the start error does not mention ${part}: ${startError}`);
+  }
+  await settle();
+  assert(statusItem.text.includes('server down'), statusItem.text);
+  server.startError = undefined;
+  // A set path wins over a bundled server.
+  fs.mkdirSync(path.dirname(bundled));
+  fs.writeFileSync(bundled, '#!/bin/sh\n', { mode: 0o755 });
+  settings['server.path'] = '/opt/wrlc/bin/wrlc';
+  await registered.get('wrlc.client.restart')();
+  assert.deepStrictEqual(started[4].serverOptions.run, { command: '/opt/wrlc/bin/wrlc', args: ['lsp'] });
+
   await extension.deactivate();
-  assert.strictEqual(started[1].state, real.State.Stopped);
+  assert.strictEqual(started[4].state, real.State.Stopped);
+  fs.rmSync(extensionPath, { recursive: true });
   console.log('smoke: ok');
 })().catch((e) => {
   console.error(e);

@@ -1,6 +1,6 @@
 //! The editor packages in editors/: the VS Code extension's manifest against the server (its
-//! settings and commands), its grammar and language configuration, its smoke test and its
-//! packaging into a .vsix; and the Neovim plugin driven by headless Neovim through
+//! settings and commands), its grammar, language configuration and packaging metadata, and its
+//! smoke test (its platform package is tests/vscode_bundle); and the Neovim plugin driven by headless Neovim through
 //! tests/editors/neovim/plugin_test.lua, coding and decoding the sample scene.
 //!
 //! The tests that need Node (with editors/vscode/node_modules, which tests/e2e/setup.sh
@@ -95,16 +95,16 @@ fn get<'a>(v: &'a Value, path: &str) -> &'a Value {
     })
 }
 
-/// The workspace's license, from the root Cargo.toml.
-fn workspace_license() -> String {
+/// A quoted value of the root Cargo.toml's `[workspace.package]` (license, repository).
+fn workspace_value(key: &str) -> String {
     let cargo = read(&root().join("Cargo.toml"));
     let line = cargo
         .lines()
-        .find(|l| l.trim_start().starts_with("license ="))
-        .expect("a license in the root Cargo.toml");
+        .find(|l| l.trim_start().starts_with(&format!("{key} =")))
+        .unwrap_or_else(|| panic!("no {key} in the root Cargo.toml"));
     line.split('"')
         .nth(1)
-        .expect("a quoted license")
+        .unwrap_or_else(|| panic!("{key} is not quoted"))
         .to_string()
 }
 
@@ -265,7 +265,8 @@ fn vscode_manifest_matches_the_server() {
     for k in CLIENT_SETTINGS {
         assert!(properties.contains_key(k), "{k} is not contributed");
     }
-    assert_eq!(properties["wrlc.server.path"]["default"], "wrlc");
+    // Empty: the bundled server, else `wrlc` on the PATH (extension.js, chooseServer).
+    assert_eq!(properties["wrlc.server.path"]["default"], "");
 
     // Their defaults are the server's (which are `wrlc encode`'s), and each of them matters.
     let reads = Settings::from_json;
@@ -293,7 +294,9 @@ fn vscode_manifest_matches_the_server() {
     }
 
     // The commands: every one the server offers is sent by the extension and the Neovim plugin.
-    let extension = read(&dir.join(manifest["main"].as_str().unwrap()));
+    // The source of the bundle that `main` names (package.sh makes the bundle).
+    assert_eq!(manifest["main"], "./dist/extension.js");
+    let extension = read(&dir.join("extension.js"));
     let plugin = read(&root().join("editors/neovim/lua/wrlc/init.lua"));
     for command in ServerCommand::ALL.map(ServerCommand::name) {
         assert!(
@@ -317,12 +320,40 @@ fn vscode_manifest_matches_the_server() {
         );
     }
 
-    // Packaging metadata.
-    assert_eq!(manifest["license"], workspace_license().as_str());
-    assert!(dir.join("LICENSE").is_file());
-    assert!(dir.join("README.md").is_file() && dir.join(".vscodeignore").is_file());
-    assert!(manifest["dependencies"]["vscode-languageclient"].is_string());
-    assert!(manifest["devDependencies"]["@vscode/vsce"].is_string());
+    // Packaging metadata: what vsce asks for, with the workspace's values.
+    assert_eq!(manifest["license"], workspace_value("license").as_str());
+    assert_eq!(
+        manifest["repository"]["url"],
+        workspace_value("repository").as_str()
+    );
+    for file in [
+        "LICENSE",
+        "README.md",
+        "CHANGELOG.md",
+        ".vscodeignore",
+        "package.sh",
+    ] {
+        assert!(dir.join(file).is_file(), "editors/vscode has no {file}");
+    }
+    let icon = std::fs::read(dir.join(manifest["icon"].as_str().expect("an icon"))).unwrap();
+    assert!(icon.starts_with(b"\x89PNG\r\n\x1a\n"), "the icon is a PNG");
+    let (width, height) = (&icon[16..20], &icon[20..24]);
+    assert_eq!(
+        (width, height),
+        (&[0, 0, 0, 128][..], &[0, 0, 0, 128][..]),
+        "the icon is 128 × 128"
+    );
+    // The package carries one bundled file, so the language client is a build dependency.
+    assert!(
+        manifest.get("dependencies").is_none(),
+        "runtime dependencies: the bundle has them"
+    );
+    for tool in ["@vscode/vsce", "esbuild", "vscode-languageclient"] {
+        assert!(
+            manifest["devDependencies"][tool].is_string(),
+            "no {tool} in devDependencies"
+        );
+    }
     let lock = read_json(&dir.join("package-lock.json"));
     assert_eq!(
         lock["name"], manifest["name"],
@@ -334,11 +365,8 @@ fn vscode_manifest_matches_the_server() {
 }
 
 #[test]
-fn vscode_extension_passes_its_smoke_test_and_packages() {
+fn vscode_extension_passes_its_smoke_test() {
     let Some(node) = tool("node", &["--version"], "the VS Code extension's tests") else {
-        return;
-    };
-    let Some(_) = tool("npx", &["--version"], "packaging the VS Code extension") else {
         return;
     };
     if !node_modules() {
@@ -359,51 +387,6 @@ fn vscode_extension_passes_its_smoke_test_and_packages() {
         smoke.status.success() && stdout.contains("smoke: ok"),
         "the smoke test failed:\n{stdout}\n{stderr}"
     );
-
-    let out_dir = temp_dir("vsix");
-    let vsix = out_dir.join("wrlc.vsix");
-    let out = Command::new("npx")
-        .args(["--no-install", "@vscode/vsce", "package", "--out"])
-        .arg(&vsix)
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    let (stdout, stderr) = (
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr),
-    );
-    assert!(
-        out.status.success(),
-        "vsce package failed:\n{stdout}\n{stderr}"
-    );
-    let bytes = std::fs::read(&vsix)
-        .unwrap_or_else(|e| panic!("no .vsix written ({e}):\n{stdout}\n{stderr}"));
-    let _ = std::fs::remove_dir_all(&out_dir);
-    eprintln!("{} bytes", bytes.len());
-    assert!(bytes.starts_with(b"PK\x03\x04"), "a .vsix is a zip file");
-    assert!(
-        (20_000..5_000_000).contains(&bytes.len()),
-        "{} bytes",
-        bytes.len()
-    );
-    // Names are stored uncompressed in a zip's directory.
-    let has = |name: &str| bytes.windows(name.len()).any(|w| w == name.as_bytes());
-    for name in [
-        "extension/package.json",
-        "extension/extension.js",
-        "extension/syntaxes/vrml.tmLanguage.json",
-        "extension/language-configuration.json",
-        "extension/node_modules/vscode-languageclient/lib/node/main.js",
-    ] {
-        assert!(has(name), "the .vsix has no {name}");
-    }
-    for name in [
-        "extension/node_modules/@vscode/vsce",
-        "extension/test/",
-        "extension/node_modules/vscode-languageclient/lib/browser/",
-    ] {
-        assert!(!has(name), "the .vsix ships {name}");
-    }
 }
 
 /// The posBits setting the Neovim test gives the plugin; the CLI's default is chosen by

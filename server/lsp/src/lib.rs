@@ -5,7 +5,8 @@
 //! interpolators), [`folding`], [`inlay`], [`symbols`], [`navigation`], [`completion`],
 //! [`formatting`], [`code_actions`] (encode and decode in place) and [`diagnostics`] (the
 //! decode check on save; the rest is `wrl_scene::check`, as in `wrlc check`); [`analyze`]
-//! checks a file read from disk.
+//! checks a file read from disk; [`document_state`] counts the coded nodes for an editor's
+//! status bar (the request `wrlc/documentState`, in the server's `document_state_request`).
 //!
 //! What they share: [`document`] (one version of an open document), [`lines`] (lines,
 //! columns and byte offsets), [`locate`] (the tokens and nodes at an offset), [`members`]
@@ -35,6 +36,7 @@ pub mod diagnostics;
 pub mod display;
 pub mod document;
 pub mod document_cache;
+pub mod document_state;
 pub mod folding;
 pub mod formatting;
 pub mod hover;

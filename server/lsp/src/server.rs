@@ -33,6 +33,8 @@ use crate::lines::Encoding;
 use crate::open_documents::{self, Changes, DocHandle, OpenDocuments};
 use crate::settings::Settings;
 
+mod document_state_request;
+
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
 
@@ -52,10 +54,15 @@ where
     I: tokio::io::AsyncRead + Unpin,
     O: tokio::io::AsyncWrite,
 {
-    let (service, socket) = LspService::new(|client| Backend {
+    let (service, socket) = LspService::build(|client| Backend {
         client,
         state: Arc::new(State::default()),
-    });
+    })
+    .custom_method(
+        document_state_request::DOCUMENT_STATE,
+        Backend::document_state,
+    )
+    .finish();
     crate::transport::run(input, output, service, socket).await;
 }
 
