@@ -88,13 +88,16 @@ function chooseServer() {
   return { command: 'wrlc', source: 'PATH' };
 }
 
+/** Where the server came from, for the output channel. */
+const SOURCE_NAMES = { setting: 'wrlc.server.path', bundled: 'the bundled server', PATH: 'from the PATH' };
+
 /** The error message for a server that did not start. */
 function startFailure(server, error) {
   const why = error && error.message ? error.message : String(error);
   const what = {
     setting: `the server set in wrlc.server.path, "${server.command}", did not start`,
     bundled: `the server that came with the extension, ${server.command}, did not start`,
-    PATH: 'this extension has no bundled server and "wrlc" was not found on the PATH',
+    PATH: 'this extension has no bundled server, and "wrlc" from the PATH did not start',
   }[server.source];
   return `wrlc: ${what} (${why}). ${INSTALL_HINT}`;
 }
@@ -119,7 +122,7 @@ function makeClient(command) {
 
 async function start() {
   const server = chooseServer();
-  output.appendLine(`starting ${server.command} lsp (${server.source === 'setting' ? 'wrlc.server.path' : server.source === 'bundled' ? 'the bundled server' : 'from the PATH'})`);
+  output.appendLine(`starting ${server.command} lsp (${SOURCE_NAMES[server.source]})`);
   client = makeClient(server.command);
   client.onDidChangeState(() => refreshStatus());
   try {
@@ -343,6 +346,11 @@ function activate(context) {
     vscode.commands.registerCommand('wrlc.client.showOutput', () => output.show(true)),
     vscode.window.onDidChangeActiveTextEditor(() => refreshStatus()),
     vscode.workspace.onDidChangeTextDocument(statusAfterEdit),
+    // The server publishes diagnostics when it has checked a version: a good time to ask.
+    vscode.languages.onDidChangeDiagnostics((e) => {
+      const doc = activeVrmlDocument();
+      return doc && e.uris.some((u) => u.toString() === doc.uri.toString()) ? refreshStatus() : undefined;
+    }),
     vscode.workspace.onDidChangeConfiguration(async (e) => {
       if (e.affectsConfiguration('wrlc.server.path')) {
         await stop();

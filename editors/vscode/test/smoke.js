@@ -67,6 +67,9 @@ const api = {
     showTextDocument: () => Promise.resolve(),
     setStatusBarMessage: () => disposable,
   },
+  languages: {
+    onDidChangeDiagnostics: (fn) => { listeners.diagnostics = fn; return disposable; },
+  },
   workspace: {
     workspaceFolders: undefined,
     getConfiguration: (section) => {
@@ -247,6 +250,16 @@ require.cache[fakePath] = { id: fakePath, filename: fakePath, loaded: true, expo
   server.codedNodes = 1;
   await listeners.activeEditor(editor);
   assert(statusItem.text.endsWith('wrlc: 1 coded node'), statusItem.text);
+  // Diagnostics published for the active document: asked again; for another one: not.
+  const asked = stateRequests.length;
+  await listeners.diagnostics({ uris: [Uri.file('/scenes/other.wrl')] });
+  assert.strictEqual(stateRequests.length, asked);
+  server.codedNodes = 2;
+  await listeners.diagnostics({ uris: [document.uri] });
+  assert.strictEqual(stateRequests.length, asked + 1);
+  assert(statusItem.text.endsWith('wrlc: 2 coded nodes'), statusItem.text);
+  server.codedNodes = 1;
+  await listeners.activeEditor(editor);
   // An answer overtaken by an edit is not shown: the status stays "checking…".
   server.hold = true;
   const answered = listeners.activeEditor(editor);
