@@ -423,6 +423,14 @@ fn neovim_plugin_encodes_and_decodes_the_sample() {
     let scene = dir.join("scene.wrl");
     let decoded = dir.join("decoded.wrl");
     std::fs::copy(&sample, &scene).unwrap();
+    // The help file, copied: the test makes its tags file beside it.
+    let help = dir.join("help");
+    std::fs::create_dir_all(help.join("doc")).unwrap();
+    std::fs::copy(
+        root.join("editors/neovim/doc/wrlc.txt"),
+        help.join("doc/wrlc.txt"),
+    )
+    .unwrap();
 
     let out = Command::new("nvim")
         .args(["--headless", "-u", "NONE", "-i", "NONE", "-n", "-c"])
@@ -436,6 +444,7 @@ fn neovim_plugin_encodes_and_decodes_the_sample() {
         .env("DECODED", &decoded)
         .env("POS_BITS", POS_BITS)
         .env("X3DV", dir.join("new.x3dv"))
+        .env("HELP", &help)
         .env("XDG_STATE_HOME", &dir)
         .env("XDG_CACHE_HOME", &dir)
         .current_dir(&dir)
@@ -506,4 +515,23 @@ fn neovim_plugin_encodes_and_decodes_the_sample() {
         String::from_utf8_lossy(&check.stdout)
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The Neovim plugin's help lists every setting the server reads, in its settings section.
+#[test]
+fn neovim_help_lists_every_server_setting() {
+    let help = read(&root().join("editors/neovim/doc/wrlc.txt"));
+    let section = help
+        .split("*wrlc-settings*")
+        .nth(1)
+        .and_then(|rest| rest.split("*wrlc-commands*").next())
+        .expect("doc/wrlc.txt has a *wrlc-settings* section before *wrlc-commands*");
+    for s in SETTINGS {
+        assert!(
+            section
+                .lines()
+                .any(|l| l.split_whitespace().next() == Some(s)),
+            "doc/wrlc.txt: *wrlc-settings* has no line for {s}"
+        );
+    }
 }

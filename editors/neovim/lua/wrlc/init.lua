@@ -1,11 +1,16 @@
 -- wrlc for Neovim: starts `wrlc lsp` for VRML97 buffers (filetype `vrml`) and adds commands
--- for the server's coding commands. Works on Neovim 0.7.2 and later: it uses
+-- for the server's coding commands, folds from the server's folding ranges and its inlay hints
+-- (wrlc.folding, wrlc.inlay_hints). Works on Neovim 0.7.2 and later: it uses
 -- vim.lsp.start_client and vim.lsp.buf_attach_client, not vim.lsp.start (0.8+).
 --
 --   require('wrlc').setup {
 --     cmd = { 'wrlc', 'lsp' },            -- the server's command line
 --     settings = { tolerance = 1e-4 },    -- the `wrlc.*` settings (tolerance, posBits, ...)
 --   }
+
+local compat = require('wrlc.compat')
+local folding = require('wrlc.folding')
+local inlay_hints = require('wrlc.inlay_hints')
 
 local M = {}
 
@@ -29,6 +34,17 @@ local defaults = {
   -- Files or directories whose presence marks the project root, searched upward.
   root_markers = { '.git' },
   flags = { debounce_text_changes = 100 },
+  -- Folds from the server's folding ranges ('foldmethod' expr in the buffer's windows); a
+  -- closed fold shows the server's summary of it.
+  folding = true,
+  -- The 'foldlevel' a window gets when it first shows a wrlc buffer (99: every fold open);
+  -- false leaves the window's own.
+  fold_level = 99,
+  -- The server's inlay hints (what each coded node decodes to); :WrlcInlayHints toggles them.
+  inlay_hints = true,
+  -- Milliseconds after the last change before folds and hints are asked for again (Neovim
+  -- 0.7 to 0.10; later ones fold and show hints themselves).
+  refresh_delay = 200,
   on_attach = nil,
   on_init = nil,
   -- Merged into Neovim's client capabilities.
@@ -52,13 +68,7 @@ local function as_object(t)
   return t
 end
 
--- Calls a client method: `client.f(...)` before Neovim 0.11, `client:f(...)` since.
-local function call(client, name, ...)
-  if vim.fn.has('nvim-0.11') == 1 then
-    return client[name](client, ...)
-  end
-  return client[name](...)
-end
+local call = compat.call
 
 local function root_dir(bufnr)
   local name = vim.api.nvim_buf_get_name(bufnr)
@@ -104,6 +114,36 @@ local function capabilities()
   return caps
 end
 
+-- The buffers whose folds and hints are shown, by client id.
+local featured = {}
+
+-- Folds and inlay hints for a buffer, once its client is initialized.
+local function on_attach(client, bufnr)
+  local config = M.config
+  if config.folding then
+    folding.attach(client, bufnr, config)
+  end
+  inlay_hints.attach(client, bufnr, config)
+  featured[client.id] = featured[client.id] or {}
+  featured[client.id][bufnr] = true
+  if config.on_attach then
+    config.on_attach(client, bufnr)
+  end
+end
+
+-- A stopped client's buffers lose its folds and hints (on the main loop: on_exit may run
+-- where the API cannot be called).
+local function forget_buffers(client_id)
+  local buffers = featured[client_id] or {}
+  featured[client_id] = nil
+  vim.schedule(function()
+    for bufnr in pairs(buffers) do
+      folding.detach(bufnr)
+      inlay_hints.detach(bufnr)
+    end
+  end)
+end
+
 local function start_client(root)
   local config = M.config
   local id
@@ -122,8 +162,9 @@ local function start_client(root)
         config.on_init(client, result)
       end
     end,
-    on_attach = config.on_attach,
+    on_attach = on_attach,
     on_exit = function()
+      forget_buffers(id)
       for r, cid in pairs(clients) do
         if cid == id then
           clients[r] = nil
@@ -155,8 +196,7 @@ end
 --- The wrlc client attached to a buffer, if any.
 function M.client(bufnr)
   bufnr = (bufnr == nil or bufnr == 0) and vim.api.nvim_get_current_buf() or bufnr
-  local attached = vim.lsp.get_clients and vim.lsp.get_clients({ bufnr = bufnr }) or vim.lsp.buf_get_clients(bufnr)
-  for _, client in pairs(attached) do
+  for _, client in pairs(compat.buffer_clients(bufnr)) do
     if client.name == 'wrlc' then
       return client
     end
@@ -298,8 +338,13 @@ function M.analyze_file(bufnr)
   end)
 end
 
---- Defines :WrlcEncodeAll, :WrlcDecodeAll, :WrlcEncode, :WrlcDecode, :WrlcAnalyzeFile and
---- :WrlcRestart.
+--- Shows (`on`), hides (`off`) or toggles (`toggle`) the inlay hints of every wrlc buffer.
+function M.inlay_hints(state)
+  inlay_hints.set(state or 'toggle')
+end
+
+--- Defines :WrlcEncodeAll, :WrlcDecodeAll, :WrlcEncode, :WrlcDecode, :WrlcAnalyzeFile,
+--- :WrlcInlayHints and :WrlcRestart.
 function M.create_commands()
   local create = vim.api.nvim_create_user_command
   create('WrlcEncodeAll', function()
@@ -319,6 +364,20 @@ function M.create_commands()
   create('WrlcAnalyzeFile', function()
     M.analyze_file(0)
   end, { desc = "wrlc: analyse the buffer's file from disk" })
+  create('WrlcInlayHints', function(opts)
+    local state = opts.args ~= '' and opts.args or 'toggle'
+    if not vim.tbl_contains({ 'on', 'off', 'toggle' }, state) then
+      notify(':WrlcInlayHints takes on, off or toggle, not ' .. state, vim.log.levels.ERROR)
+      return
+    end
+    M.inlay_hints(state)
+  end, {
+    nargs = '?',
+    complete = function()
+      return { 'on', 'off', 'toggle' }
+    end,
+    desc = 'wrlc: show, hide or toggle the inlay hints (on, off, toggle)',
+  })
   create('WrlcRestart', function()
     M.restart()
   end, { desc = 'wrlc: restart the language server' })
@@ -353,6 +412,7 @@ function M.setup(opts)
   if type(M.config.settings.wrlc) == 'table' then
     M.config.settings = M.config.settings.wrlc
   end
+  inlay_hints.set(M.config.inlay_hints and 'on' or 'off')
   M.create_commands()
   group = vim.api.nvim_create_augroup('wrlc', { clear = true })
   vim.api.nvim_create_autocmd('FileType', {
