@@ -230,10 +230,7 @@ fn main() {
         } => stats_cmd::run(&files, &coding.options(None), json),
         Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
         Command::Decoders { output } => write_decoders(&output),
-        Command::Lsp => {
-            wrl_lsp::run_stdio();
-            0
-        }
+        Command::Lsp => wrl_lsp::run_stdio(),
     };
     std::process::exit(code);
 }

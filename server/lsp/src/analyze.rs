@@ -10,7 +10,9 @@ use std::path::Path;
 
 use wrl_scene::{Diagnostic, Severity};
 
-use crate::diagnostics::decode_problems;
+use wrl_scene::watch::{Stopped, Watch};
+
+use crate::diagnostics::problems_of;
 use crate::document::Document;
 
 /// What analysing one file found.
@@ -55,18 +57,51 @@ impl Analysis {
 
 /// Reads, checks and decode-validates a scene file.
 pub fn analyze_file(path: &Path) -> Result<Analysis, String> {
+    let go_on = |_: u32, _: &str| true;
+    match analyze_file_watched(path, &go_on) {
+        Ok(Ok(analysis)) => Ok(analysis),
+        Ok(Err(Stopped)) => unreachable!("nobody stops it"),
+        Err(e) => Err(e),
+    }
+}
+
+/// [`analyze_file`], telling `phase` how far it is (a percentage and what it does), before
+/// each step and before each coded node it decodes; `phase` answers false to stop it.
+pub fn analyze_file_watched(
+    path: &Path,
+    phase: &dyn Fn(u32, &str) -> bool,
+) -> Result<Result<Analysis, Stopped>, String> {
+    let stop = |percentage, what: &str| (!phase(percentage, what)).then_some(Stopped);
+    if let Some(s) = stop(0, "reading") {
+        return Ok(Err(s));
+    }
     let raw = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let gzip = wrl_scene::gzip::is_gzip(&raw);
     let bytes = wrl_scene::gzip::decompress_if_gzip(raw.clone())
         .map_err(|e| format!("{} is not valid gzip: {e}", path.display()))?;
     let text = String::from_utf8_lossy(&bytes);
     let lossy = matches!(text, std::borrow::Cow::Owned(_));
+    if let Some(s) = stop(10, "parsing") {
+        return Ok(Err(s));
+    }
     let doc = Document::new(&text, 0);
+    if let Some(s) = stop(30, "checking") {
+        return Ok(Err(s));
+    }
     let mut diagnostics: Vec<Diagnostic> = doc.diagnostics().to_vec();
-    diagnostics.extend(decode_problems(&doc));
+    if let Some(s) = stop(60, "decoding the coded nodes") {
+        return Ok(Err(s));
+    }
+    let decoding = DecodeSteps(phase);
+    let decoded =
+        match wrl_scene::decode::decode_selection_watched(doc.tree(), None, Some(&decoding)) {
+            Ok(d) => d,
+            Err(s) => return Ok(Err(s)),
+        };
+    diagnostics.extend(problems_of(&decoded));
     diagnostics.sort_by_key(|d| (d.start, d.end, d.severity));
-    let coded_nodes = doc.decoded().nodes.len();
-    Ok(Analysis {
+    let coded_nodes = decoded.nodes.len();
+    Ok(Ok(Analysis {
         file_bytes: raw.len(),
         text_bytes: bytes.len(),
         gzip,
@@ -74,7 +109,20 @@ pub fn analyze_file(path: &Path) -> Result<Analysis, String> {
         lossy,
         diagnostics,
         doc,
-    })
+    }))
+}
+
+/// The decoding's nodes as the last 40 percent of an analysis.
+struct DecodeSteps<'a>(&'a dyn Fn(u32, &str) -> bool);
+
+impl Watch for DecodeSteps<'_> {
+    fn step(&self, done: usize, total: usize) -> bool {
+        let share = (done * 40).checked_div(total).unwrap_or(40) as u32;
+        (self.0)(
+            60 + share,
+            &format!("decoding coded node {done} of {total}"),
+        )
+    }
 }
 
 #[cfg(test)]

@@ -10,10 +10,13 @@
 //! resolves the action that was picked (`codeAction/resolve`).
 
 use wrl_scene::coded::protos;
-use wrl_scene::decode::{decode_selection, Decoded};
+use wrl_scene::decode::{decode_selection, decode_selection_watched, Decoded};
 use wrl_scene::edit::TextEdit;
-use wrl_scene::encode::{encode_selection, EncodeOptions, Encoded, NodeOutcome};
+use wrl_scene::encode::{
+    encode_selection, encode_selection_watched, EncodeOptions, Encoded, NodeOutcome,
+};
 use wrl_scene::extract::find_nodes;
+use wrl_scene::watch::{Stopped, Watch};
 
 use crate::document::Document;
 
@@ -276,6 +279,36 @@ pub fn encode_all(doc: &Document, options: &EncodeOptions) -> Option<Action> {
         ActionKind::EncodeAll,
         &doc.encoded_all(options),
     )
+}
+
+/// [`encode_all`] for the `wrlc.encodeAll` command: coded afresh under `watch`, which sees
+/// each node and may stop the work (none of it is then kept), unless this version was coded
+/// with these options already.
+pub fn encode_all_watched(
+    doc: &Document,
+    options: &EncodeOptions,
+    watch: &dyn Watch,
+) -> Result<Option<Action>, Stopped> {
+    if doc.encoded_all_ready(options) {
+        return Ok(encode_all(doc, options));
+    }
+    let encoded =
+        encode_selection_watched(doc.tree(), &doc.coding_options(options), None, Some(watch))?;
+    Ok(encode_action(
+        "Encode all".to_string(),
+        ActionKind::EncodeAll,
+        &encoded,
+    ))
+}
+
+/// [`decode_all`] for the `wrlc.decodeAll` command, under `watch` as [`encode_all_watched`].
+pub fn decode_all_watched(doc: &Document, watch: &dyn Watch) -> Result<Option<Action>, Stopped> {
+    if doc.decoded_ready() {
+        return Ok(decode_all(doc));
+    }
+    let decoded = decode_selection_watched(doc.tree(), None, Some(watch))?;
+    Ok((!decoded.nodes.is_empty())
+        .then(|| decode_action("Decode all".to_string(), ActionKind::DecodeAll, decoded)))
 }
 
 /// The `wrlc.encode` command: every codable node overlapping `range`, whatever its type (the

@@ -3,9 +3,10 @@
 //! Features are plain functions of a [`Document`] and a byte offset that return this crate's
 //! own types, one file per feature: [`hover`] (with [`node_hover`] for meshes and
 //! interpolators), [`folding`], [`inlay`], [`symbols`], [`navigation`], [`completion`],
-//! [`formatting`], [`code_actions`] (encode and decode in place) and [`diagnostics`] (the
-//! decode check on save; the rest is `wrl_scene::check`, as in `wrlc check`); [`analyze`]
-//! checks a file read from disk.
+//! [`formatting`], [`code_actions`] (encode and decode in place), [`diagnostics`] (the
+//! decode check on save; the rest is `wrl_scene::check`, as in `wrlc check`),
+//! [`semantic_tokens`], [`links`] (document links), [`selection`] (selection ranges) and
+//! [`workspace_symbols`]; [`analyze`] checks a file read from disk.
 //!
 //! What they share: [`document`] (one version of an open document), [`lines`] (lines,
 //! columns and byte offsets), [`locate`] (the tokens and nodes at an offset), [`members`]
@@ -15,11 +16,11 @@
 //!
 //! Protocol types appear only in [`server`] (the tower-lsp-server glue, thin over the
 //! features), [`convert`] (the conversion of positions and results), [`open_documents`] (the
-//! server's state of each open document, by URI) and [`transport`] (the base protocol's
-//! frames). The server also uses [`settings`] (the `wrlc.*` settings, parsed in one place),
+//! server's state of each open document, by URI), [`progress`] (work-done progress) and
+//! [`transport`] (the base protocol's frames). The server also uses [`settings`] (the `wrlc.*` settings, parsed in one place),
 //! [`commands`] (the commands of `workspace/executeCommand`), [`deferred_action`] (the data
-//! of a code action whose edit is made on resolve) and [`memory`] (memory given back after
-//! big requests).
+//! of a code action whose edit is made on resolve), [`progress`] (work-done progress and its
+//! cancelling, for the long commands) and [`memory`] (memory given back after big requests).
 
 // Standard output is the protocol's channel: nothing in the server prints to it.
 #![deny(clippy::print_stdout)]
@@ -40,16 +41,21 @@ pub mod formatting;
 pub mod hover;
 pub mod inlay;
 pub mod lines;
+pub mod links;
 pub mod locate;
 pub mod members;
 pub mod memory;
 pub mod navigation;
 pub mod node_hover;
 pub mod open_documents;
+pub mod progress;
+pub mod selection;
+pub mod semantic_tokens;
 pub mod server;
 pub mod settings;
 pub mod symbols;
 pub mod transport;
+pub mod workspace_symbols;
 
 pub use document::{Change, Document};
 pub use server::{run_stdio, serve};

@@ -72,6 +72,14 @@ impl OpenDocuments {
         lock(&self.handles).get(&key(uri)).cloned()
     }
 
+    /// Every open document's key and handle (for what spans documents: workspace symbols).
+    pub fn all(&self) -> Vec<(String, DocHandle)> {
+        lock(&self.handles)
+            .iter()
+            .map(|(k, h)| (k.clone(), h.clone()))
+            .collect()
+    }
+
     pub fn is_open(&self, uri: &Uri) -> bool {
         lock(&self.handles).contains_key(&key(uri))
     }

@@ -31,32 +31,46 @@ use crate::document::{Change, Document};
 use crate::document_cache::DocumentCache;
 use crate::lines::Encoding;
 use crate::open_documents::{self, Changes, DocHandle, OpenDocuments};
+use crate::progress::{Watcher, WorkDone};
 use crate::settings::Settings;
+
+/// The `languageId`s of the documents the server reads (`vrml` is what the editor packages
+/// send, for `.wrl` and `.x3dv` files alike).
+pub const LANGUAGE_IDS: [&str; 2] = ["vrml", "x3dv"];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
 
-/// Runs the server on standard input and output until the client says `exit`.
-pub fn run_stdio() {
+/// Runs the server on standard input and output until the client says `exit`; the process's
+/// exit code: 0 when `shutdown` came first, else 1, as the protocol asks.
+pub fn run_stdio() -> i32 {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
         .expect("a tokio runtime");
-    runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
+    let shut_down = runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
+    if shut_down {
+        0
+    } else {
+        1
+    }
 }
 
 /// Serves one client over any pair of byte streams (stdio, or a duplex pipe in tests), through
-/// our own framing loop ([`crate::transport`]).
-pub async fn serve<I, O>(input: I, output: O)
+/// our own framing loop ([`crate::transport`]); true when the client asked for `shutdown`
+/// before it stopped.
+pub async fn serve<I, O>(input: I, output: O) -> bool
 where
     I: tokio::io::AsyncRead + Unpin,
     O: tokio::io::AsyncWrite,
 {
-    let (service, socket) = LspService::new(|client| Backend {
+    let (service, socket) = LspService::build(|client| Backend {
         client,
         state: Arc::new(State::default()),
-    });
-    crate::transport::run(input, output, service, socket).await;
+    })
+    .custom_method("window/workDoneProgress/cancel", Backend::cancel_work)
+    .finish();
+    crate::transport::run(input, output, service, socket).await
 }
 
 #[derive(Default)]
@@ -79,6 +93,10 @@ struct State {
     snippets: AtomicBool,
     /// The client renders Markdown hovers, so mesh hovers may carry a thumbnail image.
     hover_images: AtomicBool,
+    /// The client creates work-done progress tokens (`window/workDoneProgress/create`).
+    create_progress: AtomicBool,
+    /// The long commands under way, for their cancel.
+    progress: Arc<crate::progress::Running>,
 }
 
 impl State {
@@ -175,31 +193,129 @@ impl Backend {
         }
     }
 
+    /// Begins work-done progress for `title` on the client's token, or on one it creates.
+    async fn begin_work(
+        &self,
+        token: Option<ProgressToken>,
+        title: &str,
+    ) -> Option<(WorkDone, crate::progress::WorkDoneGuard)> {
+        let can_create = self.state.create_progress.load(Ordering::SeqCst);
+        WorkDone::begin(&self.client, &self.state.progress, token, can_create, title).await
+    }
+
+    /// `window/workDoneProgress/cancel`: the work of that token stops before its next step.
+    async fn cancel_work(&self, params: WorkDoneProgressCancelParams) {
+        self.state.progress.cancel(&params.token);
+    }
+
     /// `wrlc.analyzeFile`: checks and decode-validates a file read from disk, publishes the
-    /// diagnostics for its URI and answers with a summary.
-    async fn analyze_from_disk(&self, uri: Uri) -> std::result::Result<serde_json::Value, String> {
+    /// diagnostics for its URI and answers with a summary; reported as work-done progress,
+    /// and stopped (nothing published) when the user cancels.
+    async fn analyze_from_disk(
+        &self,
+        uri: Uri,
+        token: Option<ProgressToken>,
+    ) -> std::result::Result<serde_json::Value, Error> {
         let path = uri
             .to_file_path()
-            .ok_or_else(|| format!("{} is not a file URI", uri.as_str()))?
+            .ok_or_else(|| Error::invalid_params(format!("{} is not a file URI", uri.as_str())))?
             .into_owned();
+        let work = self.begin_work(token, "Analysing the file").await;
+        let watcher = work
+            .as_ref()
+            .map_or_else(crate::progress::unwatched, |(w, _)| w.watcher());
         let enc = self.state.encoding();
         let started = std::time::Instant::now();
         let analysed = tokio::task::spawn_blocking(move || {
-            crate::analyze::analyze_file(&path).map(|a| {
-                let diags: Vec<Diagnostic> = a
-                    .diagnostics
-                    .iter()
-                    .map(|d| convert::diagnostic(a.doc.lines(), enc, d))
-                    .collect();
-                (a.summary(&path), diags)
+            let phase = |percentage: u32, what: &str| watcher.report(percentage, what.to_string());
+            crate::analyze::analyze_file_watched(&path, &phase).map(|a| {
+                a.map(|a| {
+                    let diags: Vec<Diagnostic> = a
+                        .diagnostics
+                        .iter()
+                        .map(|d| convert::diagnostic(a.doc.lines(), enc, d))
+                        .collect();
+                    (a.summary(&path), diags)
+                })
             })
         })
         .await;
         crate::memory::after_work(started.elapsed());
-        let (summary, diags) =
-            analysed.map_err(|e| format!("the analysis failed inside the server: {e}"))??;
-        self.client.publish_diagnostics(uri, diags, None).await;
-        Ok(summary)
+        let outcome = analysed
+            .map_err(|e| format!("the analysis failed inside the server: {e}"))
+            .and_then(|r| r);
+        let ending = match &outcome {
+            Ok(Ok(_)) => "Analysed".to_string(),
+            Ok(Err(_)) => "Cancelled".to_string(),
+            Err(e) => e.clone(),
+        };
+        if let Some((w, _guard)) = work {
+            w.end(ending).await;
+        }
+        match outcome {
+            Ok(Ok((summary, diags))) => {
+                self.client.publish_diagnostics(uri, diags, None).await;
+                Ok(summary)
+            }
+            Ok(Err(_)) => Err(cancelled()),
+            Err(e) => Err(Error::invalid_params(e)),
+        }
+    }
+
+    /// `wrlc.encodeAll` and `wrlc.decodeAll`: the whole document's edit, made under work-done
+    /// progress; cancelled, there is no edit.
+    async fn whole_document_edit(
+        &self,
+        command: Command,
+        uri: &Uri,
+        token: Option<ProgressToken>,
+    ) -> Result<WorkspaceEdit> {
+        let encode = command == Command::EncodeAll;
+        let title = if encode {
+            "Encoding the document"
+        } else {
+            "Decoding the document"
+        };
+        let work = self.begin_work(token, title).await;
+        let watcher: Watcher = work
+            .as_ref()
+            .map_or_else(crate::progress::unwatched, |(w, _)| w.watcher());
+        let options = self.state.settings().coding;
+        let target = uri.clone();
+        let made = self
+            .run(uri, move |doc, enc| {
+                let action = if encode {
+                    crate::code_actions::encode_all_watched(doc, &options, &watcher)
+                } else {
+                    crate::code_actions::decode_all_watched(doc, &watcher)
+                };
+                action.map(|a| {
+                    let none = if encode {
+                        "the document has no node to encode"
+                    } else {
+                        "the document has no coded node"
+                    };
+                    let a = a.ok_or_else(|| none.to_string())?;
+                    match a.disabled {
+                        Some(reason) => Err(reason),
+                        None => Ok(convert::workspace_edit(doc.lines(), enc, &target, &a.edits)),
+                    }
+                })
+            })
+            .await;
+        let ending = match &made {
+            Ok(Ok(Ok(_))) => "Done".to_string(),
+            Ok(Ok(Err(reason))) => reason.clone(),
+            Ok(Err(_)) => "Cancelled".to_string(),
+            Err(e) => e.message.to_string(),
+        };
+        if let Some((w, _guard)) = work {
+            w.end(ending).await;
+        }
+        match made? {
+            Ok(edit) => edit.map_err(Error::invalid_params),
+            Err(_stopped) => Err(cancelled()),
+        }
     }
 
     /// Formatting edits, or an error that says why the document is not formatted.
@@ -226,6 +342,19 @@ impl Backend {
         })
     }
 
+    /// Asks the client to apply `edit`; an error when it does not.
+    async fn apply(&self, edit: WorkspaceEdit) -> Result<Option<serde_json::Value>> {
+        let applied = self.client.apply_edit(edit).await?;
+        if !applied.applied {
+            return Err(Error::invalid_params(
+                applied
+                    .failure_reason
+                    .unwrap_or_else(|| "the client did not apply the edit".to_string()),
+            ));
+        }
+        Ok(None)
+    }
+
     async fn offset_and_run<T, F>(&self, pos: &TextDocumentPositionParams, f: F) -> Result<T>
     where
         T: Send + 'static,
@@ -237,6 +366,15 @@ impl Backend {
             f(doc, enc, offset)
         })
         .await
+    }
+}
+
+/// The answer to work the user cancelled (LSP's RequestCancelled).
+fn cancelled() -> Error {
+    Error {
+        code: tower_lsp_server::jsonrpc::ErrorCode::RequestCancelled,
+        message: "cancelled; nothing was changed".into(),
+        data: None,
     }
 }
 
@@ -321,6 +459,12 @@ impl LanguageServer for Backend {
             .and_then(|h| h.content_format.as_ref())
             .is_some_and(|f| f.contains(&MarkupKind::Markdown));
         self.state.hover_images.store(markdown, Ordering::SeqCst);
+        let progress = caps
+            .window
+            .as_ref()
+            .and_then(|w| w.work_done_progress)
+            .unwrap_or(false);
+        self.state.create_progress.store(progress, Ordering::SeqCst);
         let offered = caps
             .general
             .as_ref()
@@ -400,6 +544,28 @@ impl LanguageServer for Backend {
                 commands: Command::ALL.map(|c| c.name().to_string()).to_vec(),
                 ..Default::default()
             }),
+            semantic_tokens_provider: Some(
+                SemanticTokensOptions {
+                    legend: SemanticTokensLegend {
+                        token_types: crate::semantic_tokens::TOKEN_TYPES
+                            .map(|t| SemanticTokenType::new(t))
+                            .to_vec(),
+                        token_modifiers: crate::semantic_tokens::TOKEN_MODIFIERS
+                            .map(|m| SemanticTokenModifier::new(m))
+                            .to_vec(),
+                    },
+                    range: Some(true),
+                    full: Some(SemanticTokensFullOptions::Bool(true)),
+                    work_done_progress_options: Default::default(),
+                }
+                .into(),
+            ),
+            document_link_provider: Some(DocumentLinkOptions {
+                resolve_provider: Some(false),
+                work_done_progress_options: Default::default(),
+            }),
+            selection_range_provider: Some(SelectionRangeProviderCapability::Simple(true)),
+            workspace_symbol_provider: Some(OneOf::Left(true)),
             document_formatting_provider: Some(OneOf::Left(true)),
             document_range_formatting_provider: Some(OneOf::Left(true)),
             completion_provider: Some(CompletionOptions {
@@ -446,8 +612,10 @@ impl LanguageServer for Backend {
         let uri = params.text_document.uri;
         let Ok(doc) = self.document(&uri).await else {
             // Saved but not open here: a file too big for the client to send.
-            if let Err(e) = self.analyze_from_disk(uri).await {
-                self.client.log_message(MessageType::WARNING, e).await;
+            if let Err(e) = self.analyze_from_disk(uri, None).await {
+                self.client
+                    .log_message(MessageType::WARNING, e.message)
+                    .await;
             }
             return;
         };
@@ -558,12 +726,13 @@ impl LanguageServer for Backend {
             .and_then(|a| a.as_str())
             .and_then(|s| s.parse().ok())
             .ok_or_else(|| Error::invalid_params("the argument is the document's URI"))?;
+        let token = params.work_done_progress_params.work_done_token.clone();
         if command == Command::AnalyzeFile {
-            return self
-                .analyze_from_disk(uri)
-                .await
-                .map(Some)
-                .map_err(Error::invalid_params);
+            return self.analyze_from_disk(uri, token).await.map(Some);
+        }
+        if matches!(command, Command::EncodeAll | Command::DecodeAll) {
+            let edit = self.whole_document_edit(command, &uri, token).await?;
+            return self.apply(edit).await;
         }
         let range: Option<Range> = params
             .arguments
@@ -582,14 +751,6 @@ impl LanguageServer for Backend {
                     .map(|r| convert::offsets(doc.lines(), enc, r))
                     .unwrap_or((0, 0));
                 let (action, none) = match command {
-                    Command::EncodeAll => (
-                        crate::code_actions::encode_all(doc, &options),
-                        "the document has no node to encode",
-                    ),
-                    Command::DecodeAll => (
-                        crate::code_actions::decode_all(doc),
-                        "the document has no coded node",
-                    ),
                     Command::Encode => (
                         crate::code_actions::encode_range(doc, offsets, &options),
                         "no node to encode in the range",
@@ -598,7 +759,9 @@ impl LanguageServer for Backend {
                         crate::code_actions::decode_range(doc, offsets),
                         "no coded node in the range",
                     ),
-                    Command::AnalyzeFile => unreachable!("answered above, from disk"),
+                    Command::AnalyzeFile | Command::EncodeAll | Command::DecodeAll => {
+                        unreachable!("answered above")
+                    }
                 };
                 let action = action.ok_or_else(|| none.to_string())?;
                 match action.disabled {
@@ -613,19 +776,19 @@ impl LanguageServer for Backend {
             })
             .await?
             .map_err(Error::invalid_params)?;
-        let applied = self.client.apply_edit(edit).await?;
-        if !applied.applied {
-            return Err(Error::invalid_params(
-                applied
-                    .failure_reason
-                    .unwrap_or_else(|| "the client did not apply the edit".to_string()),
-            ));
-        }
-        Ok(None)
+        self.apply(edit).await
     }
-
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
         let item = params.text_document;
+        if !LANGUAGE_IDS.contains(&item.language_id.as_str()) {
+            let message = format!(
+                "{} is not opened: its languageId {:?} is not one of {LANGUAGE_IDS:?}",
+                item.uri.as_str(),
+                item.language_id
+            );
+            self.client.log_message(MessageType::WARNING, message).await;
+            return;
+        }
         // Parsing happens before anything awaits, so changes queued next find the handle.
         let doc = Arc::new(Document::from_string(item.text, item.version));
         let (handle, rx, versions) = DocHandle::new(doc.clone());
@@ -887,5 +1050,148 @@ impl LanguageServer for Backend {
             Some(CompletionResponse::Array(items))
         })
         .await
+    }
+
+    async fn semantic_tokens_full(
+        &self,
+        params: SemanticTokensParams,
+    ) -> Result<Option<SemanticTokensResult>> {
+        self.run(&params.text_document.uri, |doc, enc| {
+            let data = semantic_tokens(doc, enc, None);
+            Some(SemanticTokensResult::Tokens(data))
+        })
+        .await
+    }
+
+    async fn semantic_tokens_range(
+        &self,
+        params: SemanticTokensRangeParams,
+    ) -> Result<Option<SemanticTokensRangeResult>> {
+        let r = params.range;
+        self.run(&params.text_document.uri, move |doc, enc| {
+            let range = convert::offsets(doc.lines(), enc, r);
+            let data = semantic_tokens(doc, enc, Some(range));
+            Some(SemanticTokensRangeResult::Tokens(data))
+        })
+        .await
+    }
+
+    async fn document_link(&self, params: DocumentLinkParams) -> Result<Option<Vec<DocumentLink>>> {
+        let base = params.text_document.uri.as_str().to_string();
+        self.run(&params.text_document.uri, move |doc, enc| {
+            let links = crate::links::links(doc, &base);
+            Some(
+                links
+                    .into_iter()
+                    .filter_map(|l| {
+                        Some(DocumentLink {
+                            range: convert::range(doc.lines(), enc, l.start, l.end),
+                            target: Some(l.target.parse().ok()?),
+                            tooltip: None,
+                            data: None,
+                        })
+                    })
+                    .collect(),
+            )
+        })
+        .await
+    }
+
+    async fn selection_range(
+        &self,
+        params: SelectionRangeParams,
+    ) -> Result<Option<Vec<SelectionRange>>> {
+        let positions = params.positions;
+        self.run(&params.text_document.uri, move |doc, enc| {
+            let chains = positions.iter().map(|&p| {
+                let offset = convert::offset(doc.lines(), enc, p) as u32;
+                let ranges = crate::selection::selection_ranges(doc, offset);
+                // Outermost first, each the parent of the next.
+                let mut chain: Option<SelectionRange> = None;
+                for &(a, b) in ranges.iter().rev() {
+                    chain = Some(SelectionRange {
+                        range: convert::range(doc.lines(), enc, a, b),
+                        parent: chain.map(Box::new),
+                    });
+                }
+                chain.unwrap_or(SelectionRange {
+                    range: Range::new(p, p),
+                    parent: None,
+                })
+            });
+            Some(chains.collect())
+        })
+        .await
+    }
+
+    async fn symbol(
+        &self,
+        params: WorkspaceSymbolParams,
+    ) -> Result<Option<WorkspaceSymbolResponse>> {
+        let open = self.state.documents.all();
+        let docs: Vec<(Uri, Arc<Document>)> = open
+            .into_iter()
+            .filter_map(|(key, h)| Some((key.parse().ok()?, h.latest.borrow().clone())))
+            .collect();
+        let enc = self.state.encoding();
+        let query = params.query;
+        let started = std::time::Instant::now();
+        let found = tokio::task::spawn_blocking(move || {
+            let refs: Vec<&Document> = docs.iter().map(|(_, d)| d.as_ref()).collect();
+            let found = crate::workspace_symbols::workspace_symbols(&refs, &query);
+            found
+                .into_iter()
+                .map(|f| {
+                    let (uri, doc) = &docs[f.document];
+                    #[allow(deprecated)]
+                    SymbolInformation {
+                        name: f.name,
+                        kind: match f.kind {
+                            crate::workspace_symbols::SymbolKind::Node => SymbolKind::OBJECT,
+                            crate::workspace_symbols::SymbolKind::Proto
+                            | crate::workspace_symbols::SymbolKind::ExternProto => {
+                                SymbolKind::CLASS
+                            }
+                        },
+                        tags: None,
+                        deprecated: None,
+                        location: Location {
+                            uri: uri.clone(),
+                            range: convert::range(doc.lines(), enc, f.span.0, f.span.1),
+                        },
+                        container_name: f.container.or(f.detail),
+                    }
+                })
+                .collect::<Vec<_>>()
+        })
+        .await;
+        crate::memory::after_work(started.elapsed());
+        let found = found.map_err(|e| {
+            let mut err = Error::internal_error();
+            err.message = format!("the request failed inside the server: {e}").into();
+            err
+        })?;
+        Ok(Some(WorkspaceSymbolResponse::Flat(found)))
+    }
+}
+
+/// The semantic tokens of `range` (all: `None`), as the protocol sends them.
+fn semantic_tokens(doc: &Document, enc: Encoding, range: Option<(u32, u32)>) -> SemanticTokens {
+    let tokens = crate::semantic_tokens::tokens(doc, range);
+    let data = crate::semantic_tokens::encode(doc, &tokens, enc)
+        .into_iter()
+        .map(
+            |[delta_line, delta_start, length, token_type, token_modifiers_bitset]| SemanticToken {
+                delta_line,
+                delta_start,
+                length,
+                token_type,
+                token_modifiers_bitset,
+            },
+        )
+        .collect();
+    SemanticTokens {
+        result_id: None,
+        data,
     }
 }

@@ -17,7 +17,14 @@
 //!   notifications, one frame each, and nothing else.
 //!
 //! After `exit`, or at the end of the input, reading stops at once; the futures still running
-//! are polled once more and dropped, what is done by then is written, and [`run`] returns.
+//! are polled once more and dropped, what is done by then is written, and [`run`] returns
+//! whether a `shutdown` request came first (the process's exit code follows it).
+//!
+//! Two things the service would pass over in silence are handled here: a request whose method
+//! starts with `$/` (the protocol defines none, and the service drops what it does not know
+//! under that prefix, leaving the client waiting) is answered with MethodNotFound, and a
+//! `didOpen` whose parameters do not decode is reported to the client with
+//! `window/logMessage`.
 
 use std::future::Future;
 use std::io;
@@ -281,9 +288,51 @@ enum Incoming {
     Response(Response),
 }
 
+/// What the writer writes: a response, or a notification of the transport's own.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Outgoing {
+    Response(Response),
+    Notification(Request),
+}
+
+/// Why a `didOpen`'s parameters cannot be used, checked on the JSON without copying the text
+/// (the service would drop such a notification without a word).
+fn bad_did_open(params: Option<&Value>) -> Option<String> {
+    let Some(item) = params.and_then(|p| p.get("textDocument")) else {
+        return Some("didOpen without a textDocument".into());
+    };
+    let uri = item.get("uri").and_then(Value::as_str);
+    let Some(uri) = uri else {
+        return Some("didOpen without a string uri".into());
+    };
+    if uri.parse::<tower_lsp_server::ls_types::Uri>().is_err() {
+        return Some(format!("didOpen of {uri:?}: the URI does not parse"));
+    }
+    if item.get("text").and_then(Value::as_str).is_none() {
+        return Some(format!("didOpen of {uri}: no text string"));
+    }
+    if item.get("languageId").and_then(Value::as_str).is_none() {
+        return Some(format!("didOpen of {uri}: no languageId string"));
+    }
+    let version = item.get("version").and_then(Value::as_i64);
+    if version.is_none_or(|v| i32::try_from(v).is_err()) {
+        return Some(format!("didOpen of {uri}: the version is not an integer"));
+    }
+    None
+}
+
+/// A `window/logMessage` notification of a warning.
+fn log_warning(message: String) -> Request {
+    Request::build("window/logMessage")
+        .params(serde_json::json!({"type": 2, "message": message}))
+        .finish()
+}
+
 /// Serves `service` over `input` and `output` until `exit` or the end of the input; `socket`
-/// is the service's way to the client (from `LspService::new`).
-pub async fn run<I, O, S>(input: I, output: O, service: S, socket: ClientSocket)
+/// is the service's way to the client (from `LspService::new`). True when the client asked
+/// for `shutdown` before it stopped.
+pub async fn run<I, O, S>(input: I, output: O, service: S, socket: ClientSocket) -> bool
 where
     I: AsyncRead + Unpin,
     O: AsyncWrite,
@@ -292,7 +341,7 @@ where
     let (to_client, from_client) = socket.split();
     let (calls_tx, calls_rx) = mpsc::unbounded_channel();
     let (out_tx, out_rx) = mpsc::unbounded_channel();
-    tokio::join!(
+    let (shut_down, (), ()) = tokio::join!(
         read(
             FrameReader::new(input),
             service,
@@ -303,24 +352,44 @@ where
         drive(calls_rx, out_tx),
         write(output, out_rx, to_client),
     );
+    shut_down
 }
 
 /// The reader: starts each request and notification on the service, in order, and routes the
-/// client's responses; malformed frames are answered with an error (id null).
+/// client's responses; malformed frames are answered with an error (id null). Returns whether
+/// a `shutdown` request came.
 async fn read<R, S, K>(
     mut frames: FrameReader<R>,
     mut service: S,
     mut from_client: K,
     calls: mpsc::UnboundedSender<S::Future>,
-    out: mpsc::UnboundedSender<Response>,
-) where
+    out: mpsc::UnboundedSender<Outgoing>,
+) -> bool
+where
     R: AsyncRead + Unpin,
     S: Service<Request, Response = Option<Response>>,
     K: Sink<Response> + Unpin,
 {
+    let mut shut_down = false;
     while let Ok(Some(frame)) = frames.next().await {
         let error = match frame.map(message) {
             Ok(Ok(Incoming::Request(request))) => {
+                if let Some(id) = request.id().filter(|_| request.method().starts_with("$/")) {
+                    let _ = out.send(Outgoing::Response(Response::from_error(
+                        id.clone(),
+                        Error::method_not_found(),
+                    )));
+                    continue;
+                }
+                if request.method() == "textDocument/didOpen" {
+                    if let Some(why) = bad_did_open(request.params()) {
+                        let _ = out.send(Outgoing::Notification(log_warning(format!(
+                            "{why}; the document is not opened"
+                        ))));
+                        continue;
+                    }
+                }
+                shut_down |= request.method() == "shutdown";
                 if std::future::poll_fn(|cx| service.poll_ready(cx))
                     .await
                     .is_err()
@@ -342,8 +411,9 @@ async fn read<R, S, K>(
             Ok(Err(e)) if e.is_data() => Error::invalid_request(),
             Ok(Err(_)) | Err(_) => Error::parse_error(),
         };
-        let _ = out.send(Response::from_error(Id::Null, error));
+        let _ = out.send(Outgoing::Response(Response::from_error(Id::Null, error)));
     }
+    shut_down
 }
 
 /// The runner: drives the service's futures together and queues their responses. A future
@@ -351,7 +421,7 @@ async fn read<R, S, K>(
 /// the reader has stopped, each future left is polled once more, so that what is done by then
 /// is still answered (a request before `exit`: exit cancels it, or a `shutdown` that came just
 /// before), and the rest is dropped.
-async fn drive<F, E>(mut calls: mpsc::UnboundedReceiver<F>, out: mpsc::UnboundedSender<Response>)
+async fn drive<F, E>(mut calls: mpsc::UnboundedReceiver<F>, out: mpsc::UnboundedSender<Outgoing>)
 where
     F: Future<Output = Result<Option<Response>, E>>,
 {
@@ -364,7 +434,7 @@ where
                     let mut cx = Context::from_waker(Waker::noop());
                     for call in std::pin::Pin::new(&mut running).iter_pin_mut() {
                         if let Poll::Ready(Ok(Some(response))) = call.poll(&mut cx) {
-                            let _ = out.send(response);
+                            let _ = out.send(Outgoing::Response(response));
                         }
                     }
                     return;
@@ -372,7 +442,7 @@ where
             },
             Some(done) = running.next(), if !running.is_empty() => {
                 if let Ok(Some(response)) = done {
-                    let _ = out.send(response);
+                    let _ = out.send(Outgoing::Response(response));
                 }
             }
         }
@@ -381,7 +451,7 @@ where
 
 /// The writer: one frame per response and per server-to-client message, until the reader and
 /// the runner have both stopped; then the output is shut down (the client sees its end).
-async fn write<O, Q>(output: O, mut out: mpsc::UnboundedReceiver<Response>, mut to_client: Q)
+async fn write<O, Q>(output: O, mut out: mpsc::UnboundedReceiver<Outgoing>, mut to_client: Q)
 where
     O: AsyncWrite,
     Q: Stream<Item = Request> + Unpin,
@@ -597,7 +667,7 @@ mod tests {
     }
 
     impl Raw {
-        fn start() -> (Raw, tokio::task::JoinHandle<()>) {
+        fn start() -> (Raw, tokio::task::JoinHandle<bool>) {
             let (client, server) = tokio::io::duplex(1 << 16);
             let (server_read, server_write) = tokio::io::split(server);
             let served = tokio::spawn(crate::serve(server_read, server_write));
@@ -694,8 +764,9 @@ mod tests {
         assert_eq!(c.response(json!(2)).await["result"], Value::Null);
         c.send(&message(json!({"jsonrpc": "2.0", "method": "exit"})))
             .await;
-        // `c.write` stays open; the server ends and closes its output.
-        served.await.unwrap();
+        // `c.write` stays open; the server ends and closes its output, and says that the
+        // client shut it down first.
+        assert!(served.await.unwrap());
         while c.receive().await.is_some() {}
     }
 

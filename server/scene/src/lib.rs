@@ -19,6 +19,7 @@ pub mod stats;
 pub mod syntax_view;
 pub mod usage;
 pub mod vendor;
+pub mod watch;
 pub mod x3d_table;
 
 pub use check::{check, check_cached, has_errors, CheckCache};

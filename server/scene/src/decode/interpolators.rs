@@ -28,6 +28,9 @@ pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
             .into_iter()
             .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
         {
+            if !ctx.steps.next() {
+                return;
+            }
             let node = found.node.0;
             let result =
                 decode_one(ctx, &found, plain, orientation).map(|edits| out.edits.extend(edits));

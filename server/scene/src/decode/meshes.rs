@@ -19,6 +19,9 @@ pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
         .into_iter()
         .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
     {
+        if !ctx.steps.next() {
+            return;
+        }
         let node = found.node.0;
         let result = decode_one(ctx, &found).map(|edits| out.edits.extend(edits));
         out.nodes.push(DecodeOutcome {

@@ -11,6 +11,7 @@ pub(crate) use meshes::coded_mesh;
 
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
+use crate::watch::{Steps, Stopped, Watch};
 use wrl_syntax::Tree;
 
 /// What happened to one coded node.
@@ -42,6 +43,8 @@ pub(crate) struct Context<'a> {
     pub line_end: &'static str,
     /// Only coded nodes whose span overlaps this byte range are decoded (all when `None`).
     pub selection: Option<(u32, u32)>,
+    /// Counted before each node, for whoever watches the work.
+    pub steps: Steps<'a>,
 }
 
 impl Context<'_> {
@@ -58,14 +61,40 @@ pub fn decode_tree(tree: &Tree) -> Decoded {
 /// Decodes the coded nodes whose span overlaps `selection`, or all with `None`; the PROTO
 /// declarations go when no coded node is left.
 pub fn decode_selection(tree: &Tree, selection: Option<(u32, u32)>) -> Decoded {
-    let ctx = Context {
+    match decode_selection_watched(tree, selection, None) {
+        Ok(decoded) => decoded,
+        Err(Stopped) => unreachable!("nobody watches, so nobody stops it"),
+    }
+}
+
+/// [`decode_selection`], with `watch` told before each coded node how many are done and asked
+/// whether to go on; stopped, nothing is returned.
+pub fn decode_selection_watched(
+    tree: &Tree,
+    selection: Option<(u32, u32)>,
+    watch: Option<&dyn Watch>,
+) -> Result<Decoded, Stopped> {
+    let mut ctx = Context {
         tree,
         line_end: crate::edit::line_end_of(tree.text()),
         selection,
+        steps: Steps::unwatched(),
     };
+    if watch.is_some() {
+        let total = CODED_TYPES
+            .iter()
+            .flat_map(|t| crate::extract::find_nodes(tree, t))
+            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
+            .count();
+        ctx.steps = Steps::new(watch, total);
+    }
+    let ctx = ctx;
     let mut out = Decoded::default();
     meshes::decode_all(&ctx, &mut out);
-    interpolators::decode_all(&ctx, &mut out);
+    if !ctx.steps.stopped() {
+        interpolators::decode_all(&ctx, &mut out);
+    }
+    ctx.steps.finish()?;
     out.nodes.sort_by_key(|n| n.start);
     let remaining = CODED_TYPES
         .iter()
@@ -75,5 +104,5 @@ pub fn decode_selection(tree: &Tree, selection: Option<(u32, u32)>) -> Decoded {
     if remaining == 0 {
         out.edits.extend(protos::remove_all(tree));
     }
-    out
+    Ok(out)
 }

@@ -28,6 +28,9 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
             .into_iter()
             .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
         {
+            if !ctx.steps.next() {
+                return;
+            }
             let result = encode_one(ctx, &found, per).and_then(|(edits, coded_summary)| {
                 super::shrinks(ctx, &edits)?;
                 out.edits.extend(edits);

@@ -48,6 +48,9 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
         .into_iter()
         .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
     {
+        if !ctx.steps.next() {
+            return;
+        }
         let result = encode_one(ctx, &found).and_then(|(edits, coded)| {
             super::shrinks(ctx, &edits)?;
             out.edits.extend(edits);

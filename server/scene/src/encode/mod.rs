@@ -12,6 +12,7 @@ use crate::coded::protos;
 use crate::edit::TextEdit;
 pub use crate::extract::Refusal;
 use crate::usage::Usage;
+use crate::watch::{Steps, Stopped, Watch};
 use wrl_syntax::Tree;
 
 /// How to code. The CLI's and the language server's defaults are the same ([`Default`]).
@@ -111,6 +112,8 @@ pub(crate) struct Context<'a> {
     /// Format version 2 may be written: the file's CodedIndexedFaceSet declaration, if it has
     /// one, has the `nrm` field.
     pub version_2_declared: bool,
+    /// Counted before each node, for whoever watches the work.
+    pub steps: Steps<'a>,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -144,6 +147,7 @@ impl<'a> Context<'a> {
             line_end: crate::edit::line_end_of(tree.text()),
             selection: None,
             version_2_declared: crate::coded::protos::allows_version_2(tree),
+            steps: Steps::unwatched(),
         }
     }
 
@@ -166,16 +170,46 @@ pub fn encode_selection(
     options: &EncodeOptions,
     selection: Option<(u32, u32)>,
 ) -> Encoded {
+    match encode_selection_watched(tree, options, selection, None) {
+        Ok(encoded) => encoded,
+        Err(Stopped) => unreachable!("nobody watches, so nobody stops it"),
+    }
+}
+
+/// [`encode_selection`], with `watch` told before each candidate node how many are done and
+/// asked whether to go on; stopped, nothing is returned.
+pub fn encode_selection_watched(
+    tree: &Tree,
+    options: &EncodeOptions,
+    selection: Option<(u32, u32)>,
+    watch: Option<&dyn Watch>,
+) -> Result<Encoded, Stopped> {
     let mut ctx = Context::new(tree, options);
     ctx.selection = selection;
+    if watch.is_some() {
+        let mut types = Vec::new();
+        if options.meshes {
+            types.push(CodedKind::IndexedFaceSet.plain());
+        }
+        if options.interpolators {
+            types.extend(CodedKind::INTERPOLATORS.map(|k| k.plain()));
+        }
+        let total = types
+            .iter()
+            .flat_map(|t| crate::extract::find_nodes(tree, t))
+            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
+            .count();
+        ctx.steps = Steps::new(watch, total);
+    }
     let ctx = ctx;
     let mut out = Encoded::default();
     if options.meshes {
         meshes::encode_all(&ctx, &mut out);
     }
-    if options.interpolators {
+    if options.interpolators && !ctx.steps.stopped() {
         interpolators::encode_all(&ctx, &mut out);
     }
+    ctx.steps.finish()?;
     let coded_types: Vec<&str> = out
         .nodes
         .iter()
@@ -186,7 +220,7 @@ pub fn encode_selection(
         out.edits.push(decls);
     }
     out.nodes.sort_by_key(|n| n.start);
-    out
+    Ok(out)
 }
 
 /// Files up to this size are compared with gzip -9 (the paper's measure) when deciding whether
