@@ -1,7 +1,7 @@
 //! Language-server latency through the protocol, with an in-process client (the protocol
 //! tests' client over a duplex pipe): open to first diagnostics, one-character edit to
-//! diagnostics, hover on a coded node, code actions at random places, and resident memory
-//! with the scene open.
+//! diagnostics, hover on a coded node, code actions at random places, semantic tokens of the
+//! whole document and of a screenful, and resident memory with the scene open.
 //!
 //! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene, and the latter coded
 //! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (5M, 50M, 50M-coded)
@@ -190,6 +190,39 @@ async fn run(label: &str, path: &std::path::Path) {
         "{label}: code actions at 20 random places: p50 {:.2} ms, max {:.2} ms",
         quantile(&actions, 0.5),
         actions[actions.len() - 1]
+    );
+
+    // Semantic tokens: the whole document (names only, so its numbers cost nothing), then a
+    // screenful of 60 lines at 20 random places, as a client asks while scrolling.
+    let t = Instant::now();
+    let r = c
+        .request(
+            "textDocument/semanticTokens/full",
+            json!({"textDocument": {"uri": uri}}),
+        )
+        .await;
+    let full_ms = ms(t.elapsed());
+    let count = r["result"]["data"].as_array().map_or(0, Vec::len) / 5;
+    assert!(count > 0, "{r}");
+    let mut ranged = Vec::new();
+    for _ in 0..20 {
+        let start = random_line_start(&mut seed, lines);
+        let end = json!({"line": start["line"].as_u64().unwrap() + 60, "character": 0});
+        let t = Instant::now();
+        let r = c
+            .request(
+                "textDocument/semanticTokens/range",
+                json!({"textDocument": {"uri": uri}, "range": {"start": start, "end": end}}),
+            )
+            .await;
+        ranged.push(ms(t.elapsed()));
+        assert!(r["result"]["data"].is_array(), "{r}");
+    }
+    ranged.sort_by(f64::total_cmp);
+    println!(
+        "{label}: semantic tokens: whole document {full_ms:.1} ms ({count} tokens), 60 lines at 20 random places p50 {:.2} ms, max {:.2} ms",
+        quantile(&ranged, 0.5),
+        ranged[ranged.len() - 1]
     );
 
     tokio::time::sleep(Duration::from_secs(1)).await;

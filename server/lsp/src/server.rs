@@ -548,10 +548,10 @@ impl LanguageServer for Backend {
                 SemanticTokensOptions {
                     legend: SemanticTokensLegend {
                         token_types: crate::semantic_tokens::TOKEN_TYPES
-                            .map(|t| SemanticTokenType::new(t))
+                            .map(SemanticTokenType::new)
                             .to_vec(),
                         token_modifiers: crate::semantic_tokens::TOKEN_MODIFIERS
-                            .map(|m| SemanticTokenModifier::new(m))
+                            .map(SemanticTokenModifier::new)
                             .to_vec(),
                     },
                     range: Some(true),

@@ -3,7 +3,10 @@
 //! the document store gives the same tree as parsing the edited text whole.
 
 use wrl_lsp::lines::{Encoding, LinePos};
-use wrl_lsp::{completion, folding, hover, navigation, symbols, Change, Document};
+use wrl_lsp::{
+    completion, folding, hover, links, navigation, selection, semantic_tokens, symbols, Change,
+    Document,
+};
 
 fn check_symbols(syms: &[symbols::Symbol], len: u32) {
     for s in syms {
@@ -13,6 +16,53 @@ fn check_symbols(syms: &[symbols::Symbol], len: u32) {
             "{s:?}"
         );
         check_symbols(&s.children, len);
+    }
+}
+
+/// Semantic tokens are names and keywords, in order, and a range gives the full result's
+/// tokens inside it; links are inside their strings with targets that parse as URIs;
+/// selection ranges nest.
+fn check_tokens_links_and_selections(name: &str, doc: &Document, text: &str) {
+    let len = text.len() as u32;
+    let toks = semantic_tokens::tokens(doc, None);
+    for w in toks.windows(2) {
+        assert!(w[0].end <= w[1].start, "{name}: {w:?}");
+    }
+    for t in &toks {
+        let word = &text.as_bytes()[t.start as usize..t.end as usize];
+        assert!(
+            !word.is_empty() && wrl_syntax::is_ident_first(word[0]),
+            "{name}: {:?} at {}",
+            String::from_utf8_lossy(word),
+            t.start
+        );
+    }
+    let third = (len / 3, 2 * len / 3);
+    let ranged = semantic_tokens::tokens(doc, Some(third));
+    let inside: Vec<_> = toks
+        .iter()
+        .filter(|t| t.start < third.1 && third.0 < t.end)
+        .copied()
+        .collect();
+    assert_eq!(ranged, inside, "{name}");
+    for l in links::links(doc, "file:///corpus/scenes/a.wrl") {
+        assert!(l.start <= l.end && l.end < len, "{name}: {l:?}");
+        assert_eq!(text.as_bytes()[l.start as usize - 1], b'"', "{name}: {l:?}");
+        assert!(
+            l.target.parse::<tower_lsp_server::ls_types::Uri>().is_ok(),
+            "{name}: {l:?}"
+        );
+    }
+    let step = (text.len() / 20).max(1);
+    for at in (0..text.len()).step_by(step) {
+        let ranges = selection::selection_ranges(doc, at as u32);
+        assert_eq!(ranges.last(), Some(&(0, len)), "{name} at {at}");
+        for w in ranges.windows(2) {
+            assert!(
+                w[1].0 <= w[0].0 && w[0].1 <= w[1].1 && w[0] != w[1],
+                "{name} at {at}: {ranges:?}"
+            );
+        }
     }
 }
 
@@ -36,6 +86,7 @@ fn features_on_every_corpus_file() {
             }
         }
         check_symbols(&symbols::document_symbols(&doc), len);
+        check_tokens_links_and_selections(&name, &doc, &text);
         // Features at up to 300 places spread over the file.
         let step = (text.len() / 300).max(1);
         for at in (0..text.len()).step_by(step) {

@@ -69,3 +69,65 @@ impl<'a> Steps<'a> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::encode::{encode_selection, encode_selection_watched, EncodeOptions};
+
+    /// Records each step and stops once `stop_at` nodes are done.
+    struct StopAt(usize, std::cell::RefCell<Vec<(usize, usize)>>);
+
+    impl Watch for StopAt {
+        fn step(&self, done: usize, total: usize) -> bool {
+            self.1.borrow_mut().push((done, total));
+            done < self.0
+        }
+    }
+
+    fn two_meshes() -> wrl_syntax::Tree {
+        let mesh = |name: &str| {
+            format!("Shape {{ geometry DEF {name} IndexedFaceSet {{ coord Coordinate {{ point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0, 0 0 1, 1 0 1, 1 1 1, 0 1 1 ] }} coordIndex [ 0 1 2 3 -1 4 5 6 7 -1 0 1 5 4 -1 2 3 7 6 -1 ] }} }}\n")
+        };
+        let text = format!("#VRML V2.0 utf8\n{}{}", mesh("A"), mesh("B"));
+        wrl_syntax::parse(text.into_bytes())
+    }
+
+    #[test]
+    fn a_watch_sees_every_node_and_can_stop_between_them() {
+        let tree = two_meshes();
+        let options = EncodeOptions {
+            only_if_smaller: false,
+            ..EncodeOptions::default()
+        };
+        let all = StopAt(usize::MAX, Default::default());
+        let watched = encode_selection_watched(&tree, &options, None, Some(&all)).unwrap();
+        assert_eq!(*all.1.borrow(), [(0, 2), (1, 2), (2, 2)]);
+        let unwatched = encode_selection(&tree, &options, None);
+        assert_eq!(watched.edits, unwatched.edits);
+        assert_eq!(watched.nodes.len(), 2);
+
+        let one = StopAt(1, Default::default());
+        assert_eq!(
+            encode_selection_watched(&tree, &options, None, Some(&one)).err(),
+            Some(Stopped)
+        );
+        assert_eq!(
+            *one.1.borrow(),
+            [(0, 2), (1, 2)],
+            "stopped before the second"
+        );
+
+        let coded = crate::edit::apply_edits(tree.text(), &unwatched.edits);
+        let coded = wrl_syntax::parse(coded);
+        let none = StopAt(0, Default::default());
+        assert_eq!(
+            crate::decode::decode_selection_watched(&coded, None, Some(&none)).err(),
+            Some(Stopped)
+        );
+        let all = StopAt(usize::MAX, Default::default());
+        let decoded = crate::decode::decode_selection_watched(&coded, None, Some(&all)).unwrap();
+        assert_eq!(decoded.nodes.len(), 2);
+        assert_eq!(*all.1.borrow(), [(0, 2), (1, 2), (2, 2)]);
+    }
+}
