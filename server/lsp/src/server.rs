@@ -34,9 +34,11 @@ use crate::open_documents::{self, Changes, DocHandle, OpenDocuments};
 use crate::progress::{Watcher, WorkDone};
 use crate::settings::Settings;
 
-/// The `languageId`s of the documents the server reads (`vrml` is what the editor packages
-/// send, for `.wrl` and `.x3dv` files alike).
-pub const LANGUAGE_IDS: [&str; 2] = ["vrml", "x3dv"];
+/// The `languageId`s of the documents the server reads: `vrml` is what the editor packages
+/// send, for `.wrl` and `.x3dv` files alike; the others are names other clients may give the
+/// language; an empty one is a client that did not say (Neovim on a buffer without a
+/// filetype). Anything else (`x3d`, the XML encoding; `json`; `plaintext`) is not opened.
+pub const LANGUAGE_IDS: [&str; 5] = ["vrml", "vrml97", "wrl", "x3dv", ""];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
