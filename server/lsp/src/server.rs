@@ -36,11 +36,11 @@ use crate::settings::Settings;
 
 mod document_state_request;
 
-/// The `languageId`s of the documents the server reads: `vrml` is what the editor packages
-/// send, for `.wrl` and `.x3dv` files alike; the others are names other clients may give the
-/// language; an empty one is a client that did not say (Neovim on a buffer without a
-/// filetype). Anything else (`x3d`, the XML encoding; `json`; `plaintext`) is not opened.
-pub const LANGUAGE_IDS: [&str; 5] = ["vrml", "vrml97", "wrl", "x3dv", ""];
+/// The `languageId`s of documents the server does not read: X3D's XML encoding and other
+/// languages a client may route here by mistake. Every other id is read as VRML: clients name
+/// the language as they like (`vrml` from the editor packages and Vim, `wrlc` from Emacs's
+/// `wrlc-mode`, an empty id from Neovim on a buffer without a filetype).
+pub const NOT_VRML: [&str; 6] = ["x3d", "xml", "json", "html", "javascript", "typescript"];
 
 /// How long diagnostics wait after the last change.
 pub const DEBOUNCE: Duration = Duration::from_millis(200);
@@ -796,9 +796,9 @@ impl LanguageServer for Backend {
     }
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
         let item = params.text_document;
-        if !LANGUAGE_IDS.contains(&item.language_id.as_str()) {
+        if NOT_VRML.contains(&item.language_id.as_str()) {
             let message = format!(
-                "{} is not opened: its languageId {:?} is not one of {LANGUAGE_IDS:?}",
+                "{} is not opened: its languageId {:?} is not VRML or X3D's classic encoding",
                 item.uri.as_str(),
                 item.language_id
             );
