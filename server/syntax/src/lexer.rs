@@ -69,7 +69,7 @@ pub fn lex(text: &[u8]) -> Lexed {
     out
 }
 
-fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
+pub(crate) fn lex_one(text: &[u8], i: usize) -> (TokenKind, usize, ArrayInfo) {
     let none = ArrayInfo::default();
     let b = text[i];
     let rest = &text[i..];

@@ -11,6 +11,7 @@ mod lexer;
 pub mod line_index;
 pub mod numbers;
 mod parser;
+mod relex;
 mod reparse;
 mod reparse_statements;
 pub mod strings;

@@ -9,7 +9,7 @@
 use std::sync::Arc;
 
 use crate::array_scan::{is_number_byte, scan_number_array, scan_words};
-use crate::lexer::lex;
+use crate::lexer::Lexed;
 use crate::parser::{Entry, Parser};
 use crate::token::{ArrayInfo, TokenKind};
 use crate::tree::{GreenChild, GreenNode, GreenToken, NodeKind, Tree};
@@ -179,7 +179,16 @@ fn try_regions(
             continue;
         }
         let open = open_delimiters(&path[..depth]);
-        if let Some(child) = parse_region(&new_text[start..end], entry, open) {
+        let Some(lexed) =
+            crate::relex::relex_region(step.node, start, old.text(), edit, new_text, end)
+        else {
+            continue;
+        };
+        if let Some(child) = parse_region(&new_text[start..end], &lexed, entry, open) {
+            let child = match child {
+                GreenChild::Node(n) => GreenChild::Node(reuse_unchanged(n, step.node, start, edit)),
+                token => token,
+            };
             return Some((
                 splice(&path, depth - 1, child),
                 ReparseOutcome::Region(step.node.kind),
@@ -223,8 +232,12 @@ fn open_delimiters(ancestors: &[Step<'_>]) -> Vec<TokenKind> {
         .collect()
 }
 
-fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<GreenChild> {
-    let lexed = lex(text);
+fn parse_region(
+    text: &[u8],
+    lexed: &Lexed,
+    entry: Entry,
+    open: Vec<TokenKind>,
+) -> Option<GreenChild> {
     let toks = &lexed.tokens;
     let last = toks.last()?;
     // The region must still be one closed group, lexed the same way a full lex would.
@@ -258,7 +271,7 @@ fn parse_region(text: &[u8], entry: Entry, open: Vec<TokenKind>) -> Option<Green
     if last.kind != closer || toks[0].kind != opener {
         return None;
     }
-    let (mut children, done) = Parser::new(text, &lexed, open).run(entry);
+    let (mut children, done) = Parser::new(text, lexed, open).run(entry);
     if !done || children.len() != 1 || children[0].len() as usize != text.len() {
         return None;
     }
@@ -341,6 +354,51 @@ fn rescan_words(
         has_comment: false,
         has_bad: tok.info.has_bad || new_bad,
     })
+}
+
+/// `new` (re-parsed at `start`) with each child that equals the old one at the same place
+/// (before the edit, or after it shifted) taken from `old`: what is keyed by a subtree (the
+/// check's summaries of index lists) stays valid for what the edit did not touch.
+fn reuse_unchanged(
+    new: Arc<GreenNode>,
+    old: &GreenNode,
+    start: usize,
+    edit: &Edit,
+) -> Arc<GreenNode> {
+    let mut old_at = Vec::with_capacity(old.children.len());
+    let mut at = start;
+    for c in old.children.iter() {
+        old_at.push(at);
+        at += c.len() as usize;
+    }
+    let mut children = new.children.to_vec();
+    let mut reused = 0;
+    let mut at = start;
+    for child in children.iter_mut() {
+        let len = child.len() as usize;
+        let same_place = if at + len <= edit.start {
+            Some(at)
+        } else if at >= edit.new_end {
+            Some((at as i64 - edit.delta()) as usize)
+        } else {
+            None
+        };
+        at += len;
+        let Some(place) = same_place else { continue };
+        let Ok(i) = old_at.binary_search(&place) else {
+            continue;
+        };
+        if let (GreenChild::Node(o), GreenChild::Node(n)) = (&old.children[i], &*child) {
+            if !Arc::ptr_eq(o, n) && o == n {
+                *child = GreenChild::Node(o.clone());
+                reused += 1;
+            }
+        }
+    }
+    if reused == 0 {
+        return new;
+    }
+    Arc::new(GreenNode::new(new.kind, children, new.message.clone()))
 }
 
 /// Rebuilds the path from `path[depth]` up to the root with `replacement` in place of the

@@ -204,3 +204,33 @@ fn an_edit_that_changes_the_rest_of_the_file_still_equals_a_full_parse() {
         assert!(same, "{insert:?}: differs from a full parse ({outcome:?})");
     }
 }
+
+/// A `[` decides its token by what follows it (a list of numbers only is one token), so an
+/// edit after it that adds or removes the one word that is not a number changes the `[`.
+#[test]
+fn an_edit_that_turns_a_bracket_into_a_number_list_or_back_equals_a_full_parse() {
+    let text = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coordIndex [ 0 1 2 foo 3 # c\n 4 ] solid FALSE } }\n".to_vec();
+    let find = |s: &str| {
+        text.windows(s.len())
+            .position(|w| w == s.as_bytes())
+            .unwrap()
+    };
+    let foo = find("foo");
+    let cases: Vec<(usize, usize, &str)> = vec![
+        (foo, foo + 4, ""),
+        (foo, foo + 3, "7"),
+        (find("0 1"), find("0 1"), "x "),
+        (find("solid"), find("solid"), "[ 1 2 "),
+        (find("# c"), find("# c") + 1, ""),
+        (find("4 ]"), find("4 ]") + 1, "e"),
+    ];
+    for (start, end, insert) in cases {
+        let old = parse(text.clone());
+        let (edit, new) = Edit::apply(&text, start, end, insert.as_bytes());
+        let (tree, outcome) = reparse(&old, &edit, new.clone());
+        assert!(
+            tree.green() == parse(new).green(),
+            "replacing {start}..{end} by {insert:?} ({outcome:?}) differs from a full parse"
+        );
+    }
+}

@@ -345,15 +345,30 @@ impl CheckCache {
         // edit may extend its last word), and the first one after it that the edit cannot
         // reach (a word boundary stands between).
         let first = chunks.iter().position(|c| c.end >= edit_start)?;
-        let last = chunks.iter().position(|c| c.end > edit_old_end + 1)?;
-        if last + 1 == chunks.len() || chunks[first].start > edit_start {
-            // The edit reaches the list's last chunk (whose end is the list's end), or is
-            // before the numbers.
+        if chunks[first].start > edit_start {
+            // The edit is before the numbers.
             return Some(self.read_whole(&new_view, new_field.green()));
         }
+        let value_offset = new_value_start - base;
+        let last = chunks.iter().position(|c| c.end > edit_old_end + 1);
+        let Some(last) = last.filter(|&l| l + 1 < chunks.len()) else {
+            // The edit reaches the list's last chunk (whose end is the list's end): the list
+            // is read again from the first chunk the edit touches to its end.
+            let from = chunks[first].start;
+            let tail = new_text.get(from.checked_sub(value_offset)? as usize..)?;
+            let Some(read) = read_chunks(tail, from, true) else {
+                return Some(self.read_whole(&new_view, new_field.green()));
+            };
+            let mut merged = chunks[..first].to_vec();
+            merged.extend(read);
+            self.insert(
+                new_field.green(),
+                Some(Arc::new(IndexList::from_chunks(merged))),
+            );
+            return Some(tail.len());
+        };
         let from = chunks[first].start;
         let to = (chunks[last].end as i64 + delta) as u32;
-        let value_offset = new_value_start - base;
         let stretch = new_text.get(
             from.checked_sub(value_offset)? as usize..to.checked_sub(value_offset)? as usize,
         )?;
@@ -469,9 +484,9 @@ mod tests {
                 .map(|e| e.list.clone())
                 .expect("an entry for the new list");
             let fresh = IndexList::read(&FieldView(new_field)).map(Arc::new);
-            // Inside the list, a valid edit costs a chunk or two; one that makes a word that is
-            // not a number is read whole (it is a type error).
-            let in_the_middle = start > list_start + 1000 && end < text.len() - 40_000;
+            // Inside the list, the last chunk included, a valid edit costs a chunk or two; one
+            // that makes a word that is not a number is read whole (it is a type error).
+            let in_the_middle = start > list_start + 1000;
             assert!(
                 !in_the_middle || fresh.is_none() || read < 70_000,
                 "{read} bytes read for {edit:?}"
