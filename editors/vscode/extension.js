@@ -1,11 +1,13 @@
 // The VS Code side of wrlc: starts `wrlc lsp` for VRML97 documents and offers the server's
 // commands (encode all, decode all, analyze a file) on the active document or a file in the
 // explorer, and encode / decode of the nodes under the active editor's selection. A status bar
-// item shows the active document's state (plain, coded nodes, checking, server down). Everything
-// else (diagnostics, hover, folding, symbols, navigation, completion, code actions) comes from
-// the server through vscode-languageclient.
+// item shows the active document's state (plain, coded nodes, checking, server down), and
+// Preview Scene shows the file in X_ITE beside the editor (`wrlc preview`). Everything else
+// (diagnostics, hover, folding, symbols, navigation, completion, code actions) comes from the
+// server through vscode-languageclient.
 'use strict';
 
+const childProcess = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
@@ -45,14 +47,15 @@ let statusTimer;
 // Counts the status bar's questions, so that only the latest answer is shown.
 let statusTicket = 0;
 
-/** The `wrlc.server.path` setting: `~` expanded, a relative path taken from the workspace. */
-function configuredServer() {
-  const configured = (vscode.workspace.getConfiguration('wrlc').get('server.path') || '').trim();
-  if (!configured) {
-    return undefined;
+/** A path setting of `wrlc`: `~` expanded, a relative path taken from the workspace; a URL,
+ * and a bare name when `bareIsCommand` (looked up on the PATH), as it is. */
+function configuredPath(key, { bareIsCommand }) {
+  const configured = (vscode.workspace.getConfiguration('wrlc').get(key) || '').trim();
+  if (!configured || /^https?:\/\//.test(configured)) {
+    return configured || undefined;
   }
   let p = configured.replace(/^~(?=$|[\\/])/, os.homedir());
-  const bare = !p.includes('/') && !p.includes('\\');
+  const bare = bareIsCommand && !p.includes('/') && !p.includes('\\');
   if (!bare && !path.isAbsolute(p)) {
     const folder = vscode.workspace.workspaceFolders && vscode.workspace.workspaceFolders[0];
     if (folder && folder.uri.scheme === 'file') {
@@ -60,6 +63,11 @@ function configuredServer() {
     }
   }
   return p;
+}
+
+/** The `wrlc.server.path` setting. */
+function configuredServer() {
+  return configuredPath('server.path', { bareIsCommand: true });
 }
 
 /**
@@ -320,6 +328,153 @@ function statusAfterEdit(event) {
   statusTimer = setTimeout(refreshStatus, STATUS_DELAY_MS);
 }
 
+/** The first line `wrlc preview` prints: the page's address. */
+const PREVIEW_ADDRESS = /^http:\/\/127\.0\.0\.1:[0-9]+\/$/;
+
+/** The open previews by file path: `{ panel, child, url }`, or the promise of one starting. */
+const previews = new Map();
+
+/**
+ * Starts `wrlc preview FILE --no-open --port 0` and resolves with the process and the address
+ * it prints; rejects with what it wrote on stderr when it ends first.
+ */
+function startPreviewServer(command, file, xite) {
+  const args = ['preview', file, '--no-open', '--port', '0'];
+  if (xite) {
+    args.push('--xite', xite);
+  }
+  output.appendLine(`starting ${command} ${args.join(' ')}`);
+  return new Promise((resolve, reject) => {
+    const child = childProcess.spawn(command, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+    let stdout = '';
+    let stderr = '';
+    child.stdout.setEncoding('utf8');
+    child.stderr.setEncoding('utf8');
+    child.stdout.on('data', (chunk) => {
+      stdout += chunk;
+      const end = stdout.indexOf('\n');
+      if (end < 0) {
+        return;
+      }
+      const line = stdout.slice(0, end).trim();
+      if (PREVIEW_ADDRESS.test(line)) {
+        resolve({ child, url: line });
+      } else {
+        child.kill();
+        reject(new Error(`it printed "${line}", not the page's address`));
+      }
+    });
+    child.stderr.on('data', (chunk) => {
+      stderr += chunk;
+      output.append(chunk);
+    });
+    child.on('error', reject);
+    child.on('exit', (code, signal) => reject(new Error(stderr.trim() || `it ended (${signal || `exit code ${code}`})`)));
+  });
+}
+
+function escapeAttribute(s) {
+  return s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+}
+
+/** The webview's page: the preview's page in a frame that fills it, and nothing else allowed. */
+function previewHtml(url) {
+  const origin = new URL(url).origin;
+  return `<!DOCTYPE html>
+<html>
+<head>
+<meta charset="utf-8">
+<meta http-equiv="Content-Security-Policy" content="default-src 'none'; frame-src ${escapeAttribute(origin)}; style-src 'unsafe-inline';">
+<style>html, body { margin: 0; padding: 0; height: 100%; overflow: hidden; } iframe { display: block; border: 0; width: 100%; height: 100vh; }</style>
+</head>
+<body><iframe src="${escapeAttribute(url)}" title="wrlc preview" allow="fullscreen"></iframe></body>
+</html>`;
+}
+
+/**
+ * Preview Scene: the file beside the editor, in a webview that frames `wrlc preview`'s page
+ * (which loads the file again whenever it is saved). One preview per file; the server stops
+ * when its panel closes.
+ */
+async function previewScene(arg) {
+  const uri = targetUri(arg);
+  if (!uri) {
+    vscode.window.showWarningMessage('wrlc: open a VRML file first.');
+    return undefined;
+  }
+  if (uri.scheme !== 'file') {
+    vscode.window.showWarningMessage('wrlc: save the scene to a file first; the preview shows the file on disk.');
+    return undefined;
+  }
+  const file = uri.fsPath;
+  const open = previews.get(file);
+  if (open) {
+    const entry = await open;
+    if (entry) {
+      entry.panel.reveal(vscode.ViewColumn.Beside, true);
+    }
+    return entry;
+  }
+  const starting = openPreview(file);
+  previews.set(file, starting);
+  const entry = await starting;
+  if (entry && previews.get(file) === starting) {
+    previews.set(file, entry);
+  } else if (!entry) {
+    previews.delete(file);
+  }
+  return entry;
+}
+
+async function openPreview(file) {
+  const doc = vscode.workspace.textDocuments.find((d) => d.uri.scheme === 'file' && d.uri.fsPath === file);
+  if (doc && doc.isDirty) {
+    vscode.window.showInformationMessage('wrlc: the preview shows the file as saved; your unsaved changes appear when you save.');
+  }
+  const server = chooseServer();
+  let started;
+  try {
+    started = await startPreviewServer(server.command, file, configuredPath('preview.xite', { bareIsCommand: false }));
+  } catch (e) {
+    vscode.window.showErrorMessage(`wrlc: the preview did not start: ${server.command} preview ${file}: ${e && e.message ? e.message : e}. ${INSTALL_HINT}`);
+    return undefined;
+  }
+  const panel = vscode.window.createWebviewPanel(
+    'wrlc.preview',
+    `Preview ${path.basename(file)}`,
+    { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
+    // The framed page runs X_ITE; kept while hidden so that a tab switch does not reload it.
+    { enableScripts: true, retainContextWhenHidden: true },
+  );
+  // Where VS Code runs remotely, the address the webview can reach (a forwarded port).
+  const external = await vscode.env.asExternalUri(vscode.Uri.parse(started.url));
+  panel.webview.html = previewHtml(external.toString(true));
+  const entry = { panel, child: started.child, url: started.url };
+  let closed = false;
+  panel.onDidDispose(() => {
+    closed = true;
+    previews.delete(file);
+    started.child.kill();
+  });
+  started.child.on('exit', (code, signal) => {
+    output.appendLine(`the preview of ${file} stopped (${signal || `exit code ${code}`})`);
+    if (!closed) {
+      vscode.window.showWarningMessage(`wrlc: the preview server of ${path.basename(file)} stopped; see the wrlc output.`);
+    }
+  });
+  return entry;
+}
+
+/** Closes every preview, which stops its server (the extension is going away). */
+function stopPreviews() {
+  return Promise.all([...previews.values()].map(async (open) => {
+    const entry = await open;
+    if (entry) {
+      entry.panel.dispose();
+    }
+  }));
+}
+
 function activate(context) {
   extensionContext = context;
   output = vscode.window.createOutputChannel('wrlc');
@@ -344,6 +499,7 @@ function activate(context) {
       await start();
     }),
     vscode.commands.registerCommand('wrlc.client.showOutput', () => output.show(true)),
+    vscode.commands.registerCommand('wrlc.client.previewScene', previewScene),
     vscode.window.onDidChangeActiveTextEditor(() => refreshStatus()),
     vscode.workspace.onDidChangeTextDocument(statusAfterEdit),
     // The server publishes diagnostics when it has checked a version: a good time to ask.
@@ -364,7 +520,7 @@ function activate(context) {
 
 function deactivate() {
   clearTimeout(statusTimer);
-  return stop();
+  return Promise.all([stopPreviews(), stop()]);
 }
 
 module.exports = { activate, deactivate };

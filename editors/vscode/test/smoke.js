@@ -3,11 +3,14 @@
 // fake that records what the extension registers and shows; the language client is the real
 // vscode-languageclient for the require check, then a fake that records how the server would
 // be started (which binary: the setting, the bundled one, the PATH) and what requests the
-// commands and the status bar send. Prints "smoke: ok" or throws.
+// commands and the status bar send. Preview Scene runs the real `wrlc preview` of $WRLC_BIN
+// (editor_packages.rs gives its test build) and the test fetches the page it frames. Prints
+// "smoke: ok" or throws.
 'use strict';
 
 const assert = require('assert');
 const fs = require('fs');
+const http = require('http');
 const Module = require('module');
 const os = require('os');
 const path = require('path');
@@ -34,7 +37,12 @@ class Uri {
   static file(p) {
     return new Uri(p);
   }
+  static parse(s) {
+    const u = new URL(s);
+    return Object.assign(new Uri(u.pathname), { scheme: u.protocol.slice(0, -1), toString: () => s });
+  }
 }
+const panels = [];
 const disposable = { dispose() {} };
 const document = { uri: Uri.file('/scenes/a.wrl'), languageId: 'vrml' };
 // A selection as VS Code gives it: `start` before `end` whichever way it was made.
@@ -44,6 +52,11 @@ const editor = { document, selection: selection(position(93, 4), position(95, 12
 const api = {
   Uri,
   StatusBarAlignment: { Left: 1, Right: 2 },
+  ViewColumn: { Active: -1, Beside: -2 },
+  env: {
+    // Local VS Code: the address as it is.
+    asExternalUri: (uri) => Promise.resolve(uri),
+  },
   commands: {
     registerCommand(id, fn) {
       assert(!registered.has(id), `command ${id} registered twice`);
@@ -66,6 +79,23 @@ const api = {
     showWarningMessage: (m) => { messages.push(['warning', m]); return Promise.resolve(undefined); },
     showTextDocument: () => Promise.resolve(),
     setStatusBarMessage: () => disposable,
+    showInformationMessage: (m) => { messages.push(['info', m]); return Promise.resolve(undefined); },
+    createWebviewPanel(viewType, title, showOptions, options) {
+      const disposeListeners = [];
+      const panel = {
+        viewType, title, showOptions, options, webview: { html: '' }, revealed: 0, disposed: false,
+        reveal() { this.revealed++; },
+        onDidDispose(fn) { disposeListeners.push(fn); return disposable; },
+        dispose() {
+          if (!this.disposed) {
+            this.disposed = true;
+            disposeListeners.forEach((fn) => fn());
+          }
+        },
+      };
+      panels.push(panel);
+      return panel;
+    },
   },
   languages: {
     onDidChangeDiagnostics: (fn) => { listeners.diagnostics = fn; return disposable; },
@@ -79,6 +109,7 @@ const api = {
     onDidChangeConfiguration: () => disposable,
     onDidChangeTextDocument: (fn) => { listeners.textChange = fn; return disposable; },
     openTextDocument: (uri) => Promise.resolve({ ...document, uri }),
+    textDocuments: [],
   },
 };
 // The client's modules subclass or read other API names when they load: any other name is an
@@ -323,8 +354,73 @@ require.cache[fakePath] = { id: fakePath, filename: fakePath, loaded: true, expo
   await registered.get('wrlc.client.restart')();
   assert.deepStrictEqual(started[4].serverOptions.run, { command: '/opt/wrlc/bin/wrlc', args: ['lsp'] });
 
+  // Preview Scene: `<server> preview FILE --no-open --port 0`, its address framed in a webview
+  // beside the editor; the page it serves shows that file, read from disk.
+  const wrlcBin = process.env.WRLC_BIN;
+  assert(wrlcBin && fs.existsSync(wrlcBin), 'WRLC_BIN names the wrlc binary for Preview Scene');
+  settings['server.path'] = wrlcBin;
+  const sceneDir = fs.mkdtempSync(path.join(os.tmpdir(), 'wrlc-smoke-scene-'));
+  const scene = path.join(sceneDir, 'tiny scene.wrl');
+  fs.writeFileSync(scene, '#VRML V2.0 utf8\nShape { geometry Box { } }\n');
+  api.workspace.textDocuments = [{ uri: Uri.file(scene), isDirty: true }];
+  const preview = await registered.get('wrlc.client.previewScene')(Uri.file(scene));
+  assert(preview && preview.child && preview.child.exitCode === null, 'a preview server runs');
+  assert.deepStrictEqual(preview.child.spawnargs.slice(1), ['preview', scene, '--no-open', '--port', '0']);
+  assert.match(preview.url, /^http:\/\/127\.0\.0\.1:[0-9]+\/$/);
+  assert(messages.some(([kind, m]) => kind === 'info' && m.includes('unsaved')), 'an unsaved document: the preview says it shows the saved file');
+  assert.strictEqual(panels.length, 1);
+  const panel = panels[0];
+  assert.strictEqual(panel.showOptions.viewColumn, api.ViewColumn.Beside);
+  assert.strictEqual(panel.options.enableScripts, true);
+  assert(panel.title.includes('tiny scene.wrl'), panel.title);
+  const origin = preview.url.replace(/\/$/, '');
+  assert(panel.webview.html.includes(`<iframe src="${preview.url}"`), panel.webview.html);
+  assert(panel.webview.html.includes(`frame-src ${origin};`), panel.webview.html);
+  const fetch = (url) => new Promise((resolve, reject) => {
+    http.get(url, (res) => {
+      let body = '';
+      res.setEncoding('utf8');
+      res.on('data', (c) => (body += c));
+      res.on('end', () => resolve({ status: res.statusCode, body }));
+    }).on('error', reject);
+  });
+  const page = await fetch(preview.url);
+  assert.strictEqual(page.status, 200);
+  assert(page.body.includes('x3d-canvas') && page.body.includes('/scene/tiny%20scene.wrl'), page.body);
+  assert.deepStrictEqual(await fetch(preview.url + 'scene/tiny%20scene.wrl'), { status: 200, body: fs.readFileSync(scene, 'utf8') });
+  // The same file again: the same panel comes forward, no second server.
+  const again = await registered.get('wrlc.client.previewScene')(Uri.file(scene));
+  assert.strictEqual(again, preview);
+  assert.strictEqual(panels.length, 1);
+  assert.strictEqual(panel.revealed, 1);
+  // Closing the panel stops the server.
+  const exited = (child) => new Promise((resolve) => (child.exitCode !== null || child.signalCode !== null ? resolve() : child.once('exit', resolve)));
+  panel.dispose();
+  await exited(preview.child);
+  // Closed, the file previews anew.
+  const second = await registered.get('wrlc.client.previewScene')(Uri.file(scene));
+  assert.notStrictEqual(second.child, preview.child);
+  assert.strictEqual(panels.length, 2);
+  // An unsaved new document has no file to show: a warning, no server.
+  await registered.get('wrlc.client.previewScene')(Object.assign(Uri.file('Untitled-1'), { scheme: 'untitled' }));
+  assert(messages.some(([kind, m]) => kind === 'warning' && m.includes('save the scene')), JSON.stringify(messages));
+  assert.strictEqual(panels.length, 2);
+  // A server that does not start: the error says so, with what it wrote, and opens no panel.
+  const missing = path.join(sceneDir, 'missing.wrl');
+  const errorsBefore3 = messages.filter(([kind]) => kind === 'error').length;
+  assert.strictEqual(await registered.get('wrlc.client.previewScene')(Uri.file(missing)), undefined);
+  const previewErrors = messages.filter(([kind]) => kind === 'error');
+  assert.strictEqual(previewErrors.length, errorsBefore3 + 1, JSON.stringify(messages));
+  assert(previewErrors[previewErrors.length - 1][1].includes(`wrlc preview: ${missing}`), previewErrors[previewErrors.length - 1][1]);
+  assert.strictEqual(panels.length, 2);
+  settings['server.path'] = '/opt/wrlc/bin/wrlc';
+
+  // Deactivating closes the preview still open, which stops its server.
   await extension.deactivate();
   assert.strictEqual(started[4].state, real.State.Stopped);
+  await exited(second.child);
+  assert(panels[1].disposed);
+  fs.rmSync(sceneDir, { recursive: true });
   fs.rmSync(extensionPath, { recursive: true });
   console.log('smoke: ok');
 })().catch((e) => {

@@ -4,6 +4,7 @@ mod batch;
 mod check_cmd;
 mod code_cmd;
 mod input;
+mod preview;
 mod stats_cmd;
 
 use std::path::PathBuf;
@@ -71,6 +72,26 @@ enum Command {
         /// The directory to write wrlc-decoders.wrl into (created if missing).
         #[arg(short, long)]
         output: PathBuf,
+    },
+    /// Show the scene in X_ITE in a web browser, loaded again whenever the file is saved: serves
+    /// a page on 127.0.0.1, prints its address on standard output and runs until stopped.
+    ///
+    /// The page reads the file from disk on every load; relative URLs in the scene (Inline,
+    /// textures, EXTERNPROTO) are served from the file's folder and nothing outside it. X_ITE is
+    /// not part of wrlc: the page loads it from --xite.
+    Preview {
+        /// The scene file (plain or coded; coded nodes decode in X_ITE with their decoders).
+        file: PathBuf,
+        /// The port to listen on; 0 takes any free one.
+        #[arg(long, default_value_t = 0)]
+        port: u16,
+        /// Only print the address; do not open the system's browser.
+        #[arg(long)]
+        no_open: bool,
+        /// Where the page loads X_ITE from: a URL, or a local x_ite.min.js or the dist folder
+        /// of the npm package x_ite (served with its components, for use offline).
+        #[arg(long, default_value = preview::DEFAULT_XITE)]
+        xite: String,
     },
     /// Run the language server on standard input and output.
     Lsp,
@@ -230,6 +251,12 @@ fn main() {
         } => stats_cmd::run(&files, &coding.options(None), json),
         Command::Decode { io } => code_cmd::decode(&io.files, &io.outputs(), io.report()),
         Command::Decoders { output } => write_decoders(&output),
+        Command::Preview {
+            file,
+            port,
+            no_open,
+            xite,
+        } => preview::run(&file, port, !no_open, &xite),
         Command::Lsp => {
             wrl_lsp::run_stdio();
             0

@@ -18,7 +18,7 @@ use wrl_lsp::commands::Command as ServerCommand;
 use wrl_lsp::settings::{Settings, SETTINGS};
 
 /// Settings of the extension itself, which the server does not read.
-const CLIENT_SETTINGS: [&str; 2] = ["wrlc.server.path", "wrlc.trace.server"];
+const CLIENT_SETTINGS: [&str; 3] = ["wrlc.server.path", "wrlc.preview.xite", "wrlc.trace.server"];
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -386,6 +386,8 @@ fn vscode_extension_passes_its_smoke_test() {
     let smoke = Command::new("node")
         .arg("test/smoke.js")
         .current_dir(&dir)
+        // Preview Scene runs this build's `wrlc preview`.
+        .env("WRLC_BIN", env!("CARGO_BIN_EXE_wrlc"))
         .output()
         .unwrap();
     let (stdout, stderr) = (

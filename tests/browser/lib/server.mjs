@@ -1,4 +1,4 @@
-// A static file server on 127.0.0.1 for the X_ITE tests: the page, X_ITE's dist folder, and the
+// A static file server on 127.0.0.1 for the X_ITE tests: the page and its clock, X_ITE's dist folder, and the
 // scene folders the caller mounts. Missing images can be answered with a generated texture
 // (see fakeTexture), so that texture coordinates show in the frames although the corpus ships
 // no textures; every other missing file is a 404.
@@ -74,6 +74,7 @@ export async function startServer({ fakeTextures = true } = {}) {
     let file = null;
     let p = decodeURIComponent(u.pathname);
     if (p === "/" || p === "/page.html") file = path.join(browserDir, "page.html");
+    else if (p === "/clock.js") file = path.join(browserDir, "clock.js");
     else if (p.startsWith("/x_ite/")) file = path.join(xiteDist, path.normalize(p.slice(7)));
     else if (p.startsWith("/m/")) {
       const rest = p.slice(3);
