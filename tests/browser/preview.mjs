@@ -3,14 +3,17 @@
 // Chromium against the test page's render of the same file.
 //   node tests/browser/preview.mjs SPEC.json > REPORT.json
 // SPEC: { "out": DIR, "time": s, "references": [ { "label", "file" } ], "previews": [ { "label",
-//   "url", "file", "edit": { "find", "replace" } } ], "comparisons": [ { "a", "b", "threshold" } ] }
+//   "url", "file", "edit"?: { "find", "replace" }, "broken"? } ], "comparisons": [ { "a", "b",
+//   "threshold" } ] }
 // Each of "references" is rendered by the test page only ("<label>:reference").
 // For each preview (a running `wrlc preview FILE` at "url"): the test page renders FILE
 // ("<label>:reference"); the preview's page is opened with the controlled clock and the
 // TimeSensor registry (clock.js, preview-hooks.js) and, once X_ITE has loaded the scene, its
-// canvas is taken at the same scene time ("<label>:preview"). Then FILE is changed on disk
+// canvas is taken at the same scene time ("<label>:preview"). With "edit", FILE is then changed on disk
 // (the first "find" replaced by "replace"), the page must load it again by itself, and both
-// are taken again ("<label>:edited-preview", "<label>:edited-reference"). Comparisons name
+// are taken again ("<label>:edited-preview", "<label>:edited-reference"); with "broken", the
+// file is then replaced by that text and the page's state after its third load is kept.
+// Comparisons name
 // two of those frames. Frames and a | b | diff images go to DIR; the report (stdout) has the
 // figures, the pages' consoles and states; the caller asserts.
 
@@ -77,6 +80,7 @@ try {
     else keep(`${ref.label}:reference`, res.frames[0]);
   }
   for (const p of spec.previews) {
+    const t0 = Date.now();
     const r = { states: [], console: [], restarted: [], errors: [] };
     report.previews[p.label] = r;
     const reference = async (kind) => {
@@ -99,27 +103,38 @@ try {
       r.restarted.push(shot.restarted);
       keep(`${p.label}:preview`, shot.png);
 
-      // An editor saves the file: the page notices and loads it again, with nothing sent to it.
-      await page.evaluate(() => {
-        wrlcTimeSensors.length = 0;
-        wrlcClock.run();
-      });
-      const text = fs.readFileSync(p.file, "utf8");
-      if (!text.includes(p.edit.find)) throw new Error(`${p.file} has no "${p.edit.find}"`);
-      fs.writeFileSync(p.file, text.replace(p.edit.find, p.edit.replace));
-      r.states.push(await loaded(page, 2));
-      await settle(page);
-      shot = await frame(page, FRAME_BASE + 3600, spec.time);
-      r.restarted.push(shot.restarted);
-      keep(`${p.label}:edited-preview`, shot.png);
-      r.states.push(await page.evaluate(() => ({ ...wrlcPreview })));
+      if (p.edit) {
+        // An editor saves the file: the page notices and loads it again, with nothing sent to it.
+        await page.evaluate(() => {
+          wrlcTimeSensors.length = 0;
+          wrlcClock.run();
+        });
+        const text = fs.readFileSync(p.file, "utf8");
+        if (!text.includes(p.edit.find)) throw new Error(`${p.file} has no "${p.edit.find}"`);
+        fs.writeFileSync(p.file, text.replace(p.edit.find, p.edit.replace));
+        r.states.push(await loaded(page, 2));
+        await settle(page);
+        shot = await frame(page, FRAME_BASE + 3600, spec.time);
+        r.restarted.push(shot.restarted);
+        keep(`${p.label}:edited-preview`, shot.png);
+        r.states.push(await page.evaluate(() => ({ ...wrlcPreview })));
+        await reference("edited-reference");
+        if (p.broken) {
+          // A save that breaks the file: loaded again, and the status line says it failed.
+          const before = r.console.length;
+          await page.evaluate(() => wrlcClock.run());
+          fs.writeFileSync(p.file, p.broken);
+          r.states.push(await loaded(page, 3));
+          // X_ITE's complaints about the broken file, kept apart from the console of the others.
+          r.brokenConsole = r.console.splice(before);
+        }
+      }
     } catch (e) {
       r.errors.push(String(e && e.stack ? e.stack : e));
     } finally {
       await page.close();
     }
-    await reference("edited-reference");
-    process.stderr.write(`${p.label}: ${r.errors.length ? "ERROR " + r.errors[0].split("\n")[0] : "done"}\n`);
+    process.stderr.write(`${p.label}: ${r.errors.length ? "ERROR " + r.errors[0].split("\n")[0] : "done"} (${Date.now() - t0} ms)\n`);
   }
   for (const c of spec.comparisons) {
     const cr = { a: c.a, b: c.b, threshold: c.threshold };

@@ -69,7 +69,7 @@ const api = {
   },
   window: {
     activeTextEditor: editor,
-    createOutputChannel: () => ({ appendLine() {}, show: () => outputShown.push(true), dispose() {} }),
+    createOutputChannel: () => ({ append() {}, appendLine() {}, show: () => outputShown.push(true), dispose() {} }),
     createStatusBarItem: (alignment, priority) => {
       statusItem = { alignment, priority, text: '', visible: false, show() { this.visible = true; }, hide() { this.visible = false; }, dispose() {} };
       return statusItem;

@@ -7,7 +7,9 @@
 //! `--decoders extern:wrlc-decoders.wrl` beside the file `wrlc decoders` writes (a relative URL
 //! that the preview must serve from the scene's folder). Each preview is held to the test page's
 //! render of the same file, and the coded ones also to the render of `wrlc decode`'s plain form
-//! (browser_xite.rs's first rule: the decoders in X_ITE give the arrays the Rust decoder gives). tests/browser/preview.mjs drives the
+//! (browser_xite.rs's first rule: the decoders in X_ITE give the arrays the Rust decoder gives).
+//! The plain and the coded files are then changed on disk, and their pages must show the change
+//! by themselves; the plain one is last saved broken, and its page must say so. tests/browser/preview.mjs drives the
 //! browser; frames and a | b | diff images go to target/browser-artifacts/preview/. The browser
 //! and the npm packages come from tests/browser/setup.sh (which .ci/run runs); without them the
 //! browser test skips, except under CI, where it fails.
@@ -29,6 +31,9 @@ const EXACT_SLACK: f64 = 0.0001;
 /// 8 of 255, largest channel).
 const EDIT_VISIBLE: f64 = 0.05;
 const EDIT_THRESHOLD: u64 = 8;
+
+/// What the plain scene's file becomes last: X_ITE cannot load it, and the page must say so.
+const BROKEN: &str = "#VRML V2.0 utf8\nShape { geometry Box {\n";
 
 const EDIT_FIND: &str = "diffuseColor 0.55 0.75 0.45";
 const EDIT_REPLACE: &str = "diffuseColor 0.9 0.1 0.1";
@@ -327,15 +332,22 @@ fn preview_page_renders_the_scene_like_the_test_page_and_follows_saves() {
             wrlc(&["decode", file_s, "-o", decoded.to_str().unwrap()]);
         }
         let preview = Preview::start(&file, &["--xite", xite_dist().to_str().unwrap()]);
-        previews.push(json!({
-            "label": label, "url": preview.url, "file": file,
-            "edit": { "find": EDIT_FIND, "replace": EDIT_REPLACE },
-        }));
+        let mut spec = json!({ "label": label, "url": preview.url, "file": file });
+        if label != "extern" {
+            spec["edit"] = json!({ "find": EDIT_FIND, "replace": EDIT_REPLACE });
+        }
+        if label == "plain" {
+            spec["broken"] = json!(BROKEN);
+        }
+        previews.push(spec);
         files.push(preview);
     }
     let mut comparisons = Vec::new();
     for label in ["plain", "coded", "extern"] {
         comparisons.push(json!({"a": format!("{label}:reference"), "b": format!("{label}:preview"), "threshold": 0}));
+        if label == "extern" {
+            continue;
+        }
         comparisons.push(json!({"a": format!("{label}:edited-reference"), "b": format!("{label}:edited-preview"), "threshold": 0}));
         comparisons.push(json!({"a": format!("{label}:preview"), "b": format!("{label}:edited-preview"), "threshold": EDIT_THRESHOLD}));
     }
@@ -376,23 +388,40 @@ fn preview_page_renders_the_scene_like_the_test_page_and_follows_saves() {
         for e in p["errors"].as_array().unwrap() {
             failures.push(format!("{label}: {e}"));
         }
-        // One load, then one more after the edit, each shown as loaded.
-        let states = p["states"].as_array().unwrap();
+        // One load, then one more after the edit, each shown as loaded; the plain scene's
+        // page then loads the broken file and says that it could not.
+        let mut states = p["states"].as_array().unwrap().clone();
+        let broken = if label == "plain" { states.pop() } else { None };
         let loads: Vec<_> = states.iter().map(|s| s["loads"].as_u64()).collect();
-        if loads != [Some(1), Some(2), Some(2)] {
+        let expected: &[_] = if label == "extern" {
+            &[Some(1)]
+        } else {
+            &[Some(1), Some(2), Some(2)]
+        };
+        if loads != expected {
             failures.push(format!(
-                "{label}: the page's loads were {loads:?}, not 1, 2, 2"
+                "{label}: the page's loads were {loads:?}, not {expected:?}"
             ));
         }
-        for s in states {
+        for s in &states {
             if s["state"] != "ready" {
                 failures.push(format!("{label}: the page says {s}"));
             }
         }
-        // The clock is the sample's looping TimeSensor: restarted in both loads.
-        if p["restarted"] != json!([1, 1]) {
+        if label == "plain" {
+            let s = broken.unwrap_or_default();
+            let message = s["message"].as_str().unwrap_or_default();
+            if s["loads"] != 3 || s["state"] != "error" || !message.contains("sample.wrl") {
+                failures.push(format!(
+                    "{label}: after the broken save the page says {s}, not an error"
+                ));
+            }
+        }
+        // The clock is the sample's looping TimeSensor: restarted for every frame.
+        let frames = if label == "extern" { 1 } else { 2 };
+        if p["restarted"] != json!(vec![1; frames]) {
             failures.push(format!(
-                "{label}: TimeSensors restarted {}, not [1, 1]",
+                "{label}: TimeSensors restarted {}, not once for each of {frames} frames",
                 p["restarted"]
             ));
         }
