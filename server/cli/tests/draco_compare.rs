@@ -13,14 +13,16 @@ use wrl_scene::extract::{extract_ifs, find_nodes};
 use wrl_scene::usage::Usage;
 
 fn has_dracopy() -> bool {
-    let ok = Command::new("python3")
+    // The interpreter that draco::Batch runs.
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let ok = Command::new(python)
         .args(["-c", "import DracoPy"])
         .output()
         .is_ok_and(|o| o.status.success());
     if !ok {
         assert!(
             std::env::var_os("CI").is_none(),
-            "CI is set but Python's DracoPy is missing (pip install DracoPy==2.2.0 numpy)"
+            "CI is set but Python's DracoPy is missing (pip install -r tools/draco/requirements.txt)"
         );
         eprintln!("skipped: Python's DracoPy is not installed");
     }
