@@ -33,11 +33,13 @@
 //! target/browser-artifacts/. The browser and the npm packages come from tests/browser/setup.sh
 //! (which .ci/run runs); without them the test skips, except under CI, where it fails.
 
-use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
 use serde_json::{json, Value};
+
+mod browser_support;
+use browser_support::{artifacts_dir, tools, wrlc};
 
 /// Lossy: a pixel is within when its largest channel difference is at most this (of 255).
 const LOSSY_THRESHOLD: u64 = 8;
@@ -150,72 +152,6 @@ const CORRUPT_REPORT: &str = "CodedIndexedFaceSet: coordIndex[0]: not E (2)";
 
 /// The scene whose coded and plain forms the negative controls change.
 const NEGATIVE_SCENE: &str = "chassis";
-
-fn browser_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/browser")
-}
-
-fn artifacts_dir() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target"));
-    target.join("browser-artifacts")
-}
-
-/// The browser test's tools, or `None` (skip) when they are missing outside CI.
-fn tools() -> Option<PathBuf> {
-    let dir = browser_dir();
-    let chromium = std::env::var_os("WRLC_CHROMIUM")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    let mut missing = Vec::new();
-    if !chromium.is_file() {
-        missing.push(chromium.display().to_string());
-    }
-    for package in ["x_ite", "puppeteer-core", "pngjs"] {
-        if !dir
-            .join("node_modules")
-            .join(package)
-            .join("package.json")
-            .is_file()
-        {
-            missing.push(format!("tests/browser/node_modules/{package}"));
-        }
-    }
-    if Command::new("node")
-        .arg("--version")
-        .output()
-        .map(|o| !o.status.success())
-        .unwrap_or(true)
-    {
-        missing.push("node".into());
-    }
-    if missing.is_empty() {
-        return Some(dir);
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "run tests/browser/setup.sh first: missing {} (CI is set, so this fails)",
-        missing.join(", ")
-    );
-    eprintln!(
-        "skipping: run tests/browser/setup.sh (missing {})",
-        missing.join(", ")
-    );
-    None
-}
-
-fn wrlc(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
-        .args(args)
-        .output()
-        .expect("wrlc runs");
-    assert!(
-        out.status.success(),
-        "wrlc {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
 
 /// The numbers of the longest Coordinate `point [ ... ]` list after `after` in `text`: (start,
 /// end) byte ranges of each number token.

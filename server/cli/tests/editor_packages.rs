@@ -17,6 +17,11 @@ use serde_json::{json, Map, Value};
 use wrl_lsp::commands::Command as ServerCommand;
 use wrl_lsp::settings::{Settings, SETTINGS};
 
+// Only its `tool` is used here.
+#[allow(dead_code)]
+mod editor_client;
+use editor_client::tool;
+
 /// Settings of the extension itself, which the server does not read.
 const CLIENT_SETTINGS: [&str; 3] = ["wrlc.server.path", "wrlc.preview.xite", "wrlc.trace.server"];
 
@@ -35,32 +40,6 @@ fn read_json(path: &Path) -> Value {
 
 fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-/// A tool the test needs: `Some` when it runs, `None` (skip) when it is missing, a panic
-/// when it is missing under CI.
-fn tool(program: &str, args: &[&str], why: &str) -> Option<String> {
-    let out = Command::new(program)
-        .args(args)
-        .output()
-        .ok()
-        .filter(|o| o.status.success());
-    match out {
-        Some(o) => Some(
-            String::from_utf8_lossy(&o.stdout)
-                .lines()
-                .next()
-                .unwrap_or_default()
-                .to_string(),
-        ),
-        None => {
-            if std::env::var_os("CI").is_some() {
-                panic!("{program} is missing ({why}); under CI its absence is a failure");
-            }
-            eprintln!("skipping: no {program} on PATH ({why})");
-            None
-        }
-    }
 }
 
 /// editors/vscode/node_modules, as `npm ci` leaves it; a panic under CI when it is missing.

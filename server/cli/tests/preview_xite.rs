@@ -21,6 +21,9 @@ use std::process::{Child, Command, Stdio};
 
 use serde_json::{json, Value};
 
+mod browser_support;
+use browser_support::{browser_dir, tools, wrlc};
+
 /// Frames are taken at this scene time after the TimeSensors were restarted (as browser_xite.rs).
 const FRAME_TIME: f64 = 0.25;
 /// The same file through the two pages: the most pixels that may differ, as a fraction of the
@@ -42,19 +45,12 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn browser_dir() -> PathBuf {
-    root().join("tests/browser")
-}
-
 fn xite_dist() -> PathBuf {
     browser_dir().join("node_modules/x_ite/dist")
 }
 
 fn artifacts_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target"))
-        .join("browser-artifacts/preview")
+    browser_support::artifacts_dir().join("preview")
 }
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -62,58 +58,6 @@ fn temp_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
-}
-
-/// The browser test's tools, or `None` (skip) when they are missing outside CI.
-fn tools() -> Option<()> {
-    let chromium = std::env::var_os("WRLC_CHROMIUM")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    let mut missing = Vec::new();
-    if !chromium.is_file() {
-        missing.push(chromium.display().to_string());
-    }
-    for package in ["x_ite", "puppeteer-core", "pngjs"] {
-        let manifest = browser_dir()
-            .join("node_modules")
-            .join(package)
-            .join("package.json");
-        if !manifest.is_file() {
-            missing.push(format!("tests/browser/node_modules/{package}"));
-        }
-    }
-    if !Command::new("node")
-        .arg("--version")
-        .output()
-        .is_ok_and(|o| o.status.success())
-    {
-        missing.push("node".into());
-    }
-    if missing.is_empty() {
-        return Some(());
-    }
-    assert!(
-        std::env::var_os("CI").is_none(),
-        "run tests/browser/setup.sh first: missing {} (CI is set, so this fails)",
-        missing.join(", ")
-    );
-    eprintln!(
-        "skipping: run tests/browser/setup.sh (missing {})",
-        missing.join(", ")
-    );
-    None
-}
-
-fn wrlc(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
-        .args(args)
-        .output()
-        .expect("wrlc runs");
-    assert!(
-        out.status.success(),
-        "wrlc {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
 }
 
 /// A running `wrlc preview`, stopped when dropped.

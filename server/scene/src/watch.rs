@@ -36,6 +36,25 @@ impl<'a> Steps<'a> {
         }
     }
 
+    /// Steps over the nodes of `types` in `tree` that `selected` keeps (by their byte span),
+    /// counted only when someone watches.
+    pub(crate) fn over_nodes(
+        watch: Option<&'a dyn Watch>,
+        tree: &wrl_syntax::Tree,
+        types: &[&str],
+        selected: impl Fn(u32, u32) -> bool,
+    ) -> Steps<'a> {
+        if watch.is_none() {
+            return Steps::unwatched();
+        }
+        let total = types
+            .iter()
+            .flat_map(|t| crate::extract::find_nodes(tree, t))
+            .filter(|f| selected(f.node.0.start(), f.node.0.end()))
+            .count();
+        Steps::new(watch, total)
+    }
+
     /// Called before each node: false when the watch has said to stop (now or before).
     pub(crate) fn next(&self) -> bool {
         if self.stopped.get() {

@@ -80,14 +80,7 @@ pub fn decode_selection_watched(
         selection,
         steps: Steps::unwatched(),
     };
-    if watch.is_some() {
-        let total = CODED_TYPES
-            .iter()
-            .flat_map(|t| crate::extract::find_nodes(tree, t))
-            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-            .count();
-        ctx.steps = Steps::new(watch, total);
-    }
+    ctx.steps = Steps::over_nodes(watch, tree, &CODED_TYPES, |s, e| ctx.selected(s, e));
     let ctx = ctx;
     let mut out = Decoded::default();
     meshes::decode_all(&ctx, &mut out);

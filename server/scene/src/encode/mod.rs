@@ -194,12 +194,7 @@ pub fn encode_selection_watched(
         if options.interpolators {
             types.extend(CodedKind::INTERPOLATORS.map(|k| k.plain()));
         }
-        let total = types
-            .iter()
-            .flat_map(|t| crate::extract::find_nodes(tree, t))
-            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-            .count();
-        ctx.steps = Steps::new(watch, total);
+        ctx.steps = Steps::over_nodes(watch, tree, &types, |s, e| ctx.selected(s, e));
     }
     let ctx = ctx;
     let mut out = Encoded::default();
