@@ -2,6 +2,7 @@
 //! syntax or LSP: encoders take arrays and return integer streams and a few floats; decoders
 //! take them back and validate everything, returning errors, never panicking.
 
+pub mod entropy;
 pub mod interpolators;
 pub mod mesh;
 
