@@ -262,6 +262,13 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
     let (c, rep) = encode_mesh_report(&input, opts)
         .map_err(|e| format!("refused {:?}: {}", e.kind, e.message))?;
     let d = decode_mesh_with(&c, false).map_err(|e| format!("DECODE FAILED: {e}"))?;
+    let (mut v3_node, data) = wrl_codec::mesh::v3::to_version_3(&c);
+    wrl_codec::mesh::v3::from_version_3(&mut v3_node, &data, true)
+        .map_err(|e| format!("VERSION 3 DECODE FAILED: {e}"))?;
+    v3_node.version = c.version;
+    if v3_node != c {
+        return Err("version 3 does not give back the node's symbols".into());
+    }
     if !opts.keep_isolated {
         TOTALS.with(|t| {
             let mut t = t.borrow_mut();

@@ -48,7 +48,7 @@ fn valid_mesh_decodes() {
 #[test]
 fn rejects_unknown_version() {
     let mut c = coded();
-    c.version = 3;
+    c.version = 4;
     assert!(field_of(&c).starts_with("version|"));
     c.version = 1;
     c.nrm = 50;
@@ -274,5 +274,59 @@ proptest! {
         }
         let _ = decode_mesh(&c);
         let _ = decode_mesh_with(&c, false);
+    }
+}
+
+/// Version 3: a cut or damaged `data` text is an error naming `data` (base64 errors with the
+/// character), never a panic; what a damaged text decodes to goes through the full validation.
+#[test]
+fn version_3_data_cut_anywhere_is_an_error() {
+    let (node, data) = v3::to_version_3(&coded());
+    for cut in 0..data.len() {
+        let mut c = node.clone();
+        let e = v3::from_version_3(&mut c, &data[..cut], true).unwrap_err();
+        assert_eq!(e.field, "data", "cut at {cut}: {e}");
+    }
+    let mut c = node.clone();
+    v3::from_version_3(&mut c, &data, true).unwrap();
+    decode_mesh(&c).unwrap();
+}
+
+#[test]
+fn version_3_rejects_text_that_is_not_its_base64() {
+    let (node, data) = v3::to_version_3(&coded());
+    for (bad, at) in [
+        (format!("{}\"", &data[..5]), 5),
+        (format!("{} {}", &data[..3], &data[3..]), 3),
+        (format!("{}=", data), data.len()),
+    ] {
+        let mut c = node.clone();
+        let e = v3::from_version_3(&mut c, &bad, true).unwrap_err();
+        assert_eq!((e.field, e.index), ("data", Some(at)), "{e}");
+    }
+    // The streams belong in data: a version 3 node with labels of its own is rejected.
+    let mut c = node.clone();
+    c.coord_index = vec![2];
+    assert_eq!(
+        v3::from_version_3(&mut c, &data, true).unwrap_err().field,
+        "coordIndex"
+    );
+}
+
+proptest! {
+    #[test]
+    fn damaged_version_3_data_never_panics(flips in prop::collection::vec((any::<usize>(), 0u8..64), 1..5)) {
+        const ALPHABET: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        let (node, data) = v3::to_version_3(&coded());
+        let mut bytes = data.into_bytes();
+        for (at, v) in flips {
+            let n = bytes.len();
+            bytes[at % n] = ALPHABET[v as usize];
+        }
+        let text = String::from_utf8(bytes).unwrap();
+        let mut c = node.clone();
+        if v3::from_version_3(&mut c, &text, true).is_ok() {
+            let _ = decode_mesh(&c);
+        }
     }
 }

@@ -476,3 +476,24 @@ fn report_counts_labels() {
     assert_eq!(c.r + c.l + 2 * c.e, 9);
     assert_eq!(c.total(), 18 + 1);
 }
+
+/// §14.7: the cube of §9 in version 3. Its symbols are those of §4.7(a) and §6.8 (delta,
+/// 1 bit); `data` is their range-coded bytes as base64.
+#[test]
+fn spec_14_7_cube_in_version_3() {
+    let c = encode_mesh(&cube_input(), &opts(PredictorChoice::Delta, 1)).unwrap();
+    let (node, data) = wrl_codec::mesh::v3::to_version_3(&c);
+    assert_eq!(data, SPEC_14_7_DATA);
+    let (residuals, anchor, _) = flat3(&node.coord);
+    assert!(residuals.is_empty() && node.coord_index.is_empty());
+    assert_eq!(anchor, [1.0, 0.0, 1.0]);
+    let mut back = node.clone();
+    wrl_codec::mesh::v3::from_version_3(&mut back, SPEC_14_7_DATA, true).unwrap();
+    assert_eq!(
+        back.coord_index,
+        vec![2, 1, 1, 4, 1, 1, 4, 1, 4, 1, 4, 4, 4]
+    );
+    assert_eq!(decode_mesh(&back).unwrap(), decode_mesh(&c).unwrap());
+}
+
+const SPEC_14_7_DATA: &str = "7cTZvUgbJ4stVMXM6QQA";

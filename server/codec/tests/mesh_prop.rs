@@ -236,7 +236,7 @@ fn generator_covers_the_hard_cases() {
 // Whole-mesh round trip: connectivity, positions, texture coordinates, colors, normals.
 
 use wrl_codec::mesh::{
-    decode_mesh, decode_mesh_with, encode_mesh_report, normals, Attribute, CodedPoints,
+    decode_mesh, decode_mesh_with, encode_mesh_report, normals, v3, Attribute, CodedPoints,
     GeometryCoding, MeshInput, MeshOptions, PredictorChoice,
 };
 
@@ -411,6 +411,20 @@ fn close(a: f32, b: f32, step: f64) -> bool {
     ((a as f64) - (b as f64)).abs() <= tol
 }
 
+/// Version 3 carries exactly the symbols of the node it came from, and its `data` text is one
+/// VRML string with nothing to escape.
+fn check_version_3(c: &wrl_codec::mesh::CodedMesh, seed: u64) {
+    let (mut back, data) = v3::to_version_3(c);
+    assert!(
+        data.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'+' || b == b'/'),
+        "seed {seed}: {data}"
+    );
+    v3::from_version_3(&mut back, &data, true).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    back.version = c.version;
+    assert_eq!(&back, c, "seed {seed}");
+}
+
 pub fn check_full(seed: u64, decimals: Option<u32>) {
     let (input, options) = messy_full(seed, decimals);
     let ci = &input.coord_index;
@@ -422,6 +436,7 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
         }
     };
     let d = decode_mesh_with(&c, false).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    check_version_3(&c, seed);
     let src = &rep.vertex_source;
     let faces = d.faces();
     let pstep = step_of(&c.coord);

@@ -24,6 +24,7 @@ mod prepare;
 mod quantize;
 mod rings;
 mod texmap;
+pub mod v3;
 
 pub use attributes::Attribute;
 pub use error::{DecodeError, Refusal, RefusalKind};
@@ -995,10 +996,11 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
 }
 
 fn check_version_and_normal_grid(c: &CodedMesh) -> Result<(), DecodeError> {
-    if !(c.version == 1 || c.version == 2) {
+    // Version 3 has the symbols of version 2 (its streams are unpacked by `v3::from_version_3`).
+    if !(1..=3).contains(&c.version) {
         return Err(DecodeError::whole(
             "version",
-            format!("version {} is not supported (only 1 and 2)", c.version),
+            format!("version {} is not supported (only 1, 2 and 3)", c.version),
         ));
     }
     if c.nrm != 0 && c.version < 2 {
