@@ -13,7 +13,7 @@ use std::io::Write;
 use wrl_scene::coded::protos::Decoders;
 use wrl_scene::edit::apply_edits;
 use wrl_scene::encode::{
-    encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions,
+    encode_tree, keep_if_smaller_after_gzip, whole_file_gzip_level, EncodeOptions, MeshFormat,
 };
 use wrl_scene::extract::find_nodes;
 
@@ -68,6 +68,9 @@ fn interpolator_text(text: &[u8]) -> Vec<u8> {
     out
 }
 
+/// The number of columns.
+const SETTINGS: usize = 7;
+
 fn main() {
     let Some(dir) = wrl_corpus::corpus_dir() else {
         eprintln!("no corpus at ../shared/corpus");
@@ -87,9 +90,21 @@ fn main() {
         decoders: Decoders::None,
         ..at_12_10.clone()
     };
-    let settings: [(&str, EncodeOptions, bool); 5] = [
+    // Without decoders `--format auto` may pick version 3 per node; the next two columns force
+    // version 2 and version 3.
+    let format = |format| EncodeOptions {
+        format,
+        ..without_decoders.clone()
+    };
+    let settings: [(&str, EncodeOptions, bool); SETTINGS] = [
         ("12/10 bits, 1°", at_12_10.clone(), false),
-        ("12/10 bits, 1°, `--decoders none`", without_decoders, false),
+        (
+            "12/10 bits, 1°, `--decoders none`",
+            without_decoders.clone(),
+            false,
+        ),
+        ("… `--format 2`", format(MeshFormat::Version2), false),
+        ("… `--format 3`", format(MeshFormat::Version3), false),
         ("default tolerance", EncodeOptions::default(), false),
         (
             "lossless",
@@ -102,7 +117,7 @@ fn main() {
         ("12/10 bits, 1°, --force", at_12_10, true),
     ];
     // category → (original gzip, [coded gzip per setting], files)
-    let mut totals: BTreeMap<String, (usize, [usize; 5], usize)> = BTreeMap::new();
+    let mut totals: BTreeMap<String, (usize, [usize; SETTINGS], usize)> = BTreeMap::new();
     let mut interp = [0usize; 3]; // original, 1°, 0.1°
     for (name, path) in wrl_corpus::scene_paths(&dir) {
         let category = name.split('/').next().unwrap().to_string();
@@ -115,7 +130,9 @@ fn main() {
         let tree = wrl_syntax::parse(text.clone());
         let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
         let original = gzip(&text);
-        let entry = totals.entry(category.clone()).or_insert((0, [0; 5], 0));
+        let entry = totals
+            .entry(category.clone())
+            .or_insert((0, [0; SETTINGS], 0));
         entry.0 += original;
         entry.2 += 1;
         for (i, (_, opts, force)) in settings.iter().enumerate() {
@@ -148,7 +165,7 @@ fn main() {
             .join(" | ")
     );
     println!("|---|---:|---:|{}", "---:|".repeat(settings.len()));
-    let mut all = (0usize, [0usize; 5], 0usize);
+    let mut all = (0usize, [0usize; SETTINGS], 0usize);
     for (cat, (orig, coded, files)) in &totals {
         all.0 += orig;
         all.2 += files;

@@ -212,6 +212,23 @@ fn every_corpus_mesh_round_trips_within_the_tolerance() {
     );
 }
 
+/// The same with every mesh in format version 3 (docs/coded-format.md §14): the streams go
+/// through the range coder and base64 and must decode to the same values.
+#[test]
+fn every_corpus_mesh_round_trips_in_version_3() {
+    let (coded, refused) = round_trip_corpus(&EncodeOptions {
+        only_if_smaller: false,
+        format: wrl_scene::encode::MeshFormat::Version3,
+        decoders: wrl_scene::coded::protos::Decoders::None,
+        ..EncodeOptions::default()
+    });
+    assert!(
+        coded * 100 >= (coded + refused.len()) * 97,
+        "at least 97% are coded: {coded}, refused {}",
+        refused.len()
+    );
+}
+
 #[test]
 fn a_selection_codes_only_the_nodes_it_touches() {
     let two = format!(

@@ -65,6 +65,7 @@ const DECLARATIONS: [&str; 3] = [
   field MFInt32  normalIndex     []
   field SFBool   normalPerVertex TRUE
   field SFInt32  nrm             0
+  field SFString data            \"\"
   field SFBool   ccw             TRUE
   field SFBool   convex          TRUE
   field SFBool   solid           TRUE
@@ -260,6 +261,17 @@ pub fn declared(tree: &Tree) -> Vec<String> {
 /// fields against, and an EXTERNPROTO of that age may name a decoder that reads version 1
 /// only.
 pub fn allows_version_2(tree: &Tree) -> bool {
+    declarations_have(tree, b"nrm")
+}
+
+/// Whether coded meshes of this file may use format version 3 (the streams in `data`): as
+/// [`allows_version_2`], with a declaration that has `data`.
+pub fn allows_version_3(tree: &Tree) -> bool {
+    declarations_have(tree, b"data")
+}
+
+/// Whether every CodedIndexedFaceSet declaration of the file (none counts) has this field.
+fn declarations_have(tree: &Tree, field: &[u8]) -> bool {
     tree.root()
         .child_nodes()
         .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
@@ -270,7 +282,7 @@ pub fn allows_version_2(tree: &Tree) -> bool {
         })
         .all(|p| {
             p.decls()
-                .any(|d| d.name().is_some_and(|t| t.text() == b"nrm"))
+                .any(|d| d.name().is_some_and(|t| t.text() == field))
         })
 }
 

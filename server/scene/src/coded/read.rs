@@ -69,6 +69,8 @@ pub struct CodedIfsFields<'a> {
     pub normal_per_vertex: bool,
     /// Normal grid scale (version 2), 0 when the normals are plain.
     pub nrm: i64,
+    /// Version 3: the text of the `data` string and the offset of its first character.
+    pub data: Option<(String, u32)>,
 }
 
 /// The fields of a CodedPositionInterpolator or CodedOrientationInterpolator as written.
@@ -88,7 +90,8 @@ pub struct CodedInterpolatorFields {
 pub const KNOWN_VERSIONS: [i64; 1] = [1];
 
 /// The versions a CodedIndexedFaceSet may have (2: normals on a grid, face-constant indices).
-pub const KNOWN_MESH_VERSIONS: [i64; 2] = [1, 2];
+/// 3: the streams range-coded into the base64 string `data`.
+pub const KNOWN_MESH_VERSIONS: [i64; 3] = [1, 2, 3];
 
 fn words_of<'a>(value: &Value<'a>) -> Option<(u32, &'a [u8])> {
     match value {
@@ -143,6 +146,18 @@ fn single_word<'a>(
             value.end(),
             format!("{name} must hold one value"),
         )),
+    }
+}
+
+/// An SFString's characters (no escapes: the strings read this way never need them) and the
+/// offset of the first one.
+fn string_field(f: &FieldView<'_>, name: &str) -> Result<(String, u32), ReadError> {
+    let (t, w) = single_word(f, name)?;
+    match w {
+        [b'"', inner @ .., b'"'] => {
+            Ok((String::from_utf8_lossy(inner).into_owned(), t.start() + 1))
+        }
+        _ => Err(err(t.start(), t.end(), format!("{name} must be a string"))),
     }
 }
 
@@ -327,11 +342,11 @@ fn check_version(f: &FieldView<'_>, known: &[i64]) -> Result<i64, ReadError> {
     let v = int_field(f, "version")?;
     if !known.contains(&v) {
         let t = f.0;
-        let reads = known
-            .iter()
-            .map(|k| k.to_string())
-            .collect::<Vec<_>>()
-            .join(" and ");
+        let names: Vec<String> = known.iter().map(|k| k.to_string()).collect();
+        let reads = match names.split_last() {
+            Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+            _ => names.concat(),
+        };
         return Err(err(t.start(), t.end(), format!("coded format version {v} is not known to this decoder (it reads version {reads} of this node)")));
     }
     Ok(v)
@@ -395,6 +410,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
         normal_index: Vec::new(),
         normal_per_vertex: true,
         nrm: 0,
+        data: None,
     };
     for f in view.fields() {
         let Some(name) = f.name() else { continue };
@@ -416,6 +432,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             b"normalIndex" => out.normal_index = int_list(&f, "normalIndex")?,
             b"normalPerVertex" => out.normal_per_vertex = bool_field(&f, "normalPerVertex")?,
             b"nrm" => out.nrm = int_field(&f, "nrm")?,
+            b"data" => out.data = Some(string_field(&f, "data")?),
             // Passed through unchanged by the decoder.
             b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
             other => {
@@ -540,7 +557,7 @@ mod tests {
     #[test]
     fn malformed_fields_say_what_and_where() {
         let message = |body: &str| with_ifs(body, |r| r.unwrap_err().message);
-        assert_eq!(message("CodedIndexedFaceSet { version 3 }"), "coded format version 3 is not known to this decoder (it reads version 1 and 2 of this node)");
+        assert_eq!(message("CodedIndexedFaceSet { version 4 }"), "coded format version 4 is not known to this decoder (it reads version 1, 2 and 3 of this node)");
         assert_eq!(
             message("CodedIndexedFaceSet { coordIndex [ 3 1.5 ] }"),
             "coordIndex: '1.5' is not an integer"

@@ -12,7 +12,7 @@ use crate::coded::write::{
 use crate::edit::TextEdit;
 use crate::extract::{find_nodes, Found};
 use crate::syntax_view::FieldView;
-use wrl_codec::mesh::{decode_mesh, Attribute, CodedMesh, CodedPoints, DecodeError};
+use wrl_codec::mesh::{decode_mesh, v3, Attribute, CodedMesh, CodedPoints, DecodeError};
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
     for found in find_nodes(ctx.tree, CodedKind::IndexedFaceSet.coded())
@@ -177,7 +177,7 @@ pub(crate) fn coded_mesh(
         )?),
         None => None,
     };
-    Ok(CodedMesh {
+    let mut coded = CodedMesh {
         version: f.version as i32,
         coord_index: ints32(&f.coord_index, "coordIndex", span("coordIndex"))?,
         coord,
@@ -209,7 +209,35 @@ pub(crate) fn coded_mesh(
             None
         },
         nrm: i32::try_from(f.nrm).map_err(|_| whole(span("nrm"), "nrm is out of range"))?,
-    })
+    };
+    match (&f.data, coded.version) {
+        (Some((data, at)), 3) => {
+            v3::from_version_3(&mut coded, data, attributes).map_err(|e| {
+                match (e.field, e.index) {
+                    ("data", Some(i)) => whole((at + i as u32, at + i as u32 + 1), e.to_string()),
+                    ("data", None) => whole(span("data"), e.to_string()),
+                    (field, _) => whole(
+                        span(field.split('.').next().unwrap_or(field)),
+                        e.to_string(),
+                    ),
+                }
+            })?;
+        }
+        (None, 3) => {
+            return Err(whole(
+                span("version"),
+                "a version 3 node needs its data field",
+            ))
+        }
+        (Some(_), _) => {
+            return Err(whole(
+                span("data"),
+                "only a version 3 node has a data field",
+            ))
+        }
+        _ => {}
+    }
+    Ok(coded)
 }
 
 /// Where a codec decode error points: the field it names, and the offending entry in it when
@@ -288,6 +316,18 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
             replace_value(&f, token_list(&index, INTS_PER_LINE, &inner(&f), eol))
                 .ok_or_else(|| whole(span, "coordIndex has no value"))?,
         ),
+        // Version 3 keeps its labels in `data`: the plain node gets its field back.
+        None if coded.version == 3 => edits.push(
+            set_index_list(
+                text,
+                &view,
+                "coord",
+                "coordIndex",
+                |f| token_list(&index, INTS_PER_LINE, &inner(f), eol),
+                eol,
+            )
+            .ok_or_else(|| whole(span, "coord has no value"))?,
+        ),
         None => return Err(whole(span, "a CodedIndexedFaceSet needs coordIndex")),
     }
     if let (Some(tex), Some(f)) = (&mesh.tex_coords, array_of(&fields.tex_coord, "point")) {
@@ -297,11 +337,18 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
                 .ok_or_else(|| whole(span, "texCoord.point has no value"))?,
         );
     }
-    if let Some(f) = view.field("texCoordIndex") {
-        let ti: Vec<i64> = mesh.tex_coord_index.iter().map(|&v| v as i64).collect();
+    let ti: Vec<i64> = mesh.tex_coord_index.iter().map(|&v| v as i64).collect();
+    if view.field("texCoordIndex").is_some() || (!ti.is_empty() && fields.tex_coord.is_some()) {
         edits.push(
-            replace_value(&f, token_list(&ti, INTS_PER_LINE, &inner(&f), eol))
-                .ok_or_else(|| whole(span, "texCoordIndex has no value"))?,
+            set_index_list(
+                text,
+                &view,
+                "texCoord",
+                "texCoordIndex",
+                |f| token_list(&ti, INTS_PER_LINE, &inner(f), eol),
+                eol,
+            )
+            .ok_or_else(|| whole(span, "texCoordIndex has no value"))?,
         );
     }
     for (field, array, index_field, decoded, coded_attr) in [
@@ -330,12 +377,21 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
                 .zip(c.values.iter().flatten())
                 .all(|(a, b)| a.to_bits() == b.to_bits());
         if !same {
-            if let Some(f) = array_of(prop, array) {
-                let flat: Vec<f32> = d.values.iter().flatten().copied().collect();
-                edits.push(
+            let flat: Vec<f32> = d.values.iter().flatten().copied().collect();
+            match (array_of(prop, array), prop) {
+                (Some(f), _) => edits.push(
                     replace_value(&f, vector_list(&flat, 3, 8, &inner(&f), eol))
                         .ok_or_else(|| whole(span, "no value"))?,
-                );
+                ),
+                // A version 3 `Normal { }` whose grid vectors came from `data`.
+                (None, Some(p)) => {
+                    let close = p.node.0.end() as usize - 1;
+                    edits.push(TextEdit::insert_at(
+                        close,
+                        format!("{array} {} ", vector_list(&flat, 3, 8, "", eol)),
+                    ));
+                }
+                (None, None) => {}
             }
         }
         if d.index != c.index {
@@ -347,7 +403,7 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
             );
         }
     }
-    for name in ["version", "pos", "pred", "tex", "iso", "dup", "nrm"] {
+    for name in ["version", "pos", "pred", "tex", "iso", "dup", "nrm", "data"] {
         for f in view
             .fields()
             .filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes()))

@@ -2,7 +2,7 @@
 //! `coord.point`, `coordIndex`, `texCoord.point`, `texCoordIndex` and of permuted colors and
 //! normals, and the new step fields. Every other field, comment and DEF name stays.
 
-use super::{Coded, Context, Encoded, NodeOutcome};
+use super::{Coded, Context, Encoded, MeshFormat, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{
@@ -368,6 +368,119 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     } else {
         report.position_error
     };
+    let edits = match version_3_choice(ctx) {
+        Version3::Never => node_edits(ctx, &view, &arrays, &coded, None)?,
+        Version3::Always => {
+            let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
+            node_edits(ctx, &view, &arrays, &c3, Some(&data))?
+        }
+        Version3::IfSmaller => {
+            let plain = node_edits(ctx, &view, &arrays, &coded, None)?;
+            let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
+            let packed = node_edits(ctx, &view, &arrays, &c3, Some(&data))?;
+            let span = (view.0.start() as usize, view.0.end() as usize);
+            let text = ctx.tree.text();
+            if gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain)) {
+                packed
+            } else {
+                plain
+            }
+        }
+    };
+    let faces = report.face_source.len();
+    let normals_note = if coded.nrm != 0 {
+        format!(", normals within {:.2}°", report.normal_error)
+    } else {
+        String::new()
+    };
+    let detail = format!(
+        "{} points, {} faces, {} components, {}, {}, largest error {:.3e}{normals_note}",
+        coded.coord.len(),
+        faces,
+        report.components,
+        match (report.position_bits, coded.coord.step_field()) {
+            (Some(b), _) => match bound {
+                Some(bound) => format!("{b} position bits ({})", bound.describe()),
+                None => format!("{b} position bits"),
+            },
+            // The decimal grid (`pos -d`), or step 1 for integers (d = 0), when every number
+            // comes back as written.
+            (None, s) if s != 0.0 && position_error == 0.0 => "lossless".to_string(),
+            (None, s) if s < 0.0 => format!("decimal grid 10^{}", s as i32),
+            (None, s) if s != 0.0 => "integer grid".to_string(),
+            _ => "raw positions".to_string(),
+        },
+        if coded.pred == 1 {
+            "parallelogram"
+        } else {
+            "delta"
+        },
+        position_error
+    );
+    Ok((
+        edits,
+        Coded {
+            coded_type: CodedKind::IndexedFaceSet.coded(),
+            detail,
+            max_error: position_error,
+        },
+    ))
+}
+
+/// Whether a mesh is written in version 3 (docs/coded-format.md §14, §11.12).
+enum Version3 {
+    Never,
+    Always,
+    /// `--format auto`: whichever of the two forms of the node is smaller after gzip.
+    IfSmaller,
+}
+
+fn version_3_choice(ctx: &Context<'_>) -> Version3 {
+    if !ctx.version_3_declared {
+        return Version3::Never;
+    }
+    match ctx.options.format {
+        MeshFormat::Version3 => Version3::Always,
+        // The browser decoders read versions 1 and 2 only: a file whose decoders travel with
+        // it (embedded or external) must not get nodes they cannot decode.
+        MeshFormat::Auto if ctx.options.decoders == crate::coded::protos::Decoders::None => {
+            Version3::IfSmaller
+        }
+        _ => Version3::Never,
+    }
+}
+
+/// The gzip size of a node's text, by which `--format auto` compares its two forms.
+fn gzip_size(text: &[u8]) -> usize {
+    use std::io::Write;
+    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    z.write_all(text).expect("writing to memory");
+    z.finish().expect("writing to memory").len()
+}
+
+/// The text of `span` with `edits` (all inside it) applied.
+fn edited(text: &[u8], span: (usize, usize), edits: &[TextEdit]) -> Vec<u8> {
+    let shifted: Vec<TextEdit> = edits
+        .iter()
+        .map(|e| TextEdit {
+            start: e.start - span.0,
+            end: e.end - span.0,
+            insert: e.insert.clone(),
+        })
+        .collect();
+    crate::edit::apply_edits(&text[span.0..span.1], &shifted)
+}
+
+/// The edits that turn the IFS into the coded node `coded`; with `data`, its version 3 form
+/// (§14.6: the labels, residuals, texture bits and grid normals are in `data`).
+fn node_edits(
+    ctx: &Context<'_>,
+    view: &NodeView<'_>,
+    arrays: &IfsArrays,
+    coded: &wrl_codec::mesh::CodedMesh,
+    data: Option<&str>,
+) -> Result<Vec<TextEdit>, Refusal> {
+    let view = *view;
     let text = ctx.tree.text();
     let eol = ctx.line_end;
     // Continued lines of coded lists start at column 0: indentation there costs 2-3% after
@@ -395,13 +508,15 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         .field("coordIndex")
         .ok_or(Refusal::MissingText("it has no coordIndex"))?;
     let labels: Vec<i64> = coded.coord_index.iter().map(|&v| v as i64).collect();
-    edits.push(
-        replace_value(
-            &coord_index,
-            token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
-        )
-        .ok_or(Refusal::MissingText("no coordIndex value"))?,
-    );
+    if data.is_none() {
+        edits.push(
+            replace_value(
+                &coord_index,
+                token_list(&labels, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
+            )
+            .ok_or(Refusal::MissingText("no coordIndex value"))?,
+        );
+    }
     let mut after_index = format!(
         "{eol}{}pos {}",
         indent_at(text, coord_index.0.start() as usize),
@@ -426,10 +541,15 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             token_list(&dup, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
         );
     }
-    edits.push(TextEdit::insert_at(
-        coord_index.0.end() as usize,
-        after_index,
-    ));
+    edits.push(match data {
+        None => TextEdit::insert_at(coord_index.0.end() as usize, after_index),
+        // Version 3: `data` takes the place of coordIndex.
+        Some(d) => TextEdit {
+            start: coord_index.0.start() as usize,
+            end: coord_index.0.end() as usize,
+            insert: format!("data \"{d}\"{after_index}").into_bytes(),
+        },
+    });
 
     if let Some(tex) = &coded.tex_coord {
         let tex_point = property_array(&view, "texCoord", "point").ok_or(Refusal::MissingText(
@@ -440,6 +560,15 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
                 .ok_or(Refusal::MissingText("no texCoord point value"))?,
         );
         let after = match view.field("texCoordIndex") {
+            // Version 3: the bits are in `data`, and `tex` takes the place of the field.
+            Some(ti) if data.is_some() => {
+                edits.push(TextEdit {
+                    start: ti.0.start() as usize,
+                    end: ti.0.end() as usize,
+                    insert: format!("tex {}", step_text(tex.step_field())).into_bytes(),
+                });
+                None
+            }
             Some(ti) => {
                 let bits: Vec<i64> = coded.tex_coord_index.iter().map(|&v| v as i64).collect();
                 edits.push(
@@ -449,17 +578,19 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
                     )
                     .ok_or(Refusal::MissingText("no texCoordIndex value"))?,
                 );
-                ti.0.end()
+                Some(ti.0.end())
             }
-            None => view.field("texCoord").expect("texCoord present").0.end(),
+            None => Some(view.field("texCoord").expect("texCoord present").0.end()),
         };
-        edits.push(insert_field_after(
-            text,
-            after as usize,
-            "tex",
-            &step_text(tex.step_field()),
-            eol,
-        ));
+        if let Some(after) = after {
+            edits.push(insert_field_after(
+                text,
+                after as usize,
+                "tex",
+                &step_text(tex.step_field()),
+                eol,
+            ));
+        }
     }
     for (field, array, index_field, coded_attr, original) in [
         (
@@ -514,44 +645,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             );
         }
     }
-    let faces = report.face_source.len();
-    let normals_note = if coded.nrm != 0 {
-        format!(", normals within {:.2}°", report.normal_error)
-    } else {
-        String::new()
-    };
-    let detail = format!(
-        "{} points, {} faces, {} components, {}, {}, largest error {:.3e}{normals_note}",
-        coded.coord.len(),
-        faces,
-        report.components,
-        match (report.position_bits, coded.coord.step_field()) {
-            (Some(b), _) => match bound {
-                Some(bound) => format!("{b} position bits ({})", bound.describe()),
-                None => format!("{b} position bits"),
-            },
-            // The decimal grid (`pos -d`), or step 1 for integers (d = 0), when every number
-            // comes back as written.
-            (None, s) if s != 0.0 && position_error == 0.0 => "lossless".to_string(),
-            (None, s) if s < 0.0 => format!("decimal grid 10^{}", s as i32),
-            (None, s) if s != 0.0 => "integer grid".to_string(),
-            _ => "raw positions".to_string(),
-        },
-        if coded.pred == 1 {
-            "parallelogram"
-        } else {
-            "delta"
-        },
-        position_error
-    );
-    Ok((
-        edits,
-        Coded {
-            coded_type: CodedKind::IndexedFaceSet.coded(),
-            detail,
-            max_error: position_error,
-        },
-    ))
+    Ok(edits)
 }
 
 /// `--lossless` (docs/coded-format.md §11.7): every number of an array that coding rewrites
@@ -628,7 +722,7 @@ fn property_array<'a>(view: &NodeView<'a>, field: &str, array: &str) -> Option<F
 mod tests {
     use crate::decode::decode_tree;
     use crate::edit::apply_edits;
-    use crate::encode::{encode_tree, EncodeOptions};
+    use crate::encode::{encode_tree, EncodeOptions, MeshFormat};
     use crate::extract::IfsArrays;
 
     /// The default options, coding every node whether or not that makes it smaller.
@@ -689,6 +783,68 @@ mod tests {
             String::from_utf8(coded).unwrap(),
             String::from_utf8(back).unwrap(),
         )
+    }
+
+    /// A seamed, textured two-quad strip with per-corner texture coordinates.
+    const TEXTURED_STRIP: &str = "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n  coord Coordinate { point [ 0 0 0, 1 0 0, 2 0 0, 0 3 0, 1 3 0, 2 3 0 ] }\n  coordIndex [ 0 1 4 3 -1 1 2 5 4 -1 ]\n  texCoord TextureCoordinate { point [ 0 0, 1 0, 1 1, 0 1, 2 0, 3 0, 3 1, 2 1 ] }\n  texCoordIndex [ 0 1 2 3 -1 4 5 6 7 -1 ]\n} }\n";
+
+    #[test]
+    fn version_3_moves_the_streams_into_data_and_decodes_to_what_version_2_decodes_to() {
+        let v2 = EncodeOptions {
+            format: MeshFormat::Version2,
+            decoders: crate::coded::protos::Decoders::None,
+            ..EncodeOptions::default()
+        };
+        let v3 = EncodeOptions {
+            format: MeshFormat::Version3,
+            decoders: crate::coded::protos::Decoders::None,
+            ..EncodeOptions::default()
+        };
+        for src in [cube_with_normals(false), TEXTURED_STRIP.to_string()] {
+            let (coded2, back2) = code(&src, &v2);
+            let (coded3, back3) = code(&src, &v3);
+            assert_eq!(back3, back2, "{coded3}");
+            assert!(coded3.contains("  version 3\n"), "{coded3}");
+            assert!(coded3.contains("  data \""), "{coded3}");
+            let node3 = &coded3[coded3.find("Shape").unwrap()..];
+            assert!(
+                !node3.contains("coordIndex") && !node3.contains("texCoordIndex"),
+                "{node3}"
+            );
+            assert!(
+                coded2[coded2.find("Shape").unwrap()..].contains("coordIndex ["),
+                "{coded2}"
+            );
+            assert!(
+                !back3.contains("data") && !back3.contains("version"),
+                "{back3}"
+            );
+        }
+        // The grid normals are in data: the Normal node keeps no vectors.
+        let (coded3, _) = code(&cube_with_normals(false), &v3);
+        assert!(coded3.contains("vector []"), "{coded3}");
+    }
+
+    #[test]
+    fn auto_writes_version_3_only_where_no_browser_decoder_comes_with_the_file() {
+        let big = format!("#VRML V2.0 utf8\n{}", bumpy_grid(30, 1.0, 0.0));
+        for (decoders, want) in [
+            (crate::coded::protos::Decoders::None, true),
+            (crate::coded::protos::Decoders::Embed, false),
+            (
+                crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
+                false,
+            ),
+        ] {
+            let (coded, _) = code(
+                &big,
+                &EncodeOptions {
+                    decoders,
+                    ..EncodeOptions::default()
+                },
+            );
+            assert_eq!(coded.contains("version 3"), want);
+        }
     }
 
     #[test]

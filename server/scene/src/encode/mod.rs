@@ -43,6 +43,37 @@ pub struct EncodeOptions {
     pub scene_diagonal: Option<f64>,
     /// How the PROTO declarations written for the coded nodes reach a browser.
     pub decoders: protos::Decoders,
+    /// Which format versions meshes may be written in (`--format`).
+    pub format: MeshFormat,
+}
+
+/// The format versions a coded mesh may be written in (`wrlc encode --format`,
+/// docs/coded-format.md §11.12).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MeshFormat {
+    /// Version 1 only (no normal grid, no face-constant indices).
+    Version1,
+    /// Version 2 where a node uses its additions, else version 1.
+    Version2,
+    /// Version 3 for every coded mesh (its browser decoder is not written yet: only for
+    /// `--decoders none`).
+    Version3,
+    /// Per node, the smaller after gzip of its version 2 and version 3 forms; version 3 only
+    /// where no browser decoder travels with the file (`--decoders none`).
+    Auto,
+}
+
+impl std::str::FromStr for MeshFormat {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "1" => Ok(MeshFormat::Version1),
+            "2" => Ok(MeshFormat::Version2),
+            "3" => Ok(MeshFormat::Version3),
+            "auto" => Ok(MeshFormat::Auto),
+            _ => Err(format!("`{s}`: expected 1, 2, 3 or auto")),
+        }
+    }
 }
 
 impl Default for EncodeOptions {
@@ -60,6 +91,7 @@ impl Default for EncodeOptions {
             only_if_smaller: true,
             scene_diagonal: None,
             decoders: protos::Decoders::Embed,
+            format: MeshFormat::Auto,
         }
     }
 }
@@ -111,6 +143,8 @@ pub(crate) struct Context<'a> {
     /// Format version 2 may be written: the file's CodedIndexedFaceSet declaration, if it has
     /// one, has the `nrm` field.
     pub version_2_declared: bool,
+    /// Format version 3 may be written: the file's declaration, if any, has `data`.
+    pub version_3_declared: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -143,7 +177,9 @@ impl<'a> Context<'a> {
             diagonal,
             line_end: crate::edit::line_end_of(tree.text()),
             selection: None,
-            version_2_declared: crate::coded::protos::allows_version_2(tree),
+            version_2_declared: options.format != MeshFormat::Version1
+                && crate::coded::protos::allows_version_2(tree),
+            version_3_declared: crate::coded::protos::allows_version_3(tree),
         }
     }
 
