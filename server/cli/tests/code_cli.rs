@@ -100,6 +100,35 @@ fn encode_to_stdout_reports_refusals_and_decodes_back() {
 }
 
 #[test]
+fn format_3_needs_decoders_none_and_decodes_back_like_format_2() {
+    // (A file, not stdin: the refusal comes before any input is read.)
+    let file = temp("format-3").join("scene.wrl");
+    std::fs::write(&file, scene()).unwrap();
+    let (code, _, stderr) = wrlc(&["encode", "--format", "3", file.to_str().unwrap()], b"");
+    assert_eq!(code, 2);
+    assert!(stderr.contains("--decoders none"), "{stderr}");
+    let decoded = |format: &str| {
+        let args = ["encode", "--format", format, "--decoders", "none", "-"];
+        let (code, coded, stderr) = wrlc(&args, scene().as_bytes());
+        assert_eq!(code, 0, "{stderr}");
+        let coded = String::from_utf8(coded).unwrap();
+        let (code, back, stderr) = wrlc(&["decode", "-"], coded.as_bytes());
+        assert_eq!(code, 0, "{stderr}");
+        (coded, String::from_utf8(back).unwrap())
+    };
+    let (coded3, back3) = decoded("3");
+    let (coded2, back2) = decoded("2");
+    assert!(
+        coded3.contains("version 3") && coded3.contains("data \""),
+        "{coded3}"
+    );
+    assert!(!coded2.contains("version 3"), "{coded2}");
+    // The same values; version 3 gives coordIndex back on a line of its own.
+    let words = |t: &str| t.split_whitespace().map(str::to_string).collect::<Vec<_>>();
+    assert_eq!(words(&back3), words(&back2));
+}
+
+#[test]
 fn a_file_with_syntax_errors_is_not_coded_unless_forced() {
     let broken = format!("{}Transform {{ children [ \n", scene());
     let (code, out, stderr) = wrlc(&["encode", "-"], broken.as_bytes());
