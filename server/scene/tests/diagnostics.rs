@@ -277,6 +277,16 @@ fn interpolators() {
         "PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n",
         &[("key-count", 2, 45)],
     );
+    // Bound with IS, the values come from each instance: nothing to count in the body; the
+    // keys written there are still checked for their order.
+    expect(
+        "PROTO Mover [ field MFVec3f path [ ] ] { PositionInterpolator { key [ 0 0.5 1 ] keyValue IS path } }\n",
+        &[],
+    );
+    expect(
+        "PROTO Mover [ field MFVec3f path [ ] ] { PositionInterpolator { key [ 0 1 0.5 ] keyValue IS path } }\n",
+        &[("key-order", 2, 75)],
+    );
     expect(
         "OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 0 1 0 0, 0 1 0 1, 0 1 0 2 ] }\n",
         &[],

@@ -98,10 +98,10 @@ fn round_trip(src: &str) -> Vec<Result<(), &'static str>> {
     let tree = parse(src.as_bytes().to_vec());
     let codes =
         |t: &Tree| -> Vec<&'static str> { wrl_scene::check(t).iter().map(|d| d.code).collect() };
-    // (The checker counts the keyValues of an interpolator whose keyValue is bound with IS as
-    // none: the scene of that case has a `key-count` error before coding, and the same after.)
+    // Every case is a correct scene (an interpolator whose keyValue is bound with IS has
+    // nothing to count in the PROTO body), and stays one after coding.
     let before = codes(&tree);
-    assert!(before.iter().all(|&c| c == "key-count"), "{before:?}");
+    assert!(before.is_empty(), "{before:?}");
     let enc = encode_tree(&tree, &support::lossless_everything());
     let coded = parse(apply_edits(tree.text(), &enc.edits));
     assert_eq!(codes(&coded), before, "{:?}", wrl_scene::check(&coded));

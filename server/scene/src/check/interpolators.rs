@@ -17,6 +17,11 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     };
     let key = view.field("key").and_then(|f| f.value());
     let key_value = view.field("keyValue").and_then(|f| f.value());
+    // Inside a PROTO body a field bound with IS gets its value from each instance, which the
+    // body cannot know: there is nothing to count against.
+    let bound = [&key, &key_value]
+        .iter()
+        .any(|v| matches!(v, Some(Value::Is(_))));
     let keys = key.as_ref().map(count_numbers).unwrap_or(0);
     let values = key_value.as_ref().map(count_numbers).unwrap_or(0) / per;
     let counts_match = if sets {
@@ -24,7 +29,7 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     } else {
         keys == values
     };
-    if !counts_match {
+    if !counts_match && !bound {
         let at = key_value
             .as_ref()
             .or(key.as_ref())
