@@ -10,26 +10,10 @@ const URI: &str = "file:///state.wrl";
 
 /// Two plain meshes, each big enough that coding makes it smaller.
 fn two_meshes() -> String {
-    let n = 7;
-    let points: Vec<String> = (0..n * n)
-        .map(|k| {
-            format!(
-                "{} {} {}",
-                (k % n) as f64 * 0.5,
-                (k / n) as f64 * 0.25,
-                (k % 3) as f64 * 0.1
-            )
-        })
-        .collect();
-    let index: Vec<String> = (0..n - 1)
-        .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
-        .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
-        .collect();
+    let (points, index) = support::quad_grid(7, (0.5, 0.25, 0.1));
     let mesh = |def: &str| {
         format!(
-            "Shape {{ geometry DEF {def} IndexedFaceSet {{\n  coord Coordinate {{ point [ {} ] }}\n  coordIndex [ {} ]\n}} }}\n",
-            points.join(", "),
-            index.join(" ")
+            "Shape {{ geometry DEF {def} IndexedFaceSet {{\n  coord Coordinate {{ point [ {points} ] }}\n  coordIndex [ {index} ]\n}} }}\n"
         )
     };
     format!("#VRML V2.0 utf8\n{}{}", mesh("A"), mesh("B"))

@@ -11,18 +11,9 @@ use support::{apply_lsp_edits, TestClient};
 
 /// A smooth 8 x 8 grid mesh, worth coding.
 fn grid_scene() -> String {
-    let n = 8;
-    let points: Vec<String> = (0..n * n)
-        .map(|k| format!("{} {} {}", k % n, k / n, (k % 3) as f32 * 0.5))
-        .collect();
-    let faces: Vec<String> = (0..n - 1)
-        .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
-        .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
-        .collect();
+    let (points, faces) = support::quad_grid(8, (1.0, 1.0, 0.5));
     format!(
-        "#VRML V2.0 utf8\nShape {{ geometry DEF G IndexedFaceSet {{ coord Coordinate {{ point [ {} ] }} coordIndex [ {} ] }} }}\n",
-        points.join(", "),
-        faces.join(" ")
+        "#VRML V2.0 utf8\nShape {{ geometry DEF G IndexedFaceSet {{ coord Coordinate {{ point [ {points} ] }} coordIndex [ {faces} ] }} }}\n"
     )
 }
 

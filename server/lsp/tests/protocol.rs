@@ -289,25 +289,9 @@ async fn many_quick_changes_apply_in_order() {
 
 /// A 6 × 6 grid of quads in a Shape: big enough that coding makes it smaller.
 fn grid_scene() -> String {
-    let n = 7;
-    let points: Vec<String> = (0..n * n)
-        .map(|k| {
-            format!(
-                "{} {} {}",
-                (k % n) as f64 * 0.5,
-                (k / n) as f64 * 0.25,
-                (k % 3) as f64 * 0.1
-            )
-        })
-        .collect();
-    let index: Vec<String> = (0..n - 1)
-        .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
-        .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
-        .collect();
+    let (points, index) = support::quad_grid(7, (0.5, 0.25, 0.1));
     format!(
-        "#VRML V2.0 utf8\n# comment kept\nShape {{\n  geometry DEF G IndexedFaceSet {{\n    coord Coordinate {{ point [ {} ] }}\n    coordIndex [ {} ]\n  }}\n}}\n",
-        points.join(", "),
-        index.join(" ")
+        "#VRML V2.0 utf8\n# comment kept\nShape {{\n  geometry DEF G IndexedFaceSet {{\n    coord Coordinate {{ point [ {points} ] }}\n    coordIndex [ {index} ]\n  }}\n}}\n"
     )
 }
 

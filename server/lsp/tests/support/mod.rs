@@ -204,3 +204,24 @@ impl TestClient {
         msg["params"].clone()
     }
 }
+
+/// The point and coordIndex lists of a `(n - 1) × (n - 1)` grid of quads, gently bumped: a
+/// mesh big enough that coding makes it smaller. Its points are `k % n * x_step`,
+/// `k / n * y_step`, `k % 3 * z_step`.
+pub fn quad_grid(n: usize, steps: (f64, f64, f64)) -> (String, String) {
+    let points: Vec<String> = (0..n * n)
+        .map(|k| {
+            format!(
+                "{} {} {}",
+                (k % n) as f64 * steps.0,
+                (k / n) as f64 * steps.1,
+                (k % 3) as f64 * steps.2
+            )
+        })
+        .collect();
+    let index: Vec<String> = (0..n - 1)
+        .flat_map(|j| (0..n - 1).map(move |i| j * n + i))
+        .map(|a| format!("{} {} {} {} -1", a, a + 1, a + n + 1, a + n))
+        .collect();
+    (points.join(", "), index.join(" "))
+}
