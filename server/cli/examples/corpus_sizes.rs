@@ -8,7 +8,6 @@
 //! `cargo run --release -p wrlc --example corpus_sizes`
 
 use std::collections::BTreeMap;
-use std::io::Write;
 
 use wrl_scene::coded::protos::Decoders;
 use wrl_scene::edit::apply_edits;
@@ -17,15 +16,8 @@ use wrl_scene::encode::{
 };
 use wrl_scene::extract::find_nodes;
 
-fn gzip_at(bytes: &[u8], level: u32) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
-    enc.write_all(bytes).unwrap();
-    enc.finish().unwrap().len()
-}
-
-fn gzip(bytes: &[u8]) -> usize {
-    gzip_at(bytes, 9)
-}
+mod gzip_sizes;
+use gzip_sizes::{gzip, gzip_at};
 
 /// What `wrlc encode` writes for a file with `options`: the coded text, or the original when the
 /// file has syntax errors (no --force) or when coding would not shrink it after gzip (the CLI's

@@ -24,15 +24,8 @@ use wrl_scene::usage::Usage;
 
 const CATEGORIES: [&str; 3] = ["animated", "meshes", "cad"];
 
-fn gzip_at(bytes: &[u8], level: u32) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
-    enc.write_all(bytes).unwrap();
-    enc.finish().unwrap().len()
-}
-
-fn gzip(bytes: &[u8]) -> usize {
-    gzip_at(bytes, 9)
-}
+mod gzip_sizes;
+use gzip_sizes::{gzip, gzip_at};
 
 /// Deflate -9 without gzip's 18 bytes of framing: the cost of one part of a file.
 fn deflate(bytes: &[u8]) -> usize {

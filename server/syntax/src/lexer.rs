@@ -22,6 +22,19 @@ pub struct Lexed {
     pub arrays: Vec<ArrayInfo>,
 }
 
+impl Lexed {
+    /// Appends a token, and its scan result when it is a number array.
+    pub(crate) fn push(&mut self, kind: TokenKind, len: usize, info: ArrayInfo) {
+        self.tokens.push(LexToken {
+            kind,
+            len: len as u32,
+        });
+        if kind == TokenKind::NumArray {
+            self.arrays.push(info);
+        }
+    }
+}
+
 /// Bytes that may not appear in an identifier at all (VRML97 Annex A, IdRestChars).
 pub fn is_ident_rest(b: u8) -> bool {
     !matches!(
@@ -57,13 +70,7 @@ pub fn lex(text: &[u8]) -> Lexed {
     }
     while i < text.len() {
         let (kind, len, info) = lex_one(text, i);
-        out.tokens.push(LexToken {
-            kind,
-            len: len as u32,
-        });
-        if kind == TokenKind::NumArray {
-            out.arrays.push(info);
-        }
+        out.push(kind, len, info);
         i += len;
     }
     out

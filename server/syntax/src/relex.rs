@@ -10,7 +10,7 @@
 //! starts before any such run that reaches the edit.
 
 use crate::array_scan::is_number_byte;
-use crate::lexer::{lex_one, LexToken, Lexed};
+use crate::lexer::{lex_one, Lexed};
 use crate::reparse::Edit;
 use crate::token::TokenKind;
 use crate::tree::{GreenChild, GreenNode, GreenToken};
@@ -50,7 +50,7 @@ pub(crate) fn relex_region(
     let delta = edit.new_end as i64 - edit.old_end as i64;
     let mut lexed = Lexed::default();
     for t in &old_tokens[..keep] {
-        push(&mut lexed, t);
+        lexed.push(t.kind, t.len as usize, t.info);
     }
     let mut i = old_starts[keep];
     let mut old_next = keep;
@@ -62,7 +62,7 @@ pub(crate) fn relex_region(
             }
             if old_starts[old_next] == old_at && old_at >= edit.old_end {
                 for t in &old_tokens[old_next..] {
-                    push(&mut lexed, t);
+                    lexed.push(t.kind, t.len as usize, t.info);
                 }
                 return Some(lexed);
             }
@@ -71,24 +71,8 @@ pub(crate) fn relex_region(
             return None;
         }
         let (kind, len, info) = lex_one(new_text, i);
-        lexed.tokens.push(LexToken {
-            kind,
-            len: len as u32,
-        });
-        if kind == TokenKind::NumArray {
-            lexed.arrays.push(info);
-        }
+        lexed.push(kind, len, info);
         i += len;
-    }
-}
-
-fn push(lexed: &mut Lexed, t: &GreenToken) {
-    lexed.tokens.push(LexToken {
-        kind: t.kind,
-        len: t.len,
-    });
-    if t.kind == TokenKind::NumArray {
-        lexed.arrays.push(t.info);
     }
 }
 
