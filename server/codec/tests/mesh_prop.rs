@@ -392,6 +392,7 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
             0
         },
         face_constant_indices: rng.chance(0.5),
+        keep_vertex_order: rng.chance(0.3),
     };
     (input, options)
 }
@@ -425,6 +426,55 @@ fn check_version_3(c: &wrl_codec::mesh::CodedMesh, seed: u64) {
     assert_eq!(&back, c, "seed {seed}");
 }
 
+/// With `order`, the full decode puts every vertex (and every per-vertex value without an
+/// index) where the input had it: the decoder's vertex v is the input's `src[v]`.
+fn check_input_order(
+    c: &wrl_codec::mesh::CodedMesh,
+    d: &wrl_codec::mesh::DecodedMesh,
+    src: &[u32],
+    points: usize,
+    seed: u64,
+) {
+    assert!(
+        !c.order.is_empty() && c.version >= 2,
+        "seed {seed}: no order"
+    );
+    let full = wrl_codec::mesh::decode_mesh(c).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
+    assert_eq!(full.points.len(), points, "seed {seed}: every input point");
+    let moved: Vec<i32> = d
+        .coord_index
+        .iter()
+        .map(|&v| if v < 0 { v } else { src[v as usize] as i32 })
+        .collect();
+    assert_eq!(
+        full.coord_index, moved,
+        "seed {seed}: coordIndex in input numbers"
+    );
+    for (v, p) in d.points.iter().enumerate() {
+        assert_eq!(full.points[src[v] as usize], *p, "seed {seed}: point {v}");
+    }
+    if let (Some(t), Some(tf)) = (&d.tex_coords, &full.tex_coords) {
+        if d.tex_coord_index.is_empty() {
+            for (v, uv) in t.iter().enumerate() {
+                assert_eq!(tf[src[v] as usize], *uv, "seed {seed}: texCoord {v}");
+            }
+        } else {
+            assert_eq!((t, &d.tex_coord_index), (tf, &full.tex_coord_index));
+        }
+    }
+    for (a, af) in [(&d.color, &full.color), (&d.normal, &full.normal)] {
+        if let (Some(a), Some(af)) = (a, af) {
+            if a.per_vertex && a.index.is_empty() {
+                for (v, x) in a.values.iter().enumerate() {
+                    assert_eq!(af.values[src[v] as usize], *x, "seed {seed}: value {v}");
+                }
+            } else {
+                assert_eq!(a, af, "seed {seed}");
+            }
+        }
+    }
+}
+
 pub fn check_full(seed: u64, decimals: Option<u32>) {
     let (input, options) = messy_full(seed, decimals);
     let ci = &input.coord_index;
@@ -437,6 +487,9 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
     };
     let d = decode_mesh_with(&c, false).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
     check_version_3(&c, seed);
+    if options.keep_vertex_order {
+        check_input_order(&c, &d, &rep.vertex_source, input.points.len(), seed);
+    }
     let src = &rep.vertex_source;
     let faces = d.faces();
     let pstep = step_of(&c.coord);
@@ -568,8 +621,13 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
             }
         }
     }
-    // With dup applied: copies are gone and faces refer to the originals.
-    let dd = decode_mesh(&c).unwrap();
+    // With dup applied: copies are gone and faces refer to the originals (in the decoder's
+    // order: `order` is checked on its own above).
+    let dd = decode_mesh(&wrl_codec::mesh::CodedMesh {
+        order: Vec::new(),
+        ..c.clone()
+    })
+    .unwrap();
     let copies = c.dup.len() / 2;
     assert_eq!(dd.points.len(), d.points.len() - copies);
     let is_copy: std::collections::HashSet<i32> = c.dup.chunks(2).map(|p| p[0]).collect();

@@ -276,3 +276,115 @@ P {{ }}
     );
     assert_eq!(round_trip(&src), [Ok(()), Err("routed")]);
 }
+
+/// The faces of every IndexedFaceSet of `tree` as point lists, reading a `coord USE` from the
+/// Coordinate it names (which `extract_ifs` refuses to code).
+fn polygons_of_every_mesh(tree: &Tree) -> Vec<Vec<Vec<[f32; 3]>>> {
+    use wrl_scene::syntax_view::{NodeView, Value};
+    let numbers = |n: &NodeView<'_>, field: &str| -> Vec<f64> {
+        n.field(field)
+            .and_then(|f| f.value())
+            .map(|v| {
+                let text = match v {
+                    Value::NumArray(t) => t.text().to_vec(),
+                    Value::Mf(t) | Value::Sf(t) => t.text().to_vec(),
+                    _ => Vec::new(),
+                };
+                String::from_utf8_lossy(&text)
+                    .split(|c: char| c.is_whitespace() || c == ',' || c == '[' || c == ']')
+                    .filter(|w| !w.is_empty())
+                    .map(|w| w.parse().unwrap())
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let mut defined = std::collections::HashMap::new();
+    for c in find_nodes(tree, "Coordinate") {
+        if let Some(name) = c.node.def_name() {
+            defined.insert(name.text().to_vec(), numbers(&c.node, "point"));
+        }
+    }
+    find_nodes(tree, "IndexedFaceSet")
+        .iter()
+        .map(|f| {
+            let points = match f.node.field("coord").and_then(|c| c.value()) {
+                Some(Value::Node(n)) => numbers(&NodeView(n), "point"),
+                Some(Value::Use(u)) => {
+                    let name = u.text().split(|b| b.is_ascii_whitespace()).next_back().unwrap();
+                    defined[name].clone()
+                }
+                _ => Vec::new(),
+            };
+            numbers(&f.node, "coordIndex")
+                .split(|&i| i < 0.0)
+                .filter(|face| !face.is_empty())
+                .map(|face| {
+                    let mut face: Vec<[f32; 3]> = face
+                        .iter()
+                        .map(|&i| std::array::from_fn(|k| points[3 * i as usize + k] as f32))
+                        .collect();
+                    let first = (0..face.len())
+                        .min_by(|&a, &b| face[a].partial_cmp(&face[b]).unwrap())
+                        .unwrap();
+                    face.rotate_left(first);
+                    face
+                })
+                .collect::<Vec<_>>()
+        })
+        .map(|mut faces| {
+            faces.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            faces
+        })
+        .collect()
+}
+
+/// A Coordinate that another mesh USEs, or that a ROUTE fills, is coded in its own vertex order
+/// (`order`, docs/coded-format.md §7.1) where no browser decoder travels with the file: every
+/// mesh that reads its points, coded or not, has the same polygons after decoding.
+#[test]
+fn a_shared_or_routed_coordinate_keeps_its_vertex_order() {
+    let other_faces = "0 2 6 4 -1 1 5 7 3 -1";
+    let cases = [
+        format!(
+            "Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nShape {{ geometry IndexedFaceSet {{ coord USE C coordIndex [ {other_faces} ] }} }}"
+        ),
+        format!(
+            "DEF I CoordinateInterpolator {{ key [ 0 1 ] keyValue [ {CUBE_POINTS}, {CUBE_POINTS} ] }}\nShape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nROUTE I.value_changed TO C.set_point"
+        ),
+    ];
+    for body in cases {
+        let src = format!("#VRML V2.0 utf8\n{body}\n");
+        let tree = parse(src.as_bytes().to_vec());
+        let options = wrl_scene::encode::EncodeOptions {
+            decoders: wrl_scene::coded::protos::Decoders::None,
+            ..support::lossless_everything()
+        };
+        let enc = encode_tree(&tree, &options);
+        assert!(enc.nodes[0].result.is_ok(), "{body}: {:?}", enc.nodes[0]);
+        let coded = parse(apply_edits(tree.text(), &enc.edits));
+        assert!(
+            String::from_utf8_lossy(coded.text()).contains("order"),
+            "{body}"
+        );
+        assert!(wrl_scene::check(&coded).is_empty(), "{body}");
+        let dec = decode_tree(&coded);
+        assert!(dec.nodes.iter().all(|n| n.result.is_ok()), "{body}");
+        let back = parse(apply_edits(coded.text(), &dec.edits));
+        assert_eq!(
+            polygons_of_every_mesh(&back),
+            polygons_of_every_mesh(&tree),
+            "{body}"
+        );
+        // The Coordinate's points come back in their own order: the interpolator's
+        // keyValue and the other mesh's indices still fit them.
+        let points = |t: &Tree| {
+            let c = &find_nodes(t, "Coordinate")[0];
+            String::from_utf8_lossy(c.node.field("point").unwrap().0.text())
+                .split(|ch: char| !(ch.is_ascii_digit() || ch == '.' || ch == '-'))
+                .filter(|w| !w.is_empty())
+                .map(|w| w.parse::<f64>().unwrap())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(points(&back), points(&tree), "{body}");
+    }
+}

@@ -94,7 +94,9 @@ fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
         0x80..0xF8 => r.u8() as i32,
         _ => r.small_i32(),
     };
-    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm }
+    // A vertex order: mostly none, else gaps around the identity (small values stay valid).
+    let order = if r.bool() { (0..r.len(MAX)).map(|_| if r.u8() < 0xF0 { (r.u8() % 3) as i32 - 1 } else { r.small_i32() }).collect() } else { Vec::new() };
+    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm, order }
 }
 
 fn mutate_vec(r: &mut Bytes<'_>, v: &mut Vec<i32>) {

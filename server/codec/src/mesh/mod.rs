@@ -25,6 +25,7 @@ mod quantize;
 mod rings;
 mod texmap;
 pub mod v3;
+mod vertex_order;
 
 pub use attributes::Attribute;
 pub use error::{DecodeError, Refusal, RefusalKind};
@@ -110,6 +111,9 @@ pub struct MeshOptions {
     /// Format version 2: a per-corner colorIndex / normalIndex that is constant on every face
     /// is stored once per face.
     pub face_constant_indices: bool,
+    /// Format version 2: decode to the vertex order of the input (field `order`), for a mesh
+    /// whose vertex numbers something else relies on. Implies `keep_isolated`.
+    pub keep_vertex_order: bool,
 }
 
 impl Default for MeshOptions {
@@ -122,6 +126,7 @@ impl Default for MeshOptions {
             merge_equal_uv: false,
             normal_scale: 0,
             face_constant_indices: false,
+            keep_vertex_order: false,
         }
     }
 }
@@ -232,6 +237,9 @@ pub struct CodedMesh {
     pub normal: Option<Attribute>,
     /// Normal grid scale (version 2); 0: the normals are as in the plain node.
     pub nrm: i32,
+    /// Version 2: the output position of each decoded vertex as stored gaps (§7.1); empty
+    /// keeps the decoder's order.
+    pub order: Vec<i32>,
 }
 
 /// A plain IndexedFaceSet.
@@ -602,10 +610,15 @@ fn encode_with(
     let cc = encode_connectivity_with(
         input.points.len(),
         &input.coord_index,
-        options.keep_isolated,
+        options.keep_isolated || options.keep_vertex_order,
         needs_corner_correspondences(input, want_report),
     )?;
     let num = &cc.numbering;
+    let order = if options.keep_vertex_order {
+        vertex_order::gaps(&input_order(num, input.points.len())?)
+    } else {
+        Vec::new()
+    };
     let positions: Vec<[f32; 3]> = num
         .source_of_new
         .iter()
@@ -653,6 +666,9 @@ fn encode_with(
         version = 2;
     }
 
+    if !order.is_empty() {
+        version = version.max(2);
+    }
     let report = want_report.then(|| encode_report(&cc, &pos, tex.as_ref(), normal_error));
     let coded = CodedMesh {
         version,
@@ -670,8 +686,37 @@ fn encode_with(
         color,
         normal,
         nrm,
+        order,
     };
     Ok((coded, report))
+}
+
+/// For each decoded vertex (copies left out), the input vertex it stands for: with isolated
+/// vertices kept, every input vertex exactly once.
+fn input_order(num: &numbering::Numbering, points: usize) -> Result<Vec<u32>, Refusal> {
+    let mut is_copy = vec![false; num.source_of_new.len()];
+    for &(copy, _) in &num.dup {
+        is_copy[copy as usize] = true;
+    }
+    let position: Vec<u32> = num
+        .source_of_new
+        .iter()
+        .zip(&is_copy)
+        .filter(|(_, &c)| !c)
+        .map(|(&v, _)| v)
+        .collect();
+    let mut seen = vec![false; points];
+    let bijective = position.len() == points
+        && position
+            .iter()
+            .all(|&v| !std::mem::replace(&mut seen[v as usize], true));
+    if !bijective {
+        return Err(Refusal::new(
+            RefusalKind::Internal,
+            "the decoded vertices do not stand for the input vertices one to one",
+        ));
+    }
+    Ok(position)
 }
 
 /// Whether the connectivity stage must list per-corner correspondences: the report and every
@@ -985,13 +1030,58 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
             }
         })
     };
-    Ok(DecodedMesh {
+    let decoded = DecodedMesh {
         points,
         coord_index,
         tex_coords,
         tex_coord_index,
         color: per_vertex_without_copies(color),
         normal: per_vertex_without_copies(normal),
+    };
+    // `order` numbers the vertices that remain once the copies are gone.
+    if apply_dup && !c.order.is_empty() {
+        in_input_order(decoded, &c.order)
+    } else {
+        Ok(decoded)
+    }
+}
+
+/// Moves every vertex, and every per-vertex array without an index, to the position `order`
+/// gives it (§7.1).
+fn in_input_order(d: DecodedMesh, order: &[i32]) -> Result<DecodedMesh, DecodeError> {
+    let position = vertex_order::positions(order, d.points.len())?;
+    let per_vertex = |a: Option<Attribute>| {
+        a.map(|a| {
+            if a.per_vertex && a.index.is_empty() {
+                Attribute {
+                    values: vertex_order::permuted(&a.values, &position),
+                    ..a
+                }
+            } else {
+                a
+            }
+        })
+    };
+    Ok(DecodedMesh {
+        points: vertex_order::permuted(&d.points, &position),
+        coord_index: d
+            .coord_index
+            .iter()
+            .map(|&v| {
+                if v < 0 {
+                    v
+                } else {
+                    position[v as usize] as i32
+                }
+            })
+            .collect(),
+        tex_coords: match d.tex_coords {
+            Some(t) if d.tex_coord_index.is_empty() => Some(vertex_order::permuted(&t, &position)),
+            other => other,
+        },
+        tex_coord_index: d.tex_coord_index,
+        color: per_vertex(d.color),
+        normal: per_vertex(d.normal),
     })
 }
 
@@ -1001,6 +1091,12 @@ fn check_version_and_normal_grid(c: &CodedMesh) -> Result<(), DecodeError> {
         return Err(DecodeError::whole(
             "version",
             format!("version {} is not supported (only 1, 2 and 3)", c.version),
+        ));
+    }
+    if !c.order.is_empty() && c.version < 2 {
+        return Err(DecodeError::whole(
+            "order",
+            "a vertex order needs version 2",
         ));
     }
     if c.nrm != 0 && c.version < 2 {

@@ -58,6 +58,7 @@ const DECLARATIONS: [&str; 3] = [
   field SFFloat  tex             0
   field SFInt32  iso             0
   field MFInt32  dup             []
+  field MFInt32  order           []
   field SFNode   color           NULL
   field MFInt32  colorIndex      []
   field SFBool   colorPerVertex  TRUE
@@ -268,6 +269,12 @@ pub fn allows_version_2(tree: &Tree) -> bool {
 /// [`allows_version_2`], with a declaration that has `data`.
 pub fn allows_version_3(tree: &Tree) -> bool {
     declarations_have(tree, b"data")
+}
+
+/// Whether coded meshes of this file may keep their vertex order (field `order`): as
+/// [`allows_version_2`], with a declaration that has `order`.
+pub fn allows_order(tree: &Tree) -> bool {
+    declarations_have(tree, b"order")
 }
 
 /// Whether every CodedIndexedFaceSet declaration of the file (none counts) has this field.

@@ -69,6 +69,8 @@ pub struct CodedIfsFields<'a> {
     pub normal_per_vertex: bool,
     /// Normal grid scale (version 2), 0 when the normals are plain.
     pub nrm: i64,
+    /// Version 2: the stored vertex order (docs/coded-format.md §7.1), empty for the decoder's.
+    pub order: Vec<i64>,
     /// Version 3: the text of the `data` string and the offset of its first character.
     pub data: Option<(String, u32)>,
 }
@@ -410,6 +412,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
         normal_index: Vec::new(),
         normal_per_vertex: true,
         nrm: 0,
+        order: Vec::new(),
         data: None,
     };
     for f in view.fields() {
@@ -432,6 +435,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             b"normalIndex" => out.normal_index = int_list(&f, "normalIndex")?,
             b"normalPerVertex" => out.normal_per_vertex = bool_field(&f, "normalPerVertex")?,
             b"nrm" => out.nrm = int_field(&f, "nrm")?,
+            b"order" => out.order = int_list(&f, "order")?,
             b"data" => out.data = Some(string_field(&f, "data")?),
             // Passed through unchanged by the decoder.
             b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}

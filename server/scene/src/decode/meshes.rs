@@ -212,6 +212,7 @@ pub(crate) fn coded_mesh(
             None
         },
         nrm: i32::try_from(f.nrm).map_err(|_| whole(span("nrm"), "nrm is out of range"))?,
+        order: ints32(&f.order, "order", span("order"))?,
     };
     match (&f.data, coded.version) {
         (Some((data, at)), 3) => {
@@ -406,7 +407,9 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
             );
         }
     }
-    for name in ["version", "pos", "pred", "tex", "iso", "dup", "nrm", "data"] {
+    for name in [
+        "version", "pos", "pred", "tex", "iso", "dup", "nrm", "order", "data",
+    ] {
         for f in view
             .fields()
             .filter(|f| f.name().is_some_and(|n| n.text() == name.as_bytes()))

@@ -130,6 +130,7 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         predictor,
         normal_scale,
         face_constant_indices: ctx.version_2_declared,
+        keep_vertex_order: a.shared_coord.is_some(),
         ..MeshOptions::default()
     };
     (options, bound)
@@ -358,6 +359,12 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         });
     }
     let arrays = extract_ifs(found, &ctx.usage)?;
+    if let Some(name) = arrays.shared_coord.as_ref().filter(|_| !ctx.order_allowed) {
+        return Err(Refusal::SharedOrRouted {
+            field: "coord".to_string(),
+            name: name.clone(),
+        });
+    }
     if arrays.points.is_empty() {
         return Err(Refusal::NoPoints);
     }
@@ -430,7 +437,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     ))
 }
 
-/// Whether a mesh is written in version 3 (docs/coded-format.md §14, §11.12).
+/// Whether a mesh is written in version 3 (docs/coded-format.md §14, §14.8).
 enum Version3 {
     Never,
     Always,
@@ -542,6 +549,13 @@ fn node_edits(
         more(
             "dup",
             token_list(&dup, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
+        );
+    }
+    if !coded.order.is_empty() {
+        let order: Vec<i64> = coded.order.iter().map(|&v| v as i64).collect();
+        more(
+            "order",
+            token_list(&order, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
         );
     }
     edits.push(match data {

@@ -49,7 +49,7 @@ pub struct EncodeOptions {
 }
 
 /// The format versions a coded mesh may be written in (`wrlc encode --format`,
-/// docs/coded-format.md §11.12).
+/// docs/coded-format.md §14.8).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MeshFormat {
     /// Version 1 only (no normal grid, no face-constant indices).
@@ -148,6 +148,10 @@ pub(crate) struct Context<'a> {
     pub steps: Steps<'a>,
     /// Format version 3 may be written: the file's declaration, if any, has `data`.
     pub version_3_declared: bool,
+    /// A mesh may keep its vertex order (field `order`): version 2 may be written, the file's
+    /// declaration, if any, has `order`, and no browser decoder travels with the file (they do
+    /// not read `order` yet).
+    pub order_allowed: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -183,6 +187,9 @@ impl<'a> Context<'a> {
             version_2_declared: options.format != MeshFormat::Version1
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
+            order_allowed: options.format != MeshFormat::Version1
+                && crate::coded::protos::allows_order(tree)
+                && options.decoders == crate::coded::protos::Decoders::None,
             steps: Steps::unwatched(),
         }
     }

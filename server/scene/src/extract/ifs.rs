@@ -25,6 +25,10 @@ pub struct IfsArrays {
     /// The Normal node is written here and nothing else uses it (no USE, no ROUTE), so its
     /// values may be rewritten even when an index refers into them.
     pub normals_owned: bool,
+    /// The name of the Coordinate when it is USE'd elsewhere or routed: the coded node keeps
+    /// its vertex order (docs/coded-format.md §7.1), so what else refers to its points still
+    /// finds them.
+    pub shared_coord: Option<String>,
 }
 
 fn chunks<const N: usize>(values: &[f64], what: &'static str) -> Result<Vec<[f64; N]>, Refusal> {
@@ -133,7 +137,17 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
             });
         }
     }
-    let coord = property(&view, "coord", "point", usage, true)?.ok_or(Refusal::NoCoordinate)?;
+    // A Coordinate that is USE'd elsewhere or routed is coded in its own vertex order.
+    let coord = property(&view, "coord", "point", usage, false)?.ok_or(Refusal::NoCoordinate)?;
+    let shared_coord = match view.field("coord").and_then(|f| f.value()) {
+        Some(Value::Node(n)) if usage.is_shared_or_routed(n.start()) => Some(
+            usage
+                .node(n.start())
+                .map(|u| u.name.clone())
+                .unwrap_or_default(),
+        ),
+        _ => None,
+    };
     let coord_index = index_field(&view, "coordIndex")?;
     let tex = property(&view, "texCoord", "point", usage, true)?;
     let tex_index = index_field(&view, "texCoordIndex")?;
@@ -166,6 +180,7 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         normal_index,
         normal_per_vertex: view.flag_true_unless_false("normalPerVertex"),
         normals_owned,
+        shared_coord,
     })
 }
 
@@ -203,18 +218,18 @@ mod tests {
             reason("DEF C Coordinate { point [ 0 0 0 ] }\nShape { geometry IndexedFaceSet { coord USE C coordIndex [ 0 0 0 ] } }"),
             "its coord node is shared (USE)"
         );
+        // The owner of a shared Coordinate reads, marked: the encoder keeps its vertex order
+        // or refuses it (encode::meshes).
         let both = extract("Shape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nShape { geometry IndexedFaceSet { coord USE C } }\n");
-        assert_eq!(
-            both[0].as_ref().unwrap_err().to_string(),
-            "its coord node 'C' is USE'd elsewhere or routed"
-        );
+        assert_eq!(both[0].as_ref().unwrap().shared_coord.as_deref(), Some("C"));
         assert_eq!(
             both[1].as_ref().unwrap_err().to_string(),
             "its coord node is shared (USE)"
         );
+        let routed = extract("DEF I CoordinateInterpolator { }\nShape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nROUTE I.value_changed TO C.set_point");
         assert_eq!(
-            reason("DEF I CoordinateInterpolator { }\nShape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0 ] } } }\nROUTE I.value_changed TO C.set_point"),
-            "its coord node 'C' is USE'd elsewhere or routed"
+            routed[0].as_ref().unwrap().shared_coord.as_deref(),
+            Some("C")
         );
         assert_eq!(
             reason("PROTO P [ field MFInt32 i [] ] { Shape { geometry IndexedFaceSet { coord Coordinate { } coordIndex IS i } } }"),
