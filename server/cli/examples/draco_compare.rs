@@ -113,6 +113,43 @@ fn coord_point_text<'a>(view: &NodeView<'a>) -> &'a [u8] {
     }
 }
 
+/// The stored text of a version 3 node's `data`, if it has one.
+fn data_symbols(view: &NodeView<'_>) -> Option<wrl_codec::mesh::v3::Symbols> {
+    let text = field_text(view, "data");
+    let inner = text.strip_prefix(b"\"")?.strip_suffix(b"\"")?;
+    wrl_codec::mesh::v3::unpack(std::str::from_utf8(inner).ok()?).ok()
+}
+
+/// What a coded node spends on connectivity: its `coordIndex` values, or in version 3 the
+/// base64 of the label section alone (packed with the other sections empty).
+fn connectivity_text(view: &NodeView<'_>) -> Vec<u8> {
+    match data_symbols(view) {
+        Some(s) => wrl_codec::mesh::v3::pack(&wrl_codec::mesh::v3::Symbols {
+            labels: s.labels,
+            ..Default::default()
+        })
+        .into_bytes(),
+        None => field_text(view, "coordIndex").to_vec(),
+    }
+}
+
+/// What a coded node spends on positions: its `coord.point` values (residuals and anchor),
+/// and in version 3 the base64 of the position section alone too.
+fn positions_text(view: &NodeView<'_>) -> Vec<u8> {
+    let mut out = coord_point_text(view).to_vec();
+    if let Some(s) = data_symbols(view) {
+        out.push(b' ');
+        out.extend(
+            wrl_codec::mesh::v3::pack(&wrl_codec::mesh::v3::Symbols {
+                positions: s.positions,
+                ..Default::default()
+            })
+            .into_bytes(),
+        );
+    }
+    out
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let keep = match args.as_slice() {
@@ -213,8 +250,8 @@ fn main() {
                 name: name.clone(),
                 vertices: input.vrml_vertices,
                 triangles: input.triangles.len(),
-                ours_connectivity: field_text(&coded_node.node, "coordIndex").to_vec(),
-                ours_positions: coord_point_text(&coded_node.node).to_vec(),
+                ours_connectivity: connectivity_text(&coded_node.node),
+                ours_positions: positions_text(&coded_node.node),
             });
         }
         let declaration_at = insert_missing(&tree, &["CodedIndexedFaceSet"], &Decoders::None)
