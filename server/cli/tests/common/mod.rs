@@ -14,8 +14,10 @@ pub fn meshes(text: &[u8]) -> Vec<Option<Mesh>> {
     find_nodes(&tree, "IndexedFaceSet")
         .iter()
         .map(|f| {
+            // (A mesh without points, filled at run time, has nothing to compare.)
             extract_ifs(f, &usage)
                 .ok()
+                .filter(|a| !a.points.is_empty())
                 .map(|a| (a.points, a.coord_index))
         })
         .collect()
