@@ -287,6 +287,33 @@ fn interpolators() {
         "PROTO Mover [ field MFVec3f path [ ] ] { PositionInterpolator { key [ 0 1 0.5 ] keyValue IS path } }\n",
         &[("key-order", 2, 75)],
     );
+    // ... and counted at each instance: its own value, or the interface field's default.
+    let mover = "PROTO Mover [ field MFVec3f path [ 0 0 0, 1 1 1, 2 2 2 ] field MFFloat k [ 0 1 ] ] { PositionInterpolator { key [ 0 0.5 1 ] keyValue IS path } ScalarInterpolator { key IS k keyValue [ 1 2 ] } }\n";
+    expect(
+        &format!("{mover}Mover {{ }}\nMover {{ path [ 0 0 0, 1 1 1, 2 2 2 ] }}\n"),
+        &[],
+    );
+    expect(
+        &format!("{mover}Mover {{ path [ 0 0 0, 1 1 1 ] }}\n"),
+        &[("key-count", 3, 14)],
+    );
+    expect(
+        &format!("{mover}Mover {{ k [ 0 0.5 1 ] }}\n"),
+        &[("key-count", 3, 11)],
+    );
+    let d = check(&parse(
+        format!("#VRML V2.0 utf8\n{mover}Mover {{ path [ 0 0 0 ] }}\n").into_bytes(),
+    ));
+    assert_eq!(
+        d[0].message,
+        "PositionInterpolator has 3 keys and 1 keyValues; there must be one per key (from this instance of Mover)"
+    );
+    // An instance inside another PROTO passes its own interface on: counted where that one is
+    // used, not here.
+    expect(
+        &format!("{mover}PROTO Outer [ field MFVec3f p [ ] ] {{ Mover {{ path IS p }} }}\n"),
+        &[],
+    );
     expect(
         "OrientationInterpolator { key [ 0 0.5 1 ] keyValue [ 0 1 0 0, 0 1 0 1, 0 1 0 2 ] }\n",
         &[],

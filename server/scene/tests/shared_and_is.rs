@@ -310,7 +310,11 @@ fn polygons_of_every_mesh(tree: &Tree) -> Vec<Vec<Vec<[f32; 3]>>> {
             let points = match f.node.field("coord").and_then(|c| c.value()) {
                 Some(Value::Node(n)) => numbers(&NodeView(n), "point"),
                 Some(Value::Use(u)) => {
-                    let name = u.text().split(|b| b.is_ascii_whitespace()).next_back().unwrap();
+                    let name = u
+                        .text()
+                        .split(|b| b.is_ascii_whitespace())
+                        .next_back()
+                        .unwrap();
                     defined[name].clone()
                 }
                 _ => Vec::new(),

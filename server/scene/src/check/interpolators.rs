@@ -7,18 +7,69 @@ use crate::node_table::NodeDef;
 use crate::syntax_view::{NodeView, Value};
 use wrl_syntax::numbers;
 
-pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
-    let (per, sets) = match def.name {
+/// Where an interpolator of a PROTO body gets a count from: its own value, or the interface
+/// field it is bound to with IS (the instance's value, or the field's default).
+#[derive(Clone, Debug)]
+pub enum CountSource {
+    Written(usize),
+    Bound(String),
+}
+
+/// An interpolator of a PROTO body whose key or keyValue is bound with IS: the counts are
+/// only known at each instance.
+#[derive(Clone, Debug)]
+pub struct BoundCounts {
+    pub type_name: &'static str,
+    pub key: CountSource,
+    pub key_value: CountSource,
+}
+
+/// Numbers per keyValue, and whether each key has a whole set of them.
+fn shape(type_name: &str) -> Option<(usize, bool)> {
+    Some(match type_name {
         "ScalarInterpolator" => (1, false),
         "PositionInterpolator" | "ColorInterpolator" => (3, false),
         "OrientationInterpolator" => (4, false),
         "CoordinateInterpolator" | "NormalInterpolator" => (3, true),
-        _ => return,
+        _ => return None,
+    })
+}
+
+/// Whether `keys` keys and `numbers` keyValue numbers fit; the message when they do not.
+pub fn count_problem(type_name: &str, keys: usize, numbers: usize) -> Option<String> {
+    let (per, sets) = shape(type_name)?;
+    let values = numbers / per;
+    let counts_match = if sets {
+        keys == 0 && values == 0 || keys > 0 && values.is_multiple_of(keys)
+    } else {
+        keys == values
     };
+    let want = if sets {
+        "a multiple of the key count"
+    } else {
+        "one per key"
+    };
+    (!counts_match).then(|| {
+        format!("{type_name} has {keys} keys and {values} keyValues; there must be {want}")
+    })
+}
+
+/// Checks the interpolator `view`; with a key or keyValue bound with IS (inside a PROTO body,
+/// where each instance gives the value) it returns what to count at the instances instead.
+pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) -> Option<BoundCounts> {
+    let (per, sets) = shape(def.name)?;
     let key = view.field("key").and_then(|f| f.value());
     let key_value = view.field("keyValue").and_then(|f| f.value());
-    // Inside a PROTO body a field bound with IS gets its value from each instance, which the
-    // body cannot know: there is nothing to count against.
+    let source = |v: &Option<Value<'_>>| match v {
+        Some(Value::Is(is)) => CountSource::Bound(
+            is.significant_tokens()
+                .last()
+                .map(|t| t.text_lossy().into_owned())
+                .unwrap_or_default(),
+        ),
+        Some(v) => CountSource::Written(count_numbers(v)),
+        None => CountSource::Written(0),
+    };
     let bound = [&key, &key_value]
         .iter()
         .any(|v| matches!(v, Some(Value::Is(_))));
@@ -29,6 +80,11 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     } else {
         keys == values
     };
+    let deferred = bound.then(|| BoundCounts {
+        type_name: def.name,
+        key: source(&key),
+        key_value: source(&key_value),
+    });
     if !counts_match && !bound {
         let at = key_value
             .as_ref()
@@ -53,6 +109,7 @@ pub fn check(def: &NodeDef, view: &NodeView<'_>, out: &mut Vec<Diagnostic>) {
     if let Some(k) = key {
         key_order(&k, out);
     }
+    deferred
 }
 
 fn key_order(key: &Value<'_>, out: &mut Vec<Diagnostic>) {

@@ -52,6 +52,11 @@ pub struct ProtoType {
     /// The classes of the first node of the body (what the PROTO can stand for); unknown
     /// (empty) for EXTERNPROTOs and until the body has been read.
     classes: Cell<NodeClasses>,
+    /// Interpolators of the body whose key or keyValue is bound with IS: their counts are
+    /// checked at each instance.
+    pub key_counts: std::cell::RefCell<Vec<super::interpolators::BoundCounts>>,
+    /// The number of numbers in each interface field's default value.
+    pub default_counts: std::collections::HashMap<String, usize>,
 }
 
 impl ProtoType {
@@ -61,6 +66,8 @@ impl ProtoType {
             decls,
             external,
             classes: Cell::new(NodeClasses::NONE),
+            key_counts: Default::default(),
+            default_counts: Default::default(),
         }
     }
     pub fn set_classes(&self, classes: NodeClasses) {

@@ -478,10 +478,52 @@ impl<'a> Checker<'a> {
             let resolve = |v: &Value<'a>| self.resolve_node(v);
             let mut found = Vec::new();
             geometry::check(def, &view, &resolve, self.lists, &mut found);
-            interpolators::check(def, &view, &mut found);
+            if let Some(counts) = interpolators::check(def, &view, &mut found) {
+                if let Some(proto) = self.proto_stack.last() {
+                    proto.key_counts.borrow_mut().push(counts);
+                }
+            }
             self.out.extend(found);
         }
+        if let NodeType::Proto(proto) = &ty {
+            self.instance_key_counts(proto, &view, span(&type_tok));
+        }
         ty
+    }
+
+    /// An instance gives the key or keyValue of an interpolator in the PROTO body (bound with
+    /// IS): their counts must fit, as in a plain interpolator. The error points at the
+    /// instance's value of the field that decides (keyValue first), or at its type name.
+    fn instance_key_counts(&mut self, proto: &ProtoType, view: &NodeView<'a>, at: (u32, u32)) {
+        use interpolators::CountSource;
+        for rule in proto.key_counts.borrow().iter() {
+            let mut nested = false;
+            let mut place = None;
+            let mut count = |source: &CountSource| match source {
+                CountSource::Written(n) => *n,
+                CountSource::Bound(name) => match view.field(name).and_then(|f| f.value()) {
+                    // An instance inside another PROTO's body passes its own interface on.
+                    Some(Value::Is(_)) => {
+                        nested = true;
+                        0
+                    }
+                    Some(v) => {
+                        place.get_or_insert((v.start(), v.end()));
+                        geometry::count_numbers(&v)
+                    }
+                    None => proto.default_counts.get(name).copied().unwrap_or(0),
+                },
+            };
+            let numbers = count(&rule.key_value);
+            let keys = count(&rule.key);
+            if nested {
+                continue;
+            }
+            if let Some(problem) = interpolators::count_problem(rule.type_name, keys, numbers) {
+                let message = format!("{problem} (from this instance of {})", proto.name);
+                self.error("key-count", place.unwrap_or(at), message);
+            }
+        }
     }
 
     /// The node a value stands for: the node itself, or the node its USE names.
@@ -858,7 +900,12 @@ impl<'a> Checker<'a> {
                 }
             }
         }
-        let proto = Rc::new(ProtoType::new(text_of(&name_tok), decls, false));
+        let mut proto = ProtoType::new(text_of(&name_tok), decls, false);
+        proto.default_counts = view
+            .decls()
+            .filter_map(|d| Some((text_of(&d.name()?), geometry::count_numbers(&d.value()?))))
+            .collect();
+        let proto = Rc::new(proto);
         if let Some(body) = view.body() {
             self.proto_stack.push(proto.clone());
             let mut first = true;

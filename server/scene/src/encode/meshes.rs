@@ -378,7 +378,13 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     } else {
         report.position_error
     };
-    let edits = match version_3_choice(ctx) {
+    // A shared Coordinate keeps all its points in the text (version 3 would leave only the
+    // anchor there, and the other users read the node as it is until it is decoded).
+    let version_3 = match version_3_choice(ctx) {
+        _ if arrays.shared_coord.is_some() => Version3::Never,
+        choice => choice,
+    };
+    let edits = match version_3 {
         Version3::Never => node_edits(ctx, &view, &arrays, &coded, None)?,
         Version3::Always => {
             let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
