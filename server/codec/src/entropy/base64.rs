@@ -22,15 +22,23 @@ pub fn encode(bytes: &[u8]) -> String {
     out
 }
 
+/// The value of each byte as a base64 character; `INVALID` for the bytes that are none.
+const INVALID: u8 = 0xFF;
+const VALUES: [u8; 256] = {
+    let mut t = [INVALID; 256];
+    let mut i = 0;
+    while i < 64 {
+        t[ALPHABET[i] as usize] = i as u8;
+        i += 1;
+    }
+    t
+};
+
 fn value_of(c: u8) -> Option<u32> {
-    Some(match c {
-        b'A'..=b'Z' => c - b'A',
-        b'a'..=b'z' => c - b'a' + 26,
-        b'0'..=b'9' => c - b'0' + 52,
-        b'+' => 62,
-        b'/' => 63,
-        _ => return None,
-    } as u32)
+    match VALUES[c as usize] {
+        INVALID => None,
+        v => Some(v as u32),
+    }
 }
 
 /// Why a text is not base64 as §14.1 writes it.
@@ -50,11 +58,25 @@ pub fn decode(text: &str) -> Result<Vec<u8>, Base64Error> {
         });
     }
     let mut out = Vec::with_capacity(t.len() / 4 * 3 + 2);
-    for (g, group) in t.chunks(4).enumerate() {
+    let whole = t.len() / 4 * 4;
+    // Whole groups first, one table look-up per character (an invalid one has the high bit);
+    // the first group with a bad character stops the fast loop and is reported below.
+    let mut g = 0;
+    while g < whole {
+        let v = [t[g], t[g + 1], t[g + 2], t[g + 3]].map(|c| VALUES[c as usize]);
+        if (v[0] | v[1] | v[2] | v[3]) & 0x80 != 0 {
+            break;
+        }
+        let n = (v[0] as u32) << 18 | (v[1] as u32) << 12 | (v[2] as u32) << 6 | v[3] as u32;
+        out.extend_from_slice(&[(n >> 16) as u8, (n >> 8) as u8, n as u8]);
+        g += 4;
+    }
+    for (k, group) in t[g..].chunks(4).enumerate() {
+        let start = g + 4 * k;
         let mut n = 0u32;
         for (i, &c) in group.iter().enumerate() {
             let v = value_of(c).ok_or(Base64Error {
-                at: g * 4 + i,
+                at: start + i,
                 message: "not a base64 character (A-Z a-z 0-9 + /)",
             })?;
             n |= v << (18 - 6 * i);
@@ -63,7 +85,7 @@ pub fn decode(text: &str) -> Result<Vec<u8>, Base64Error> {
         // The bits after the last whole byte must be zero: one text per byte string.
         if n & ((1 << (8 * (3 - bytes))) - 1) != 0 {
             return Err(Base64Error {
-                at: g * 4 + group.len() - 1,
+                at: start + group.len() - 1,
                 message: "the last base64 character has bits beyond the last byte",
             });
         }
@@ -108,6 +130,28 @@ mod tests {
             let t = encode(&bytes);
             prop_assert!(!t.contains('"') && !t.contains('\\') && !t.contains(char::is_whitespace));
             prop_assert_eq!(decode(&t).unwrap(), bytes);
+        }
+
+        /// A character outside the alphabet anywhere (the fast whole-group loop or the last
+        /// group) is reported at its own index, the first one when there are several.
+        #[test]
+        fn the_first_bad_character_is_the_one_reported(
+            bytes in prop::collection::vec(any::<u8>(), 1..120),
+            bad in prop::collection::vec((any::<usize>(), prop::sample::select(vec![b'=', b' ', b'"', b'-', b'.'])), 1..3),
+        ) {
+            let mut t = encode(&bytes).into_bytes();
+            if t.len() % 4 == 1 {
+                t.pop();
+            }
+            let n = t.len();
+            let mut first = n;
+            for (at, c) in bad {
+                let at = at % n;
+                t[at] = c;
+                first = first.min(at);
+            }
+            let text = String::from_utf8(t).unwrap();
+            prop_assert_eq!(decode(&text).unwrap_err().at, first);
         }
     }
 }

@@ -27,6 +27,7 @@ impl Default for UnsignedModel {
 }
 
 impl UnsignedModel {
+    #[inline(always)]
     pub fn encode(&mut self, e: &mut RangeEncoder, value: u32) {
         let v = value as u64 + 1;
         let extra = 63 - v.leading_zeros() as usize;
@@ -45,7 +46,9 @@ impl UnsignedModel {
         }
     }
 
-    /// Decodes a value of at most `max`.
+    /// Decodes a value of at most `max`. Inlined into the callers' loops (see
+    /// `RangeDecoder::bit`).
+    #[inline(always)]
     pub fn decode(&mut self, d: &mut RangeDecoder<'_>, max: u32) -> Result<u32, StreamError> {
         let mut extra = 0;
         while extra < MAX_EXTRA && d.bit(&mut self.more[extra]) {
@@ -60,12 +63,17 @@ impl UnsignedModel {
         }
         let value = v - 1;
         if value > max as u64 {
-            return Err(StreamError::Invalid(format!(
-                "a value of {value} where at most {max} is possible"
-            )));
+            return Err(too_large(value, max));
         }
         Ok(value as u32)
     }
+}
+
+#[cold]
+fn too_large(value: u64, max: u32) -> StreamError {
+    StreamError::Invalid(format!(
+        "a value of {value} where at most {max} is possible"
+    ))
 }
 
 /// Contexts of a signed value.
@@ -77,6 +85,7 @@ pub struct SignedModel {
 }
 
 impl SignedModel {
+    #[inline(always)]
     pub fn encode(&mut self, e: &mut RangeEncoder, value: i32) {
         e.bit(&mut self.zero, value != 0);
         if value != 0 {
@@ -86,6 +95,7 @@ impl SignedModel {
     }
 
     /// Decodes a value of magnitude at most `max`.
+    #[inline(always)]
     pub fn decode(&mut self, d: &mut RangeDecoder<'_>, max: u32) -> Result<i32, StreamError> {
         if !d.bit(&mut self.zero) {
             return Ok(0);

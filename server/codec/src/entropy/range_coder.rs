@@ -8,6 +8,8 @@
 //! (CAD files hold thousands of tiny meshes), needs no division, and the arithmetic is exact in
 //! 32 bits and in JavaScript doubles, which the browser decoder needs.
 
+use std::hint::select_unpredictable;
+
 /// Bits of a probability: a context's `p` is the chance of a 0 in units of 2^-12.
 pub const PROB_BITS: u32 = 12;
 const PROB_ONE: u32 = 1 << PROB_BITS;
@@ -27,14 +29,14 @@ impl Default for Bit {
 }
 
 impl Bit {
-    #[inline]
+    #[inline(always)]
     fn update(&mut self, bit: bool) {
         let p = self.0 as u32;
-        self.0 = if bit {
-            p - (p >> ADAPT_SHIFT)
-        } else {
-            p + ((PROB_ONE - p) >> ADAPT_SHIFT)
-        } as u16;
+        self.0 = select_unpredictable(
+            bit,
+            p - (p >> ADAPT_SHIFT),
+            p + ((PROB_ONE - p) >> ADAPT_SHIFT),
+        ) as u16;
     }
 }
 
@@ -109,7 +111,7 @@ impl RangeEncoder {
         self.low = (self.low & 0x00FF_FFFF) << 8;
     }
 
-    #[inline]
+    #[inline(always)]
     fn normalize(&mut self) {
         while self.range < TOP {
             self.range <<= 8;
@@ -117,28 +119,24 @@ impl RangeEncoder {
         }
     }
 
-    /// Codes `bit` with the context `ctx` and adapts it.
-    #[inline]
+    /// Codes `bit` with the context `ctx` and adapts it. Inlined and without branches on the
+    /// bit, as the decoder's.
+    #[inline(always)]
     pub fn bit(&mut self, ctx: &mut Bit, bit: bool) {
         let bound = (self.range >> PROB_BITS) * ctx.0 as u32;
-        if bit {
-            self.low += bound as u64;
-            self.range -= bound;
-        } else {
-            self.range = bound;
-        }
+        self.low += select_unpredictable(bit, bound as u64, 0);
+        self.range = select_unpredictable(bit, self.range - bound, bound);
         ctx.update(bit);
         self.normalize();
     }
 
     /// Codes the low `count` bits of `value`, most significant first, each with probability
     /// one half.
+    #[inline(always)]
     pub fn direct(&mut self, value: u32, count: u32) {
         for i in (0..count).rev() {
             self.range >>= 1;
-            if (value >> i) & 1 == 1 {
-                self.low += self.range as u64;
-            }
+            self.low += ((value >> i) & 1) as u64 * self.range as u64;
             self.normalize();
         }
     }
@@ -179,7 +177,7 @@ impl<'a> RangeDecoder<'a> {
         d
     }
 
-    #[inline]
+    #[inline(always)]
     fn next_byte(&mut self) -> u8 {
         match self.input.get(self.pos) {
             Some(&b) => {
@@ -193,7 +191,7 @@ impl<'a> RangeDecoder<'a> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn normalize(&mut self) {
         while self.range < TOP {
             self.range <<= 8;
@@ -201,29 +199,27 @@ impl<'a> RangeDecoder<'a> {
         }
     }
 
-    #[inline]
+    // The decoder's steps are written without branches on the decoded bit (selects instead),
+    // and inlined into the callers' loops so that `code` and `range` stay in registers: a
+    // mispredicted branch per unlikely bit was most of the decoding time.
+    #[inline(always)]
     pub fn bit(&mut self, ctx: &mut Bit) -> bool {
         let bound = (self.range >> PROB_BITS) * ctx.0 as u32;
         let bit = self.code >= bound;
-        if bit {
-            self.code -= bound;
-            self.range -= bound;
-        } else {
-            self.range = bound;
-        }
+        self.code -= select_unpredictable(bit, bound, 0);
+        self.range = select_unpredictable(bit, self.range - bound, bound);
         ctx.update(bit);
         self.normalize();
         bit
     }
 
+    #[inline(always)]
     pub fn direct(&mut self, count: u32) -> u32 {
         let mut v = 0;
         for _ in 0..count {
             self.range >>= 1;
             let bit = self.code >= self.range;
-            if bit {
-                self.code -= self.range;
-            }
+            self.code -= select_unpredictable(bit, self.range, 0);
             v = (v << 1) | bit as u32;
             self.normalize();
         }

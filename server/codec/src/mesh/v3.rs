@@ -182,6 +182,7 @@ impl<const D: usize> VectorModels<D> {
         let s = self.previous[c] + before;
         ((32 - s.leading_zeros()) as usize).min(MAGNITUDE_CONTEXTS - 1)
     }
+    #[inline(always)]
     fn encode(&mut self, e: &mut RangeEncoder, v: [i32; D]) {
         let mut current = [0u32; D];
         for c in 0..D {
@@ -191,6 +192,7 @@ impl<const D: usize> VectorModels<D> {
         }
         self.previous = current;
     }
+    #[inline(always)]
     fn decode(&mut self, d: &mut RangeDecoder<'_>, max: u32) -> Result<[i32; D], StreamError> {
         let mut current = [0u32; D];
         let mut v = [0i32; D];
@@ -271,6 +273,7 @@ pub fn unpack(text: &str) -> Result<Symbols, DecodeError> {
     let mut s = Symbols::default();
     let n = count(&mut d, 0, 1)?;
     let mut lm = LabelModels::new();
+    s.labels.reserve(n);
     for _ in 0..n {
         lm.decode(&mut d, &mut s.labels).map_err(stream_error)?;
     }
