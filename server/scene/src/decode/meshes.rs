@@ -243,6 +243,20 @@ pub(crate) fn coded_mesh(
     Ok(coded)
 }
 
+/// Whether the values a decode error is about came out of a version 3 node's `data` (§14.6),
+/// so that the error points there and not at a field the text does not hold (or holds only
+/// the anchor of).
+fn unpacked_from_data(c: &CodedMesh, field: &str) -> bool {
+    c.version == 3
+        && match field {
+            "coordIndex" | "texCoordIndex" => true,
+            "coord.point" => matches!(c.coord, CodedPoints::Grid { .. }),
+            "texCoord.point" => matches!(c.tex_coord, Some(CodedPoints::Grid { .. })),
+            "normal" | "normal.vector" => c.nrm != 0,
+            _ => false,
+        }
+}
+
 /// Where a codec decode error points: the field it names, and the offending entry in it when
 /// it names one.
 fn locate(view: &crate::syntax_view::NodeView<'_>, e: &DecodeError) -> (u32, u32) {
@@ -295,9 +309,12 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
         message: e.message,
     })?;
     let coded = coded_mesh(&view, &fields, true)?;
-    let mesh = decode_mesh(&coded).map_err(|e| {
-        let at = locate(&view, &e);
-        whole(at, e.to_string())
+    let mesh = decode_mesh(&coded).map_err(|e| match view.field("data") {
+        Some(data) if unpacked_from_data(&coded, e.field) => whole(
+            (data.0.start(), data.0.end()),
+            format!("data, unpacked {e}"),
+        ),
+        _ => whole(locate(&view, &e), e.to_string()),
     })?;
     let text = ctx.tree.text();
     let eol = ctx.line_end;
