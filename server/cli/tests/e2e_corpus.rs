@@ -3,7 +3,8 @@
 //! original polygons (within the tolerance), the coded file passes `wrlc check` with no error
 //! the original did not have, Castle's tovrmlx3d reads the coded and decoded files with no
 //! warning the original did not give, and three.js's VRMLLoader counts the same triangles in
-//! the decoded file as in the original (for the originals it can read).
+//! the decoded file as in the original (for the originals it can read). The files of meshes/
+//! go through all of it twice: with the default format and with `--format 3`.
 //!
 //! The parsers come from `tests/e2e/setup.sh` (which `.ci/run` runs). Without them the test
 //! skips, except under CI, where it fails.
@@ -109,65 +110,81 @@ fn encode_decode_every_corpus_file_through_independent_parsers() {
             continue;
         };
         let stem = name.replace('/', "_").trim_end_matches(".gz").to_string();
-        let (original, coded, decoded) = (
-            work.join(format!("o_{stem}")),
-            work.join(format!("c_{stem}")),
-            work.join(format!("d_{stem}")),
-        );
-        std::fs::write(&original, &original_text).unwrap();
-        let enc = wrlc(&[
-            "encode",
-            original.to_str().unwrap(),
-            "-o",
-            coded.to_str().unwrap(),
-        ]);
-        if !enc.status.success() {
-            // Files with syntax errors are not coded; that is checked in code_cli.rs.
-            assert!(
-                String::from_utf8_lossy(&enc.stderr).contains("syntax errors"),
-                "{name}: encode failed: {}",
-                String::from_utf8_lossy(&enc.stderr)
-            );
-            continue;
-        }
-        files += 1;
-        let dec = wrlc(&[
-            "decode",
-            coded.to_str().unwrap(),
-            "-o",
-            decoded.to_str().unwrap(),
-        ]);
-        if !dec.status.success() {
-            failures.push(format!(
-                "{name}: decode failed: {}",
-                String::from_utf8_lossy(&dec.stderr)
+        std::fs::write(work.join(format!("o_{stem}")), &original_text).unwrap();
+        // The meshes also in format version 3 (their streams range coded into `data`, which
+        // only wrlc decodes): the coded file must still read in the other parsers.
+        let mut passes: Vec<(&str, &str, &[&str])> = vec![("", "", &[])];
+        if name.starts_with("meshes/") {
+            passes.push((
+                " (version 3)",
+                "3",
+                &["--format", "3", "--decoders", "none"],
             ));
-            continue;
         }
-        let before = errors(&original);
-        for e in errors(&coded) {
-            if !before.contains(&e) {
-                failures.push(format!("{name}: the coded file has a new error: {e}"));
+        for (pass, tag, format) in passes {
+            let (original, coded, decoded) = (
+                work.join(format!("o_{stem}")),
+                work.join(format!("c{tag}_{stem}")),
+                work.join(format!("d{tag}_{stem}")),
+            );
+            let mut args = vec![
+                "encode",
+                original.to_str().unwrap(),
+                "-o",
+                coded.to_str().unwrap(),
+            ];
+            args.extend_from_slice(format);
+            let enc = wrlc(&args);
+            if !enc.status.success() {
+                // Files with syntax errors are not coded; that is checked in code_cli.rs.
+                assert!(
+                    String::from_utf8_lossy(&enc.stderr).contains("syntax errors"),
+                    "{name}: encode failed: {}",
+                    String::from_utf8_lossy(&enc.stderr)
+                );
+                continue;
             }
-        }
-        for e in common::geometry_differences(&original_text, &std::fs::read(&decoded).unwrap()) {
-            failures.push(format!("{name}: {e}"));
-        }
-        let castle_before = castle_warnings(&tovrmlx3d, &original);
-        for (which, file) in [("coded", &coded), ("decoded", &decoded)] {
-            for w in castle_warnings(&tovrmlx3d, file) {
-                if !castle_before.contains(&w) {
-                    failures.push(format!("{name}: tovrmlx3d on the {which} file: {w}"));
+            files += 1;
+            let name = format!("{name}{pass}");
+            let dec = wrlc(&[
+                "decode",
+                coded.to_str().unwrap(),
+                "-o",
+                decoded.to_str().unwrap(),
+            ]);
+            if !dec.status.success() {
+                failures.push(format!(
+                    "{name}: decode failed: {}",
+                    String::from_utf8_lossy(&dec.stderr)
+                ));
+                continue;
+            }
+            let before = errors(&original);
+            for e in errors(&coded) {
+                if !before.contains(&e) {
+                    failures.push(format!("{name}: the coded file has a new error: {e}"));
                 }
             }
-        }
-        if let Some(t0) = three_triangles(&three, &original) {
-            three_compared += 1;
-            match three_triangles(&three, &decoded) {
-                Some(t1) if t1 == t0 => {}
-                other => failures.push(format!(
-                    "{name}: three.js counts {t0} triangles in the original, {other:?} decoded"
-                )),
+            for e in common::geometry_differences(&original_text, &std::fs::read(&decoded).unwrap())
+            {
+                failures.push(format!("{name}: {e}"));
+            }
+            let castle_before = castle_warnings(&tovrmlx3d, &original);
+            for (which, file) in [("coded", &coded), ("decoded", &decoded)] {
+                for w in castle_warnings(&tovrmlx3d, file) {
+                    if !castle_before.contains(&w) {
+                        failures.push(format!("{name}: tovrmlx3d on the {which} file: {w}"));
+                    }
+                }
+            }
+            if let Some(t0) = three_triangles(&three, &original) {
+                three_compared += 1;
+                match three_triangles(&three, &decoded) {
+                    Some(t1) if t1 == t0 => {}
+                    other => failures.push(format!(
+                        "{name}: three.js counts {t0} triangles in the original, {other:?} decoded"
+                    )),
+                }
             }
         }
     }

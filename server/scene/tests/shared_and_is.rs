@@ -93,8 +93,23 @@ fn outside(tree: &Tree) -> Vec<Vec<u8>> {
 
 /// Encodes `src` losslessly (every node, however small), checks the coded file and decodes it;
 /// asserts that the decoded scene is the original one; returns each candidate node's outcome
-/// (`Ok(())` coded, `Err(code)` left as written).
+/// (`Ok(())` coded, `Err(code)` left as written). The same holds with every mesh in format
+/// version 3 (its streams in `data`), with the same outcomes.
 fn round_trip(src: &str) -> Vec<Result<(), &'static str>> {
+    let version_3 = wrl_scene::encode::EncodeOptions {
+        format: wrl_scene::encode::MeshFormat::Version3,
+        decoders: wrl_scene::coded::protos::Decoders::None,
+        ..support::lossless_everything()
+    };
+    let outcomes = round_trip_with(src, &support::lossless_everything());
+    assert_eq!(round_trip_with(src, &version_3), outcomes, "version 3");
+    outcomes
+}
+
+fn round_trip_with(
+    src: &str,
+    options: &wrl_scene::encode::EncodeOptions,
+) -> Vec<Result<(), &'static str>> {
     let tree = parse(src.as_bytes().to_vec());
     let codes =
         |t: &Tree| -> Vec<&'static str> { wrl_scene::check(t).iter().map(|d| d.code).collect() };
@@ -102,9 +117,21 @@ fn round_trip(src: &str) -> Vec<Result<(), &'static str>> {
     // nothing to count in the PROTO body), and stays one after coding.
     let before = codes(&tree);
     assert!(before.is_empty(), "{before:?}");
-    let enc = encode_tree(&tree, &support::lossless_everything());
+    let enc = encode_tree(&tree, options);
     let coded = parse(apply_edits(tree.text(), &enc.edits));
     assert_eq!(codes(&coded), before, "{:?}", wrl_scene::check(&coded));
+    if options.format == wrl_scene::encode::MeshFormat::Version3
+        && enc
+            .nodes
+            .iter()
+            .any(|n| n.result.is_ok() && n.type_name == "IndexedFaceSet")
+    {
+        let text = String::from_utf8_lossy(coded.text()).into_owned();
+        assert!(
+            text.contains("version 3") && text.contains(" data \""),
+            "{text}"
+        );
+    }
     let dec = decode_tree(&coded);
     assert!(
         dec.nodes.iter().all(|n| n.result.is_ok()),
