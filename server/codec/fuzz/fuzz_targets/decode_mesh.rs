@@ -12,30 +12,9 @@
 
 mod common;
 
-use common::Bytes;
+use common::{attribute, grid, points, Bytes, MAX};
 use libfuzzer_sys::fuzz_target;
-use wrl_codec::mesh::{decode_connectivity, decode_mesh, decode_mesh_with, encode_mesh, Attribute, CodedMesh, CodedPoints, Grid};
-
-const MAX: usize = 4096;
-
-fn grid(r: &mut Bytes<'_>) -> Grid {
-    let b = r.u8();
-    match b % 4 {
-        0 | 1 => Grid::Step((b as f32 + 1.0) / 256.0),
-        2 => Grid::Decimal(r.u8() as u32 % 12),
-        _ => Grid::Step(f32::from_bits(r.u32())),
-    }
-}
-
-fn points<const D: usize>(r: &mut Bytes<'_>, n: usize) -> CodedPoints<D> {
-    if r.bool() {
-        CodedPoints::Raw((0..n).map(|_| std::array::from_fn(|_| r.f32())).collect())
-    } else {
-        let g = grid(r);
-        let residuals = (0..n.saturating_sub(1)).map(|_| std::array::from_fn(|_| r.small_i32())).collect();
-        CodedPoints::Grid { grid: g, residuals, anchor: std::array::from_fn(|_| r.f32()) }
-    }
-}
+use wrl_codec::mesh::{decode_connectivity, decode_mesh, decode_mesh_with, encode_mesh, CodedMesh, CodedPoints};
 
 /// A point count: the one the connectivity asks for (when it decodes), or any small count.
 fn count(r: &mut Bytes<'_>, wanted: Option<usize>) -> usize {
@@ -44,18 +23,6 @@ fn count(r: &mut Bytes<'_>, wanted: Option<usize>) -> usize {
         (3, Some(w)) if w <= MAX => (w + r.u8() as usize % 3).saturating_sub(1),
         _ => r.len(MAX),
     }
-}
-
-fn attribute(r: &mut Bytes<'_>, n: usize) -> Option<Attribute> {
-    if !r.bool() {
-        return None;
-    }
-    let per_vertex = r.bool();
-    let nv = if r.bool() { n } else { r.len(MAX) };
-    let values = (0..nv).map(|_| [r.f32(), r.f32(), r.f32()]).collect();
-    let ni = r.len(MAX);
-    let index = (0..ni).map(|_| r.small_i32()).collect();
-    Some(Attribute { values, index, per_vertex })
 }
 
 fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
@@ -174,14 +141,7 @@ fuzz_target!(|data: &[u8]| {
         }
     };
     if let Ok(d) = decode_mesh(&c) {
-        // A decoded mesh is a well-formed IndexedFaceSet.
-        let n = d.points.len() as i32;
-        assert!(d.coord_index.iter().all(|&v| v == -1 || (0..n).contains(&v)), "decoded index out of range");
-        assert!(d.coord_index.is_empty() || d.coord_index.last() == Some(&-1));
-        if let Some(t) = &d.tex_coords {
-            let nt = t.len() as i32;
-            assert!(d.tex_coord_index.iter().all(|&v| v == -1 || (0..nt).contains(&v)), "decoded texCoordIndex out of range");
-        }
+        common::assert_well_formed(&d);
     }
     let _ = decode_mesh_with(&c, false);
 });

@@ -3,7 +3,8 @@
 //! face with 3 distinct corners, an index out of range, a non-finite coordinate); otherwise
 //! the coded mesh must decode, and the decoded mesh (with `dup` applied) must have the same
 //! polygons as the cleaned input in the same cyclic corner order, each input vertex at most
-//! once, and every position within half a step (exact for raw and lossless coding).
+//! once, and every position within half a step (exact for raw and lossless coding). The same
+//! node moved to format version 3 must unpack to the same symbols and decode to the same mesh.
 #![no_main]
 
 mod common;
@@ -13,7 +14,7 @@ mod support;
 use common::Bytes;
 use support::{canon, cleaned_faces};
 use libfuzzer_sys::fuzz_target;
-use wrl_codec::mesh::{decode_mesh, encode_mesh_report, CodedPoints, Grid, RefusalKind};
+use wrl_codec::mesh::{decode_mesh, encode_mesh_report, v3, CodedPoints, Grid, RefusalKind};
 
 fuzz_target!(|data: &[u8]| {
     let mut r = Bytes::new(data);
@@ -37,6 +38,15 @@ fuzz_target!(|data: &[u8]| {
     };
     assert!(!bad_index, "coded a mesh with an index out of range");
     let d = decode_mesh(&c).unwrap_or_else(|e| panic!("the encoder's output does not decode: {e}"));
+
+    // Version 3 carries the same symbols: its node unpacks to this one and decodes to the same
+    // mesh (compared as text: raw coding keeps NaN, and NaN != NaN).
+    let (mut node3, data) = v3::to_version_3(&c);
+    v3::from_version_3(&mut node3, &data, true).unwrap_or_else(|e| panic!("the version 3 node does not unpack: {e}"));
+    let d3 = decode_mesh(&node3).unwrap_or_else(|e| panic!("the version 3 node does not decode: {e}"));
+    assert_eq!(format!("{d3:?}"), format!("{d:?}"), "version 3 decodes differently");
+    node3.version = c.version;
+    assert_eq!(format!("{node3:?}"), format!("{c:?}"), "version 3 does not give back the symbols");
 
     // Decoded vertex (after dup) -> input vertex.
     let is_copy: std::collections::HashSet<i32> = c.dup.chunks(2).map(|p| p[0]).collect();

@@ -3,7 +3,10 @@
 //! (tests/support/mod.rs).
 #![allow(dead_code)]
 
-use wrl_codec::mesh::{GeometryCoding, MeshInput, MeshOptions, PredictorChoice};
+use wrl_codec::mesh::{Attribute, CodedPoints, DecodedMesh, GeometryCoding, Grid, MeshInput, MeshOptions, PredictorChoice};
+
+/// Largest array length the coded-node builders make.
+pub const MAX: usize = 4096;
 
 /// Reads values from the fuzz input; past the end every read gives 0.
 pub struct Bytes<'a> {
@@ -112,4 +115,49 @@ pub fn small_options(r: &mut Bytes<'_>) -> MeshOptions {
         _ => PredictorChoice::Auto,
     };
     MeshOptions { positions, predictor, keep_isolated: r.bool(), ..MeshOptions::default() }
+}
+
+/// A grid step or decimal grid, sometimes an arbitrary f32 step.
+pub fn grid(r: &mut Bytes<'_>) -> Grid {
+    let b = r.u8();
+    match b % 4 {
+        0 | 1 => Grid::Step((b as f32 + 1.0) / 256.0),
+        2 => Grid::Decimal(r.u8() as u32 % 12),
+        _ => Grid::Step(f32::from_bits(r.u32())),
+    }
+}
+
+/// Raw points or points on a grid (residuals from the bytes, one fewer than `n`).
+pub fn points<const D: usize>(r: &mut Bytes<'_>, n: usize) -> CodedPoints<D> {
+    if r.bool() {
+        CodedPoints::Raw((0..n).map(|_| std::array::from_fn(|_| r.f32())).collect())
+    } else {
+        let g = grid(r);
+        let residuals = (0..n.saturating_sub(1)).map(|_| std::array::from_fn(|_| r.small_i32())).collect();
+        CodedPoints::Grid { grid: g, residuals, anchor: std::array::from_fn(|_| r.f32()) }
+    }
+}
+
+/// A colour or normal attribute (or none): values, index and per-vertex flag from the bytes.
+pub fn attribute(r: &mut Bytes<'_>, n: usize) -> Option<Attribute> {
+    if !r.bool() {
+        return None;
+    }
+    let per_vertex = r.bool();
+    let nv = if r.bool() { n } else { r.len(MAX) };
+    let values = (0..nv).map(|_| [r.f32(), r.f32(), r.f32()]).collect();
+    let ni = r.len(MAX);
+    let index = (0..ni).map(|_| r.small_i32()).collect();
+    Some(Attribute { values, index, per_vertex })
+}
+
+/// A decoded mesh is a well-formed IndexedFaceSet: every index in range, every face closed.
+pub fn assert_well_formed(d: &DecodedMesh) {
+    let n = d.points.len() as i32;
+    assert!(d.coord_index.iter().all(|&v| v == -1 || (0..n).contains(&v)), "decoded index out of range");
+    assert!(d.coord_index.is_empty() || d.coord_index.last() == Some(&-1));
+    if let Some(t) = &d.tex_coords {
+        let nt = t.len() as i32;
+        assert!(d.tex_coord_index.iter().all(|&v| v == -1 || (0..nt).contains(&v)), "decoded texCoordIndex out of range");
+    }
 }
