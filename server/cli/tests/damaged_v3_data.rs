@@ -203,7 +203,7 @@ fn a_character_outside_base64_is_an_error_at_that_character() {
 fn flipped_bits_in_the_middle_are_an_error_at_the_data_field() {
     let coded = coded_scene();
     let span = data_span(&coded);
-    let data = coded[span.0..span.1].as_bytes();
+    let data = &coded.as_bytes()[span.0..span.1];
     let place = line_column(&coded, span.0 - " data \"".len() + 1);
     let n = data.len();
     // Each flip changes one character to another base64 character, so the text stays valid
