@@ -98,7 +98,6 @@ fn outside(tree: &Tree) -> Vec<Vec<u8>> {
 fn round_trip(src: &str) -> Vec<Result<(), &'static str>> {
     let version_3 = wrl_scene::encode::EncodeOptions {
         format: wrl_scene::encode::MeshFormat::Version3,
-        decoders: wrl_scene::coded::protos::Decoders::None,
         ..support::lossless_everything()
     };
     let outcomes = round_trip_with(src, &support::lossless_everything());
@@ -127,8 +126,9 @@ fn round_trip_with(
             .any(|n| n.result.is_ok() && n.type_name == "IndexedFaceSet")
     {
         let text = String::from_utf8_lossy(coded.text()).into_owned();
+        // (A mesh that keeps its vertex order for a shared Coordinate stays in version 2.)
         assert!(
-            text.contains("version 3") && text.contains(" data \""),
+            text.contains("version 3") && text.contains(" data \"") || text.contains("order ["),
             "{text}"
         );
     }
