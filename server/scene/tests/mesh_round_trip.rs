@@ -84,7 +84,8 @@ fn meshes(tree: &Tree) -> Vec<Option<IfsArrays>> {
     let usage = Usage::of_tree(tree);
     find_nodes(tree, "IndexedFaceSet")
         .iter()
-        .map(|f| extract_ifs(f, &usage).ok())
+        // (A mesh without points, filled at run time, has nothing to compare.)
+        .map(|f| extract_ifs(f, &usage).ok().filter(|a| !a.points.is_empty()))
         .collect()
 }
 

@@ -226,8 +226,12 @@ fn fields_bound_with_is_leave_the_node_as_written() {
             "PROTO P [ field MFVec3f pts [ {CUBE_POINTS} ] ] {{ Shape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point IS pts }} coordIndex [ {CUBE_INDEX} ] }} }} }}"
         ),
         format!(
-            "PROTO P [ field SFBool solid TRUE ] {{ Shape {{ geometry {} }} }}",
-            cube("", "solid IS solid ")
+            "PROTO P [ field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+            cube("", "color IS c colorIndex [ 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 ] ")
+        ),
+        format!(
+            "PROTO P [ field SFBool v TRUE field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+            cube("", "colorPerVertex IS v color IS c ")
         ),
         format!(
             "PROTO P [ field MFVec3f kv [ {POSITIONS} ] ] {{ PositionInterpolator {{ key [ {KEYS} ] keyValue IS kv }} }}"
@@ -240,6 +244,83 @@ fn fields_bound_with_is_leave_the_node_as_written() {
         let src = format!("#VRML V2.0 utf8\n{body}\nP {{ }}\n");
         assert_eq!(round_trip(&src), [Err("bound-with-is")], "{body}");
     }
+    // The rendering flags pass through the coded node as they are.
+    let src = format!(
+        "#VRML V2.0 utf8\nPROTO P [ field SFBool solid TRUE field SFFloat a 0.5 ] {{ Shape {{ geometry {} }} }}\nP {{ }}\n",
+        cube("", "solid IS solid creaseAngle IS a ")
+    );
+    assert_eq!(round_trip(&src), [Ok(())]);
+}
+
+/// A per-vertex texCoord, color or normal bound with IS is left as written (`plain`,
+/// docs/coded-format.md §7.2) and the mesh keeps its vertex order, so the values each instance
+/// gives still belong to the same vertices; only where wrlc is the decoder.
+#[test]
+fn attributes_bound_with_is_stay_plain_in_the_kept_vertex_order() {
+    let body = format!(
+        "PROTO P [ exposedField SFNode t NULL field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+        cube("", "texCoord IS t color IS c ")
+    );
+    let instance = "P { t TextureCoordinate { point [ 0 0, 0 1, 1 0, 1 1, 0.5 0, 0.5 1, 0.25 0, 0.25 1 ] } c Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 0, 1 0 1, 0 1 1, 1 1 1, 0 0 0 ] } }";
+    let src = format!("#VRML V2.0 utf8\n{body}\n{instance}\n");
+    // With a browser decoder in the file, refused as before.
+    assert_eq!(round_trip(&src), [Err("bound-with-is")]);
+    let tree = parse(src.as_bytes().to_vec());
+    let options = wrl_scene::encode::EncodeOptions {
+        decoders: wrl_scene::coded::protos::Decoders::None,
+        ..support::lossless_everything()
+    };
+    let enc = encode_tree(&tree, &options);
+    assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0]);
+    let coded_text = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
+    assert!(
+        coded_text.contains("plain [\"texCoord\" \"color\"]"),
+        "{coded_text}"
+    );
+    assert!(coded_text.contains("texCoord IS t") && coded_text.contains("color IS c"));
+    assert!(coded_text.contains("exposedField SFNode texCoord"));
+    let coded = parse(coded_text.into_bytes());
+    assert!(
+        wrl_scene::check(&coded).is_empty(),
+        "{:?}",
+        wrl_scene::check(&coded)
+    );
+    let dec = decode_tree(&coded);
+    assert!(
+        dec.nodes.iter().all(|n| n.result.is_ok()),
+        "{:?}",
+        dec.nodes
+    );
+    let back = String::from_utf8(apply_edits(coded.text(), &dec.edits)).unwrap();
+    // The decoded body is the original one: the points and indices in their own order (the
+    // instance's per-vertex values index them), the IS bindings as written.
+    let original = parse(src.as_bytes().to_vec());
+    let decoded = parse(back.clone().into_bytes());
+    assert_eq!(
+        polygons_of_every_mesh(&decoded),
+        polygons_of_every_mesh(&original)
+    );
+    let points_and_plain = |t: &Tree| {
+        let f = &find_nodes(t, "IndexedFaceSet")[0];
+        let text = |name: &str| f.node.field(name).map(|v| v.0.text().to_vec());
+        (
+            String::from_utf8_lossy(find_nodes(t, "Coordinate")[0].node.0.text()).replace(',', ""),
+            text("texCoord"),
+            text("color"),
+            text("texCoordIndex"),
+        )
+    };
+    let (p0, t0, c0, i0) = points_and_plain(&original);
+    let (p1, t1, c1, i1) = points_and_plain(&decoded);
+    let normal = |s: String| {
+        s.split(|c: char| c.is_whitespace() || c == '[' || c == ']')
+            .filter(|w| !w.is_empty())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    assert_eq!(normal(p1), normal(p0));
+    assert_eq!((t1, c1, i1), (t0, c0, i0));
+    assert!(!back.contains("plain") && !back.contains("order"), "{back}");
 }
 
 /// A DEF name in a PROTO body is its own: a ROUTE in the body reaches the body's node, not a
@@ -310,7 +391,11 @@ fn polygons_of_every_mesh(tree: &Tree) -> Vec<Vec<Vec<[f32; 3]>>> {
             let points = match f.node.field("coord").and_then(|c| c.value()) {
                 Some(Value::Node(n)) => numbers(&NodeView(n), "point"),
                 Some(Value::Use(u)) => {
-                    let name = u.text().split(|b| b.is_ascii_whitespace()).next_back().unwrap();
+                    let name = u
+                        .text()
+                        .split(|b| b.is_ascii_whitespace())
+                        .next_back()
+                        .unwrap();
                     defined[name].clone()
                 }
                 _ => Vec::new(),

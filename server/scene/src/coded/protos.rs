@@ -53,16 +53,17 @@ const DECLARATIONS: [&str; 3] = [
   field MFInt32  coordIndex      []
   field SFFloat  pos             0
   field SFInt32  pred            0
-  field SFNode   texCoord        NULL
+  exposedField SFNode texCoord   NULL
   field MFInt32  texCoordIndex   []
   field SFFloat  tex             0
   field SFInt32  iso             0
   field MFInt32  dup             []
   field MFInt32  order           []
-  field SFNode   color           NULL
+  field MFString plain           []
+  exposedField SFNode color      NULL
   field MFInt32  colorIndex      []
   field SFBool   colorPerVertex  TRUE
-  field SFNode   normal          NULL
+  exposedField SFNode normal     NULL
   field MFInt32  normalIndex     []
   field SFBool   normalPerVertex TRUE
   field SFInt32  nrm             0
@@ -111,8 +112,8 @@ fn interface_lines(i: usize) -> impl Iterator<Item = &'static str> {
 /// interface fields).
 const DECODED_BODIES: [(&str, &[(&str, &str)]); 3] = [
     (
-        "DEF F IndexedFaceSet { ccw IS ccw  convex IS convex  solid IS solid  creaseAngle IS creaseAngle\n    colorPerVertex IS colorPerVertex  normalPerVertex IS normalPerVertex  coord DEF C Coordinate { } }",
-        &[("ifs", "USE F"), ("outCoord", "USE C"), ("outTexCoord", "TextureCoordinate { }"), ("outColor", "Color { }"), ("outNormal", "Normal { }")],
+        "DEF F IndexedFaceSet { ccw IS ccw  convex IS convex  solid IS solid  creaseAngle IS creaseAngle\n    colorPerVertex IS colorPerVertex  normalPerVertex IS normalPerVertex\n    texCoord IS texCoord  color IS color  normal IS normal }",
+        &[("ifs", "USE F")],
     ),
     ("DEF I PositionInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
     ("DEF I OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
@@ -141,6 +142,7 @@ fn script_url(i: usize) -> String {
 /// An interface line with the X3D access words, for X3D files.
 fn x3d_line(l: &str) -> String {
     for (vrml, x3d_word) in [
+        ("  exposedField ", "  inputOutput "),
         ("  field    ", "  initializeOnly "),
         ("  field ", "  initializeOnly "),
         ("  eventIn  ", "  inputOnly "),
@@ -157,7 +159,11 @@ fn x3d_line(l: &str) -> String {
 fn interface(i: usize, x3d: bool, defaults: bool) -> String {
     let mut out = String::new();
     for l in interface_lines(i) {
-        let l = if defaults || !l.trim_start().starts_with("field") {
+        let l = if defaults
+            || !["field", "exposedField"]
+                .iter()
+                .any(|a| l.trim_start().starts_with(&format!("{a} ")))
+        {
             l.trim_end()
         } else {
             l.trim_end()
@@ -275,6 +281,13 @@ pub fn allows_version_3(tree: &Tree) -> bool {
 /// [`allows_version_2`], with a declaration that has `order`.
 pub fn allows_order(tree: &Tree) -> bool {
     declarations_have(tree, b"order")
+}
+
+/// Whether coded meshes of this file may pass attribute nodes bound with IS through (field
+/// `plain`, with `texCoord`, `color` and `normal` exposedFields): as [`allows_version_2`], with
+/// a declaration that has `plain`.
+pub fn allows_plain(tree: &Tree) -> bool {
+    declarations_have(tree, b"plain")
 }
 
 /// Whether every CodedIndexedFaceSet declaration of the file (none counts) has this field.

@@ -71,6 +71,9 @@ pub struct CodedIfsFields<'a> {
     pub nrm: i64,
     /// Version 2: the stored vertex order (docs/coded-format.md §7.1), empty for the decoder's.
     pub order: Vec<i64>,
+    /// The attribute fields (`texCoord`, `color`, `normal`) that hold plain per-vertex values,
+    /// passed through undecoded (§7.2); their nodes are not read.
+    pub plain: Vec<String>,
     /// Version 3: the text of the `data` string and the offset of its first character.
     pub data: Option<(String, u32)>,
 }
@@ -355,10 +358,11 @@ fn check_version(f: &FieldView<'_>, known: &[i64]) -> Result<i64, ReadError> {
 }
 
 /// Coded data bound with IS cannot be decoded (only events may be bound: they are routed, not
-/// coded).
-fn reject_is(view: &NodeView<'_>) -> Result<(), ReadError> {
+/// coded); nor can fields named in `passed` (the rendering flags and plain attributes, which
+/// the decoder passes through as written).
+fn reject_is(view: &NodeView<'_>, passed: &[&[u8]]) -> Result<(), ReadError> {
     for f in view.fields() {
-        if is_bound_event(&f) {
+        if is_bound_event(&f) || f.name().is_some_and(|n| passed.contains(&n.text())) {
             continue;
         }
         if let Some(Value::Is(is)) = f.value() {
@@ -391,7 +395,13 @@ fn first_error(n: wrl_syntax::SyntaxNode<'_>) -> Option<(u32, u32)> {
 
 /// Reads a CodedIndexedFaceSet.
 pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, ReadError> {
-    reject_is(view)?;
+    let plain = plain_names(view)?;
+    let passed: Vec<&[u8]> = PASSED_FLAGS
+        .iter()
+        .copied()
+        .chain(plain.iter().map(|p| p.as_bytes()))
+        .collect();
+    reject_is(view, &passed)?;
     let mut out = CodedIfsFields {
         version: 1,
         coord: None,
@@ -413,10 +423,15 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
         normal_per_vertex: true,
         nrm: 0,
         order: Vec::new(),
+        plain,
         data: None,
     };
     for f in view.fields() {
         let Some(name) = f.name() else { continue };
+        if out.plain.iter().any(|p| p.as_bytes() == name.text()) {
+            // Passed through: not read, whatever it holds.
+            continue;
+        }
         match name.text() {
             b"version" => out.version = check_version(&f, &KNOWN_MESH_VERSIONS)?,
             b"coord" => out.coord = node_field(&f, "coord", "Coordinate")?,
@@ -436,6 +451,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             b"normalPerVertex" => out.normal_per_vertex = bool_field(&f, "normalPerVertex")?,
             b"nrm" => out.nrm = int_field(&f, "nrm")?,
             b"order" => out.order = int_list(&f, "order")?,
+            b"plain" => {}
             b"data" => out.data = Some(string_field(&f, "data")?),
             // Passed through unchanged by the decoder.
             b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
@@ -457,16 +473,102 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
     if let Some(t) = &out.tex_coord {
         out.tex_points = coded_array(t, "texCoord", "point", out.tex, 2)?;
     }
+    check_plain(view, &out)?;
     Ok(out)
 }
 
 /// Reads a CodedPositionInterpolator (`steps` = [pos]) or CodedOrientationInterpolator
 /// (`steps` = [axs, ang]).
+/// The fields that a mesh decoder passes through as written, whatever they hold (an IS
+/// binding included): the rendering flags.
+const PASSED_FLAGS: [&[u8]; 4] = [b"ccw", b"convex", b"solid", b"creaseAngle"];
+
+/// The attribute fields that `plain` may name, with the index and per-vertex flag that must
+/// leave them per vertex (§7.2).
+const PLAIN_ATTRIBUTES: [(&str, &str, Option<&str>); 3] = [
+    ("texCoord", "texCoordIndex", None),
+    ("color", "colorIndex", Some("colorPerVertex")),
+    ("normal", "normalIndex", Some("normalPerVertex")),
+];
+
+/// The names of `plain`, checked: attribute fields, each once (§7.2).
+fn plain_names(view: &NodeView<'_>) -> Result<Vec<String>, ReadError> {
+    let Some(f) = view
+        .fields()
+        .find(|f| f.name().is_some_and(|n| n.text() == b"plain"))
+    else {
+        return Ok(Vec::new());
+    };
+    let value = field_value(&f, "plain")?;
+    let node = match value {
+        Value::Sf(n) | Value::Mf(n) => n,
+        other => return Err(err(other.start(), other.end(), "plain must hold strings")),
+    };
+    let mut names: Vec<String> = Vec::new();
+    for t in node.significant_tokens() {
+        match t.kind() {
+            TokenKind::LBracket | TokenKind::RBracket => {}
+            TokenKind::String => {
+                let w = t.text();
+                let name = String::from_utf8_lossy(&w[1..w.len() - 1]).into_owned();
+                if !PLAIN_ATTRIBUTES.iter().any(|(a, _, _)| *a == name) {
+                    return Err(err(
+                        t.start(),
+                        t.end(),
+                        format!("plain: '{name}' is not texCoord, color or normal"),
+                    ));
+                }
+                if names.contains(&name) {
+                    return Err(err(
+                        t.start(),
+                        t.end(),
+                        format!("plain: '{name}' is named twice"),
+                    ));
+                }
+                names.push(name);
+            }
+            _ => return Err(err(t.start(), t.end(), "plain must hold strings")),
+        }
+    }
+    Ok(names)
+}
+
+/// A plain attribute is per vertex, in the order `order` keeps (§7.2).
+fn check_plain(view: &NodeView<'_>, out: &CodedIfsFields<'_>) -> Result<(), ReadError> {
+    let Some(f) = view
+        .fields()
+        .find(|f| f.name().is_some_and(|n| n.text() == b"plain"))
+    else {
+        return Ok(());
+    };
+    let at = |m: String| err(f.0.start(), f.0.end(), m);
+    if !out.plain.is_empty() && out.order.is_empty() {
+        return Err(at("plain attributes need a vertex order (order)".into()));
+    }
+    for (name, index, flag) in PLAIN_ATTRIBUTES {
+        if !out.plain.iter().any(|p| p == name) {
+            continue;
+        }
+        let (index_values, per_vertex) = match name {
+            "texCoord" => (&out.tex_coord_index, true),
+            "color" => (&out.color_index, out.color_per_vertex),
+            _ => (&out.normal_index, out.normal_per_vertex),
+        };
+        if !index_values.is_empty() {
+            return Err(at(format!("a plain {name} needs an empty {index}")));
+        }
+        if let (Some(flag), false) = (flag, per_vertex) {
+            return Err(at(format!("a plain {name} needs {flag} TRUE")));
+        }
+    }
+    Ok(())
+}
+
 pub fn read_coded_interpolator(
     view: &NodeView<'_>,
     orientation: bool,
 ) -> Result<CodedInterpolatorFields, ReadError> {
-    reject_is(view)?;
+    reject_is(view, &[])?;
     let step_names: &[&str] = if orientation {
         &["axs", "ang"]
     } else {
@@ -556,6 +658,44 @@ mod tests {
             assert_eq!(f.coord.unwrap().def_name().as_deref(), Some("Box-COORD"));
             assert!(f.color_per_vertex && f.tex_coord.is_none());
         });
+    }
+
+    #[test]
+    fn plain_attributes_are_per_vertex_in_the_kept_order() {
+        let node = |fields: &str| {
+            format!("CodedIndexedFaceSet {{ version 2 coord Coordinate {{ point [ 1 2 3 ] }} coordIndex [ 3 ] {fields} }}")
+        };
+        let message = |fields: &str| with_ifs(&node(fields), |r| r.unwrap_err().message);
+        with_ifs(
+            &node(
+                "order [ 0 ] plain [ \"texCoord\" ] texCoord TextureCoordinate { point [ 9 9 ] }",
+            ),
+            |r| {
+                let f = r.unwrap();
+                assert_eq!(f.plain, ["texCoord"]);
+                assert!(f.tex_coord.is_none(), "a plain node is not read");
+            },
+        );
+        assert_eq!(
+            message("plain [ \"texCoord\" ]"),
+            "plain attributes need a vertex order (order)"
+        );
+        assert_eq!(
+            message("order [ 0 ] plain [ \"coord\" ]"),
+            "plain: 'coord' is not texCoord, color or normal"
+        );
+        assert_eq!(
+            message("order [ 0 ] plain [ \"color\" \"color\" ]"),
+            "plain: 'color' is named twice"
+        );
+        assert_eq!(
+            message("order [ 0 ] plain [ \"texCoord\" ] texCoordIndex [ 0 ]"),
+            "a plain texCoord needs an empty texCoordIndex"
+        );
+        assert_eq!(
+            message("order [ 0 ] plain [ \"normal\" ] normalPerVertex FALSE"),
+            "a plain normal needs normalPerVertex TRUE"
+        );
     }
 
     #[test]

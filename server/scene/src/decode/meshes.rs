@@ -408,7 +408,7 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
         }
     }
     for name in [
-        "version", "pos", "pred", "tex", "iso", "dup", "nrm", "order", "data",
+        "version", "pos", "pred", "tex", "iso", "dup", "nrm", "order", "plain", "data",
     ] {
         for f in view
             .fields()

@@ -130,7 +130,7 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         predictor,
         normal_scale,
         face_constant_indices: ctx.version_2_declared,
-        keep_vertex_order: a.shared_coord.is_some(),
+        keep_vertex_order: a.shared_coord.is_some() || !a.plain.is_empty(),
         ..MeshOptions::default()
     };
     (options, bound)
@@ -365,6 +365,11 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             name: name.clone(),
         });
     }
+    if !arrays.plain.is_empty() && !ctx.plain_allowed {
+        return Err(Refusal::BoundWithIs {
+            fields: Some(arrays.plain.join(", ")),
+        });
+    }
     if arrays.points.is_empty() {
         return Err(Refusal::NoPoints);
     }
@@ -378,7 +383,13 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     } else {
         report.position_error
     };
-    let edits = match version_3_choice(ctx) {
+    // A shared Coordinate keeps all its points in the text (version 3 would leave only the
+    // anchor there, and the other users read the node as it is until it is decoded).
+    let version_3 = match version_3_choice(ctx) {
+        _ if arrays.shared_coord.is_some() => Version3::Never,
+        choice => choice,
+    };
+    let edits = match version_3 {
         Version3::Never => node_edits(ctx, &view, &arrays, &coded, None)?,
         Version3::Always => {
             let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
@@ -557,6 +568,10 @@ fn node_edits(
             "order",
             token_list(&order, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
         );
+    }
+    if !arrays.plain.is_empty() {
+        let names: Vec<String> = arrays.plain.iter().map(|p| format!("\"{p}\"")).collect();
+        more("plain", format!("[{}]", names.join(" ")));
     }
     edits.push(match data {
         None => TextEdit::insert_at(coord_index.0.end() as usize, after_index),

@@ -152,6 +152,9 @@ pub(crate) struct Context<'a> {
     /// declaration, if any, has `order`, and no browser decoder travels with the file (they do
     /// not read `order` yet).
     pub order_allowed: bool,
+    /// A mesh may keep attribute nodes bound with IS as written (field `plain`): as
+    /// `order_allowed`, with a declaration, if any, that has `plain`.
+    pub plain_allowed: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -188,6 +191,10 @@ impl<'a> Context<'a> {
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
             order_allowed: options.format != MeshFormat::Version1
+                && crate::coded::protos::allows_order(tree)
+                && options.decoders == crate::coded::protos::Decoders::None,
+            plain_allowed: options.format != MeshFormat::Version1
+                && crate::coded::protos::allows_plain(tree)
                 && crate::coded::protos::allows_order(tree)
                 && options.decoders == crate::coded::protos::Decoders::None,
             steps: Steps::unwatched(),

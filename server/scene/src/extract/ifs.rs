@@ -29,6 +29,9 @@ pub struct IfsArrays {
     /// its vertex order (docs/coded-format.md §7.1), so what else refers to its points still
     /// finds them.
     pub shared_coord: Option<String>,
+    /// The attribute fields bound with IS in a PROTO body that stay as written, per vertex in
+    /// the kept vertex order (docs/coded-format.md §7.2).
+    pub plain: Vec<String>,
 }
 
 fn chunks<const N: usize>(values: &[f64], what: &'static str) -> Result<Vec<[f64; N]>, Refusal> {
@@ -114,15 +117,71 @@ fn property<'a>(
     }
 }
 
+/// Inside a PROTO body, the fields bound with IS: the rendering flags pass through as they
+/// are; a texCoord, color or normal that is per vertex without an index can stay as written
+/// (returned: the coded node keeps the vertex order); anything else bound with IS, at the node
+/// or inside its property nodes, is the refusal.
+fn plain_attributes(view: &NodeView<'_>) -> Result<Vec<String>, Refusal> {
+    const FLAGS: [&str; 4] = ["ccw", "convex", "solid", "creaseAngle"];
+    let mut plain = Vec::new();
+    let mut refused = Vec::new();
+    for f in view.fields() {
+        let Some(name) = f.name().map(|n| n.text_lossy().into_owned()) else {
+            continue;
+        };
+        match f.value() {
+            Some(Value::Is(_)) if FLAGS.contains(&name.as_str()) => {}
+            Some(Value::Is(_)) => {
+                let (index, flag) = match name.as_str() {
+                    "texCoord" => ("texCoordIndex", None),
+                    "color" => ("colorIndex", Some("colorPerVertex")),
+                    "normal" => ("normalIndex", Some("normalPerVertex")),
+                    _ => {
+                        refused.push(name);
+                        continue;
+                    }
+                };
+                let unindexed = view.field(index).is_none_or(|f| {
+                    !matches!(f.value(), Some(Value::Is(_)))
+                        && index_field(view, index).is_ok_and(|i| i.is_empty())
+                });
+                let per_vertex = flag.is_none_or(|flag| {
+                    view.field(flag)
+                        .is_none_or(|f| !matches!(f.value(), Some(Value::Is(_))))
+                        && view.flag_true_unless_false(flag)
+                });
+                if unindexed && per_vertex {
+                    plain.push(name);
+                } else {
+                    refused.push(name);
+                }
+            }
+            _ if has_kind(f.0, NodeKind::Is) => {
+                return Err(Refusal::BoundWithIs { fields: None });
+            }
+            _ => {}
+        }
+    }
+    if refused.is_empty() {
+        Ok(plain)
+    } else {
+        Err(Refusal::BoundWithIs {
+            fields: Some(refused.join(", ")),
+        })
+    }
+}
+
 /// Reads an IndexedFaceSet for coding.
 pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusal> {
     let view = found.node;
     if view.0.text().is_empty() || has_kind(view.0, NodeKind::Error) {
         return Err(Refusal::SyntaxErrors);
     }
-    if found.in_proto && has_kind(view.0, NodeKind::Is) {
-        return Err(Refusal::BoundWithIs { fields: None });
-    }
+    let plain = if found.in_proto {
+        plain_attributes(&view)?
+    } else {
+        Vec::new()
+    };
     if let Some(u) = usage.node(view.0.start()) {
         if !u.routed_in.is_empty() {
             return Err(Refusal::RoutedTo {
@@ -149,13 +208,26 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         _ => None,
     };
     let coord_index = index_field(&view, "coordIndex")?;
-    let tex = property(&view, "texCoord", "point", usage, true)?;
+    let is_plain = |name: &str| plain.iter().any(|p| p == name);
+    let tex = if is_plain("texCoord") {
+        None
+    } else {
+        property(&view, "texCoord", "point", usage, true)?
+    };
     let tex_index = index_field(&view, "texCoordIndex")?;
     let color_index = index_field(&view, "colorIndex")?;
     let normal_index = index_field(&view, "normalIndex")?;
     // Color and Normal arrays are permuted only when no index refers into them.
-    let colors = property(&view, "color", "color", usage, color_index.is_empty())?;
-    let normals = property(&view, "normal", "vector", usage, normal_index.is_empty())?;
+    let colors = if is_plain("color") {
+        None
+    } else {
+        property(&view, "color", "color", usage, color_index.is_empty())?
+    };
+    let normals = if is_plain("normal") {
+        None
+    } else {
+        property(&view, "normal", "vector", usage, normal_index.is_empty())?
+    };
     let normals_owned = match view.field("normal").and_then(|f| f.value()) {
         Some(Value::Node(n)) => !usage.is_shared_or_routed(n.start()),
         _ => false,
@@ -181,6 +253,7 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         normal_per_vertex: view.flag_true_unless_false("normalPerVertex"),
         normals_owned,
         shared_coord,
+        plain,
     })
 }
 
@@ -233,7 +306,7 @@ mod tests {
         );
         assert_eq!(
             reason("PROTO P [ field MFInt32 i [] ] { Shape { geometry IndexedFaceSet { coord Coordinate { } coordIndex IS i } } }"),
-            "a field is bound with IS inside a PROTO body"
+            "coordIndex is bound with IS inside a PROTO body"
         );
         assert_eq!(
             reason("Shape { geometry IndexedFaceSet { coordIndex [ 0 1 2 ] } }"),
