@@ -6,14 +6,15 @@ var path = require('path');
 
 var SRC = path.join(__dirname, 'src');
 
-// The CodedIndexedFaceSet decoder: numbers.js, then mesh.js and mesh-*.js in name order, then
-// the Scripts' shared glue shared-script.js and mesh-script.js.
+// The CodedIndexedFaceSet decoder: numbers.js, the entropy decoder of version 3 (entropy.js),
+// then mesh.js and mesh-*.js in name order, then the Scripts' shared glue shared-script.js and
+// mesh-script.js.
 function meshFiles() {
   var names = fs.existsSync(SRC) ? fs.readdirSync(SRC) : [];
   var core = names.filter(function (n) {
     return /^mesh(-.*)?\.js$/.test(n) && n !== 'mesh-script.js';
   }).sort();
-  return ['numbers.js'].concat(core, ['shared-script.js', 'mesh-script.js']);
+  return ['numbers.js', 'entropy.js'].concat(core, ['shared-script.js', 'mesh-script.js']);
 }
 
 // Both interpolators: one text (the Script tells the types apart by its fields).

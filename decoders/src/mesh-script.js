@@ -45,7 +45,7 @@ function initialize() {
       texCoord: meshNode(texCoord, 'point', 2), texCoordIndex: fieldValues(texCoordIndex, 1), tex: tex, iso: iso,
       dup: fieldValues(dup, 1), color: meshNode(color, 'color', 3), colorIndex: fieldValues(colorIndex, 1),
       colorPerVertex: colorPerVertex, normal: meshNode(normal, 'vector', 3), normalIndex: fieldValues(normalIndex, 1),
-      normalPerVertex: normalPerVertex, nrm: nrm
+      normalPerVertex: normalPerVertex, nrm: nrm, data: data
     });
     meshSend(outCoord, 'point', r.coord, MFVec3f, SFVec3f, 3);
     meshSend(ifs, 'set_coordIndex', r.coordIndex, MFInt32, 0, 1);

@@ -1,4 +1,5 @@
-// CodedIndexedFaceSet, format versions 1 and 2 (docs/coded-format.md; the Rust decoder,
+// CodedIndexedFaceSet, format versions 1, 2 and 3 (docs/coded-format.md; version 3 is unpacked
+// into version 2 fields by mesh-data.js; the Rust decoder,
 // server/codec/src/mesh/ decode_mesh, and server/scene/src/decode/meshes.rs are normative).
 // f holds the PROTO's fields as plain values (float fields are read as the f32 nearest to each
 // number), the Coordinate, TextureCoordinate, Color and Normal nodes as the flat numbers of
@@ -12,6 +13,7 @@
 // through the fields first. Declared in here, the decoder's names (and Math's functions,
 // copied below) are plain local variables, and its loops run as fast as anywhere else.
 function decodeCodedIndexedFaceSet(f) {
+  f = meshUnpack(f);
   var M = Math, abs = M.abs, floor = M.floor, round = M.round, fround = M.fround, finite = isFinite,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
     // half-edge runs to the vertex of the next corner nx[c] (below c at the last corner of a
@@ -305,7 +307,7 @@ function decodeCodedIndexedFaceSet(f) {
     fail('dup[' + j + ']: ' + o + m);
   }
 
-  if (ver !== 1 && ver !== 2) fail('version: ' + ver + ' is not 1 or 2');
+  if (ver !== 1 && ver !== 2 && ver !== 3) fail('version: ' + ver + ' is not 1, 2 or 3');
   if (nrm && ver < 2) fail('nrm: needs version 2');
   if (!(nrm >= 0 && nrm <= 1048576)) fail('nrm: ' + nrm + ' is not 0 to 2^20');
   if (!f.coord) fail('coord: NULL');

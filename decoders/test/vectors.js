@@ -114,7 +114,7 @@ function runCore(type, input) {
 
 // Script globals and nodes for a vector, per type.
 var PROTO_DEFAULTS = {
-  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0 },
+  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
   CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0 },
   CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0 },
 };

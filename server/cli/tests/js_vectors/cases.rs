@@ -6,7 +6,7 @@ use super::{field_words, node_text, option_sets, remove_field, set_field, Vector
 const HEADER: &str = "#VRML V2.0 utf8\n";
 
 /// Codes a small scene: every node, also those that coding makes longer (these are).
-fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
+pub(super) fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
     super::encode(
         text,
         &wrl_scene::encode::EncodeOptions {
@@ -17,7 +17,7 @@ fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
 }
 
 /// A scene holding one mesh node.
-fn mesh_scene(node: &str) -> String {
+pub(super) fn mesh_scene(node: &str) -> String {
     format!("{HEADER}Shape {{ geometry {node} }}\n")
 }
 
@@ -116,6 +116,11 @@ pub fn spec_vectors() -> VectorFile {
         );
     }
     v.add_case(
+        "spec §14.7 cube in version 3",
+        mesh_scene(super::version3::SPEC_CUBE).as_bytes(),
+        false,
+    );
+    v.add_case(
         "spec §7.4 position interpolator",
         scene("CodedPositionInterpolator { key [0.0 0 0 1 1.0] ks 5 keyValue [0.0 0.0 0.0 1 0 0 1 1 0 1 0 0 0 -1 0] pos 1.0 }").as_bytes(),
         false,
@@ -173,7 +178,7 @@ pub fn plain_grid(w: usize, h: usize, triangles: bool) -> String {
 
 /// The plain cube with per-corner normals whose index is constant in each face, per-corner
 /// colors likewise: version 2 with `nrm` and face-constant indices.
-fn plain_cube_attributes(normals_per_vertex: bool, colors_per_vertex: bool) -> String {
+pub(super) fn plain_cube_attributes(normals_per_vertex: bool, colors_per_vertex: bool) -> String {
     let faces = [
         [0, 1, 3, 2],
         [4, 6, 7, 5],
@@ -238,16 +243,16 @@ const PLAIN_CUBE_VERTEX_ATTRIBUTES: &str = "IndexedFaceSet {
 }";
 
 /// Small deterministic random numbers (xorshift64*).
-struct Rng(u64);
+pub(super) struct Rng(pub(super) u64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
+    pub(super) fn next(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
     }
-    fn below(&mut self, n: u64) -> u64 {
+    pub(super) fn below(&mut self, n: u64) -> u64 {
         self.next() % n
     }
     /// A residual: mostly small, sometimes large, rarely at the f32-exact limit 2^24.
@@ -265,7 +270,7 @@ fn join(words: &[String]) -> String {
     format!("[{}]", words.join(" "))
 }
 
-const IFS: &str = "CodedIndexedFaceSet";
+pub(super) const IFS: &str = "CodedIndexedFaceSet";
 const PI: &str = "CodedPositionInterpolator";
 const OI: &str = "CodedOrientationInterpolator";
 
@@ -1030,5 +1035,6 @@ pub fn edge_vectors() -> VectorFile {
             );
         }
     }
+    super::version3::add_cases(&mut v);
     v
 }

@@ -7,7 +7,8 @@
 //! Three sources: every coded node of the corpus under each option set of `wrlc encode`; the
 //! worked examples of the format documents; and hand-made edge cases (half-way roundings,
 //! negative keys, the largest residuals, unusual field order, absent fields, version 2,
-//! raw arrays, corrupt nodes, and small coded nodes with residuals changed at random).
+//! raw arrays, corrupt nodes, small coded nodes with residuals changed at random, and version 3
+//! nodes with their `data` cut short or changed).
 //!
 //! Shared by tests/js_decoders.rs and examples/js_vectors.rs (`#[path]`), so not every item is
 //! used by both.
@@ -20,7 +21,7 @@ use serde_json::{json, Map, Value as Json};
 use wrl_scene::decode::decode_tree;
 use wrl_scene::decoded_arrays::{decoded_arrays, DecodedArrays};
 use wrl_scene::edit::{apply_edits, TextEdit};
-use wrl_scene::encode::{encode_tree, EncodeOptions, Predictor};
+use wrl_scene::encode::{encode_tree, EncodeOptions, MeshFormat, Predictor};
 use wrl_scene::extract::find_nodes;
 use wrl_scene::syntax_view::{FieldView, NodeView, Value};
 use wrl_syntax::{numbers, LineIndex, TokenKind, Tree};
@@ -37,6 +38,8 @@ enum FieldType {
     SfInt32,
     SfFloat,
     SfBool,
+    /// A string, passed as its characters between the quotes (as the Rust reader takes them).
+    SfString,
     MfInt32,
     MfFloat,
     /// An SFNode holding `node_type` whose `array` (float numbers) is passed flat.
@@ -71,6 +74,7 @@ fn field_type(node_type: &str, field: &str) -> Option<FieldType> {
             "pos" | "tex" => SfFloat,
             "pred" | "iso" | "nrm" => SfInt32,
             "colorPerVertex" | "normalPerVertex" => SfBool,
+            "data" => SfString,
             _ => return None,
         },
         (_, "key") | (_, "keyValue") => MfFloat,
@@ -180,6 +184,22 @@ fn field_input(f: &FieldView<'_>, name: &str, ty: FieldType) -> Result<Json, Str
                     .map(|w| browser_f32(w).map(float_json))
                     .collect::<Result<_, _>>()?,
             )
+        }
+        FieldType::SfString => {
+            let Value::Sf(n) = value else {
+                return Err(format!("{name} must be a string"));
+            };
+            let tokens: Vec<_> = n.significant_tokens().collect();
+            match tokens.as_slice() {
+                [t] if t.text().len() >= 2
+                    && t.text().starts_with(b"\"")
+                    && t.text().ends_with(b"\"") =>
+                {
+                    let inner = &t.text()[1..t.text().len() - 1];
+                    Json::String(String::from_utf8_lossy(inner).into_owned())
+                }
+                _ => return Err(format!("{name} must be a string")),
+            }
         }
         FieldType::SfBool => {
             let Value::Sf(n) = value else {
@@ -510,6 +530,13 @@ pub fn option_sets() -> Vec<(&'static str, EncodeOptions)> {
             "parallelogram",
             EncodeOptions {
                 predictor: Some(Predictor::Parallelogram),
+                ..base.clone()
+            },
+        ),
+        (
+            "format-3",
+            EncodeOptions {
+                format: MeshFormat::Version3,
                 ..base
             },
         ),
@@ -622,6 +649,7 @@ pub fn write_all(
 }
 
 pub mod cases;
+pub mod version3;
 
 /// The node that holds `field` (as in [`set_field`]) of the first node of `node_type`, and the
 /// field's name there; `None` when `field` is `prop.array` and `prop` holds no node.

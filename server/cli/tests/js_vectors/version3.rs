@@ -1,0 +1,190 @@
+//! Version 3 nodes (docs/coded-format.md §14) for the vectors: the worked example, and coded
+//! nodes whose `data` is cut short, has characters changed or added, or carries changed bytes
+//! (valid base64 of a corrupt stream), and whose other fields break the rules of §14.6. The
+//! Rust decoder says which of them decode; the JavaScript decoders must agree.
+
+use super::cases::{
+    encode, mesh_scene, plain_cube_attributes, plain_grid, Rng, IFS, PLAIN_CUBE, PLAIN_SEAM,
+};
+use super::{option_sets, remove_field, set_field, VectorFile};
+use wrl_codec::entropy::base64;
+
+/// The cube of §14.7, as printed there.
+pub const SPEC_CUBE: &str = "DEF Box-FACES CodedIndexedFaceSet {
+  version 3
+  coord DEF Box-COORD Coordinate { point [1.0 0.0 1.0] }
+  data \"7cTZvUgbJ4stVMXM6QQA\"
+  pos 1.0
+}";
+
+/// The text of the `data` string of the first coded mesh.
+fn data_of(text: &str) -> String {
+    let start = text.find("data \"").expect("a data field") + 6;
+    let len = text[start..].find('"').expect("the string's end");
+    text[start..start + len].to_string()
+}
+
+fn with_data(text: &str, data: &str) -> String {
+    set_field(text, IFS, "data", &format!("\"{data}\""))
+}
+
+pub fn add_cases(v: &mut VectorFile) {
+    let format_3 = option_sets()
+        .into_iter()
+        .find(|(s, _)| *s == "format-3")
+        .expect("a format-3 option set")
+        .1;
+    let coded = |plain: &str| {
+        let t = String::from_utf8(encode(mesh_scene(plain).as_bytes(), &format_3)).unwrap();
+        assert!(t.contains("version 3"), "{t}");
+        t
+    };
+    let bases = [
+        ("cube", mesh_scene(SPEC_CUBE)),
+        ("seam", coded(PLAIN_SEAM)),
+        ("grid normals", coded(&plain_cube_attributes(true, true))),
+        ("quad grid", coded(&plain_grid(6, 5, false))),
+        ("triangle grid", coded(&plain_grid(5, 5, true))),
+    ];
+    let mut rng = Rng(0x5851_f42d_4c95_7f2d);
+    for (name, base) in &bases {
+        let data = data_of(base);
+        for cut in 0..data.len() {
+            v.add_case(
+                &format!("version 3 {name}: data cut to {cut} characters"),
+                with_data(base, &data[..cut]).as_bytes(),
+                true,
+            );
+        }
+        for extra in ["A", "AA", "AAA", "AAAA", "AAAAAA", "/w"] {
+            v.add_case(
+                &format!("version 3 {name}: data with {extra} added"),
+                with_data(base, &format!("{data}{extra}")).as_bytes(),
+                true,
+            );
+        }
+        for (at, c) in [
+            (0, '='),
+            (data.len() / 2, ' '),
+            (data.len() - 1, '-'),
+            (1, '*'),
+        ] {
+            let mut d: Vec<char> = data.chars().collect();
+            d[at] = c;
+            let d: String = d.into_iter().collect();
+            v.add_case(
+                &format!("version 3 {name}: data character {at} is {c:?}"),
+                with_data(base, &d).as_bytes(),
+                true,
+            );
+        }
+        // The last character with bits beyond the last byte.
+        let last = data.chars().last().unwrap();
+        let changed = if last == 'B' { 'A' } else { 'B' };
+        v.add_case(
+            &format!("version 3 {name}: last character {changed}"),
+            with_data(base, &format!("{}{changed}", &data[..data.len() - 1])).as_bytes(),
+            true,
+        );
+        // Valid base64 of changed bytes: the range decoder reads other decisions, counts and
+        // values, and ends in the wrong place (or, rarely, decodes another mesh).
+        let bytes = base64::decode(&data).expect("the encoder writes base64");
+        for k in 0..60 {
+            let mut b = bytes.clone();
+            for _ in 0..=k % 3 {
+                let at = rng.below(b.len() as u64) as usize;
+                b[at] ^= 1 << rng.below(8);
+            }
+            v.add_case(
+                &format!("version 3 {name}: data bytes changed #{k}"),
+                with_data(base, &base64::encode(&b)).as_bytes(),
+                true,
+            );
+        }
+        for cut in 1..bytes.len().min(8) {
+            v.add_case(
+                &format!("version 3 {name}: data without its last {cut} bytes"),
+                with_data(base, &base64::encode(&bytes[..bytes.len() - cut])).as_bytes(),
+                true,
+            );
+        }
+        for tail in [&[0u8][..], &[0, 0], &[0xff]] {
+            let mut b = bytes.clone();
+            b.extend_from_slice(tail);
+            v.add_case(
+                &format!("version 3 {name}: data with {} bytes added", tail.len()),
+                with_data(base, &base64::encode(&b)).as_bytes(),
+                true,
+            );
+        }
+    }
+    let cube = mesh_scene(SPEC_CUBE);
+    for (name, text) in [
+        (
+            "coordIndex not empty",
+            set_field(&cube, IFS, "coordIndex", "[2 1 1 4 1 1 4 1 4 1 4 4 4]"),
+        ),
+        (
+            "texCoordIndex not empty",
+            set_field(&cube, IFS, "texCoordIndex", "[0]"),
+        ),
+        ("no data", remove_field(&cube, IFS, "data")),
+        ("empty data", with_data(&cube, "")),
+        ("an empty stream (AAAAAA)", with_data(&cube, "AAAAAA")),
+        ("data in version 2", set_field(&cube, IFS, "version", "2")),
+        ("data in version 1", set_field(&cube, IFS, "version", "1")),
+        ("version 4", set_field(&cube, IFS, "version", "4")),
+        (
+            "residuals before the anchor",
+            set_field(&cube, IFS, "coord.point", "[0 0 0 1.0 0.0 1.0]"),
+        ),
+        ("no anchor", set_field(&cube, IFS, "coord.point", "[]")),
+        (
+            "pos 0 with residuals in data",
+            set_field(&cube, IFS, "pos", "0"),
+        ),
+        ("no coord", remove_field(&cube, IFS, "coord")),
+    ] {
+        v.add_case(&format!("version 3: {name}"), text.as_bytes(), true);
+    }
+    let normals = &bases[2].1;
+    let seam = &bases[1].1;
+    for (name, text) in [
+        (
+            "grid normals with nrm 0",
+            set_field(normals, IFS, "nrm", "0"),
+        ),
+        (
+            "grid normals and a vector",
+            set_field(normals, IFS, "normal.vector", "[1 0 0]"),
+        ),
+        (
+            "grid normals without a Normal",
+            remove_field(normals, IFS, "normal"),
+        ),
+        (
+            "texture residuals with tex 0",
+            set_field(seam, IFS, "tex", "0"),
+        ),
+        (
+            "texture bits without texCoord",
+            remove_field(seam, IFS, "texCoord"),
+        ),
+    ] {
+        v.add_case(&format!("version 3: {name}"), text.as_bytes(), true);
+    }
+    // Plain version 3 streams for PLAIN_CUBE under every option set but format-3 itself (those
+    // are in spec.jsonl): version 3 of each coded form.
+    for (set, options) in option_sets() {
+        let options = wrl_scene::encode::EncodeOptions {
+            format: wrl_scene::encode::MeshFormat::Version3,
+            ..options
+        };
+        v.add_scene(
+            "version 3 cube",
+            set,
+            &encode(mesh_scene(PLAIN_CUBE).as_bytes(), &options),
+            false,
+        );
+    }
+}
