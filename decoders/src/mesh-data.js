@@ -3,85 +3,74 @@
 // are range coded into the base64 string `data`. meshUnpack(f) returns the fields of a version 3
 // node with them put back where version 2 has them, for the version 2 decoder to take on, and
 // the fields of any other node as they are.
+//
+// Only the residuals' limit (2^24) is checked here. The other limits of §14.4–§14.5 need no
+// check of their own: a count beyond 1024 a byte runs out of bytes ("truncated"), and a label
+// or normal out of range fails the version 2 checks of the loops and grids it ends up in. So
+// every loop ends with the input, and arrays grow one decoded element at a time.
 function meshUnpack(f) {
-  var g = {}, L = [], B = [], total = 0, d, limit, P, T, N, m, n, a, b, c, o, v, k;
+  var g = {}, L = [], B = [], m, n, a, b, c, o, v, k;
   function fail(m) {
     throw Error(m);
   }
-  function bad(m) {
-    fail('data: ' + m);
-  }
-  // The number of elements of a section (per numbers each); all sections together hold at
-  // most 1024 numbers a byte (§14.5), so nothing grows beyond the input.
-  function count(per) {
-    var n = d.uint(contexts(65), 0, limit);
-    if ((total += n * per) > limit) bad('its counts exceed what a stream of its length can hold');
-    return n;
-  }
-  // A section of vectors of D numbers. Number j has the signed model of its coordinate and of
-  // the bit length (capped at 12) of the magnitudes of numbers j − D and j − 1 as coded (the
-  // same coordinate of the previous vector, the coordinate before). With sum, the coded
-  // numbers are differences from the previous vector. Magnitudes at most max.
-  function vectors(D, max, sum) {
-    var n = count(D) * D, out = [], q = [], m = [], j, k, s, v;
-    for (k = 0; k < D * 13; k++) m.push(contexts(67));
+  // A section: a count, then that many vectors of D numbers. Number j has the signed model of
+  // its coordinate and of the bit length (at most 12) of |number j − D| + |number j − 1| as
+  // coded (the same coordinate of the previous vector, the number before). With sum, the coded
+  // numbers are differences from the previous vector.
+  function vectors(D, sum) {
+    var n = rcUint(rcContexts(65), 0) * D, out = [], q = [], m = [], j, k, s, v;
+    for (k = 0; k < D * 13; k++) m.push(rcContexts(67));
     for (j = 0; j < n; j++) {
       s = (q[j - D] || 0) + (q[j - 1] || 0);
-      for (k = 0; k < 12 && s >> k; k++);
-      q.push((v = d.sint(m[(j % D) * 13 + k], max)) < 0 ? -v : v);
-      out.push((v += sum ? out[j - D] || 0 : 0));
-      if (v > max || v < -max) bad('a normal grid value is out of range');
+      for (k = 0; k < 12 && s >= 1 << k; k++);
+      q.push((v = rcInt(m[(j % D) * 13 + k], 16777216)) < 0 ? -v : v);
+      out.push(sum ? (out[j - D] || 0) + v : v);
     }
     return out;
   }
   // A point array a with step st: on a grid it holds only its anchor, and the residuals r go
-  // before it; otherwise r must be empty.
+  // before it; otherwise there are none.
   function anchored(a, st, r, D, name) {
     if (a && Math.fround(st || 0)) {
-      if (a.length != D) fail(name + ': holds residuals in version 3 (they are in data; the array holds the anchor)');
+      if (a.length != D) fail(name + ': not only the anchor in version 3');
       for (var i = 0; i < D; i++) r.push(a[i]);
       return r;
     }
-    if (r.length) fail(name + ': data holds residuals for an array that is not on a grid');
+    if (r.length) fail(name + ': not on a grid, but residuals in data');
     return a;
   }
 
   if (f.version !== 3) {
-    if (f.data) bad('only a version 3 node has a data field');
+    if (f.data) fail('data: not in version 3');
     return f;
   }
-  if ((f.coordIndex || []).length || (f.texCoordIndex || []).length) fail('coordIndex, texCoordIndex: must be empty in version 3 (their values are in data)');
-  if (!f.data) bad('a version 3 node needs its data field');
-  d = rangeDecoder(f.data, bad);
-  limit = Math.min(d.bytes * 1024, 4294967295);
+  if ((f.coordIndex || []).length + (f.texCoordIndex || []).length) fail('coordIndex, texCoordIndex: not empty in version 3');
+  rcStart(f.data || '');
   // Labels: the class (R F L E S H M) in up to six decisions, with contexts by the classes of
-  // the two labels before; then a face's size by the previous face's (3, 4, more), a hole's,
-  // and the three numbers of an M. All models in m: the class decisions at 0 … 293, the
-  // unsigned models from 294 on.
-  for (n = count(1), m = contexts(749), a = b = 3, o = 0; n--; a = b, b = c) {
+  // the two labels before (E E at first); then a face's size by the previous face's (3, 4,
+  // more), a hole's, and the three numbers of an M. The class decisions are m[0 … 293], the
+  // unsigned models m[294 …].
+  for (n = rcUint(rcContexts(65), 0), m = rcContexts(749), a = b = 3, o = 0; n--; a = b, b = c) {
     k = (a * 7 + b) * 6;
-    for (c = 0; c < 5 && d.bit(m, k + c); ) c++;
-    if (c > 4) c += d.bit(m, k + 5);
-    if (c == 1) L.push((v = d.uint(m, 294 + 65 * o, 2147483644)) + 3), (o = v < 2 ? v : 2);
-    else if (c == 5) L.push(-3 - d.uint(m, 489, 2147483644));
-    else if (c > 5) L.push(-2, d.uint(m, 554, 2147483647), d.uint(m, 619, 2147483647), d.uint(m, 684, 2147483647));
+    for (c = 0; c < 5 && rcBit(m, k + c); ) c++;
+    if (c > 4) c += rcBit(m, k + 5);
+    if (c == 1) L.push((v = rcUint(m, 294 + 65 * o)) + 3), (o = v < 2 ? v : 2);
+    else if (c == 5) L.push(-3 - rcUint(m, 489));
+    else if (c > 5) L.push(-2, rcUint(m, 554), rcUint(m, 619), rcUint(m, 684));
     else L.push([1, 0, -1, 2, 0][c]);
   }
-  P = vectors(3, 16777216);
-  T = vectors(2, 16777216);
+  g.coord = anchored(f.coord, f.pos, vectors(3), 3, 'coord.point');
+  g.texCoord = anchored(f.texCoord, f.tex, vectors(2), 2, 'texCoord.point');
   // Texture bits, each with the context of the two bits before it.
-  for (n = count(1), m = contexts(4), k = 0; n--; k = (k * 2 + v) % 4) B.push((v = d.bit(m, k)));
-  N = vectors(3, 4194304, 1);
-  d.end();
-
-  for (k in f) g[k] = f[k];
+  for (n = rcUint(rcContexts(65), 0), m = rcContexts(4), k = 0; n--; k = (k * 2 + v) % 4) B.push((v = rcBit(m, k)));
+  a = vectors(3, 1);
+  rcEnd();
+  if (f.nrm && f.normal) {
+    if (f.normal.length) fail('normal.vector: not empty in version 3');
+    g.normal = a;
+  } else if (a.length) fail('data: normals without nrm');
+  for (k in f) if (!(k in g)) g[k] = f[k];
   g.coordIndex = L;
   g.texCoordIndex = B;
-  g.coord = anchored(f.coord, f.pos, P, 3, 'coord.point');
-  g.texCoord = anchored(f.texCoord, f.tex, T, 2, 'texCoord.point');
-  if (f.nrm && f.normal) {
-    if (f.normal.length) fail('normal.vector: must be empty in version 3 with nrm (the grid vectors are in data)');
-    g.normal = N;
-  } else if (N.length) bad('holds grid normals, but the node has no Normal node with nrm');
   return g;
 }

@@ -1,8 +1,9 @@
-// JavaScript-only checks of the interpolator decoders, no vectors needed:
+// JavaScript-only checks of the decoders, no vectors needed:
 //   node decoders/test/edge-cases.js
 // - the number rules (round half away from zero, exact floor division, the key prediction with
 //   |last - cur| beyond 2^53) against a BigInt reference;
 // - random key fields against the same reference;
+// - version 3: damaged data (cut, changed, lengthened) gives a mesh or an Error;
 // - corrupt inputs (random mutations of valid nodes): the decoder returns f32 arrays no longer
 //   than the input or throws an Error; it never throws anything else. (Every loop of the
 //   decoders is bounded by the input's length, so a call cannot hang.)
@@ -178,6 +179,43 @@ test('corrupt nodes give f32 arrays or an Error, nothing else', function () {
     if (!fine || !allF32(r.out.key) || !allF32(r.out.keyValue)) assert.fail(s[0] + ' ' + JSON.stringify(f) + ' gave ' + JSON.stringify(r.out));
   }
   assert.ok(errors > 1000 && errors < 29000, errors + ' errors of 30000');
+});
+
+// Version 3: random damage to the data of the worked example (docs/coded-format.md §14.7).
+// The mesh decoder reads data by the range decoder: every outcome is a mesh or an Error, and
+// its time is bounded by the text (a count is never trusted: it runs out of bytes).
+var meshContext = vm.createContext({});
+var meshCore = new vm.Script(sources.enclosed(sources.coreFiles('CodedIndexedFaceSet'), ['decodeCodedIndexedFaceSet']), { filename: 'mesh-core.js' }).runInContext(meshContext);
+var MeshError = new vm.Script('Error').runInContext(meshContext);
+var CUBE_V3 = { version: 3, coord: [1, 0, 1], data: '7cTZvUgbJ4stVMXM6QQA', pos: 1 };
+var BASE64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
+
+test('version 3: the worked example decodes, and damaged data gives a mesh or an Error', function () {
+  var r = meshCore.decodeCodedIndexedFaceSet(CUBE_V3);
+  // The cube: 6 quads on 8 points.
+  assert.strictEqual(r.coordIndex.length, 30);
+  assert.strictEqual(r.coordIndex.filter(function (i) { return i === -1; }).length, 6);
+  assert.strictEqual(r.coord.length, 24);
+  var decoded = 0, errors = 0;
+  for (var n = 0; n < 20000; n++) {
+    var d = CUBE_V3.data.split(''), op = rint(0, 3), k;
+    for (k = rint(1, 3); k-- > 0; ) {
+      if (op === 0) d.splice(rint(0, d.length), rint(0, 4));
+      else if (op === 1) d[rint(0, d.length - 1)] = BASE64.charAt(rint(0, 63));
+      else if (op === 2) d.splice(rint(0, d.length), 0, BASE64.charAt(rint(0, 63)).repeat(rint(1, 300)));
+      else d[rint(0, d.length - 1)] = String.fromCharCode(rint(0, 200));
+    }
+    var f = Object.assign({}, CUBE_V3, { data: d.join('') });
+    try {
+      r = meshCore.decodeCodedIndexedFaceSet(f);
+      decoded++;
+      assert.ok(r.coordIndex.length <= 4 * 8 * f.data.length && r.coord.length % 3 === 0, JSON.stringify(f));
+    } catch (e) {
+      if (!(e instanceof MeshError && typeof e.message === 'string' && e.message.length)) assert.fail(JSON.stringify(f) + ' threw ' + e);
+      errors++;
+    }
+  }
+  assert.ok(errors > 15000, errors + ' errors of 20000');
 });
 
 test('half-way roundings, negative keys and the largest residuals', function () {

@@ -128,22 +128,13 @@ struct CodingArgs {
     /// `none` (empty PROTO bodies: only wrlc decodes the file).
     #[arg(long, default_value = "embed", value_parser = Decoders::parse)]
     decoders: Decoders,
-    /// Coded format version of the meshes: 1, 2, 3, or auto (per node the smaller after gzip;
-    /// version 3 only with --decoders none, since the browser decoders read 1 and 2 only).
+    /// Coded format version of the meshes: 1, 2, 3, or auto (per node the smaller after gzip of
+    /// its version 2 and version 3 forms). The browser decoders read all three.
     #[arg(long, default_value = "auto", value_parser = |s: &str| s.parse::<MeshFormat>())]
     format: MeshFormat,
 }
 
 impl CodingArgs {
-    /// Version 3 has no browser decoder yet: a file whose decoders travel with it would not
-    /// play in a browser.
-    fn check(&self) -> Result<(), String> {
-        if self.format == MeshFormat::Version3 && self.decoders != Decoders::None {
-            return Err("--format 3: the browser decoders do not read version 3 yet; add --decoders none (only wrlc decodes such a file)".into());
-        }
-        Ok(())
-    }
-
     fn options(&self, only: Option<Only>) -> EncodeOptions {
         EncodeOptions {
             meshes: only != Some(Only::Interpolators),
@@ -246,12 +237,6 @@ fn main() {
             format,
             strict,
         } => check_cmd::run(&files, format, strict),
-        Command::Encode { coding, .. } | Command::Stats { coding, .. }
-            if coding.check().is_err() =>
-        {
-            eprintln!("wrlc: {}", coding.check().unwrap_err());
-            2
-        }
         Command::Encode {
             io,
             coding,

@@ -16,6 +16,8 @@
 //! - no decoder reports an error in the console (`CodedIndexedFaceSet: ...`), and the coded scene
 //!   gives no Script error that the original does not give.
 //!
+//! - coded with `--format 3` (every mesh in version 3), the scene renders exactly like the plain
+//!   scene of the default coding (version 3 decodes to the same arrays as version 2);
 //! - coded with `--decoders extern:wrlc-decoders.wrl` beside the file `wrlc decoders` writes, the
 //!   scene renders like the embedded one (exactly, but where coded interpolators get events while
 //!   the scene loads, which an EXTERNPROTO not yet loaded drops: `events_at_load`).
@@ -318,6 +320,16 @@ fn run() -> Option<Value> {
             "-o",
             path("lossless").to_str().unwrap(),
         ]);
+        // Every mesh in version 3 (its streams range coded in `data`); it decodes to the same
+        // plain scene as the default coding, which picks version 2 or 3 per node.
+        wrlc(&[
+            "encode",
+            "--format",
+            "3",
+            original_str,
+            "-o",
+            path("format-3").to_str().unwrap(),
+        ]);
         // The decoders hosted once beside the scene (EXTERNPROTO), written below.
         wrlc(&[
             "encode",
@@ -345,10 +357,12 @@ fn run() -> Option<Value> {
             );
         }
         renders.push(json!({"label": "coded-extern", "file": path("extern")}));
+        renders.push(json!({"label": "coded-format-3", "file": path("format-3")}));
         let mut comparisons = vec![
             json!({"a": "decoded-default", "b": "coded-default", "threshold": 0}),
             json!({"a": "decoded-default", "b": "coded-extern",
                    "threshold": if s.events_at_load.is_some() { LOSSY_THRESHOLD } else { 0 }}),
+            json!({"a": "decoded-default", "b": "coded-format-3", "threshold": 0}),
             json!({"a": "decoded-lossless", "b": "coded-lossless", "threshold": 0}),
             json!({"a": "original", "b": "coded-default", "threshold": LOSSY_THRESHOLD}),
             json!({"a": "original", "b": "coded-lossless", "threshold": 0}),
@@ -543,6 +557,7 @@ fn failures(report: &Value, check: Check) -> Vec<String> {
                     }
                     ("decoded-default", "coded-default")
                     | ("decoded-default", "coded-extern")
+                    | ("decoded-default", "coded-format-3")
                     | ("decoded-lossless", "coded-lossless")
                     | ("emptied", "corrupt-coded")
                         if changed > slack =>

@@ -100,15 +100,9 @@ fn encode_to_stdout_reports_refusals_and_decodes_back() {
 }
 
 #[test]
-fn format_3_needs_decoders_none_and_decodes_back_like_format_2() {
-    // (A file, not stdin: the refusal comes before any input is read.)
-    let file = temp("format-3").join("scene.wrl");
-    std::fs::write(&file, scene()).unwrap();
-    let (code, _, stderr) = wrlc(&["encode", "--format", "3", file.to_str().unwrap()], b"");
-    assert_eq!(code, 2);
-    assert!(stderr.contains("--decoders none"), "{stderr}");
-    let decoded = |format: &str| {
-        let args = ["encode", "--format", format, "--decoders", "none", "-"];
+fn format_3_with_any_decoders_decodes_back_like_format_2() {
+    let decoded = |format: &str, decoders: &str| {
+        let args = ["encode", "--format", format, "--decoders", decoders, "-"];
         let (code, coded, stderr) = wrlc(&args, scene().as_bytes());
         assert_eq!(code, 0, "{stderr}");
         let coded = String::from_utf8(coded).unwrap();
@@ -116,16 +110,28 @@ fn format_3_needs_decoders_none_and_decodes_back_like_format_2() {
         assert_eq!(code, 0, "{stderr}");
         (coded, String::from_utf8(back).unwrap())
     };
-    let (coded3, back3) = decoded("3");
-    let (coded2, back2) = decoded("2");
-    assert!(
-        coded3.contains("version 3") && coded3.contains("data \""),
-        "{coded3}"
-    );
+    let (coded2, back2) = decoded("2", "none");
     assert!(!coded2.contains("version 3"), "{coded2}");
     // The same values; version 3 gives coordIndex back on a line of its own.
     let words = |t: &str| t.split_whitespace().map(str::to_string).collect::<Vec<_>>();
-    assert_eq!(words(&back3), words(&back2));
+    for decoders in [
+        "none",
+        "embed",
+        "extern:https://example.org/wrlc-decoders.wrl",
+    ] {
+        let (coded3, back3) = decoded("3", decoders);
+        assert!(
+            coded3.contains("version 3") && coded3.contains("data \""),
+            "{coded3}"
+        );
+        // With decoders, the mesh decoder's Script reads data.
+        assert_eq!(
+            coded3.contains("field SFString data IS data"),
+            decoders == "embed",
+            "{coded3}"
+        );
+        assert_eq!(words(&back3), words(&back2), "--decoders {decoders}");
+    }
 }
 
 #[test]

@@ -444,12 +444,8 @@ fn version_3_choice(ctx: &Context<'_>) -> Version3 {
     }
     match ctx.options.format {
         MeshFormat::Version3 => Version3::Always,
-        // The browser decoders read versions 1 and 2 only: a file whose decoders travel with
-        // it (embedded or external) must not get nodes they cannot decode.
-        MeshFormat::Auto if ctx.options.decoders == crate::coded::protos::Decoders::None => {
-            Version3::IfSmaller
-        }
-        _ => Version3::Never,
+        MeshFormat::Auto => Version3::IfSmaller,
+        MeshFormat::Version1 | MeshFormat::Version2 => Version3::Never,
     }
 }
 
@@ -829,15 +825,13 @@ mod tests {
     }
 
     #[test]
-    fn auto_writes_version_3_only_where_no_browser_decoder_comes_with_the_file() {
+    fn auto_writes_version_3_where_it_is_smaller_with_or_without_decoders() {
+        // The browser decoders read version 3, so the decoders' travel changes nothing.
         let big = format!("#VRML V2.0 utf8\n{}", bumpy_grid(30, 1.0, 0.0));
-        for (decoders, want) in [
-            (crate::coded::protos::Decoders::None, true),
-            (crate::coded::protos::Decoders::Embed, false),
-            (
-                crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
-                false,
-            ),
+        for decoders in [
+            crate::coded::protos::Decoders::None,
+            crate::coded::protos::Decoders::Embed,
+            crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
         ] {
             let (coded, _) = code(
                 &big,
@@ -846,7 +840,7 @@ mod tests {
                     ..EncodeOptions::default()
                 },
             );
-            assert_eq!(coded.contains("version 3"), want);
+            assert!(coded.contains("  version 3\n"), "{coded}");
         }
     }
 

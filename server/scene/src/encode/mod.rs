@@ -56,11 +56,9 @@ pub enum MeshFormat {
     Version1,
     /// Version 2 where a node uses its additions, else version 1.
     Version2,
-    /// Version 3 for every coded mesh (its browser decoder is not written yet: only for
-    /// `--decoders none`).
+    /// Version 3 for every coded mesh.
     Version3,
-    /// Per node, the smaller after gzip of its version 2 and version 3 forms; version 3 only
-    /// where no browser decoder travels with the file (`--decoders none`).
+    /// Per node, the smaller after gzip of its version 2 and version 3 forms.
     Auto,
 }
 
