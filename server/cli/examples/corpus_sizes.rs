@@ -82,7 +82,7 @@ fn main() {
         decoders: Decoders::None,
         ..at_12_10.clone()
     };
-    // Without decoders `--format auto` may pick version 3 per node; the next two columns force
+    // `--format auto` picks version 2 or 3 per node (with or without decoders); the next two force
     // version 2 and version 3.
     let format = |format| EncodeOptions {
         format,

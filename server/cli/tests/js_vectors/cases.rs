@@ -294,26 +294,20 @@ pub fn edge_vectors() -> VectorFile {
             &format!("[{points}]"),
         )
     };
-    let lossless = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "lossless")
-        .unwrap()
-        .1;
-    let default = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "default")
-        .unwrap()
-        .1;
-    let delta = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "delta")
-        .unwrap()
-        .1;
-    let parallelogram = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "parallelogram")
-        .unwrap()
-        .1;
+    // The option sets whose coded nodes the cases below edit field by field: in version 2,
+    // whose streams are fields (version 3 has its own cases, version3.rs).
+    let version_2 = |set: &str| wrl_scene::encode::EncodeOptions {
+        format: wrl_scene::encode::MeshFormat::Version2,
+        ..option_sets()
+            .into_iter()
+            .find(|(s, _)| *s == set)
+            .unwrap()
+            .1
+    };
+    let lossless = version_2("lossless");
+    let default = version_2("default");
+    let delta = version_2("delta");
+    let parallelogram = version_2("parallelogram");
 
     // Half-way roundings: lossless anchors exactly between two grid values (rha: away from 0).
     for (d, anchor) in [

@@ -840,7 +840,10 @@ mod tests {
                     ..EncodeOptions::default()
                 },
             );
-            assert!(coded.contains("  version 3\n"), "{coded}");
+            assert!(
+                coded.contains("{ version 3 ") && coded.contains(" data \""),
+                "{coded}"
+            );
         }
     }
 
