@@ -6,14 +6,26 @@
 // their point, color or vector field (null for NULL); an absent property takes the PROTO
 // default. Returns the fields of the plain IndexedFaceSet: coordIndex, coord, texCoord,
 // texCoordIndex, color, colorIndex, normal, normalIndex (flat f32 values; null for an absent
-// node). Throws Error(reason) for a malformed node.
+// node). `order` (§7.1) puts the vertices back in the order of the coded IndexedFaceSet; the
+// attributes that `plain` (§7.2) names are not read and come back null. Throws Error(reason)
+// for a malformed node.
 //
 // One function with its parts nested: X_ITE runs a Script inside `with (fields)`, where every
 // name that is not declared in one of the Script's own functions is looked up at run time,
 // through the fields first. Declared in here, the decoder's names (and Math's functions,
 // copied below) are plain local variables, and its loops run as fast as anywhere else.
 function decodeCodedIndexedFaceSet(f) {
-  f = meshUnpack(f);
+  var od = f.order || [], pl = f.plain || [], g = {}, j, k;
+  // plain: attribute fields passed through, per vertex and absent for the decoding.
+  for (k in f) g[k] = f[k];
+  for (j = 0; j < pl.length; j++) {
+    k = pl[j];
+    if (!/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j) fail('plain: ' + k + ' is not an attribute or repeated');
+    if ((f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not per vertex');
+    g[k] = null;
+  }
+  if (pl.length && !od.length) fail('plain: needs an order');
+  f = meshUnpack(g);
   var M = Math, abs = M.abs, floor = M.floor, round = M.round, fround = M.fround, finite = isFinite,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
     // half-edge runs to the vertex of the next corner nx[c] (below c at the last corner of a
@@ -22,7 +34,7 @@ function decodeCodedIndexedFaceSet(f) {
     fv = [], nx = [], pv = [], vc = [], nf = 0,
     ver = f.version === undefined ? 1 : f.version, iso = f.iso || 0, pred = f.pred || 0, tc = f.texCoord,
     ti = f.texCoordIndex || [], pos = step(fround(f.pos || 0), 'pos'), ts = step(fround(f.tex || 0), 'tex'), nrm = f.nrm || 0,
-    dup = f.dup || [], rm = [], x = [], w = [], cp, n, t, pts, tex, col, nor, j, k, o, c, e;
+    dup = f.dup || [], rm = [], x = [], w = [], p = [], cp, n, t, pts, tex, col, nor, o, c, e;
 
   function fail(m) {
     throw Error(m);
@@ -295,7 +307,13 @@ function decodeCodedIndexedFaceSet(f) {
         }
         for (c = M.sqrt(c), k = j; k < j + 3; k++) v.push(c ? fround((e[k] + 0) / c) : 0);
       }
-    return { v: per && !ix.length ? keep(v, 3) : v, i: ix };
+    return { v: per && !ix.length ? move(keep(v, 3), 3) : v, i: ix };
+  }
+  // The values of the vertices (D numbers each) moved to their positions p (order), if any.
+  function move(a, D) {
+    var b = a.slice(), i, d;
+    for (i = 0; i < p.length; i++) for (d = 0; d < D; d++) b[p[i] * D + d] = a[i * D + d];
+    return b;
   }
   // Without the copies' values (D numbers a point).
   function keep(a, D) {
@@ -309,6 +327,7 @@ function decodeCodedIndexedFaceSet(f) {
 
   if (ver !== 1 && ver !== 2 && ver !== 3) fail('version: ' + ver + ' is not 1, 2 or 3');
   if (nrm && ver < 2) fail('nrm: needs version 2');
+  if (od.length && ver < 2) fail('order: needs version 2');
   if (!(nrm >= 0 && nrm <= 1048576)) fail('nrm: ' + nrm + ' is not 0 to 2^20');
   if (!f.coord) fail('coord: NULL');
   if (iso < 0) fail('iso: negative');
@@ -327,6 +346,16 @@ function decodeCodedIndexedFaceSet(f) {
   for (j = 1; j < dup.length; j += 2) if (cp[(o = dup[j])]) bad(' is a copy and an original');
   for (c = 0, j = 0; j < n; j++) rm.push(cp[j] ? 0 : c++);
   for (j = 0; j < dup.length; j += 2) rm[dup[j]] = rm[dup[j + 1]];
+  // order: vertex i (of the c left) goes to position p[i], a permutation given by its gaps.
+  if (od.length) {
+    if (od.length != c) fail('order: ' + od.length + ' entries, expected ' + c);
+    for (e = fill(c, 0), o = -1, j = 0; j < c; j++) {
+      o += 1 + od[j];
+      if (!(o >= 0 && o < c) || e[o]++) fail('order[' + j + ']: ' + o + ' is out of range or repeated');
+      p.push(o);
+    }
+    for (j = 0; j < n; j++) rm[j] = p[rm[j]];
+  }
 
   col = attribute(f.color, f.colorIndex || [], f.colorPerVertex !== false, 'color', 0);
   nor = attribute(f.normal, f.normalIndex || [], f.normalPerVertex !== false, 'normal', nrm);
@@ -341,8 +370,8 @@ function decodeCodedIndexedFaceSet(f) {
   }
   return {
     coordIndex: x,
-    coord: keep(pts, 3),
-    texCoord: tex && (t ? tex : keep(tex, 2)),
+    coord: move(keep(pts, 3), 3),
+    texCoord: tex && (t ? tex : move(keep(tex, 2), 2)),
     texCoordIndex: w,
     color: col && col.v,
     colorIndex: col ? col.i : f.colorIndex || [],

@@ -18,6 +18,7 @@ var MF_TYPES = {
   MFVec3f: { dims: 3, array: Float32Array },
   MFColor: { dims: 3, array: Float32Array },
   MFRotation: { dims: 4, array: Float64Array },
+  MFString: { dims: 1, array: null },
 };
 var SF_TYPES = { SFVec2f: ['x', 'y'], SFVec3f: ['x', 'y', 'z'], SFColor: ['r', 'g', 'b'], SFRotation: ['x', 'y', 'z', 'angle'] };
 var SF_OF = { MFVec2f: 'SFVec2f', MFVec3f: 'SFVec3f', MFColor: 'SFColor', MFRotation: 'SFRotation' };
@@ -77,6 +78,7 @@ Env.prototype.makeMF = function (name) {
   MF.prototype.mfType = name;
   if (env.xite) {
     MF.prototype.getValue = function () {
+      if (!t.array) return env.flatten(this, name);
       var flat = env.flatten(this, name), cap = flat.length + 7, a = new t.array(cap), i;
       a.set(flat);
       for (i = flat.length; i < cap; i++) a[i] = t.array === Int32Array ? 12345 : NaN;
@@ -100,7 +102,7 @@ Env.prototype.mf = function (name, flat) {
 };
 
 Env.prototype.fill = function (m, name, flat) {
-  var t = MF_TYPES[name], SF = this.SF[SF_OF[name]], n = flat.length / t.dims, i, j, e, store = new t.array(flat);
+  var t = MF_TYPES[name], SF = this.SF[SF_OF[name]], n = flat.length / t.dims, i, j, e, store = t.array ? new t.array(flat) : flat.slice();
   for (i = 0; i < m.length; i++) delete m[i];
   for (i = 0; i < n; i++) {
     if (t.dims === 1) {
@@ -125,7 +127,7 @@ Env.prototype.flatten = function (v, name) {
     for (i = 0; i < n; i++) {
       e = v[i];
       if (t.dims === 1) {
-        if (typeof e !== 'number') this.problem(name + '[' + i + '] is ' + e);
+        if (typeof e !== (t.array ? 'number' : 'string')) this.problem(name + '[' + i + '] is ' + e);
         out.push(e);
       } else {
         if (!e || e.sfType !== SF_OF[name]) this.problem(name + '[' + i + '] is not an ' + SF_OF[name]);
@@ -142,15 +144,16 @@ Env.prototype.flatten = function (v, name) {
 
 Env.prototype.checked = function (out, name) {
   for (var i = 0; i < out.length; i++) {
-    if (typeof out[i] !== 'number') this.problem(name + ': entry ' + i + ' is ' + typeof out[i]);
+    if (typeof out[i] !== (name === 'MFString' ? 'string' : 'number')) this.problem(name + ': entry ' + i + ' is ' + typeof out[i]);
     if (name === 'MFInt32' && Math.floor(out[i]) !== out[i]) this.problem(name + ': entry ' + i + ' = ' + out[i] + ' is not an integer');
   }
   return out;
 };
 
 // A node with fields: { name: 'MFVec3f' | 'SFNode' }, values: { name: initial value }.
-// Reading a field gives its MF value (or node); assigning name or set_name sets it.
-Env.prototype.node = function (type, fields, values) {
+// Reading a field gives its MF value (or node); assigning name or set_name sets it. An
+// untouchable node (a plain attribute's) records any use of its fields as a problem.
+Env.prototype.node = function (type, fields, values, untouchable) {
   var env = this, state = {};
   Object.keys(fields).forEach(function (f) {
     state[f] = fields[f] === 'SFNode' ? (values && values[f]) || null : env.mf(fields[f], (values && values[f]) || []);
@@ -160,6 +163,7 @@ Env.prototype.node = function (type, fields, values) {
     get: function (t, k) {
       if (typeof k !== 'string') return undefined;
       if (k === '__node') return t;
+      if (untouchable && k !== 'toString' && k !== 'valueOf') env.problem(type + '.' + k + ' read, but the node is plain');
       if (Object.prototype.hasOwnProperty.call(fields, k)) return state[k];
       if (/^set_/.test(k)) return undefined;
       if (k === 'toString' || k === 'valueOf') return function () {
@@ -169,6 +173,7 @@ Env.prototype.node = function (type, fields, values) {
     },
     set: function (t, k, v) {
       var f = typeof k === 'string' ? k.replace(/^set_/, '') : k;
+      if (untouchable) env.problem(type + '.' + String(k) + ' written, but the node is plain');
       if (!Object.prototype.hasOwnProperty.call(fields, f)) env.problem(type + ' has no field ' + String(k));
       if (fields[f] === 'SFNode') {
         if (v !== null && !(v && v.__node)) env.problem(type + '.' + f + ': assigned a non-node');

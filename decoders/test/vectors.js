@@ -114,36 +114,37 @@ function runCore(type, input) {
 
 // Script globals and nodes for a vector, per type.
 var PROTO_DEFAULTS = {
-  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
+  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], order: [], plain: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
   CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0 },
   CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0 },
 };
 var MESH_NODES = { coord: ['Coordinate', 'point', 'MFVec3f'], texCoord: ['TextureCoordinate', 'point', 'MFVec2f'], color: ['Color', 'color', 'MFColor'], normal: ['Normal', 'vector', 'MFVec3f'] };
-var MESH_MF = { coordIndex: 1, texCoordIndex: 1, dup: 1, colorIndex: 1, normalIndex: 1 };
+var MESH_MF = { coordIndex: 'MFInt32', texCoordIndex: 'MFInt32', dup: 'MFInt32', order: 'MFInt32', plain: 'MFString', colorIndex: 'MFInt32', normalIndex: 'MFInt32' };
 
+// The Script's fields as the PROTO body gives them: the coded node's Coordinate as the Script
+// field coord; its texCoord, color and normal as the nodes of the body's IndexedFaceSet ifs
+// (IS'd there), which has no coord until the Script gives it one. A plain attribute is an
+// untouchable node (any use is a problem), whatever "in" holds for it.
 function setUp(env, type, input) {
-  var g = {}, d = PROTO_DEFAULTS[type], names = Object.keys(d), out = {};
+  var g = {}, d = PROTO_DEFAULTS[type], names = Object.keys(d), held = {};
   names.forEach(function (n) {
     g[n] = input[n] === undefined ? d[n] : input[n];
   });
+  g.__plain = g.plain || [];
   if (type === 'CodedIndexedFaceSet') {
     Object.keys(MESH_NODES).forEach(function (n) {
-      var m = MESH_NODES[n], fields = {}, values = {};
+      var m = MESH_NODES[n], fields = {}, values = {}, plain = n !== 'coord' && g.__plain.indexOf(n) >= 0;
       fields[m[1]] = m[2];
-      values[m[1]] = g[n];
-      g[n] = g[n] === null ? null : env.node(m[0], fields, values);
-      var outFields = {};
-      outFields[m[1]] = m[2];
-      out[n] = env.node(m[0], outFields);
+      values[m[1]] = g[n] || [];
+      held[n] = g[n] === null && !plain ? null : env.node(m[0], fields, values, plain);
+      delete g[n];
     });
     Object.keys(MESH_MF).forEach(function (n) {
-      g[n] = env.mf('MFInt32', g[n]);
+      g[n] = env.mf(MESH_MF[n], g[n]);
     });
-    g.outCoord = out.coord;
-    g.outTexCoord = out.texCoord;
-    g.outColor = out.color;
-    g.outNormal = out.normal;
-    g.ifs = env.node('IndexedFaceSet', { coord: 'SFNode', coordIndex: 'MFInt32', texCoord: 'SFNode', texCoordIndex: 'MFInt32', color: 'SFNode', colorIndex: 'MFInt32', normal: 'SFNode', normalIndex: 'MFInt32' }, { coord: out.coord });
+    g.coord = held.coord;
+    g.ifs = env.node('IndexedFaceSet', { coord: 'SFNode', coordIndex: 'MFInt32', texCoord: 'SFNode', texCoordIndex: 'MFInt32', color: 'SFNode', colorIndex: 'MFInt32', normal: 'SFNode', normalIndex: 'MFInt32' }, { texCoord: held.texCoord, color: held.color, normal: held.normal });
+    g.__held = held;
   } else {
     var kv = type === 'CodedPositionInterpolator' ? 'MFVec3f' : 'MFRotation';
     g.key = env.mf('MFFloat', g.key);
@@ -153,17 +154,20 @@ function setUp(env, type, input) {
   return g;
 }
 
-// What the Script left in its nodes, in the shape of "out".
+// What the Script left in its nodes, in the shape of "out" (a plain attribute as null, as the
+// Rust decoder gives it). The attribute nodes must still be those the IndexedFaceSet held, and
+// its coord the coded node's Coordinate: the values are written in place.
 function results(env, type, g) {
   if (type !== 'CodedIndexedFaceSet') return { key: env.values(g.interp, 'key'), keyValue: env.values(g.interp, 'keyValue') };
   var ifs = g.ifs, r = {};
   r.coordIndex = env.values(ifs, 'coordIndex');
   r.coord = ifs.coord ? env.values(ifs.coord, 'point') : null;
-  if (ifs.coord && ifs.coord !== g.outCoord) env.problems.push('ifs.coord is not outCoord');
+  if (ifs.coord && ifs.coord !== g.__held.coord) env.problems.push('ifs.coord is not the coded node\'s Coordinate');
   Object.keys(MESH_NODES).forEach(function (n) {
     if (n === 'coord') return;
     var node = ifs[n];
-    r[n] = node ? env.values(node, MESH_NODES[n][1]) : null;
+    if (node !== g.__held[n]) env.problems.push('ifs.' + n + ' is not the node it held');
+    r[n] = node && g.__plain.indexOf(n) < 0 ? env.values(node, MESH_NODES[n][1]) : null;
     r[n + 'Index'] = env.values(ifs, n + 'Index');
   });
   return r;
@@ -199,7 +203,7 @@ function runDist(type, flavour, input) {
     return { problem: 'the test could not set up the Script: ' + (e && e.message) };
   }
   Object.keys(g).forEach(function (n) {
-    d.ctx[n] = g[n];
+    if (!/^__/.test(n)) d.ctx[n] = g[n];
   });
   try {
     d.call.runInContext(d.ctx, opts.timeout ? { timeout: opts.timeout } : {});
@@ -217,9 +221,11 @@ function runDist(type, flavour, input) {
   return { out: out, printed: env.printed.slice() };
 }
 
+// A node that did not decode: no coord, and no index written (its attribute nodes are the
+// instance's, left as they were).
 function isEmptyOut(out) {
   return Object.keys(out).every(function (k) {
-    return out[k] === null || out[k].length === 0;
+    return out[k] === null || out[k].length === 0 || (MESH_NODES[k] && k !== 'coord');
   });
 }
 

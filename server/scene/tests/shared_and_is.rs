@@ -161,53 +161,55 @@ Group {{ children [ USE P ] }}
     assert_eq!(round_trip(&src), [Ok(()), Ok(())]);
 }
 
-/// A ROUTE to an event of the mesh or of its Coordinate, or from them (the event would carry
-/// coded values), leaves the mesh as it is; so does one to or from an interpolator's key or
-/// keyValue. Its pass-through events are fine.
+/// A ROUTE to an event of the mesh, or from it (the event would carry coded values), leaves the
+/// mesh as it is; so does one to or from an interpolator's key or keyValue. A ROUTE to or from
+/// the mesh's Coordinate is fine: the mesh keeps its vertex order (`order`, §7.1), and the
+/// decoders, wrlc's and the browsers', write the points back into that Coordinate in that order.
+/// Pass-through events are fine.
 #[test]
 fn routes_into_or_out_of_coded_arrays_leave_the_node_as_written() {
     let script = "DEF S Script { eventOut MFInt32 ci eventOut MFVec3f pts eventIn MFVec3f seen eventIn MFFloat keys url \"javascript:function initialize() {}\" }";
     let cases = [
         (
             format!("Shape {{ geometry {} }}\nROUTE S.ci TO M.set_coordIndex", cube("DEF M ", "")),
-            "routed",
+            Err("routed"),
         ),
         (
             format!(
                 "Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nROUTE S.pts TO C.set_point"
             ),
-            "shared",
+            Ok(()),
         ),
         (
             format!(
                 "Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nROUTE C.point_changed TO S.seen"
             ),
-            "shared",
+            Ok(()),
         ),
         (
             format!(
                 "Shape {{ geometry {} }}\nShape {{ geometry DEF N IndexedFaceSet {{ }} }}\nROUTE M.coord_changed TO N.set_coord",
                 cube("DEF M ", "")
             ),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE P.keyValue_changed TO S.seen"),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE P.key_changed TO S.keys"),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE S.pts TO P.set_keyValue"),
-            "routed",
+            Err("routed"),
         ),
     ];
     for (body, code) in cases {
         let src = format!("#VRML V2.0 utf8\n{script}\n{body}\n");
         let outcomes = round_trip(&src);
-        assert_eq!(outcomes[0], Err(code), "{body}");
+        assert_eq!(outcomes[0], code, "{body}");
     }
     // Pass-through events: coded.
     let src = format!("#VRML V2.0 utf8\nDEF T Transform {{ }}\nDEF Z TimeSensor {{ }}\nDEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE Z.fraction_changed TO P.set_fraction\nROUTE P.value_changed TO T.set_translation\n");
@@ -254,7 +256,8 @@ fn fields_bound_with_is_leave_the_node_as_written() {
 
 /// A per-vertex texCoord, color or normal bound with IS is left as written (`plain`,
 /// docs/coded-format.md §7.2) and the mesh keeps its vertex order, so the values each instance
-/// gives still belong to the same vertices; only where wrlc is the decoder.
+/// gives still belong to the same vertices; with any decoders (the browser decoders read
+/// `order` and `plain` too).
 #[test]
 fn attributes_bound_with_is_stay_plain_in_the_kept_vertex_order() {
     let body = format!(
@@ -263,11 +266,20 @@ fn attributes_bound_with_is_stay_plain_in_the_kept_vertex_order() {
     );
     let instance = "P { t TextureCoordinate { point [ 0 0, 0 1, 1 0, 1 1, 0.5 0, 0.5 1, 0.25 0, 0.25 1 ] } c Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 0, 1 0 1, 0 1 1, 1 1 1, 0 0 0 ] } }";
     let src = format!("#VRML V2.0 utf8\n{body}\n{instance}\n");
-    // With a browser decoder in the file, refused as before.
-    assert_eq!(round_trip(&src), [Err("bound-with-is")]);
+    // With the browser decoders embedded (the default).
+    assert_eq!(round_trip(&src), [Ok(())]);
+    for decoders in [
+        wrl_scene::coded::protos::Decoders::Embed,
+        wrl_scene::coded::protos::Decoders::None,
+    ] {
+        attributes_stay_plain_with(&src, decoders);
+    }
+}
+
+fn attributes_stay_plain_with(src: &str, decoders: wrl_scene::coded::protos::Decoders) {
     let tree = parse(src.as_bytes().to_vec());
     let options = wrl_scene::encode::EncodeOptions {
-        decoders: wrl_scene::coded::protos::Decoders::None,
+        decoders,
         ..support::lossless_everything()
     };
     let enc = encode_tree(&tree, &options);

@@ -1029,6 +1029,78 @@ pub fn edge_vectors() -> VectorFile {
             );
         }
     }
+    order_and_plain_cases(&mut v, &default);
     super::version3::add_cases(&mut v);
     v
+}
+
+/// `order` and `plain` (docs/coded-format.md §7.1, §7.2): a mesh whose Coordinate another mesh
+/// USEs keeps its vertex order; one in a PROTO body whose texCoord is bound with IS passes it
+/// through. Each as coded, then with the fields damaged in the ways the decoders reject.
+fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::EncodeOptions) {
+    let shared_cube = PLAIN_CUBE.replace("coord Coordinate", "coord DEF C Coordinate");
+    let shared = String::from_utf8(encode(
+        format!("{HEADER}Shape {{ geometry {shared_cube} }}\nShape {{ geometry IndexedFaceSet {{ coord USE C coordIndex [0 1 3 -1] }} }}\n").as_bytes(),
+        options,
+    ))
+    .unwrap();
+    let order = field_words(&shared, IFS, "order");
+    assert_eq!(order.len(), 8, "the shared cube keeps its order: {shared}");
+    v.add_case("order: a shared Coordinate", shared.as_bytes(), true);
+    let with_colors = String::from_utf8(encode(
+        (mesh_scene(&PLAIN_CUBE.replace(
+            "coordIndex",
+            "color Color { color [1 0 0, 0 1 0, 0 0 1, 1 1 0, 1 0 1, 0 1 1, 1 1 1, 0 0 0] } normal Normal { vector [1 0 0, 0 1 0, 0 0 1, 0.6 0.8 0, 0.8 0.6 0, 0 0.6 0.8, 0 0.8 0.6, 0.6 0 0.8] } coordIndex",
+        ).replace("coord Coordinate", "coord DEF C Coordinate"))
+            + "Shape { geometry PointSet { coord USE C } }\n")
+        .as_bytes(),
+        options,
+    ))
+    .unwrap();
+    assert!(!field_words(&with_colors, IFS, "order").is_empty(), "{with_colors}");
+    v.add_case(
+        "order: per-vertex colours and normals move with their vertices",
+        with_colors.as_bytes(),
+        true,
+    );
+    let mut reversed = order.clone();
+    reversed.iter_mut().enumerate().for_each(|(i, w)| {
+        *w = if i == 0 { "7" } else { "-2" }.to_string()
+    });
+    for (name, value) in [
+        ("reversed", reversed.join(" ")),
+        ("one entry short", order[1..].join(" ")),
+        ("one entry more", format!("{} 0", order.join(" "))),
+        ("a position repeated", "0 0 0 0 0 0 0 -1".to_string()),
+        ("a position beyond the last", "0 0 0 0 0 0 0 1".to_string()),
+        ("a negative position", "-1 0 0 0 0 0 0 0".to_string()),
+    ] {
+        let t = set_field(&shared, IFS, "order", &format!("[{value}]"));
+        v.add_case(&format!("order: {name}"), t.as_bytes(), true);
+    }
+    v.add_case(
+        "order in version 1",
+        set_field(&shared, IFS, "version", "1").as_bytes(),
+        true,
+    );
+
+    let body = PLAIN_CUBE.replace("coordIndex", "texCoord IS t coordIndex");
+    let proto = String::from_utf8(encode(
+        format!("{HEADER}PROTO P [ exposedField SFNode t NULL ] {{ Shape {{ geometry {body} }} }}\nP {{ t TextureCoordinate {{ point [0 0, 0 1, 1 0, 1 1, 0.5 0, 0.5 1, 0.25 0, 0.25 1] }} }}\n").as_bytes(),
+        options,
+    ))
+    .unwrap();
+    assert!(proto.contains("plain [\"texCoord\"]"), "{proto}");
+    v.add_case("plain: texCoord bound with IS", proto.as_bytes(), true);
+    for (name, t) in [
+        ("without order", remove_field(&proto, IFS, "order")),
+        ("with a texCoordIndex", set_field(&proto, IFS, "texCoordIndex", "[0]")),
+        ("naming coord", set_field(&proto, IFS, "plain", "[\"texCoord\" \"coord\"]")),
+        ("naming texCoord twice", set_field(&proto, IFS, "plain", "[\"texCoord\" \"texCoord\"]")),
+        ("a colour with colorIndex", set_field(&set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"), IFS, "colorIndex", "[0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1]")),
+        ("a normal per face", set_field(&set_field(&proto, IFS, "plain", "[\"texCoord\" \"normal\"]"), IFS, "normalPerVertex", "FALSE")),
+        ("a colour, per vertex", set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]")),
+    ] {
+        v.add_case(&format!("plain: {name}"), t.as_bytes(), true);
+    }
 }

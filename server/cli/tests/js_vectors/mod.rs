@@ -40,6 +40,8 @@ enum FieldType {
     SfBool,
     /// A string, passed as its characters between the quotes (as the Rust reader takes them).
     SfString,
+    /// Strings, each passed as its characters between the quotes.
+    MfString,
     MfInt32,
     MfFloat,
     /// An SFNode holding `node_type` whose `array` (float numbers) is passed flat.
@@ -70,7 +72,10 @@ fn field_type(node_type: &str, field: &str) -> Option<FieldType> {
                 node_type: "Normal",
                 array: "vector",
             },
-            "coordIndex" | "texCoordIndex" | "dup" | "colorIndex" | "normalIndex" => MfInt32,
+            "coordIndex" | "texCoordIndex" | "dup" | "order" | "colorIndex" | "normalIndex" => {
+                MfInt32
+            }
+            "plain" => MfString,
             "pos" | "tex" => SfFloat,
             "pred" | "iso" | "nrm" => SfInt32,
             "colorPerVertex" | "normalPerVertex" => SfBool,
@@ -127,12 +132,27 @@ fn float_json(v: f32) -> Json {
 }
 
 /// The fields of a coded node as a browser passes them to the decoder's Script; `Err` when the
-/// node cannot be given that way (IS, USE, a value that is not of its field's type).
+/// node cannot be given that way (IS, USE, a value that is not of its field's type). The
+/// attributes that `plain` names are left out whatever they hold (an IS binding included): the
+/// decoder does not read them.
 fn node_input(view: &NodeView<'_>, node_type: &str) -> Result<Map<String, Json>, String> {
     let mut out = Map::new();
+    let plain: Vec<String> = match view.field("plain") {
+        Some(f) => match field_input(&f, "plain", FieldType::MfString)? {
+            Json::Array(names) => names
+                .iter()
+                .filter_map(|n| n.as_str().map(str::to_string))
+                .collect(),
+            _ => Vec::new(),
+        },
+        None => Vec::new(),
+    };
     for f in view.fields() {
         let Some(name) = f.name() else { continue };
         let name = name.text_lossy().into_owned();
+        if plain.contains(&name) {
+            continue;
+        }
         let Some(ty) = field_type(node_type, &name) else {
             if matches!(
                 name.as_str(),
@@ -200,6 +220,25 @@ fn field_input(f: &FieldView<'_>, name: &str, ty: FieldType) -> Result<Json, Str
                 }
                 _ => return Err(format!("{name} must be a string")),
             }
+        }
+        FieldType::MfString => {
+            let (Value::Sf(n) | Value::Mf(n)) = value else {
+                return Err(format!("{name} must hold strings"));
+            };
+            let mut names = Vec::new();
+            for t in n.significant_tokens() {
+                match t.kind() {
+                    TokenKind::LBracket | TokenKind::RBracket => {}
+                    TokenKind::String => {
+                        let w = t.text();
+                        names.push(Json::String(
+                            String::from_utf8_lossy(&w[1..w.len() - 1]).into_owned(),
+                        ));
+                    }
+                    _ => return Err(format!("{name} must hold strings")),
+                }
+            }
+            Json::Array(names)
         }
         FieldType::SfBool => {
             let Value::Sf(n) = value else {

@@ -146,9 +146,8 @@ pub(crate) struct Context<'a> {
     pub steps: Steps<'a>,
     /// Format version 3 may be written: the file's declaration, if any, has `data`.
     pub version_3_declared: bool,
-    /// A mesh may keep its vertex order (field `order`): version 2 may be written, the file's
-    /// declaration, if any, has `order`, and no browser decoder travels with the file (they do
-    /// not read `order` yet).
+    /// A mesh may keep its vertex order (field `order`): version 2 may be written and the file's
+    /// declaration, if any, has `order`.
     pub order_allowed: bool,
     /// A mesh may keep attribute nodes bound with IS as written (field `plain`): as
     /// `order_allowed`, with a declaration, if any, that has `plain`.
@@ -189,12 +188,10 @@ impl<'a> Context<'a> {
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
             order_allowed: options.format != MeshFormat::Version1
-                && crate::coded::protos::allows_order(tree)
-                && options.decoders == crate::coded::protos::Decoders::None,
+                && crate::coded::protos::allows_order(tree),
             plain_allowed: options.format != MeshFormat::Version1
                 && crate::coded::protos::allows_plain(tree)
-                && crate::coded::protos::allows_order(tree)
-                && options.decoders == crate::coded::protos::Decoders::None,
+                && crate::coded::protos::allows_order(tree),
             steps: Steps::unwatched(),
         }
     }
