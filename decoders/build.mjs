@@ -1,12 +1,13 @@
-// Builds decoders/dist/<type>.js for each coded type: the type's source files (sources.js)
-// joined and minified by terser into one line of ECMAScript 5 with no trailing newline. Only
+// Builds decoders/dist/<script>.js for each Script (sources.js: one for each interpolator type,
+// two for the mesh): its source files joined and minified by terser into one line of ECMAScript 5 with no trailing newline. Only
 // the top-level `initialize` keeps its name; the Script's fields (version, key, interp, ...)
 // are free names and are never renamed. The output depends only on the sources and on the
 // terser version pinned in package-lock.json, so it is reproducible byte for byte.
 //
 //   node build.mjs           build, print the sizes, write them into README.md
 //   node build.mjs --check   build in memory; exit 1 if dist/ (or README.md's sizes) differ
-//   --budget                 also exit 1 if the three, gzipped together, exceed 4,924 bytes
+//   --budget                 also exit 1 if the three (the version 1-2 mesh Script and the two
+//                            interpolator Scripts), gzipped together, exceed 4,924 bytes
 import { readFileSync, writeFileSync, existsSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -62,17 +63,25 @@ async function build(type) {
 const gz = (s) => gzipSync(Buffer.from(s), { level: 9 }).length;
 
 // The sizes: each file minified and gzipped, and the three in one text as a coded file carries
-// them (embedded, or in the wrlc-decoders.wrl that extern: names), gzipped together. The two
-// interpolator Scripts are one text, which a file carrying both stores about once.
+// them (embedded, or in the wrlc-decoders.wrl that extern: names), gzipped together: with the
+// version 1-2 mesh Script (the budget), and with the version 1-3 one, which only files with
+// version 3 nodes carry. The two interpolator Scripts are one text, which a file carrying both
+// stores about once.
 function sizeTable(built) {
   const rows = ['| file | minified bytes | gzipped bytes (zlib level 9) |', '|---|---:|---:|'];
   for (const b of built) rows.push(`| dist/${b.type}.js | ${b.code.length} | ${gz(b.code)} |`);
-  const sum = built.reduce((n, b) => n + gz(b.code), 0);
-  const raw = built.reduce((n, b) => n + b.code.length, 0);
-  const joined = gz(built.map((b) => b.code).join('\n'));
-  rows.push(`| the three, each gzipped on its own, summed | ${raw} | ${sum} |`);
-  rows.push(`| the three in one text, gzipped together (a file with all three types; wrlc-decoders.wrl) | ${raw} | ${joined} |`);
-  return { text: rows.join('\n'), sum, joined, raw };
+  const three = (mesh) => [mesh].concat(sources.BUDGETED.slice(1)).map((n) => built.find((b) => b.type === n));
+  const budgeted = three('CodedIndexedFaceSet');
+  const sum = budgeted.reduce((n, b) => n + gz(b.code), 0);
+  const raw = budgeted.reduce((n, b) => n + b.code.length, 0);
+  const joined = gz(budgeted.map((b) => b.code).join('\n'));
+  const all3 = three('CodedIndexedFaceSet-v3');
+  const raw3 = all3.reduce((n, b) => n + b.code.length, 0);
+  const joined3 = gz(all3.map((b) => b.code).join('\n'));
+  rows.push(`| the three (mesh versions 1–2), each gzipped on its own, summed | ${raw} | ${sum} |`);
+  rows.push(`| the three (mesh versions 1–2) in one text, gzipped together (the budget: a file with all three types) | ${raw} | ${joined} |`);
+  rows.push(`| the three with the mesh Script of versions 1–3 in one text, gzipped together (a file with a version 3 mesh; wrlc-decoders.wrl) | ${raw3} | ${joined3} |`);
+  return { text: rows.join('\n'), sum, joined, raw, joined3 };
 }
 
 const BEGIN = '<!-- sizes: written by build.mjs -->';
@@ -86,7 +95,7 @@ function withSizes(readme, table) {
 }
 
 const results = [];
-for (const type of sources.names) results.push(await build(type));
+for (const type of sources.scripts) results.push(await build(type));
 let failed = false;
 const built = results.filter((r) => r.code !== undefined);
 for (const r of results) {
@@ -114,9 +123,9 @@ for (const b of built) {
   }
   console.log(`${b.type}: ${b.code.length} bytes, gzip -9 ${gz(b.code)} (${b.files.join(' ')})`);
 }
-if (built.length === sources.names.length) {
+if (built.length === sources.scripts.length) {
   const t = sizeTable(built);
-  console.log(`together: ${t.raw} bytes; in one text gzipped ${t.joined}, each gzipped and summed ${t.sum} (budget ${BUDGET})`);
+  console.log(`together: ${t.raw} bytes; in one text gzipped ${t.joined}, each gzipped and summed ${t.sum} (budget ${BUDGET}); with the version 3 mesh Script ${t.joined3}, ${t.joined3 - BUDGET} over the budget`);
   if (t.joined > BUDGET) {
     console.error(`${strictBudget ? 'error' : 'warning'}: the three decoders take ${t.joined} bytes gzipped together, over the budget of ${BUDGET}`);
     if (strictBudget) failed = true;

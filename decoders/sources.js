@@ -6,15 +6,14 @@ var path = require('path');
 
 var SRC = path.join(__dirname, 'src');
 
-// The CodedIndexedFaceSet decoder: numbers.js, the entropy decoder of version 3 (entropy.js),
-// then mesh.js and mesh-*.js in name order, then the Scripts' shared glue shared-script.js and
-// mesh-script.js.
-function meshFiles() {
-  var names = fs.existsSync(SRC) ? fs.readdirSync(SRC) : [];
-  var core = names.filter(function (n) {
-    return /^mesh(-.*)?\.js$/.test(n) && n !== 'mesh-script.js';
-  }).sort();
-  return ['numbers.js', 'entropy.js'].concat(core, ['shared-script.js', 'mesh-script.js']);
+// The CodedIndexedFaceSet decoders (mesh.js has its own number rules): the core, then the Scripts' shared glue
+// shared-script.js and mesh-script.js. Two Scripts: the one for versions 1 and 2 (mesh.js, and
+// mesh-v2.js in place of version 3's unpacking), within the size budget, which a coded file
+// carries unless it has a version 3 node; and the one for versions 1 to 3 (the entropy decoder
+// entropy.js and mesh-data.js too), which files with version 3 nodes carry.
+function meshFiles(version3) {
+  var core = version3 ? ['entropy.js', 'mesh-data.js', 'mesh.js'] : ['mesh.js', 'mesh-v2.js'];
+  return core.concat(['shared-script.js', 'mesh-script.js']);
 }
 
 // Both interpolators: one text (the Script tells the types apart by its fields).
@@ -22,11 +21,31 @@ function interpolatorFiles() {
   return ['numbers.js', 'keys.js', 'interpolators.js', 'shared-script.js', 'interp-script.js'];
 }
 
+// The Scripts, by the name of their dist/ file: the coded type each decodes and its files.
+var SCRIPTS = {
+  CodedIndexedFaceSet: { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, false) },
+  CodedPositionInterpolator: { type: 'CodedPositionInterpolator', files: interpolatorFiles },
+  CodedOrientationInterpolator: { type: 'CodedOrientationInterpolator', files: interpolatorFiles },
+  'CodedIndexedFaceSet-v3': { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, true) },
+};
+
+// The three Scripts of the size budget (one for each coded type).
+var BUDGETED = ['CodedIndexedFaceSet', 'CodedPositionInterpolator', 'CodedOrientationInterpolator'];
+
+// The Scripts that decode a type, and the core files the vector tests call for it (the
+// largest set: it reads every version).
 var TYPES = {
-  CodedIndexedFaceSet: meshFiles,
+  CodedIndexedFaceSet: function () {
+    return meshFiles(true);
+  },
   CodedPositionInterpolator: interpolatorFiles,
   CodedOrientationInterpolator: interpolatorFiles,
 };
+function scriptsOf(type) {
+  return Object.keys(SCRIPTS).filter(function (n) {
+    return SCRIPTS[n].type === type;
+  });
+}
 
 // The core decoder files of a type (without its Script glue): what the vector tests call.
 function coreFiles(type) {
@@ -35,9 +54,9 @@ function coreFiles(type) {
   });
 }
 
-// The files of a type that do not exist (yet).
-function missing(type) {
-  return TYPES[type]().filter(function (n) {
+// The files of a Script (or of a type's core) that do not exist (yet).
+function missing(name) {
+  return (SCRIPTS[name] ? SCRIPTS[name].files() : TYPES[name]()).filter(function (n) {
     return !fs.existsSync(path.join(SRC, n));
   });
 }
@@ -58,4 +77,7 @@ function enclosed(files, names) {
   }).join(', ') + '};\n})()';
 }
 
-module.exports = { SRC: SRC, TYPES: TYPES, names: Object.keys(TYPES), files: function (t) { return TYPES[t](); }, coreFiles: coreFiles, missing: missing, concat: concat, enclosed: enclosed };
+module.exports = {
+  SRC: SRC, TYPES: TYPES, SCRIPTS: SCRIPTS, BUDGETED: BUDGETED, names: Object.keys(TYPES), scripts: Object.keys(SCRIPTS), scriptsOf: scriptsOf,
+  files: function (n) { return SCRIPTS[n].files(); }, coreFiles: coreFiles, missing: missing, concat: concat, enclosed: enclosed,
+};

@@ -6,9 +6,9 @@
 // version, the key count from keyValue (dims numbers a key), and the decoded keys.
 function decodeCommon(f, dims) {
   var kv = given(f.keyValue, []), key = given(f.key, []), k = kv.length / dims;
-  if (given(f.version, 1) != 1) fail('version ' + f.version + ' is not 1');
+  if (given(f.version, 1) != 1) fail('version: ' + f.version + ' is out of range');
   if (kv.length % dims) fail('keyValue: ' + kv.length + ' numbers');
-  if (key.length != k) fail(key.length + ' keys, ' + k + ' values');
+  if (key.length != k) fail('key: ' + key.length + ' entries, expected ' + k);
   return { kv: kv, k: k, key: decodeKeys(key, given(f.ks, 0)) };
 }
 
@@ -25,7 +25,7 @@ function rawValues(kv) {
 function decodeCodedPositionInterpolator(f) {
   var c = decodeCommon(f, 3), kv = c.kv, k = c.k, pos = f32(given(f.pos, 0)), out = [];
   var decimal = pos < 0 && pos >= -9 && Math.floor(pos) == pos, unit = 1, anchor = [], q = [0, 0, 0], i, j, x, n;
-  if (!(pos >= 0 || decimal) || !isFinite(pos)) fail('pos ' + pos + ' is not a step');
+  if (!(pos >= 0 || decimal) || !isFinite(pos)) fail('pos: ' + pos + ' is not a step');
   if (!pos || !k) return { key: c.key, keyValue: rawValues(kv) };
   for (n = pos; n < 0; n++) unit *= 10;
   for (i = 0; i < 3; i++) anchor[i] = rawAt(kv, i, 'keyValue');
@@ -33,7 +33,7 @@ function decodeCodedPositionInterpolator(f) {
     for (i = 0; i < 3; i++) {
       if (j) q[i] = addAt(q[i], kv, 3 * j + i, 'keyValue');
       x = f32(decimal ? (rha(anchor[i] * unit) + q[i]) / unit : anchor[i] + q[i] * pos);
-      if (!isFinite(x)) bad('keyValue', 3 * j + i, 'f32 overflow');
+      if (!isFinite(x)) bad('keyValue', 3 * j + i, 'not finite');
       out.push(x);
     }
   }
@@ -49,7 +49,7 @@ function decodeCodedOrientationInterpolator(f) {
   var c = decodeCommon(f, 4), kv = c.kv, k = c.k, out = [], first = [], qa, qal = 0;
   var axs = f32(given(f.axs, 0)), ang = f32(given(f.ang, 0)), i, j, b, code, c0, c1, big, v, n, x;
   // (Both 0 mean raw values; only one of them 0 is an error, unless there are no values.)
-  if (!(axs >= 0 && ang >= 0 && isFinite(axs) && isFinite(ang)) || k && !axs != !ang) fail('axs ' + axs + ', ang ' + ang + ' are not steps');
+  if (!(axs >= 0 && ang >= 0 && isFinite(axs) && isFinite(ang)) || k && !axs != !ang) fail('axs, ang: ' + axs + ', ' + ang + ' is not a step');
   if (!k || !axs) return { key: c.key, keyValue: rawValues(kv) };
   for (i = 0; i < 4; i++) out.push(first[i] = rawAt(kv, i, 'keyValue'));
   qa = project(first);
@@ -57,21 +57,21 @@ function decodeCodedOrientationInterpolator(f) {
   for (j = 1; j < k; j++) {
     b = 4 * j;
     code = intAt(kv, b, 'keyValue');
-    if (code > 5 || code < 0) bad('keyValue', b, 'code ' + code + ' is not 0 to 5');
+    if (code > 5 || code < 0) bad('keyValue', b, code + ' is out of range');
     qa[0] = addAt(qa[0], kv, b + 1, 'keyValue');
     qa[1] = addAt(qa[1], kv, b + 2, 'keyValue');
     qal = addAt(qal, kv, b + 3, 'keyValue');
     c0 = qa[0] * axs;
     c1 = qa[1] * axs;
-    if (Math.abs(c0) > 1 + 2 * axs || Math.abs(c1) > 1 + 2 * axs) bad('keyValue', b, 'axis out of range');
+    if (Math.abs(c0) > 1 + 2 * axs || Math.abs(c1) > 1 + 2 * axs) bad('keyValue', b, 'out of range');
     big = Math.sqrt(Math.max(1 - c0 * c0 - c1 * c1, 0));
     // The largest component at index code/2, the other two in index order.
     v = code < 2 ? [0, c0, c1] : code < 4 ? [c0, 0, c1] : [c0, c1, 0];
     v[code >> 1] = code % 2 ? -big : big;
     n = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(n > 0)) bad('keyValue', b, 'zero axis');
+    if (!(n > 0)) bad('keyValue', b, 'out of range');
     x = f32(first[3] + qal * ang);
-    if (!isFinite(x)) bad('keyValue', b + 3, 'f32 overflow');
+    if (!isFinite(x)) bad('keyValue', b + 3, 'not finite');
     out.push(f32(v[0] / n), f32(v[1] / n), f32(v[2] / n), x);
   }
   return { key: c.key, keyValue: out };

@@ -23,7 +23,7 @@ function given(v, d) {
 // Entry i of a float field, as the f32 a browser holds, which must be finite.
 function rawAt(a, i, field) {
   var v = f32(a[i]);
-  if (!isFinite(v)) bad(field, i, 'not a finite number');
+  if (!isFinite(v)) bad(field, i, 'not finite');
   return v;
 }
 
@@ -39,7 +39,7 @@ function intAt(a, i, field) {
 // exact when the exact sum is below 2^53, and rounding never brings a larger sum below it.
 function addAt(acc, a, i, field) {
   acc += intAt(a, i, field);
-  if (!(Math.abs(acc) < LIMIT)) bad(field, i, 'overflow');
+  if (!(Math.abs(acc) < LIMIT)) bad(field, i, 'out of range');
   return acc;
 }
 
@@ -66,7 +66,7 @@ function predictKey(cur, last, g) {
 // K - 2 residuals of the even-spacing prediction on the integer time scale ks.
 function decodeKeys(key, ks) {
   var k = key.length, out = [], j, cur, last;
-  if (!(ks >= 0)) fail('ks < 0');
+  if (!(ks >= 0)) fail('ks: ' + ks + ' is out of range');
   for (j = 0; j < k; j++) out.push(j && j < k - 1 && ks ? 0 : rawAt(key, j, 'key'));
   if (ks && k > 2) {
     cur = endInt(out[0] * ks, 0);
@@ -81,6 +81,6 @@ function decodeKeys(key, ks) {
 
 // The integer of an end key on the time scale.
 function endInt(x, j) {
-  if (!(Math.abs(x) < LIMIT)) bad('key', j, 'overflow');
+  if (!(Math.abs(x) < LIMIT)) bad('key', j, 'out of range');
   return rha(x);
 }

@@ -8,6 +8,7 @@
 // check of their own: a count beyond 1024 a byte runs out of bytes ("truncated"), and a label
 // or normal out of range fails the version 2 checks of the loops and grids it ends up in. So
 // every loop ends with the input, and arrays grow one decoded element at a time.
+var meshTop = 3;
 function meshUnpack(f) {
   var g = {}, L = [], B = [], m, n, a, b, c, o, v, k;
   function fail(m) {
@@ -40,10 +41,8 @@ function meshUnpack(f) {
     return a;
   }
 
-  if (f.version !== 3) {
-    if (f.data) fail('data: not in version 3');
-    return f;
-  }
+  // (A version 1 or 2 node with data is rejected by mesh.js.)
+  if (f.version !== 3) return f;
   if ((f.coordIndex || []).length + (f.texCoordIndex || []).length) fail('coordIndex, texCoordIndex: not empty in version 3');
   rcStart(f.data || '');
   // Labels: the class (R F L E S H M) in up to six decisions, with contexts by the classes of

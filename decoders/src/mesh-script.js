@@ -17,13 +17,14 @@ function meshNode(n, a, k, d) {
 }
 
 // Sets field k of node n to the flat numbers a (d an element): in X_ITE a flat array is taken
-// as it is; elsewhere an MF value of SF elements (constructor S) or numbers (S null).
+// as it is; elsewhere an MF value of SF elements (constructor S; an SFVec2f ignores the third
+// number) or numbers (S null).
 function meshSend(n, k, a, M, S, d) {
   var m, i;
   if (!meshXite) {
     m = new M();
     m.length = a.length / d;
-    for (i = 0; i < m.length; i++) m[i] = S ? (d > 2 ? new S(a[d * i], a[d * i + 1], a[d * i + 2]) : new S(a[d * i], a[d * i + 1])) : a[i];
+    for (i = 0; i < m.length; i++) m[i] = S ? new S(a[d * i], a[d * i + 1], a[d * i + 2]) : a[i];
     a = m;
   }
   n[k] = a;
@@ -39,7 +40,7 @@ function meshAttach(r, a, k, M, S, d) {
 function initialize() {
   var r;
   try {
-    meshXite = !!coordIndex.getValue;
+    meshXite = coordIndex.getValue;
     meshPlain = fieldValues(plain, 1);
     r = decodeCodedIndexedFaceSet({
       version: version, coord: meshNode(coord, 0, 'point', 3), coordIndex: fieldValues(coordIndex, 1), pos: pos, pred: pred,

@@ -7,7 +7,8 @@
 // default. Returns the fields of the plain IndexedFaceSet: coordIndex, coord, texCoord,
 // texCoordIndex, color, colorIndex, normal, normalIndex (flat f32 values; null for an absent
 // node). `order` (§7.1) puts the vertices back in the order of the coded IndexedFaceSet; the
-// attributes that `plain` (§7.2) names are not read and come back null. Throws Error(reason)
+// attributes that `plain` (§7.2) names are not read by the Script and must be absent (null) in
+// f: they come back null. Throws Error(reason)
 // for a malformed node.
 //
 // One function with its parts nested: X_ITE runs a Script inside `with (fields)`, where every
@@ -15,24 +16,24 @@
 // through the fields first. Declared in here, the decoder's names (and Math's functions,
 // copied below) are plain local variables, and its loops run as fast as anywhere else.
 function decodeCodedIndexedFaceSet(f) {
-  var od = f.order || [], pl = f.plain || [], g = {}, j, k;
-  // plain: attribute fields passed through, per vertex and absent for the decoding.
-  for (k in f) g[k] = f[k];
+  var od = f.order || [], pl = f.plain || [], ver = f.version === undefined ? 1 : f.version, j, k;
+  if (ver !== 1 && ver !== 2 && ver !== meshTop) fail('version: ' + ver + ' is out of range');
+  if (od.length && ver < 2) fail('order: needs version 2');
+  if (f.data && ver < 3) fail('data: only in version 3');
+  // plain: attribute fields passed through (each once, per vertex, with an order); the caller
+  // gives them as absent (null).
   for (j = 0; j < pl.length; j++) {
     k = pl[j];
-    if (!/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j) fail('plain: ' + k + ' is not an attribute or repeated');
-    if ((f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not per vertex');
-    g[k] = null;
+    if (!od.length || !/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j || (f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not allowed');
   }
-  if (pl.length && !od.length) fail('plain: needs an order');
-  f = meshUnpack(g);
+  f = meshUnpack(f);
   var M = Math, abs = M.abs, floor = M.floor, round = M.round, fround = M.fround, finite = isFinite,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
     // half-edge runs to the vertex of the next corner nx[c] (below c at the last corner of a
     // face); pv[c] is the previous corner; vc[v] lists the corners at vertex v in increasing
     // order (vc.length is the number of vertices).
     fv = [], nx = [], pv = [], vc = [], nf = 0,
-    ver = f.version === undefined ? 1 : f.version, iso = f.iso || 0, pred = f.pred || 0, tc = f.texCoord,
+    iso = f.iso || 0, pred = f.pred || 0, tc = f.texCoord,
     ti = f.texCoordIndex || [], pos = step(fround(f.pos || 0), 'pos'), ts = step(fround(f.tex || 0), 'tex'), nrm = f.nrm || 0,
     dup = f.dup || [], rm = [], x = [], w = [], p = [], cp, n, t, pts, tex, col, nor, o, c, e;
 
@@ -88,7 +89,7 @@ function decodeCodedIndexedFaceSet(f) {
         link(g, add(vert()));
         link(g + 1, g);
         len = 2;
-      } else if (!at) bad('not E (2)');
+      } else if (!at) bad('not E');
       else if (c == 1 || c == -1) {
         // R or L: a new vertex after the gate's successor x, then a copy of x.
         x = N[g];
@@ -102,7 +103,7 @@ function decodeCodedIndexedFaceSet(f) {
       } else if (c > 2 || c < -2) {
         // F or H of n corners: the gate's successor, then the gate and n − 3 slots before it.
         n = c < 0 ? -c : c;
-        if (len < n) bad(n + ' corners in a loop of ' + len);
+        if (len < n) bad('a loop too short');
         q = N[g];
         k = fv.push(0, V[q]) - 2;
         for (x = g, y = 2; y++ < n; x = P[x]) fv.push(V[x]);
@@ -112,7 +113,7 @@ function decodeCodedIndexedFaceSet(f) {
           for (nf++, y = k; y < k + n; y++) {
             // The face's corners; a face has no vertex twice.
             w = vc[fv[y]];
-            if (w.length && w[w.length - 1] >= k) bad('a face with a vertex twice');
+            if (w.length && w[w.length - 1] >= k) bad('a vertex twice');
             w.push(y);
             nx.push(y + 1 < k + n ? y + 1 : k);
             pv.push(y > k ? y - 1 : k + n - 1);
@@ -123,7 +124,7 @@ function decodeCodedIndexedFaceSet(f) {
       } else if (!c) {
         // S: join with the loop on top of the stack.
         y = st.pop();
-        if (!y) bad('S with an empty stack');
+        if (!y) bad('empty stack');
         x = N[g];
         q = N[y[0]];
         n = add(V[q]);
@@ -140,7 +141,7 @@ function decodeCodedIndexedFaceSet(f) {
         d = s[at + 1];
         o = s[at + 2];
         k = s[at + 3];
-        if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('M label out of range');
+        if (!(d >= 0 && d <= st.length && k >= 2 && k <= len && o >= 0 && o < k)) bad('out of range');
         x = N[g];
         for (y = g, q = k; q--; ) y = N[y];
         q = P[y];
@@ -157,8 +158,8 @@ function decodeCodedIndexedFaceSet(f) {
       }
     }
     st.push([g, len]);
-    for (k = 0; k < st.length; k++) if (st[k][1] != 2) fail('coordIndex: ends with a loop of ' + st[k][1]);
-    for (k = 0; k < vc.length; k++) if (!vc[k].length) fail('coordIndex: decoded vertex ' + k + ' is in no face');
+    for (k = 0; k < st.length; k++) if (st[k][1] != 2) fail('coordIndex: a loop left open');
+    for (k = 0; k < vc.length; k++) if (!vc[k].length) fail('coordIndex: vertex ' + k + ' is in no face');
   }
 
   // A step field (pos, tex): 0, positive, or −d for d in 1 … 9.
@@ -180,7 +181,7 @@ function decodeCodedIndexedFaceSet(f) {
     function bad(m) {
       fail(name + ': ' + m);
     }
-    if (a.length != n * D) bad('holds ' + a.length / D + ' points, expected ' + n);
+    if (a.length != n * D) bad(a.length / D + ' entries, expected ' + n);
     if (!st) return a.map(fround);
     for (q = fill(n * D, 0), i = st; i < 0; i++) p *= 10;
     for (i = n - 2; i >= 0; i--) {
@@ -189,13 +190,13 @@ function decodeCodedIndexedFaceSet(f) {
         x = fround(a[i * D + j]);
         if (x % 1 || !(abs(x) <= 16777216)) bad(x + ' is not an integer within 2^24');
         v = q[i * D + j] = (e ? e[j] : q[i * D + D + j]) + x;
-        if (abs(v) > 1073741824) bad('grid coordinate ' + v + ' beyond 2^30');
+        if (abs(v) > 1073741824) bad(v + ' is out of range');
       }
     }
     for (i = 0; i < n * D; i++) {
       e = fround(a[r + (i % D)]);
       out.push((v = fround(st > 0 ? e + q[i] * st : (rha(e * p) + q[i]) / p)));
-      if (!finite(v)) bad('point ' + (i - (i % D)) / D + ' is not finite');
+      if (!finite(v)) bad(v + ' is not finite');
     }
     return out;
   }
@@ -238,7 +239,7 @@ function decodeCodedIndexedFaceSet(f) {
     var t = 0, at = 0, ct = fill(fv.length, -1), mk = fill(vc.length, -1), v, k, c, d, e, r, b, g, i, A;
     function bit() {
       var b = bits[at++];
-      if (b !== 0 && b !== 1) fail('texCoordIndex[' + (at - 1) + ']: ' + b + ' is not a bit');
+      if (b !== 0 && b !== 1) fail('texCoordIndex[' + (at - 1) + ']: ' + b + ' is out of range');
       return b;
     }
     function twin(c) {
@@ -248,7 +249,7 @@ function decodeCodedIndexedFaceSet(f) {
       A = vc[v];
       d = A.length;
       // No directed edge twice (rings need that).
-      for (k = 0; k < d; mk[e] = v, k++) if (mk[(e = fv[nx[A[k]]])] == v) fail('coordIndex: the edge ' + v + '→' + e + ' twice');
+      for (k = 0; k < d; mk[e] = v, k++) if (mk[(e = fv[nx[A[k]]])] == v) fail('coordIndex: vertex ' + v + ' is not manifold');
       // The ring: back to the boundary (or once round), then forwards.
       for (g = c = A[0], k = 0; k < d; k++) {
         e = twin(c);
@@ -260,12 +261,12 @@ function decodeCodedIndexedFaceSet(f) {
         c = nx[e];
       }
       for (r = [g]; (e = twin(pv[r[r.length - 1]])) >= 0 && e != g && r.length <= d; ) r.push(e);
-      if (r.length != d) fail('coordIndex: decoded vertex ' + v + ' is not manifold');
+      if (r.length != d) fail('coordIndex: vertex ' + v + ' is not manifold');
       // A smooth vertex reads as one crease at the ring's first corner.
       b = [1];
       if (bit()) for (b = [], k = 0; k < d; k++) b.push(bit());
       i = b.indexOf(1);
-      if (i < 0) fail('texCoordIndex: vertex ' + v + ' has no corner bit 1');
+      if (i < 0) fail('texCoordIndex: vertex ' + v + ' has no 1');
       for (k = 0; k < d; k++, i = (i + 1) % d) ct[r[i]] = b[i] ? t++ : ct[r[(i + d - 1) % d]];
     }
     if (at != bits.length) fail('texCoordIndex: too many bits');
@@ -285,7 +286,7 @@ function decodeCodedIndexedFaceSet(f) {
     }
     if (!v) return null;
     v = v.map(fround);
-    if (c % 1) fail(name + ': ' + v.length + ' numbers, not a multiple of 3');
+    if (c % 1) fail(name + ': ' + v.length + ' numbers');
     if (ver > 1 && per && ix.length == nf) {
       for (j = k = 0; k < nc; k++) if ((e.push(ix[j]), nx[k] < k)) e.push(-1), j++;
       ix = e;
@@ -302,37 +303,28 @@ function decodeCodedIndexedFaceSet(f) {
       // Version 2 normals: integer vectors on the grid of scale g, made unit length.
       for (e = v, v = [], j = 0; j < e.length; j += 3) {
         for (c = 0, k = j; k < j + 3; k++) {
-          if (e[k] % 1 || !(abs(e[k]) <= g + 1)) fail('normal.vector[' + j / 3 + ']: not on the grid');
+          if (e[k] % 1 || !(abs(e[k]) <= g + 1)) fail('normal.vector[' + j / 3 + ']: out of range');
           c += e[k] * e[k];
         }
         for (c = M.sqrt(c), k = j; k < j + 3; k++) v.push(c ? fround((e[k] + 0) / c) : 0);
       }
-    return { v: per && !ix.length ? move(keep(v, 3), 3) : v, i: ix };
+    return { v: per && !ix.length ? keep(v, 3) : v, i: ix };
   }
-  // The values of the vertices (D numbers each) moved to their positions p (order), if any.
-  function move(a, D) {
-    var b = a.slice(), i, d;
-    for (i = 0; i < p.length; i++) for (d = 0; d < D; d++) b[p[i] * D + d] = a[i * D + d];
+  // The values of the vertices that are not copies (D numbers each), each at its new id.
+  function keep(a, D) {
+    for (var b = fill(a.length - dup.length / 2 * D, 0), i = 0, v; i < a.length; i++) if (!cp[(v = (i - (i % D)) / D)]) b[rm[v] * D + (i % D)] = a[i];
     return b;
   }
-  // Without the copies' values (D numbers a point).
-  function keep(a, D) {
-    return a.filter(function (x, i) {
-      return !cp[(i - (i % D)) / D];
-    });
-  }
-  function bad(m) {
-    fail('dup[' + j + ']: ' + o + m);
+  function bad(m, n) {
+    fail((n || 'dup') + '[' + j + ']: ' + o + m);
   }
 
-  if (ver !== 1 && ver !== 2 && ver !== 3) fail('version: ' + ver + ' is not 1, 2 or 3');
   if (nrm && ver < 2) fail('nrm: needs version 2');
-  if (od.length && ver < 2) fail('order: needs version 2');
-  if (!(nrm >= 0 && nrm <= 1048576)) fail('nrm: ' + nrm + ' is not 0 to 2^20');
+  if (!(nrm >= 0 && nrm <= 1048576)) fail('nrm: ' + nrm + ' is out of range');
   if (!f.coord) fail('coord: NULL');
   if (iso < 0) fail('iso: negative');
-  if (pred !== 0 && pred !== 1) fail('pred: ' + pred + ' is not 0 or 1');
-  if (ti.length && !tc) fail('texCoordIndex: bits but no texCoord');
+  if (pred !== 0 && pred !== 1) fail('pred: ' + pred + ' is out of range');
+  if (ti.length && !tc) fail('texCoord: NULL');
   connectivity(f.coordIndex || []);
   n = vc.length + iso;
   pts = points(f.coord, pos, n, 3, pred && parallelogram, 'coord.point');
@@ -340,18 +332,19 @@ function decodeCodedIndexedFaceSet(f) {
   tex = tc ? points(tc, ts, t ? t.n : n, 2, 0, 'texCoord.point') : null;
   // dup: copy and original vertex pairs; a copy takes its original's id and leaves the
   // per-vertex arrays.
-  if (dup.length % 2) fail('dup: an odd number of entries');
+  if (dup.length % 2) fail('dup: odd length');
   for (cp = fill(n, 0), j = 0; j < dup.length; j++)
     if (!((o = dup[j]) >= 0 && o < n) || (j % 2 ? o == dup[j - 1] : cp[o]++)) bad(' is out of range or repeated');
-  for (j = 1; j < dup.length; j += 2) if (cp[(o = dup[j])]) bad(' is a copy and an original');
+  for (j = 1; j < dup.length; j += 2) if (cp[(o = dup[j])]) bad(' is out of range or repeated');
   for (c = 0, j = 0; j < n; j++) rm.push(cp[j] ? 0 : c++);
   for (j = 0; j < dup.length; j += 2) rm[dup[j]] = rm[dup[j + 1]];
-  // order: vertex i (of the c left) goes to position p[i], a permutation given by its gaps.
+  // order: vertex i (of the c left) goes to position p[i], a permutation given by its gaps;
+  // keep() puts the per-vertex values there.
   if (od.length) {
     if (od.length != c) fail('order: ' + od.length + ' entries, expected ' + c);
     for (e = fill(c, 0), o = -1, j = 0; j < c; j++) {
       o += 1 + od[j];
-      if (!(o >= 0 && o < c) || e[o]++) fail('order[' + j + ']: ' + o + ' is out of range or repeated');
+      if (!(o >= 0 && o < c) || e[o]++) bad(' is out of range or repeated', 'order');
       p.push(o);
     }
     for (j = 0; j < n; j++) rm[j] = p[rm[j]];
@@ -370,8 +363,8 @@ function decodeCodedIndexedFaceSet(f) {
   }
   return {
     coordIndex: x,
-    coord: move(keep(pts, 3), 3),
-    texCoord: tex && (t ? tex : move(keep(tex, 2), 2)),
+    coord: keep(pts, 3),
+    texCoord: tex && (t ? tex : keep(tex, 2)),
     texCoordIndex: w,
     color: col && col.v,
     colorIndex: col ? col.i : f.colorIndex || [],

@@ -9,8 +9,9 @@
 //   {"id": ..., "type": ..., "in": {...}, "error": "the Rust decoder's message"}
 // Each vector runs through
 //   core:          the core decoder (src/, joined as build.mjs joins it, run in a vm context);
-//   dist/vrml97:   dist/<type>.js as a Script in a VRML97 stand-in (portable API only);
-//   dist/xite:     dist/<type>.js in an X_ITE-like stand-in (typed-array getValue/setValue).
+//   dist/<script>.js vrml97: each Script of the type (sources.js) in a VRML97 stand-in
+//                  (portable API only; the version 1-2 mesh Script must refuse version 3);
+//   dist/<script>.js xite: the same in an X_ITE-like stand-in (typed-array getValue/setValue).
 // Where "error" is given, the core must throw and the Script must report
 // "<type>: <reason>" with Browser.print and leave its node empty; elsewhere neither may happen
 // and every output array must equal "out". Prints "N vectors, M mismatches" per type and the
@@ -174,16 +175,16 @@ function results(env, type, g) {
 }
 
 var distCache = {};
-function dist(type, flavour) {
-  var id = type + ' ' + flavour;
+function dist(script, flavour) {
+  var id = script + ' ' + flavour;
   if (distCache[id]) return distCache[id];
-  var d = { type: type, flavour: flavour }, file = path.join(DIST, type + '.js');
-  if (!fs.existsSync(file)) d.unavailable = 'dist/' + type + '.js does not exist';
+  var d = { script: script, flavour: flavour }, file = path.join(DIST, script + '.js');
+  if (!fs.existsSync(file)) d.unavailable = 'dist/' + script + '.js does not exist';
   else {
     d.env = new Env(flavour);
     d.ctx = d.env.context();
     // As X_ITE does, inside a function: the Script's own top-level names are locals there.
-    d.ctx.__initialize = new vm.Script('(function () {\n' + fs.readFileSync(file, 'utf8') + '\n;return initialize;\n})()', { filename: 'dist/' + type + '.js' }).runInContext(d.ctx);
+    d.ctx.__initialize = new vm.Script('(function () {\n' + fs.readFileSync(file, 'utf8') + '\n;return initialize;\n})()', { filename: 'dist/' + script + '.js' }).runInContext(d.ctx);
     d.call = new vm.Script('__initialize()', { filename: 'call' });
   }
   distCache[id] = d;
@@ -191,8 +192,8 @@ function dist(type, flavour) {
 }
 
 // Runs a Script; the outcome: { out } or { printed } (its error reports), or { problem }.
-function runDist(type, flavour, input) {
-  var d = dist(type, flavour);
+function runDist(script, type, flavour, input) {
+  var d = dist(script, flavour);
   if (d.unavailable) return { problem: d.unavailable };
   var env = d.env, g;
   env.problems = [];
@@ -236,8 +237,9 @@ function representable(v) {
   return !DIMS[v.type] || !v.in.keyValue || v.in.keyValue.length % DIMS[v.type] === 0;
 }
 
-// The first problem of one vector under one check, or null.
-function check(v, which) {
+// The first problem of one vector under one check (core, or a dist/ Script in a flavour of
+// browser), or null. The mesh Script of versions 1 and 2 must report a version 3 node.
+function check(v, which, script) {
   var r;
   if (which === 'core') {
     r = runCore(v.type, v.in);
@@ -247,15 +249,16 @@ function check(v, which) {
     return compare(v.out, r.out, true);
   }
   if (!representable(v)) return null;
-  r = runDist(v.type, which, v.in);
+  r = runDist(script, v.type, which, v.in);
   if (r.problem) return r.problem;
   var prefix = v.type + ': ';
   var reports = r.printed.filter(function (s) {
     return s.indexOf(prefix) === 0;
   });
   if (reports.length !== r.printed.length) return 'printed "' + r.printed[0] + '"';
-  if (v.error !== undefined) {
-    if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + v.error + ')';
+  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) ? 'version 3, and this Script reads versions 1 and 2' : undefined;
+  if (refused !== undefined) {
+    if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + refused + ')';
     if (!isEmptyOut(r.out)) return 'reported the error but did not leave the node empty';
     return null;
   }
@@ -269,12 +272,15 @@ function statsOf(type) {
 }
 
 function runVector(v, where) {
-  var s = statsOf(v.type), checks = opts.dist ? ['core', 'vrml97', 'xite'] : ['core'], bad = [];
+  var s = statsOf(v.type), checks = [['core']], bad = [];
+  if (opts.dist) sources.scriptsOf(v.type).forEach(function (script) {
+    checks.push(['vrml97', script], ['xite', script]);
+  });
   s.vectors++;
   if (v.error !== undefined) s.errors++;
   for (var i = 0; i < checks.length; i++) {
-    var p = check(v, checks[i]);
-    if (p) bad.push((checks[i] === 'core' ? 'core' : 'dist/' + checks[i]) + ': ' + p);
+    var p = check(v, checks[i][0], checks[i][1]);
+    if (p) bad.push((checks[i][1] ? 'dist/' + checks[i][1] + '.js ' + checks[i][0] : 'core') + ': ' + p);
   }
   if (bad.length) {
     s.mismatches++;

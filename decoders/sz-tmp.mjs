@@ -1,0 +1,10 @@
+import { minify } from 'terser';
+import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+const files = process.argv.slice(2);
+const text = `function initialize() {\n(function (Math, isFinite, Error) {\n${files.map(f=>readFileSync('src/'+f,'utf8')).join('\n')}\ninitialize();\n})(Math, isFinite, Error);\n}\n`;
+const out = await minify(text, { ecma: 5, toplevel: true, compress: { passes: 3, top_retain: ['initialize'] }, mangle: { reserved: ['initialize'] }, format: { ecma: 5, ascii_only: true } });
+const interp = readFileSync("dist/CodedPositionInterpolator.js","utf8"); import("node:fs").then(m=>0);
+const c = out.code;
+if (process.env.OUT) (await import("node:fs")).writeFileSync(process.env.OUT, c);
+console.log(c.length, gzipSync(c,{level:9}).length, gzipSync([c,interp,interp].join('\n'),{level:9}).length);
