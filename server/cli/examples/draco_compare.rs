@@ -217,9 +217,10 @@ fn main() {
                 ours_positions: coord_point_text(&coded_node.node).to_vec(),
             });
         }
-        let declaration_at = insert_missing(&tree, &["CodedIndexedFaceSet"], &Decoders::None)
-            .map(|e| e.start)
-            .unwrap_or(0);
+        let declaration_at =
+            insert_missing(&tree, &["CodedIndexedFaceSet"], false, &Decoders::None)
+                .map(|e| e.start)
+                .unwrap_or(0);
         plans.push(FilePlan {
             name,
             category,

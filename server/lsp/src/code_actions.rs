@@ -199,12 +199,18 @@ fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Ve
             })
             .cloned()
             .collect();
-        let types: Vec<&str> = coded
+        let written: Vec<_> = coded
             .iter()
             .filter_map(|n| n.result.as_ref().ok())
-            .map(|c| c.coded_type)
             .collect();
-        edits.extend(protos::insert_missing(tree, &types, &options.decoders));
+        let types: Vec<&str> = written.iter().map(|c| c.coded_type).collect();
+        let version_3 = written.iter().any(|c| c.version_3);
+        edits.extend(protos::insert_missing(
+            tree,
+            &types,
+            version_3,
+            &options.decoders,
+        ));
         out.push(Action {
             title,
             kind: ActionKind::Encode(ty),
@@ -254,7 +260,9 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32), decoders: &protos::Decoder
         .copied()
         .filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty())
         .collect();
-    if let Some(edit) = protos::insert_missing(tree, &used, decoders) {
+    if let Some(edit) =
+        protos::insert_missing(tree, &used, protos::has_version_3_nodes(tree), decoders)
+    {
         let touches = used
             .iter()
             .flat_map(|t| wrl_scene::extract::find_nodes(tree, t))

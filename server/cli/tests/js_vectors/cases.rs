@@ -1057,16 +1057,20 @@ fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::Encode
         options,
     ))
     .unwrap();
-    assert!(!field_words(&with_colors, IFS, "order").is_empty(), "{with_colors}");
+    assert!(
+        !field_words(&with_colors, IFS, "order").is_empty(),
+        "{with_colors}"
+    );
     v.add_case(
         "order: per-vertex colours and normals move with their vertices",
         with_colors.as_bytes(),
         true,
     );
     let mut reversed = order.clone();
-    reversed.iter_mut().enumerate().for_each(|(i, w)| {
-        *w = if i == 0 { "7" } else { "-2" }.to_string()
-    });
+    reversed
+        .iter_mut()
+        .enumerate()
+        .for_each(|(i, w)| *w = if i == 0 { "7" } else { "-2" }.to_string());
     for (name, value) in [
         ("reversed", reversed.join(" ")),
         ("one entry short", order[1..].join(" ")),
@@ -1094,12 +1098,40 @@ fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::Encode
     v.add_case("plain: texCoord bound with IS", proto.as_bytes(), true);
     for (name, t) in [
         ("without order", remove_field(&proto, IFS, "order")),
-        ("with a texCoordIndex", set_field(&proto, IFS, "texCoordIndex", "[0]")),
-        ("naming coord", set_field(&proto, IFS, "plain", "[\"texCoord\" \"coord\"]")),
-        ("naming texCoord twice", set_field(&proto, IFS, "plain", "[\"texCoord\" \"texCoord\"]")),
-        ("a colour with colorIndex", set_field(&set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"), IFS, "colorIndex", "[0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1]")),
-        ("a normal per face", set_field(&set_field(&proto, IFS, "plain", "[\"texCoord\" \"normal\"]"), IFS, "normalPerVertex", "FALSE")),
-        ("a colour, per vertex", set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]")),
+        (
+            "with a texCoordIndex",
+            set_field(&proto, IFS, "texCoordIndex", "[0]"),
+        ),
+        (
+            "naming coord",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"coord\"]"),
+        ),
+        (
+            "naming texCoord twice",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"texCoord\"]"),
+        ),
+        (
+            "a colour with colorIndex",
+            set_field(
+                &set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"),
+                IFS,
+                "colorIndex",
+                "[0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1]",
+            ),
+        ),
+        (
+            "a normal per face",
+            set_field(
+                &set_field(&proto, IFS, "plain", "[\"texCoord\" \"normal\"]"),
+                IFS,
+                "normalPerVertex",
+                "FALSE",
+            ),
+        ),
+        (
+            "a colour, per vertex",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"),
+        ),
     ] {
         v.add_case(&format!("plain: {name}"), t.as_bytes(), true);
     }

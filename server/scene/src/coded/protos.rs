@@ -119,18 +119,29 @@ const DECODED_BODIES: [(&str, &[(&str, &str)]); 3] = [
     ("DEF I OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
 ];
 
-/// The minified decoders (decoders/dist, built by decoders/build.mjs from decoders/src).
+/// The minified decoders (decoders/dist, built by decoders/build.mjs from decoders/src): the
+/// CodedIndexedFaceSet one reads versions 1 and 2 (within the size budget, decoders/README.md).
 const DECODER_SCRIPTS: [&str; 3] = [
     include_str!("../../../../decoders/dist/CodedIndexedFaceSet.js"),
     include_str!("../../../../decoders/dist/CodedPositionInterpolator.js"),
     include_str!("../../../../decoders/dist/CodedOrientationInterpolator.js"),
 ];
 
+/// The CodedIndexedFaceSet decoder that reads versions 1 to 3: embedded only in files with a
+/// version 3 node, and in the decoder file of `extern:URL`.
+const MESH_SCRIPT_WITH_VERSION_3: &str =
+    include_str!("../../../../decoders/dist/CodedIndexedFaceSet-v3.js");
+
 /// The decoder of a coded type as a VRML string's contents (`javascript:…`, with `\` and `"`
-/// escaped).
-fn script_url(i: usize) -> String {
+/// escaped); for the mesh, the one that reads version 3 too with `version_3`.
+fn script_url(i: usize, version_3: bool) -> String {
+    let script = if i == 0 && version_3 {
+        MESH_SCRIPT_WITH_VERSION_3
+    } else {
+        DECODER_SCRIPTS[i]
+    };
     let mut s = String::from("javascript:");
-    for c in DECODER_SCRIPTS[i].trim_end().chars() {
+    for c in script.trim_end().chars() {
         if c == '"' || c == '\\' {
             s.push('\\');
         }
@@ -178,7 +189,7 @@ fn interface(i: usize, x3d: bool, defaults: bool) -> String {
 }
 
 /// The body with the real node and its decoder Script.
-fn decoded_body(i: usize, x3d: bool) -> String {
+fn decoded_body(i: usize, x3d: bool, version_3: bool) -> String {
     let (node, own) = DECODED_BODIES[i];
     let field = if x3d { "initializeOnly" } else { "field" };
     let mut s = format!("{{\n  {node}\n  Script {{\n    directOutput TRUE\n");
@@ -194,24 +205,49 @@ fn decoded_body(i: usize, x3d: bool) -> String {
             s.push_str(&format!("    {field} {ty} {name} IS {name}\n"));
         }
     }
-    s.push_str(&format!("    url \"{}\"\n  }}\n}}", script_url(i)));
+    s.push_str(&format!(
+        "    url \"{}\"\n  }}\n}}",
+        script_url(i, version_3)
+    ));
     s
 }
 
 /// The declaration of one coded type as `decoders` asks, with the file's line ends; with the
-/// X3D access words (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files.
+/// X3D access words (`initializeOnly`, `inputOnly`, `outputOnly`) for X3D files. An embedded
+/// CodedIndexedFaceSet decoder reads versions 1 and 2 ([`declaration_for_version_3`] for one
+/// that reads version 3 too).
 pub fn declaration_with(
     type_name: &str,
     line_end: &str,
     x3d: bool,
     decoders: &Decoders,
 ) -> Option<String> {
+    declaration_for(type_name, line_end, x3d, decoders, false)
+}
+
+/// As [`declaration_with`], with an embedded CodedIndexedFaceSet decoder that reads version 3.
+pub fn declaration_for_version_3(
+    type_name: &str,
+    line_end: &str,
+    x3d: bool,
+    decoders: &Decoders,
+) -> Option<String> {
+    declaration_for(type_name, line_end, x3d, decoders, true)
+}
+
+fn declaration_for(
+    type_name: &str,
+    line_end: &str,
+    x3d: bool,
+    decoders: &Decoders,
+    version_3: bool,
+) -> Option<String> {
     let i = CODED_TYPES.iter().position(|t| *t == type_name)?;
     let text = match decoders {
         Decoders::Embed => format!(
             "PROTO {type_name} [\n{}] {}",
             interface(i, x3d, true),
-            decoded_body(i, x3d)
+            decoded_body(i, x3d, version_3)
         ),
         Decoders::None => {
             let body = DECLARATIONS[i].lines().last().expect("a body line");
@@ -244,7 +280,9 @@ pub fn all_declarations() -> String {
 pub fn decoder_file() -> String {
     let mut s = String::from("#VRML V2.0 utf8\n# The decoders of wrlc's coded nodes (docs/coded-format.md). Name them in a coded file with\n# EXTERNPROTO ... [ \"<this file's URL>#CodedIndexedFaceSet\" ] (wrlc encode --decoders extern:URL).\n\n");
     for t in CODED_TYPES {
-        s.push_str(&declaration_with(t, "\n", false, &Decoders::Embed).expect("a coded type"));
+        s.push_str(
+            &declaration_for_version_3(t, "\n", false, &Decoders::Embed).expect("a coded type"),
+        );
         s.push_str("\n\n");
     }
     s
@@ -272,9 +310,41 @@ pub fn allows_version_2(tree: &Tree) -> bool {
 }
 
 /// Whether coded meshes of this file may use format version 3 (the streams in `data`): as
-/// [`allows_version_2`], with a declaration that has `data`.
+/// [`allows_version_2`], with a declaration that has `data` and does not embed the decoder
+/// that reads versions 1 and 2 only.
 pub fn allows_version_3(tree: &Tree) -> bool {
-    declarations_have(tree, b"data")
+    if !declarations_have(tree, b"data") {
+        return false;
+    }
+    let without_version_3 = script_url(0, false);
+    !tree
+        .root()
+        .child_nodes()
+        .filter(|n| n.kind() == NodeKind::Proto)
+        .filter(|n| {
+            ProtoView(*n)
+                .name()
+                .is_some_and(|t| t.text() == CodedKind::IndexedFaceSet.coded().as_bytes())
+        })
+        .any(|n| {
+            n.text()
+                .windows(without_version_3.len())
+                .any(|w| w == without_version_3.as_bytes())
+        })
+}
+
+/// Whether a coded mesh of this file is written in version 3 (a `version 3` field).
+pub fn has_version_3_nodes(tree: &Tree) -> bool {
+    crate::extract::find_nodes(tree, CodedKind::IndexedFaceSet.coded())
+        .iter()
+        .any(|f| {
+            f.node.field("version").is_some_and(|v| {
+                v.0.text()
+                    .split(|b| b.is_ascii_whitespace())
+                    .rfind(|w| !w.is_empty())
+                    == Some(b"3")
+            })
+        })
 }
 
 /// Whether coded meshes of this file may keep their vertex order (field `order`): as
@@ -308,7 +378,13 @@ fn declarations_have(tree: &Tree, field: &[u8]) -> bool {
 
 /// The edit that declares the `needed` coded types the file does not declare yet, as
 /// `decoders` asks: one block right after the header line (or at the start when there is none).
-pub fn insert_missing(tree: &Tree, needed: &[&str], decoders: &Decoders) -> Option<TextEdit> {
+/// `version_3`: the file has a version 3 mesh, so an embedded mesh decoder must read it.
+pub fn insert_missing(
+    tree: &Tree,
+    needed: &[&str],
+    version_3: bool,
+    decoders: &Decoders,
+) -> Option<TextEdit> {
     let have = declared(tree);
     let missing: Vec<&str> = CODED_TYPES
         .iter()
@@ -353,7 +429,7 @@ pub fn insert_missing(tree: &Tree, needed: &[&str], decoders: &Decoders) -> Opti
     block.push_str(BEGIN);
     block.push_str(eol);
     for t in missing {
-        block.push_str(&declaration_with(t, eol, x3d, decoders).expect("a coded type"));
+        block.push_str(&declaration_for(t, eol, x3d, decoders, version_3).expect("a coded type"));
         block.push_str(eol);
     }
     block.push_str(eol);
@@ -507,7 +583,13 @@ mod tests {
     fn x3d_files_get_x3d_declarations_after_their_header_statements() {
         let src = "#X3D V3.2 utf8\nPROFILE Immersive\nMETA \"a\" \"b\"\nShape { }\n";
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
-        let edit = insert_missing(&tree, &["CodedPositionInterpolator"], &Decoders::None).unwrap();
+        let edit = insert_missing(
+            &tree,
+            &["CodedPositionInterpolator"],
+            false,
+            &Decoders::None,
+        )
+        .unwrap();
         assert_eq!(edit.start, src.find("Shape").unwrap());
         let block = String::from_utf8(edit.insert.clone()).unwrap();
         assert!(
@@ -543,6 +625,7 @@ mod tests {
             let edit = insert_missing(
                 &tree,
                 &["CodedIndexedFaceSet", "CodedOrientationInterpolator"],
+                false,
                 &decoders,
             )
             .unwrap();
@@ -553,7 +636,7 @@ mod tests {
                 vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]
             );
             assert!(
-                insert_missing(&coded_tree, &["CodedIndexedFaceSet"], &decoders).is_none(),
+                insert_missing(&coded_tree, &["CodedIndexedFaceSet"], false, &decoders).is_none(),
                 "declared once"
             );
             assert!(allows_version_2(&coded_tree) && allows_version_2(&tree));

@@ -38,6 +38,7 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
             });
             let result = result.map(|(detail, max_error)| Coded {
                 coded_type: coded,
+                version_3: false,
                 detail,
                 max_error,
             });

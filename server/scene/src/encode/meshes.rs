@@ -389,11 +389,11 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         _ if arrays.shared_coord.is_some() => Version3::Never,
         choice => choice,
     };
-    let edits = match version_3 {
-        Version3::Never => node_edits(ctx, &view, &arrays, &coded, None)?,
+    let (edits, version_3) = match version_3 {
+        Version3::Never => (node_edits(ctx, &view, &arrays, &coded, None)?, false),
         Version3::Always => {
             let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
-            node_edits(ctx, &view, &arrays, &c3, Some(&data))?
+            (node_edits(ctx, &view, &arrays, &c3, Some(&data))?, true)
         }
         Version3::IfSmaller => {
             let plain = node_edits(ctx, &view, &arrays, &coded, None)?;
@@ -402,9 +402,9 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             let span = (view.0.start() as usize, view.0.end() as usize);
             let text = ctx.tree.text();
             if gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain)) {
-                packed
+                (packed, true)
             } else {
-                plain
+                (plain, false)
             }
         }
     };
@@ -442,6 +442,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         edits,
         Coded {
             coded_type: CodedKind::IndexedFaceSet.coded(),
+            version_3,
             detail,
             max_error: position_error,
         },

@@ -116,6 +116,9 @@ pub struct NodeOutcome {
 pub struct Coded {
     /// The coded node type written.
     pub coded_type: &'static str,
+    /// Whether the node was written in format version 3 (the file then carries the mesh
+    /// decoder Script that reads it).
+    pub version_3: bool,
     /// One line on the choices made (steps, scale, largest errors).
     pub detail: String,
     /// Largest error of the decoded values (scene units, or degrees for rotations).
@@ -250,13 +253,14 @@ pub fn encode_selection_watched(
         interpolators::encode_all(&ctx, &mut out);
     }
     ctx.steps.finish()?;
-    let coded_types: Vec<&str> = out
+    let coded: Vec<&Coded> = out
         .nodes
         .iter()
         .filter_map(|n| n.result.as_ref().ok())
-        .map(|c| c.coded_type)
         .collect();
-    if let Some(decls) = protos::insert_missing(tree, &coded_types, &options.decoders) {
+    let coded_types: Vec<&str> = coded.iter().map(|c| c.coded_type).collect();
+    let version_3 = coded.iter().any(|c| c.version_3);
+    if let Some(decls) = protos::insert_missing(tree, &coded_types, version_3, &options.decoders) {
         out.edits.push(decls);
     }
     out.nodes.sort_by_key(|n| n.start);
