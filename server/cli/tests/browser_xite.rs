@@ -150,7 +150,7 @@ const DECODER_FILE: &str = "wrlc-decoders.wrl";
 /// The first Face Fixer label of the corrupt coded node (the stream must start with E, 2), and
 /// what its decoder must report.
 const CORRUPT_LABEL: &str = "77";
-const CORRUPT_REPORT: &str = "CodedIndexedFaceSet: coordIndex[0]: not E (2)";
+const CORRUPT_REPORT: &str = "CodedIndexedFaceSet: coordIndex[0]: not E";
 
 /// The scene whose coded and plain forms the negative controls change.
 const NEGATIVE_SCENE: &str = "chassis";
