@@ -104,10 +104,11 @@ async fn saving_a_file_that_is_not_open_analyses_it_from_disk() {
     assert_eq!(d["diagnostics"].as_array().unwrap().len(), 2, "{d}");
 }
 
-/// A mesh whose Coordinate is shared: the encode action exists, disabled with the reason.
+/// A mesh that USEs another node's Coordinate (a coded node holds its own): the encode action
+/// exists, disabled with the reason.
 const SHARED: &str = "#VRML V2.0 utf8
-Shape { geometry IndexedFaceSet { coord DEF C Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 1 3 2 -1 ] } }
-Shape { geometry IndexedLineSet { coord USE C coordIndex [ 0 1 -1 ] } }
+Shape { geometry PointSet { coord DEF C Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } } }
+Shape { geometry IndexedFaceSet { coord USE C coordIndex [ 0 1 2 -1 1 3 2 -1 ] } }
 ";
 
 async fn actions(c: &mut TestClient) -> Vec<Value> {
@@ -132,7 +133,7 @@ async fn disabled_actions_only_for_clients_that_show_them() {
         encode["disabled"]["reason"]
             .as_str()
             .unwrap()
-            .contains("USE'd elsewhere"),
+            .contains("shared (USE)"),
         "{encode}"
     );
     assert!(encode.get("edit").is_none_or(|e| e.is_null()), "{encode}");
