@@ -844,7 +844,7 @@ async fn coded_orientation_interpolator_hover_fold_and_hint() {
 /// edit elsewhere that changes whether the node can be coded.
 #[tokio::test]
 async fn a_plain_hover_follows_edits_elsewhere() {
-    let mesh = sample();
+    let mesh = sample().replacen("IndexedFaceSet {", "DEF M IndexedFaceSet {", 1);
     let at_mesh = mesh.find("IndexedFaceSet {").unwrap();
     let mut c = TestClient::start();
     c.initialize(json!({"textDocument": {"hover": {"contentFormat": ["markdown"]}}}))
@@ -857,14 +857,16 @@ async fn a_plain_hover_follows_edits_elsewhere() {
         first,
         "asked again, the same hover"
     );
-    // Give the mesh's Coordinate a DEF name and USE it from a new shape at the end.
-    let coord = mesh[at_mesh..].find("coord Coordinate").unwrap() + at_mesh + "coord ".len();
-    let edited = format!("{}DEF SHARED {}Shape {{ geometry IndexedFaceSet {{ coord USE SHARED coordIndex [ 0 1 2 -1 ] }} }}\n", &mesh[..coord], &mesh[coord..]);
+    // A ROUTE into the mesh's coordIndex, added at the end.
+    let edited = format!("{mesh}DEF S Script {{ eventOut MFInt32 ci url \"javascript:function initialize() {{}}\" }}\nROUTE S.ci TO M.set_coordIndex\n");
     c.notify(
         "textDocument/didChange",
         json!({"textDocument": {"uri": URI, "version": 2}, "contentChanges": [{"text": edited}]}),
     )
     .await;
     let after = hover(&mut c, &edited, at_mesh + 2).await;
-    assert!(after.contains("Not coded with the default options: its coord node 'SHARED' is USE'd elsewhere or routed"), "{after}");
+    assert!(
+        after.contains("Not coded with the default options: a ROUTE sends to its"),
+        "{after}"
+    );
 }
