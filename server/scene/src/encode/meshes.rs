@@ -401,7 +401,13 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             let packed = node_edits(ctx, &view, &arrays, &c3, Some(&data))?;
             let span = (view.0.start() as usize, view.0.end() as usize);
             let text = ctx.tree.text();
-            if gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain)) {
+            // The smaller after gzip, of those that make the node's text shorter (the rule
+            // `encode_all` applies after): else a node that version 3 alone shrinks would be
+            // left as it is, where `--format 3` codes it.
+            let shrinks = |e: &[TextEdit]| super::shrinks(ctx, e).is_ok();
+            let smaller_gzip =
+                gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain));
+            if shrinks(&packed) && (smaller_gzip || !shrinks(&plain)) {
                 (packed, true)
             } else {
                 (plain, false)
