@@ -9,8 +9,9 @@
 //   {"id": ..., "type": ..., "in": {...}, "error": "the Rust decoder's message"}
 // Each vector runs through
 //   core:          the core decoder (src/, joined as build.mjs joins it, run in a vm context);
-//   dist/vrml97:   dist/<type>.js as a Script in a VRML97 stand-in (portable API only);
-//   dist/xite:     dist/<type>.js in an X_ITE-like stand-in (typed-array getValue/setValue).
+//   dist/<script>.js vrml97: each Script of the type (sources.js) in a VRML97 stand-in
+//                  (portable API only; the version 1-2 mesh Script must refuse version 3);
+//   dist/<script>.js xite: the same in an X_ITE-like stand-in (typed-array getValue/setValue).
 // Where "error" is given, the core must throw and the Script must report
 // "<type>: <reason>" with Browser.print and leave its node empty; elsewhere neither may happen
 // and every output array must equal "out". Prints "N vectors, M mismatches" per type and the
@@ -114,36 +115,37 @@ function runCore(type, input) {
 
 // Script globals and nodes for a vector, per type.
 var PROTO_DEFAULTS = {
-  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0 },
+  CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], order: [], plain: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
   CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0 },
   CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0 },
 };
 var MESH_NODES = { coord: ['Coordinate', 'point', 'MFVec3f'], texCoord: ['TextureCoordinate', 'point', 'MFVec2f'], color: ['Color', 'color', 'MFColor'], normal: ['Normal', 'vector', 'MFVec3f'] };
-var MESH_MF = { coordIndex: 1, texCoordIndex: 1, dup: 1, colorIndex: 1, normalIndex: 1 };
+var MESH_MF = { coordIndex: 'MFInt32', texCoordIndex: 'MFInt32', dup: 'MFInt32', order: 'MFInt32', plain: 'MFString', colorIndex: 'MFInt32', normalIndex: 'MFInt32' };
 
+// The Script's fields as the PROTO body gives them: the coded node's Coordinate as the Script
+// field coord; its texCoord, color and normal as the nodes of the body's IndexedFaceSet ifs
+// (IS'd there), which has no coord until the Script gives it one. A plain attribute is an
+// untouchable node (any use is a problem), whatever "in" holds for it.
 function setUp(env, type, input) {
-  var g = {}, d = PROTO_DEFAULTS[type], names = Object.keys(d), out = {};
+  var g = {}, d = PROTO_DEFAULTS[type], names = Object.keys(d), held = {};
   names.forEach(function (n) {
     g[n] = input[n] === undefined ? d[n] : input[n];
   });
+  g.__plain = g.plain || [];
   if (type === 'CodedIndexedFaceSet') {
     Object.keys(MESH_NODES).forEach(function (n) {
-      var m = MESH_NODES[n], fields = {}, values = {};
+      var m = MESH_NODES[n], fields = {}, values = {}, plain = n !== 'coord' && g.__plain.indexOf(n) >= 0;
       fields[m[1]] = m[2];
-      values[m[1]] = g[n];
-      g[n] = g[n] === null ? null : env.node(m[0], fields, values);
-      var outFields = {};
-      outFields[m[1]] = m[2];
-      out[n] = env.node(m[0], outFields);
+      values[m[1]] = g[n] || [];
+      held[n] = g[n] === null && !plain ? null : env.node(m[0], fields, values, plain);
+      delete g[n];
     });
     Object.keys(MESH_MF).forEach(function (n) {
-      g[n] = env.mf('MFInt32', g[n]);
+      g[n] = env.mf(MESH_MF[n], g[n]);
     });
-    g.outCoord = out.coord;
-    g.outTexCoord = out.texCoord;
-    g.outColor = out.color;
-    g.outNormal = out.normal;
-    g.ifs = env.node('IndexedFaceSet', { coord: 'SFNode', coordIndex: 'MFInt32', texCoord: 'SFNode', texCoordIndex: 'MFInt32', color: 'SFNode', colorIndex: 'MFInt32', normal: 'SFNode', normalIndex: 'MFInt32' }, { coord: out.coord });
+    g.coord = held.coord;
+    g.ifs = env.node('IndexedFaceSet', { coord: 'SFNode', coordIndex: 'MFInt32', texCoord: 'SFNode', texCoordIndex: 'MFInt32', color: 'SFNode', colorIndex: 'MFInt32', normal: 'SFNode', normalIndex: 'MFInt32' }, { texCoord: held.texCoord, color: held.color, normal: held.normal });
+    g.__held = held;
   } else {
     var kv = type === 'CodedPositionInterpolator' ? 'MFVec3f' : 'MFRotation';
     g.key = env.mf('MFFloat', g.key);
@@ -153,33 +155,36 @@ function setUp(env, type, input) {
   return g;
 }
 
-// What the Script left in its nodes, in the shape of "out".
+// What the Script left in its nodes, in the shape of "out" (a plain attribute as null, as the
+// Rust decoder gives it). The attribute nodes must still be those the IndexedFaceSet held, and
+// its coord the coded node's Coordinate: the values are written in place.
 function results(env, type, g) {
   if (type !== 'CodedIndexedFaceSet') return { key: env.values(g.interp, 'key'), keyValue: env.values(g.interp, 'keyValue') };
   var ifs = g.ifs, r = {};
   r.coordIndex = env.values(ifs, 'coordIndex');
   r.coord = ifs.coord ? env.values(ifs.coord, 'point') : null;
-  if (ifs.coord && ifs.coord !== g.outCoord) env.problems.push('ifs.coord is not outCoord');
+  if (ifs.coord && ifs.coord !== g.__held.coord) env.problems.push('ifs.coord is not the coded node\'s Coordinate');
   Object.keys(MESH_NODES).forEach(function (n) {
     if (n === 'coord') return;
     var node = ifs[n];
-    r[n] = node ? env.values(node, MESH_NODES[n][1]) : null;
+    if (node !== g.__held[n]) env.problems.push('ifs.' + n + ' is not the node it held');
+    r[n] = node && g.__plain.indexOf(n) < 0 ? env.values(node, MESH_NODES[n][1]) : null;
     r[n + 'Index'] = env.values(ifs, n + 'Index');
   });
   return r;
 }
 
 var distCache = {};
-function dist(type, flavour) {
-  var id = type + ' ' + flavour;
+function dist(script, flavour) {
+  var id = script + ' ' + flavour;
   if (distCache[id]) return distCache[id];
-  var d = { type: type, flavour: flavour }, file = path.join(DIST, type + '.js');
-  if (!fs.existsSync(file)) d.unavailable = 'dist/' + type + '.js does not exist';
+  var d = { script: script, flavour: flavour }, file = path.join(DIST, script + '.js');
+  if (!fs.existsSync(file)) d.unavailable = 'dist/' + script + '.js does not exist';
   else {
     d.env = new Env(flavour);
     d.ctx = d.env.context();
     // As X_ITE does, inside a function: the Script's own top-level names are locals there.
-    d.ctx.__initialize = new vm.Script('(function () {\n' + fs.readFileSync(file, 'utf8') + '\n;return initialize;\n})()', { filename: 'dist/' + type + '.js' }).runInContext(d.ctx);
+    d.ctx.__initialize = new vm.Script('(function () {\n' + fs.readFileSync(file, 'utf8') + '\n;return initialize;\n})()', { filename: 'dist/' + script + '.js' }).runInContext(d.ctx);
     d.call = new vm.Script('__initialize()', { filename: 'call' });
   }
   distCache[id] = d;
@@ -187,8 +192,8 @@ function dist(type, flavour) {
 }
 
 // Runs a Script; the outcome: { out } or { printed } (its error reports), or { problem }.
-function runDist(type, flavour, input) {
-  var d = dist(type, flavour);
+function runDist(script, type, flavour, input) {
+  var d = dist(script, flavour);
   if (d.unavailable) return { problem: d.unavailable };
   var env = d.env, g;
   env.problems = [];
@@ -199,7 +204,7 @@ function runDist(type, flavour, input) {
     return { problem: 'the test could not set up the Script: ' + (e && e.message) };
   }
   Object.keys(g).forEach(function (n) {
-    d.ctx[n] = g[n];
+    if (!/^__/.test(n)) d.ctx[n] = g[n];
   });
   try {
     d.call.runInContext(d.ctx, opts.timeout ? { timeout: opts.timeout } : {});
@@ -217,9 +222,11 @@ function runDist(type, flavour, input) {
   return { out: out, printed: env.printed.slice() };
 }
 
+// A node that did not decode: no coord, and no index written (its attribute nodes are the
+// instance's, left as they were).
 function isEmptyOut(out) {
   return Object.keys(out).every(function (k) {
-    return out[k] === null || out[k].length === 0;
+    return out[k] === null || out[k].length === 0 || (MESH_NODES[k] && k !== 'coord');
   });
 }
 
@@ -230,8 +237,9 @@ function representable(v) {
   return !DIMS[v.type] || !v.in.keyValue || v.in.keyValue.length % DIMS[v.type] === 0;
 }
 
-// The first problem of one vector under one check, or null.
-function check(v, which) {
+// The first problem of one vector under one check (core, or a dist/ Script in a flavour of
+// browser), or null. The mesh Script of versions 1 and 2 must report a version 3 node.
+function check(v, which, script) {
   var r;
   if (which === 'core') {
     r = runCore(v.type, v.in);
@@ -241,15 +249,16 @@ function check(v, which) {
     return compare(v.out, r.out, true);
   }
   if (!representable(v)) return null;
-  r = runDist(v.type, which, v.in);
+  r = runDist(script, v.type, which, v.in);
   if (r.problem) return r.problem;
   var prefix = v.type + ': ';
   var reports = r.printed.filter(function (s) {
     return s.indexOf(prefix) === 0;
   });
   if (reports.length !== r.printed.length) return 'printed "' + r.printed[0] + '"';
-  if (v.error !== undefined) {
-    if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + v.error + ')';
+  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) ? 'version 3, and this Script reads versions 1 and 2' : undefined;
+  if (refused !== undefined) {
+    if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + refused + ')';
     if (!isEmptyOut(r.out)) return 'reported the error but did not leave the node empty';
     return null;
   }
@@ -263,12 +272,15 @@ function statsOf(type) {
 }
 
 function runVector(v, where) {
-  var s = statsOf(v.type), checks = opts.dist ? ['core', 'vrml97', 'xite'] : ['core'], bad = [];
+  var s = statsOf(v.type), checks = [['core']], bad = [];
+  if (opts.dist) sources.scriptsOf(v.type).forEach(function (script) {
+    checks.push(['vrml97', script], ['xite', script]);
+  });
   s.vectors++;
   if (v.error !== undefined) s.errors++;
   for (var i = 0; i < checks.length; i++) {
-    var p = check(v, checks[i]);
-    if (p) bad.push((checks[i] === 'core' ? 'core' : 'dist/' + checks[i]) + ': ' + p);
+    var p = check(v, checks[i][0], checks[i][1]);
+    if (p) bad.push((checks[i][1] ? 'dist/' + checks[i][1] + '.js ' + checks[i][0] : 'core') + ': ' + p);
   }
   if (bad.length) {
     s.mismatches++;

@@ -188,53 +188,55 @@ Group {{ children [ USE P ] }}
     assert_eq!(round_trip(&src), [Ok(()), Ok(())]);
 }
 
-/// A ROUTE to an event of the mesh or of its Coordinate, or from them (the event would carry
-/// coded values), leaves the mesh as it is; so does one to or from an interpolator's key or
-/// keyValue. Its pass-through events are fine.
+/// A ROUTE to an event of the mesh, or from it (the event would carry coded values), leaves the
+/// mesh as it is; so does one to or from an interpolator's key or keyValue. A ROUTE to or from
+/// the mesh's Coordinate is fine: the mesh keeps its vertex order (`order`, §7.1), and the
+/// decoders, wrlc's and the browsers', write the points back into that Coordinate in that order.
+/// Pass-through events are fine.
 #[test]
 fn routes_into_or_out_of_coded_arrays_leave_the_node_as_written() {
     let script = "DEF S Script { eventOut MFInt32 ci eventOut MFVec3f pts eventIn MFVec3f seen eventIn MFFloat keys url \"javascript:function initialize() {}\" }";
     let cases = [
         (
             format!("Shape {{ geometry {} }}\nROUTE S.ci TO M.set_coordIndex", cube("DEF M ", "")),
-            "routed",
+            Err("routed"),
         ),
         (
             format!(
                 "Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nROUTE S.pts TO C.set_point"
             ),
-            "shared",
+            Ok(()),
         ),
         (
             format!(
                 "Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ {CUBE_POINTS} ] }} coordIndex [ {CUBE_INDEX} ] }} }}\nROUTE C.point_changed TO S.seen"
             ),
-            "shared",
+            Ok(()),
         ),
         (
             format!(
                 "Shape {{ geometry {} }}\nShape {{ geometry DEF N IndexedFaceSet {{ }} }}\nROUTE M.coord_changed TO N.set_coord",
                 cube("DEF M ", "")
             ),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE P.keyValue_changed TO S.seen"),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE P.key_changed TO S.keys"),
-            "routed",
+            Err("routed"),
         ),
         (
             format!("DEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE S.pts TO P.set_keyValue"),
-            "routed",
+            Err("routed"),
         ),
     ];
     for (body, code) in cases {
         let src = format!("#VRML V2.0 utf8\n{script}\n{body}\n");
         let outcomes = round_trip(&src);
-        assert_eq!(outcomes[0], Err(code), "{body}");
+        assert_eq!(outcomes[0], code, "{body}");
     }
     // Pass-through events: coded.
     let src = format!("#VRML V2.0 utf8\nDEF T Transform {{ }}\nDEF Z TimeSensor {{ }}\nDEF P PositionInterpolator {{ key [ {KEYS} ] keyValue [ {POSITIONS} ] }}\nROUTE Z.fraction_changed TO P.set_fraction\nROUTE P.value_changed TO T.set_translation\n");
@@ -253,8 +255,12 @@ fn fields_bound_with_is_leave_the_node_as_written() {
             "PROTO P [ field MFVec3f pts [ {CUBE_POINTS} ] ] {{ Shape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point IS pts }} coordIndex [ {CUBE_INDEX} ] }} }} }}"
         ),
         format!(
-            "PROTO P [ field SFBool solid TRUE ] {{ Shape {{ geometry {} }} }}",
-            cube("", "solid IS solid ")
+            "PROTO P [ field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+            cube("", "color IS c colorIndex [ 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 ] ")
+        ),
+        format!(
+            "PROTO P [ field SFBool v TRUE field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+            cube("", "colorPerVertex IS v color IS c ")
         ),
         format!(
             "PROTO P [ field MFVec3f kv [ {POSITIONS} ] ] {{ PositionInterpolator {{ key [ {KEYS} ] keyValue IS kv }} }}"
@@ -267,6 +273,93 @@ fn fields_bound_with_is_leave_the_node_as_written() {
         let src = format!("#VRML V2.0 utf8\n{body}\nP {{ }}\n");
         assert_eq!(round_trip(&src), [Err("bound-with-is")], "{body}");
     }
+    // The rendering flags pass through the coded node as they are.
+    let src = format!(
+        "#VRML V2.0 utf8\nPROTO P [ field SFBool solid TRUE field SFFloat a 0.5 ] {{ Shape {{ geometry {} }} }}\nP {{ }}\n",
+        cube("", "solid IS solid creaseAngle IS a ")
+    );
+    assert_eq!(round_trip(&src), [Ok(())]);
+}
+
+/// A per-vertex texCoord, color or normal bound with IS is left as written (`plain`,
+/// docs/coded-format.md §7.2) and the mesh keeps its vertex order, so the values each instance
+/// gives still belong to the same vertices; with any decoders (the browser decoders read
+/// `order` and `plain` too).
+#[test]
+fn attributes_bound_with_is_stay_plain_in_the_kept_vertex_order() {
+    let body = format!(
+        "PROTO P [ exposedField SFNode t NULL field SFNode c NULL ] {{ Shape {{ geometry {} }} }}",
+        cube("", "texCoord IS t color IS c ")
+    );
+    let instance = "P { t TextureCoordinate { point [ 0 0, 0 1, 1 0, 1 1, 0.5 0, 0.5 1, 0.25 0, 0.25 1 ] } c Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 0, 1 0 1, 0 1 1, 1 1 1, 0 0 0 ] } }";
+    let src = format!("#VRML V2.0 utf8\n{body}\n{instance}\n");
+    // With the browser decoders embedded (the default).
+    assert_eq!(round_trip(&src), [Ok(())]);
+    for decoders in [
+        wrl_scene::coded::protos::Decoders::Embed,
+        wrl_scene::coded::protos::Decoders::None,
+    ] {
+        attributes_stay_plain_with(&src, decoders);
+    }
+}
+
+fn attributes_stay_plain_with(src: &str, decoders: wrl_scene::coded::protos::Decoders) {
+    let tree = parse(src.as_bytes().to_vec());
+    let options = wrl_scene::encode::EncodeOptions {
+        decoders,
+        ..support::lossless_everything()
+    };
+    let enc = encode_tree(&tree, &options);
+    assert!(enc.nodes[0].result.is_ok(), "{:?}", enc.nodes[0]);
+    let coded_text = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
+    assert!(
+        coded_text.contains("plain [\"texCoord\" \"color\"]"),
+        "{coded_text}"
+    );
+    assert!(coded_text.contains("texCoord IS t") && coded_text.contains("color IS c"));
+    assert!(coded_text.contains("exposedField SFNode texCoord"));
+    let coded = parse(coded_text.into_bytes());
+    assert!(
+        wrl_scene::check(&coded).is_empty(),
+        "{:?}",
+        wrl_scene::check(&coded)
+    );
+    let dec = decode_tree(&coded);
+    assert!(
+        dec.nodes.iter().all(|n| n.result.is_ok()),
+        "{:?}",
+        dec.nodes
+    );
+    let back = String::from_utf8(apply_edits(coded.text(), &dec.edits)).unwrap();
+    // The decoded body is the original one: the points and indices in their own order (the
+    // instance's per-vertex values index them), the IS bindings as written.
+    let original = parse(src.as_bytes().to_vec());
+    let decoded = parse(back.clone().into_bytes());
+    assert_eq!(
+        polygons_of_every_mesh(&decoded),
+        polygons_of_every_mesh(&original)
+    );
+    let points_and_plain = |t: &Tree| {
+        let f = &find_nodes(t, "IndexedFaceSet")[0];
+        let text = |name: &str| f.node.field(name).map(|v| v.0.text().to_vec());
+        (
+            String::from_utf8_lossy(find_nodes(t, "Coordinate")[0].node.0.text()).replace(',', ""),
+            text("texCoord"),
+            text("color"),
+            text("texCoordIndex"),
+        )
+    };
+    let (p0, t0, c0, i0) = points_and_plain(&original);
+    let (p1, t1, c1, i1) = points_and_plain(&decoded);
+    let normal = |s: String| {
+        s.split(|c: char| c.is_whitespace() || c == '[' || c == ']')
+            .filter(|w| !w.is_empty())
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    assert_eq!(normal(p1), normal(p0));
+    assert_eq!((t1, c1, i1), (t0, c0, i0));
+    assert!(!back.contains("plain") && !back.contains("order"), "{back}");
 }
 
 /// A DEF name in a PROTO body is its own: a ROUTE in the body reaches the body's node, not a

@@ -6,7 +6,7 @@ use super::{field_words, node_text, option_sets, remove_field, set_field, Vector
 const HEADER: &str = "#VRML V2.0 utf8\n";
 
 /// Codes a small scene: every node, also those that coding makes longer (these are).
-fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
+pub(super) fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
     super::encode(
         text,
         &wrl_scene::encode::EncodeOptions {
@@ -17,7 +17,7 @@ fn encode(text: &[u8], options: &wrl_scene::encode::EncodeOptions) -> Vec<u8> {
 }
 
 /// A scene holding one mesh node.
-fn mesh_scene(node: &str) -> String {
+pub(super) fn mesh_scene(node: &str) -> String {
     format!("{HEADER}Shape {{ geometry {node} }}\n")
 }
 
@@ -116,6 +116,11 @@ pub fn spec_vectors() -> VectorFile {
         );
     }
     v.add_case(
+        "spec §14.7 cube in version 3",
+        mesh_scene(super::version3::SPEC_CUBE).as_bytes(),
+        false,
+    );
+    v.add_case(
         "spec §7.4 position interpolator",
         scene("CodedPositionInterpolator { key [0.0 0 0 1 1.0] ks 5 keyValue [0.0 0.0 0.0 1 0 0 1 1 0 1 0 0 0 -1 0] pos 1.0 }").as_bytes(),
         false,
@@ -173,7 +178,7 @@ pub fn plain_grid(w: usize, h: usize, triangles: bool) -> String {
 
 /// The plain cube with per-corner normals whose index is constant in each face, per-corner
 /// colors likewise: version 2 with `nrm` and face-constant indices.
-fn plain_cube_attributes(normals_per_vertex: bool, colors_per_vertex: bool) -> String {
+pub(super) fn plain_cube_attributes(normals_per_vertex: bool, colors_per_vertex: bool) -> String {
     let faces = [
         [0, 1, 3, 2],
         [4, 6, 7, 5],
@@ -238,16 +243,16 @@ const PLAIN_CUBE_VERTEX_ATTRIBUTES: &str = "IndexedFaceSet {
 }";
 
 /// Small deterministic random numbers (xorshift64*).
-struct Rng(u64);
+pub(super) struct Rng(pub(super) u64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
+    pub(super) fn next(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
     }
-    fn below(&mut self, n: u64) -> u64 {
+    pub(super) fn below(&mut self, n: u64) -> u64 {
         self.next() % n
     }
     /// A residual: mostly small, sometimes large, rarely at the f32-exact limit 2^24.
@@ -265,7 +270,7 @@ fn join(words: &[String]) -> String {
     format!("[{}]", words.join(" "))
 }
 
-const IFS: &str = "CodedIndexedFaceSet";
+pub(super) const IFS: &str = "CodedIndexedFaceSet";
 const PI: &str = "CodedPositionInterpolator";
 const OI: &str = "CodedOrientationInterpolator";
 
@@ -289,26 +294,20 @@ pub fn edge_vectors() -> VectorFile {
             &format!("[{points}]"),
         )
     };
-    let lossless = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "lossless")
-        .unwrap()
-        .1;
-    let default = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "default")
-        .unwrap()
-        .1;
-    let delta = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "delta")
-        .unwrap()
-        .1;
-    let parallelogram = option_sets()
-        .into_iter()
-        .find(|(s, _)| *s == "parallelogram")
-        .unwrap()
-        .1;
+    // The option sets whose coded nodes the cases below edit field by field: in version 2,
+    // whose streams are fields (version 3 has its own cases, version3.rs).
+    let version_2 = |set: &str| wrl_scene::encode::EncodeOptions {
+        format: wrl_scene::encode::MeshFormat::Version2,
+        ..option_sets()
+            .into_iter()
+            .find(|(s, _)| *s == set)
+            .unwrap()
+            .1
+    };
+    let lossless = version_2("lossless");
+    let default = version_2("default");
+    let delta = version_2("delta");
+    let parallelogram = version_2("parallelogram");
 
     // Half-way roundings: lossless anchors exactly between two grid values (rha: away from 0).
     for (d, anchor) in [
@@ -1030,5 +1029,110 @@ pub fn edge_vectors() -> VectorFile {
             );
         }
     }
+    order_and_plain_cases(&mut v, &default);
+    super::version3::add_cases(&mut v);
     v
+}
+
+/// `order` and `plain` (docs/coded-format.md §7.1, §7.2): a mesh whose Coordinate another mesh
+/// USEs keeps its vertex order; one in a PROTO body whose texCoord is bound with IS passes it
+/// through. Each as coded, then with the fields damaged in the ways the decoders reject.
+fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::EncodeOptions) {
+    let shared_cube = PLAIN_CUBE.replace("coord Coordinate", "coord DEF C Coordinate");
+    let shared = String::from_utf8(encode(
+        format!("{HEADER}Shape {{ geometry {shared_cube} }}\nShape {{ geometry IndexedFaceSet {{ coord USE C coordIndex [0 1 3 -1] }} }}\n").as_bytes(),
+        options,
+    ))
+    .unwrap();
+    let order = field_words(&shared, IFS, "order");
+    assert_eq!(order.len(), 8, "the shared cube keeps its order: {shared}");
+    v.add_case("order: a shared Coordinate", shared.as_bytes(), true);
+    let with_colors = String::from_utf8(encode(
+        (mesh_scene(&PLAIN_CUBE.replace(
+            "coordIndex",
+            "color Color { color [1 0 0, 0 1 0, 0 0 1, 1 1 0, 1 0 1, 0 1 1, 1 1 1, 0 0 0] } normal Normal { vector [1 0 0, 0 1 0, 0 0 1, 0.6 0.8 0, 0.8 0.6 0, 0 0.6 0.8, 0 0.8 0.6, 0.6 0 0.8] } coordIndex",
+        ).replace("coord Coordinate", "coord DEF C Coordinate"))
+            + "Shape { geometry PointSet { coord USE C } }\n")
+        .as_bytes(),
+        options,
+    ))
+    .unwrap();
+    assert!(
+        !field_words(&with_colors, IFS, "order").is_empty(),
+        "{with_colors}"
+    );
+    v.add_case(
+        "order: per-vertex colours and normals move with their vertices",
+        with_colors.as_bytes(),
+        true,
+    );
+    let mut reversed = order.clone();
+    reversed
+        .iter_mut()
+        .enumerate()
+        .for_each(|(i, w)| *w = if i == 0 { "7" } else { "-2" }.to_string());
+    for (name, value) in [
+        ("reversed", reversed.join(" ")),
+        ("one entry short", order[1..].join(" ")),
+        ("one entry more", format!("{} 0", order.join(" "))),
+        ("a position repeated", "0 0 0 0 0 0 0 -1".to_string()),
+        ("a position beyond the last", "0 0 0 0 0 0 0 1".to_string()),
+        ("a negative position", "-1 0 0 0 0 0 0 0".to_string()),
+    ] {
+        let t = set_field(&shared, IFS, "order", &format!("[{value}]"));
+        v.add_case(&format!("order: {name}"), t.as_bytes(), true);
+    }
+    v.add_case(
+        "order in version 1",
+        set_field(&shared, IFS, "version", "1").as_bytes(),
+        true,
+    );
+
+    let body = PLAIN_CUBE.replace("coordIndex", "texCoord IS t coordIndex");
+    let proto = String::from_utf8(encode(
+        format!("{HEADER}PROTO P [ exposedField SFNode t NULL ] {{ Shape {{ geometry {body} }} }}\nP {{ t TextureCoordinate {{ point [0 0, 0 1, 1 0, 1 1, 0.5 0, 0.5 1, 0.25 0, 0.25 1] }} }}\n").as_bytes(),
+        options,
+    ))
+    .unwrap();
+    assert!(proto.contains("plain [\"texCoord\"]"), "{proto}");
+    v.add_case("plain: texCoord bound with IS", proto.as_bytes(), true);
+    for (name, t) in [
+        ("without order", remove_field(&proto, IFS, "order")),
+        (
+            "with a texCoordIndex",
+            set_field(&proto, IFS, "texCoordIndex", "[0]"),
+        ),
+        (
+            "naming coord",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"coord\"]"),
+        ),
+        (
+            "naming texCoord twice",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"texCoord\"]"),
+        ),
+        (
+            "a colour with colorIndex",
+            set_field(
+                &set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"),
+                IFS,
+                "colorIndex",
+                "[0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1 0 0 0 0 -1]",
+            ),
+        ),
+        (
+            "a normal per face",
+            set_field(
+                &set_field(&proto, IFS, "plain", "[\"texCoord\" \"normal\"]"),
+                IFS,
+                "normalPerVertex",
+                "FALSE",
+            ),
+        ),
+        (
+            "a colour, per vertex",
+            set_field(&proto, IFS, "plain", "[\"texCoord\" \"color\"]"),
+        ),
+    ] {
+        v.add_case(&format!("plain: {name}"), t.as_bytes(), true);
+    }
 }

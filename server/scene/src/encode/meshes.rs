@@ -130,7 +130,7 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         predictor,
         normal_scale,
         face_constant_indices: ctx.version_2_declared,
-        keep_vertex_order: a.shared_coord.is_some(),
+        keep_vertex_order: a.shared_coord.is_some() || !a.plain.is_empty(),
         ..MeshOptions::default()
     };
     (options, bound)
@@ -365,6 +365,11 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             name: name.clone(),
         });
     }
+    if !arrays.plain.is_empty() && !ctx.plain_allowed {
+        return Err(Refusal::BoundWithIs {
+            fields: Some(arrays.plain.join(", ")),
+        });
+    }
     if arrays.points.is_empty() {
         return Err(Refusal::NoPoints);
     }
@@ -384,11 +389,11 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         _ if arrays.shared_coord.is_some() => Version3::Never,
         choice => choice,
     };
-    let edits = match version_3 {
-        Version3::Never => node_edits(ctx, &view, &arrays, &coded, None)?,
+    let (edits, version_3) = match version_3 {
+        Version3::Never => (node_edits(ctx, &view, &arrays, &coded, None)?, false),
         Version3::Always => {
             let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
-            node_edits(ctx, &view, &arrays, &c3, Some(&data))?
+            (node_edits(ctx, &view, &arrays, &c3, Some(&data))?, true)
         }
         Version3::IfSmaller => {
             let plain = node_edits(ctx, &view, &arrays, &coded, None)?;
@@ -396,10 +401,16 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             let packed = node_edits(ctx, &view, &arrays, &c3, Some(&data))?;
             let span = (view.0.start() as usize, view.0.end() as usize);
             let text = ctx.tree.text();
-            if gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain)) {
-                packed
+            // The smaller after gzip, of those that make the node's text shorter (the rule
+            // `encode_all` applies after): else a node that version 3 alone shrinks would be
+            // left as it is, where `--format 3` codes it.
+            let shrinks = |e: &[TextEdit]| super::shrinks(ctx, e).is_ok();
+            let smaller_gzip =
+                gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain));
+            if shrinks(&packed) && (smaller_gzip || !shrinks(&plain)) {
+                (packed, true)
             } else {
-                plain
+                (plain, false)
             }
         }
     };
@@ -437,6 +448,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         edits,
         Coded {
             coded_type: CodedKind::IndexedFaceSet.coded(),
+            version_3,
             detail,
             max_error: position_error,
         },
@@ -457,12 +469,8 @@ fn version_3_choice(ctx: &Context<'_>) -> Version3 {
     }
     match ctx.options.format {
         MeshFormat::Version3 => Version3::Always,
-        // The browser decoders read versions 1 and 2 only: a file whose decoders travel with
-        // it (embedded or external) must not get nodes they cannot decode.
-        MeshFormat::Auto if ctx.options.decoders == crate::coded::protos::Decoders::None => {
-            Version3::IfSmaller
-        }
-        _ => Version3::Never,
+        MeshFormat::Auto => Version3::IfSmaller,
+        MeshFormat::Version1 | MeshFormat::Version2 => Version3::Never,
     }
 }
 
@@ -563,6 +571,10 @@ fn node_edits(
             "order",
             token_list(&order, CODED_TOKENS_PER_LINE, &inner(&coord_index), eol),
         );
+    }
+    if !arrays.plain.is_empty() {
+        let names: Vec<String> = arrays.plain.iter().map(|p| format!("\"{p}\"")).collect();
+        more("plain", format!("[{}]", names.join(" ")));
     }
     edits.push(match data {
         None => TextEdit::insert_at(coord_index.0.end() as usize, after_index),
@@ -849,15 +861,13 @@ mod tests {
     }
 
     #[test]
-    fn auto_writes_version_3_only_where_no_browser_decoder_comes_with_the_file() {
+    fn auto_writes_version_3_where_it_is_smaller_with_or_without_decoders() {
+        // The browser decoders read version 3, so the decoders' travel changes nothing.
         let big = format!("#VRML V2.0 utf8\n{}", bumpy_grid(30, 1.0, 0.0));
-        for (decoders, want) in [
-            (crate::coded::protos::Decoders::None, true),
-            (crate::coded::protos::Decoders::Embed, false),
-            (
-                crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
-                false,
-            ),
+        for decoders in [
+            crate::coded::protos::Decoders::None,
+            crate::coded::protos::Decoders::Embed,
+            crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
         ] {
             let (coded, _) = code(
                 &big,
@@ -866,7 +876,10 @@ mod tests {
                     ..EncodeOptions::default()
                 },
             );
-            assert_eq!(coded.contains("version 3"), want);
+            assert!(
+                coded.contains("{ version 3 ") && coded.contains(" data \""),
+                "{coded}"
+            );
         }
     }
 

@@ -56,11 +56,9 @@ pub enum MeshFormat {
     Version1,
     /// Version 2 where a node uses its additions, else version 1.
     Version2,
-    /// Version 3 for every coded mesh (its browser decoder is not written yet: only for
-    /// `--decoders none`).
+    /// Version 3 for every coded mesh.
     Version3,
-    /// Per node, the smaller after gzip of its version 2 and version 3 forms; version 3 only
-    /// where no browser decoder travels with the file (`--decoders none`).
+    /// Per node, the smaller after gzip of its version 2 and version 3 forms.
     Auto,
 }
 
@@ -118,6 +116,9 @@ pub struct NodeOutcome {
 pub struct Coded {
     /// The coded node type written.
     pub coded_type: &'static str,
+    /// Whether the node was written in format version 3 (the file then carries the mesh
+    /// decoder Script that reads it).
+    pub version_3: bool,
     /// One line on the choices made (steps, scale, largest errors).
     pub detail: String,
     /// Largest error of the decoded values (scene units, or degrees for rotations).
@@ -148,10 +149,12 @@ pub(crate) struct Context<'a> {
     pub steps: Steps<'a>,
     /// Format version 3 may be written: the file's declaration, if any, has `data`.
     pub version_3_declared: bool,
-    /// A mesh may keep its vertex order (field `order`): version 2 may be written, the file's
-    /// declaration, if any, has `order`, and no browser decoder travels with the file (they do
-    /// not read `order` yet).
+    /// A mesh may keep its vertex order (field `order`): version 2 may be written and the file's
+    /// declaration, if any, has `order`.
     pub order_allowed: bool,
+    /// A mesh may keep attribute nodes bound with IS as written (field `plain`): as
+    /// `order_allowed`, with a declaration, if any, that has `plain`.
+    pub plain_allowed: bool,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -188,8 +191,10 @@ impl<'a> Context<'a> {
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
             order_allowed: options.format != MeshFormat::Version1
-                && crate::coded::protos::allows_order(tree)
-                && options.decoders == crate::coded::protos::Decoders::None,
+                && crate::coded::protos::allows_order(tree),
+            plain_allowed: options.format != MeshFormat::Version1
+                && crate::coded::protos::allows_plain(tree)
+                && crate::coded::protos::allows_order(tree),
             steps: Steps::unwatched(),
         }
     }
@@ -248,13 +253,14 @@ pub fn encode_selection_watched(
         interpolators::encode_all(&ctx, &mut out);
     }
     ctx.steps.finish()?;
-    let coded_types: Vec<&str> = out
+    let coded: Vec<&Coded> = out
         .nodes
         .iter()
         .filter_map(|n| n.result.as_ref().ok())
-        .map(|c| c.coded_type)
         .collect();
-    if let Some(decls) = protos::insert_missing(tree, &coded_types, &options.decoders) {
+    let coded_types: Vec<&str> = coded.iter().map(|c| c.coded_type).collect();
+    let version_3 = coded.iter().any(|c| c.version_3);
+    if let Some(decls) = protos::insert_missing(tree, &coded_types, version_3, &options.decoders) {
         out.edits.push(decls);
     }
     out.nodes.sort_by_key(|n| n.start);
