@@ -10,12 +10,11 @@
 //! under CI.
 
 use std::fmt::Write as _;
-use std::process::Command;
 
 use serde_json::{json, Value};
 
 mod browser_support;
-use browser_support::{artifacts_dir, tools, wrlc};
+use browser_support::{artifacts_dir, run_scenes, tools, wrlc};
 
 /// Quads a side of the grids: enough points that coding pays for the embedded decoders (the
 /// whole-file rule of docs/coded-format.md §11.11 keeps a small file as it is).
@@ -149,14 +148,8 @@ fn shared_coordinates_and_is_bound_texture_coordinates_render_like_the_decoded_s
         .unwrap(),
     )
     .unwrap();
-    let out = Command::new("node")
-        .arg(dir.join("run.mjs"))
-        .arg(&spec)
-        .output()
-        .expect("node runs");
-    eprint!("{}", String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "run.mjs failed");
-    let report: Value = serde_json::from_slice(&out.stdout).expect("a JSON report");
+    let report_json = run_scenes(&dir, &spec);
+    let report: Value = serde_json::from_slice(&report_json).expect("a JSON report");
     let scene = &report["scenes"][0];
     let mut failures = Vec::new();
     for (label, _) in renders {

@@ -35,13 +35,12 @@
 //! target/browser-artifacts/. The browser and the npm packages come from tests/browser/setup.sh
 //! (which .ci/run runs); without them the test skips, except under CI, where it fails.
 
-use std::process::Command;
 use std::sync::OnceLock;
 
 use serde_json::{json, Value};
 
 mod browser_support;
-use browser_support::{artifacts_dir, tools, wrlc};
+use browser_support::{artifacts_dir, run_scenes, tools, wrlc};
 
 /// Lossy: a pixel is within when its largest channel difference is at most this (of 255).
 const LOSSY_THRESHOLD: u64 = 8;
@@ -418,15 +417,9 @@ fn run() -> Option<Value> {
         serde_json::to_vec_pretty(&json!({"out": artifacts, "scenes": scenes})).unwrap(),
     )
     .unwrap();
-    let out = Command::new("node")
-        .arg(dir.join("run.mjs"))
-        .arg(&spec)
-        .output()
-        .expect("node runs");
-    eprint!("{}", String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "run.mjs failed");
-    std::fs::write(artifacts.join("report.json"), &out.stdout).unwrap();
-    let report: Value = serde_json::from_slice(&out.stdout).expect("run.mjs prints a JSON report");
+    let report_json = run_scenes(&dir, &spec);
+    std::fs::write(artifacts.join("report.json"), &report_json).unwrap();
+    let report: Value = serde_json::from_slice(&report_json).expect("run.mjs prints a JSON report");
     let _ = std::fs::remove_dir_all(&work);
     eprintln!("artifacts: {}", artifacts.display());
     Some(report)

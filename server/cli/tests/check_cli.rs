@@ -1,26 +1,10 @@
 //! `wrlc check` as a user runs it: text and JSON output, stdin, exit codes.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod run_wrlc;
 
 fn run(args: &[&str], stdin: &str) -> (i32, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_wrlc"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap(),
-        String::from_utf8(out.stdout).unwrap(),
-    )
+    let (code, out, _) = run_wrlc::wrlc(args, stdin.as_bytes());
+    (code, String::from_utf8(out).unwrap())
 }
 
 #[test]

@@ -1,29 +1,11 @@
 //! `wrlc encode` and `wrlc decode` as a user runs them: outputs, gzip, --in-place, syntax
 //! errors and --force, refusals on stderr, decode errors with positions.
 
-use std::io::{Read, Write};
+use std::io::Read;
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
 
-fn wrlc(args: &[&str], stdin: &[u8]) -> (i32, Vec<u8>, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_wrlc"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    // A refused argument ends wrlc before it reads its input: the pipe may be closed by then.
-    if let Err(e) = child.stdin.take().unwrap().write_all(stdin) {
-        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
-    }
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().unwrap(),
-        out.stdout,
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod run_wrlc;
+use run_wrlc::wrlc;
 
 fn temp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("wrlc-code-cli-{}-{name}", std::process::id()));

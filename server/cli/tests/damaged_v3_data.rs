@@ -3,29 +3,11 @@
 //! `data` field (or at the bad character) with its line:column and exit with 1; they never
 //! panic, and `decode` writes nothing.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod run_wrlc;
 
 fn wrlc(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_wrlc"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.code().expect("wrlc ended by a signal"),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    let (code, out, err) = run_wrlc::wrlc(args, stdin.as_bytes());
+    (code, String::from_utf8_lossy(&out).into_owned(), err)
 }
 
 /// A 40 x 40 bumpy grid, coded in version 3: its `data` is a few thousand characters.

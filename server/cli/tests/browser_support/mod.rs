@@ -60,6 +60,20 @@ pub fn tools() -> Option<PathBuf> {
     None
 }
 
+/// Runs tests/browser/run.mjs (in `dir`, from [`tools`]) on a spec file: the raw JSON report
+/// it prints. Its log goes to the test's stderr; a failing run fails the test.
+#[allow(dead_code)] // preview_xite.rs renders through its own page, not run.mjs
+pub fn run_scenes(dir: &Path, spec: &Path) -> Vec<u8> {
+    let out = Command::new("node")
+        .arg(dir.join("run.mjs"))
+        .arg(spec)
+        .output()
+        .expect("node runs");
+    eprint!("{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "run.mjs failed");
+    out.stdout
+}
+
 /// Runs the test build of wrlc, which must succeed.
 pub fn wrlc(args: &[&str]) {
     let out = Command::new(env!("CARGO_BIN_EXE_wrlc"))
