@@ -252,6 +252,19 @@ fn stream_error(e: StreamError) -> DecodeError {
 
 /// The streams of a `data` text. Every error names the field `data`; a base64 error also the
 /// character.
+/// The `n` residual points of a section (§14.4, sections 2 and 3), each model fresh.
+fn residual_section<const D: usize>(
+    d: &mut RangeDecoder<'_>,
+    n: usize,
+) -> Result<Vec<[i32; D]>, DecodeError> {
+    let mut models = VectorModels::<D>::new();
+    let mut out = Vec::with_capacity(n);
+    for _ in 0..n {
+        out.push(models.decode(d, MAX_RESIDUAL).map_err(stream_error)?);
+    }
+    Ok(out)
+}
+
 pub fn unpack(text: &str) -> Result<Symbols, DecodeError> {
     let bytes =
         base64::decode(text).map_err(|e| DecodeError::at("data", e.at, e.message.to_string()))?;
@@ -278,19 +291,9 @@ pub fn unpack(text: &str) -> Result<Symbols, DecodeError> {
         lm.decode(&mut d, &mut s.labels).map_err(stream_error)?;
     }
     let n = count(&mut d, 1, 3)?;
-    let mut pm = VectorModels::<3>::new();
-    s.positions.reserve(n);
-    for _ in 0..n {
-        s.positions
-            .push(pm.decode(&mut d, MAX_RESIDUAL).map_err(stream_error)?);
-    }
+    s.positions = residual_section(&mut d, n)?;
     let n = count(&mut d, 2, 2)?;
-    let mut tm = VectorModels::<2>::new();
-    s.tex.reserve(n);
-    for _ in 0..n {
-        s.tex
-            .push(tm.decode(&mut d, MAX_RESIDUAL).map_err(stream_error)?);
-    }
+    s.tex = residual_section(&mut d, n)?;
     let n = count(&mut d, 3, 1)?;
     let mut bits = [Bit::default(); 4];
     let mut last = 0usize;

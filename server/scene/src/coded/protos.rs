@@ -199,7 +199,7 @@ fn decoded_body(i: usize, x3d: bool, version_3: bool) -> String {
     for l in interface_lines(i) {
         // The rendering flags go to the node itself; the decoder reads everything else.
         if let ["field", ty, name, ..] = l.split_whitespace().collect::<Vec<_>>()[..] {
-            if matches!(name, "ccw" | "convex" | "solid" | "creaseAngle") {
+            if crate::coded::read::PASSED_FLAGS.contains(&name) {
                 continue;
             }
             s.push_str(&format!("    {field} {ty} {name} IS {name}\n"));

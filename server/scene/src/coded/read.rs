@@ -398,7 +398,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
     let plain = plain_names(view)?;
     let passed: Vec<&[u8]> = PASSED_FLAGS
         .iter()
-        .copied()
+        .map(|f| f.as_bytes())
         .chain(plain.iter().map(|p| p.as_bytes()))
         .collect();
     reject_is(view, &passed)?;
@@ -454,7 +454,7 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
             b"plain" => {}
             b"data" => out.data = Some(string_field(&f, "data")?),
             // Passed through unchanged by the decoder.
-            b"ccw" | b"convex" | b"solid" | b"creaseAngle" => {}
+            flag if PASSED_FLAGS.iter().any(|p| p.as_bytes() == flag) => {}
             other => {
                 return Err(err(
                     name.start(),
@@ -481,11 +481,11 @@ pub fn read_coded_ifs<'a>(view: &NodeView<'a>) -> Result<CodedIfsFields<'a>, Rea
 /// (`steps` = [axs, ang]).
 /// The fields that a mesh decoder passes through as written, whatever they hold (an IS
 /// binding included): the rendering flags.
-const PASSED_FLAGS: [&[u8]; 4] = [b"ccw", b"convex", b"solid", b"creaseAngle"];
+pub(crate) const PASSED_FLAGS: [&str; 4] = ["ccw", "convex", "solid", "creaseAngle"];
 
 /// The attribute fields that `plain` may name, with the index and per-vertex flag that must
 /// leave them per vertex (§7.2).
-const PLAIN_ATTRIBUTES: [(&str, &str, Option<&str>); 3] = [
+pub(crate) const PLAIN_ATTRIBUTES: [(&str, &str, Option<&str>); 3] = [
     ("texCoord", "texCoordIndex", None),
     ("color", "colorIndex", Some("colorPerVertex")),
     ("normal", "normalIndex", Some("normalPerVertex")),

@@ -180,6 +180,8 @@ impl<'a> Context<'a> {
         let diagonal = options
             .scene_diagonal
             .unwrap_or_else(|| scene_diagonal(tree));
+        let order_allowed =
+            options.format != MeshFormat::Version1 && crate::coded::protos::allows_order(tree);
         Context {
             tree,
             usage: Usage::of_tree(tree),
@@ -190,11 +192,8 @@ impl<'a> Context<'a> {
             version_2_declared: options.format != MeshFormat::Version1
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
-            order_allowed: options.format != MeshFormat::Version1
-                && crate::coded::protos::allows_order(tree),
-            plain_allowed: options.format != MeshFormat::Version1
-                && crate::coded::protos::allows_plain(tree)
-                && crate::coded::protos::allows_order(tree),
+            order_allowed,
+            plain_allowed: order_allowed && crate::coded::protos::allows_plain(tree),
             steps: Steps::unwatched(),
         }
     }

@@ -122,7 +122,7 @@ fn property<'a>(
 /// (returned: the coded node keeps the vertex order); anything else bound with IS, at the node
 /// or inside its property nodes, is the refusal.
 fn plain_attributes(view: &NodeView<'_>) -> Result<Vec<String>, Refusal> {
-    const FLAGS: [&str; 4] = ["ccw", "convex", "solid", "creaseAngle"];
+    use crate::coded::read::{PASSED_FLAGS, PLAIN_ATTRIBUTES};
     let mut plain = Vec::new();
     let mut refused = Vec::new();
     for f in view.fields() {
@@ -130,16 +130,12 @@ fn plain_attributes(view: &NodeView<'_>) -> Result<Vec<String>, Refusal> {
             continue;
         };
         match f.value() {
-            Some(Value::Is(_)) if FLAGS.contains(&name.as_str()) => {}
+            Some(Value::Is(_)) if PASSED_FLAGS.contains(&name.as_str()) => {}
             Some(Value::Is(_)) => {
-                let (index, flag) = match name.as_str() {
-                    "texCoord" => ("texCoordIndex", None),
-                    "color" => ("colorIndex", Some("colorPerVertex")),
-                    "normal" => ("normalIndex", Some("normalPerVertex")),
-                    _ => {
-                        refused.push(name);
-                        continue;
-                    }
+                let Some(&(_, index, flag)) = PLAIN_ATTRIBUTES.iter().find(|(a, _, _)| *a == name)
+                else {
+                    refused.push(name);
+                    continue;
                 };
                 let unindexed = view.field(index).is_none_or(|f| {
                     !matches!(f.value(), Some(Value::Is(_)))
