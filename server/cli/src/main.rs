@@ -30,8 +30,8 @@ enum Command {
         /// Output format: one line per diagnostic, or one JSON object per line.
         #[arg(long, value_enum, default_value = "text")]
         format: check_cmd::Format,
-        /// Report X3D names in VRML97 files and vendor extensions as errors, not warnings
-        /// (for a strict VRML97 browser).
+        /// Report X3D names in VRML97 files, vendor extensions and restated Script events as
+        /// errors, not warnings (for a strict VRML97 browser).
         #[arg(long)]
         strict: bool,
     },

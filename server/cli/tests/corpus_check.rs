@@ -118,6 +118,40 @@ fn check_reports_exactly_the_expected_errors_on_the_corpus() {
     );
 }
 
+/// Of the real scenes (animated/, meshes/, cad/), at most two report errors, and each is a
+/// genuine mistake the table names as such (the test above holds each file to the table).
+#[test]
+fn at_most_two_real_scenes_report_errors_and_each_is_genuine() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/corpus-check.tsv"),
+    )
+    .unwrap();
+    let notes: std::collections::HashMap<&str, &str> = text
+        .lines()
+        .filter_map(|l| {
+            let mut c = l.split('\t');
+            Some((c.next()?, c.nth(1)?))
+        })
+        .collect();
+    let real = ["animated/", "meshes/", "cad/"];
+    let with_errors: Vec<Expectation> = expectations()
+        .into_iter()
+        .filter(|e| real.iter().any(|r| e.path.starts_with(r)) && !e.errors.is_empty())
+        .collect();
+    assert!(
+        with_errors.len() <= 2,
+        "real scenes with errors: {}",
+        with_errors.len()
+    );
+    for e in &with_errors {
+        assert!(
+            notes[e.path.as_str()].starts_with("GENUINE"),
+            "{}: an error in a real scene must be named GENUINE with its reason",
+            e.path
+        );
+    }
+}
+
 /// `--strict` makes the X3D-in-VRML97 and vendor warnings errors: every file the table expects
 /// such warnings of fails with them.
 #[test]

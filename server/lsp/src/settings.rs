@@ -28,7 +28,7 @@ pub struct Settings {
     pub coding: EncodeOptions,
     /// `wrapArrays`: formatting re-wraps long number lists (off unless set).
     pub wrap_arrays: bool,
-    /// `strict`: X3D names in VRML97 files and vendor extensions are errors, as with
+    /// `strict`: the warnings of `check::STRICT_CODES` are errors, as with
     /// `wrlc check --strict` (off unless set).
     pub strict: bool,
 }

@@ -362,6 +362,16 @@ fn protos_and_is() {
         &[("exposedfield-in-script", 2, 16)],
     );
     expect("DEF S Script { field SFNode me USE S eventIn SFBool go eventOut SFBool done }\nROUTE S.done TO S.go\n", &[]);
+    // A Script restating its url's own events (animated/ICTS_index__2.wrl does) is a warning;
+    // the same names with another type or direction clash.
+    expect(
+        "DEF S Script { eventOut MFString url_changed eventIn MFString set_url }\nDEF I Inline { }\nROUTE S.url_changed TO I.set_url\n",
+        &[("script-builtin-event", 2, 34), ("script-builtin-event", 2, 63)],
+    );
+    expect(
+        "DEF S Script { eventOut SFString url_changed eventOut MFString set_url }\n",
+        &[("interface-conflict", 2, 34), ("interface-conflict", 2, 64)],
+    );
 }
 
 #[test]

@@ -171,9 +171,10 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         .collect()
 }
 
-/// The warning codes `--strict` makes errors: what X3D defines in a VRML97 file, and vendor
-/// extensions (for users who target a strict VRML97 browser).
-pub const STRICT_CODES: [&str; 2] = ["x3d-in-vrml97", "vendor-extension"];
+/// The warning codes `--strict` makes errors: what X3D defines in a VRML97 file, vendor
+/// extensions, and a Script's restated built-in events (for users who target a strict VRML97
+/// browser).
+pub const STRICT_CODES: [&str; 3] = ["x3d-in-vrml97", "vendor-extension", "script-builtin-event"];
 
 /// Makes the warnings of [`STRICT_CODES`] errors.
 pub fn strict(diags: &mut [Diagnostic]) {
@@ -548,33 +549,46 @@ impl<'a> Checker<'a> {
                 if let Some(builtin) =
                     crate::builtin::node(self.dialect, "Script").and_then(|d| d.field(&decl.name))
                 {
-                    self.error(
-                        "interface-conflict",
-                        decl.span,
-                        format!(
-                            "'{}' is already a field of Script ({})",
-                            decl.name, builtin.name
-                        ),
-                    );
+                    self.script_builtin_clash(&decl, builtin);
                 }
                 decls.push(decl);
             }
         }
         self.check_conflicts(&decls);
-        // Script's own exposedField url implies set_url and url_changed.
-        for d in &decls {
-            if d.name == "set_url" || d.name == "url_changed" {
-                self.error(
-                    "interface-conflict",
-                    d.span,
-                    format!(
-                        "'{}' clashes with the events of Script's exposedField url",
-                        d.name
-                    ),
-                );
-            }
-        }
         decls
+    }
+
+    /// A Script declaration whose name Script already has. Restating an implied event of one
+    /// of Script's own exposedFields (`eventOut MFString url_changed`,
+    /// animated/ICTS_index__2.wrl) with its type and direction names that very event, and
+    /// browsers (X_ITE, for one) play such files: a warning. Anything else clashes.
+    fn script_builtin_clash(&mut self, decl: &Decl, builtin: &node_table::FieldDef) {
+        let direction = if decl.name.starts_with("set_") {
+            Access::EventIn
+        } else {
+            Access::EventOut
+        };
+        if decl.name == builtin.name {
+            let message = format!("'{}' is already a field of Script", decl.name);
+            self.error("interface-conflict", decl.span, message);
+        } else if decl.access == direction && decl.ty == Some(builtin.ty) {
+            self.out.push(Diagnostic::warning(
+                "script-builtin-event",
+                decl.span.0,
+                decl.span.1,
+                format!(
+                    "'{}' repeats the event of Script's exposedField {}; browsers take it as \
+                     that event, strict VRML97 readers as a clash",
+                    decl.name, builtin.name
+                ),
+            ));
+        } else {
+            let message = format!(
+                "'{}' clashes with the events of Script's exposedField {}",
+                decl.name, builtin.name
+            );
+            self.error("interface-conflict", decl.span, message);
+        }
     }
 
     /// Reads one interface declaration; checks its type name and its value.
