@@ -42,10 +42,13 @@ function rcNormalize() {
   for (; rcRange < 16777216; rcRange *= 256) rcNext();
 }
 
+// A context is p + 4096 n: the chance p of a 0 and the n ≤ 30 bits it has seen, which set how
+// far it moves: by 1/2^s of the way, s = floor(log2(n + 2)) up to 5.
 function rcBit(m, k) {
-  var p = m[k], b = (rcRange >>> 12) * p;
-  if (rcCode < b) (rcRange = b), (m[k] = p + ((4096 - p) >> 5)), (b = 0);
-  else (rcCode -= b), (rcRange -= b), (m[k] = p - (p >> 5)), (b = 1);
+  var p = m[k] & 4095, n = m[k] >> 12, s = n < 2 ? 1 : n < 6 ? 2 : n < 14 ? 3 : n < 30 ? 4 : 5, b = (rcRange >>> 12) * p;
+  n = (n < 30 ? n + 1 : n) * 4096;
+  if (rcCode < b) (rcRange = b), (m[k] = n + p + ((4096 - p) >> s)), (b = 0);
+  else (rcCode -= b), (rcRange -= b), (m[k] = n + p - (p >> s)), (b = 1);
   rcNormalize();
   return b;
 }

@@ -187,7 +187,7 @@ test('corrupt nodes give f32 arrays or an Error, nothing else', function () {
 var meshContext = vm.createContext({});
 var meshCore = new vm.Script(sources.enclosed(sources.coreFiles('CodedIndexedFaceSet'), ['decodeCodedIndexedFaceSet']), { filename: 'mesh-core.js' }).runInContext(meshContext);
 var MeshError = new vm.Script('Error').runInContext(meshContext);
-var CUBE_V3 = { version: 3, coord: [1, 0, 1], data: '7cTZvUgbJ4stVMXM6QQA', pos: 1 };
+var CUBE_V3 = { version: 3, coord: [1, 0, 1], data: '7cJ8l/+Qo7Zs46KEgAA', pos: 1 };
 var BASE64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
 
 test('version 3: the worked example decodes, and damaged data gives a mesh or an Error', function () {

@@ -496,4 +496,4 @@ fn spec_14_7_cube_in_version_3() {
     assert_eq!(decode_mesh(&back).unwrap(), decode_mesh(&c).unwrap());
 }
 
-const SPEC_14_7_DATA: &str = "7cTZvUgbJ4stVMXM6QQA";
+const SPEC_14_7_DATA: &str = "7cJ8l/+Qo7Zs46KEgAA";

@@ -13,7 +13,7 @@ use wrl_codec::entropy::base64;
 pub const SPEC_CUBE: &str = "DEF Box-FACES CodedIndexedFaceSet {
   version 3
   coord DEF Box-COORD Coordinate { point [1.0 0.0 1.0] }
-  data \"7cTZvUgbJ4stVMXM6QQA\"
+  data \"7cJ8l/+Qo7Zs46KEgAA\"
   pos 1.0
 }";
 

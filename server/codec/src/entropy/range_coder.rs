@@ -13,30 +13,59 @@ use std::hint::select_unpredictable;
 /// Bits of a probability: a context's `p` is the chance of a 0 in units of 2^-12.
 pub const PROB_BITS: u32 = 12;
 const PROB_ONE: u32 = 1 << PROB_BITS;
-/// Adaptation speed: each coded bit moves `p` 1/32 of the way towards it.
+/// Slowest adaptation: a settled context moves `p` 1/32 of the way towards each bit (§14.2).
 const ADAPT_SHIFT: u32 = 5;
 /// The range is renormalized (one byte shifted out) whenever it falls below 2^24.
 const TOP: u32 = 1 << 24;
 
-/// An adaptive binary context: the probability, in 2^-12 units, that the next bit is 0.
+/// An adaptive binary context: the probability, in 2^-12 units, that the next bit is 0, and
+/// how many bits it has seen (up to [`SETTLED`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Bit(u16);
+pub struct Bit {
+    p: u16,
+    seen: u8,
+}
+
+/// After this many bits a context adapts at its slowest rate, 1/2^ADAPT_SHIFT.
+const SETTLED: u8 = 30;
+/// The shift after `n` bits: floor(log2(n + 2)), at most ADAPT_SHIFT. A fresh context moves
+/// half way to its first bit, then ever less, about as a count of the bits seen would.
+const SHIFTS: [u8; SETTLED as usize + 1] = {
+    let mut t = [0u8; SETTLED as usize + 1];
+    let mut n = 0;
+    while n <= SETTLED as usize {
+        let s = (usize::BITS - 1 - (n + 2).leading_zeros()) as u8;
+        t[n] = if s > ADAPT_SHIFT as u8 {
+            ADAPT_SHIFT as u8
+        } else {
+            s
+        };
+        n += 1;
+    }
+    t
+};
 
 impl Default for Bit {
     fn default() -> Self {
-        Bit((PROB_ONE / 2) as u16)
+        Bit {
+            p: (PROB_ONE / 2) as u16,
+            seen: 0,
+        }
     }
 }
 
 impl Bit {
     #[inline(always)]
     fn update(&mut self, bit: bool) {
-        let p = self.0 as u32;
-        self.0 = select_unpredictable(
-            bit,
-            p - (p >> ADAPT_SHIFT),
-            p + ((PROB_ONE - p) >> ADAPT_SHIFT),
-        ) as u16;
+        let p = self.p as u32;
+        let shift = SHIFTS[self.seen as usize] as u32;
+        self.seen += (self.seen < SETTLED) as u8;
+        self.p = select_unpredictable(bit, p - (p >> shift), p + ((PROB_ONE - p) >> shift)) as u16;
+    }
+
+    #[inline(always)]
+    fn p(&self) -> u32 {
+        self.p as u32
     }
 }
 
@@ -123,7 +152,7 @@ impl RangeEncoder {
     /// bit, as the decoder's.
     #[inline(always)]
     pub fn bit(&mut self, ctx: &mut Bit, bit: bool) {
-        let bound = (self.range >> PROB_BITS) * ctx.0 as u32;
+        let bound = (self.range >> PROB_BITS) * ctx.p();
         self.low += select_unpredictable(bit, bound as u64, 0);
         self.range = select_unpredictable(bit, self.range - bound, bound);
         ctx.update(bit);
@@ -204,7 +233,7 @@ impl<'a> RangeDecoder<'a> {
     // mispredicted branch per unlikely bit was most of the decoding time.
     #[inline(always)]
     pub fn bit(&mut self, ctx: &mut Bit) -> bool {
-        let bound = (self.range >> PROB_BITS) * ctx.0 as u32;
+        let bound = (self.range >> PROB_BITS) * ctx.p();
         let bit = self.code >= bound;
         self.code -= select_unpredictable(bit, bound, 0);
         self.range = select_unpredictable(bit, self.range - bound, bound);
@@ -289,6 +318,33 @@ mod tests {
             assert_eq!(d.direct(10), i32::from(b) as u32 * 0x2AA);
         }
         d.finish().unwrap();
+    }
+
+    /// §14.2 and §14.5: the shifts run 1 1 2 2 2 2 3 … then 5, and no context's p leaves
+    /// 26 … 4070, whatever bits it sees (the limits of §14.5 rest on it).
+    #[test]
+    fn a_context_learns_fast_then_settles_within_its_bounds() {
+        assert_eq!(&SHIFTS[..8], &[1, 1, 2, 2, 2, 2, 3, 3]);
+        assert_eq!(
+            (SHIFTS[13], SHIFTS[14], SHIFTS[29], SHIFTS[30]),
+            (3, 4, 4, 5)
+        );
+        let mut after_one = Bit::default();
+        after_one.update(false);
+        assert_eq!(after_one.p(), 3072);
+        for bits in [[false; 200], [true; 200]] {
+            let mut ctx = Bit::default();
+            for b in bits {
+                ctx.update(b);
+                assert!((26..=4070).contains(&ctx.p()), "{}", ctx.p());
+            }
+        }
+        let (mut ups, mut downs) = (Bit::default(), Bit::default());
+        for _ in 0..200 {
+            ups.update(false);
+            downs.update(true);
+        }
+        assert_eq!((ups.p(), downs.p()), (4070, 26));
     }
 
     #[test]

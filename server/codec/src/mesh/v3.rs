@@ -26,7 +26,7 @@ pub struct Symbols {
 }
 
 /// A decoded count may not exceed this many per byte of the stream: every counted element
-/// takes at least one adaptive decision, which costs at least −log2(4065/4096) ≈ 0.011 bits,
+/// takes at least one adaptive decision, which costs at least −log2(4070/4096) ≈ 0.0092 bits,
 /// so a valid stream never gets near it (§14.5), and no allocation outgrows the input.
 const ELEMENTS_PER_BYTE: usize = 1024;
 /// Residuals are integers within ±2^24 (§2.2).
