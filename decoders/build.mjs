@@ -23,11 +23,27 @@ const check = process.argv.includes('--check');
 const strictBudget = process.argv.includes('--budget');
 const BUDGET = 4924;
 
+// Short names from one fixed sequence, the same in every Script: terser's default orders the
+// letters by their frequency in each output, so the Scripts' shared code (fieldValues, the
+// error report, the number checks) came out under different names in each, which gzip, over
+// the Scripts of one file together, could not match.
+const NAME_LETTERS = 'eonrtufailcksdvhgpxymbwjqzEONRTUFAILCKSDVHGPXYMBWJQZ';
+const names = {
+  get(n) {
+    let s = NAME_LETTERS[n % NAME_LETTERS.length];
+    for (n = Math.floor(n / NAME_LETTERS.length); n > 0; n = Math.floor(n / NAME_LETTERS.length)) {
+      n--;
+      s += NAME_LETTERS[n % NAME_LETTERS.length];
+    }
+    return s;
+  },
+};
+
 const terserOptions = {
   ecma: 5,
   toplevel: true,
   compress: { passes: 3, top_retain: ['initialize'] },
-  mangle: { reserved: ['initialize'] },
+  mangle: { reserved: ['initialize'], nth_identifier: names },
   format: { ecma: 5, ascii_only: true },
 };
 

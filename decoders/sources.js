@@ -6,19 +6,22 @@ var path = require('path');
 
 var SRC = path.join(__dirname, 'src');
 
-// The CodedIndexedFaceSet decoders (mesh.js has its own number rules): the core, then the Scripts' shared glue
-// shared-script.js and mesh-script.js. Two Scripts: the one for versions 1 and 2 (mesh.js, and
-// mesh-v2.js in place of version 3's unpacking), within the size budget, which a coded file
-// carries unless it has a version 3 node; and the one for versions 1 to 3 (the entropy decoder
-// entropy.js and mesh-data.js too), which files with version 3 nodes carry.
+// Every Script begins with the same files (reading MF fields and reporting errors, the number
+// rules), which build.mjs minifies to the same text in each, so that gzip stores them about
+// once in a file with several Scripts.
+// The CodedIndexedFaceSet decoders: the shared files, the core, then mesh-script.js. Two
+// Scripts: the one for versions 1 and 2 (mesh.js, and mesh-v2.js in place of version 3's
+// unpacking), which a coded file carries unless it has a version 3 node; and the one for
+// versions 1 to 3 (the entropy decoder entropy.js and mesh-data.js too), which files with
+// version 3 nodes carry.
 function meshFiles(version3) {
   var core = version3 ? ['entropy.js', 'mesh-data.js', 'mesh.js'] : ['mesh.js', 'mesh-v2.js'];
-  return core.concat(['shared-script.js', 'mesh-script.js']);
+  return ['shared-script.js', 'numbers.js'].concat(core, ['mesh-script.js']);
 }
 
 // Both interpolators: one text (the Script tells the types apart by its fields).
 function interpolatorFiles() {
-  return ['numbers.js', 'keys.js', 'interpolators.js', 'shared-script.js', 'interp-script.js'];
+  return ['shared-script.js', 'numbers.js', 'keys.js', 'interpolators.js', 'interp-script.js'];
 }
 
 // The Scripts, by the name of their dist/ file: the coded type each decodes and its files.

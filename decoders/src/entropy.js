@@ -1,7 +1,8 @@
 // The entropy decoder of coded format version 3 (docs/coded-format.md §14.1–§14.3; the Rust
 // coder is server/codec/src/entropy/): base64 text to bytes, an adaptive binary range decoder
 // over them, and the integer codes made of its bits. Its state is unsigned 32-bit by design,
-// so here, unlike in the geometry, 32-bit operations (>>>, <<) are exact.
+// so here, unlike in the geometry, 32-bit operations (>>>, <<) are exact. Needs mesh.js (fail,
+// fill).
 //
 // rcStart(text) reads the base64 text; then rcBit(m, k) is the next bit with the context m[k]
 // (m from rcContexts), which it adapts; rcUint(m, o, max) an unsigned value with the model
@@ -11,13 +12,12 @@
 var rcBytes, rcAt, rcCode, rcRange;
 
 function rcFail(m) {
-  throw Error('data: ' + m);
+  fail('data: ' + m);
 }
 
 // n fresh contexts: the chance of a 0 is 2048 / 4096.
 function rcContexts(n) {
-  for (var m = []; n-- > 0; ) m.push(2048);
-  return m;
+  return fill(n, 2048);
 }
 
 function rcStart(text) {

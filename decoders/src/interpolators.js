@@ -12,10 +12,10 @@ function decodeCommon(f, dims) {
   return { kv: kv, k: k, key: decodeKeys(key, given(f.ks, 0)) };
 }
 
-// The K * dims raw values of keyValue.
-function rawValues(kv) {
-  for (var out = [], i = 0; i < kv.length; i++) out.push(rawAt(kv, i, 'keyValue'));
-  return out;
+// The keys and the K * dims raw values of keyValue.
+function rawValues(c) {
+  for (var out = [], i = 0; i < c.kv.length; i++) out.push(entry(c.kv, i, 'keyValue'));
+  return { key: c.key, keyValue: out };
 }
 
 // Positions: pos 0 raw; pos > 0 a step, values anchor + q·pos; pos = -d (d = 1..9) the decimal
@@ -23,19 +23,15 @@ function rawValues(kv) {
 // follow the raw anchor, and 0 for the anchor itself, which decodes by the same formula (a -0
 // anchor gives +0).
 function decodeCodedPositionInterpolator(f) {
-  var c = decodeCommon(f, 3), kv = c.kv, k = c.k, pos = f32(given(f.pos, 0)), out = [];
-  var decimal = pos < 0 && pos >= -9 && Math.floor(pos) == pos, unit = 1, anchor = [], q = [0, 0, 0], i, j, x, n;
-  if (!(pos >= 0 || decimal) || !isFinite(pos)) fail('pos: ' + pos + ' is not a step');
-  if (!pos || !k) return { key: c.key, keyValue: rawValues(kv) };
-  for (n = pos; n < 0; n++) unit *= 10;
-  for (i = 0; i < 3; i++) anchor[i] = rawAt(kv, i, 'keyValue');
-  for (j = 0; j < k; j++) {
-    for (i = 0; i < 3; i++) {
-      if (j) q[i] = addAt(q[i], kv, 3 * j + i, 'keyValue');
-      x = f32(decimal ? (rha(anchor[i] * unit) + q[i]) / unit : anchor[i] + q[i] * pos);
-      if (!isFinite(x)) bad('keyValue', 3 * j + i, 'not finite');
-      out.push(x);
-    }
+  var c = decodeCommon(f, 3), kv = c.kv, pos = step(f32(given(f.pos, 0)), 'pos'), out = [], unit = 1, q = [0, 0, 0], i, a, x;
+  if (!pos || !c.k) return rawValues(c);
+  for (i = pos; i < 0; i++) unit *= 10;
+  for (i = 0; i < kv.length; i++) {
+    a = entry(kv, i % 3, 'keyValue');
+    if (i > 2) q[i % 3] = addAt(q[i % 3], kv, i, 'keyValue');
+    x = f32(pos < 0 ? (rha(a * unit) + q[i % 3]) / unit : a + q[i % 3] * pos);
+    if (!isFinite(x)) badAt('keyValue', i, x + ' is not finite');
+    out.push(x);
   }
   return { key: c.key, keyValue: out };
 }
@@ -46,32 +42,28 @@ function decodeCodedPositionInterpolator(f) {
 // the grid ang anchored at the first angle. The largest component is sqrt(1 - a1² - a2²), and
 // the axis is normalized. The first rotation's projection gives the starting qa1, qa2.
 function decodeCodedOrientationInterpolator(f) {
-  var c = decodeCommon(f, 4), kv = c.kv, k = c.k, out = [], first = [], qa, qal = 0;
-  var axs = f32(given(f.axs, 0)), ang = f32(given(f.ang, 0)), i, j, b, code, c0, c1, big, v, n, x;
+  var c = decodeCommon(f, 4), kv = c.kv, k = c.k, out = [], q, big, v, n, x, i, j, b, code;
+  var axs = f32(given(f.axs, 0)), ang = f32(given(f.ang, 0));
   // (Both 0 mean raw values; only one of them 0 is an error, unless there are no values.)
   if (!(axs >= 0 && ang >= 0 && isFinite(axs) && isFinite(ang)) || k && !axs != !ang) fail('axs, ang: ' + axs + ', ' + ang + ' is not a step');
-  if (!k || !axs) return { key: c.key, keyValue: rawValues(kv) };
-  for (i = 0; i < 4; i++) out.push(first[i] = rawAt(kv, i, 'keyValue'));
-  qa = project(first);
-  qa = [rha(qa[0] / axs), rha(qa[1] / axs)];
+  if (!k || !axs) return rawValues(c);
+  for (i = 0; i < 4; i++) out.push(entry(kv, i, 'keyValue'));
+  q = project(out);
+  q = [rha(q[0] / axs), rha(q[1] / axs), 0];
   for (j = 1; j < k; j++) {
     b = 4 * j;
-    code = intAt(kv, b, 'keyValue');
-    if (code > 5 || code < 0) bad('keyValue', b, code + ' is out of range');
-    qa[0] = addAt(qa[0], kv, b + 1, 'keyValue');
-    qa[1] = addAt(qa[1], kv, b + 2, 'keyValue');
-    qal = addAt(qal, kv, b + 3, 'keyValue');
-    c0 = qa[0] * axs;
-    c1 = qa[1] * axs;
-    if (Math.abs(c0) > 1 + 2 * axs || Math.abs(c1) > 1 + 2 * axs) bad('keyValue', b, 'out of range');
-    big = Math.sqrt(Math.max(1 - c0 * c0 - c1 * c1, 0));
+    code = entry(kv, b, 'keyValue', 1);
+    if (code > 5 || code < 0) badAt('keyValue', b, code + ' is out of range');
+    for (i = 0; i < 3; i++) q[i] = addAt(q[i], kv, b + i + 1, 'keyValue');
+    v = [q[0] * axs, q[1] * axs];
+    if (Math.abs(v[0]) > 1 + 2 * axs || Math.abs(v[1]) > 1 + 2 * axs) badAt('keyValue', b, 'the axis is out of range');
+    big = Math.sqrt(Math.max(1 - v[0] * v[0] - v[1] * v[1], 0));
     // The largest component at index code/2, the other two in index order.
-    v = code < 2 ? [0, c0, c1] : code < 4 ? [c0, 0, c1] : [c0, c1, 0];
-    v[code >> 1] = code % 2 ? -big : big;
+    v.splice(code >> 1, 0, code % 2 ? -big : big);
     n = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(n > 0)) bad('keyValue', b, 'out of range');
-    x = f32(first[3] + qal * ang);
-    if (!isFinite(x)) bad('keyValue', b + 3, 'not finite');
+    if (!(n > 0)) badAt('keyValue', b, 'the axis is out of range');
+    x = f32(out[3] + q[2] * ang);
+    if (!isFinite(x)) badAt('keyValue', b + 3, x + ' is not finite');
     out.push(f32(v[0] / n), f32(v[1] / n), f32(v[2] / n), x);
   }
   return { key: c.key, keyValue: out };

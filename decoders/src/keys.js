@@ -6,40 +6,16 @@
 // INT_LIMIT); below it doubles hold integers exactly.
 var LIMIT = 9007199254740992;
 
-function fail(reason) {
-  throw new Error(reason);
-}
-
-// Entry i of field is wrong.
-function bad(field, i, what) {
-  fail(field + '[' + i + ']: ' + what);
-}
-
 // The value of an absent property is the PROTO's default.
 function given(v, d) {
   return v == null ? d : v;
 }
 
-// Entry i of a float field, as the f32 a browser holds, which must be finite.
-function rawAt(a, i, field) {
-  var v = f32(a[i]);
-  if (!isFinite(v)) bad(field, i, 'not finite');
-  return v;
-}
-
-// Entry i of a float field that must hold an integer residual (integral, |n| <= 2^24). A -0
-// is the integer 0 (+ 0 makes it +0): an integer has no sign of its own.
-function intAt(a, i, field) {
-  var v = f32(a[i]);
-  if (!isInt(v)) bad(field, i, 'not an integer within 2^24');
-  return v + 0;
-}
-
 // A running integer plus a residual, which must stay below 2^53. The sum of two doubles is
 // exact when the exact sum is below 2^53, and rounding never brings a larger sum below it.
 function addAt(acc, a, i, field) {
-  acc += intAt(a, i, field);
-  if (!(Math.abs(acc) < LIMIT)) bad(field, i, 'out of range');
+  acc += entry(a, i, field, 1);
+  if (!(Math.abs(acc) < LIMIT)) badAt(field, i, acc + ' is out of range');
   return acc;
 }
 
@@ -67,7 +43,7 @@ function predictKey(cur, last, g) {
 function decodeKeys(key, ks) {
   var k = key.length, out = [], j, cur, last;
   if (!(ks >= 0)) fail('ks: ' + ks + ' is out of range');
-  for (j = 0; j < k; j++) out.push(j && j < k - 1 && ks ? 0 : rawAt(key, j, 'key'));
+  for (j = 0; j < k; j++) out.push(j && j < k - 1 && ks ? 0 : entry(key, j, 'key'));
   if (ks && k > 2) {
     cur = endInt(out[0] * ks, 0);
     last = endInt(out[k - 1] * ks, k - 1);
@@ -81,6 +57,6 @@ function decodeKeys(key, ks) {
 
 // The integer of an end key on the time scale.
 function endInt(x, j) {
-  if (!(Math.abs(x) < LIMIT)) bad('key', j, 'out of range');
+  if (!(Math.abs(x) < LIMIT)) badAt('key', j, x + ' is out of range');
   return rha(x);
 }

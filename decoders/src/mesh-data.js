@@ -11,9 +11,6 @@
 var meshTop = 3;
 function meshUnpack(f) {
   var g = {}, L = [], B = [], m, n, a, b, c, o, v, k;
-  function fail(m) {
-    throw Error(m);
-  }
   // A section: a count, then that many vectors of D numbers. Number j has the signed model of
   // its coordinate and of the bit length (at most 12) of |number j − D| + |number j − 1| as
   // coded (the same coordinate of the previous vector, the number before). With sum, the coded
@@ -32,7 +29,7 @@ function meshUnpack(f) {
   // A point array a with step st: on a grid it holds only its anchor, and the residuals r go
   // before it; otherwise there are none.
   function anchored(a, st, r, D, name) {
-    if (a && Math.fround(st || 0)) {
+    if (a && f32(st || 0)) {
       if (a.length != D) fail(name + ': not only the anchor in version 3');
       for (var i = 0; i < D; i++) r.push(a[i]);
       return r;

@@ -15,6 +15,13 @@
 // name that is not declared in one of the Script's own functions is looked up at run time,
 // through the fields first. Declared in here, the decoder's names (and Math's functions,
 // copied below) are plain local variables, and its loops run as fast as anywhere else.
+// An array of n copies of x (filled in order: keeps engines' arrays dense); mesh-data.js and
+// entropy.js use it too. Needs numbers.js.
+function fill(n, x) {
+  for (var a = []; n-- > 0; ) a.push(x);
+  return a;
+}
+
 function decodeCodedIndexedFaceSet(f) {
   var od = f.order || [], pl = f.plain || [], ver = f.version === undefined ? 1 : f.version, j, k;
   if (ver !== 1 && ver !== 2 && ver !== meshTop) fail('version: ' + ver + ' is out of range');
@@ -27,7 +34,7 @@ function decodeCodedIndexedFaceSet(f) {
     if (!od.length || !/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j || (f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not allowed');
   }
   f = meshUnpack(f);
-  var M = Math, abs = M.abs, floor = M.floor, round = M.round, fround = M.fround, finite = isFinite,
+  var M = Math, abs = M.abs, floor = M.floor, fround = M.fround,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
     // half-edge runs to the vertex of the next corner nx[c] (below c at the last corner of a
     // face); pv[c] is the previous corner; vc[v] lists the corners at vertex v in increasing
@@ -37,18 +44,6 @@ function decodeCodedIndexedFaceSet(f) {
     ti = f.texCoordIndex || [], pos = step(fround(f.pos || 0), 'pos'), ts = step(fround(f.tex || 0), 'tex'), nrm = f.nrm || 0,
     dup = f.dup || [], rm = [], x = [], w = [], p = [], cp, n, t, pts, tex, col, nor, o, c, e;
 
-  function fail(m) {
-    throw Error(m);
-  }
-  // An array of n copies of x (filled in order: keeps engines' arrays dense).
-  function fill(n, x) {
-    for (var a = []; n-- > 0; ) a.push(x);
-    return a;
-  }
-  // Round half away from zero (Math.round rounds negative halves up).
-  function rha(x) {
-    return x < 0 ? -round(-x) : round(x);
-  }
   // The first corner at vertex a whose half-edge runs to b, or -1.
   function edge(a, b) {
     for (var c = vc[a], k = 0; k < c.length; k++) if (fv[nx[c[k]]] == b) return c[k];
@@ -63,7 +58,7 @@ function decodeCodedIndexedFaceSet(f) {
   function connectivity(s) {
     var V = [], N = [], P = [], st = [], at = 0, g, len, c, n, x, y, q, w, k, d, o;
     function bad(m) {
-      fail('coordIndex[' + at + ']: ' + m);
+      badAt('coordIndex', at, m);
     }
     // A new slot holding vertex v.
     function add(v) {
@@ -162,18 +157,12 @@ function decodeCodedIndexedFaceSet(f) {
     for (k = 0; k < vc.length; k++) if (!vc[k].length) fail('coordIndex: vertex ' + k + ' is in no face');
   }
 
-  // A step field (pos, tex): 0, positive, or −d for d in 1 … 9.
-  function step(st, name) {
-    if (st < 0 ? st < -9 || st % 1 : !finite(st)) fail(name + ': ' + st + ' is not a step');
-    return st;
-  }
-
   // A point array (docs/coded-format.md §6; mod.rs decode_points, quantize.rs, predict.rs):
   // a, the flat numbers (D a point, read as f32); st, the step field; n points. With step 0
   // the numbers are the raw values. Otherwise they are the integer residuals of points
   // 0 … N−2, then the raw anchor, point N−1 at grid coordinate 0; points are rebuilt from
-  // N−2 down to 0 as q_i = prediction + r_i, and decode as f32(anchor + q·step) (step > 0) or,
-  // on the decimal grid 10^-d (step −d), f32((rha(anchor·10^d) + q) / 10^d). pr(i, q) gives
+  // N−2 down to 0 as q_i = prediction + r_i, and decode as fround(anchor + q·step) (step > 0) or,
+  // on the decimal grid 10^-d (step −d), fround((rha(anchor·10^d) + q) / 10^d). pr(i, q) gives
   // the prediction of point i from the grid coordinates q of the points after it, or 0 for
   // delta (P_i = q_{i+1}).
   function points(a, st, n, D, pr, name) {
@@ -188,7 +177,7 @@ function decodeCodedIndexedFaceSet(f) {
       e = pr && pr(i, q);
       for (j = 0; j < D; j++) {
         x = fround(a[i * D + j]);
-        if (x % 1 || !(abs(x) <= 16777216)) bad(x + ' is not an integer within 2^24');
+        if (x % 1 || !(abs(x) <= 16777216)) entry(a, i * D + j, name, 1);
         v = q[i * D + j] = (e ? e[j] : q[i * D + D + j]) + x;
         if (abs(v) > 1073741824) bad(v + ' is out of range');
       }
@@ -196,7 +185,7 @@ function decodeCodedIndexedFaceSet(f) {
     for (i = 0; i < n * D; i++) {
       e = fround(a[r + (i % D)]);
       out.push((v = fround(st > 0 ? e + q[i] * st : (rha(e * p) + q[i]) / p)));
-      if (!finite(v)) bad(v + ' is not finite');
+      if (!isFinite(v)) bad(v + ' is not finite');
     }
     return out;
   }
@@ -239,7 +228,7 @@ function decodeCodedIndexedFaceSet(f) {
     var t = 0, at = 0, ct = fill(fv.length, -1), mk = fill(vc.length, -1), v, k, c, d, e, r, b, g, i, A;
     function bit() {
       var b = bits[at++];
-      if (b !== 0 && b !== 1) fail('texCoordIndex[' + (at - 1) + ']: ' + b + ' is out of range');
+      if (b !== 0 && b !== 1) badAt('texCoordIndex', at - 1, b + ' is out of range');
       return b;
     }
     function twin(c) {
@@ -282,7 +271,7 @@ function decodeCodedIndexedFaceSet(f) {
   function attribute(v, ix, per, name, g) {
     var nc = fv.length, c = v && v.length / 3, e = [], j, k;
     function bad(m) {
-      fail(name + 'Index[' + j + ']: ' + ix[j] + m);
+      badAt(name + 'Index', j, ix[j] + m);
     }
     if (!v) return null;
     v = v.map(fround);
@@ -303,7 +292,7 @@ function decodeCodedIndexedFaceSet(f) {
       // Version 2 normals: integer vectors on the grid of scale g, made unit length.
       for (e = v, v = [], j = 0; j < e.length; j += 3) {
         for (c = 0, k = j; k < j + 3; k++) {
-          if (e[k] % 1 || !(abs(e[k]) <= g + 1)) fail('normal.vector[' + j / 3 + ']: out of range');
+          if (e[k] % 1 || !(abs(e[k]) <= g + 1)) badAt('normal.vector', j / 3, 'out of range');
           c += e[k] * e[k];
         }
         for (c = M.sqrt(c), k = j; k < j + 3; k++) v.push(c ? fround((e[k] + 0) / c) : 0);
@@ -316,7 +305,7 @@ function decodeCodedIndexedFaceSet(f) {
     return b;
   }
   function bad(m, n) {
-    fail((n || 'dup') + '[' + j + ']: ' + o + m);
+    badAt(n || 'dup', j, o + m);
   }
 
   if (nrm && ver < 2) fail('nrm: needs version 2');
