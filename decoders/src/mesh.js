@@ -34,7 +34,7 @@ function decodeCodedIndexedFaceSet(f) {
     if (!od.length || !/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j || (f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not allowed');
   }
   f = meshUnpack(f);
-  var M = Math, abs = M.abs, floor = M.floor, fround = M.fround,
+  var M = Math, abs = M.abs, floor = M.floor, fround = M.fround, finite = isFinite,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
     // half-edge runs to the vertex of the next corner nx[c] (below c at the last corner of a
     // face); pv[c] is the previous corner; vc[v] lists the corners at vertex v in increasing
@@ -185,7 +185,7 @@ function decodeCodedIndexedFaceSet(f) {
     for (i = 0; i < n * D; i++) {
       e = fround(a[r + (i % D)]);
       out.push((v = fround(st > 0 ? e + q[i] * st : (rha(e * p) + q[i]) / p)));
-      if (!isFinite(v)) bad(v + ' is not finite');
+      if (!finite(v)) bad(v + ' is not finite');
     }
     return out;
   }
