@@ -41,6 +41,7 @@ pub mod document_cache;
 pub mod document_state;
 pub mod folding;
 pub mod formatting;
+pub mod held_text;
 pub mod hover;
 pub mod inlay;
 pub mod lines;

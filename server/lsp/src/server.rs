@@ -338,7 +338,13 @@ impl Backend {
         self.run(uri, move |doc, enc| {
             let range = range.map(|r| convert::offsets(doc.lines(), enc, r));
             let edits = crate::formatting::format(doc, range, tab, spaces, wrap)?;
-            Ok(convert::into_text_edits(doc.lines(), enc, edits))
+            let mut edits = convert::into_text_edits(doc.lines(), enc, edits);
+            // A reformatted big document is one or a few big texts: they travel beside the
+            // reply, not through its JSON value (held_text).
+            for edit in &mut edits {
+                edit.new_text = crate::held_text::hold(std::mem::take(&mut edit.new_text));
+            }
+            Ok(edits)
         })
         .await?
         .map(Some)

@@ -39,6 +39,8 @@ use tokio::io::{AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt};
 use tokio::sync::mpsc;
 use tower_lsp_server::jsonrpc::{Error, Id, Request, Response};
 use tower_lsp_server::ClientSocket;
+
+use crate::held_text;
 use tower_service::Service;
 
 /// A buffer grown past this for a message is let go after it.
@@ -461,11 +463,12 @@ where
     loop {
         let written = tokio::select! {
             response = out.recv() => match response {
-                Some(response) => write_frame(&mut output, &response).await,
+                Some(Outgoing::Response(response)) => write_response(&mut output, response).await,
+                Some(notification) => write_frame(&mut output, notification).await,
                 None => break,
             },
             request = to_client.next(), if client_open => match request {
-                Some(request) => write_frame(&mut output, &request).await,
+                Some(request) => write_frame(&mut output, request).await,
                 None => {
                     client_open = false;
                     Ok(())
@@ -480,16 +483,151 @@ where
     let _ = output.shutdown().await;
 }
 
-async fn write_frame<W: AsyncWrite + Unpin, T: Serialize>(
+/// A response, with the texts its result holds in [`held_text`] written in their places.
+async fn write_response<W: AsyncWrite + Unpin>(
     output: &mut W,
-    message: &T,
+    response: Response,
 ) -> io::Result<()> {
-    let body = serde_json::to_vec(message)?;
-    output
-        .write_all(format!("Content-Length: {}\r\n\r\n", body.len()).as_bytes())
-        .await?;
-    output.write_all(&body).await?;
+    let texts = response.result().map(held_text::take).unwrap_or_default();
+    if texts.is_empty() {
+        return write_frame(output, response).await;
+    }
+    let (id, result) = response.into_parts();
+    let result = result.unwrap_or_default();
+    write_frame(output, HeldReply { id, result, texts }).await
+}
+
+/// A successful response whose result holds placeholders of held texts.
+struct HeldReply {
+    id: Id,
+    result: Value,
+    texts: std::collections::HashMap<u64, String>,
+}
+
+impl Serialize for HeldReply {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(3))?;
+        map.serialize_entry("jsonrpc", "2.0")?;
+        let result = held_text::Resolved {
+            value: &self.result,
+            texts: &self.texts,
+        };
+        map.serialize_entry("result", &result)?;
+        map.serialize_entry("id", &self.id)?;
+        map.end()
+    }
+}
+
+/// A body up to this size is serialized whole, then written; a longer one is serialized piece
+/// by piece while it is written, so a 50 MB formatting reply never exists as one more 50 MB
+/// buffer beside its JSON value.
+const WHOLE_BODY_AT_MOST: usize = 1 << 20;
+/// The size of the pieces of a streamed body.
+const PIECE: usize = 256 << 10;
+
+async fn write_frame<W, T>(output: &mut W, message: T) -> io::Result<()>
+where
+    W: AsyncWrite + Unpin,
+    T: Serialize + Send + 'static,
+{
+    let mut small = CappedBody::default();
+    match serde_json::to_writer(&mut small, &message) {
+        Ok(()) => {
+            write_header(output, small.bytes.len()).await?;
+            output.write_all(&small.bytes).await?;
+        }
+        Err(_) if small.overflowed => {
+            drop(small);
+            let mut counted = CountedBody(0);
+            serde_json::to_writer(&mut counted, &message)?;
+            write_header(output, counted.0).await?;
+            let (pieces_tx, mut pieces) = mpsc::channel(2);
+            let serializing = tokio::task::spawn_blocking(move || {
+                let mut out = PiecedBody {
+                    piece: Vec::with_capacity(PIECE),
+                    pieces: pieces_tx,
+                };
+                serde_json::to_writer(&mut out, &message)?;
+                out.send()
+            });
+            while let Some(piece) = pieces.recv().await {
+                output.write_all(&piece).await?;
+            }
+            serializing.await.map_err(io::Error::other)??;
+        }
+        Err(e) => return Err(e.into()),
+    }
     output.flush().await
+}
+
+async fn write_header<W: AsyncWrite + Unpin>(output: &mut W, length: usize) -> io::Result<()> {
+    output
+        .write_all(format!("Content-Length: {length}\r\n\r\n").as_bytes())
+        .await
+}
+
+/// A body that refuses to grow past [`WHOLE_BODY_AT_MOST`].
+#[derive(Default)]
+struct CappedBody {
+    bytes: Vec<u8>,
+    overflowed: bool,
+}
+
+impl io::Write for CappedBody {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        if self.bytes.len() + buf.len() > WHOLE_BODY_AT_MOST {
+            self.overflowed = true;
+            return Err(io::Error::other("the body is streamed"));
+        }
+        self.bytes.extend_from_slice(buf);
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Counts a body's bytes without keeping them (its Content-Length comes first).
+struct CountedBody(usize);
+
+impl io::Write for CountedBody {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.0 += buf.len();
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Hands a body to the writer in pieces of [`PIECE`] bytes (on a blocking thread: serde's
+/// serializer cannot await).
+struct PiecedBody {
+    piece: Vec<u8>,
+    pieces: mpsc::Sender<Vec<u8>>,
+}
+
+impl PiecedBody {
+    fn send(&mut self) -> io::Result<()> {
+        let piece = std::mem::replace(&mut self.piece, Vec::with_capacity(PIECE));
+        self.pieces
+            .blocking_send(piece)
+            .map_err(|_| io::Error::from(io::ErrorKind::BrokenPipe))
+    }
+}
+
+impl io::Write for PiecedBody {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.piece.extend_from_slice(buf);
+        if self.piece.len() >= PIECE {
+            self.send()?;
+        }
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -536,6 +674,31 @@ mod tests {
             .unwrap()
             .expect("a message")
             .expect("a good frame")
+    }
+
+    /// Frames written whole and frames written in pieces read back as what was sent, each with
+    /// its exact length, in order.
+    #[tokio::test]
+    async fn small_and_streamed_bodies_are_framed_exactly() {
+        let big = "a\"\u{e9}\\".repeat(3 * WHOLE_BODY_AT_MOST / 4);
+        let messages = [
+            json!({"small": 1}),
+            json!({"big": [big, 7]}),
+            json!("after"),
+        ];
+        let mut out: Vec<u8> = Vec::new();
+        for m in &messages {
+            write_frame(&mut out, m.clone()).await.unwrap();
+        }
+        assert!(
+            out.len() > 2 * WHOLE_BODY_AT_MOST,
+            "the big body is streamed"
+        );
+        let mut r = reader(out.chunks(100_000).map(<[u8]>::to_vec).collect());
+        for m in &messages {
+            assert_eq!(&next_value(&mut r).await, m);
+        }
+        assert!(r.next().await.unwrap().is_none());
     }
 
     #[tokio::test]

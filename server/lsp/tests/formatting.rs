@@ -135,3 +135,42 @@ async fn a_document_with_syntax_errors_is_not_formatted() {
         "{r}"
     );
 }
+
+/// A big document's reformatted text is written into the reply in full (its texts travel beside
+/// the reply's JSON value inside the server, `held_text`), and applying the edits gives the
+/// formatted document: the same tokens, every line indented.
+#[tokio::test]
+async fn a_big_document_is_formatted_in_full() {
+    let mut c = TestClient::start();
+    c.initialize(json!({})).await;
+    let shapes: String = (0..6000)
+        .map(|i| format!("Transform {{\ntranslation {i} 0 0\nchildren [\nShape {{ geometry Box {{ }} }}\n]\n}}\n"))
+        .collect();
+    let text = format!("#VRML V2.0 utf8\nGroup {{\nchildren [\n{shapes}]\n}}\n");
+    assert!(text.len() > 4 * 64 * 1024);
+    c.open(URI, &text).await;
+    let r = c
+        .request(
+            "textDocument/formatting",
+            json!({"textDocument": {"uri": URI}, "options": {"tabSize": 2, "insertSpaces": true}}),
+        )
+        .await;
+    let edits = r["result"].as_array().unwrap();
+    assert!(
+        edits
+            .iter()
+            .any(|e| e["newText"].as_str().unwrap().len() > 64 * 1024),
+        "one edit carries a big text"
+    );
+    assert!(
+        !r.to_string().contains("wrlc-held-text"),
+        "no placeholder reaches the client"
+    );
+    let formatted = apply(&text, edits);
+    assert!(
+        formatted.contains("\n      translation 5999 0 0\n"),
+        "deepest lines indented"
+    );
+    let words = |s: &str| s.split_whitespace().map(String::from).collect::<Vec<_>>();
+    assert_eq!(words(&formatted), words(&text));
+}
