@@ -50,7 +50,7 @@ function initialize() {
       normal: meshNode(ifs.normal, 'normal', 'vector', 3), normalIndex: fieldValues(normalIndex, 1),
       normalPerVertex: normalPerVertex, nrm: nrm, data: data
     });
-    meshSend(coord, 'point', r.coord, MFVec3f, SFVec3f, 3);
+    if (r.coord) meshSend(coord, 'point', r.coord, MFVec3f, SFVec3f, 3);
     ifs.coord = coord;
     meshSend(ifs, 'set_coordIndex', r.coordIndex, MFInt32, 0, 1);
     meshAttach(r, 'texCoord', 'point', MFVec2f, SFVec2f, 2);

@@ -24,8 +24,10 @@ function decodeCodedIndexedFaceSet(f) {
   // gives them as absent (null).
   for (j = 0; j < pl.length; j++) {
     k = pl[j];
-    if (!od.length || !/^(texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j || (f[k + 'Index'] || []).length || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not allowed');
+    if (!od.length || !/^(coord|texCoord|color|normal)$/.test(k) || pl.indexOf(k) < j || (k != 'coord' && (f[k + 'Index'] || []).length) || f[k + 'PerVertex'] === false) fail('plain: ' + k + ' is not allowed');
   }
+  // A plain coord (§7.3): another node's points, which order maps the vertices into.
+  var sc = pl.indexOf('coord') >= 0;
   f = meshUnpack(f);
   var M = Math, abs = M.abs, floor = M.floor, round = M.round, fround = M.fround, finite = isFinite,
     // The decoded mesh: nf faces, their corners in order. Corner c is at vertex fv[c]; its
@@ -312,6 +314,7 @@ function decodeCodedIndexedFaceSet(f) {
   }
   // The values of the vertices that are not copies (D numbers each), each at its new id.
   function keep(a, D) {
+    if (sc) fail('plain coord: per-vertex values must be plain');
     for (var b = fill(a.length - dup.length / 2 * D, 0), i = 0, v; i < a.length; i++) if (!cp[(v = (i - (i % D)) / D)]) b[rm[v] * D + (i % D)] = a[i];
     return b;
   }
@@ -327,7 +330,7 @@ function decodeCodedIndexedFaceSet(f) {
   if (ti.length && !tc) fail('texCoord: NULL');
   connectivity(f.coordIndex || []);
   n = vc.length + iso;
-  pts = points(f.coord, pos, n, 3, pred && parallelogram, 'coord.point');
+  pts = sc ? 0 : points(f.coord, pos, n, 3, pred && parallelogram, 'coord.point');
   if (ti.length) t = texture(ti);
   tex = tc ? points(tc, ts, t ? t.n : n, 2, 0, 'texCoord.point') : null;
   // dup: copy and original vertex pairs; a copy takes its original's id and leaves the
@@ -342,9 +345,9 @@ function decodeCodedIndexedFaceSet(f) {
   // keep() puts the per-vertex values there.
   if (od.length) {
     if (od.length != c) fail('order: ' + od.length + ' entries, expected ' + c);
-    for (e = fill(c, 0), o = -1, j = 0; j < c; j++) {
+    for (k = sc ? f.coord.length / 3 : c, e = fill(k, 0), o = -1, j = 0; j < c; j++) {
       o += 1 + od[j];
-      if (!(o >= 0 && o < c) || e[o]++) bad(' is out of range or repeated', 'order');
+      if (!(o >= 0 && o < k) || e[o]++) bad(' is out of range or repeated', 'order');
       p.push(o);
     }
     for (j = 0; j < n; j++) rm[j] = p[rm[j]];
@@ -363,7 +366,7 @@ function decodeCodedIndexedFaceSet(f) {
   }
   return {
     coordIndex: x,
-    coord: keep(pts, 3),
+    coord: sc ? null : keep(pts, 3),
     texCoord: tex && (t ? tex : keep(tex, 2)),
     texCoordIndex: w,
     color: col && col.v,

@@ -393,6 +393,8 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         },
         face_constant_indices: rng.chance(0.5),
         keep_vertex_order: rng.chance(0.3),
+        // (Coding on a shared Coordinate has its own tests: mesh_shared_coord.rs.)
+        shared_coord: false,
     };
     (input, options)
 }

@@ -15,6 +15,7 @@ pub mod header;
 pub mod names;
 pub mod node_summary;
 pub mod node_table;
+mod shared_coord;
 pub mod stats;
 pub mod syntax_view;
 pub mod usage;

@@ -63,7 +63,7 @@ fn from_bytes(r: &mut Bytes<'_>) -> CodedMesh {
     };
     // A vertex order: mostly none, else gaps around the identity (small values stay valid).
     let order = if r.bool() { (0..r.len(MAX)).map(|_| if r.u8() < 0xF0 { (r.u8() % 3) as i32 - 1 } else { r.small_i32() }).collect() } else { Vec::new() };
-    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm, order }
+    CodedMesh { version, coord_index, coord, pred, tex_coord, tex_coord_index, iso, dup, color, normal, nrm, order, shared_coord: None }
 }
 
 fn mutate_vec(r: &mut Bytes<'_>, v: &mut Vec<i32>) {

@@ -114,6 +114,11 @@ pub struct MeshOptions {
     /// Format version 2: decode to the vertex order of the input (field `order`), for a mesh
     /// whose vertex numbers something else relies on. Implies `keep_isolated`.
     pub keep_vertex_order: bool,
+    /// Format version 2: the Coordinate is another node's (`coord USE C`, `plain ["coord"]`,
+    /// docs/coded-format.md §7.3). No positions are coded; `order` maps the decoded vertices
+    /// to their indices in `points`, and isolated points are left out (they are not this
+    /// mesh's).
+    pub shared_coord: bool,
 }
 
 impl Default for MeshOptions {
@@ -127,6 +132,7 @@ impl Default for MeshOptions {
             normal_scale: 0,
             face_constant_indices: false,
             keep_vertex_order: false,
+            shared_coord: false,
         }
     }
 }
@@ -240,6 +246,10 @@ pub struct CodedMesh {
     /// Version 2: the output position of each decoded vertex as stored gaps (§7.1); empty
     /// keeps the decoder's order.
     pub order: Vec<i32>,
+    /// `plain ["coord"]` (§7.3): the Coordinate is passed through and `coord` holds no coded
+    /// points; `order` maps the decoded vertices to distinct indices below this count (the
+    /// Coordinate's points as decoded; `usize::MAX` where the caller cannot know it).
+    pub shared_coord: Option<usize>,
 }
 
 /// A plain IndexedFaceSet.
@@ -607,14 +617,30 @@ fn encode_with(
             "texCoordIndex is given without a texCoord node",
         ));
     }
+    let per_vertex = |a: &Option<Attribute>| {
+        a.as_ref()
+            .is_some_and(|a| a.per_vertex && a.index.is_empty())
+    };
+    if options.shared_coord
+        && ((input.tex_coords.is_some() && input.tex_coord_index.is_empty())
+            || per_vertex(&input.color)
+            || per_vertex(&input.normal))
+    {
+        return Err(Refusal::new(
+            RefusalKind::IndexStructure,
+            "per-vertex values without an index are in the shared Coordinate's index space",
+        ));
+    }
     let cc = encode_connectivity_with(
         input.points.len(),
         &input.coord_index,
-        options.keep_isolated || options.keep_vertex_order,
+        !options.shared_coord && (options.keep_isolated || options.keep_vertex_order),
         needs_corner_correspondences(input, want_report),
     )?;
     let num = &cc.numbering;
-    let order = if options.keep_vertex_order {
+    let order = if options.shared_coord {
+        vertex_order::gaps(&input_vertices(num))
+    } else if options.keep_vertex_order {
         vertex_order::gaps(&input_order(num, input.points.len())?)
     } else {
         Vec::new()
@@ -637,7 +663,18 @@ fn encode_with(
         }
     };
 
-    let pos = encode_positions(&positions, options, &cc)?;
+    let pos = if options.shared_coord {
+        // The points stay in the other node's Coordinate.
+        PointsOut {
+            coded: CodedPoints::Raw(Vec::new()),
+            pred: 0,
+            bits: None,
+            error: 0.0,
+            fallback: false,
+        }
+    } else {
+        encode_positions(&positions, options, &cc)?
+    };
     let choose_delta2 = |q: &[[i32; 2]]| predict::residuals(q, &Delta).map(|r| (0, r));
     let tex = match &tex_values {
         Some(t) => Some(encode_points(
@@ -687,24 +724,29 @@ fn encode_with(
         normal,
         nrm,
         order,
+        shared_coord: options.shared_coord.then_some(input.points.len()),
     };
     Ok((coded, report))
 }
 
-/// For each decoded vertex (copies left out), the input vertex it stands for: with isolated
-/// vertices kept, every input vertex exactly once.
-fn input_order(num: &numbering::Numbering, points: usize) -> Result<Vec<u32>, Refusal> {
+/// For each decoded vertex (copies left out), the input vertex it stands for: distinct, since
+/// only copies repeat an input vertex.
+fn input_vertices(num: &numbering::Numbering) -> Vec<u32> {
     let mut is_copy = vec![false; num.source_of_new.len()];
     for &(copy, _) in &num.dup {
         is_copy[copy as usize] = true;
     }
-    let position: Vec<u32> = num
-        .source_of_new
+    num.source_of_new
         .iter()
         .zip(&is_copy)
         .filter(|(_, &c)| !c)
         .map(|(&v, _)| v)
-        .collect();
+        .collect()
+}
+
+/// [`input_vertices`], checked to hold every input vertex exactly once (isolated ones kept).
+fn input_order(num: &numbering::Numbering, points: usize) -> Result<Vec<u32>, Refusal> {
+    let position = input_vertices(num);
     let mut seen = vec![false; points];
     let bijective = position.len() == points
         && position
@@ -986,6 +1028,9 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     check_version_and_normal_grid(c)?;
     let conn = decode_connectivity(&c.coord_index)?;
     let n = point_count(c, &conn)?;
+    if c.shared_coord.is_some() {
+        check_shared_coord(c)?;
+    }
     let has_bits = !c.tex_coord_index.is_empty();
     check_tex_bits_and_predictor(c, has_bits)?;
     let adj = if has_bits {
@@ -993,7 +1038,10 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     } else {
         None
     };
-    let points = decode_positions(c, n, &conn)?;
+    let points = match c.shared_coord {
+        Some(_) => Vec::new(),
+        None => decode_positions(c, n, &conn)?,
+    };
     let TexCoords {
         values: tex_coords,
         corner_tex,
@@ -1040,7 +1088,11 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
     };
     // `order` numbers the vertices that remain once the copies are gone.
     if apply_dup && !c.order.is_empty() {
-        in_input_order(decoded, &c.order)
+        let position = match c.shared_coord {
+            Some(bound) => vertex_order::indices(&c.order, m_after_dup(n, &c.dup), bound)?,
+            None => vertex_order::positions(&c.order, decoded.points.len())?,
+        };
+        Ok(in_input_order(decoded, &position))
     } else {
         Ok(decoded)
     }
@@ -1048,13 +1100,12 @@ pub fn decode_mesh_with(c: &CodedMesh, apply_dup: bool) -> Result<DecodedMesh, D
 
 /// Moves every vertex, and every per-vertex array without an index, to the position `order`
 /// gives it (§7.1).
-fn in_input_order(d: DecodedMesh, order: &[i32]) -> Result<DecodedMesh, DecodeError> {
-    let position = vertex_order::positions(order, d.points.len())?;
+fn in_input_order(d: DecodedMesh, position: &[u32]) -> DecodedMesh {
     let per_vertex = |a: Option<Attribute>| {
         a.map(|a| {
             if a.per_vertex && a.index.is_empty() {
                 Attribute {
-                    values: vertex_order::permuted(&a.values, &position),
+                    values: vertex_order::permuted(&a.values, position),
                     ..a
                 }
             } else {
@@ -1062,8 +1113,8 @@ fn in_input_order(d: DecodedMesh, order: &[i32]) -> Result<DecodedMesh, DecodeEr
             }
         })
     };
-    Ok(DecodedMesh {
-        points: vertex_order::permuted(&d.points, &position),
+    DecodedMesh {
+        points: vertex_order::permuted(&d.points, position),
         coord_index: d
             .coord_index
             .iter()
@@ -1076,13 +1127,56 @@ fn in_input_order(d: DecodedMesh, order: &[i32]) -> Result<DecodedMesh, DecodeEr
             })
             .collect(),
         tex_coords: match d.tex_coords {
-            Some(t) if d.tex_coord_index.is_empty() => Some(vertex_order::permuted(&t, &position)),
+            Some(t) if d.tex_coord_index.is_empty() => Some(vertex_order::permuted(&t, position)),
             other => other,
         },
         tex_coord_index: d.tex_coord_index,
         color: per_vertex(d.color),
         normal: per_vertex(d.normal),
-    })
+    }
+}
+
+/// The number of vertices left once the copies of `dup` (already checked) are gone.
+fn m_after_dup(n: usize, dup: &[i32]) -> usize {
+    n - dup.len() / 2
+}
+
+/// A node whose Coordinate is passed through (§7.3) codes no points, maps its vertices with
+/// `order`, and has no per-vertex values without an index: they would be in the other
+/// node's index space, where the coded node has no values for the indices it does not use.
+fn check_shared_coord(c: &CodedMesh) -> Result<(), DecodeError> {
+    if !c.coord.is_empty() {
+        return Err(DecodeError::whole(
+            "coord.point",
+            "a plain coord holds no coded points",
+        ));
+    }
+    if c.order.is_empty() {
+        return Err(DecodeError::whole(
+            "order",
+            "a plain coord needs the vertex map (order)",
+        ));
+    }
+    let per_vertex = |a: &Option<Attribute>| {
+        a.as_ref()
+            .is_some_and(|a| a.per_vertex && a.index.is_empty())
+    };
+    for (field, unindexed) in [
+        (
+            "texCoord",
+            c.tex_coord.is_some() && c.tex_coord_index.is_empty(),
+        ),
+        ("color", per_vertex(&c.color)),
+        ("normal", per_vertex(&c.normal)),
+    ] {
+        if unindexed {
+            return Err(DecodeError::whole(
+                field,
+                "per-vertex values without an index must be plain with a plain coord",
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn check_version_and_normal_grid(c: &CodedMesh) -> Result<(), DecodeError> {
@@ -1126,7 +1220,7 @@ fn point_count(c: &CodedMesh, conn: &Connectivity) -> Result<usize, DecodeError>
     }
     let vc = conn.vertex_count as usize;
     let n = vc + c.iso as usize;
-    if c.coord.len() != n {
+    if c.coord.len() != n && c.shared_coord.is_none() {
         return Err(DecodeError::whole(
             "coord.point",
             format!(

@@ -60,6 +60,47 @@ pub fn positions(stored: &[i32], m: usize) -> Result<Vec<u32>, DecodeError> {
     Ok(out)
 }
 
+/// Reads the stored gaps of a node whose Coordinate is another node's (§7.3) back into the
+/// indices of its `m` vertices there: distinct and below `bound`, the other node's point count.
+pub fn indices(stored: &[i32], m: usize, bound: usize) -> Result<Vec<u32>, DecodeError> {
+    if stored.len() != m {
+        return Err(DecodeError::whole(
+            "order",
+            format!(
+                "holds {} entries, but the mesh has {m} vertices",
+                stored.len()
+            ),
+        ));
+    }
+    let limit = (bound as u64).min(u32::MAX as u64) as i64;
+    let mut seen = std::collections::HashSet::with_capacity(m);
+    let mut previous = -1i64;
+    let mut out = Vec::with_capacity(m);
+    for (i, &gap) in stored.iter().enumerate() {
+        let p = previous + 1 + gap as i64;
+        if p < 0 || p >= limit {
+            return Err(DecodeError::at(
+                "order",
+                i,
+                format!(
+                    "gives point {p}, outside the shared Coordinate's 0 … {}",
+                    limit - 1
+                ),
+            ));
+        }
+        if !seen.insert(p) {
+            return Err(DecodeError::at(
+                "order",
+                i,
+                format!("gives point {p} a second time"),
+            ));
+        }
+        out.push(p as u32);
+        previous = p;
+    }
+    Ok(out)
+}
+
 /// `values` (one per decoded vertex) moved to their output positions.
 pub fn permuted<T: Copy + Default>(values: &[T], position: &[u32]) -> Vec<T> {
     let mut out = vec![T::default(); values.len()];
@@ -95,5 +136,17 @@ mod tests {
         assert!(err(&[0, 5, 0], 3).contains("outside"));
         assert!(err(&[1, -2, -1], 3).contains("a second time"));
         assert!(err(&[-2], 1).contains("outside"));
+    }
+
+    #[test]
+    fn indices_into_a_shared_coordinate_may_skip_and_go_back() {
+        assert_eq!(gaps(&[7, 2, 9]), vec![7, -6, 6]);
+        assert_eq!(indices(&[7, -6, 6], 3, 10).unwrap(), vec![7, 2, 9]);
+        let err = |s: &[i32], bound| indices(s, s.len(), bound).unwrap_err().to_string();
+        assert!(
+            err(&[7, -6, 6], 9).contains("gives point 9, outside the shared Coordinate's 0 … 8")
+        );
+        assert!(err(&[3, -1], 9).contains("gives point 3 a second time"));
+        assert!(err(&[-2], 9).contains("outside"));
     }
 }

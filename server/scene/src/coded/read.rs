@@ -491,6 +491,10 @@ pub(crate) const PLAIN_ATTRIBUTES: [(&str, &str, Option<&str>); 3] = [
     ("normal", "normalIndex", Some("normalPerVertex")),
 ];
 
+/// `plain` may also name `coord`: a Coordinate that another node holds (`coord USE C`), whose
+/// points the coded node does not code (§7.3).
+pub(crate) const PLAIN_COORD: &str = "coord";
+
 /// The names of `plain`, checked: attribute fields, each once (§7.2).
 fn plain_names(view: &NodeView<'_>) -> Result<Vec<String>, ReadError> {
     let Some(f) = view
@@ -511,11 +515,11 @@ fn plain_names(view: &NodeView<'_>) -> Result<Vec<String>, ReadError> {
             TokenKind::String => {
                 let w = t.text();
                 let name = String::from_utf8_lossy(&w[1..w.len() - 1]).into_owned();
-                if !PLAIN_ATTRIBUTES.iter().any(|(a, _, _)| *a == name) {
+                if name != PLAIN_COORD && !PLAIN_ATTRIBUTES.iter().any(|(a, _, _)| *a == name) {
                     return Err(err(
                         t.start(),
                         t.end(),
-                        format!("plain: '{name}' is not texCoord, color or normal"),
+                        format!("plain: '{name}' is not coord, texCoord, color or normal"),
                     ));
                 }
                 if names.contains(&name) {
@@ -681,8 +685,8 @@ mod tests {
             "plain attributes need a vertex order (order)"
         );
         assert_eq!(
-            message("order [ 0 ] plain [ \"coord\" ]"),
-            "plain: 'coord' is not texCoord, color or normal"
+            message("order [ 0 ] plain [ \"ccw\" ]"),
+            "plain: 'ccw' is not coord, texCoord, color or normal"
         );
         assert_eq!(
             message("order [ 0 ] plain [ \"color\" \"color\" ]"),

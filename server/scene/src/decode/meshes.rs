@@ -11,7 +11,7 @@ use crate::coded::write::{
 };
 use crate::edit::TextEdit;
 use crate::extract::{find_nodes, Found};
-use crate::syntax_view::FieldView;
+use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::mesh::{decode_mesh, v3, Attribute, CodedMesh, CodedPoints, DecodeError};
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
@@ -162,7 +162,10 @@ pub(crate) fn coded_mesh(
         view.field(name)
             .map_or((view.0.start(), view.0.end()), |x| (x.0.start(), x.0.end()))
     };
+    let shared_coord = f.plain.iter().any(|p| p == "coord");
     let coord = match &f.coord {
+        // A plain coord (§7.3) is not read: no points are coded.
+        None if shared_coord => CodedPoints::Raw(Vec::new()),
         Some(_) => coded_points::<3>(&f.points, f.pos, "coord.point", span("coord"))?,
         None => {
             return Err(whole(
@@ -213,6 +216,8 @@ pub(crate) fn coded_mesh(
         },
         nrm: i32::try_from(f.nrm).map_err(|_| whole(span("nrm"), "nrm is out of range"))?,
         order: ints32(&f.order, "order", span("order"))?,
+        // Bounded by the shared Coordinate where the caller can find it (`decode_one`).
+        shared_coord: shared_coord.then_some(usize::MAX),
     };
     match (&f.data, coded.version) {
         (Some((data, at)), 3) => {
@@ -302,6 +307,29 @@ fn array_of<'a>(prop: &Option<PropertyNode<'a>>, array: &str) -> Option<FieldVie
     prop.as_ref().and_then(|p| p.node.field(array))
 }
 
+/// How many points the Coordinate of a node with a plain coord has once decoded (§7.3): the
+/// bound of its vertex map.
+fn shared_point_count(
+    ctx: &Context<'_>,
+    view: &crate::syntax_view::NodeView<'_>,
+) -> Result<usize, DecodeProblem> {
+    let field = view.field("coord");
+    let at = field.map_or((view.0.start(), view.0.end()), |f| (f.0.start(), f.0.end()));
+    let coordinate = match field.and_then(|f| f.value()) {
+        Some(Value::Node(n)) => Some(NodeView(n)),
+        Some(Value::Use(u)) => {
+            let names = ctx
+                .names
+                .get_or_init(|| crate::names::Index::build(ctx.tree));
+            crate::shared_coord::coordinate_of_use(ctx.tree, names, u).map(|(c, _)| c)
+        }
+        _ => None,
+    }
+    .filter(|c| c.type_name().is_some_and(|t| t.text() == b"Coordinate"))
+    .ok_or_else(|| whole(at, "a plain coord must hold or USE a Coordinate node"))?;
+    crate::shared_coord::decoded_point_count(ctx.tree, coordinate).map_err(|m| whole(at, m))
+}
+
 fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, DecodeProblem> {
     let view = found.node;
     let fields = read_coded_ifs(&view).map_err(|e| DecodeProblem {
@@ -309,7 +337,10 @@ fn decode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<Vec<TextEdit>, Dec
         end: e.end,
         message: e.message,
     })?;
-    let coded = coded_mesh(&view, &fields, true)?;
+    let mut coded = coded_mesh(&view, &fields, true)?;
+    if coded.shared_coord.is_some() {
+        coded.shared_coord = Some(shared_point_count(ctx, &view)?);
+    }
     let mesh = decode_mesh(&coded).map_err(|e| match view.field("data") {
         Some(data) if unpacked_from_data(&coded, e.field) => whole(
             (data.0.start(), data.0.end()),

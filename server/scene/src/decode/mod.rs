@@ -45,6 +45,8 @@ pub(crate) struct Context<'a> {
     pub selection: Option<(u32, u32)>,
     /// Counted before each node, for whoever watches the work.
     pub steps: Steps<'a>,
+    /// The scene's names, built when a mesh with a plain coord needs them (§7.3).
+    pub names: std::cell::OnceCell<crate::names::Index>,
 }
 
 impl Context<'_> {
@@ -79,6 +81,7 @@ pub fn decode_selection_watched(
         line_end: crate::edit::line_end_of(tree.text()),
         selection,
         steps: Steps::unwatched(),
+        names: std::cell::OnceCell::new(),
     };
     ctx.steps = Steps::over_nodes(watch, tree, &CODED_TYPES, |s, e| ctx.selected(s, e));
     let ctx = ctx;

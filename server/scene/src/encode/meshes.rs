@@ -10,7 +10,9 @@ use crate::coded::write::{
     token_list,
 };
 use crate::edit::TextEdit;
-use crate::extract::{extract_ifs, find_nodes, not_held_by_f32, Found, IfsArrays, Refusal};
+use crate::extract::{
+    extract_ifs, extract_shared_coord_user, find_nodes, not_held_by_f32, Found, IfsArrays, Refusal,
+};
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::interpolators::format_f32;
 use wrl_codec::mesh::{
@@ -131,6 +133,7 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         normal_scale,
         face_constant_indices: ctx.version_2_declared,
         keep_vertex_order: a.shared_coord.is_some() || !a.plain.is_empty(),
+        shared_coord: a.coord_use.is_some(),
         ..MeshOptions::default()
     };
     (options, bound)
@@ -358,7 +361,18 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             name: f.text_lossy().into_owned(),
         });
     }
-    let arrays = extract_ifs(found, &ctx.usage)?;
+    let arrays = match view.field("coord").and_then(|f| f.value()) {
+        Some(Value::Use(u)) if ctx.plain_allowed => {
+            let (coordinate, name) = crate::shared_coord::coordinate_of_use(
+                ctx.tree, &ctx.names, u,
+            )
+            .ok_or(Refusal::SharedByUse {
+                field: "coord".to_string(),
+            })?;
+            extract_shared_coord_user(found, &ctx.usage, coordinate, &name)?
+        }
+        _ => extract_ifs(found, &ctx.usage)?,
+    };
     if let Some(name) = arrays.shared_coord.as_ref().filter(|_| !ctx.order_allowed) {
         return Err(Refusal::SharedOrRouted {
             field: "coord".to_string(),
@@ -386,7 +400,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     // A shared Coordinate keeps all its points in the text (version 3 would leave only the
     // anchor there, and the other users read the node as it is until it is decoded).
     let version_3 = match version_3_choice(ctx) {
-        _ if arrays.shared_coord.is_some() => Version3::Never,
+        _ if arrays.shared_coord.is_some() || arrays.coord_use.is_some() => Version3::Never,
         choice => choice,
     };
     let (edits, version_3) = match version_3 {
@@ -415,6 +429,21 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
         }
     };
     let faces = report.face_source.len();
+    if let Some(name) = &arrays.coord_use {
+        let detail = format!(
+            "{faces} faces, {} components, on the points of '{name}' (coord USE)",
+            report.components
+        );
+        return Ok((
+            edits,
+            Coded {
+                coded_type: CodedKind::IndexedFaceSet.coded(),
+                version_3,
+                detail,
+                max_error: 0.0,
+            },
+        ));
+    }
     let normals_note = if coded.nrm != 0 {
         format!(", normals within {:.2}°", report.normal_error)
     } else {
@@ -519,15 +548,18 @@ fn node_edits(
         );
     }
 
-    let coord_point = property_array(&view, "coord", "point")
-        .ok_or(Refusal::MissingText("its Coordinate has no point field"))?;
-    edits.push(
-        replace_value(
-            &coord_point,
-            points_text(&coded.coord, &inner(&coord_point), eol),
-        )
-        .ok_or(Refusal::MissingText("no point value"))?,
-    );
+    // A USE'd Coordinate (§7.3) stays as it is: its points are another node's.
+    if arrays.coord_use.is_none() {
+        let coord_point = property_array(&view, "coord", "point")
+            .ok_or(Refusal::MissingText("its Coordinate has no point field"))?;
+        edits.push(
+            replace_value(
+                &coord_point,
+                points_text(&coded.coord, &inner(&coord_point), eol),
+            )
+            .ok_or(Refusal::MissingText("no point value"))?,
+        );
+    }
     let coord_index = view
         .field("coordIndex")
         .ok_or(Refusal::MissingText("it has no coordIndex"))?;
@@ -541,11 +573,14 @@ fn node_edits(
             .ok_or(Refusal::MissingText("no coordIndex value"))?,
         );
     }
-    let mut after_index = format!(
-        "{eol}{}pos {}",
-        indent_at(text, coord_index.0.start() as usize),
-        step_text(coded.coord.step_field())
-    );
+    let mut after_index = match arrays.coord_use {
+        Some(_) => String::new(),
+        None => format!(
+            "{eol}{}pos {}",
+            indent_at(text, coord_index.0.start() as usize),
+            step_text(coded.coord.step_field())
+        ),
+    };
     let mut more = |name: &str, value: String| {
         after_index.push_str(&format!(
             "{eol}{}{name} {value}",

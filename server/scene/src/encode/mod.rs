@@ -136,6 +136,8 @@ pub struct Encoded {
 pub(crate) struct Context<'a> {
     pub tree: &'a Tree,
     pub usage: Usage,
+    /// The scene's names, for resolving `coord USE C` (docs/coded-format.md §7.3).
+    pub names: crate::names::Index,
     pub options: &'a EncodeOptions,
     /// Diagonal of the bounding box of every coordinate and position value in the file.
     pub diagonal: f64,
@@ -182,9 +184,11 @@ impl<'a> Context<'a> {
             .unwrap_or_else(|| scene_diagonal(tree));
         let order_allowed =
             options.format != MeshFormat::Version1 && crate::coded::protos::allows_order(tree);
+        let names = crate::names::Index::build(tree);
         Context {
             tree,
-            usage: Usage::of_tree(tree),
+            usage: Usage::of_index(&names),
+            names,
             options,
             diagonal,
             line_end: crate::edit::line_end_of(tree.text()),

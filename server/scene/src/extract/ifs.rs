@@ -29,6 +29,9 @@ pub struct IfsArrays {
     /// its vertex order (docs/coded-format.md §7.1), so what else refers to its points still
     /// finds them.
     pub shared_coord: Option<String>,
+    /// The name of the Coordinate this mesh USEs (`coord USE C`): `points` are that node's,
+    /// only the faces are coded, and `plain` starts with `coord` (docs/coded-format.md §7.3).
+    pub coord_use: Option<String>,
     /// The attribute fields bound with IS in a PROTO body that stay as written, per vertex in
     /// the kept vertex order (docs/coded-format.md §7.2).
     pub plain: Vec<String>,
@@ -169,15 +172,60 @@ fn plain_attributes(view: &NodeView<'_>) -> Result<Vec<String>, Refusal> {
 
 /// Reads an IndexedFaceSet for coding.
 pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusal> {
+    extract(found, usage, None)
+}
+
+/// Reads an IndexedFaceSet whose `coord` is `USE C`, `coordinate` the node C (named `name`),
+/// for coding its faces only (docs/coded-format.md §7.3). Its per-vertex values without an
+/// index are in C's index space, so they stay as written (`plain`).
+pub fn extract_shared_coord_user(
+    found: &Found<'_>,
+    usage: &Usage,
+    coordinate: NodeView<'_>,
+    name: &str,
+) -> Result<IfsArrays, Refusal> {
+    extract(found, usage, Some((coordinate, name)))
+}
+
+/// The per-vertex attribute fields without an index that hold a node (or a USE of one).
+fn unindexed_per_vertex(view: &NodeView<'_>) -> Result<Vec<String>, Refusal> {
+    use crate::coded::read::PLAIN_ATTRIBUTES;
+    let mut out = Vec::new();
+    for (name, index, flag) in PLAIN_ATTRIBUTES {
+        let holds_node = matches!(
+            view.field(name).and_then(|f| f.value()),
+            Some(Value::Node(_) | Value::Use(_))
+        );
+        let per_vertex = flag.is_none_or(|f| view.flag_true_unless_false(f));
+        if holds_node && per_vertex && index_field(view, index)?.is_empty() {
+            out.push(name.to_string());
+        }
+    }
+    Ok(out)
+}
+
+fn extract(
+    found: &Found<'_>,
+    usage: &Usage,
+    shared: Option<(NodeView<'_>, &str)>,
+) -> Result<IfsArrays, Refusal> {
     let view = found.node;
     if view.0.text().is_empty() || has_kind(view.0, NodeKind::Error) {
         return Err(Refusal::SyntaxErrors);
     }
-    let plain = if found.in_proto {
+    let mut plain = if found.in_proto {
         plain_attributes(&view)?
     } else {
         Vec::new()
     };
+    if shared.is_some() {
+        for name in unindexed_per_vertex(&view)? {
+            if !plain.contains(&name) {
+                plain.push(name);
+            }
+        }
+        plain.insert(0, "coord".to_string());
+    }
     if let Some(u) = usage.node(view.0.start()) {
         if !u.routed_in.is_empty() {
             return Err(Refusal::RoutedTo {
@@ -193,7 +241,10 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         }
     }
     // A Coordinate that is USE'd elsewhere or routed is coded in its own vertex order.
-    let coord = property(&view, "coord", "point", usage, false)?.ok_or(Refusal::NoCoordinate)?;
+    let coord = match shared {
+        Some((coordinate, _)) => coordinate_points(&coordinate)?,
+        None => property(&view, "coord", "point", usage, false)?.ok_or(Refusal::NoCoordinate)?,
+    };
     let shared_coord = match view.field("coord").and_then(|f| f.value()) {
         Some(Value::Node(n)) if usage.is_shared_or_routed(n.start()) => Some(
             usage
@@ -249,8 +300,27 @@ pub fn extract_ifs(found: &Found<'_>, usage: &Usage) -> Result<IfsArrays, Refusa
         normal_per_vertex: view.flag_true_unless_false("normalPerVertex"),
         normals_owned,
         shared_coord,
+        coord_use: shared.map(|(_, name)| name.to_string()),
         plain,
     })
+}
+
+/// The points of the Coordinate a mesh USEs, as [`property`] reads an own one.
+fn coordinate_points(coordinate: &NodeView<'_>) -> Result<super::Numbers, Refusal> {
+    match coordinate.field("point").and_then(|f| f.value()) {
+        None => Ok(super::Numbers {
+            values: Vec::new(),
+            decimals: Some(0),
+        }),
+        Some(Value::Is(_)) => Err(Refusal::ArrayBoundWithIs {
+            field: "coord".to_string(),
+            array: "point".to_string(),
+        }),
+        Some(v) => floats(&v).map_err(|e| Refusal::BadNumbers {
+            field: "coord.point".to_string(),
+            message: e.message,
+        }),
+    }
 }
 
 #[cfg(test)]

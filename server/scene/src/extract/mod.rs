@@ -6,7 +6,7 @@ mod interpolator;
 mod numbers;
 mod refusal;
 
-pub use ifs::{extract_ifs, IfsArrays};
+pub use ifs::{extract_ifs, extract_shared_coord_user, IfsArrays};
 pub use interpolator::{extract_interpolator, InterpolatorArrays, PrintedKey};
 pub use numbers::{
     as_decoded, floats as floats_of, held_by_f32, ints as ints_of, not_held_by_f32, Numbers,

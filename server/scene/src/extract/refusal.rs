@@ -198,7 +198,7 @@ mod tests {
     /// The reasons users read are the messages of before; each has its code.
     #[test]
     fn each_reason_reads_as_before_and_has_a_code() {
-        let src = "#VRML V2.0 utf8\nDEF C Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] }\nShape { geometry IndexedFaceSet { coord USE C coordIndex [ 0 1 2 -1 ] } }\nShape { geometry IndexedFaceSet { coordIndex [ 0 1 2 -1 ] } }\nDEF P PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n";
+        let src = "#VRML V2.0 utf8\nDEF T TextureCoordinate { point [ 0 0 ] }\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] texCoord USE T texCoordIndex [ 0 0 0 -1 ] } }\nShape { geometry IndexedFaceSet { coordIndex [ 0 1 2 -1 ] } }\nDEF P PositionInterpolator { key [ 0 1 ] keyValue [ 0 0 0 ] }\n";
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
         let enc = encode_tree(&tree, &EncodeOptions::default());
         let reasons: Vec<(String, &str)> = enc
@@ -212,7 +212,7 @@ mod tests {
         assert_eq!(
             reasons,
             [
-                ("its coord node is shared (USE)".to_string(), "shared"),
+                ("its texCoord node is shared (USE)".to_string(), "shared"),
                 ("it has no Coordinate node".to_string(), "no-data"),
                 (
                     "2 keys but 3 numbers of keyValue (expected 3 per key)".to_string(),
