@@ -162,7 +162,8 @@ function results(env, type, g) {
   if (type !== 'CodedIndexedFaceSet') return { key: env.values(g.interp, 'key'), keyValue: env.values(g.interp, 'keyValue') };
   var ifs = g.ifs, r = {};
   r.coordIndex = env.values(ifs, 'coordIndex');
-  r.coord = ifs.coord ? env.values(ifs.coord, 'point') : null;
+  // A plain coord (another node's points) is left as it is: null, as the Rust decoder gives it.
+  r.coord = ifs.coord && g.__plain.indexOf('coord') < 0 ? env.values(ifs.coord, 'point') : null;
   if (ifs.coord && ifs.coord !== g.__held.coord) env.problems.push('ifs.coord is not the coded node\'s Coordinate');
   Object.keys(MESH_NODES).forEach(function (n) {
     if (n === 'coord') return;

@@ -175,7 +175,8 @@ fn spec_7_3_square_on_shared_points() {
         ..MeshInput::default()
     };
     let coded = encode_mesh(&input, &shared()).unwrap();
-    eprintln!("{:?} {:?}", coded.coord_index, coded.order);
+    assert_eq!(coded.coord_index, vec![2, 1, 1, -4, 4]);
+    assert_eq!(coded.order, vec![9, -6, 2, -6]);
     let decoded = decode_mesh(&coded).unwrap();
     assert_eq!(polygons(&decoded.coord_index), vec![vec![2, 9, 4, 7]]);
 }

@@ -1034,6 +1034,44 @@ pub fn edge_vectors() -> VectorFile {
     v
 }
 
+/// A mesh on a PointSet's Coordinate (docs/coded-format.md §7.3): only its faces are coded;
+/// then its vertex map damaged.
+fn plain_coord_cases(v: &mut VectorFile, options: &wrl_scene::encode::EncodeOptions) {
+    let user = String::from_utf8(encode(
+        format!("{HEADER}Shape {{ geometry PointSet {{ coord DEF C Coordinate {{ point [0 0 0, 0 0 1, 0 1 0, 0 1 1, 1 0 0, 1 0 1, 1 1 0, 1 1 1, 5 5 5] }} }} }}\nShape {{ geometry IndexedFaceSet {{ coord USE C coordIndex [7 3 1 5 -1 6 2 3 7 -1] color Color {{ color [1 0 0, 0 1 0] }} colorPerVertex FALSE }} }}\n").as_bytes(),
+        options,
+    ))
+    .unwrap();
+    let order = field_words(&user, IFS, "order");
+    assert_eq!(order.len(), 6, "{user}");
+    v.add_case(
+        "plain coord: a mesh on a PointSet's points",
+        user.as_bytes(),
+        true,
+    );
+    let mut beyond = order.clone();
+    beyond[0] = "9".into();
+    let mut repeated = order.clone();
+    repeated[1] = "-1".into();
+    for (name, t) in [
+        (
+            "an index beyond the shared points",
+            set_field(&user, IFS, "order", &format!("[{}]", beyond.join(" "))),
+        ),
+        (
+            "an index twice",
+            set_field(&user, IFS, "order", &format!("[{}]", repeated.join(" "))),
+        ),
+        ("without order", remove_field(&user, IFS, "order")),
+        (
+            "per-vertex colours coded",
+            remove_field(&user, IFS, "colorPerVertex"),
+        ),
+    ] {
+        v.add_case(&format!("plain coord: {name}"), t.as_bytes(), true);
+    }
+}
+
 /// `order` and `plain` (docs/coded-format.md §7.1, §7.2): a mesh whose Coordinate another mesh
 /// USEs keeps its vertex order; one in a PROTO body whose texCoord is bound with IS passes it
 /// through. Each as coded, then with the fields damaged in the ways the decoders reject.
@@ -1046,7 +1084,12 @@ fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::Encode
     .unwrap();
     let order = field_words(&shared, IFS, "order");
     assert_eq!(order.len(), 8, "the shared cube keeps its order: {shared}");
-    v.add_case("order: a shared Coordinate", shared.as_bytes(), true);
+    v.add_case_of(
+        "order: a shared Coordinate and a mesh on it (plain coord)",
+        shared.as_bytes(),
+        true,
+        2,
+    );
     let with_colors = String::from_utf8(encode(
         (mesh_scene(&PLAIN_CUBE.replace(
             "coordIndex",
@@ -1080,13 +1123,15 @@ fn order_and_plain_cases(v: &mut VectorFile, options: &wrl_scene::encode::Encode
         ("a negative position", "-1 0 0 0 0 0 0 0".to_string()),
     ] {
         let t = set_field(&shared, IFS, "order", &format!("[{value}]"));
-        v.add_case(&format!("order: {name}"), t.as_bytes(), true);
+        v.add_case_of(&format!("order: {name}"), t.as_bytes(), true, 2);
     }
-    v.add_case(
+    v.add_case_of(
         "order in version 1",
         set_field(&shared, IFS, "version", "1").as_bytes(),
         true,
+        2,
     );
+    plain_coord_cases(v, options);
 
     let body = PLAIN_CUBE.replace("coordIndex", "texCoord IS t coordIndex");
     let proto = String::from_utf8(encode(

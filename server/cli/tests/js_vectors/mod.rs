@@ -167,6 +167,43 @@ fn node_input(view: &NodeView<'_>, node_type: &str) -> Result<Map<String, Json>,
     Ok(out)
 }
 
+/// A browser's Script reads `coord` even where `plain` names it (§7.3): for `coord USE C` it
+/// sees C's points, here as decoded (C's holder comes first in the file, and its Script runs
+/// first).
+fn with_shared_points(
+    mut input: Map<String, Json>,
+    view: &NodeView<'_>,
+    decoded: &Tree,
+) -> Map<String, Json> {
+    let Some(f) = view.field("coord") else {
+        return input;
+    };
+    if input.contains_key("coord") {
+        return input;
+    }
+    let points = match f.value() {
+        Some(Value::Node(n)) => NodeView(n).field("point"),
+        Some(Value::Use(u)) => {
+            let name = wrl_scene::syntax_view::use_name(u).map(|t| t.text().to_vec());
+            find_nodes(decoded, "Coordinate")
+                .into_iter()
+                .rev()
+                .find(|c| c.node.def_name().map(|t| t.text().to_vec()) == name)
+                .and_then(|c| c.node.field("point"))
+        }
+        _ => None,
+    };
+    let numbers: Vec<Json> = points
+        .and_then(|p| p.value())
+        .and_then(|v| words_of(&v))
+        .unwrap_or_default()
+        .iter()
+        .filter_map(|w| browser_f32(w).ok().map(float_json))
+        .collect();
+    input.insert("coord".into(), Json::Array(numbers));
+    input
+}
+
 fn field_input(f: &FieldView<'_>, name: &str, ty: FieldType) -> Result<Json, String> {
     let value = f.value().ok_or_else(|| format!("{name} has no value"))?;
     if matches!(value, Value::Is(_) | Value::Use(_)) {
@@ -463,6 +500,14 @@ impl VectorFile {
         assert_eq!(added, 1, "{name}: one coded node expected");
     }
 
+    /// [`VectorFile::add_case`] for a scene with `count` coded nodes (a mesh on another coded
+    /// mesh's Coordinate, docs/coded-format.md §7.3).
+    pub fn add_case_of(&mut self, name: &str, text: &[u8], want_errors: bool, count: usize) {
+        let tree = wrl_syntax::parse(text.to_vec());
+        let added = self.add_tree(&|_, _| name.to_string(), &tree, want_errors);
+        assert_eq!(added, count, "{name}: {count} coded nodes expected");
+    }
+
     fn add_tree(
         &mut self,
         id: &dyn Fn(usize, u32) -> String,
@@ -470,6 +515,7 @@ impl VectorFile {
         want_errors: bool,
     ) -> usize {
         let decoded = decode_tree(tree);
+        let back = wrl_syntax::parse(apply_edits(tree.text(), &decoded.edits));
         let results: BTreeMap<u32, Result<(), String>> = decoded
             .nodes
             .iter()
@@ -485,7 +531,7 @@ impl VectorFile {
         for (n, (ty, view)) in nodes.into_iter().enumerate() {
             let (line, _) = index.line_col(tree.text(), view.0.start());
             let node_id = id(n, line);
-            let input = match node_input(&view, ty) {
+            let input = match node_input(&view, ty).map(|i| with_shared_points(i, &view, &back)) {
                 Ok(i) => i,
                 Err(_) => {
                     self.skipped += 1;
@@ -504,12 +550,23 @@ impl VectorFile {
                     );
                     Err(e)
                 }
-                Ok(()) => Ok(output(&decoded_arrays(&view).unwrap_or_else(|e| {
-                    panic!(
-                        "{node_id}: decodes in the scene but not alone: {}",
-                        e.message
-                    )
-                }))),
+                Ok(()) => {
+                    let mut out = output(&decoded_arrays(&view).unwrap_or_else(|e| {
+                        panic!(
+                            "{node_id}: decodes in the scene but not alone: {}",
+                            e.message
+                        )
+                    }));
+                    // A plain coord is passed through, as a plain attribute is (§7.3).
+                    if input
+                        .get("plain")
+                        .and_then(|p| p.as_array())
+                        .is_some_and(|p| p.iter().any(|n| n == "coord"))
+                    {
+                        out["coord"] = Json::Null;
+                    }
+                    Ok(out)
+                }
             };
             self.push(node_id, ty, input, result);
             added += 1;
