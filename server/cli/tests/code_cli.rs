@@ -58,7 +58,8 @@ fn encode_to_stdout_reports_refusals_and_decodes_back() {
     assert_eq!(code, 0, "{stderr}");
     assert!(
         stderr.contains(
-            "-:3:18: warning: IndexedFaceSet left uncoded: its coord node is shared (USE)"
+            // A one-triangle mesh on a shared Coordinate: its coded form is longer.
+            "-:3:18: warning: IndexedFaceSet left uncoded: coding would not make it smaller"
         ),
         "{stderr}"
     );
