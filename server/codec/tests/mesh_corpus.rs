@@ -238,8 +238,8 @@ thread_local! {
     static TOTALS: std::cell::RefCell<[u64; 8]> = const { std::cell::RefCell::new([0; 8]) };
 }
 
-fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
-    let points = triples(ifs.points.as_ref().ok_or("no points")?);
+fn mesh_input(ifs: &Ifs) -> MeshInput {
+    let points = triples(ifs.points.as_ref().expect("points"));
     let ci = ifs.ints.get("coordIndex").cloned().unwrap_or_default();
     let attr = |vals: &Option<Vec<f32>>, idx: &str, flag: &str| {
         vals.as_ref().map(|v| Attribute {
@@ -248,9 +248,9 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
             per_vertex: *ifs.bools.get(flag).unwrap_or(&true),
         })
     };
-    let input = MeshInput {
+    MeshInput {
         points,
-        coord_index: ci.clone(),
+        coord_index: ci,
         tex_coords: ifs
             .tex
             .as_ref()
@@ -258,7 +258,13 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
         tex_coord_index: ifs.ints.get("texCoordIndex").cloned().unwrap_or_default(),
         color: attr(&ifs.color, "colorIndex", "colorPerVertex"),
         normal: attr(&ifs.normal, "normalIndex", "normalPerVertex"),
-    };
+    }
+}
+
+fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
+    ifs.points.as_ref().ok_or("no points")?;
+    let input = mesh_input(ifs);
+    let ci = input.coord_index.clone();
     let (c, rep) = encode_mesh_report(&input, opts)
         .map_err(|e| format!("refused {:?}: {}", e.kind, e.message))?;
     let d = decode_mesh_with(&c, false).map_err(|e| format!("DECODE FAILED: {e}"))?;
@@ -342,7 +348,66 @@ fn check(ifs: &Ifs, opts: &MeshOptions) -> Result<(), String> {
             k += 1;
         }
     }
+    // Every corner shows the colour and normal it had, whatever layout the node stores them in.
+    let faces = d.faces();
+    for (name, want, got) in [
+        ("COLOR", &input.color, &d.color),
+        ("NORMAL", &input.normal, &d.normal),
+    ] {
+        let (Some(w), Some(g)) = (want, got) else {
+            continue;
+        };
+        let mut k = 0;
+        for (j, f) in faces.iter().enumerate() {
+            for &v in f {
+                let pos = rep.corner_source[k] as usize;
+                let decoded = corner_value(g, v as usize, j, || g.index.get(k + j).copied());
+                let original = corner_value(
+                    w,
+                    rep.vertex_source[v as usize] as usize,
+                    face_at(&ci, pos),
+                    || Some(align(&ci, &w.index, pos)),
+                );
+                if decoded != original {
+                    return Err(format!("BAD {name} at decoded face {j}"));
+                }
+                k += 1;
+            }
+        }
+    }
     Ok(())
+}
+
+/// The value an attribute gives a corner of `vertex` in `face`; `corner_index` is the corner's
+/// entry of a per-corner index.
+fn corner_value(
+    a: &Attribute,
+    vertex: usize,
+    face: usize,
+    corner_index: impl Fn() -> Option<i32>,
+) -> Option<[f32; 3]> {
+    let i = match (a.per_vertex, a.index.is_empty()) {
+        (true, true) => Some(vertex as i32),
+        (true, false) => corner_index(),
+        (false, true) => Some(face as i32),
+        (false, false) => a.index.get(face).copied(),
+    };
+    a.values.get(usize::try_from(i?).ok()?).copied()
+}
+
+/// The number of the face (non-empty run of `ci`) that holds position `pos`.
+fn face_at(ci: &[i32], pos: usize) -> usize {
+    let mut faces = 0;
+    let mut start = 0;
+    for (i, &x) in ci.iter().enumerate().take(pos) {
+        if x == -1 {
+            if i > start {
+                faces += 1;
+            }
+            start = i + 1;
+        }
+    }
+    faces
 }
 
 /// The entry of `other` that belongs to `coordIndex[pos]` (same run, same offset).
@@ -427,6 +492,11 @@ fn corpus_round_trip() {
                     merge_equal_uv: true,
                     ..Default::default()
                 },
+                MeshOptions {
+                    face_constant_indices: true,
+                    values_per_face: [true; 2],
+                    ..Default::default()
+                },
             ] {
                 match check(ifs, &opts) {
                     Ok(()) => {}
@@ -473,4 +543,39 @@ fn corpus_round_trip() {
         eprintln!("FAIL {f}");
     }
     assert!(failures.is_empty());
+}
+
+/// meshes/MCM-4350FISH.wrl colours each face through a per-face colorIndex (1, 2, 3, … in the
+/// original face order) and gives each face one normal through a per-corner normalIndex: with
+/// `values_per_face` both are stored as values in decoded face order where each value is used
+/// about once, and every corner still shows the colour and normal it had.
+#[test]
+fn per_face_indices_become_values_in_face_order_on_the_fish() {
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let bytes = wrl_corpus::read_maybe_gzip(&root.join("meshes/MCM-4350FISH.wrl")).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    let options = MeshOptions {
+        face_constant_indices: true,
+        values_per_face: [true; 2],
+        ..Default::default()
+    };
+    let meshes = extract(&text);
+    assert_eq!(meshes.len(), 10);
+    let mut without_index = [0, 0];
+    for ifs in &meshes {
+        check(ifs, &options).unwrap();
+        let (c, _) = encode_mesh_report(&mesh_input(ifs), &options).unwrap();
+        for (n, a) in [&c.color, &c.normal].into_iter().enumerate() {
+            let a = a.as_ref().unwrap();
+            without_index[n] += (a.index.is_empty() && !a.per_vertex) as usize;
+        }
+    }
+    // The meshes whose palettes are each colour's only use (values ≥ 4/5 of the faces).
+    assert_eq!(
+        without_index,
+        [5, 5],
+        "meshes stored with values per face (colours, normals)"
+    );
 }

@@ -119,6 +119,11 @@ pub struct MeshOptions {
     /// to their indices in `points`, and isolated points are left out (they are not this
     /// mesh's).
     pub shared_coord: bool,
+    /// Colors, normals: a per-face index (or a per-corner one constant on each face, with
+    /// `face_constant_indices`) may be replaced by the values it points at, one per face in
+    /// decoded face order, where each value is used about once (docs/coded-format.md §11.8).
+    /// Only for a Color / Normal node that nothing else uses.
+    pub values_per_face: [bool; 2],
 }
 
 impl Default for MeshOptions {
@@ -133,6 +138,7 @@ impl Default for MeshOptions {
             face_constant_indices: false,
             keep_vertex_order: false,
             shared_coord: false,
+            values_per_face: [false; 2],
         }
     }
 }
@@ -692,6 +698,15 @@ fn encode_with(
     if options.face_constant_indices && collapse_face_constant_indices([&mut color, &mut normal]) {
         version = 2;
     }
+    let faces = cc.conn.num_faces();
+    for (a, allowed) in [&mut color, &mut normal]
+        .into_iter()
+        .zip(options.values_per_face)
+    {
+        if let Some(a) = a.as_mut().filter(|_| allowed) {
+            values_per_face(a, faces);
+        }
+    }
     let mut normal_error = 0.0;
     let mut nrm = 0;
     if let Some(a) = normal
@@ -914,6 +929,32 @@ fn encode_attribute(
             )
         })
         .transpose()
+}
+
+/// An index with one entry per face (per face, or per corner and constant on each face after
+/// [`collapse_face_constant_indices`]) into values that are each used about once: the values
+/// it points at, one per face in decoded face order, and no index. The faces look the same;
+/// the index, which the new face order scrambles, is gone, and neighbouring faces' values sit
+/// side by side (docs/coded-format.md §11.8). A palette that many faces share keeps its index.
+fn values_per_face(a: &mut Attribute, faces: usize) {
+    if faces == 0 || a.index.len() != faces || 4 * faces > 5 * a.values.len() {
+        return;
+    }
+    let Some(values) = a
+        .index
+        .iter()
+        .map(|&i| {
+            usize::try_from(i)
+                .ok()
+                .and_then(|i| a.values.get(i).copied())
+        })
+        .collect::<Option<Vec<_>>>()
+    else {
+        return;
+    };
+    a.values = values;
+    a.index.clear();
+    a.per_vertex = false;
 }
 
 /// Format version 2: stores each per-corner index that is constant on every face once per

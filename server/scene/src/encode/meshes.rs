@@ -134,6 +134,8 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         face_constant_indices: ctx.version_2_declared,
         keep_vertex_order: a.shared_coord.is_some() || !a.plain.is_empty(),
         shared_coord: a.coord_use.is_some(),
+        // Lossless coding rewrites no indexed values (their digits are not checked).
+        values_per_face: [a.colors_owned, a.normals_owned].map(|owned| owned && !o.lossless),
         ..MeshOptions::default()
     };
     (options, bound)
@@ -704,6 +706,27 @@ fn node_edits(
                 &coded.nrm.to_string(),
                 eol,
             ));
+        }
+        if c.per_vertex != o.per_vertex {
+            // Values per face in place of an index (codec `values_per_face`).
+            let flag = format!("{field}PerVertex");
+            let value = if c.per_vertex { "TRUE" } else { "FALSE" };
+            match view.field(&flag) {
+                Some(f) => edits.push(
+                    replace_value(&f, value.to_string())
+                        .ok_or(Refusal::MissingText("no flag value"))?,
+                ),
+                None => {
+                    let after = view.field(field).expect("attribute field present");
+                    edits.push(insert_field_after(
+                        text,
+                        after.0.end() as usize,
+                        &flag,
+                        value,
+                        eol,
+                    ));
+                }
+            }
         }
         if c.index != o.index {
             let index: Vec<i64> = c.index.iter().map(|&v| v as i64).collect();

@@ -22,8 +22,10 @@ pub struct IfsArrays {
     pub normals: Option<Vec<[f64; 3]>>,
     pub normal_index: Vec<i32>,
     pub normal_per_vertex: bool,
-    /// The Normal node is written here and nothing else uses it (no USE, no ROUTE), so its
+    /// The Color node is written here and nothing else uses it (no USE, no ROUTE), so its
     /// values may be rewritten even when an index refers into them.
+    pub colors_owned: bool,
+    /// The same for the Normal node.
     pub normals_owned: bool,
     /// The name of the Coordinate when it is USE'd elsewhere or routed: the coded node keeps
     /// its vertex order (docs/coded-format.md §7.1), so what else refers to its points still
@@ -275,10 +277,11 @@ fn extract(
     } else {
         property(&view, "normal", "vector", usage, normal_index.is_empty())?
     };
-    let normals_owned = match view.field("normal").and_then(|f| f.value()) {
+    let owned = |field: &str| match view.field(field).and_then(|f| f.value()) {
         Some(Value::Node(n)) => !usage.is_shared_or_routed(n.start()),
         _ => false,
     };
+    let (colors_owned, normals_owned) = (owned("color"), owned("normal"));
     Ok(IfsArrays {
         points: chunks::<3>(&coord.values, "Coordinate.point")?,
         point_decimals: coord.decimals,
@@ -298,6 +301,7 @@ fn extract(
             .transpose()?,
         normal_index,
         normal_per_vertex: view.flag_true_unless_false("normalPerVertex"),
+        colors_owned,
         normals_owned,
         shared_coord,
         coord_use: shared.map(|(_, name)| name.to_string()),
