@@ -395,6 +395,7 @@ pub fn messy_full(seed: u64, decimals: Option<u32>) -> (MeshInput, MeshOptions) 
         keep_vertex_order: rng.chance(0.3),
         // (Coding on a shared Coordinate has its own tests: mesh_shared_coord.rs.)
         shared_coord: false,
+        values_per_face: [rng.chance(0.5), rng.chance(0.5)],
     };
     (input, options)
 }
@@ -526,6 +527,11 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
         }
         r
     };
+    let grid_angle = (3f64.sqrt() / (2.0 * options.normal_scale.max(1) as f64))
+        .min(1.0)
+        .asin()
+        .to_degrees()
+        + 1e-4;
     let tsteps = c.tex_coord.as_ref().map(step_of).unwrap_or(0.0);
     let tfaces = index_faces(&d.tex_coord_index);
     for (j, f) in faces.iter().enumerate() {
@@ -555,12 +561,31 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
                     );
                 }
             }
-            // Per-corner attributes.
-            for (ai, ao) in [(&input.color, &d.color), (&input.normal, &d.normal)] {
+            // Colours and normals: each corner shows the value it had, whatever the layout
+            // (`values_per_face` turns an index into values per face); a per-corner index keeps
+            // its entries where the layout stays.
+            for (name, ai, ao) in [
+                ("color", &input.color, &d.color),
+                ("normal", &input.normal, &d.normal),
+            ] {
                 if let (Some(ai), Some(ao)) = (ai, ao) {
-                    if ai.per_vertex && !ai.index.is_empty() {
-                        let coded_pos = k + j; // one -1 per earlier face
+                    let coded_pos = k + j; // one -1 per earlier face
+                    if same_layout(ai, ao) && ai.per_vertex && !ai.index.is_empty() {
                         assert_eq!(ao.index[coded_pos], ai.index[pos]);
+                    }
+                    let got = shown(ao, v as usize, j, ao.index.get(coded_pos).copied());
+                    let want = shown(
+                        ai,
+                        src[v as usize] as usize,
+                        rep.face_source[j] as usize,
+                        ai.index.get(pos).copied(),
+                    );
+                    let (got, want) = (got.unwrap(), want.unwrap());
+                    if name == "normal" && options.normal_scale > 0 {
+                        let angle = normals::max_angle_degrees(&[got], &[want]);
+                        assert!(angle <= grid_angle, "seed {seed}: normal {angle}°");
+                    } else {
+                        assert_eq!(got, want, "seed {seed}: {name} of face {j}");
                     }
                 }
             }
@@ -572,17 +597,17 @@ pub fn check_full(seed: u64, decimals: Option<u32>) {
             .count();
         assert_eq!(descents, 1, "seed {seed}: corner order of face {j}");
     }
-    // Per-vertex / per-face attributes. Normals on a grid come back within the grid's angle.
-    let grid_angle = (3f64.sqrt() / (2.0 * options.normal_scale.max(1) as f64))
-        .min(1.0)
-        .asin()
-        .to_degrees()
-        + 1e-4;
+    // Per-vertex / per-face attributes, where the layout stays. Normals on a grid come back
+    // within the grid's angle.
     for (name, ai, ao) in [
         ("color", &input.color, &d.color),
         ("normal", &input.normal, &d.normal),
     ] {
-        if let (Some(ai), Some(ao)) = (ai, ao) {
+        if let Some((ai, ao)) = ai
+            .as_ref()
+            .zip(ao.as_ref())
+            .filter(|(ai, ao)| same_layout(ai, ao))
+        {
             let on_grid = name == "normal" && options.normal_scale > 0;
             let same = |got: [f32; 3], want: [f32; 3]| {
                 if on_grid {
@@ -705,4 +730,21 @@ fn full_generator_coverage() {
     assert!(
         bits > 100 && p1 > 50 && grid > 300 && dup > 100 && iso > 50 && attrs > 300 && v2 > 200
     );
+}
+
+/// Whether two attributes are stored alike: per vertex or per face, with or without an index.
+fn same_layout(a: &Attribute, b: &Attribute) -> bool {
+    (a.per_vertex, a.index.is_empty()) == (b.per_vertex, b.index.is_empty())
+}
+
+/// The value an attribute shows at a corner of `vertex` in `face`; `corner_entry` is the
+/// corner's entry of a per-corner index.
+fn shown(a: &Attribute, vertex: usize, face: usize, corner_entry: Option<i32>) -> Option<[f32; 3]> {
+    let i = match (a.per_vertex, a.index.is_empty()) {
+        (true, true) => Some(vertex as i32),
+        (true, false) => corner_entry,
+        (false, true) => Some(face as i32),
+        (false, false) => a.index.get(face).copied(),
+    };
+    a.values.get(usize::try_from(i?).ok()?).copied()
 }
