@@ -42,8 +42,11 @@ fn scene() -> String {
     )
 }
 
-/// For every face, its corners' positions (sorted) with the colour and the normal it shows.
-fn faces(tree: &Tree) -> Vec<(Vec<[i64; 3]>, [i64; 3], [i64; 3])> {
+/// A face as drawn: its corners' positions (sorted), its colour and its normal, in thousandths.
+type DrawnFace = (Vec<[i64; 3]>, [i64; 3], [i64; 3]);
+
+/// Every face as drawn, sorted.
+fn faces(tree: &Tree) -> Vec<DrawnFace> {
     let ifs = &find_nodes(tree, "IndexedFaceSet")[0].node;
     let numbers = |field: &str, inner: Option<&str>| -> Vec<f64> {
         let f = ifs.field(field);
