@@ -1,7 +1,8 @@
 //! In X_ITE (headless Chromium, tests/browser/run.mjs): the coded meshes that others see render
 //! like their decoded twin. A small scene holds (a) a mesh whose Coordinate is DEF'd and USE'd by
-//! a second IndexedFaceSet with other faces (coded with `order`, docs/coded-format.md §7.1: the
-//! browser decoder writes the decoded points into that Coordinate, in their own order), and (b) a
+//! a second IndexedFaceSet with other faces (the first coded with `order`, docs/coded-format.md
+//! §7.1: the browser decoder writes the decoded points into that Coordinate, in their own order;
+//! the second coded on those points, §7.3), and (b) a
 //! PROTO whose IndexedFaceSet has `texCoord IS texCoord` (coded with `plain`, §7.2), instanced
 //! with a TextureCoordinate and a PixelTexture, so the texture coordinates show. The coded scene
 //! (decoders embedded) and the scene `wrlc decode` makes of it must give the same pixels, and
@@ -108,14 +109,19 @@ fn shared_coordinates_and_is_bound_texture_coordinates_render_like_the_decoded_s
         path("coded").to_str().unwrap(),
     ]);
     let coded = std::fs::read_to_string(path("coded")).unwrap();
-    // Both meshes that others see are coded, with the new fields, and the decoders embedded.
+    // Every mesh is coded, with the new fields, and the decoders embedded: the two that others
+    // see, and the one on the shared Coordinate (§7.3: its faces and its map into SHARED).
     assert_eq!(
         coded.matches("CodedIndexedFaceSet {").count(),
-        2,
-        "two coded meshes:\n{coded}"
+        3,
+        "three coded meshes:\n{coded}"
     );
     assert!(coded.contains("plain [\"texCoord\"]"), "{coded}");
-    assert_eq!(coded.matches("order [").count(), 2, "{coded}");
+    assert!(
+        coded.contains("coord USE SHARED") && coded.contains("plain [\"coord\"]"),
+        "{coded}"
+    );
+    assert_eq!(coded.matches("order [").count(), 3, "{coded}");
     assert!(coded.contains("url \"javascript:"), "decoders embedded");
     wrlc(&[
         "decode",

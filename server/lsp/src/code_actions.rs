@@ -450,7 +450,7 @@ pub(crate) mod tests {
 
     fn scene() -> String {
         format!(
-            "#VRML V2.0 utf8\n# kept\n{}{}Shape {{ geometry IndexedFaceSet {{ coord DEF C Coordinate {{ point [ 0 0 0, 1 0 0, 0 1 0 ] }} coordIndex [ 0 1 2 -1 ] }} }}\nShape {{ geometry DEF Shared IndexedFaceSet {{ coord USE C coordIndex [ 0 1 2 -1 ] }} }}\n",
+            "#VRML V2.0 utf8\n# kept\n{}{}Shape {{ geometry IndexedFaceSet {{ coord Coordinate {{ point [ 0 0 0, 1 0 0, 0 1 0 ] }} texCoord DEF T TextureCoordinate {{ point [ 0 0, 1 0, 0 1 ] }} coordIndex [ 0 1 2 -1 ] }} }}\nShape {{ geometry DEF Shared IndexedFaceSet {{ coord Coordinate {{ point [ 0 0 0, 1 0 0, 0 1 0 ] }} texCoord USE T coordIndex [ 0 1 2 -1 ] }} }}\n",
             grid("A"),
             grid("B")
         )
@@ -521,7 +521,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn a_mesh_with_a_used_coordinate_is_disabled_with_the_reason() {
+    fn a_mesh_with_a_used_texture_coordinate_is_disabled_with_the_reason() {
         let text = scene();
         let doc = Document::new(&text, 1);
         let p = at(&text, "Shared IndexedFaceSet");
@@ -530,7 +530,7 @@ pub(crate) mod tests {
         assert_eq!(enc.title, "Encode IndexedFaceSet");
         assert_eq!(
             enc.disabled.as_deref(),
-            Some("its coord node is shared (USE)")
+            Some("its texCoord node is shared (USE)")
         );
         assert!(enc.edits.is_empty());
     }

@@ -104,17 +104,17 @@ async fn saving_a_file_that_is_not_open_analyses_it_from_disk() {
     assert_eq!(d["diagnostics"].as_array().unwrap().len(), 2, "{d}");
 }
 
-/// A mesh that USEs another node's Coordinate (a coded node holds its own): the encode action
-/// exists, disabled with the reason.
+/// A mesh that USEs another node's Normal (a coded node holds its own attribute nodes): the
+/// encode action exists, disabled with the reason.
 const SHARED: &str = "#VRML V2.0 utf8
-Shape { geometry PointSet { coord DEF C Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } } }
-Shape { geometry IndexedFaceSet { coord USE C coordIndex [ 0 1 2 -1 1 3 2 -1 ] } }
+Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 ] normal DEF N Normal { vector [ 0 0 1 ] } normalIndex [ 0 0 0 -1 ] } }
+Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0, 1 1 0 ] } coordIndex [ 0 1 2 -1 1 3 2 -1 ] normal USE N normalIndex [ 0 0 0 -1 0 0 0 -1 ] } }
 ";
 
 async fn actions(c: &mut TestClient) -> Vec<Value> {
     let uri = "file:///shared.wrl";
     c.open(uri, SHARED).await;
-    let at = pos_of(SHARED, "IndexedFaceSet", 0);
+    let at = pos_of(SHARED, "IndexedFaceSet", 1);
     let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": uri}, "range": {"start": at, "end": at}, "context": {"diagnostics": []}})).await;
     r["result"].as_array().unwrap().clone()
 }

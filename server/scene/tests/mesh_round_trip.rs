@@ -161,8 +161,37 @@ fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
             ) {
                 panic!("{name}: IndexedFaceSet {i}: {e}");
             }
-            // An indexed Normal node keeps its order; its vectors turn by at most the angle
-            // tolerance (format version 2), or not at all.
+            let limit = if opts.lossless || opts.raw_normals {
+                0.0
+            } else {
+                opts.angle_tolerance + 1e-3
+            };
+            // An index that gave each face its own normal may come back as normals per face
+            // (docs/coded-format.md §11.8): one per face, each within the angle tolerance of
+            // one of the written normals.
+            if let (false, true, Some(bn), Some(an)) = (
+                b.normal_index.is_empty(),
+                a.normal_index.is_empty() && !a.normal_per_vertex,
+                &b.normals,
+                &a.normals,
+            ) {
+                assert_eq!(
+                    an.len(),
+                    faces(&a.points, &a.coord_index).len(),
+                    "{name}: IndexedFaceSet {i}: normals per face"
+                );
+                for y in an {
+                    let nearest = bn
+                        .iter()
+                        .map(|x| angle_degrees(x, y))
+                        .fold(f64::MAX, f64::min);
+                    assert!(nearest <= limit, "{name}: IndexedFaceSet {i}: normal {y:?} is {nearest}° from every written one");
+                }
+                normals_checked += an.len();
+                continue;
+            }
+            // Otherwise an indexed Normal node keeps its order; its vectors turn by at most the
+            // angle tolerance (format version 2), or not at all.
             if let (false, Some(bn), Some(an)) = (b.normal_index.is_empty(), &b.normals, &a.normals)
             {
                 assert_eq!(
@@ -170,11 +199,6 @@ fn round_trip_corpus(opts: &EncodeOptions) -> (usize, Vec<String>) {
                     an.len(),
                     "{name}: IndexedFaceSet {i}: normal count"
                 );
-                let limit = if opts.lossless || opts.raw_normals {
-                    0.0
-                } else {
-                    opts.angle_tolerance + 1e-3
-                };
                 for (k, (x, y)) in bn.iter().zip(an).enumerate() {
                     let angle = angle_degrees(x, y);
                     assert!(angle <= limit, "{name}: IndexedFaceSet {i}: normal {k} {x:?} decodes to {y:?}, {angle}° off");

@@ -652,11 +652,33 @@ pub fn edge_vectors() -> VectorFile {
             );
         }
     }
-    let v2 = String::from_utf8(encode(
-        mesh_scene(&plain_cube_attributes(true, true)).as_bytes(),
-        &default,
-    ))
-    .unwrap();
+    // Faces sharing normals and colours (pairs of faces, thirds of them): the indices stay,
+    // stored once per face (face-constant, version 2); an index giving each face its own value
+    // would be replaced by values per face (docs/coded-format.md §11.8).
+    let palette = |per_face: fn(usize) -> usize| {
+        (0..6)
+            .map(|k| format!("{0} {0} {0} {0} -1", per_face(k)))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let shared_values = plain_cube_attributes(true, true)
+        .replace(
+            &format!("normalIndex [{}]", palette(|k| k)),
+            &format!("normalIndex [{}]", palette(|k| k / 2)),
+        )
+        .replace(
+            &format!("colorIndex [{}]", palette(|k| (k * 5) % 8)),
+            &format!("colorIndex [{}]", palette(|k| k % 3)),
+        );
+    assert!(
+        shared_values.contains("colorIndex [0 0 0 0 -1 1 1 1 1"),
+        "{shared_values}"
+    );
+    assert!(
+        shared_values.contains("normalIndex [0 0 0 0 -1 0 0 0 0"),
+        "{shared_values}"
+    );
+    let v2 = String::from_utf8(encode(mesh_scene(&shared_values).as_bytes(), &default)).unwrap();
     assert!(
         field_words(&v2, IFS, "nrm")
             .first()

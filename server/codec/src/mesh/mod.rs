@@ -932,12 +932,22 @@ fn encode_attribute(
 }
 
 /// An index with one entry per face (per face, or per corner and constant on each face after
-/// [`collapse_face_constant_indices`]) into values that are each used about once: the values
-/// it points at, one per face in decoded face order, and no index. The faces look the same;
+/// [`collapse_face_constant_indices`]) whose entries are nearly all different (as many
+/// distinct values as 4/5 of the faces, so each is used about once): the values it points at,
+/// one per face in decoded face order, and no index. The faces look the same;
 /// the index, which the new face order scrambles, is gone, and neighbouring faces' values sit
 /// side by side (docs/coded-format.md §11.8). A palette that many faces share keeps its index.
 fn values_per_face(a: &mut Attribute, faces: usize) {
-    if faces == 0 || a.index.len() != faces || 4 * faces > 5 * a.values.len() {
+    if faces == 0 || a.index.len() != faces {
+        return;
+    }
+    let mut used = vec![false; a.values.len()];
+    for &i in &a.index {
+        if let Some(u) = usize::try_from(i).ok().and_then(|i| used.get_mut(i)) {
+            *u = true;
+        }
+    }
+    if 5 * used.iter().filter(|&&u| u).count() < 4 * faces {
         return;
     }
     let Some(values) = a

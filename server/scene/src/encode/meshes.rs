@@ -134,8 +134,12 @@ fn options_and_bound(ctx: &Context<'_>, a: &IfsArrays) -> (MeshOptions, Option<B
         face_constant_indices: ctx.version_2_declared,
         keep_vertex_order: a.shared_coord.is_some() || !a.plain.is_empty(),
         shared_coord: a.coord_use.is_some(),
-        // Lossless coding rewrites no indexed values (their digits are not checked).
-        values_per_face: [a.colors_owned, a.normals_owned].map(|owned| owned && !o.lossless),
+        // Lossless coding rewrites no indexed values (their digits are not checked), and
+        // --raw-normals leaves the normals as written.
+        values_per_face: [
+            a.colors_owned && !o.lossless,
+            a.normals_owned && !o.lossless && !o.raw_normals,
+        ],
         ..MeshOptions::default()
     };
     (options, bound)
@@ -942,35 +946,50 @@ mod tests {
     }
 
     #[test]
-    fn version_2_puts_owned_normals_on_the_grid_and_keeps_face_constant_indices_once() {
+    fn version_2_puts_owned_normals_on_the_grid_one_per_face() {
+        // Each face points at a normal of its own through a face-constant index: the normals
+        // go on the grid, one per face in decoded face order, without the index (§11.8).
         let (coded, back) = code(&cube_with_normals(false), &EncodeOptions::default());
         assert!(
             coded.contains("IndexedFaceSet {\n  version 2\n  coord"),
             "{coded}"
         );
-        assert!(
-            coded.contains("vector [-50 0 0 50 0 0 0 -50 2 0 50 0 0 0 -50 0 0 50]"),
+        assert!(coded.contains("\n  nrm 50\n"), "{coded}");
+        assert!(coded.contains("normalPerVertex FALSE"), "{coded}");
+        let vectors = |text: &str| {
+            let v = &text[text.find("vector [").unwrap() + 8..];
+            let mut triples: Vec<String> = v[..v.find(']').unwrap()]
+                .split(',')
+                .map(|t| t.split_whitespace().collect::<Vec<_>>().join(" "))
+                .collect();
+            if triples.len() == 1 {
+                // The coded grid vectors are written without commas.
+                let n: Vec<&str> = v[..v.find(']').unwrap()].split_whitespace().collect();
+                triples = n.chunks(3).map(|c| c.join(" ")).collect();
+            }
+            triples.sort();
+            triples
+        };
+        assert_eq!(
+            vectors(&coded),
+            ["-50 0 0", "0 -50 2", "0 0 -50", "0 0 50", "0 50 0", "50 0 0"],
             "{coded}"
         );
-        assert!(coded.contains("\n  nrm 50\n"), "{coded}");
-        let index = &coded[coded.find("normalIndex [").unwrap() + 13..];
+        // Decoded: unit vectors within 1° of the written ones, one per face, no index.
         assert_eq!(
-            index[..index.find(']').unwrap()].split_whitespace().count(),
-            6,
-            "one entry per face: {index}"
-        );
-        // Decoded: unit vectors within 1° of the written ones, the per-corner index again.
-        assert!(
-            back.contains("vector [-1 0 0, 1 0 0, 0 -0.99920094 0.03996804, 0 1 0, 0 0 -1, 0 0 1]"),
+            vectors(&back),
+            [
+                "-1 0 0",
+                "0 -0.99920094 0.03996804",
+                "0 0 -1",
+                "0 0 1",
+                "0 1 0",
+                "1 0 0"
+            ],
             "{back}"
         );
         assert!(!back.contains("nrm") && !back.contains("version"));
-        let index = &back[back.find("normalIndex [").unwrap() + 13..];
-        assert_eq!(
-            index[..index.find(']').unwrap()].split_whitespace().count(),
-            30,
-            "{index}"
-        );
+        assert!(back.contains("normalPerVertex FALSE") && !back.contains("normalIndex [0"));
     }
 
     #[test]
