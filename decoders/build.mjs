@@ -86,18 +86,25 @@ const gz = (s) => gzipSync(Buffer.from(s), { level: 9 }).length;
 function sizeTable(built) {
   const rows = ['| file | minified bytes | gzipped bytes (zlib level 9) |', '|---|---:|---:|'];
   for (const b of built) rows.push(`| dist/${b.type}.js | ${b.code.length} | ${gz(b.code)} |`);
-  const three = (mesh) => [mesh].concat(sources.BUDGETED.slice(1)).map((n) => built.find((b) => b.type === n));
-  const budgeted = three('CodedIndexedFaceSet');
+  const pick = (names) => names.map((n) => built.find((b) => b.type === n));
+  const budgeted = pick(sources.BUDGETED);
   const sum = budgeted.reduce((n, b) => n + gz(b.code), 0);
   const raw = budgeted.reduce((n, b) => n + b.code.length, 0);
   const joined = gz(budgeted.map((b) => b.code).join('\n'));
-  const all3 = three('CodedIndexedFaceSet-v3');
-  const raw3 = all3.reduce((n, b) => n + b.code.length, 0);
-  const joined3 = gz(all3.map((b) => b.code).join('\n'));
+  // A file carries a type's version 3 Script only when it has a version 3 node of that type.
+  const together = (names) => {
+    const set = pick(names);
+    return [set.reduce((n, b) => n + b.code.length, 0), gz(set.map((b) => b.code).join('\n'))];
+  };
+  const [rawMesh3, joined3] = together(['CodedIndexedFaceSet-v3', 'CodedPositionInterpolator', 'CodedOrientationInterpolator']);
+  const [rawInterp3, joinedInterp3] = together(['CodedIndexedFaceSet', 'CodedPositionInterpolator-v3', 'CodedOrientationInterpolator-v3']);
+  const [rawAll3, joinedAll3] = together(['CodedIndexedFaceSet-v3', 'CodedPositionInterpolator-v3', 'CodedOrientationInterpolator-v3']);
   rows.push(`| the three (mesh versions 1–2), each gzipped on its own, summed | ${raw} | ${sum} |`);
   rows.push(`| the three (mesh versions 1–2) in one text, gzipped together (the budget: a file with all three types) | ${raw} | ${joined} |`);
-  rows.push(`| the three with the mesh Script of versions 1–3 in one text, gzipped together (a file with a version 3 mesh; wrlc-decoders.wrl) | ${raw3} | ${joined3} |`);
-  return { text: rows.join('\n'), sum, joined, raw, joined3 };
+  rows.push(`| the three with the mesh Script of versions 1–3 in one text, gzipped together (a file with a version 3 mesh) | ${rawMesh3} | ${joined3} |`);
+  rows.push(`| the three with the interpolator Scripts of versions 1 and 3 in one text, gzipped together (a file with version 3 interpolators) | ${rawInterp3} | ${joinedInterp3} |`);
+  rows.push(`| the three Scripts that read version 3 in one text, gzipped together (a file with version 3 meshes and interpolators; wrlc-decoders.wrl) | ${rawAll3} | ${joinedAll3} |`);
+  return { text: rows.join('\n'), sum, joined, raw, joined3, joinedAll3 };
 }
 
 const BEGIN = '<!-- sizes: written by build.mjs -->';
@@ -141,7 +148,7 @@ for (const b of built) {
 }
 if (built.length === sources.scripts.length) {
   const t = sizeTable(built);
-  console.log(`together: ${t.raw} bytes; in one text gzipped ${t.joined}, each gzipped and summed ${t.sum} (budget ${BUDGET}); with the version 3 mesh Script ${t.joined3}, ${t.joined3 - BUDGET} over the budget`);
+  console.log(`together: ${t.raw} bytes; in one text gzipped ${t.joined}, each gzipped and summed ${t.sum} (budget ${BUDGET}); with the version 3 mesh Script ${t.joined3}, with all three version 3 Scripts ${t.joinedAll3}, ${t.joinedAll3 - BUDGET} over the budget`);
   if (t.joined > BUDGET) {
     console.error(`${strictBudget ? 'error' : 'warning'}: the three decoders take ${t.joined} bytes gzipped together, over the budget of ${BUDGET}`);
     if (strictBudget) failed = true;

@@ -19,17 +19,23 @@ function meshFiles(version3) {
   return ['shared-script.js', 'numbers.js'].concat(core, ['mesh-script.js']);
 }
 
-// Both interpolators: one text (the Script tells the types apart by its fields).
-function interpolatorFiles() {
-  return ['shared-script.js', 'numbers.js', 'keys.js', 'interpolators.js', 'interp-script.js'];
+// Both interpolators: one text (the Script tells the types apart by its fields). Two, as for
+// the mesh: version 1 (interp-v1.js in place of version 3's unpacking), which a coded file
+// carries unless it has a version 3 interpolator, and versions 1 and 3 (entropy.js and
+// interp-data.js too).
+function interpolatorFiles(version3) {
+  var core = version3 ? ['entropy.js', 'keys.js', 'interp-data.js'] : ['keys.js', 'interp-v1.js'];
+  return ['shared-script.js', 'numbers.js'].concat(core, ['interpolators.js', 'interp-script.js']);
 }
 
 // The Scripts, by the name of their dist/ file: the coded type each decodes and its files.
 var SCRIPTS = {
   CodedIndexedFaceSet: { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, false) },
-  CodedPositionInterpolator: { type: 'CodedPositionInterpolator', files: interpolatorFiles },
-  CodedOrientationInterpolator: { type: 'CodedOrientationInterpolator', files: interpolatorFiles },
+  CodedPositionInterpolator: { type: 'CodedPositionInterpolator', files: interpolatorFiles.bind(null, false) },
+  CodedOrientationInterpolator: { type: 'CodedOrientationInterpolator', files: interpolatorFiles.bind(null, false) },
   'CodedIndexedFaceSet-v3': { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, true) },
+  'CodedPositionInterpolator-v3': { type: 'CodedPositionInterpolator', files: interpolatorFiles.bind(null, true) },
+  'CodedOrientationInterpolator-v3': { type: 'CodedOrientationInterpolator', files: interpolatorFiles.bind(null, true) },
 };
 
 // The three Scripts of the size budget (one for each coded type).
@@ -41,8 +47,12 @@ var TYPES = {
   CodedIndexedFaceSet: function () {
     return meshFiles(true);
   },
-  CodedPositionInterpolator: interpolatorFiles,
-  CodedOrientationInterpolator: interpolatorFiles,
+  CodedPositionInterpolator: function () {
+    return interpolatorFiles(true);
+  },
+  CodedOrientationInterpolator: function () {
+    return interpolatorFiles(true);
+  },
 };
 function scriptsOf(type) {
   return Object.keys(SCRIPTS).filter(function (n) {

@@ -1,8 +1,8 @@
 // The entropy decoder of coded format version 3 (docs/coded-format.md §14.1–§14.3; the Rust
 // coder is server/codec/src/entropy/): base64 text to bytes, an adaptive binary range decoder
 // over them, and the integer codes made of its bits. Its state is unsigned 32-bit by design,
-// so here, unlike in the geometry, 32-bit operations (>>>, <<) are exact. Needs mesh.js (fail,
-// fill).
+// so here, unlike in the geometry, 32-bit operations (>>>, <<) are exact. Needs numbers.js
+// (fail); the mesh and the interpolator Scripts of version 3 both carry it.
 //
 // rcStart(text) reads the base64 text; then rcBit(m, k) is the next bit with the context m[k]
 // (m from rcContexts), which it adapts; rcUint(m, o, max) an unsigned value with the model
@@ -17,7 +17,8 @@ function rcFail(m) {
 
 // n fresh contexts: the chance of a 0 is 2048 / 4096.
 function rcContexts(n) {
-  return fill(n, 2048);
+  for (var m = []; n-- > 0; ) m.push(2048);
+  return m;
 }
 
 function rcStart(text) {

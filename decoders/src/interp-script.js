@@ -1,5 +1,5 @@
 // The Script of both coded interpolator PROTO bodies (decoders/README.md): fields version, key,
-// ks, keyValue, and pos (CodedPositionInterpolator) or axs and ang
+// ks, keyValue, data, and pos (CodedPositionInterpolator) or axs and ang
 // (CodedOrientationInterpolator), and interp, the interpolator to fill. Which type it is follows
 // from whether the Script has a field axs; one text for both, so that a file with both types
 // carries the same text twice, which gzip stores about once. Portable VRML97 Script API first;
@@ -22,7 +22,7 @@ function initialize() {
   try {
     r = (o ? decodeCodedOrientationInterpolator : decodeCodedPositionInterpolator)({
       version: version, key: fieldValues(key, 1), ks: ks, keyValue: fieldValues(keyValue, o ? 4 : 3),
-      pos: o ? 0 : pos, axs: o ? axs : 0, ang: o ? ang : 0
+      pos: o ? 0 : pos, axs: o ? axs : 0, ang: o ? ang : 0, data: data
     });
     sendValues('key', r.key, 1, MFFloat, function (a, i) {
       return a[i];

@@ -1,10 +1,14 @@
 // CodedPositionInterpolator and CodedOrientationInterpolator (docs/interpolator-coding.md).
-// Needs numbers.js and keys.js. The reference is server/codec/src/interpolators/ (mod.rs,
+// Needs numbers.js, keys.js, and interp-data.js or interp-v1.js. The reference is server/codec/src/interpolators/ (mod.rs,
 // positions.rs, rotations.rs). Each function takes the PROTO's fields (absent = default) and
 // returns { key, keyValue } (keyValue flat: 3 or 4 numbers a key), every number an f32 value.
 
-// version, the key count from keyValue (dims numbers a key), and the decoded keys.
+// version, the key count from keyValue (dims numbers a key), and the decoded keys; a version 3
+// node first unpacked into version 1 fields (interp-data.js, or interp-v1.js in the Script
+// without version 3).
 function decodeCommon(f, dims) {
+  f = interpUnpack(f, dims);
+  if (f.data) fail('data: only in version 3');
   var kv = given(f.keyValue, []), key = given(f.key, []), k = kv.length / dims;
   if (given(f.version, 1) != 1) fail('version: ' + f.version + ' is out of range');
   if (kv.length % dims) fail('keyValue: ' + kv.length + ' numbers');

@@ -15,8 +15,8 @@
 // name that is not declared in one of the Script's own functions is looked up at run time,
 // through the fields first. Declared in here, the decoder's names (and Math's functions,
 // copied below) are plain local variables, and its loops run as fast as anywhere else.
-// An array of n copies of x (filled in order: keeps engines' arrays dense); mesh-data.js and
-// entropy.js use it too. Needs numbers.js.
+// An array of n copies of x (filled in order: keeps engines' arrays dense); mesh-data.js uses
+// it too. Needs numbers.js.
 function fill(n, x) {
   for (var a = []; n-- > 0; ) a.push(x);
   return a;

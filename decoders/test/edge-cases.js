@@ -256,12 +256,13 @@ function runDist(type, flavour, fields, opts) {
   if (opts && opts.noPrint) ctx.Browser = {};
   var init = new vm.Script('(function () {\n' + fs.readFileSync(path.join(__dirname, '..', 'dist', type + '.js'), 'utf8') + '\n;return initialize;\n})()').runInContext(ctx);
   var kv = type === 'CodedPositionInterpolator' ? 'MFVec3f' : 'MFRotation';
-  var d = { version: 1, key: [], ks: 0, keyValue: [], pos: 0, axs: 0, ang: 0 };
+  var d = { version: 1, key: [], ks: 0, keyValue: [], pos: 0, axs: 0, ang: 0, data: '' };
   Object.keys(fields).forEach(function (n) {
     d[n] = fields[n];
   });
   ctx.version = d.version;
   ctx.ks = d.ks;
+  ctx.data = d.data;
   // Each Script has the fields of its own PROTO only (the glue tells the types apart by axs).
   if (type === 'CodedPositionInterpolator') ctx.pos = d.pos;
   else {
@@ -295,5 +296,34 @@ test('the Scripts report errors, leave the node empty and never throw', function
       var c = call('decode' + type, ok);
       assert.ok(sameF32(r.key, c.key) && sameF32(r.keyValue, c.keyValue), flavour + ' ' + type);
     });
+  });
+});
+
+// Version 3 interpolators (docs/interpolator-coding.md §10.5): the worked examples decode as
+// their version 1 forms, and damaged data gives values or an Error, in time bounded by the text.
+var POS_V3 = { version: 3, key: [0, 1], ks: 5, keyValue: [0, 0, 0], pos: 1, data: 'wrMbkZbIAAA' };
+var POS_V1 = { version: 1, key: [0, 0, 0, 1, 1], ks: 5, keyValue: [0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 0, 0, 0, -1, 0], pos: 1 };
+var ROT_V3 = { version: 3, key: [0, 1], ks: 4, keyValue: [1, 0, 0, 0], axs: 0.014250553, ang: 0.034906585, data: 'qQIqOWHU3t8PURPAAA' };
+var ROT_V1 = { version: 1, key: [0, 0, 0, 1], ks: 4, keyValue: [1, 0, 0, 0, 0, 0, 0, 14, 2, 42, 0, 15, 5, -42, 0, 14], axs: 0.014250553, ang: 0.034906585 };
+
+test('version 3 interpolators: the worked examples, and damaged data gives values or an Error', function () {
+  [['decodeCodedPositionInterpolator', POS_V3, POS_V1, 3], ['decodeCodedOrientationInterpolator', ROT_V3, ROT_V1, 4]].forEach(function (c) {
+    var r3 = call(c[0], c[1]), r1 = call(c[0], c[2]);
+    assert.ok(sameF32(r3.key, r1.key) && sameF32(r3.keyValue, r1.keyValue), c[0]);
+    var errors = 0;
+    for (var n = 0; n < 5000; n++) {
+      var d = c[1].data.split(''), op = rint(0, 2), k;
+      for (k = rint(1, 3); k-- > 0; ) {
+        if (op === 0) d.splice(rint(0, d.length), rint(0, 4));
+        else if (op === 1) d[rint(0, d.length - 1)] = BASE64.charAt(rint(0, 63));
+        else d.splice(rint(0, d.length), 0, BASE64.charAt(rint(0, 63)).repeat(rint(1, 300)));
+      }
+      var f = Object.assign({}, c[1], { data: d.join('') }), o = outcome(c[0], f);
+      if (o.error) {
+        if (!(o.error instanceof CoreError && o.error.message.length)) assert.fail(JSON.stringify(f) + ' threw ' + o.error);
+        errors++;
+      } else assert.ok(o.out.keyValue.length === o.out.key.length * c[3] && o.out.key.length <= 4 * 8 * f.data.length + 2, JSON.stringify(f));
+    }
+    assert.ok(errors > 4000, c[0] + ': ' + errors + ' errors of 5000');
   });
 });

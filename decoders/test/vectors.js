@@ -116,8 +116,8 @@ function runCore(type, input) {
 // Script globals and nodes for a vector, per type.
 var PROTO_DEFAULTS = {
   CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], order: [], plain: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
-  CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0 },
-  CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0 },
+  CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0, data: '' },
+  CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0, data: '' },
 };
 var MESH_NODES = { coord: ['Coordinate', 'point', 'MFVec3f'], texCoord: ['TextureCoordinate', 'point', 'MFVec2f'], color: ['Color', 'color', 'MFColor'], normal: ['Normal', 'vector', 'MFVec3f'] };
 var MESH_MF = { coordIndex: 'MFInt32', texCoordIndex: 'MFInt32', dup: 'MFInt32', order: 'MFInt32', plain: 'MFString', colorIndex: 'MFInt32', normalIndex: 'MFInt32' };
@@ -238,7 +238,8 @@ function representable(v) {
 }
 
 // The first problem of one vector under one check (core, or a dist/ Script in a flavour of
-// browser), or null. The mesh Script of versions 1 and 2 must report a version 3 node.
+// browser), or null. The mesh Script of versions 1 and 2, and the interpolator Script of
+// version 1, must report a version 3 node.
 function check(v, which, script) {
   var r;
   if (which === 'core') {
@@ -256,7 +257,7 @@ function check(v, which, script) {
     return s.indexOf(prefix) === 0;
   });
   if (reports.length !== r.printed.length) return 'printed "' + r.printed[0] + '"';
-  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) ? 'version 3, and this Script reads versions 1 and 2' : undefined;
+  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) ? 'version 3, and this Script does not read it' : undefined;
   if (refused !== undefined) {
     if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + refused + ')';
     if (!isEmptyOut(r.out)) return 'reported the error but did not leave the node empty';

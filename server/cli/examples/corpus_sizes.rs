@@ -110,7 +110,9 @@ fn main() {
     ];
     // category → (original gzip, [coded gzip per setting], files)
     let mut totals: BTreeMap<String, (usize, [usize; SETTINGS], usize)> = BTreeMap::new();
-    let mut interp = [0usize; 3]; // original, 1°, 0.1°
+    // original; 1° and 0.1° (`--format auto`); 1° with interpolators in version 1 only
+    // (`--format 1`, their text as before version 3) and in version 3 (`--format 3`).
+    let mut interp = [0usize; 5];
     for (name, path) in wrl_corpus::scene_paths(&dir) {
         let category = name.split('/').next().unwrap().to_string();
         if !["animated", "meshes", "cad", "features"].contains(&category.as_str()) {
@@ -137,10 +139,16 @@ fn main() {
         }
         if category == "animated" && !has_syntax_errors {
             interp[0] += gzip(&interpolator_text(&text));
-            for (k, degrees) in [(1, 1.0), (2, 0.1)] {
+            for (k, degrees, format) in [
+                (1, 1.0, MeshFormat::Auto),
+                (2, 0.1, MeshFormat::Auto),
+                (3, 1.0, MeshFormat::Version1),
+                (4, 1.0, MeshFormat::Version3),
+            ] {
                 let opts = EncodeOptions {
                     meshes: false,
                     angle_tolerance: degrees,
+                    format,
                     ..EncodeOptions::default()
                 };
                 let coded = apply_edits(&text, &encode_tree(&tree, &opts).edits);
@@ -178,11 +186,15 @@ fn main() {
     println!("| all | {} | {} | {} |", all.2, all.0, cells.join(" | "));
     println!();
     println!(
-        "Interpolator text of animated/ (gzip -9): {} bytes plain; {} coded at --angle-tolerance 1 ({:.3}); {} coded at 0.1 ({:.3}); keyframes get a quarter of it",
+        "Interpolator text of animated/ (gzip -9): {} bytes plain; {} coded at --angle-tolerance 1 ({:.3}); {} coded at 0.1 ({:.3}); keyframes get a quarter of it. At 1°, `--format 1`: {} ({:.3}), `--format 3`: {} ({:.3})",
         interp[0],
         interp[1],
         interp[1] as f64 / interp[0] as f64,
         interp[2],
-        interp[2] as f64 / interp[0] as f64
+        interp[2] as f64 / interp[0] as f64,
+        interp[3],
+        interp[3] as f64 / interp[0] as f64,
+        interp[4],
+        interp[4] as f64 / interp[0] as f64
     );
 }

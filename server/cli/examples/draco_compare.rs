@@ -254,10 +254,9 @@ fn main() {
                 ours_positions: positions_text(&coded_node.node),
             });
         }
-        let declaration_at =
-            insert_missing(&tree, &["CodedIndexedFaceSet"], false, &Decoders::None)
-                .map(|e| e.start)
-                .unwrap_or(0);
+        let declaration_at = insert_missing(&tree, &["CodedIndexedFaceSet"], &[], &Decoders::None)
+            .map(|e| e.start)
+            .unwrap_or(0);
         plans.push(FilePlan {
             name,
             category,

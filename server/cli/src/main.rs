@@ -128,8 +128,9 @@ struct CodingArgs {
     /// `none` (empty PROTO bodies: only wrlc decodes the file).
     #[arg(long, default_value = "embed", value_parser = Decoders::parse)]
     decoders: Decoders,
-    /// Coded format version of the meshes: 1, 2, 3, or auto (per node the smaller after gzip of
-    /// its version 2 and version 3 forms). The browser decoders read all three.
+    /// Coded format version of the meshes and interpolators: 1, 2, 3, or auto (per node the
+    /// smaller after gzip of its version 2 (interpolators: 1) and version 3 forms). The browser
+    /// decoders read every version.
     #[arg(long, default_value = "auto", value_parser = |s: &str| s.parse::<MeshFormat>())]
     format: MeshFormat,
 }

@@ -204,11 +204,15 @@ fn encode_here(doc: &Document, range: (u32, u32), options: &EncodeOptions) -> Ve
             .filter_map(|n| n.result.as_ref().ok())
             .collect();
         let types: Vec<&str> = written.iter().map(|c| c.coded_type).collect();
-        let version_3 = written.iter().any(|c| c.version_3);
+        let version_3: Vec<&str> = written
+            .iter()
+            .filter(|c| c.version_3)
+            .map(|c| c.coded_type)
+            .collect();
         edits.extend(protos::insert_missing(
             tree,
             &types,
-            version_3,
+            &version_3,
             &options.decoders,
         ));
         out.push(Action {
@@ -261,7 +265,7 @@ pub fn quick_fixes(doc: &Document, range: (u32, u32), decoders: &protos::Decoder
         .filter(|t| !wrl_scene::extract::find_nodes(tree, t).is_empty())
         .collect();
     if let Some(edit) =
-        protos::insert_missing(tree, &used, protos::has_version_3_nodes(tree), decoders)
+        protos::insert_missing(tree, &used, &protos::version_3_types(tree), decoders)
     {
         let touches = used
             .iter()

@@ -271,8 +271,8 @@ fn join(words: &[String]) -> String {
 }
 
 pub(super) const IFS: &str = "CodedIndexedFaceSet";
-const PI: &str = "CodedPositionInterpolator";
-const OI: &str = "CodedOrientationInterpolator";
+pub(super) const PI: &str = "CodedPositionInterpolator";
+pub(super) const OI: &str = "CodedOrientationInterpolator";
 
 /// `text` with the words of `field` changed by `f`.
 fn edit_words(text: &str, ty: &str, field: &str, f: impl FnOnce(&mut Vec<String>)) -> String {

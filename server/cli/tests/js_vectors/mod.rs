@@ -84,6 +84,7 @@ fn field_type(node_type: &str, field: &str) -> Option<FieldType> {
         },
         (_, "key") | (_, "keyValue") => MfFloat,
         (_, "ks") => SfInt32,
+        (_, "data") => SfString,
         ("CodedPositionInterpolator", "pos") => SfFloat,
         ("CodedOrientationInterpolator", "axs" | "ang") => SfFloat,
         _ => return None,

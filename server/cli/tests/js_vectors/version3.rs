@@ -4,7 +4,7 @@
 //! Rust decoder says which of them decode; the JavaScript decoders must agree.
 
 use super::cases::{
-    encode, mesh_scene, plain_cube_attributes, plain_grid, Rng, IFS, PLAIN_CUBE, PLAIN_SEAM,
+    encode, mesh_scene, plain_cube_attributes, plain_grid, Rng, IFS, OI, PI, PLAIN_CUBE, PLAIN_SEAM,
 };
 use super::{option_sets, remove_field, set_field, VectorFile};
 use wrl_codec::entropy::base64;
@@ -173,6 +173,7 @@ pub fn add_cases(v: &mut VectorFile) {
     ] {
         v.add_case(&format!("version 3: {name}"), text.as_bytes(), true);
     }
+    add_interpolator_cases(v);
     // Plain version 3 streams for PLAIN_CUBE under every option set but format-3 itself (those
     // are in spec.jsonl): version 3 of each coded form.
     for (set, options) in option_sets() {
@@ -186,5 +187,97 @@ pub fn add_cases(v: &mut VectorFile) {
             &encode(mesh_scene(PLAIN_CUBE).as_bytes(), &options),
             false,
         );
+    }
+}
+
+/// The worked examples of docs/interpolator-coding.md §10.5, as printed there.
+pub const SPEC_POSITIONS: &str = "CodedPositionInterpolator { version 3 key [0.0 1.0] ks 5
+  keyValue [0.0 0.0 0.0] pos 1.0 data \"wrMbkZbIAAA\" }";
+pub const SPEC_ROTATIONS: &str = "CodedOrientationInterpolator { version 3 key [0.0 1.0] ks 4
+  keyValue [1.0 0.0 0.0 0.0] axs 0.014250553 ang 0.034906585 data \"qQIqOWHU3t8PURPAAA\" }";
+
+/// Version 3 interpolators (docs/interpolator-coding.md §10): the worked examples, their
+/// `data` cut, extended, with characters or bytes changed, and text fields that disagree with
+/// what `data` holds.
+fn add_interpolator_cases(v: &mut VectorFile) {
+    let scene = |node: &str| format!("#VRML V2.0 utf8\n{node}\n");
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    for (name, node_type, node, data) in [
+        ("positions", PI, SPEC_POSITIONS, "wrMbkZbIAAA"),
+        ("rotations", OI, SPEC_ROTATIONS, "qQIqOWHU3t8PURPAAA"),
+    ] {
+        let base = scene(node);
+        v.add_case(&format!("version 3 {name}: §10.5"), base.as_bytes(), false);
+        let with = |d: &str| set_field(&base, node_type, "data", &format!("\"{d}\""));
+        for cut in 0..data.len() {
+            v.add_case(
+                &format!("version 3 {name}: data cut to {cut} characters"),
+                with(&data[..cut]).as_bytes(),
+                true,
+            );
+        }
+        for extra in ["A", "AA", "AAAA", "=", "/w"] {
+            v.add_case(
+                &format!("version 3 {name}: data with {extra} added"),
+                with(&format!("{data}{extra}")).as_bytes(),
+                true,
+            );
+        }
+        let bytes = base64::decode(data).expect("base64");
+        for k in 0..40 {
+            let mut b = bytes.clone();
+            for _ in 0..=k % 3 {
+                let at = rng.below(b.len() as u64) as usize;
+                b[at] ^= 1 << rng.below(8);
+            }
+            v.add_case(
+                &format!("version 3 {name}: data bytes changed #{k}"),
+                with(&base64::encode(&b)).as_bytes(),
+                true,
+            );
+        }
+        let steps: &[&str] = if node_type == PI {
+            &["pos"]
+        } else {
+            &["axs", "ang"]
+        };
+        let mut raw = base.clone();
+        for s in steps {
+            raw = set_field(&raw, node_type, s, "0");
+        }
+        for (what, text) in [
+            ("no data", remove_field(&base, node_type, "data")),
+            ("empty data", with("")),
+            ("an empty stream", with("AAAAAA")),
+            (
+                "data in version 1",
+                set_field(&base, node_type, "version", "1"),
+            ),
+            ("version 2", set_field(&base, node_type, "version", "2")),
+            (
+                "ks 0 with key residuals",
+                set_field(&base, node_type, "ks", "0"),
+            ),
+            (
+                "three keys in key",
+                set_field(&base, node_type, "key", "[0.0 0.5 1.0]"),
+            ),
+            ("raw values with residuals in data", raw),
+            (
+                "two values in keyValue",
+                set_field(
+                    &base,
+                    node_type,
+                    "keyValue",
+                    if node_type == PI {
+                        "[0 0 0 1 1 1]"
+                    } else {
+                        "[1 0 0 0 1 0 0 0]"
+                    },
+                ),
+            ),
+        ] {
+            v.add_case(&format!("version 3 {name}: {what}"), text.as_bytes(), true);
+        }
     }
 }

@@ -5,5 +5,6 @@
 pub mod base64;
 pub mod integers;
 pub mod range_coder;
+pub mod vectors;
 
 pub use range_coder::{Bit, RangeDecoder, RangeEncoder, StreamError};

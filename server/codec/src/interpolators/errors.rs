@@ -83,6 +83,10 @@ pub enum DecodeError {
     BadStep { field: &'static str, value: f64 },
     /// Integer arithmetic would overflow: the residuals cannot come from a real encoder.
     Overflow { field: &'static str, index: usize },
+    /// Version 3: `data` is not base64 (`at`: the character) or not a stream of its layout.
+    Data { at: Option<usize>, message: String },
+    /// Version 3: an error on an entry that was unpacked from `data`.
+    Unpacked(Box<DecodeError>),
 }
 
 impl fmt::Display for DecodeError {
@@ -90,7 +94,7 @@ impl fmt::Display for DecodeError {
         match self {
             DecodeError::UnknownVersion(v) => write!(
                 f,
-                "unknown coded interpolator version {v} (this decoder knows version 1)"
+                "unknown coded interpolator version {v} (this decoder knows versions 1 and 3)"
             ),
             DecodeError::BadLength {
                 field,
@@ -116,6 +120,14 @@ impl fmt::Display for DecodeError {
                     "field {field}, entry {index}: the decoded integer overflows"
                 )
             }
+            DecodeError::Data {
+                at: Some(at),
+                message,
+            } => {
+                write!(f, "data, character {at}: {message}")
+            }
+            DecodeError::Data { at: None, message } => write!(f, "data: {message}"),
+            DecodeError::Unpacked(inner) => write!(f, "data, unpacked {inner}"),
         }
     }
 }

@@ -27,6 +27,7 @@ mod errors;
 mod key_scale;
 mod keys;
 mod lossless;
+pub mod packed;
 mod positions;
 mod printed;
 mod quat;
@@ -45,7 +46,8 @@ pub use quat::{
 };
 pub use rotations::RotationReport;
 
-/// The format version this module writes and reads.
+/// The format version of the text fields; [`packed`] writes and reads version 3 (the same
+/// integers in `data`).
 pub const VERSION: i32 = 1;
 
 /// One entry of a coded array: an integer residual or a raw float (anchor, raw key).

@@ -7,7 +7,8 @@
 use super::error::DecodeError;
 use super::labels::{Label, LabelReader};
 use super::{CodedMesh, CodedPoints};
-use crate::entropy::integers::{SignedModel, UnsignedModel};
+use crate::entropy::integers::UnsignedModel;
+use crate::entropy::vectors::VectorModels;
 use crate::entropy::{base64, Bit, RangeDecoder, RangeEncoder, StreamError};
 
 /// The integer streams that version 3 moves into `data`.
@@ -33,8 +34,6 @@ const ELEMENTS_PER_BYTE: usize = 1024;
 const MAX_RESIDUAL: u32 = 1 << 24;
 /// Grid normals are within ±(2^20 + 1), so their differences within twice that.
 const MAX_NORMAL_DELTA: u32 = 1 << 22;
-/// Magnitude contexts of a residual: the bit length of the neighbours' magnitudes, capped.
-const MAGNITUDE_CONTEXTS: usize = 13;
 
 /// Label classes, the order of the binary decisions of §14.4.
 const R: usize = 0;
@@ -155,54 +154,6 @@ impl LabelModels {
         }
         self.advance(c);
         Ok(())
-    }
-}
-
-/// Per-axis residual models with the neighbours' magnitude as context (§14.4).
-struct VectorModels<const D: usize> {
-    models: Vec<[SignedModel; MAGNITUDE_CONTEXTS]>,
-    previous: [u32; D],
-}
-
-impl<const D: usize> VectorModels<D> {
-    fn new() -> Self {
-        VectorModels {
-            models: (0..D).map(|_| Default::default()).collect(),
-            previous: [0; D],
-        }
-    }
-    /// The context of axis c: the bit length of |same axis of the previous vector| + |the axis
-    /// coded just before|, capped.
-    fn context(&self, c: usize, current: &[u32; D]) -> usize {
-        let before = if c > 0 {
-            current[c - 1]
-        } else {
-            self.previous[D - 1]
-        };
-        let s = self.previous[c] + before;
-        ((32 - s.leading_zeros()) as usize).min(MAGNITUDE_CONTEXTS - 1)
-    }
-    #[inline(always)]
-    fn encode(&mut self, e: &mut RangeEncoder, v: [i32; D]) {
-        let mut current = [0u32; D];
-        for c in 0..D {
-            let k = self.context(c, &current);
-            self.models[c][k].encode(e, v[c]);
-            current[c] = v[c].unsigned_abs().min(MAX_RESIDUAL);
-        }
-        self.previous = current;
-    }
-    #[inline(always)]
-    fn decode(&mut self, d: &mut RangeDecoder<'_>, max: u32) -> Result<[i32; D], StreamError> {
-        let mut current = [0u32; D];
-        let mut v = [0i32; D];
-        for c in 0..D {
-            let k = self.context(c, &current);
-            v[c] = self.models[c][k].decode(d, max)?;
-            current[c] = v[c].unsigned_abs().min(MAX_RESIDUAL);
-        }
-        self.previous = current;
-        Ok(v)
     }
 }
 

@@ -80,6 +80,7 @@ const DECLARATIONS: [&str; 3] = [
   field    SFInt32    ks        0
   field    MFVec3f    keyValue  []
   field    SFFloat    pos       0
+  field    SFString   data      \"\"
   eventOut SFVec3f    value_changed
 ] { PositionInterpolator { set_fraction IS set_fraction  value_changed IS value_changed } }",
     "PROTO CodedOrientationInterpolator [
@@ -90,6 +91,7 @@ const DECLARATIONS: [&str; 3] = [
   field    MFRotation keyValue  []
   field    SFFloat    axs       0
   field    SFFloat    ang       0
+  field    SFString   data      \"\"
   eventOut SFRotation value_changed
 ] { OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed } }",
 ];
@@ -127,16 +129,20 @@ const DECODER_SCRIPTS: [&str; 3] = [
     include_str!("../../../../decoders/dist/CodedOrientationInterpolator.js"),
 ];
 
-/// The CodedIndexedFaceSet decoder that reads versions 1 to 3: embedded only in files with a
-/// version 3 node, and in the decoder file of `extern:URL`.
-const MESH_SCRIPT_WITH_VERSION_3: &str =
-    include_str!("../../../../decoders/dist/CodedIndexedFaceSet-v3.js");
+/// The decoders that read version 3 too (the range decoder and the unpacking of `data`): a
+/// type's is embedded only in files with a version 3 node of that type, and in the decoder file
+/// of `extern:URL`.
+const SCRIPTS_WITH_VERSION_3: [&str; 3] = [
+    include_str!("../../../../decoders/dist/CodedIndexedFaceSet-v3.js"),
+    include_str!("../../../../decoders/dist/CodedPositionInterpolator-v3.js"),
+    include_str!("../../../../decoders/dist/CodedOrientationInterpolator-v3.js"),
+];
 
 /// The decoder of a coded type as a VRML string's contents (`javascript:…`, with `\` and `"`
-/// escaped); for the mesh, the one that reads version 3 too with `version_3`.
+/// escaped); the one that reads version 3 too with `version_3`.
 fn script_url(i: usize, version_3: bool) -> String {
-    let script = if i == 0 && version_3 {
-        MESH_SCRIPT_WITH_VERSION_3
+    let script = if version_3 {
+        SCRIPTS_WITH_VERSION_3[i]
     } else {
         DECODER_SCRIPTS[i]
     };
@@ -313,10 +319,20 @@ pub fn allows_version_2(tree: &Tree) -> bool {
 /// [`allows_version_2`], with a declaration that has `data` and does not embed the decoder
 /// that reads versions 1 and 2 only.
 pub fn allows_version_3(tree: &Tree) -> bool {
-    if !declarations_have(tree, b"data") {
+    allows_version_3_of(tree, CodedKind::IndexedFaceSet.coded())
+}
+
+/// Whether coded nodes of `type_name` in this file may be written in version 3 (the integers
+/// in `data`): every declaration of the type, if any, has `data`, and none embeds the decoder
+/// that does not read version 3.
+pub fn allows_version_3_of(tree: &Tree, type_name: &str) -> bool {
+    let Some(i) = CODED_TYPES.iter().position(|t| *t == type_name) else {
+        return false;
+    };
+    if !declarations_of_have(tree, type_name, b"data") {
         return false;
     }
-    let without_version_3 = script_url(0, false);
+    let without_version_3 = script_url(i, false);
     !tree
         .root()
         .child_nodes()
@@ -324,7 +340,7 @@ pub fn allows_version_3(tree: &Tree) -> bool {
         .filter(|n| {
             ProtoView(*n)
                 .name()
-                .is_some_and(|t| t.text() == CodedKind::IndexedFaceSet.coded().as_bytes())
+                .is_some_and(|t| t.text() == type_name.as_bytes())
         })
         .any(|n| {
             n.text()
@@ -333,18 +349,21 @@ pub fn allows_version_3(tree: &Tree) -> bool {
         })
 }
 
-/// Whether a coded mesh of this file is written in version 3 (a `version 3` field).
-pub fn has_version_3_nodes(tree: &Tree) -> bool {
-    crate::extract::find_nodes(tree, CodedKind::IndexedFaceSet.coded())
-        .iter()
-        .any(|f| {
-            f.node.field("version").is_some_and(|v| {
-                v.0.text()
-                    .split(|b| b.is_ascii_whitespace())
-                    .rfind(|w| !w.is_empty())
-                    == Some(b"3")
+/// The coded types of which this file has a node in version 3 (a `version 3` field).
+pub fn version_3_types(tree: &Tree) -> Vec<&'static str> {
+    CODED_TYPES
+        .into_iter()
+        .filter(|t| {
+            crate::extract::find_nodes(tree, t).iter().any(|f| {
+                f.node.field("version").is_some_and(|v| {
+                    v.0.text()
+                        .split(|b| b.is_ascii_whitespace())
+                        .rfind(|w| !w.is_empty())
+                        == Some(b"3")
+                })
             })
         })
+        .collect()
 }
 
 /// Whether coded meshes of this file may keep their vertex order (field `order`): as
@@ -362,14 +381,16 @@ pub fn allows_plain(tree: &Tree) -> bool {
 
 /// Whether every CodedIndexedFaceSet declaration of the file (none counts) has this field.
 fn declarations_have(tree: &Tree, field: &[u8]) -> bool {
+    declarations_of_have(tree, CodedKind::IndexedFaceSet.coded(), field)
+}
+
+/// Whether every declaration of `type_name` in the file (none counts) has this field.
+fn declarations_of_have(tree: &Tree, type_name: &str, field: &[u8]) -> bool {
     tree.root()
         .child_nodes()
         .filter(|n| matches!(n.kind(), NodeKind::Proto | NodeKind::ExternProto))
         .map(ProtoView)
-        .filter(|p| {
-            p.name()
-                .is_some_and(|t| t.text() == CodedKind::IndexedFaceSet.coded().as_bytes())
-        })
+        .filter(|p| p.name().is_some_and(|t| t.text() == type_name.as_bytes()))
         .all(|p| {
             p.decls()
                 .any(|d| d.name().is_some_and(|t| t.text() == field))
@@ -378,11 +399,12 @@ fn declarations_have(tree: &Tree, field: &[u8]) -> bool {
 
 /// The edit that declares the `needed` coded types the file does not declare yet, as
 /// `decoders` asks: one block right after the header line (or at the start when there is none).
-/// `version_3`: the file has a version 3 mesh, so an embedded mesh decoder must read it.
+/// `version_3`: the types of which the file has a version 3 node, whose embedded decoders must
+/// read it.
 pub fn insert_missing(
     tree: &Tree,
     needed: &[&str],
-    version_3: bool,
+    version_3: &[&str],
     decoders: &Decoders,
 ) -> Option<TextEdit> {
     let have = declared(tree);
@@ -429,7 +451,9 @@ pub fn insert_missing(
     block.push_str(BEGIN);
     block.push_str(eol);
     for t in missing {
-        block.push_str(&declaration_for(t, eol, x3d, decoders, version_3).expect("a coded type"));
+        block.push_str(
+            &declaration_for(t, eol, x3d, decoders, version_3.contains(&t)).expect("a coded type"),
+        );
         block.push_str(eol);
     }
     block.push_str(eol);
@@ -583,13 +607,8 @@ mod tests {
     fn x3d_files_get_x3d_declarations_after_their_header_statements() {
         let src = "#X3D V3.2 utf8\nPROFILE Immersive\nMETA \"a\" \"b\"\nShape { }\n";
         let tree = wrl_syntax::parse(src.as_bytes().to_vec());
-        let edit = insert_missing(
-            &tree,
-            &["CodedPositionInterpolator"],
-            false,
-            &Decoders::None,
-        )
-        .unwrap();
+        let edit =
+            insert_missing(&tree, &["CodedPositionInterpolator"], &[], &Decoders::None).unwrap();
         assert_eq!(edit.start, src.find("Shape").unwrap());
         let block = String::from_utf8(edit.insert.clone()).unwrap();
         assert!(
@@ -625,7 +644,7 @@ mod tests {
             let edit = insert_missing(
                 &tree,
                 &["CodedIndexedFaceSet", "CodedOrientationInterpolator"],
-                false,
+                &[],
                 &decoders,
             )
             .unwrap();
@@ -636,7 +655,7 @@ mod tests {
                 vec!["CodedIndexedFaceSet", "CodedOrientationInterpolator"]
             );
             assert!(
-                insert_missing(&coded_tree, &["CodedIndexedFaceSet"], false, &decoders).is_none(),
+                insert_missing(&coded_tree, &["CodedIndexedFaceSet"], &[], &decoders).is_none(),
                 "declared once"
             );
             assert!(allows_version_2(&coded_tree) && allows_version_2(&tree));

@@ -89,10 +89,13 @@ pub struct CodedInterpolatorFields {
     pub key_value: Vec<String>,
     /// `pos` (positions) or `axs` and `ang` (orientations); 0 means raw values.
     pub steps: Vec<f32>,
+    /// Version 3: the text of the `data` string and the offset of its first character.
+    pub data: Option<(String, u32)>,
 }
 
-/// The versions this reader knows.
-pub const KNOWN_VERSIONS: [i64; 1] = [1];
+/// The versions of the coded interpolators this reader knows (3: the integers range-coded
+/// into the base64 string `data`, docs/interpolator-coding.md §10).
+pub const KNOWN_VERSIONS: [i64; 2] = [1, 3];
 
 /// The versions a CodedIndexedFaceSet may have (2: normals on a grid, face-constant indices).
 /// 3: the streams range-coded into the base64 string `data`.
@@ -580,6 +583,7 @@ pub fn read_coded_interpolator(
         ks: 0,
         key_value: Vec::new(),
         steps: vec![0.0; step_names.len()],
+        data: None,
     };
     let texts = |f: &FieldView<'_>, name: &str| -> Result<Vec<String>, ReadError> {
         let value = field_value(f, name)?;
@@ -602,6 +606,7 @@ pub fn read_coded_interpolator(
             "key" => out.key = texts(&f, "key")?,
             "ks" => out.ks = int_field(&f, "ks")?,
             "keyValue" => out.key_value = texts(&f, "keyValue")?,
+            "data" => out.data = Some(string_field(&f, "data")?),
             other if step_names.contains(&other) => {
                 let i = step_names
                     .iter()

@@ -13,8 +13,8 @@ use crate::coded::write::{
 use crate::extract::{find_nodes, Found};
 use crate::syntax_view::NodeView;
 use wrl_codec::interpolators::{
-    decode_orientation_interpolator, decode_position_interpolator, CodedNumber,
-    CodedOrientationInterpolator, CodedPositionInterpolator,
+    decode_orientation_interpolator, decode_position_interpolator, packed, CodedNumber,
+    CodedOrientationInterpolator, CodedPositionInterpolator, DecodeError,
 };
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
@@ -78,7 +78,8 @@ fn numbers(
 }
 
 /// The keys and the values (flat, 4 or 3 numbers each) a coded interpolator decodes to, each
-/// error on the field it is about.
+/// error on the field it is about: in version 3 a character of `data` that is not base64 at
+/// that character, any other error of the stream or of an entry unpacked from it at `data`.
 pub(crate) fn decoded_values(
     view: &NodeView<'_>,
     fields: &CodedInterpolatorFields,
@@ -90,6 +91,19 @@ pub(crate) fn decoded_values(
     let key_value = numbers(&fields.key_value, "keyValue", field_span("keyValue"))?;
     let version = fields.version as i32;
     let ks = i32::try_from(fields.ks).map_err(|_| problem(field_span("ks"), "ks is too large"))?;
+    let version_3 =
+        version == packed::VERSION_3 || fields.data.as_ref().is_some_and(|(t, _)| !t.is_empty());
+    let data = fields.data.as_ref().map_or("", |(t, _)| t.as_str());
+    let located = |e: DecodeError| match (&e, &fields.data) {
+        (DecodeError::Data { at: Some(at), .. }, Some((_, start))) => {
+            let at = start + *at as u32;
+            problem((at, at + 1), e.to_string())
+        }
+        (DecodeError::Data { .. } | DecodeError::Unpacked(_), Some(_)) => {
+            problem(field_span("data"), e.to_string())
+        }
+        _ => problem(span, e.to_string()),
+    };
     if orientation {
         let coded = CodedOrientationInterpolator {
             version,
@@ -99,8 +113,12 @@ pub(crate) fn decoded_values(
             axs: fields.steps[0],
             ang: fields.steps[1],
         };
-        let (k, v) =
-            decode_orientation_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
+        let (k, v) = if version_3 {
+            packed::decode_orientation_version_3(&coded, data)
+        } else {
+            decode_orientation_interpolator(&coded)
+        }
+        .map_err(located)?;
         Ok((k, v.into_iter().flatten().collect(), 4))
     } else {
         let coded = CodedPositionInterpolator {
@@ -110,8 +128,12 @@ pub(crate) fn decoded_values(
             key_value,
             pos: fields.steps[0],
         };
-        let (k, v) =
-            decode_position_interpolator(&coded).map_err(|e| problem(span, e.to_string()))?;
+        let (k, v) = if version_3 {
+            packed::decode_position_version_3(&coded, data)
+        } else {
+            decode_position_interpolator(&coded)
+        }
+        .map_err(located)?;
         Ok((k, v.into_iter().flatten().collect(), 3))
     }
 }
@@ -153,9 +175,9 @@ fn decode_one(
         }
     }
     let step_names: &[&str] = if orientation {
-        &["ks", "axs", "ang", "version"]
+        &["ks", "axs", "ang", "version", "data"]
     } else {
-        &["ks", "pos", "version"]
+        &["ks", "pos", "version", "data"]
     };
     for name in step_names {
         for f in view

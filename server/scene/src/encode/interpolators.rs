@@ -2,19 +2,20 @@
 //! CodedOrientationInterpolator, by edits inside the node: its type name, the values of `key`
 //! and `keyValue`, and the new `ks` and step fields after them.
 
-use super::meshes::step_text;
-use super::{Coded, Context, Encoded, NodeOutcome};
+use super::meshes::{edited, gzip_size, step_text, version_edit};
+use super::{Coded, Context, Encoded, MeshFormat, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
+use crate::edit::TextEdit;
 use crate::extract::{
     extract_interpolator, find_nodes, not_held_by_f32, Found, InterpolatorArrays, Refusal,
 };
 use crate::syntax_view::FieldView;
 use wrl_codec::interpolators::{
-    encode_orientation_interpolator, encode_position_interpolator, format_f32, CodedNumber,
-    KeyOptions, OrientationOptions, OrientationValues, PositionOptions, PositionValues,
-    PrintedNumber,
+    encode_orientation_interpolator, encode_position_interpolator, format_f32, packed,
+    packed::VERSION_3, CodedNumber, KeyOptions, OrientationOptions, OrientationValues,
+    PositionOptions, PositionValues, PrintedNumber,
 };
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
@@ -31,14 +32,15 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
             if !ctx.steps.next() {
                 return;
             }
-            let result = encode_one(ctx, &found, per).and_then(|(edits, coded_summary)| {
-                super::shrinks(ctx, &edits)?;
-                out.edits.extend(edits);
-                Ok(coded_summary)
-            });
-            let result = result.map(|(detail, max_error)| Coded {
+            let result =
+                encode_one(ctx, &found, per).and_then(|(edits, coded_summary, version_3)| {
+                    super::shrinks(ctx, &edits)?;
+                    out.edits.extend(edits);
+                    Ok((coded_summary, version_3))
+                });
+            let result = result.map(|((detail, max_error), version_3)| Coded {
                 coded_type: coded,
-                version_3: false,
+                version_3,
                 detail,
                 max_error,
             });
@@ -63,11 +65,31 @@ fn key_options(ctx: &Context<'_>) -> KeyOptions {
 
 type Edits = Vec<crate::edit::TextEdit>;
 
+/// Whether an interpolator is written in version 3 (docs/interpolator-coding.md §10.6).
+#[derive(Clone, Copy, PartialEq)]
+enum Version3 {
+    Never,
+    Always,
+    /// `--format auto`: whichever of the two forms of the node is smaller after gzip.
+    IfSmaller,
+}
+
+fn version_3_choice(ctx: &Context<'_>, per: usize) -> Version3 {
+    if !ctx.interpolators_version_3_declared[if per == 3 { 0 } else { 1 }] {
+        return Version3::Never;
+    }
+    match ctx.options.format {
+        MeshFormat::Version3 => Version3::Always,
+        MeshFormat::Auto => Version3::IfSmaller,
+        MeshFormat::Version1 | MeshFormat::Version2 => Version3::Never,
+    }
+}
+
 fn encode_one(
     ctx: &Context<'_>,
     found: &Found<'_>,
     per: usize,
-) -> Result<(Edits, (String, f64)), Refusal> {
+) -> Result<(Edits, (String, f64), bool), Refusal> {
     let arrays = extract_interpolator(found, &ctx.usage, per)?;
     let view = found.node;
     let (key_field, value_field) = match (view.field("key"), view.field("keyValue")) {
@@ -83,62 +105,116 @@ fn encode_one(
         .iter()
         .map(|k| PrintedNumber::new(k.text.as_str(), k.value))
         .collect();
-    let (key, ks, key_value, steps, mut detail, mut max_error) = if per == 3 {
+    let mut coding = if per == 3 {
         code_positions(ctx, &keys, &arrays)?
     } else {
         code_orientations(ctx, &keys, &arrays)?
     };
-    if max_error == 0.0 {
+    if coding.max_error == 0.0 {
         // Every value's f32 comes back: what is lost is what the f32 loses of the digits.
         let lost = print_error(&value_field, &arrays.values, per);
         if lost > 0.0 {
-            max_error = lost;
+            coding.max_error = lost;
             let unit = if per == 3 { "" } else { "°" };
-            detail = format!(
+            coding.detail = format!(
                 "{}, largest error {lost:.3e}{unit} (digits beyond a float's)",
-                detail
+                coding
+                    .detail
                     .rsplit_once(", largest error")
-                    .map_or(&*detail, |(d, _)| d)
+                    .map_or(&*coding.detail, |(d, _)| d)
             );
         }
     }
     let text = ctx.tree.text();
     // Continued lines of coded lists start at column 0 (as for meshes).
     let list = |values: &[CodedNumber]| token_list(values, CODED_TOKENS_PER_LINE, "", ctx.line_end);
-    let mut edits = vec![
-        rename_type(
-            &view,
-            if per == 3 {
-                CodedKind::PositionInterpolator.coded()
-            } else {
-                CodedKind::OrientationInterpolator.coded()
-            },
-        )
-        .ok_or(Refusal::MissingText("no type name"))?,
-        replace_value(&key_field, list(&key)).ok_or(Refusal::MissingText("no key value"))?,
-        replace_value(&value_field, list(&key_value))
-            .ok_or(Refusal::MissingText("no keyValue value"))?,
-        insert_field_after(
-            text,
-            key_field.0.end() as usize,
-            "ks",
-            &ks.to_string(),
-            ctx.line_end,
-        ),
-    ];
-    for (name, step) in steps {
-        // A lossless step is the integer -d (`pos -6`), as for meshes.
-        edits.push(insert_field_after(
-            text,
-            value_field.0.end() as usize,
-            name,
-            &step_text(step),
-            ctx.line_end,
-        ));
-    }
-    // Two fields inserted at one offset must come out in order: merge them.
-    merge_inserts(&mut edits);
-    Ok((edits, (detail, max_error)))
+    let node_edits = |key: &[CodedNumber],
+                      key_value: &[CodedNumber],
+                      data: Option<&str>|
+     -> Result<Edits, Refusal> {
+        let mut edits = vec![
+            rename_type(
+                &view,
+                if per == 3 {
+                    CodedKind::PositionInterpolator.coded()
+                } else {
+                    CodedKind::OrientationInterpolator.coded()
+                },
+            )
+            .ok_or(Refusal::MissingText("no type name"))?,
+            replace_value(&key_field, list(key)).ok_or(Refusal::MissingText("no key value"))?,
+            replace_value(&value_field, list(key_value))
+                .ok_or(Refusal::MissingText("no keyValue value"))?,
+            insert_field_after(
+                text,
+                key_field.0.end() as usize,
+                "ks",
+                &coding.ks.to_string(),
+                ctx.line_end,
+            ),
+        ];
+        if data.is_some() {
+            edits.push(
+                version_edit(&view, text, VERSION_3, ctx.line_end)
+                    .ok_or(Refusal::MissingText("no field"))?,
+            );
+        }
+        for (name, step) in &coding.steps {
+            // A lossless step is the integer -d (`pos -6`), as for meshes.
+            edits.push(insert_field_after(
+                text,
+                value_field.0.end() as usize,
+                name,
+                &step_text(*step),
+                ctx.line_end,
+            ));
+        }
+        if let Some(d) = data {
+            edits.push(insert_field_after(
+                text,
+                value_field.0.end() as usize,
+                "data",
+                &format!("\"{d}\""),
+                ctx.line_end,
+            ));
+        }
+        // Two fields inserted at one offset must come out in order: merge them.
+        merge_inserts(&mut edits);
+        Ok(edits)
+    };
+    let plain = || node_edits(&coding.key, &coding.key_value, None);
+    let packed = || {
+        coding
+            .packed
+            .as_ref()
+            .map(|(k, v, d)| node_edits(k, v, Some(d)))
+    };
+    let (edits, version_3) = match version_3_choice(ctx, per) {
+        Version3::Never => (plain()?, false),
+        Version3::Always => match packed() {
+            Some(e) => (e?, true),
+            None => (plain()?, false),
+        },
+        Version3::IfSmaller => {
+            let one = plain()?;
+            match packed().transpose()? {
+                None => (one, false),
+                Some(three) => {
+                    let span = (view.0.start() as usize, view.0.end() as usize);
+                    // As for meshes: the smaller after gzip, of the forms that shrink the node.
+                    let shrinks = |e: &[TextEdit]| super::shrinks(ctx, e).is_ok();
+                    let smaller_gzip = gzip_size(&edited(text, span, &three))
+                        < gzip_size(&edited(text, span, &one));
+                    if shrinks(&three) && (smaller_gzip || !shrinks(&one)) {
+                        (three, true)
+                    } else {
+                        (one, false)
+                    }
+                }
+            }
+        }
+    };
+    Ok((edits, (coding.detail, coding.max_error), version_3))
 }
 
 /// `--lossless` (docs/coded-format.md §11.7): every key and value must come back as the decimal
@@ -224,14 +300,17 @@ fn merge_inserts(edits: &mut Edits) {
     *edits = merged;
 }
 
-type Coding = (
-    Vec<CodedNumber>,
-    i32,
-    Vec<CodedNumber>,
-    Vec<(&'static str, f32)>,
-    String,
-    f64,
-);
+/// A coded interpolator's fields, its version 3 form (`key`, `keyValue`, `data`; `None` when
+/// nothing would move into `data`), and what the report says.
+struct Coding {
+    key: Vec<CodedNumber>,
+    ks: i32,
+    key_value: Vec<CodedNumber>,
+    steps: Vec<(&'static str, f32)>,
+    packed: Option<(Vec<CodedNumber>, Vec<CodedNumber>, String)>,
+    detail: String,
+    max_error: f64,
+}
 
 fn code_positions(
     ctx: &Context<'_>,
@@ -270,14 +349,16 @@ fn code_positions(
         r.max_error
     );
     let c = enc.coded;
-    Ok((
-        c.key,
-        c.ks,
-        c.key_value,
-        vec![("pos", c.pos)],
+    let packed = packed::position_to_version_3(&c).map(|(v3, d)| (v3.key, v3.key_value, d));
+    Ok(Coding {
+        key: c.key,
+        ks: c.ks,
+        key_value: c.key_value,
+        steps: vec![("pos", c.pos)],
+        packed,
         detail,
-        r.max_error,
-    ))
+        max_error: r.max_error,
+    })
 }
 
 /// The rotation error of an OrientationInterpolator is the angle tolerance divided by this
@@ -322,14 +403,16 @@ fn code_orientations(
         format_f32(c.ang),
         max_error
     );
-    Ok((
-        c.key,
-        c.ks,
-        c.key_value,
-        vec![("axs", c.axs), ("ang", c.ang)],
+    let packed = packed::orientation_to_version_3(&c).map(|(v3, d)| (v3.key, v3.key_value, d));
+    Ok(Coding {
+        key: c.key,
+        ks: c.ks,
+        key_value: c.key_value,
+        steps: vec![("axs", c.axs), ("ang", c.ang)],
+        packed,
         detail,
         max_error,
-    ))
+    })
 }
 
 fn repaired(n: &usize) -> String {

@@ -329,7 +329,12 @@ fn vectors_text(values: &[[f32; 3]], indent: &str, line_end: &str) -> String {
 
 /// The `version 2` field, written first in the node (coding-spec §8.4): before its first
 /// field, on a line of its own when that field starts its line.
-fn version_edit(view: &NodeView<'_>, text: &[u8], version: i32, eol: &str) -> Option<TextEdit> {
+pub(super) fn version_edit(
+    view: &NodeView<'_>,
+    text: &[u8],
+    version: i32,
+    eol: &str,
+) -> Option<TextEdit> {
     let first = view.fields().next()?;
     let at = first.0.start() as usize;
     let line_start = text[..at]
@@ -475,7 +480,7 @@ fn version_3_choice(ctx: &Context<'_>) -> Version3 {
 }
 
 /// The gzip size of a node's text, by which `--format auto` compares its two forms.
-fn gzip_size(text: &[u8]) -> usize {
+pub(super) fn gzip_size(text: &[u8]) -> usize {
     use std::io::Write;
     let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
     z.write_all(text).expect("writing to memory");
@@ -483,7 +488,7 @@ fn gzip_size(text: &[u8]) -> usize {
 }
 
 /// The text of `span` with `edits` (all inside it) applied.
-fn edited(text: &[u8], span: (usize, usize), edits: &[TextEdit]) -> Vec<u8> {
+pub(super) fn edited(text: &[u8], span: (usize, usize), edits: &[TextEdit]) -> Vec<u8> {
     let shifted: Vec<TextEdit> = edits
         .iter()
         .map(|e| TextEdit {

@@ -116,8 +116,8 @@ pub struct NodeOutcome {
 pub struct Coded {
     /// The coded node type written.
     pub coded_type: &'static str,
-    /// Whether the node was written in format version 3 (the file then carries the mesh
-    /// decoder Script that reads it).
+    /// Whether the node was written in format version 3 (the file then carries the decoder
+    /// Script of its type that reads it).
     pub version_3: bool,
     /// One line on the choices made (steps, scale, largest errors).
     pub detail: String,
@@ -149,6 +149,9 @@ pub(crate) struct Context<'a> {
     pub steps: Steps<'a>,
     /// Format version 3 may be written: the file's declaration, if any, has `data`.
     pub version_3_declared: bool,
+    /// Version 3 may be written for CodedPositionInterpolator and CodedOrientationInterpolator
+    /// (in this order): the file's declaration of the type, if any, has `data`.
+    pub interpolators_version_3_declared: [bool; 2],
     /// A mesh may keep its vertex order (field `order`): version 2 may be written and the file's
     /// declaration, if any, has `order`.
     pub order_allowed: bool,
@@ -192,6 +195,8 @@ impl<'a> Context<'a> {
             version_2_declared: options.format != MeshFormat::Version1
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
+            interpolators_version_3_declared: CodedKind::INTERPOLATORS
+                .map(|k| crate::coded::protos::allows_version_3_of(tree, k.coded())),
             order_allowed,
             plain_allowed: order_allowed && crate::coded::protos::allows_plain(tree),
             steps: Steps::unwatched(),
@@ -258,8 +263,12 @@ pub fn encode_selection_watched(
         .filter_map(|n| n.result.as_ref().ok())
         .collect();
     let coded_types: Vec<&str> = coded.iter().map(|c| c.coded_type).collect();
-    let version_3 = coded.iter().any(|c| c.version_3);
-    if let Some(decls) = protos::insert_missing(tree, &coded_types, version_3, &options.decoders) {
+    let version_3: Vec<&str> = coded
+        .iter()
+        .filter(|c| c.version_3)
+        .map(|c| c.coded_type)
+        .collect();
+    if let Some(decls) = protos::insert_missing(tree, &coded_types, &version_3, &options.decoders) {
         out.edits.push(decls);
     }
     out.nodes.sort_by_key(|n| n.start);
