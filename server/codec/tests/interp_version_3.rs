@@ -166,12 +166,9 @@ fn damaged_data_is_an_error_naming_data() {
             let mut d: Vec<char> = data.chars().collect();
             d[at] = c;
             let d: String = d.into_iter().collect();
-            match decode_orientation_version_3(&c3, &d) {
-                Err(e) => {
-                    named(e);
-                    errors += 1;
-                }
-                Ok(_) => {}
+            if let Err(e) = decode_orientation_version_3(&c3, &d) {
+                named(e);
+                errors += 1;
             }
         }
     }

@@ -870,3 +870,73 @@ async fn a_plain_hover_follows_edits_elsewhere() {
         "{after}"
     );
 }
+
+/// A version 3 interpolator (its integers in `data`) hovers and folds as its version 1 form
+/// does: the same decoded keys, sizes of the decoded node and summary.
+#[tokio::test]
+async fn a_version_3_interpolator_hovers_and_hints_as_version_1() {
+    let keys: Vec<String> = (0..40).map(|i| plain_f32(i as f32 / 39.0)).collect();
+    let values: Vec<String> = (0..40)
+        .map(|i| {
+            format!(
+                "{} {} 0",
+                plain_f32(i as f32 * 0.3),
+                plain_f32((i * i) as f32 * 0.01)
+            )
+        })
+        .collect();
+    let plain = format!(
+        "#VRML V2.0 utf8\nDEF Move PositionInterpolator {{\n  key [ {} ]\n  keyValue [ {} ]\n}}\n",
+        keys.join(" "),
+        values.join(", ")
+    );
+    let coded_with = |format| {
+        let tree = wrl_syntax::parse(plain.as_bytes().to_vec());
+        let options = EncodeOptions {
+            format,
+            ..EncodeOptions::default()
+        };
+        let enc = encode_tree(&tree, &options);
+        String::from_utf8(apply_edits(plain.as_bytes(), &enc.edits)).unwrap()
+    };
+    let one = coded_with(wrl_scene::encode::MeshFormat::Version1);
+    let three = coded_with(wrl_scene::encode::MeshFormat::Version3);
+    assert!(
+        three.contains("version 3") && three.contains(" data \""),
+        "{three}"
+    );
+    assert_eq!(decode(&one), decode(&three));
+    let mut seen = Vec::new();
+    for coded in [&one, &three] {
+        let span = spans(
+            &wrl_syntax::parse(coded.as_bytes().to_vec()),
+            "CodedPositionInterpolator",
+        )[0];
+        let end = type_end(coded, span, "CodedPositionInterpolator");
+        let mut c = TestClient::start();
+        c.initialize(json!({"textDocument": {"hover": {"contentFormat": ["markdown"]}}}))
+            .await;
+        c.open(URI, coded).await;
+        let h = hover(&mut c, coded, end - 1).await;
+        assert!(h.contains("Decodes to 40 keys."), "{h}");
+        let decoded_row = h
+            .lines()
+            .find(|l| l.starts_with("| decoded |"))
+            .unwrap_or_else(|| panic!("{h}"))
+            .to_string();
+        let whole =
+            json!({"start": {"line": 0, "character": 0}, "end": pos_at(coded, coded.len())});
+        let hints = c
+            .request(
+                "textDocument/inlayHint",
+                json!({"textDocument": {"uri": URI}, "range": whole}),
+            )
+            .await["result"]
+            .as_array()
+            .unwrap()
+            .clone();
+        assert_eq!(hints.len(), 1, "{hints:?}");
+        seen.push((decoded_row, hints[0]["label"].clone()));
+    }
+    assert_eq!(seen[0], seen[1]);
+}
