@@ -220,8 +220,9 @@ fn changed_residual(text: &str, delta: i64) -> String {
     format!("{}{}{}", &text[..s], v + delta, &text[e..])
 }
 
-/// In a coded scene: the byte range of its largest CodedIndexedFaceSet instance (from the type
-/// name to its closing brace) and of the first label of its `coordIndex`.
+/// In a coded scene: the byte range of its largest CodedIndexedFaceSet instance with a
+/// `coordIndex` (from the type name to its closing brace; version 3 nodes, whose labels are in
+/// `data`, are passed over) and of the first label of its `coordIndex`.
 fn largest_coded_mesh(text: &str) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
     let after = after_coded_declarations(text);
     let mut best: Option<std::ops::Range<usize>> = None;
@@ -244,7 +245,8 @@ fn largest_coded_mesh(text: &str) -> (std::ops::Range<usize>, std::ops::Range<us
             }
         }
         assert!(end > start, "a coded node ends");
-        if best.as_ref().is_none_or(|b| end - start > b.len()) {
+        let has_labels = text[start..end].contains("coordIndex [");
+        if has_labels && best.as_ref().is_none_or(|b| end - start > b.len()) {
             best = Some(start..end);
         }
         from = end;

@@ -229,3 +229,34 @@ fn every_corpus_interpolator_decodes_in_version_3_as_in_version_1() {
     assert!(version_3 >= 500, "{version_3}");
     assert!(auto_3 > 0 && auto_3 <= version_3, "{auto_3}");
 }
+
+/// With the size rule on (as `wrlc encode` runs), `--format 3` and `auto` code the same
+/// interpolators, and every one that `--format 1` codes: a node that only its version 1 form
+/// makes shorter is coded in version 1, so `--format 3` leaves nothing plain that `auto` codes.
+#[test]
+fn every_format_codes_the_same_interpolators() {
+    let coded_spans = |bytes: &[u8], format| {
+        let o = EncodeOptions {
+            only_if_smaller: true,
+            ..options(format)
+        };
+        let (_, enc) = encode_bytes(bytes, &o);
+        enc.nodes
+            .iter()
+            .filter(|n| n.result.is_ok())
+            .map(|n| n.start)
+            .collect::<Vec<_>>()
+    };
+    let mut coded = 0;
+    for (name, bytes) in support::coded_category_files() {
+        if !name.starts_with("animated/") {
+            continue;
+        }
+        let one = coded_spans(&bytes, MeshFormat::Version1);
+        let auto = coded_spans(&bytes, MeshFormat::Auto);
+        assert_eq!(coded_spans(&bytes, MeshFormat::Version3), auto, "{name}");
+        assert!(one.iter().all(|s| auto.contains(s)), "{name}");
+        coded += auto.len();
+    }
+    assert!(coded >= 400, "{coded}");
+}

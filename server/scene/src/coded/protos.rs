@@ -122,7 +122,8 @@ const DECODED_BODIES: [(&str, &[(&str, &str)]); 3] = [
 ];
 
 /// The minified decoders (decoders/dist, built by decoders/build.mjs from decoders/src): the
-/// CodedIndexedFaceSet one reads versions 1 and 2 (within the size budget, decoders/README.md).
+/// CodedIndexedFaceSet one reads versions 1 and 2, the interpolator ones version 1 (within the
+/// size budget, decoders/README.md).
 const DECODER_SCRIPTS: [&str; 3] = [
     include_str!("../../../../decoders/dist/CodedIndexedFaceSet.js"),
     include_str!("../../../../decoders/dist/CodedPositionInterpolator.js"),

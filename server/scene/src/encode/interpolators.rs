@@ -191,9 +191,12 @@ fn encode_one(
     };
     let (edits, version_3) = match version_3_choice(ctx, per) {
         Version3::Never => (plain()?, false),
-        Version3::Always => match packed() {
-            Some(e) => (e?, true),
-            None => (plain()?, false),
+        // Version 3 wherever it shrinks the node; a small node that only its version 1 form
+        // shrinks stays coded in version 1 (else `--format 3` would leave it plain, and code
+        // fewer nodes than `auto`).
+        Version3::Always => match packed().transpose()? {
+            Some(three) if super::shrinks(ctx, &three).is_ok() => (three, true),
+            _ => (plain()?, false),
         },
         Version3::IfSmaller => {
             let one = plain()?;
