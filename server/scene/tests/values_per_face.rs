@@ -45,8 +45,8 @@ fn scene() -> String {
 /// A face as drawn: its corners' positions (sorted), its colour and its normal, in thousandths.
 type DrawnFace = (Vec<[i64; 3]>, [i64; 3], [i64; 3]);
 
-/// Every face as drawn, sorted.
-fn faces(tree: &Tree) -> Vec<DrawnFace> {
+/// Every face as drawn, sorted; normals as (0, 0, 0) unless `normals`.
+fn faces(tree: &Tree, normals_too: bool) -> Vec<DrawnFace> {
     let ifs = &find_nodes(tree, "IndexedFaceSet")[0].node;
     let numbers = |field: &str, inner: Option<&str>| -> Vec<f64> {
         let f = ifs.field(field);
@@ -102,25 +102,23 @@ fn faces(tree: &Tree) -> Vec<DrawnFace> {
             (false, false) => normal_index[j] as usize,
             (true, true) => face[0] as usize,
         };
-        out.push((corners, color, triple(&normals, normal)));
+        let normal = if normals_too {
+            triple(&normals, normal)
+        } else {
+            [0; 3]
+        };
+        out.push((corners, color, normal));
         corner += face.len();
     }
     out.sort();
     out
 }
 
-#[test]
-fn faces_keep_their_colours_and_normals_without_the_index() {
-    let src = scene();
-    let tree = parse(src.clone().into_bytes());
+/// Codes the scene; returns the coded text and the decoded tree.
+fn code(options: &EncodeOptions) -> (String, Tree) {
+    let tree = parse(scene().into_bytes());
     assert!(wrl_scene::check(&tree).is_empty());
-    let options = EncodeOptions {
-        decoders: Decoders::None,
-        pos_bits: Some(16),
-        raw_normals: true,
-        ..EncodeOptions::default()
-    };
-    let enc = encode_tree(&tree, &options);
+    let enc = encode_tree(&tree, options);
     assert!(
         enc.nodes.iter().all(|n| n.result.is_ok()),
         "{:?}",
@@ -128,26 +126,61 @@ fn faces_keep_their_colours_and_normals_without_the_index() {
     );
     let coded_text = String::from_utf8(apply_edits(tree.text(), &enc.edits)).unwrap();
     let coded = parse(coded_text.clone().into_bytes());
-    for expected in ["colorPerVertex FALSE", "normalPerVertex FALSE"] {
-        assert!(coded_text.contains(expected), "{coded_text}");
-    }
-    let ifs = &find_nodes(&coded, "CodedIndexedFaceSet")[0].node;
-    for index in ["colorIndex", "normalIndex"] {
-        let written = ifs
-            .field(index)
-            .map(|f| String::from_utf8_lossy(f.0.text()).into_owned());
-        assert!(
-            written
-                .as_ref()
-                .is_none_or(|t| !t.chars().any(|c| c.is_ascii_digit())),
-            "{index}: {written:?}"
-        );
-    }
     assert!(
         wrl_scene::check(&coded).is_empty(),
         "{:?}",
         wrl_scene::check(&coded)
     );
     let back = parse(support::decode_text(&coded_text).into_bytes());
-    assert_eq!(faces(&back), faces(&tree), "{coded_text}");
+    (coded_text, back)
+}
+
+/// The index field's numbers in the coded node.
+fn index_words(coded_text: &str, index: &str) -> usize {
+    let coded = parse(coded_text.as_bytes().to_vec());
+    let ifs = &find_nodes(&coded, "CodedIndexedFaceSet")[0].node;
+    ifs.field(index).map_or(0, |f| {
+        String::from_utf8_lossy(f.0.text())
+            .split(|c: char| !c.is_ascii_digit())
+            .filter(|w| !w.is_empty())
+            .count()
+    })
+}
+
+#[test]
+fn faces_keep_their_colours_and_normals_without_the_index() {
+    let original = faces(&parse(scene().into_bytes()), true);
+    // Normals as written (--raw-normals keeps them and their index): colours per face.
+    let (coded, back) = code(&EncodeOptions {
+        decoders: Decoders::None,
+        pos_bits: Some(16),
+        raw_normals: true,
+        ..EncodeOptions::default()
+    });
+    assert!(
+        coded.contains("colorPerVertex FALSE") && !coded.contains("normalPerVertex FALSE"),
+        "{coded}"
+    );
+    assert_eq!(index_words(&coded, "colorIndex"), 0, "{coded}");
+    assert_eq!(faces(&back, true), original, "{coded}");
+    // The default: normals on the grid, per face too (they turn within the angle tolerance,
+    // so only their count is compared here; mesh_round_trip.rs checks their angles).
+    let (coded, back) = code(&EncodeOptions {
+        decoders: Decoders::None,
+        pos_bits: Some(16),
+        ..EncodeOptions::default()
+    });
+    assert!(
+        coded.contains("colorPerVertex FALSE") && coded.contains("normalPerVertex FALSE"),
+        "{coded}"
+    );
+    assert_eq!(
+        index_words(&coded, "colorIndex") + index_words(&coded, "normalIndex"),
+        0
+    );
+    assert_eq!(
+        faces(&back, false),
+        faces(&parse(scene().into_bytes()), false),
+        "{coded}"
+    );
 }
