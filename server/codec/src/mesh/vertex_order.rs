@@ -26,43 +26,35 @@ pub fn gaps(position: &[u32]) -> Vec<i32> {
 /// Reads the stored gaps back into the permutation of `m` vertices; anything that is not
 /// exactly a permutation of 0 … m−1 is an error naming the entry.
 pub fn positions(stored: &[i32], m: usize) -> Result<Vec<u32>, DecodeError> {
-    if stored.len() != m {
-        return Err(DecodeError::whole(
-            "order",
-            format!(
-                "holds {} entries, but the mesh has {m} vertices",
-                stored.len()
-            ),
-        ));
-    }
     let mut seen = vec![false; m];
-    let mut previous = -1i64;
-    let mut out = Vec::with_capacity(m);
-    for (i, &gap) in stored.iter().enumerate() {
-        let p = previous + 1 + gap as i64;
-        if p < 0 || p >= m as i64 {
-            return Err(DecodeError::at(
-                "order",
-                i,
-                format!("gives vertex {p}, outside 0 … {}", m as i64 - 1),
-            ));
-        }
-        if std::mem::replace(&mut seen[p as usize], true) {
-            return Err(DecodeError::at(
-                "order",
-                i,
-                format!("gives vertex {p} a second time"),
-            ));
-        }
-        out.push(p as u32);
-        previous = p;
-    }
-    Ok(out)
+    let mut again = |p: usize| std::mem::replace(&mut seen[p], true);
+    read_gaps(stored, m, m, ("vertex", ""), &mut again)
 }
 
 /// Reads the stored gaps of a node whose Coordinate is another node's (§7.3) back into the
 /// indices of its `m` vertices there: distinct and below `bound`, the other node's point count.
 pub fn indices(stored: &[i32], m: usize, bound: usize) -> Result<Vec<u32>, DecodeError> {
+    // A set, not a flag per point: `bound` may be far larger than the mesh.
+    let mut seen = std::collections::HashSet::with_capacity(m);
+    let mut again = |p: usize| !seen.insert(p);
+    read_gaps(
+        stored,
+        m,
+        bound,
+        ("point", "the shared Coordinate's "),
+        &mut again,
+    )
+}
+
+/// `m` distinct values below `bound` from their stored gaps; `again` marks a value and says
+/// whether it was marked before; `(noun, range_owner)` word the errors.
+fn read_gaps(
+    stored: &[i32],
+    m: usize,
+    bound: usize,
+    (noun, range_owner): (&str, &str),
+    again: &mut dyn FnMut(usize) -> bool,
+) -> Result<Vec<u32>, DecodeError> {
     if stored.len() != m {
         return Err(DecodeError::whole(
             "order",
@@ -72,27 +64,26 @@ pub fn indices(stored: &[i32], m: usize, bound: usize) -> Result<Vec<u32>, Decod
             ),
         ));
     }
-    let limit = (bound as u64).min(u32::MAX as u64) as i64;
-    let mut seen = std::collections::HashSet::with_capacity(m);
+    let limit = bound.min(u32::MAX as usize);
     let mut previous = -1i64;
     let mut out = Vec::with_capacity(m);
     for (i, &gap) in stored.iter().enumerate() {
         let p = previous + 1 + gap as i64;
-        if p < 0 || p >= limit {
+        if p < 0 || p >= limit as i64 {
             return Err(DecodeError::at(
                 "order",
                 i,
                 format!(
-                    "gives point {p}, outside the shared Coordinate's 0 … {}",
-                    limit - 1
+                    "gives {noun} {p}, outside {range_owner}0 … {}",
+                    limit as i64 - 1
                 ),
             ));
         }
-        if !seen.insert(p) {
+        if again(p as usize) {
             return Err(DecodeError::at(
                 "order",
                 i,
-                format!("gives point {p} a second time"),
+                format!("gives {noun} {p} a second time"),
             ));
         }
         out.push(p as u32);
