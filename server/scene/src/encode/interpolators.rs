@@ -2,12 +2,12 @@
 //! CodedOrientationInterpolator, by edits inside the node: its type name, the values of `key`
 //! and `keyValue`, and the new `ks` and step fields after them.
 
-use super::meshes::{edited, gzip_size, step_text, version_edit};
-use super::{Coded, Context, Encoded, MeshFormat, NodeOutcome};
+use super::meshes::{step_text, version_edit};
+use super::version_3::{smaller_form, Version3};
+use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
-use crate::edit::TextEdit;
 use crate::extract::{
     extract_interpolator, find_nodes, not_held_by_f32, Found, InterpolatorArrays, Refusal,
 };
@@ -64,26 +64,6 @@ fn key_options(ctx: &Context<'_>) -> KeyOptions {
 }
 
 type Edits = Vec<crate::edit::TextEdit>;
-
-/// Whether an interpolator is written in version 3 (docs/interpolator-coding.md §10.6).
-#[derive(Clone, Copy, PartialEq)]
-enum Version3 {
-    Never,
-    Always,
-    /// `--format auto`: whichever of the two forms of the node is smaller after gzip.
-    IfSmaller,
-}
-
-fn version_3_choice(ctx: &Context<'_>, per: usize) -> Version3 {
-    if !ctx.interpolators_version_3_declared[if per == 3 { 0 } else { 1 }] {
-        return Version3::Never;
-    }
-    match ctx.options.format {
-        MeshFormat::Version3 => Version3::Always,
-        MeshFormat::Auto => Version3::IfSmaller,
-        MeshFormat::Version1 | MeshFormat::Version2 => Version3::Never,
-    }
-}
 
 fn encode_one(
     ctx: &Context<'_>,
@@ -189,7 +169,8 @@ fn encode_one(
             .as_ref()
             .map(|(k, v, d)| node_edits(k, v, Some(d)))
     };
-    let (edits, version_3) = match version_3_choice(ctx, per) {
+    let declared = ctx.interpolators_version_3_declared[if per == 3 { 0 } else { 1 }];
+    let (edits, version_3) = match Version3::for_format(declared, ctx.options.format) {
         Version3::Never => (plain()?, false),
         // Version 3 wherever it shrinks the node; a small node that only its version 1 form
         // shrinks stays coded in version 1 (else `--format 3` would leave it plain, and code
@@ -198,24 +179,10 @@ fn encode_one(
             Some(three) if super::shrinks(ctx, &three).is_ok() => (three, true),
             _ => (plain()?, false),
         },
-        Version3::IfSmaller => {
-            let one = plain()?;
-            match packed().transpose()? {
-                None => (one, false),
-                Some(three) => {
-                    let span = (view.0.start() as usize, view.0.end() as usize);
-                    // As for meshes: the smaller after gzip, of the forms that shrink the node.
-                    let shrinks = |e: &[TextEdit]| super::shrinks(ctx, e).is_ok();
-                    let smaller_gzip = gzip_size(&edited(text, span, &three))
-                        < gzip_size(&edited(text, span, &one));
-                    if shrinks(&three) && (smaller_gzip || !shrinks(&one)) {
-                        (three, true)
-                    } else {
-                        (one, false)
-                    }
-                }
-            }
-        }
+        Version3::IfSmaller => match packed().transpose()? {
+            None => (plain()?, false),
+            Some(three) => smaller_form(ctx, &view, plain()?, three),
+        },
     };
     Ok((edits, (coding.detail, coding.max_error), version_3))
 }

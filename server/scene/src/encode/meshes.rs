@@ -2,7 +2,8 @@
 //! `coord.point`, `coordIndex`, `texCoord.point`, `texCoordIndex` and of permuted colors and
 //! normals, and the new step fields. Every other field, comment and DEF name stays.
 
-use super::{Coded, Context, Encoded, MeshFormat, NodeOutcome};
+use super::version_3::{smaller_form, Version3};
+use super::{Coded, Context, Encoded, NodeOutcome};
 use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{
@@ -410,7 +411,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
     };
     // A shared Coordinate keeps all its points in the text (version 3 would leave only the
     // anchor there, and the other users read the node as it is until it is decoded).
-    let version_3 = match version_3_choice(ctx) {
+    let version_3 = match Version3::for_format(ctx.version_3_declared, ctx.options.format) {
         _ if arrays.shared_coord.is_some() || arrays.coord_use.is_some() => Version3::Never,
         choice => choice,
     };
@@ -424,19 +425,7 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             let plain = node_edits(ctx, &view, &arrays, &coded, None)?;
             let (c3, data) = wrl_codec::mesh::v3::to_version_3(&coded);
             let packed = node_edits(ctx, &view, &arrays, &c3, Some(&data))?;
-            let span = (view.0.start() as usize, view.0.end() as usize);
-            let text = ctx.tree.text();
-            // The smaller after gzip, of those that make the node's text shorter (the rule
-            // `encode_all` applies after): else a node that version 3 alone shrinks would be
-            // left as it is, where `--format 3` codes it.
-            let shrinks = |e: &[TextEdit]| super::shrinks(ctx, e).is_ok();
-            let smaller_gzip =
-                gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain));
-            if shrinks(&packed) && (smaller_gzip || !shrinks(&plain)) {
-                (packed, true)
-            } else {
-                (plain, false)
-            }
+            smaller_form(ctx, &view, plain, packed)
         }
     };
     let faces = report.face_source.len();
@@ -493,46 +482,6 @@ fn encode_one(ctx: &Context<'_>, found: &Found<'_>) -> Result<(Vec<TextEdit>, Co
             max_error: position_error,
         },
     ))
-}
-
-/// Whether a mesh is written in version 3 (docs/coded-format.md §14, §14.8).
-enum Version3 {
-    Never,
-    Always,
-    /// `--format auto`: whichever of the two forms of the node is smaller after gzip.
-    IfSmaller,
-}
-
-fn version_3_choice(ctx: &Context<'_>) -> Version3 {
-    if !ctx.version_3_declared {
-        return Version3::Never;
-    }
-    match ctx.options.format {
-        MeshFormat::Version3 => Version3::Always,
-        MeshFormat::Auto => Version3::IfSmaller,
-        MeshFormat::Version1 | MeshFormat::Version2 => Version3::Never,
-    }
-}
-
-/// The gzip size of a node's text, by which `--format auto` compares its two forms.
-pub(super) fn gzip_size(text: &[u8]) -> usize {
-    use std::io::Write;
-    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-    z.write_all(text).expect("writing to memory");
-    z.finish().expect("writing to memory").len()
-}
-
-/// The text of `span` with `edits` (all inside it) applied.
-pub(super) fn edited(text: &[u8], span: (usize, usize), edits: &[TextEdit]) -> Vec<u8> {
-    let shifted: Vec<TextEdit> = edits
-        .iter()
-        .map(|e| TextEdit {
-            start: e.start - span.0,
-            end: e.end - span.0,
-            insert: e.insert.clone(),
-        })
-        .collect();
-    crate::edit::apply_edits(&text[span.0..span.1], &shifted)
 }
 
 /// The edits that turn the IFS into the coded node `coded`; with `data`, its version 3 form

@@ -4,6 +4,7 @@
 
 mod interpolators;
 pub(crate) mod meshes;
+mod version_3;
 
 pub use meshes::Predictor;
 
