@@ -3,6 +3,7 @@
 //! written as.
 
 pub mod base64;
+pub mod counts;
 pub mod integers;
 pub mod range_coder;
 pub mod vectors;

@@ -6,6 +6,7 @@
 
 use super::errors::DecodeError;
 use super::{CodedNumber, CodedOrientationInterpolator, CodedPositionInterpolator};
+use crate::entropy::counts::SectionCounts;
 use crate::entropy::integers::UnsignedModel;
 use crate::entropy::vectors::VectorModels;
 use crate::entropy::{base64, Bit, RangeDecoder, RangeEncoder, StreamError};
@@ -13,9 +14,6 @@ use crate::entropy::{base64, Bit, RangeDecoder, RangeEncoder, StreamError};
 /// The version whose integers are in `data` (the number meshes use for the same transport).
 pub const VERSION_3: i32 = 3;
 
-/// Counts may not exceed this many elements per byte of the stream (docs/coded-format.md
-/// §14.5: every element takes at least one adaptive decision).
-const ELEMENTS_PER_BYTE: usize = 1024;
 /// Residuals are integers within ±2^24, as in version 1's float fields.
 const MAX_RESIDUAL: u32 = 1 << 24;
 /// "No previous code": the context of the first rotation's projection code.
@@ -118,20 +116,9 @@ pub fn unpack(text: &str, orientation: bool) -> Result<Streams, DecodeError> {
         message: e.message.to_string(),
     })?;
     let mut d = RangeDecoder::new(&bytes);
-    let limit = (bytes.len() * ELEMENTS_PER_BYTE).min(u32::MAX as usize) as u32;
-    let mut counts: [UnsignedModel; 2] = Default::default();
-    let mut total = 0usize;
-    let mut count = |d: &mut RangeDecoder<'_>, i: usize, per: usize| {
-        let n = counts[i].decode(d, limit).map_err(in_data)? as usize;
-        total += n * per;
-        if total > limit as usize {
-            return Err(DecodeError::Data {
-                at: None,
-                message: "its counts exceed what a stream of its length can hold".into(),
-            });
-        }
-        Ok(n)
-    };
+    let mut counts = SectionCounts::<2>::new(bytes.len());
+    let mut count =
+        |d: &mut RangeDecoder<'_>, i: usize, per: usize| counts.next(d, i, per).map_err(in_data);
     let mut s = Streams::default();
     let n = count(&mut d, 0, 1)?;
     let mut km = VectorModels::<1>::new();

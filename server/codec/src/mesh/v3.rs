@@ -7,6 +7,7 @@
 use super::error::DecodeError;
 use super::labels::{Label, LabelReader};
 use super::{CodedMesh, CodedPoints};
+use crate::entropy::counts::SectionCounts;
 use crate::entropy::integers::UnsignedModel;
 use crate::entropy::vectors::VectorModels;
 use crate::entropy::{base64, Bit, RangeDecoder, RangeEncoder, StreamError};
@@ -26,10 +27,6 @@ pub struct Symbols {
     pub normals: Vec<[i32; 3]>,
 }
 
-/// A decoded count may not exceed this many per byte of the stream: every counted element
-/// takes at least one adaptive decision, which costs at least −log2(4070/4096) ≈ 0.0092 bits,
-/// so a valid stream never gets near it (§14.5), and no allocation outgrows the input.
-const ELEMENTS_PER_BYTE: usize = 1024;
 /// Residuals are integers within ±2^24 (§2.2).
 const MAX_RESIDUAL: u32 = 1 << 24;
 /// Grid normals are within ±(2^20 + 1), so their differences within twice that.
@@ -220,19 +217,9 @@ pub fn unpack(text: &str) -> Result<Symbols, DecodeError> {
     let bytes =
         base64::decode(text).map_err(|e| DecodeError::at("data", e.at, e.message.to_string()))?;
     let mut d = RangeDecoder::new(&bytes);
-    let limit = (bytes.len() * ELEMENTS_PER_BYTE).min(u32::MAX as usize) as u32;
-    let mut counts: [UnsignedModel; 5] = Default::default();
-    let mut total = 0usize;
+    let mut counts = SectionCounts::<5>::new(bytes.len());
     let mut count = |d: &mut RangeDecoder<'_>, i: usize, per: usize| {
-        let n = counts[i].decode(d, limit).map_err(stream_error)? as usize;
-        total += n * per;
-        if total > limit as usize {
-            return Err(DecodeError::whole(
-                "data",
-                "its counts exceed what a stream of its length can hold",
-            ));
-        }
-        Ok(n)
+        counts.next(d, i, per).map_err(stream_error)
     };
     let mut s = Symbols::default();
     let n = count(&mut d, 0, 1)?;
