@@ -9,7 +9,7 @@
 //! a VRML document holds, and names a number given out once.
 
 use std::collections::HashMap;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::Mutex;
 
 use serde::ser::{SerializeMap, SerializeSeq};
@@ -22,6 +22,8 @@ const MARK: &str = "\u{0}wrlc-held-text:";
 
 static HELD: Mutex<Option<HashMap<u64, String>>> = Mutex::new(None);
 static NEXT: AtomicU64 = AtomicU64::new(0);
+/// How many texts are held: while none is, the writer need not look into a reply at all.
+static HELD_COUNT: AtomicUsize = AtomicUsize::new(0);
 
 /// The text itself when it is small; else a placeholder, with the text held for the writer.
 pub fn hold(text: String) -> String {
@@ -31,6 +33,7 @@ pub fn hold(text: String) -> String {
     let id = NEXT.fetch_add(1, Ordering::Relaxed);
     let mut held = HELD.lock().unwrap_or_else(|e| e.into_inner());
     held.get_or_insert_with(HashMap::new).insert(id, text);
+    HELD_COUNT.fetch_add(1, Ordering::SeqCst);
     format!("{MARK}{id}")
 }
 
@@ -39,8 +42,11 @@ fn placeholder_id(s: &str) -> Option<u64> {
 }
 
 /// The held texts whose placeholders `value` holds, taken out of the store (empty when it holds
-/// none: the common case, found without taking the lock).
+/// none). While nothing is held, as for almost every reply, `value` is not looked into.
 pub fn take(value: &Value) -> HashMap<u64, String> {
+    if HELD_COUNT.load(Ordering::SeqCst) == 0 {
+        return HashMap::new();
+    }
     let mut ids = Vec::new();
     placeholders(value, &mut ids);
     if ids.is_empty() {
@@ -50,9 +56,12 @@ pub fn take(value: &Value) -> HashMap<u64, String> {
     let Some(store) = held.as_mut() else {
         return HashMap::new();
     };
-    ids.into_iter()
+    let taken: HashMap<u64, String> = ids
+        .into_iter()
         .filter_map(|id| Some((id, store.remove(&id)?)))
-        .collect()
+        .collect();
+    HELD_COUNT.fetch_sub(taken.len(), Ordering::SeqCst);
+    taken
 }
 
 fn placeholders(value: &Value, ids: &mut Vec<u64>) {
