@@ -113,14 +113,9 @@ fn main() {
     // original; 1° and 0.1° (`--format auto`); 1° with interpolators in version 1 only
     // (`--format 1`, their text as before version 3) and in version 3 (`--format 3`).
     let mut interp = [0usize; 5];
-    for (name, path) in wrl_corpus::scene_paths(&dir) {
-        let category = name.split('/').next().unwrap().to_string();
-        if !["animated", "meshes", "cad", "features"].contains(&category.as_str()) {
-            continue;
-        }
-        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else {
-            continue;
-        };
+    for (category, _, text) in
+        gzip_sizes::category_files(&dir, &["animated", "meshes", "cad", "features"])
+    {
         let tree = wrl_syntax::parse(text.clone());
         let has_syntax_errors = wrl_scene::check(&tree).iter().any(|d| d.code == "syntax");
         let original = gzip(&text);

@@ -187,14 +187,7 @@ fn main() {
     let mut totals: BTreeMap<String, Totals> = BTreeMap::new();
     let mut plans = Vec::new();
     let mut refused: BTreeMap<String, usize> = BTreeMap::new();
-    for (name, path) in wrl_corpus::scene_paths(&corpus) {
-        let category = name.split('/').next().unwrap().to_string();
-        if !CATEGORIES.contains(&category.as_str()) {
-            continue;
-        }
-        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else {
-            continue;
-        };
+    for (category, name, text) in gzip_sizes::category_files(&corpus, &CATEGORIES) {
         let t = totals.entry(category.clone()).or_default();
         t.files += 1;
         t.original += gzip(&text);

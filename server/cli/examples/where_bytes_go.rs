@@ -61,14 +61,7 @@ fn main() {
         ..EncodeOptions::default()
     };
     let mut parts: BTreeMap<String, Parts> = BTreeMap::new();
-    for (name, path) in wrl_corpus::scene_paths(&corpus) {
-        let category = name.split('/').next().unwrap().to_string();
-        if !CATEGORIES.contains(&category.as_str()) {
-            continue;
-        }
-        let Ok(text) = wrl_corpus::read_maybe_gzip(&path) else {
-            continue;
-        };
+    for (category, _, text) in gzip_sizes::category_files(&corpus, &CATEGORIES) {
         let p = parts.entry(category).or_default();
         p.files += 1;
         p.original += gzip(&text);
