@@ -410,6 +410,8 @@ fn main() {
     // "50M-coded": the 50 MB scene with its big meshes coded too (about 12 MB of text), so
     // that the hover is on a coded mesh of millions of triangles.
     for (label, size, all_coded) in [
+        // What the protocol and the server's own work cost, with next to no text to move.
+        ("50K", 50_000, false),
         ("5M", 5_000_000, false),
         ("50M", 50_000_000, false),
         ("50M-coded", 50_000_000, true),

@@ -76,7 +76,7 @@ fn check_with<'a>(
         version: crate::header::version(tree),
         out: Vec::new(),
         index,
-        coded: coded_node_types(),
+        coded: CODED_NODE_TYPES.with(Rc::clone),
         protos: HashMap::new(),
         defs: HashMap::new(),
         proto_stack: Vec::new(),
@@ -137,6 +137,12 @@ fn coded_decode_problems(tree: &Tree) -> Vec<Diagnostic> {
         .collect()
 }
 
+thread_local! {
+    /// [`coded_node_types`], made once per thread: reading the declarations again for every
+    /// check cost more than checking a small scene.
+    static CODED_NODE_TYPES: Rc<HashMap<String, Rc<ProtoType>>> = Rc::new(coded_node_types());
+}
+
 /// The coded node types with their normative interfaces: known in every file, so coded nodes
 /// check cleanly whether or not their PROTO declarations are present (coding-spec §8.5). A
 /// file's own declarations of them take precedence.
@@ -148,7 +154,7 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         version: (2, 0),
         out: Vec::new(),
         index: &prelude_index,
-        coded: HashMap::new(),
+        coded: Rc::default(),
         protos: HashMap::new(),
         defs: HashMap::new(),
         proto_stack: Vec::new(),
@@ -202,7 +208,7 @@ struct Checker<'a> {
     /// Which DEF each name stands for, and which PROTO each type name.
     index: &'a Index,
     /// The coded node types, known in every file unless it declares them itself.
-    coded: HashMap<String, Rc<ProtoType>>,
+    coded: Rc<HashMap<String, Rc<ProtoType>>>,
     /// The checked PROTO declarations, by index into [`Index::protos`].
     protos: HashMap<usize, Rc<ProtoType>>,
     /// The DEF'd nodes met so far with their types, by index into [`Index::defs`].
