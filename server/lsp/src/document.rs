@@ -124,7 +124,8 @@ impl Document {
 
     /// DEF, PROTO and declaration names and every reference to them.
     pub fn index(&self) -> &Index {
-        self.index.get_or_init(|| Index::build(&self.tree))
+        self.index
+            .get_or_init(|| self.check_cache.index(&self.tree))
     }
 
     /// What `wrlc check` reports for this text: the same checks (`wrl_scene::check_cached`,

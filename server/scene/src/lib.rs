@@ -16,6 +16,7 @@ pub mod names;
 pub mod node_summary;
 pub mod node_table;
 mod shared_coord;
+mod statement_env;
 pub mod stats;
 pub mod syntax_view;
 pub mod usage;

@@ -3,6 +3,7 @@
 //! lists (where the cache keeps its summaries) and elsewhere.
 
 use proptest::prelude::*;
+use wrl_scene::names::Index;
 use wrl_scene::{check, check_cached, CheckCache};
 use wrl_syntax::{reparse, Edit};
 
@@ -100,6 +101,13 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
                     name,
                     e
                 );
+                prop_assert_eq!(
+                    format!("{:?}", cache.index(&tree)),
+                    format!("{:?}", Index::build(&tree)),
+                    "the kept scene index of {} after {:?}",
+                    name,
+                    e
+                );
             }
             Ok(())
         })
@@ -125,4 +133,115 @@ fn the_cache_keeps_only_the_current_versions_lists() {
         "CheckCache(1 index lists)",
         "the old list was dropped"
     );
+}
+
+/// Corpus files of many top-level statements with DEFs and USEs (where a kept statement check
+/// must notice that a name it reads changed), small enough for a debug build.
+fn files_with_names() -> Vec<(String, Vec<u8>)> {
+    wrl_corpus::corpus_files()
+        .into_iter()
+        .filter_map(|(name, content)| content.ok().map(|c| (name, c)))
+        .filter(|(_, c)| {
+            c.len() < 60_000
+                && c.windows(4).any(|w| w == b"DEF ")
+                && c.windows(4).any(|w| w == b"USE ")
+        })
+        .collect()
+}
+
+/// Edits that change what names mean: DEFs, USEs, PROTOs and their instances, ROUTEs, node
+/// types, and a header that changes the dialect.
+const NAME_PIECES: [&str; 14] = [
+    "",
+    "DEF ",
+    "USE ",
+    "x",
+    " ",
+    "DEF A Transform { } ",
+    "USE A ",
+    "PROTO Shape [ field SFNode x NULL ] { Group { } } ",
+    "Shape { } ",
+    "ROUTE A.translation TO A.set_translation ",
+    "EXTERNPROTO Box [ ] \"b.wrl\" ",
+    "{",
+    "}",
+    "#X3D V3.0 utf8\n",
+];
+
+#[test]
+fn cached_check_follows_names_through_edit_chains() {
+    let files = files_with_names();
+    assert!(
+        !files.is_empty() || std::env::var_os("CI").is_none(),
+        "no corpus files with DEF and USE"
+    );
+    if files.is_empty() {
+        return;
+    }
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+        cases: 150,
+        ..ProptestConfig::default()
+    });
+    // Where: a random byte, or the start of a random DEF, USE or statement line; how much to
+    // delete; what to insert.
+    let edit = (
+        any::<prop::sample::Index>(),
+        0usize..4,
+        0usize..6,
+        0..NAME_PIECES.len(),
+    );
+    let strategy = (0..files.len(), prop::collection::vec(edit, 1..8));
+    runner
+        .run(&strategy, |(file, edits)| {
+            let (name, text) = &files[file];
+            let cache = CheckCache::default();
+            let mut tree = wrl_syntax::parse(text.clone());
+            prop_assert_eq!(
+                check_cached(&tree, &cache),
+                check(&tree),
+                "{} as read",
+                name
+            );
+            for (at, place, del, piece) in edits {
+                let t = tree.text();
+                let marks: &[&[u8]] = &[b"DEF ", b"USE ", b"\n", b"PROTO "];
+                let start = match marks.get(place) {
+                    Some(mark) => {
+                        let starts: Vec<usize> = t
+                            .windows(mark.len())
+                            .enumerate()
+                            .filter(|(_, w)| w == mark)
+                            .map(|(i, _)| i + if *mark == b"\n" { 1 } else { 0 })
+                            .collect();
+                        if starts.is_empty() {
+                            at.index(t.len() + 1)
+                        } else {
+                            starts[at.index(starts.len())]
+                        }
+                    }
+                    None => at.index(t.len() + 1),
+                };
+                let end = (start + del).min(t.len());
+                let (e, new_text) = Edit::apply(t, start, end, NAME_PIECES[piece].as_bytes());
+                let (next, _) = reparse(&tree, &e, new_text);
+                cache.carry_over(&tree, &e, &next);
+                tree = next;
+                prop_assert_eq!(
+                    check_cached(&tree, &cache),
+                    check(&tree),
+                    "{} after {:?}",
+                    name,
+                    e
+                );
+                prop_assert_eq!(
+                    format!("{:?}", cache.index(&tree)),
+                    format!("{:?}", Index::build(&tree)),
+                    "the kept scene index of {} after {:?}",
+                    name,
+                    e
+                );
+            }
+            Ok(())
+        })
+        .unwrap();
 }

@@ -182,9 +182,7 @@ impl Tree {
 
     /// Every error node with its byte range and message, in text order.
     pub fn errors(&self) -> Vec<SyntaxError> {
-        let mut out = Vec::new();
-        collect_errors(self.root(), &mut out);
-        out
+        self.root().errors()
     }
 }
 
@@ -210,6 +208,15 @@ fn collect_errors(node: SyntaxNode<'_>, out: &mut Vec<SyntaxError>) {
     }
     for child in node.child_nodes() {
         collect_errors(child, out);
+    }
+}
+
+impl SyntaxNode<'_> {
+    /// Every error node in this subtree, this one included, in text order.
+    pub fn errors(&self) -> Vec<SyntaxError> {
+        let mut out = Vec::new();
+        collect_errors(*self, &mut out);
+        out
     }
 }
 

@@ -241,6 +241,8 @@ struct Entry {
 struct Lists {
     generation: u64,
     entries: HashMap<usize, Entry>,
+    /// The lists this check has used so far, in order (what a kept statement check read).
+    used: Vec<usize>,
 }
 
 /// Summaries of index lists kept from one check to the next. Entries not used by a check are
@@ -248,6 +250,11 @@ struct Lists {
 #[derive(Default)]
 pub struct CheckCache {
     lists: Mutex<Lists>,
+    pub(super) statements: Mutex<super::statement_cache::Statements>,
+    /// Held for a whole check: two checks at once would each drop what the other keeps.
+    pub(super) checking: Mutex<()>,
+    /// The scene index's statements, kept the same way ([`CheckCache::index`]).
+    names: crate::names::IndexCache,
 }
 
 impl std::fmt::Debug for CheckCache {
@@ -274,14 +281,52 @@ impl CheckCache {
         self.lists.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    pub(super) fn begin(&self) {
-        self.lock().generation += 1;
+    /// The scene index of `tree`, built from what the last version's kept.
+    pub fn index(&self, tree: &Tree) -> crate::names::Index {
+        crate::names::Index::build_kept(tree, &self.names)
     }
 
-    pub(super) fn end(&self) {
+    pub(super) fn begin(&self) {
+        let mut lists = self.lock();
+        lists.generation += 1;
+        lists.used.clear();
+        self.statements().begin();
+    }
+
+    /// `pinned`: the statements the kept statement checks' keys were made from.
+    pub(super) fn end(&self, pinned: Vec<Arc<GreenNode>>) {
         let mut lists = self.lock();
         let now = lists.generation;
         lists.entries.retain(|_, e| e.last_used == now);
+        lists.used = Vec::new();
+        self.statements().end(pinned);
+    }
+
+    pub(super) fn statements(
+        &self,
+    ) -> std::sync::MutexGuard<'_, super::statement_cache::Statements> {
+        self.statements.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// How many lists this check has used so far.
+    pub(super) fn lists_used(&self) -> usize {
+        self.lock().used.len()
+    }
+
+    /// The lists used since [`CheckCache::lists_used`] gave `from`.
+    pub(super) fn lists_used_since(&self, from: usize) -> Vec<usize> {
+        self.lock().used[from..].to_vec()
+    }
+
+    /// Marks lists used by this check without reading them (a kept statement check's).
+    pub(super) fn touch(&self, keys: &[usize]) {
+        let mut lists = self.lock();
+        let now = lists.generation;
+        for k in keys {
+            if let Some(e) = lists.entries.get_mut(k) {
+                e.last_used = now;
+            }
+        }
     }
 
     fn get(&self, field: &FieldView<'_>) -> Option<Arc<IndexList>> {
@@ -291,7 +336,9 @@ impl CheckCache {
             let now = lists.generation;
             if let Some(e) = lists.entries.get_mut(&key(green)) {
                 e.last_used = now;
-                return e.list.clone();
+                let list = e.list.clone();
+                lists.used.push(key(green));
+                return list;
             }
         }
         let list = IndexList::read(field).map(Arc::new);
@@ -310,6 +357,7 @@ impl CheckCache {
                 last_used: now,
             },
         );
+        lists.used.push(key(green));
     }
 
     /// Tells the cache that `new` is `old` after `edit`. When the edit stayed inside a number

@@ -14,6 +14,7 @@ mod index_lists;
 mod interpolators;
 mod members;
 mod proto_names;
+mod statement_cache;
 mod suggest;
 mod use_cycle;
 mod values;
@@ -21,12 +22,14 @@ mod x3d_rules;
 
 use std::collections::HashMap;
 use std::rc::Rc;
+use std::sync::Arc;
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::field_type::{Access, FieldType, NodeClasses, Origin};
 use crate::header::{read_header, Dialect};
 use crate::names::{Index, TypeRef};
 use crate::node_table::{self, NodeDef};
+use crate::statement_env::{is_plain, StatementEnv};
 use crate::syntax_view::{
     is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
 };
@@ -35,12 +38,13 @@ use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 pub use index_lists::CheckCache;
 use index_lists::ListSource;
 pub use members::{Decl, Member, NodeType, ProtoType};
+use statement_cache::{DefType, StatementCheck};
 pub use suggest::{one_edit_apart, suggest};
 
 /// Everything `wrlc check` reports for a parsed file, sorted by position, including a
 /// `coded-decode` error for every coded node that `wrlc decode` would refuse.
 pub fn check(tree: &Tree) -> Vec<Diagnostic> {
-    check_with(tree, &Index::build(tree), ListSource::Fresh, true)
+    check_with(tree, &Index::build(tree), ListSource::Fresh, true, None)
 }
 
 /// [`check`] for one version of a document that changes: what it learnt about the previous
@@ -48,23 +52,34 @@ pub fn check(tree: &Tree) -> Vec<Diagnostic> {
 /// Coded nodes are not decoded here: decoding them on every edit costs too much, so the
 /// editor decodes them on save (the language server's `coded-decode` errors).
 pub fn check_cached(tree: &Tree, cache: &CheckCache) -> Vec<Diagnostic> {
-    check_cached_with_index(tree, &Index::build(tree), cache)
+    check_cached_with_index(tree, &cache.index(tree), cache)
 }
 
 /// [`check_cached`] with the document's scene index, when the caller has built it already (the
 /// language server keeps one per version for its features).
 pub fn check_cached_with_index(tree: &Tree, index: &Index, cache: &CheckCache) -> Vec<Diagnostic> {
+    let _alone = cache.checking.lock().unwrap_or_else(|e| e.into_inner());
     cache.begin();
-    let out = check_with(tree, index, ListSource::Cached(cache), false);
-    cache.end();
+    let mut env = StatementEnv::new();
+    let out = check_with(
+        tree,
+        index,
+        ListSource::Cached(cache),
+        false,
+        Some(&mut env),
+    );
+    cache.end(env.into_pinned());
     out
 }
 
+/// `env`: given with a cached `lists`, plain top-level statements unchanged since the last
+/// check are not checked again (`statement_cache`).
 fn check_with<'a>(
     tree: &'a Tree,
     index: &'a Index,
     lists: ListSource<'a>,
     decode_coded: bool,
+    mut env: Option<&mut StatementEnv>,
 ) -> Vec<Diagnostic> {
     let (dialect, header) = read_header(tree);
     let mut out: Vec<Diagnostic> = header.into_iter().collect();
@@ -85,10 +100,32 @@ fn check_with<'a>(
         vendor_bodies: Vec::new(),
     };
     let root = tree.root();
-    for stmt in root.child_nodes() {
-        checker.statement(stmt, NodeClasses::CHILD, "the top level of the scene");
+    let cache = match lists {
+        ListSource::Cached(cache) => env.as_mut().map(|env| (cache, env)),
+        ListSource::Fresh => None,
+    };
+    let mut errors = Vec::new();
+    match cache {
+        Some((cache, env)) => {
+            for stmt in root.child_nodes() {
+                checker.statement_kept(tree, stmt, cache, env);
+                let at = stmt.start();
+                let kept = cache.statements().errors(&stmt);
+                errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
+                    start: e.start + at,
+                    end: e.end + at,
+                    message: e.message.clone(),
+                }));
+            }
+        }
+        None => {
+            for stmt in root.child_nodes() {
+                checker.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
+            }
+            errors = tree.errors();
+        }
     }
-    for e in tree.errors() {
+    for e in errors {
         // The body of a vendor's undeclared node follows that vendor's syntax, which only its
         // browser reads; the others skip the node.
         let vendor = checker
@@ -222,6 +259,16 @@ struct Checker<'a> {
     vendor_bodies: Vec<(u32, u32, String)>,
 }
 
+const TOP_LEVEL: &str = "the top level of the scene";
+
+/// The node of `tree` that spans `span` exactly.
+fn node_at(tree: &Tree, span: (u32, u32)) -> Option<SyntaxNode<'_>> {
+    tree.root()
+        .ancestors_at(span.0)
+        .into_iter()
+        .find(|n| n.kind() == NodeKind::Node && (n.start(), n.end()) == span)
+}
+
 fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
     (t.start(), t.end())
 }
@@ -269,6 +316,131 @@ impl<'a> Checker<'a> {
 
     fn error(&mut self, code: &'static str, at: (u32, u32), message: String) {
         self.out.push(Diagnostic::error(code, at.0, at.1, message));
+    }
+
+    /// A top-level statement, its check kept from the last version when it and the statements
+    /// before it that declare something are unchanged (`statement_cache`).
+    fn statement_kept(
+        &mut self,
+        tree: &'a Tree,
+        stmt: SyntaxNode<'a>,
+        cache: &CheckCache,
+        env: &mut StatementEnv,
+    ) {
+        let green = stmt.green();
+        if !is_plain(&stmt) {
+            self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
+            env.declares(green);
+            return;
+        }
+        let key = env.key();
+        let kept = cache.statements().checks.get(green, key);
+        if let Some(kept) = kept {
+            self.replay(tree, stmt, &kept, cache);
+            if !kept.defs.is_empty() {
+                env.declares(green);
+            }
+            return;
+        }
+        let (out_from, vendor_from, protos_before) =
+            (self.out.len(), self.vendor_bodies.len(), self.protos.len());
+        let saw_coded_before = std::mem::replace(&mut self.saw_coded, false);
+        let lists_from = cache.lists_used();
+        self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
+        let saw_coded = self.saw_coded;
+        self.saw_coded |= saw_coded_before;
+        let defs = self.defs_of(stmt);
+        let relative = StatementCheck::relative(
+            &stmt,
+            &self.out[out_from..],
+            &self.vendor_bodies[vendor_from..],
+        );
+        let keep = match (defs, relative) {
+            (Some(defs), Some((out, vendor_bodies))) if self.protos.len() == protos_before => {
+                Some(StatementCheck {
+                    out,
+                    vendor_bodies,
+                    saw_coded,
+                    defs,
+                    lists: cache.lists_used_since(lists_from),
+                })
+            }
+            _ => None,
+        };
+        match keep {
+            Some(check) => {
+                if !check.defs.is_empty() {
+                    env.declares(green);
+                }
+                cache.statements().checks.keep(green, key, Arc::new(check));
+            }
+            None => env.declares(green),
+        }
+    }
+
+    /// What a kept statement check did, done again for the statement now at `stmt`.
+    fn replay(
+        &mut self,
+        tree: &'a Tree,
+        stmt: SyntaxNode<'a>,
+        kept: &StatementCheck,
+        cache: &CheckCache,
+    ) {
+        let at = stmt.start();
+        self.out.extend(kept.diagnostics_at(at));
+        self.vendor_bodies.extend(kept.vendor_bodies_at(at));
+        self.saw_coded |= kept.saw_coded;
+        for (i, ty) in &kept.defs {
+            let Some(node) = node_at(tree, self.index.defs[*i].node_span) else {
+                continue;
+            };
+            let ty = match ty {
+                DefType::Builtin(d) => NodeType::Builtin(d),
+                DefType::Proto(p) => self
+                    .protos
+                    .get(p)
+                    .map_or(NodeType::Unknown, |p| NodeType::Proto(p.clone())),
+                DefType::Coded(name) => self
+                    .coded
+                    .get(name)
+                    .map_or(NodeType::Unknown, |p| NodeType::Proto(p.clone())),
+                DefType::Unknown => NodeType::Unknown,
+            };
+            self.defs.insert(*i, Def { node, ty });
+        }
+        cache.touch(&kept.lists);
+    }
+
+    /// The DEFs inside `stmt` that the check registered, with their types; `None` when one
+    /// has a type that cannot be kept (a Script's, made from its own declarations).
+    fn defs_of(&self, stmt: SyntaxNode<'a>) -> Option<Vec<(usize, DefType)>> {
+        let defs = &self.index.defs;
+        let from = defs.partition_point(|d| d.node_span.0 < stmt.start());
+        let mut out = Vec::new();
+        for (i, d) in defs.iter().enumerate().skip(from) {
+            if d.node_span.0 >= stmt.end() {
+                break;
+            }
+            let Some(def) = self.defs.get(&i) else {
+                continue;
+            };
+            let ty = match &def.ty {
+                NodeType::Builtin(b) => DefType::Builtin(b),
+                NodeType::Unknown => DefType::Unknown,
+                NodeType::Script(_) => return None,
+                NodeType::Proto(p) => {
+                    if let Some((&at, _)) = self.protos.iter().find(|(_, q)| Rc::ptr_eq(p, q)) {
+                        DefType::Proto(at)
+                    } else if self.coded.get(&p.name).is_some_and(|q| Rc::ptr_eq(p, q)) {
+                        DefType::Coded(p.name.clone())
+                    } else {
+                        return None;
+                    }
+                }
+            };
+            out.push((i, ty));
+        }
+        Some(out)
     }
 
     fn statement(&mut self, stmt: SyntaxNode<'a>, accepts: NodeClasses, place: &str) {

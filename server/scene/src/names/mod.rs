@@ -8,7 +8,11 @@
 //! the latest DEF before it in its name space, and a node's DEF name is known inside its own
 //! body. A PROTO is known after its declaration, in the body it is declared in (or the file).
 
+mod kept;
+
 use std::collections::HashMap;
+
+pub use kept::IndexCache;
 
 use crate::builtin;
 use crate::field_type::{find_declared, Access, FieldType, NodeClasses};
@@ -142,20 +146,8 @@ pub struct Index {
 
 impl Index {
     pub fn build(tree: &Tree) -> Index {
-        let root = tree.root();
-        let mut b = Builder {
-            index: Index {
-                scopes: vec![Scope {
-                    span: node_span(&root),
-                }],
-                dialect: crate::header::read_header(tree).0,
-                ..Index::default()
-            },
-            defs: vec![(0, HashMap::new())],
-            protos: vec![(node_span(&root), HashMap::new())],
-            proto_stack: Vec::new(),
-        };
-        b.statements(root);
+        let mut b = Builder::for_tree(tree);
+        b.statements(tree.root());
         let mut index = b.index;
         index.occurrences.sort_by_key(|o| o.span);
         index
@@ -322,6 +314,22 @@ struct Builder {
 }
 
 impl Builder {
+    fn for_tree(tree: &Tree) -> Builder {
+        let root = tree.root();
+        Builder {
+            index: Index {
+                scopes: vec![Scope {
+                    span: node_span(&root),
+                }],
+                dialect: crate::header::read_header(tree).0,
+                ..Index::default()
+            },
+            defs: vec![(0, HashMap::new())],
+            protos: vec![(node_span(&root), HashMap::new())],
+            proto_stack: Vec::new(),
+        }
+    }
+
     fn occur(&mut self, span: Span, symbol: Symbol, role: Role) {
         self.index
             .occurrences

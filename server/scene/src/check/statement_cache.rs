@@ -1,0 +1,128 @@
+//! The check of plain top-level statements, kept from one version of a document to the next.
+//!
+//! A plain statement (`statement_env::is_plain`) whose green node and [`StatementEnv`] key are
+//! the ones of a statement checked in the last version gives the same diagnostics, shifted to
+//! where it now starts; what it did to the checker's state (the DEFs it registered, the
+//! vendor bodies it met) is replayed instead of checked again. Typing in one statement of a
+//! file of thousands then checks that statement, and the others only when it declares
+//! something they can see.
+//!
+//! [`StatementEnv`]: crate::statement_env::StatementEnv
+
+use std::sync::Arc;
+
+use wrl_syntax::{GreenNode, SyntaxError, SyntaxNode};
+
+use crate::diagnostic::Diagnostic;
+use crate::node_table::NodeDef;
+use crate::statement_env::Kept;
+
+/// What a DEF's node type was, in a form that outlives the check that found it (the checker's
+/// own types are reference counted within one check).
+#[derive(Clone, Debug)]
+pub(super) enum DefType {
+    Builtin(&'static NodeDef),
+    /// A PROTO of the file, by index into `Index::protos` (the same in every version with the
+    /// same key: the statements that declare PROTOs are part of it).
+    Proto(usize),
+    /// One of the coded node types known in every file.
+    Coded(String),
+    Unknown,
+}
+
+/// An undeclared vendor node's span and what it is (`Checker::vendor_bodies`).
+type VendorBody = (u32, u32, String);
+
+/// One plain statement's check, with positions relative to its start.
+#[derive(Debug)]
+pub(super) struct StatementCheck {
+    pub out: Vec<Diagnostic>,
+    pub vendor_bodies: Vec<VendorBody>,
+    pub saw_coded: bool,
+    /// The DEFs it registered: index into `Index::defs` and type.
+    pub defs: Vec<(usize, DefType)>,
+    /// The index lists it read (their summaries must stay cached while it does).
+    pub lists: Vec<usize>,
+}
+
+/// Kept checks and syntax errors of statements.
+#[derive(Default)]
+pub(super) struct Statements {
+    pub checks: Kept<StatementCheck>,
+    /// Relative to each statement's start; a pure function of the statement's text, so kept
+    /// under the key 0 whatever comes before it.
+    errors: Kept<[SyntaxError]>,
+}
+
+fn shift(d: &Diagnostic, by: i64) -> Diagnostic {
+    let mut d = d.clone();
+    d.start = (d.start as i64 + by) as u32;
+    d.end = (d.end as i64 + by) as u32;
+    d
+}
+
+impl StatementCheck {
+    /// Its diagnostics for the statement starting at `start`.
+    pub fn diagnostics_at(&self, start: u32) -> impl Iterator<Item = Diagnostic> + '_ {
+        self.out.iter().map(move |d| shift(d, start as i64))
+    }
+
+    pub fn vendor_bodies_at(&self, start: u32) -> impl Iterator<Item = VendorBody> + '_ {
+        self.vendor_bodies
+            .iter()
+            .map(move |(s, e, what)| (s + start, e + start, what.clone()))
+    }
+
+    /// `out` and `vendor_bodies` as the check of `stmt` wrote them, kept relative to its
+    /// start; `None` when one lies outside the statement (it could not be shifted with it).
+    pub fn relative(
+        stmt: &SyntaxNode<'_>,
+        out: &[Diagnostic],
+        vendor_bodies: &[VendorBody],
+    ) -> Option<(Vec<Diagnostic>, Vec<VendorBody>)> {
+        let (start, end) = (stmt.start(), stmt.end());
+        let inside = |s: u32, e: u32| start <= s && e <= end;
+        if !out.iter().all(|d| inside(d.start, d.end))
+            || !vendor_bodies.iter().all(|(s, e, _)| inside(*s, *e))
+        {
+            return None;
+        }
+        let out = out.iter().map(|d| shift(d, -(start as i64))).collect();
+        let vendor = vendor_bodies
+            .iter()
+            .map(|(s, e, what)| (s - start, e - start, what.clone()))
+            .collect();
+        Some((out, vendor))
+    }
+}
+
+impl Statements {
+    pub fn begin(&mut self) {
+        self.checks.begin();
+        self.errors.begin();
+    }
+
+    pub fn end(&mut self, pinned: Vec<Arc<GreenNode>>) {
+        self.checks.end(pinned);
+        self.errors.end(Vec::new());
+    }
+
+    /// The syntax errors of `stmt`, relative to its start: found once per statement.
+    pub fn errors(&mut self, stmt: &SyntaxNode<'_>) -> Arc<[SyntaxError]> {
+        if let Some(kept) = self.errors.get(stmt.green(), 0) {
+            return kept;
+        }
+        let start = stmt.start();
+        let errors: Arc<[SyntaxError]> = stmt
+            .errors()
+            .into_iter()
+            .map(|e| SyntaxError {
+                start: e.start - start,
+                end: e.end - start,
+                message: e.message,
+            })
+            .collect();
+        self.errors.keep(stmt.green(), 0, errors.clone());
+        errors
+    }
+}

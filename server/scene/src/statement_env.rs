@@ -1,0 +1,121 @@
+//! What the names and the check of a top-level statement depend on besides its own text.
+//!
+//! VRML names are lexical: a USE, a ROUTE or a node type names what a DEF or a PROTO before it
+//! declared. So a plain top-level statement (a node or a USE) reads only the header and the
+//! statements before it that declare something: a node with a DEF in it, a PROTO, an
+//! EXTERNPROTO, anything that is not a plain statement. [`StatementEnv`] folds those
+//! statements' identities, in order, into one key; a plain statement whose own subtree and
+//! key are unchanged since the last version has the same names and the same diagnostics,
+//! shifted by where it now starts.
+//!
+//! A statement's identity is its green node's address. Reparsing keeps the green node of a
+//! statement outside the edit (`wrl_syntax::reparse`), so an unchanged address means
+//! unchanged text; the addresses folded in are pinned ([`StatementEnv::into_pinned`]) so
+//! that none can be reused by another node while a key made from it is kept.
+
+use std::hash::Hasher;
+use std::sync::Arc;
+
+use wrl_syntax::{GreenNode, NodeKind, SyntaxNode};
+
+/// The key of the statements before a point in the file.
+pub struct StatementEnv {
+    hasher: std::collections::hash_map::DefaultHasher,
+    pinned: Vec<Arc<GreenNode>>,
+}
+
+impl StatementEnv {
+    /// Before the first statement: nothing is declared yet.
+    pub fn new() -> StatementEnv {
+        StatementEnv {
+            hasher: Default::default(),
+            pinned: Vec::new(),
+        }
+    }
+
+    /// The key of everything declared so far.
+    pub fn key(&self) -> u64 {
+        self.hasher.finish()
+    }
+
+    /// `stmt` declares something later statements may see.
+    pub fn declares(&mut self, stmt: &Arc<GreenNode>) {
+        self.hasher.write_usize(address(stmt));
+        self.pinned.push(stmt.clone());
+    }
+
+    /// The statements folded in: kept alive as long as keys made from them are.
+    pub fn into_pinned(self) -> Vec<Arc<GreenNode>> {
+        self.pinned
+    }
+}
+
+impl Default for StatementEnv {
+    fn default() -> Self {
+        StatementEnv::new()
+    }
+}
+
+/// A node or a USE at the top level: the statements whose results are kept from one version
+/// to the next. The rest (the header, PROTOs, ROUTEs, X3D statements, errors) are read anew.
+pub fn is_plain(stmt: &SyntaxNode<'_>) -> bool {
+    matches!(stmt.kind(), NodeKind::Node | NodeKind::Use)
+}
+
+/// Results kept per statement, by the statement's green node and [`StatementEnv`] key, from
+/// one version of a document to the next: what a build did not use is dropped at its end.
+pub struct Kept<T: ?Sized> {
+    generation: u64,
+    entries: std::collections::HashMap<(usize, u64), KeptEntry<T>>,
+    /// The statements the kept keys were made from.
+    pinned: Vec<Arc<GreenNode>>,
+}
+
+struct KeptEntry<T: ?Sized> {
+    _pinned: Arc<GreenNode>,
+    value: Arc<T>,
+    last_used: u64,
+}
+
+impl<T: ?Sized> Default for Kept<T> {
+    fn default() -> Self {
+        Kept {
+            generation: 0,
+            entries: Default::default(),
+            pinned: Vec::new(),
+        }
+    }
+}
+
+impl<T: ?Sized> Kept<T> {
+    pub fn begin(&mut self) {
+        self.generation += 1;
+    }
+
+    /// Drops what this build did not use; `pinned`: the statements its keys were made from.
+    pub fn end(&mut self, pinned: Vec<Arc<GreenNode>>) {
+        let now = self.generation;
+        self.entries.retain(|_, e| e.last_used == now);
+        self.pinned = pinned;
+    }
+
+    pub fn get(&mut self, stmt: &Arc<GreenNode>, key: u64) -> Option<Arc<T>> {
+        let now = self.generation;
+        let e = self.entries.get_mut(&(address(stmt), key))?;
+        e.last_used = now;
+        Some(e.value.clone())
+    }
+
+    pub fn keep(&mut self, stmt: &Arc<GreenNode>, key: u64, value: Arc<T>) {
+        let entry = KeptEntry {
+            _pinned: stmt.clone(),
+            value,
+            last_used: self.generation,
+        };
+        self.entries.insert((address(stmt), key), entry);
+    }
+}
+
+fn address(green: &Arc<GreenNode>) -> usize {
+    Arc::as_ptr(green) as usize
+}
