@@ -1,12 +1,12 @@
 //! What the names and the check of a top-level statement depend on besides its own text.
 //!
 //! VRML names are lexical: a USE, a ROUTE or a node type names what a DEF or a PROTO before it
-//! declared. So a plain top-level statement (a node or a USE) reads only the header and the
-//! statements before it that declare something: a node with a DEF in it, a PROTO, an
-//! EXTERNPROTO, anything that is not a plain statement. [`StatementEnv`] folds those
-//! statements' identities, in order, into one key; a plain statement whose own subtree and
-//! key are unchanged since the last version has the same names and the same diagnostics,
-//! shifted by where it now starts.
+//! declared. So a plain top-level statement (a node or a USE) reads only the header, the
+//! statements before it that are not plain (PROTOs, EXTERNPROTOs, ROUTEs, ...), and the DEFs of
+//! the plain ones. [`StatementEnv`] folds those, in order, into one key: the identity of each
+//! statement that is not plain, and the names and types of the DEFs of each plain one. A plain
+//! statement whose own subtree and key are unchanged since the last version has the same
+//! names and the same diagnostics, shifted by where it now starts.
 //!
 //! A statement's identity is its green node's address. Reparsing keeps the green node of a
 //! statement outside the edit (`wrl_syntax::reparse`), so an unchanged address means
@@ -44,6 +44,17 @@ impl StatementEnv {
         self.pinned.push(stmt.clone());
     }
 
+    /// A plain statement's DEFs, as later statements see them (a name and a type each): a
+    /// statement whose DEFs keep their names and types can change without the statements
+    /// after it being walked again. (What of a DEF'd node's content a later check reads
+    /// through a USE, that check verifies itself.)
+    pub fn exports(&mut self, defs: impl Iterator<Item = String>) {
+        for d in defs {
+            self.hasher.write(d.as_bytes());
+            self.hasher.write_u8(0xff);
+        }
+    }
+
     /// The statements folded in: kept alive as long as keys made from them are.
     pub fn into_pinned(self) -> Vec<Arc<GreenNode>> {
         self.pinned
@@ -66,7 +77,7 @@ pub fn is_plain(stmt: &SyntaxNode<'_>) -> bool {
 /// one version of a document to the next: what a build did not use is dropped at its end.
 pub struct Kept<T: ?Sized> {
     generation: u64,
-    entries: std::collections::HashMap<(usize, u64), KeptEntry<T>>,
+    entries: foldhash::HashMap<(usize, u64), KeptEntry<T>>,
     /// The statements the kept keys were made from.
     pinned: Vec<Arc<GreenNode>>,
 }

@@ -10,7 +10,6 @@
 //! falls inside a list, [`CheckCache::carry_over`] re-reads only the chunk it touched and shifts
 //! the others, so typing inside a 10 MB `coordIndex` costs a chunk, not the list.
 
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
 use wrl_syntax::{numbers, Edit, GreenNode, NodeKind, SyntaxNode, Tree};
@@ -240,7 +239,7 @@ struct Entry {
 #[derive(Default)]
 struct Lists {
     generation: u64,
-    entries: HashMap<usize, Entry>,
+    entries: foldhash::HashMap<usize, Entry>,
     /// The lists this check has used so far, in order (what a kept statement check read).
     used: Vec<usize>,
 }

@@ -98,6 +98,7 @@ fn check_with<'a>(
         lists,
         saw_coded: false,
         vendor_bodies: Vec::new(),
+        reads: Default::default(),
     };
     let root = tree.root();
     let cache = match lists {
@@ -198,6 +199,7 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         lists: ListSource::Fresh,
         saw_coded: false,
         vendor_bodies: Vec::new(),
+        reads: Default::default(),
     };
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
@@ -257,6 +259,9 @@ struct Checker<'a> {
     saw_coded: bool,
     /// The spans of undeclared vendor nodes ("the CosmoWorlds node CoKeyframeAnimation").
     vendor_bodies: Vec<(u32, u32, String)>,
+    /// The DEFs whose nodes a USE made the check read (a kept statement check holds only
+    /// while they are unchanged).
+    reads: std::cell::RefCell<Vec<usize>>,
 }
 
 const TOP_LEVEL: &str = "the top level of the scene";
@@ -335,17 +340,16 @@ impl<'a> Checker<'a> {
         }
         let key = env.key();
         let kept = cache.statements().checks.get(green, key);
-        if let Some(kept) = kept {
+        if let Some(kept) = kept.filter(|k| self.reads_unchanged(tree, k)) {
             self.replay(tree, stmt, &kept, cache);
-            if !kept.defs.is_empty() {
-                env.declares(green);
-            }
+            env.exports(self.exported(&kept.defs));
             return;
         }
         let (out_from, vendor_from, protos_before) =
             (self.out.len(), self.vendor_bodies.len(), self.protos.len());
         let saw_coded_before = std::mem::replace(&mut self.saw_coded, false);
         let lists_from = cache.lists_used();
+        self.reads.borrow_mut().clear();
         self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
         let saw_coded = self.saw_coded;
         self.saw_coded |= saw_coded_before;
@@ -357,11 +361,19 @@ impl<'a> Checker<'a> {
         );
         let keep = match (defs, relative) {
             (Some(defs), Some((out, vendor_bodies))) if self.protos.len() == protos_before => {
+                let mut read: Vec<usize> = self.reads.borrow().clone();
+                read.sort_unstable();
+                read.dedup();
+                let reads = read
+                    .into_iter()
+                    .map(|i| (i, self.defs[&i].node.green().clone()))
+                    .collect();
                 Some(StatementCheck {
                     out,
                     vendor_bodies,
                     saw_coded,
                     defs,
+                    reads,
                     lists: cache.lists_used_since(lists_from),
                 })
             }
@@ -369,13 +381,33 @@ impl<'a> Checker<'a> {
         };
         match keep {
             Some(check) => {
-                if !check.defs.is_empty() {
-                    env.declares(green);
-                }
+                env.exports(self.exported(&check.defs));
                 cache.statements().checks.keep(green, key, Arc::new(check));
             }
             None => env.declares(green),
         }
+    }
+
+    /// Whether the DEF'd nodes a kept check read through USEs are the same nodes now.
+    fn reads_unchanged(&self, tree: &'a Tree, kept: &StatementCheck) -> bool {
+        kept.reads.iter().all(|(i, green)| {
+            self.index.defs.get(*i).is_some_and(|d| {
+                node_at(tree, d.node_span).is_some_and(|n| Arc::ptr_eq(n.green(), green))
+            })
+        })
+    }
+
+    /// What later statements see of a statement's DEFs: their names and types, in order.
+    fn exported<'d>(&'d self, defs: &'d [(usize, DefType)]) -> impl Iterator<Item = String> + 'd {
+        defs.iter().map(|(i, ty)| {
+            let name = &self.index.defs[*i].name;
+            match ty {
+                DefType::Builtin(d) => format!("{name} {}", d.name),
+                DefType::Proto(p) => format!("{name} proto {p}"),
+                DefType::Coded(c) => format!("{name} coded {c}"),
+                DefType::Unknown => format!("{name} unknown"),
+            }
+        })
     }
 
     /// What a kept statement check did, done again for the statement now at `stmt`.
@@ -711,7 +743,9 @@ impl<'a> Checker<'a> {
             Value::Node(n) => Some(NodeView(*n)),
             Value::Use(u) => {
                 let i = self.index.def_at(use_name(*u)?.start())?;
-                self.defs.get(&i).map(|d| NodeView(d.node))
+                let def = self.defs.get(&i)?;
+                self.reads.borrow_mut().push(i);
+                Some(NodeView(def.node))
             }
             _ => None,
         }

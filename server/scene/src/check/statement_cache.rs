@@ -41,6 +41,9 @@ pub(super) struct StatementCheck {
     pub saw_coded: bool,
     /// The DEFs it registered: index into `Index::defs` and type.
     pub defs: Vec<(usize, DefType)>,
+    /// The DEF'd nodes of other statements its USEs made it read (index into `Index::defs`
+    /// and the node's green node, which must be the same for the check to hold).
+    pub reads: Vec<(usize, Arc<GreenNode>)>,
     /// The index lists it read (their summaries must stay cached while it does).
     pub lists: Vec<usize>,
 }

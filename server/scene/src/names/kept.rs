@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex};
 
 use wrl_syntax::Tree;
 
-use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, Span};
+use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, Span, TypeRef};
 use crate::statement_env::{is_plain, Kept, StatementEnv};
 
 /// What one plain statement added to the index, with spans relative to its start.
@@ -65,6 +65,16 @@ impl Fragment {
         }
     }
 
+    /// What later statements see of its DEFs: their names (and so their indices and what they
+    /// hide) and types.
+    fn exported(&self) -> impl Iterator<Item = String> + '_ {
+        self.defs.iter().map(|d| match d.ty {
+            TypeRef::Builtin(def) => format!("{} {}", d.name, def.name),
+            TypeRef::Proto(p) => format!("{} proto {p}", d.name),
+            TypeRef::Unknown => format!("{} unknown {}", d.name, d.type_name),
+        })
+    }
+
     /// Adds it to `b` for the statement now at `start`, as walking it would.
     fn replay(&self, b: &mut Builder, start: u32) {
         let by = start as i64;
@@ -110,9 +120,7 @@ impl Index {
             if plain {
                 if let Some(fragment) = kept.get(green, key) {
                     fragment.replay(&mut b, stmt.start());
-                    if !fragment.defs.is_empty() {
-                        env.declares(green);
-                    }
+                    env.exports(fragment.exported());
                     continue;
                 }
             }
@@ -129,9 +137,7 @@ impl Index {
                 b.index.protos.len() == protos && b.index.scopes.len() == scopes;
             if plain && declares_nothing_else {
                 let fragment = Fragment::since(&b, marks, stmt.start());
-                if !fragment.defs.is_empty() {
-                    env.declares(green);
-                }
+                env.exports(fragment.exported());
                 kept.keep(green, key, Arc::new(fragment));
             } else {
                 env.declares(green);
