@@ -4,13 +4,14 @@
 //! A `Document` never changes; [`Document::apply`] makes the next version, re-parsing only
 //! the region an edit touched (`wrl_syntax::reparse`).
 
+use std::ops::Range;
 use std::sync::{Arc, OnceLock};
 
 use wrl_scene::decode::Decoded;
 use wrl_scene::encode::{EncodeOptions, Encoded};
 use wrl_scene::stats::SceneStats;
 use wrl_scene::Diagnostic;
-use wrl_syntax::{Edit, ReparseOutcome, Tree};
+use wrl_syntax::{Edit, ReparseOutcome, TextBuffer, Tree};
 
 use crate::lines::{Encoding, LineMap, LinePos};
 use wrl_scene::names::Index;
@@ -62,10 +63,10 @@ impl Document {
         Document::from_parts(version, lines, tree, None, Arc::default())
     }
 
-    /// This version's text allocation, when no other version shares it: given to
-    /// [`Document::apply_reusing`], it saves the next version a fresh allocation (for a big
-    /// file, the page faults of a fresh allocation cost more than copying the text).
-    pub fn into_text_buffer(self) -> Option<Vec<u8>> {
+    /// This version's text buffer, when no other version shares it (see
+    /// [`Tree::into_text_buffer`]); [`Document::into_spare`] is the form
+    /// [`Document::apply_reusing`] takes.
+    pub fn into_text_buffer(self) -> Option<TextBuffer> {
         self.tree.into_text_buffer()
     }
 
@@ -216,9 +217,11 @@ impl Document {
     }
 
     /// [`Document::apply`], writing the new text into `spare` when given (see
-    /// [`Document::into_spare`]). When `spare` holds the version this one was made from, only
-    /// the bytes that the two edits changed are written (and the rest moved when the length
-    /// changed): typing at the end of a big file copies next to nothing.
+    /// [`Document::into_spare`]); a fresh allocation costs a big file more in page faults than
+    /// copying its text. When `spare` holds the version this one was made from, only the bytes
+    /// that the two edits changed are written, and for each edit whichever side of it is
+    /// shorter moved when the length changed (`TextBuffer::replace`): typing near either end
+    /// of a big file moves next to nothing, in its middle half the text.
     ///
     /// However many changes come (a burst of keystrokes the client sent before the server
     /// caught up), the text is built once and the tree re-parsed once, over the one byte range
@@ -260,22 +263,16 @@ impl Document {
         };
         let text = match (spare, self.made_from) {
             (Some(spare), Some((from, last))) if spare.holds == from => {
-                let both = compose(
-                    Some(last),
-                    edit.start,
-                    edit.old_end,
-                    edit.new_end - edit.start,
-                );
-                patched_text(spare.text, &both, &lines)
+                patched_text(spare.text, last, edit, &lines)
             }
             (spare, _) => spliced_text(
                 self.tree.text(),
                 &edit,
                 &lines,
-                spare.map(|s| s.text).unwrap_or_default(),
+                spare.map(|s| s.text.into_memory()).unwrap_or_default(),
             ),
         };
-        let (tree, how) = wrl_syntax::reparse(&self.tree, &edit, text);
+        let (tree, how) = wrl_syntax::reparse_buffer(&self.tree, &edit, text);
         if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
             // An edit inside one list: its summary is patched instead of read again.
             self.check_cache.carry_over(&self.tree, &edit, &tree);
@@ -290,7 +287,7 @@ impl Document {
 /// A retired version's text buffer, and which version's text it holds.
 #[derive(Debug)]
 pub struct Spare {
-    text: Vec<u8>,
+    text: TextBuffer,
     holds: u64,
 }
 
@@ -314,36 +311,95 @@ fn compose(edit: Option<Edit>, start: usize, end: usize, inserted: usize) -> Edi
     }
 }
 
-/// `old` turned into the new text in place: `edit` is from `old` to the new text, whose
-/// changed range `lines` holds.
-fn patched_text(mut text: Vec<u8>, edit: &Edit, lines: &LineMap) -> Vec<u8> {
-    let (old_len, tail) = (text.len(), text.len() - edit.old_end);
-    let new_len = edit.new_end + tail;
-    // The unchanged tail moves once, to where it belongs.
-    if new_len > old_len {
-        text.resize(new_len, 0);
-    }
-    text.copy_within(edit.old_end..edit.old_end + tail, edit.new_end);
-    text.truncate(new_len);
-    let mut at = edit.start;
-    for chunk in lines.rope().byte_slice(edit.start..edit.new_end).chunks() {
-        text[at..at + chunk.len()].copy_from_slice(chunk.as_bytes());
-        at += chunk.len();
+/// The spare buffer, which holds the version before last, turned into the new text in place:
+/// `last` made the previous version from it, `edit` the new one from that, and `lines` holds
+/// the new text.
+fn patched_text(mut text: TextBuffer, last: Edit, edit: Edit, lines: &LineMap) -> TextBuffer {
+    for patch in patches(last, edit).into_iter().flatten() {
+        let to = text.replace(patch.old.start, patch.old.end, patch.new.len());
+        copy_from_rope(lines, patch.new, to);
     }
     text
 }
 
-/// The new text: `old` outside `edit`, the changed range taken from `lines` (which holds the
-/// new text), written into `buffer`.
-fn spliced_text(old: &[u8], edit: &Edit, lines: &LineMap, mut buffer: Vec<u8>) -> Vec<u8> {
-    buffer.clear();
-    buffer.reserve(edit.start + (edit.new_end - edit.start) + (old.len() - edit.old_end));
-    buffer.extend_from_slice(&old[..edit.start]);
-    for chunk in lines.rope().byte_slice(edit.start..edit.new_end).chunks() {
-        buffer.extend_from_slice(chunk.as_bytes());
+/// A range of the spare's text and the range of the new text that replaces it.
+struct Patch {
+    old: Range<usize>,
+    new: Range<usize>,
+}
+
+/// `last` then `edit` as patches of the spare's text, the later place first (so the earlier
+/// one's range in the spare's text still holds when it comes). Two edits apart are two
+/// patches, each writing its own bytes only; edits that overlap or touch are composed into one.
+fn patches(last: Edit, edit: Edit) -> [Option<Patch>; 2] {
+    // Both edits meet in the previous version's text: `last` wrote its
+    // `last.start..last.new_end`, `edit` replaced its `edit.start..edit.old_end`.
+    // `moved(at, from, to)`: a place past an edit whose end the edit moved from `from` to `to`.
+    let moved = |at: usize, from: usize, to: usize| at + to - from;
+    if last.new_end < edit.start {
+        // `last` comes first: in the spare's text, `edit`'s range is where it was before
+        // `last` changed the length.
+        return [
+            Some(Patch {
+                old: moved(edit.start, last.new_end, last.old_end)
+                    ..moved(edit.old_end, last.new_end, last.old_end),
+                new: edit.start..edit.new_end,
+            }),
+            Some(Patch {
+                old: last.start..last.old_end,
+                new: last.start..last.new_end,
+            }),
+        ];
     }
-    buffer.extend_from_slice(&old[edit.old_end..]);
-    buffer
+    if edit.old_end < last.start {
+        // `edit` comes first: in the new text, `last`'s bytes are where `edit` moved them.
+        return [
+            Some(Patch {
+                old: last.start..last.old_end,
+                new: moved(last.start, edit.old_end, edit.new_end)
+                    ..moved(last.new_end, edit.old_end, edit.new_end),
+            }),
+            Some(Patch {
+                old: edit.start..edit.old_end,
+                new: edit.start..edit.new_end,
+            }),
+        ];
+    }
+    let both = compose(
+        Some(last),
+        edit.start,
+        edit.old_end,
+        edit.new_end - edit.start,
+    );
+    [
+        Some(Patch {
+            old: both.start..both.old_end,
+            new: both.start..both.new_end,
+        }),
+        None,
+    ]
+}
+
+/// Copies `range` of the new text, which `lines` holds, into `to` (as long as the range).
+fn copy_from_rope(lines: &LineMap, range: Range<usize>, to: &mut [u8]) {
+    let mut at = 0;
+    for chunk in lines.rope().byte_slice(range).chunks() {
+        to[at..at + chunk.len()].copy_from_slice(chunk.as_bytes());
+        at += chunk.len();
+    }
+}
+
+/// The new text in a buffer of its own (made in `memory`'s allocation), with fresh headroom:
+/// `old` outside `edit`, the changed range taken from `lines` (which holds the new text).
+fn spliced_text(old: &[u8], edit: &Edit, lines: &LineMap, memory: Vec<u8>) -> TextBuffer {
+    let len = old.len() - (edit.old_end - edit.start) + (edit.new_end - edit.start);
+    let mut text = TextBuffer::empty_in(memory, TextBuffer::headroom_for(len), len);
+    text.extend_from_slice(&old[..edit.start]);
+    for chunk in lines.rope().byte_slice(edit.start..edit.new_end).chunks() {
+        text.extend_from_slice(chunk.as_bytes());
+    }
+    text.extend_from_slice(&old[edit.old_end..]);
+    text
 }
 
 #[cfg(test)]
@@ -473,6 +529,76 @@ mod tests {
             fourth.tree().green(),
             wrl_syntax::parse(expected.as_bytes().to_vec()).green()
         );
+    }
+
+    /// Versions made the way the server makes them: the version before last's buffer is the
+    /// spare of the next. Each change is `(line, col, end line, end col, text)`, UTF-8
+    /// columns; every version's text is checked against `expected` and a fresh parse.
+    fn through_spares(text: &str, edits: &[(u32, u32, u32, u32, &str)], expected: &[&str]) {
+        let mut doc = Document::new(text, 1);
+        let mut retired: Option<Document> = None;
+        for (i, &(l0, c0, l1, c1, s)) in edits.iter().enumerate() {
+            let spare = retired.take().and_then(Document::into_spare);
+            let next = doc.apply_reusing(
+                &[Change {
+                    range: Some((pos(l0, c0), pos(l1, c1))),
+                    text: s.into(),
+                }],
+                i as i32 + 2,
+                Encoding::Utf8,
+                spare,
+            );
+            assert_eq!(std::str::from_utf8(next.text()).unwrap(), expected[i]);
+            assert_eq!(
+                next.tree().green(),
+                wrl_syntax::parse(expected[i].as_bytes().to_vec()).green()
+            );
+            retired = Some(std::mem::replace(&mut doc, next));
+        }
+    }
+
+    #[test]
+    fn deletions_at_the_start_through_the_spare_buffers() {
+        let text = "#VRML V2.0 utf8\nGroup { }\nShape { }\n";
+        through_spares(
+            text,
+            &[
+                (0, 0, 1, 0, ""),
+                (0, 0, 0, 2, ""),
+                (0, 0, 0, 1, ""),
+                (0, 0, 0, 0, "Gr"),
+                (0, 0, 0, 4, "DEF G Group"),
+            ],
+            &[
+                "Group { }\nShape { }\n",
+                "oup { }\nShape { }\n",
+                "up { }\nShape { }\n",
+                "Grup { }\nShape { }\n",
+                "DEF G Group { }\nShape { }\n",
+            ],
+        );
+    }
+
+    /// Insertions at the start bigger than any headroom: the spare buffers make new room, and
+    /// an edit at the end between them is applied apart from the ones at the start.
+    #[test]
+    fn insertions_at_the_start_beyond_the_headroom() {
+        let big = format!("Group {{ children [ {} ] }}\n", "Shape { } ".repeat(1000));
+        let mut text = String::from("Shape { }\n");
+        let mut edits = Vec::new();
+        let mut expected = Vec::new();
+        for round in 0..4 {
+            text.insert_str(0, &big);
+            edits.push((0, 0, 0, 0, big.as_str()));
+            expected.push(text.clone());
+            let last = text.lines().count() as u32;
+            let line = if round % 2 == 0 { "# end\n" } else { "" };
+            edits.push((last, 0, last, 0, line));
+            text.push_str(line);
+            expected.push(text.clone());
+        }
+        let expected: Vec<&str> = expected.iter().map(String::as_str).collect();
+        through_spares("Shape { }\n", &edits, &expected);
     }
 
     #[test]

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
-use wrl_syntax::{parse, reparse, Edit, ReparseOutcome, Tree};
+use wrl_syntax::{parse, reparse, reparse_buffer, Edit, ReparseOutcome, TextBuffer, Tree};
 
 fn ifs_text() -> &'static Vec<u8> {
     static TEXT: OnceLock<Vec<u8>> = OnceLock::new();
@@ -33,12 +33,17 @@ fn time_parses(text: &[u8], iters: u64) -> Duration {
 
 /// Times `reparse` alone: the new text goes in by value and is taken back out of the new tree
 /// for the next iteration, so no copy is made; dropping the tree is not timed.
-fn time_reparses(old: &Tree, edit: &Edit, new_text: &mut Option<Vec<u8>>, iters: u64) -> Duration {
+fn time_reparses(
+    old: &Tree,
+    edit: &Edit,
+    new_text: &mut Option<TextBuffer>,
+    iters: u64,
+) -> Duration {
     let mut total = Duration::ZERO;
     for _ in 0..iters {
         let text = new_text.take().expect("the text came back");
         let t = Instant::now();
-        let (tree, _) = reparse(black_box(old), black_box(edit), text);
+        let (tree, _) = reparse_buffer(black_box(old), black_box(edit), text);
         total += t.elapsed();
         *new_text = tree.into_text_buffer();
     }
@@ -75,7 +80,7 @@ fn prepare(
     old: &Tree,
     edit: support::OneChar,
     expected: ReparseOutcome,
-) -> (Edit, Option<Vec<u8>>) {
+) -> (Edit, Option<TextBuffer>) {
     let (edit, new_text) = Edit::apply(old.text(), edit.at, edit.at + 1, edit.with);
     let (tree, outcome) = reparse(old, &edit, new_text.clone());
     assert_eq!(outcome, expected, "unexpected reparse path for {edit:?}");
@@ -83,7 +88,7 @@ fn prepare(
         tree.green() == parse(new_text.clone()).green(),
         "reparse differs from a full parse for {edit:?}"
     );
-    (edit, Some(new_text))
+    (edit, Some(new_text.into()))
 }
 
 fn incremental(c: &mut Criterion) {
@@ -113,7 +118,7 @@ fn incremental(c: &mut Criterion) {
     let (edit, mut new_text) = prepare(old, support::brace_of_material(text), ReparseOutcome::Full);
     group.sample_size(10).sampling_mode(SamplingMode::Flat);
     group.throughput(Throughput::Bytes(
-        new_text.as_ref().map_or(0, Vec::len) as u64
+        new_text.as_ref().map_or(0, TextBuffer::len) as u64,
     ));
     group.bench_function("delete_brace_full_fallback", |b| {
         b.iter_custom(|iters| time_reparses(old, &edit, &mut new_text, iters))

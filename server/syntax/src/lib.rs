@@ -15,6 +15,7 @@ mod relex;
 mod reparse;
 mod reparse_statements;
 pub mod strings;
+mod text_buffer;
 mod token;
 mod tree;
 
@@ -23,7 +24,8 @@ use std::sync::Arc;
 pub use array_scan::scan_number_array;
 pub use lexer::{is_ident_first, is_ident_rest, number_len};
 pub use line_index::LineIndex;
-pub use reparse::{reparse, Edit, ReparseOutcome};
+pub use reparse::{reparse, reparse_buffer, Edit, ReparseOutcome};
+pub use text_buffer::TextBuffer;
 pub use token::{ArrayInfo, TokenKind};
 pub use tree::{
     GreenChild, GreenNode, GreenToken, NodeKind, SyntaxElement, SyntaxError, SyntaxNode,
@@ -32,9 +34,15 @@ pub use tree::{
 
 /// Parses a whole file. A `Vec` is taken over without a copy.
 pub fn parse(text: impl Into<Vec<u8>>) -> Tree {
-    let text = Arc::new(text.into());
-    let lexed = lexer::lex(&text);
-    let (children, done) = parser::Parser::new(&text, &lexed, Vec::new()).run(parser::Entry::Root);
+    parse_buffer(TextBuffer::from(text.into()))
+}
+
+/// [`parse`] of a text that may have headroom in front (see [`TextBuffer`]).
+pub fn parse_buffer(text: TextBuffer) -> Tree {
+    let text = Arc::new(text);
+    let lexed = lexer::lex(text.text());
+    let (children, done) =
+        parser::Parser::new(text.text(), &lexed, Vec::new()).run(parser::Entry::Root);
     debug_assert!(done);
     let root = GreenNode::new(NodeKind::Root, children, None);
     let unterminated = lexed

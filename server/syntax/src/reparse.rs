@@ -11,6 +11,7 @@ use std::sync::Arc;
 use crate::array_scan::{is_number_byte, scan_number_array, scan_words};
 use crate::lexer::Lexed;
 use crate::parser::{Entry, Parser};
+use crate::text_buffer::TextBuffer;
 use crate::token::{ArrayInfo, TokenKind};
 use crate::tree::{GreenChild, GreenNode, GreenToken, NodeKind, Tree};
 
@@ -74,12 +75,18 @@ pub enum ReparseOutcome {
 
 /// Reparses `old` after `edit`; `new_text` is the whole text after the edit.
 pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutcome) {
+    reparse_buffer(old, edit, TextBuffer::from(new_text))
+}
+
+/// [`reparse`] of a new text that may have headroom in front (see [`TextBuffer`]).
+pub fn reparse_buffer(old: &Tree, edit: &Edit, new_text: TextBuffer) -> (Tree, ReparseOutcome) {
     // An unclosed string anywhere may take a quote added or removed by this edit as its end.
     let quote = |b: &[u8]| b.contains(&b'"');
+    let text = new_text.text();
     let moves_quotes =
-        quote(&old.text()[edit.start..edit.old_end]) || quote(&new_text[edit.start..edit.new_end]);
+        quote(&old.text()[edit.start..edit.old_end]) || quote(&text[edit.start..edit.new_end]);
     if !(old.has_unterminated_string() && moves_quotes) {
-        if let Some((root, outcome)) = try_regions(old, edit, &new_text) {
+        if let Some((root, outcome)) = try_regions(old, edit, text) {
             // A re-parsed region never holds an unclosed string, so the flag carries over.
             return (
                 Tree::from_parts(Arc::new(new_text), root, old.has_unterminated_string()),
@@ -87,7 +94,7 @@ pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutc
             );
         }
         if let Some((root, unterminated)) =
-            crate::reparse_statements::reparse_statements(old, edit, &new_text)
+            crate::reparse_statements::reparse_statements(old, edit, text)
         {
             return (
                 Tree::from_parts(Arc::new(new_text), root, unterminated),
@@ -95,7 +102,7 @@ pub fn reparse(old: &Tree, edit: &Edit, new_text: Vec<u8>) -> (Tree, ReparseOutc
             );
         }
     }
-    (crate::parse(new_text), ReparseOutcome::Full)
+    (crate::parse_buffer(new_text), ReparseOutcome::Full)
 }
 
 /// One step of the path from the root down to the edit.

@@ -6,6 +6,7 @@
 
 use std::sync::Arc;
 
+use crate::text_buffer::TextBuffer;
 use crate::token::{ArrayInfo, TokenKind};
 
 /// What a tree node is.
@@ -97,9 +98,10 @@ impl GreenNode {
 /// A parsed file: its bytes and the tree over them.
 #[derive(Clone, Debug)]
 pub struct Tree {
-    /// A `Vec` rather than a slice: a language server gets the allocation back once no version
-    /// uses it (see [`Tree::into_text_buffer`]), and fills it with a later version's text.
-    text: Arc<Vec<u8>>,
+    /// A buffer rather than a slice: a language server gets the allocation back once no
+    /// version uses it (see [`Tree::into_text_buffer`]), and patches it into a later version's
+    /// text.
+    text: Arc<TextBuffer>,
     root: Arc<GreenNode>,
     /// Some string has no closing quote. Such a string looks ahead for any later `"`, so an
     /// edit that adds or removes one can change tokens before it (the reparser must know).
@@ -108,7 +110,7 @@ pub struct Tree {
 
 impl Tree {
     pub(crate) fn from_parts(
-        text: Arc<Vec<u8>>,
+        text: Arc<TextBuffer>,
         root: Arc<GreenNode>,
         unterminated_string: bool,
     ) -> Tree {
@@ -125,12 +127,13 @@ impl Tree {
     }
 
     pub fn text(&self) -> &[u8] {
-        &self.text
+        self.text.text()
     }
 
-    /// The text's allocation, when no clone of this tree shares it: reusing it for the next
-    /// version of a big document saves a fresh allocation's page faults on every edit.
-    pub fn into_text_buffer(self) -> Option<Vec<u8>> {
+    /// The text's buffer, when no clone of this tree shares it: reusing it for the next
+    /// version of a big document saves a fresh allocation's page faults on every edit, and
+    /// patching it (`TextBuffer::replace`) saves copying the text.
+    pub fn into_text_buffer(self) -> Option<TextBuffer> {
         Arc::try_unwrap(self.text).ok()
     }
 
@@ -142,7 +145,7 @@ impl Tree {
         SyntaxNode {
             green: &self.root,
             offset: 0,
-            text: &self.text,
+            text: self.text.text(),
         }
     }
 
