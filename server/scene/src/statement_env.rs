@@ -25,12 +25,21 @@ pub struct StatementEnv {
 }
 
 impl StatementEnv {
-    /// Before the first statement: nothing is declared yet.
-    pub fn new() -> StatementEnv {
-        StatementEnv {
+    /// Before the first statement: nothing is declared yet. `header`: what the header says
+    /// that the statements depend on (the dialect and version).
+    pub fn new(header: &str) -> StatementEnv {
+        let mut env = StatementEnv {
             hasher: Default::default(),
             pinned: Vec::new(),
-        }
+        };
+        env.exports(std::iter::once(header.to_string()));
+        env
+    }
+
+    /// Before the first statement of `tree`.
+    pub fn for_tree(tree: &wrl_syntax::Tree) -> StatementEnv {
+        let (dialect, _) = crate::header::read_header(tree);
+        StatementEnv::new(&format!("{dialect:?} {:?}", crate::header::version(tree)))
     }
 
     /// The key of everything declared so far.
@@ -61,9 +70,33 @@ impl StatementEnv {
     }
 }
 
-impl Default for StatementEnv {
-    fn default() -> Self {
-        StatementEnv::new()
+/// What a top-level statement that is not plain shows the statements after it, in words, or
+/// `None` when only its identity will do:
+/// - a ROUTE, a syntax error or the header: nothing (the header's dialect and version are in
+///   the key from the start);
+/// - a PROTO or EXTERNPROTO: the names of the PROTOs it declares, and how many DEFs, name
+///   spaces and PROTOs its body holds (they take up indices that later ones follow). What an
+///   instance reads of a declaration, its check verifies itself.
+///
+/// The counts come from the caller's `protos`, `defs` and `scopes` (the PROTOs, DEFs and name
+/// spaces inside the statement).
+pub fn shown<'p>(
+    stmt: &SyntaxNode<'_>,
+    protos: impl FnOnce() -> Vec<(&'p str, bool)>,
+    defs: impl FnOnce() -> usize,
+    scopes: impl FnOnce() -> usize,
+) -> Option<Vec<String>> {
+    match stmt.kind() {
+        NodeKind::Route | NodeKind::Error | NodeKind::Header => Some(Vec::new()),
+        NodeKind::Proto | NodeKind::ExternProto => {
+            let mut shown: Vec<String> = protos()
+                .into_iter()
+                .map(|(name, external)| format!("PROTO {name} {external}"))
+                .collect();
+            shown.push(format!("{} DEFs, {} scopes", defs(), scopes()));
+            Some(shown)
+        }
+        _ => None,
     }
 }
 

@@ -151,7 +151,10 @@ fn files_with_names() -> Vec<(String, Vec<u8>)> {
 
 /// Edits that change what names mean: DEFs, USEs, PROTOs and their instances, ROUTEs, node
 /// types, and a header that changes the dialect.
-const NAME_PIECES: [&str; 14] = [
+const NAME_PIECES: [&str; 17] = [
+    "field SFInt32 n 0 ",
+    "exposedField SFVec3f translation 0 0 0 ",
+    "PROTO Thing [ exposedField SFVec3f translation 0 0 0 ] { Transform { translation IS translation } } Thing { } ",
     "",
     "DEF ",
     "USE ",
@@ -179,7 +182,7 @@ fn cached_check_follows_names_through_edit_chains() {
         return;
     }
     let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
-        cases: 150,
+        cases: 300,
         ..ProptestConfig::default()
     });
     // Where: a random byte, or the start of a random DEF, USE or statement line; how much to

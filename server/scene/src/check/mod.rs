@@ -60,7 +60,7 @@ pub fn check_cached(tree: &Tree, cache: &CheckCache) -> Vec<Diagnostic> {
 pub fn check_cached_with_index(tree: &Tree, index: &Index, cache: &CheckCache) -> Vec<Diagnostic> {
     let _alone = cache.checking.lock().unwrap_or_else(|e| e.into_inner());
     cache.begin();
-    let mut env = StatementEnv::new();
+    let mut env = StatementEnv::for_tree(tree);
     let out = check_with(
         tree,
         index,
@@ -99,6 +99,7 @@ fn check_with<'a>(
         saw_coded: false,
         vendor_bodies: Vec::new(),
         reads: Default::default(),
+        proto_reads: Default::default(),
     };
     let root = tree.root();
     let cache = match lists {
@@ -200,6 +201,7 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         saw_coded: false,
         vendor_bodies: Vec::new(),
         reads: Default::default(),
+        proto_reads: Default::default(),
     };
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
@@ -262,16 +264,56 @@ struct Checker<'a> {
     /// The DEFs whose nodes a USE made the check read (a kept statement check holds only
     /// while they are unchanged).
     reads: std::cell::RefCell<Vec<usize>>,
+    /// The PROTOs whose instances the check met (the same, for their declarations).
+    proto_reads: std::cell::RefCell<Vec<usize>>,
 }
 
 const TOP_LEVEL: &str = "the top level of the scene";
 
-/// The node of `tree` that spans `span` exactly.
+/// The node of `tree` that spans `span` exactly (the outermost, when several do).
 fn node_at(tree: &Tree, span: (u32, u32)) -> Option<SyntaxNode<'_>> {
     tree.root()
         .ancestors_at(span.0)
         .into_iter()
-        .find(|n| n.kind() == NodeKind::Node && (n.start(), n.end()) == span)
+        .skip(1)
+        .find(|n| (n.start(), n.end()) == span)
+}
+
+/// What a top-level statement that is not plain shows later statements, when that can be
+/// said without its identity (see `statement_env::Shown`).
+fn declared(index: &Index, stmt: &SyntaxNode<'_>) -> Option<Vec<String>> {
+    let inside = |span: (u32, u32)| stmt.start() <= span.0 && span.1 <= stmt.end();
+    let defs = || {
+        let from = index.defs.partition_point(|d| d.node_span.0 < stmt.start());
+        index.defs[from..]
+            .iter()
+            .take_while(|d| d.node_span.0 < stmt.end())
+            .count()
+    };
+    let protos = || {
+        index
+            .protos
+            .iter()
+            .filter(|p| inside(p.span))
+            .map(|p| (p.name.as_str(), p.external))
+            .collect::<Vec<_>>()
+    };
+    let scopes = || index.scopes.iter().filter(|s| inside(s.span)).count();
+    crate::statement_env::shown(stmt, protos, defs, scopes)
+}
+
+/// The top-level PROTO statements of the PROTOs `read`, with their green nodes.
+fn proto_statements(
+    tree: &Tree,
+    index: &Index,
+    read: &[usize],
+) -> Vec<(usize, Arc<wrl_syntax::GreenNode>)> {
+    let mut read = read.to_vec();
+    read.sort_unstable();
+    read.dedup();
+    read.into_iter()
+        .filter_map(|p| Some((p, node_at(tree, index.protos[p].span)?.green().clone())))
+        .collect()
 }
 
 fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
@@ -335,14 +377,17 @@ impl<'a> Checker<'a> {
         let green = stmt.green();
         if !is_plain(&stmt) {
             self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
-            env.declares(green);
+            match declared(self.index, &stmt) {
+                Some(exports) => env.exports(exports.into_iter()),
+                None => env.declares(green),
+            }
             return;
         }
         let key = env.key();
         let kept = cache.statements().checks.get(green, key);
         if let Some(kept) = kept.filter(|k| self.reads_unchanged(tree, k)) {
             self.replay(tree, stmt, &kept, cache);
-            env.exports(self.exported(&kept.defs));
+            env.exports(self.exported(&stmt, &kept.defs));
             return;
         }
         let (out_from, vendor_from, protos_before) =
@@ -350,6 +395,7 @@ impl<'a> Checker<'a> {
         let saw_coded_before = std::mem::replace(&mut self.saw_coded, false);
         let lists_from = cache.lists_used();
         self.reads.borrow_mut().clear();
+        self.proto_reads.borrow_mut().clear();
         self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
         let saw_coded = self.saw_coded;
         self.saw_coded |= saw_coded_before;
@@ -368,12 +414,14 @@ impl<'a> Checker<'a> {
                     .into_iter()
                     .map(|i| (i, self.defs[&i].node.green().clone()))
                     .collect();
+                let proto_reads = proto_statements(tree, self.index, &self.proto_reads.borrow());
                 Some(StatementCheck {
                     out,
                     vendor_bodies,
                     saw_coded,
                     defs,
                     reads,
+                    proto_reads,
                     lists: cache.lists_used_since(lists_from),
                 })
             }
@@ -381,7 +429,7 @@ impl<'a> Checker<'a> {
         };
         match keep {
             Some(check) => {
-                env.exports(self.exported(&check.defs));
+                env.exports(self.exported(&stmt, &check.defs));
                 cache.statements().checks.keep(green, key, Arc::new(check));
             }
             None => env.declares(green),
@@ -390,24 +438,46 @@ impl<'a> Checker<'a> {
 
     /// Whether the DEF'd nodes a kept check read through USEs are the same nodes now.
     fn reads_unchanged(&self, tree: &'a Tree, kept: &StatementCheck) -> bool {
+        let same = |span: (u32, u32), green: &Arc<wrl_syntax::GreenNode>| {
+            node_at(tree, span).is_some_and(|n| Arc::ptr_eq(n.green(), green))
+        };
         kept.reads.iter().all(|(i, green)| {
-            self.index.defs.get(*i).is_some_and(|d| {
-                node_at(tree, d.node_span).is_some_and(|n| Arc::ptr_eq(n.green(), green))
-            })
+            self.index
+                .defs
+                .get(*i)
+                .is_some_and(|d| same(d.node_span, green))
+        }) && kept.proto_reads.iter().all(|(p, green)| {
+            self.index
+                .protos
+                .get(*p)
+                .is_some_and(|d| same(d.span, green))
         })
     }
 
-    /// What later statements see of a statement's DEFs: their names and types, in order.
-    fn exported<'d>(&'d self, defs: &'d [(usize, DefType)]) -> impl Iterator<Item = String> + 'd {
-        defs.iter().map(|(i, ty)| {
-            let name = &self.index.defs[*i].name;
-            match ty {
-                DefType::Builtin(d) => format!("{name} {}", d.name),
-                DefType::Proto(p) => format!("{name} proto {p}"),
-                DefType::Coded(c) => format!("{name} coded {c}"),
-                DefType::Unknown => format!("{name} unknown"),
-            }
-        })
+    /// What later statements see of a statement's DEFs: every DEF the index has in it (its
+    /// name, and so the indices of the DEFs after it), and the type the check gave each it
+    /// registered.
+    fn exported<'d>(
+        &'d self,
+        stmt: &SyntaxNode<'_>,
+        defs: &'d [(usize, DefType)],
+    ) -> impl Iterator<Item = String> + 'd {
+        let from = self
+            .index
+            .defs
+            .partition_point(|d| d.node_span.0 < stmt.start());
+        let end = stmt.end();
+        let named = self.index.defs[from..]
+            .iter()
+            .take_while(move |d| d.node_span.0 < end)
+            .map(|d| format!("DEF {} {}", d.name, d.type_name));
+        let typed = defs.iter().map(|(i, ty)| match ty {
+            DefType::Builtin(d) => format!("{i} {}", d.name),
+            DefType::Proto(p) => format!("{i} proto {p}"),
+            DefType::Coded(c) => format!("{i} coded {c}"),
+            DefType::Unknown => format!("{i} unknown"),
+        });
+        named.chain(typed)
     }
 
     /// What a kept statement check did, done again for the statement now at `stmt`.
@@ -545,6 +615,7 @@ impl<'a> Checker<'a> {
         self.saw_coded |= crate::coded::protos::CODED_TYPES.contains(&name.as_str());
         let indexed = self.index.node_type(tok);
         if let TypeRef::Proto(p) = indexed {
+            self.proto_reads.borrow_mut().push(p);
             if let Some(proto) = self.protos.get(&p) {
                 return NodeType::Proto(proto.clone());
             }

@@ -44,6 +44,9 @@ pub(super) struct StatementCheck {
     /// The DEF'd nodes of other statements its USEs made it read (index into `Index::defs`
     /// and the node's green node, which must be the same for the check to hold).
     pub reads: Vec<(usize, Arc<GreenNode>)>,
+    /// The PROTO declarations whose instances it met (index into `Index::protos` and the
+    /// declaration's green node).
+    pub proto_reads: Vec<(usize, Arc<GreenNode>)>,
     /// The index lists it read (their summaries must stay cached while it does).
     pub lists: Vec<usize>,
 }

@@ -6,7 +6,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use wrl_syntax::Tree;
+use wrl_syntax::{GreenNode, SyntaxNode, Tree};
 
 use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, Span, TypeRef};
 use crate::statement_env::{is_plain, Kept, StatementEnv};
@@ -16,6 +16,9 @@ struct Fragment {
     defs: Vec<DefEntry>,
     occurrences: Vec<Occurrence>,
     routes: Vec<RouteEntry>,
+    /// The PROTO declarations its node types named, with their green nodes: it holds only
+    /// while they are unchanged (an instance's fields are looked up in them).
+    proto_reads: Vec<(usize, Arc<GreenNode>)>,
 }
 
 /// The fragments of the last build, kept for the next one.
@@ -37,9 +40,15 @@ fn moved(s: Span, by: i64) -> Span {
 
 impl Fragment {
     /// What `b` added since the marks, made relative to `start`.
-    fn since(b: &Builder, marks: (usize, usize, usize), start: u32) -> Fragment {
+    fn since(
+        b: &Builder,
+        marks: (usize, usize, usize),
+        start: u32,
+        proto_reads: Vec<(usize, Arc<GreenNode>)>,
+    ) -> Fragment {
         let by = -(start as i64);
         Fragment {
+            proto_reads,
             defs: b.index.defs[marks.0..]
                 .iter()
                 .map(|d| DefEntry {
@@ -106,19 +115,57 @@ impl Fragment {
     }
 }
 
+/// The top-level node spanning `span` exactly.
+fn statement_at<'a>(root: &SyntaxNode<'a>, span: Span) -> Option<SyntaxNode<'a>> {
+    root.ancestors_at(span.0)
+        .into_iter()
+        .skip(1)
+        .find(|n| (n.start(), n.end()) == span)
+}
+
+/// The declarations of the PROTOs the statement just walked named, with their green nodes.
+fn proto_statements(root: &SyntaxNode<'_>, b: &Builder) -> Vec<(usize, Arc<GreenNode>)> {
+    let mut read = b.proto_reads.clone();
+    read.sort_unstable();
+    read.dedup();
+    read.into_iter()
+        .filter_map(|p| {
+            Some((
+                p,
+                statement_at(root, b.index.protos[p].span)?.green().clone(),
+            ))
+        })
+        .collect()
+}
+
+/// Whether the PROTO declarations a fragment depends on are the same nodes now.
+fn protos_unchanged(root: &SyntaxNode<'_>, b: &Builder, reads: &[(usize, Arc<GreenNode>)]) -> bool {
+    reads.iter().all(|(p, green)| {
+        b.index
+            .protos
+            .get(*p)
+            .and_then(|d| statement_at(root, d.span))
+            .is_some_and(|n| Arc::ptr_eq(n.green(), green))
+    })
+}
+
 impl Index {
     /// [`Index::build`], reusing what `cache` kept of the last version's statements.
     pub fn build_kept(tree: &Tree, cache: &IndexCache) -> Index {
         let mut kept = cache.fragments.lock().unwrap_or_else(|e| e.into_inner());
         kept.begin();
-        let mut env = StatementEnv::new();
+        let mut env = StatementEnv::for_tree(tree);
         let mut b = Builder::for_tree(tree);
-        for stmt in tree.root().child_nodes() {
+        let root = tree.root();
+        for stmt in root.child_nodes() {
             let green = stmt.green();
             let key = env.key();
             let plain = is_plain(&stmt);
             if plain {
-                if let Some(fragment) = kept.get(green, key) {
+                let kept = kept
+                    .get(green, key)
+                    .filter(|f| protos_unchanged(&root, &b, &f.proto_reads));
+                if let Some(fragment) = kept {
                     fragment.replay(&mut b, stmt.start());
                     env.exports(fragment.exported());
                     continue;
@@ -130,17 +177,35 @@ impl Index {
                 b.index.routes.len(),
             );
             let (protos, scopes) = (b.index.protos.len(), b.index.scopes.len());
+            b.proto_reads.clear();
             b.statement(stmt);
             // Statements come in text order, so sorting each one's occurrences sorts them all.
             b.index.occurrences[marks.1..].sort_by_key(|o| o.span);
             let declares_nothing_else =
                 b.index.protos.len() == protos && b.index.scopes.len() == scopes;
             if plain && declares_nothing_else {
-                let fragment = Fragment::since(&b, marks, stmt.start());
+                let reads = proto_statements(&root, &b);
+                let fragment = Fragment::since(&b, marks, stmt.start(), reads);
                 env.exports(fragment.exported());
                 kept.keep(green, key, Arc::new(fragment));
-            } else {
+            } else if plain {
                 env.declares(green);
+            } else {
+                let shown = crate::statement_env::shown(
+                    &stmt,
+                    || {
+                        b.index.protos[protos..]
+                            .iter()
+                            .map(|p| (p.name.as_str(), p.external))
+                            .collect()
+                    },
+                    || b.index.defs.len() - marks.0,
+                    || b.index.scopes.len() - scopes,
+                );
+                match shown {
+                    Some(shown) => env.exports(shown.into_iter()),
+                    None => env.declares(green),
+                }
             }
         }
         kept.end(env.into_pinned());

@@ -311,6 +311,8 @@ struct Builder {
     protos: Vec<(Span, HashMap<String, usize>)>,
     /// PROTOs whose body is being walked, innermost last.
     proto_stack: Vec<usize>,
+    /// The PROTOs that node types named, in order (what a kept statement depends on).
+    proto_reads: Vec<usize>,
 }
 
 impl Builder {
@@ -327,6 +329,7 @@ impl Builder {
             defs: vec![(0, HashMap::new())],
             protos: vec![(node_span(&root), HashMap::new())],
             proto_stack: Vec::new(),
+            proto_reads: Vec::new(),
         }
     }
 
@@ -381,6 +384,7 @@ impl Builder {
         let type_name = type_tok.text_lossy();
         let ty = match self.lookup_proto(&type_name) {
             Some(p) => {
+                self.proto_reads.push(p);
                 self.occur(span(&type_tok), Symbol::Proto(p), Role::Instance);
                 TypeRef::Proto(p)
             }
