@@ -6,10 +6,12 @@
 //! places, semantic tokens of the whole document and of a screenful, and resident memory with
 //! the scene open.
 //!
-//! cargo bench -p wrl-lsp --bench latency            # the 5 MB and the 50 MB scene, and the latter coded
-//! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (5M, 50M, 50M-coded)
+//! cargo bench -p wrl-lsp --bench latency            # every scene
+//! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (50K, 5M, 50M, 50M-coded,
+//!                                                   # cad-largest, animated-largest)
 //!
-//! Scenes: `wrl_scenegen::ifs_scene` of that size, with the sample scene's nodes in front of it,
+//! Scenes: `wrl_scenegen::ifs_scene` of that size (a few huge meshes), or the largest corpus
+//! file of a category (a real file's statements), with the sample scene's nodes in front of it,
 //! coded (`wrl_scene::encode::encode_selection` over the sample's span), so that there are
 //! coded nodes to hover in a document of that size. Edits use pull diagnostics (an edit, then
 //! `textDocument/diagnostic`), which a client gets without the push path's 200 ms debounce.
@@ -27,11 +29,34 @@ use std::time::{Duration, Instant};
 use serde_json::{json, Value};
 use support::{frame, pos_at, TestClient};
 
-/// The scene of `size` bytes with the sample's nodes coded, or with every node coded
+/// Where a scene's bulk comes from.
+enum Bulk {
+    /// `wrl_scenegen::ifs_scene` of about this many bytes: a few huge meshes.
+    Generated(usize),
+    /// The largest corpus file of a category: a real file's many statements.
+    LargestOf(&'static str),
+}
+
+/// The largest corpus file of `category`.
+fn largest_corpus_file(category: &str) -> Vec<u8> {
+    let dir = wrl_corpus::corpus_dir().expect("the corpus at ../shared/corpus");
+    let (_, path) = wrl_corpus::scene_paths(&dir)
+        .into_iter()
+        .filter(|(name, _)| name.starts_with(&format!("{category}/")))
+        .max_by_key(|(_, path)| std::fs::metadata(path).map_or(0, |m| m.len()))
+        .expect("a corpus file of the category");
+    eprintln!("{category}: {}", path.display());
+    wrl_corpus::read_maybe_gzip(&path).expect("a readable corpus file")
+}
+
+/// The scene with the sample's nodes coded in front of `bulk`, or with every node coded
 /// (`all_coded`: the big meshes too, so that the last coded mesh is one of them).
-fn scene(size: usize, all_coded: bool) -> String {
+fn scene(bulk: &Bulk, all_coded: bool) -> String {
     let sample = wrl_scenegen::sample_scene();
-    let big = wrl_scenegen::ifs_scene(size.saturating_sub(sample.len()), 1);
+    let big = match bulk {
+        Bulk::Generated(size) => wrl_scenegen::ifs_scene(size.saturating_sub(sample.len()), 1),
+        Bulk::LargestOf(category) => largest_corpus_file(category),
+    };
     // The big scene's header becomes a comment line after the sample.
     let mut text = sample.clone();
     text.extend_from_slice(&big);
@@ -64,6 +89,9 @@ fn random_line_start(seed: &mut u64, lines: u64) -> Value {
 /// Edits per kind of place, and keystrokes in a burst.
 const EDITS_PER_PLACE: usize = 50;
 const BURST: usize = 100;
+/// Edits after a pause longer than the server's debounce, and the pause.
+const PAUSED_EDITS: usize = 10;
+const PAUSE: Duration = Duration::from_millis(400);
 
 /// A kind of place to type at: a line and a starting column; `typing` moves the column on
 /// with each character typed (typing along), else every edit goes to the same place.
@@ -228,6 +256,37 @@ async fn run(label: &str, path: &std::path::Path) {
             times[times.len() - 1]
         );
     }
+
+    // The first keystroke after a pause: by then the server has let go of the spare text
+    // buffer it keeps while edits come, so the edit writes a fresh one.
+    let mut times = Vec::new();
+    for i in 0..PAUSED_EDITS {
+        tokio::time::sleep(PAUSE).await;
+        let p = places[0].at(EDITS_PER_PLACE + i);
+        version += 1;
+        let change = frame(
+            &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+            "textDocument": {"uri": uri, "version": version},
+            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}),
+        );
+        let t = Instant::now();
+        c.send_framed(&change).await;
+        let r = c
+            .request(
+                "textDocument/diagnostic",
+                json!({"textDocument": {"uri": uri}}),
+            )
+            .await;
+        times.push(ms(t.elapsed()));
+        assert!(r["result"]["items"].is_array(), "{r}");
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "{label}: {PAUSED_EDITS} one-character edits at random line starts, each after a {} ms pause, to diagnostics: p50 {:.2} ms, max {:.2} ms",
+        PAUSE.as_millis(),
+        quantile(&times, 0.5),
+        times[times.len() - 1]
+    );
 
     // A burst: 100 keystrokes typing at the end of the file, sent without waiting, then
     // diagnostics and a hover; measured from the last keystroke.
@@ -409,12 +468,16 @@ fn main() {
     let only: Vec<&String> = args.iter().filter(|a| !a.starts_with('-')).collect();
     // "50M-coded": the 50 MB scene with its big meshes coded too (about 12 MB of text), so
     // that the hover is on a coded mesh of millions of triangles.
-    for (label, size, all_coded) in [
+    for (label, bulk, all_coded) in [
         // What the protocol and the server's own work cost, with next to no text to move.
-        ("50K", 50_000, false),
-        ("5M", 5_000_000, false),
-        ("50M", 50_000_000, false),
-        ("50M-coded", 50_000_000, true),
+        ("50K", Bulk::Generated(50_000), false),
+        ("5M", Bulk::Generated(5_000_000), false),
+        ("50M", Bulk::Generated(50_000_000), false),
+        ("50M-coded", Bulk::Generated(50_000_000), true),
+        // Real files: a CAD export of thousands of top-level shapes, and an avatar that is
+        // one statement.
+        ("cad-largest", Bulk::LargestOf("cad"), false),
+        ("animated-largest", Bulk::LargestOf("animated"), false),
     ] {
         if !(only.is_empty() || only.iter().any(|o| *o == label)) {
             continue;
@@ -423,7 +486,7 @@ fn main() {
             "wrl-lsp-latency-{label}-{}.wrl",
             std::process::id()
         ));
-        std::fs::write(&path, scene(size, all_coded)).expect("a temporary file");
+        std::fs::write(&path, scene(&bulk, all_coded)).expect("a temporary file");
         let status = std::process::Command::new(std::env::current_exe().expect("this binary"))
             .args([
                 "--measure",

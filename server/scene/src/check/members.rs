@@ -32,6 +32,11 @@ impl Decl {
         }
     }
 
+    /// What an instance may pass in this field.
+    pub fn accepts(&self) -> NodeClasses {
+        self.accepts.get()
+    }
+
     /// Restricts what an instance may pass in this field to what an IS-bound inner field takes.
     pub fn narrow_accepts(&self, inner: NodeClasses) {
         let current = self.accepts.get();

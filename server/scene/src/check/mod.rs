@@ -38,7 +38,7 @@ use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 pub use index_lists::CheckCache;
 use index_lists::ListSource;
 pub use members::{Decl, Member, NodeType, ProtoType};
-use statement_cache::{DefType, StatementCheck};
+use statement_cache::{DefType, KeptDecl, StatementCheck};
 pub use suggest::{one_edit_apart, suggest};
 
 /// Everything `wrlc check` reports for a parsed file, sorted by position, including a
@@ -475,6 +475,13 @@ impl<'a> Checker<'a> {
             DefType::Builtin(d) => format!("{i} {}", d.name),
             DefType::Proto(p) => format!("{i} proto {p}"),
             DefType::Coded(c) => format!("{i} coded {c}"),
+            DefType::Script(decls) => {
+                let mut shown = format!("{i} Script");
+                for d in decls {
+                    shown.push_str(&format!(" {:?} {:?} {}", d.access, d.ty, d.name));
+                }
+                shown
+            }
             DefType::Unknown => format!("{i} unknown"),
         });
         named.chain(typed)
@@ -506,6 +513,9 @@ impl<'a> Checker<'a> {
                     .coded
                     .get(name)
                     .map_or(NodeType::Unknown, |p| NodeType::Proto(p.clone())),
+                DefType::Script(decls) => {
+                    NodeType::Script(Rc::new(decls.iter().map(|d| d.decl(at as i64)).collect()))
+                }
                 DefType::Unknown => NodeType::Unknown,
             };
             self.defs.insert(*i, Def { node, ty });
@@ -529,7 +539,12 @@ impl<'a> Checker<'a> {
             let ty = match &def.ty {
                 NodeType::Builtin(b) => DefType::Builtin(b),
                 NodeType::Unknown => DefType::Unknown,
-                NodeType::Script(_) => return None,
+                NodeType::Script(decls) => DefType::Script(
+                    decls
+                        .iter()
+                        .map(|d| KeptDecl::kept(d, -(stmt.start() as i64)))
+                        .collect(),
+                ),
                 NodeType::Proto(p) => {
                     if let Some((&at, _)) = self.protos.iter().find(|(_, q)| Rc::ptr_eq(p, q)) {
                         DefType::Proto(at)

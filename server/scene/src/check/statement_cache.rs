@@ -13,7 +13,9 @@ use std::sync::Arc;
 
 use wrl_syntax::{GreenNode, SyntaxError, SyntaxNode};
 
+use super::members::Decl;
 use crate::diagnostic::Diagnostic;
+use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::node_table::NodeDef;
 use crate::statement_env::Kept;
 
@@ -27,11 +29,52 @@ pub(super) enum DefType {
     Proto(usize),
     /// One of the coded node types known in every file.
     Coded(String),
+    /// A Script, with its declarations (spans relative to the statement's start).
+    Script(Vec<KeptDecl>),
     Unknown,
 }
 
 /// An undeclared vendor node's span and what it is (`Checker::vendor_bodies`).
 type VendorBody = (u32, u32, String);
+
+/// A Script declaration as a kept check holds it (`Decl` is for one check, on one thread).
+#[derive(Clone, Debug)]
+pub(super) struct KeptDecl {
+    pub name: String,
+    pub ty: Option<FieldType>,
+    pub access: Access,
+    pub span: (u32, u32),
+    pub accepts: NodeClasses,
+}
+
+impl KeptDecl {
+    /// `d`, its span moved `by` bytes.
+    pub fn kept(d: &Decl, by: i64) -> KeptDecl {
+        KeptDecl {
+            name: d.name.clone(),
+            ty: d.ty,
+            access: d.access,
+            span: moved(d.span, by),
+            accepts: d.accepts(),
+        }
+    }
+
+    /// The declaration again, its span moved `by` bytes.
+    pub fn decl(&self, by: i64) -> Decl {
+        let d = Decl::new(
+            self.name.clone(),
+            self.ty,
+            self.access,
+            moved(self.span, by),
+        );
+        d.narrow_accepts(self.accepts);
+        d
+    }
+}
+
+fn moved(s: (u32, u32), by: i64) -> (u32, u32) {
+    ((s.0 as i64 + by) as u32, (s.1 as i64 + by) as u32)
+}
 
 /// One plain statement's check, with positions relative to its start.
 #[derive(Debug)]
