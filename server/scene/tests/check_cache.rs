@@ -115,7 +115,7 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
 }
 
 #[test]
-fn the_cache_keeps_only_the_current_versions_lists() {
+fn the_cache_keeps_only_the_lists_of_live_versions() {
     let text = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] } coordIndex [ 0 1 2 -1 ] } }\n".to_vec();
     let cache = CheckCache::default();
     let tree = wrl_syntax::parse(text.clone());
@@ -124,14 +124,17 @@ fn the_cache_keeps_only_the_current_versions_lists() {
     // An index out of range is found through the cache too, with its position.
     let at = text.windows(5).position(|w| w == b"0 1 2").unwrap() + 4;
     let (e, new_text) = Edit::apply(&text, at, at + 1, b"3");
-    let tree = reparse(&tree, &e, new_text).0;
+    let next = reparse(&tree, &e, new_text).0;
+    // While the old version lives, its list may be wanted again (an edit inside it).
+    drop(tree);
+    let tree = next;
     let d = check_cached(&tree, &cache);
     assert_eq!(d.len(), 1, "{d:?}");
     assert_eq!((d[0].code, d[0].start as usize), ("index-range", at));
     assert_eq!(
         format!("{cache:?}"),
         "CheckCache(1 index lists)",
-        "the old list was dropped"
+        "the old version's list went with it"
     );
 }
 

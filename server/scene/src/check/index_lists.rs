@@ -240,12 +240,10 @@ struct Entry {
 struct Lists {
     generation: u64,
     entries: foldhash::HashMap<usize, Entry>,
-    /// The lists this check has used so far, in order (what a kept statement check read).
-    used: Vec<usize>,
 }
 
-/// Summaries of index lists kept from one check to the next. Entries not used by a check are
-/// dropped at its end, so the cache holds only the current version's lists.
+/// Summaries of index lists kept from one check to the next. Entries that neither the check
+/// used nor a live tree holds are dropped at its end.
 #[derive(Default)]
 pub struct CheckCache {
     lists: Mutex<Lists>,
@@ -286,46 +284,27 @@ impl CheckCache {
     }
 
     pub(super) fn begin(&self) {
-        let mut lists = self.lock();
-        lists.generation += 1;
-        lists.used.clear();
+        self.lock().generation += 1;
         self.statements().begin();
     }
 
     /// `pinned`: the statements the kept statement checks' keys were made from.
     pub(super) fn end(&self, pinned: Vec<Arc<GreenNode>>) {
+        // First: the statements' kept checks hold their old subtrees, lists and all.
+        self.statements().end(pinned);
         let mut lists = self.lock();
         let now = lists.generation;
-        lists.entries.retain(|_, e| e.last_used == now);
-        lists.used = Vec::new();
-        self.statements().end(pinned);
+        // A list in a statement whose kept check was used is not read, but its tree still
+        // holds it (and an edit in it will want its summary): only what no tree holds goes.
+        lists
+            .entries
+            .retain(|_, e| e.last_used == now || Arc::strong_count(&e._pinned) > 1);
     }
 
     pub(super) fn statements(
         &self,
     ) -> std::sync::MutexGuard<'_, super::statement_cache::Statements> {
         self.statements.lock().unwrap_or_else(|e| e.into_inner())
-    }
-
-    /// How many lists this check has used so far.
-    pub(super) fn lists_used(&self) -> usize {
-        self.lock().used.len()
-    }
-
-    /// The lists used since [`CheckCache::lists_used`] gave `from`.
-    pub(super) fn lists_used_since(&self, from: usize) -> Vec<usize> {
-        self.lock().used[from..].to_vec()
-    }
-
-    /// Marks lists used by this check without reading them (a kept statement check's).
-    pub(super) fn touch(&self, keys: &[usize]) {
-        let mut lists = self.lock();
-        let now = lists.generation;
-        for k in keys {
-            if let Some(e) = lists.entries.get_mut(k) {
-                e.last_used = now;
-            }
-        }
     }
 
     fn get(&self, field: &FieldView<'_>) -> Option<Arc<IndexList>> {
@@ -335,9 +314,7 @@ impl CheckCache {
             let now = lists.generation;
             if let Some(e) = lists.entries.get_mut(&key(green)) {
                 e.last_used = now;
-                let list = e.list.clone();
-                lists.used.push(key(green));
-                return list;
+                return e.list.clone();
             }
         }
         let list = IndexList::read(field).map(Arc::new);
@@ -356,7 +333,6 @@ impl CheckCache {
                 last_used: now,
             },
         );
-        lists.used.push(key(green));
     }
 
     /// Tells the cache that `new` is `old` after `edit`. When the edit stayed inside a number

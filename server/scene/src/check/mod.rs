@@ -110,9 +110,10 @@ fn check_with<'a>(
     match cache {
         Some((cache, env)) => {
             for stmt in root.child_nodes() {
-                checker.statement_kept(tree, stmt, cache, env);
+                let kept = checker
+                    .statement_kept(tree, stmt, cache, env)
+                    .unwrap_or_else(|| cache.statements().errors(&stmt));
                 let at = stmt.start();
-                let kept = cache.statements().errors(&stmt);
                 errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
                     start: e.start + at,
                     end: e.end + at,
@@ -366,14 +367,15 @@ impl<'a> Checker<'a> {
     }
 
     /// A top-level statement, its check kept from the last version when it and the statements
-    /// before it that declare something are unchanged (`statement_cache`).
+    /// before it that declare something are unchanged (`statement_cache`). Returns its syntax
+    /// errors (relative to its start) when its kept check holds them.
     fn statement_kept(
         &mut self,
         tree: &'a Tree,
         stmt: SyntaxNode<'a>,
         cache: &CheckCache,
         env: &mut StatementEnv,
-    ) {
+    ) -> Option<Arc<[wrl_syntax::SyntaxError]>> {
         let green = stmt.green();
         if !is_plain(&stmt) {
             self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
@@ -381,19 +383,18 @@ impl<'a> Checker<'a> {
                 Some(exports) => env.exports(exports.into_iter()),
                 None => env.declares(green),
             }
-            return;
+            return None;
         }
         let key = env.key();
         let kept = cache.statements().checks.get(green, key);
         if let Some(kept) = kept.filter(|k| self.reads_unchanged(tree, k)) {
-            self.replay(tree, stmt, &kept, cache);
+            self.replay(tree, stmt, &kept);
             env.exports(self.exported(&stmt, &kept.defs));
-            return;
+            return Some(kept.errors.clone());
         }
         let (out_from, vendor_from, protos_before) =
             (self.out.len(), self.vendor_bodies.len(), self.protos.len());
         let saw_coded_before = std::mem::replace(&mut self.saw_coded, false);
-        let lists_from = cache.lists_used();
         self.reads.borrow_mut().clear();
         self.proto_reads.borrow_mut().clear();
         self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
@@ -416,13 +417,13 @@ impl<'a> Checker<'a> {
                     .collect();
                 let proto_reads = proto_statements(tree, self.index, &self.proto_reads.borrow());
                 Some(StatementCheck {
+                    errors: StatementCheck::errors_of(&stmt),
                     out,
                     vendor_bodies,
                     saw_coded,
                     defs,
                     reads,
                     proto_reads,
-                    lists: cache.lists_used_since(lists_from),
                 })
             }
             _ => None,
@@ -430,9 +431,14 @@ impl<'a> Checker<'a> {
         match keep {
             Some(check) => {
                 env.exports(self.exported(&stmt, &check.defs));
+                let errors = check.errors.clone();
                 cache.statements().checks.keep(green, key, Arc::new(check));
+                Some(errors)
             }
-            None => env.declares(green),
+            None => {
+                env.declares(green);
+                None
+            }
         }
     }
 
@@ -488,13 +494,7 @@ impl<'a> Checker<'a> {
     }
 
     /// What a kept statement check did, done again for the statement now at `stmt`.
-    fn replay(
-        &mut self,
-        tree: &'a Tree,
-        stmt: SyntaxNode<'a>,
-        kept: &StatementCheck,
-        cache: &CheckCache,
-    ) {
+    fn replay(&mut self, tree: &'a Tree, stmt: SyntaxNode<'a>, kept: &StatementCheck) {
         let at = stmt.start();
         self.out.extend(kept.diagnostics_at(at));
         self.vendor_bodies.extend(kept.vendor_bodies_at(at));
@@ -520,7 +520,6 @@ impl<'a> Checker<'a> {
             };
             self.defs.insert(*i, Def { node, ty });
         }
-        cache.touch(&kept.lists);
     }
 
     /// The DEFs inside `stmt` that the check registered, with their types; `None` when one

@@ -79,6 +79,8 @@ fn moved(s: (u32, u32), by: i64) -> (u32, u32) {
 /// One plain statement's check, with positions relative to its start.
 #[derive(Debug)]
 pub(super) struct StatementCheck {
+    /// Its syntax errors.
+    pub errors: Arc<[SyntaxError]>,
     pub out: Vec<Diagnostic>,
     pub vendor_bodies: Vec<VendorBody>,
     pub saw_coded: bool,
@@ -90,8 +92,6 @@ pub(super) struct StatementCheck {
     /// The PROTO declarations whose instances it met (index into `Index::protos` and the
     /// declaration's green node).
     pub proto_reads: Vec<(usize, Arc<GreenNode>)>,
-    /// The index lists it read (their summaries must stay cached while it does).
-    pub lists: Vec<usize>,
 }
 
 /// Kept checks and syntax errors of statements.
@@ -111,6 +111,19 @@ fn shift(d: &Diagnostic, by: i64) -> Diagnostic {
 }
 
 impl StatementCheck {
+    /// The syntax errors of `stmt`, relative to its start.
+    pub fn errors_of(stmt: &SyntaxNode<'_>) -> Arc<[SyntaxError]> {
+        let start = stmt.start();
+        stmt.errors()
+            .into_iter()
+            .map(|e| SyntaxError {
+                start: e.start - start,
+                end: e.end - start,
+                message: e.message,
+            })
+            .collect()
+    }
+
     /// Its diagnostics for the statement starting at `start`.
     pub fn diagnostics_at(&self, start: u32) -> impl Iterator<Item = Diagnostic> + '_ {
         self.out.iter().map(move |d| shift(d, start as i64))
@@ -156,21 +169,13 @@ impl Statements {
         self.errors.end(Vec::new());
     }
 
-    /// The syntax errors of `stmt`, relative to its start: found once per statement.
+    /// The syntax errors of `stmt`, relative to its start: found once per statement (for the
+    /// statements whose checks are not kept; a kept check holds its own).
     pub fn errors(&mut self, stmt: &SyntaxNode<'_>) -> Arc<[SyntaxError]> {
         if let Some(kept) = self.errors.get(stmt.green(), 0) {
             return kept;
         }
-        let start = stmt.start();
-        let errors: Arc<[SyntaxError]> = stmt
-            .errors()
-            .into_iter()
-            .map(|e| SyntaxError {
-                start: e.start - start,
-                end: e.end - start,
-                message: e.message,
-            })
-            .collect();
+        let errors = StatementCheck::errors_of(stmt);
         self.errors.keep(stmt.green(), 0, errors.clone());
         errors
     }
