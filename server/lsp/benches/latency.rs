@@ -181,6 +181,32 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * q).round() as usize]
 }
 
+/// Inserts `typed` at `p` as version `version`, then pulls the diagnostics; the time between.
+async fn edit_to_diagnostics(
+    c: &mut TestClient,
+    uri: &str,
+    version: i32,
+    p: Value,
+    typed: &str,
+) -> f64 {
+    let change = frame(
+        &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
+        "textDocument": {"uri": uri, "version": version},
+        "contentChanges": [{"range": {"start": p, "end": p}, "text": typed}]}}),
+    );
+    let t = Instant::now();
+    c.send_framed(&change).await;
+    let r = c
+        .request(
+            "textDocument/diagnostic",
+            json!({"textDocument": {"uri": uri}}),
+        )
+        .await;
+    let elapsed = ms(t.elapsed());
+    assert!(r["result"]["items"].is_array(), "{r}");
+    elapsed
+}
+
 async fn run(label: &str, path: &std::path::Path) {
     let text = std::fs::read_to_string(path).expect("the scene file");
     let bytes = text.len();
@@ -229,23 +255,10 @@ async fn run(label: &str, path: &std::path::Path) {
     for place in &places {
         let mut times = Vec::new();
         for i in 0..EDITS_PER_PLACE {
-            let p = place.at(i);
             version += 1;
-            let change = frame(
-                &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
-                "textDocument": {"uri": uri, "version": version},
-                "contentChanges": [{"range": {"start": p, "end": p}, "text": place.typed(i)}]}}),
+            times.push(
+                edit_to_diagnostics(&mut c, &uri, version, place.at(i), place.typed(i)).await,
             );
-            let t = Instant::now();
-            c.send_framed(&change).await;
-            let r = c
-                .request(
-                    "textDocument/diagnostic",
-                    json!({"textDocument": {"uri": uri}}),
-                )
-                .await;
-            times.push(ms(t.elapsed()));
-            assert!(r["result"]["items"].is_array(), "{r}");
         }
         times.sort_by(f64::total_cmp);
         println!(
@@ -262,23 +275,9 @@ async fn run(label: &str, path: &std::path::Path) {
     let mut times = Vec::new();
     for i in 0..PAUSED_EDITS {
         tokio::time::sleep(PAUSE).await;
-        let p = places[0].at(EDITS_PER_PLACE + i);
         version += 1;
-        let change = frame(
-            &json!({"jsonrpc": "2.0", "method": "textDocument/didChange", "params": {
-            "textDocument": {"uri": uri, "version": version},
-            "contentChanges": [{"range": {"start": p, "end": p}, "text": " "}]}}),
-        );
-        let t = Instant::now();
-        c.send_framed(&change).await;
-        let r = c
-            .request(
-                "textDocument/diagnostic",
-                json!({"textDocument": {"uri": uri}}),
-            )
-            .await;
-        times.push(ms(t.elapsed()));
-        assert!(r["result"]["items"].is_array(), "{r}");
+        let p = places[0].at(EDITS_PER_PLACE + i);
+        times.push(edit_to_diagnostics(&mut c, &uri, version, p, " ").await);
     }
     times.sort_by(f64::total_cmp);
     println!(

@@ -3,6 +3,7 @@
 //! lists (where the cache keeps its summaries) and elsewhere.
 
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use wrl_scene::names::Index;
 use wrl_scene::{check, check_cached, CheckCache};
 use wrl_syntax::{reparse, Edit};
@@ -23,6 +24,74 @@ fn files_with_index_lists() -> Vec<(String, Vec<u8>)> {
         files.extend(std::iter::repeat_n(big, files.len() / 4 + 1));
     }
     files
+}
+
+/// A document's versions through an edit chain, each checked with the kept check and index
+/// against fresh ones.
+struct EditChain<'n> {
+    name: &'n str,
+    cache: CheckCache,
+    tree: wrl_syntax::Tree,
+}
+
+impl<'n> EditChain<'n> {
+    fn open(name: &'n str, text: &[u8]) -> Result<EditChain<'n>, TestCaseError> {
+        let chain = EditChain {
+            name,
+            cache: CheckCache::default(),
+            tree: wrl_syntax::parse(text.to_vec()),
+        };
+        prop_assert_eq!(
+            check_cached(&chain.tree, &chain.cache),
+            check(&chain.tree),
+            "{} as read",
+            name
+        );
+        Ok(chain)
+    }
+
+    /// Replaces `start..end` (clamped to the text) with `piece`, then compares.
+    fn edit(&mut self, start: usize, end: usize, piece: &str) -> Result<(), TestCaseError> {
+        let t = self.tree.text();
+        let end = end.min(t.len());
+        let (e, new_text) = Edit::apply(t, start, end, piece.as_bytes());
+        let (next, _) = reparse(&self.tree, &e, new_text);
+        // As the language server does, whatever the reparse had to redo.
+        self.cache.carry_over(&self.tree, &e, &next);
+        self.tree = next;
+        let (tree, cache, name) = (&self.tree, &self.cache, self.name);
+        prop_assert_eq!(
+            check_cached(tree, cache),
+            check(tree),
+            "{} after {:?}",
+            name,
+            e
+        );
+        prop_assert_eq!(
+            format!("{:?}", cache.index(tree)),
+            format!("{:?}", Index::build(tree)),
+            "the kept scene index of {} after {:?}",
+            name,
+            e
+        );
+        Ok(())
+    }
+}
+
+/// The offset just after an occurrence of `mark` in `text` picked by `at`, or any offset when
+/// `mark` does not occur.
+fn after_mark(text: &[u8], mark: &[u8], at: prop::sample::Index) -> usize {
+    let starts: Vec<usize> = text
+        .windows(mark.len())
+        .enumerate()
+        .filter(|(_, w)| *w == mark)
+        .map(|(i, _)| i + mark.len())
+        .collect();
+    if starts.is_empty() {
+        at.index(text.len() + 1)
+    } else {
+        starts[at.index(starts.len())]
+    }
 }
 
 /// Edits that change what the index checks see: new or removed indices, face breaks, huge and
@@ -66,48 +135,16 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
     runner
         .run(&strategy, |(file, edits)| {
             let (name, text) = &files[file];
-            let cache = CheckCache::default();
-            let mut tree = wrl_syntax::parse(text.clone());
-            prop_assert_eq!(
-                check_cached(&tree, &cache),
-                check(&tree),
-                "{} as read",
-                name
-            );
+            let mut chain = EditChain::open(name, text)?;
             for (at, near_index, del, piece) in edits {
-                let t = tree.text();
+                let t = chain.tree.text();
                 // Half the edits land just after an "Index [", inside a list the cache holds.
-                let starts: Vec<usize> = t
-                    .windows(7)
-                    .enumerate()
-                    .filter(|(_, w)| *w == b"Index [")
-                    .map(|(i, _)| i + 7)
-                    .collect();
-                let start = if near_index && !starts.is_empty() {
-                    starts[at.index(starts.len())]
+                let start = if near_index {
+                    after_mark(t, b"Index [", at)
                 } else {
                     at.index(t.len() + 1)
                 };
-                let end = (start + del).min(t.len());
-                let (e, new_text) = Edit::apply(t, start, end, PIECES[piece].as_bytes());
-                let (next, _) = reparse(&tree, &e, new_text);
-                // As the language server does, whatever the reparse had to redo.
-                cache.carry_over(&tree, &e, &next);
-                tree = next;
-                prop_assert_eq!(
-                    check_cached(&tree, &cache),
-                    check(&tree),
-                    "{} after {:?}",
-                    name,
-                    e
-                );
-                prop_assert_eq!(
-                    format!("{:?}", cache.index(&tree)),
-                    format!("{:?}", Index::build(&tree)),
-                    "the kept scene index of {} after {:?}",
-                    name,
-                    e
-                );
+                chain.edit(start, start + del, PIECES[piece])?;
             }
             Ok(())
         })
@@ -188,7 +225,7 @@ fn cached_check_follows_names_through_edit_chains() {
         cases: 300,
         ..ProptestConfig::default()
     });
-    // Where: a random byte, or the start of a random DEF, USE or statement line; how much to
+    // Where: just after a random DEF, USE, line break or PROTO, or a random byte; how much to
     // delete; what to insert.
     let edit = (
         any::<prop::sample::Index>(),
@@ -200,52 +237,16 @@ fn cached_check_follows_names_through_edit_chains() {
     runner
         .run(&strategy, |(file, edits)| {
             let (name, text) = &files[file];
-            let cache = CheckCache::default();
-            let mut tree = wrl_syntax::parse(text.clone());
-            prop_assert_eq!(
-                check_cached(&tree, &cache),
-                check(&tree),
-                "{} as read",
-                name
-            );
+            let mut chain = EditChain::open(name, text)?;
             for (at, place, del, piece) in edits {
-                let t = tree.text();
+                let t = chain.tree.text();
+                // After a DEF, a USE, a line break or a PROTO, or anywhere.
                 let marks: &[&[u8]] = &[b"DEF ", b"USE ", b"\n", b"PROTO "];
                 let start = match marks.get(place) {
-                    Some(mark) => {
-                        let starts: Vec<usize> = t
-                            .windows(mark.len())
-                            .enumerate()
-                            .filter(|(_, w)| w == mark)
-                            .map(|(i, _)| i + if *mark == b"\n" { 1 } else { 0 })
-                            .collect();
-                        if starts.is_empty() {
-                            at.index(t.len() + 1)
-                        } else {
-                            starts[at.index(starts.len())]
-                        }
-                    }
+                    Some(mark) => after_mark(t, mark, at),
                     None => at.index(t.len() + 1),
                 };
-                let end = (start + del).min(t.len());
-                let (e, new_text) = Edit::apply(t, start, end, NAME_PIECES[piece].as_bytes());
-                let (next, _) = reparse(&tree, &e, new_text);
-                cache.carry_over(&tree, &e, &next);
-                tree = next;
-                prop_assert_eq!(
-                    check_cached(&tree, &cache),
-                    check(&tree),
-                    "{} after {:?}",
-                    name,
-                    e
-                );
-                prop_assert_eq!(
-                    format!("{:?}", cache.index(&tree)),
-                    format!("{:?}", Index::build(&tree)),
-                    "the kept scene index of {} after {:?}",
-                    name,
-                    e
-                );
+                chain.edit(start, start + del, NAME_PIECES[piece])?;
             }
             Ok(())
         })
