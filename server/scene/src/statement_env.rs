@@ -108,55 +108,100 @@ pub fn is_plain(stmt: &SyntaxNode<'_>) -> bool {
 
 /// Results kept per statement, by the statement's green node and [`StatementEnv`] key, from
 /// one version of a document to the next: what a build did not use is dropped at its end.
+///
+/// A build asks for the statements in text order, and most are those of the last build in the
+/// same order, so the entries are kept in that order and looked for just after the last one
+/// found; only when that fails does a build index them by key (once).
 pub struct Kept<T: ?Sized> {
-    generation: u64,
-    entries: foldhash::HashMap<(usize, u64), KeptEntry<T>>,
+    /// The last build's entries, in the order it used or made them.
+    last: Vec<KeptEntry<T>>,
+    /// Where in `last` the next statement's entry most likely is.
+    cursor: usize,
+    /// `last` by address and key, made the first time a build's look-ahead misses.
+    by_key: Option<foldhash::HashMap<(usize, u64), usize>>,
+    /// This build's entries, in order.
+    now: Vec<KeptEntry<T>>,
     /// The statements the kept keys were made from.
     pinned: Vec<Arc<GreenNode>>,
 }
 
 struct KeptEntry<T: ?Sized> {
+    address: usize,
+    key: u64,
     _pinned: Arc<GreenNode>,
     value: Arc<T>,
-    last_used: u64,
+}
+
+impl<T: ?Sized> Clone for KeptEntry<T> {
+    fn clone(&self) -> Self {
+        KeptEntry {
+            address: self.address,
+            key: self.key,
+            _pinned: self._pinned.clone(),
+            value: self.value.clone(),
+        }
+    }
 }
 
 impl<T: ?Sized> Default for Kept<T> {
     fn default() -> Self {
         Kept {
-            generation: 0,
-            entries: Default::default(),
+            last: Vec::new(),
+            cursor: 0,
+            by_key: None,
+            now: Vec::new(),
             pinned: Vec::new(),
         }
     }
 }
 
+/// How far past the last entry found a build looks before it indexes the entries.
+const LOOK_AHEAD: usize = 8;
+
 impl<T: ?Sized> Kept<T> {
     pub fn begin(&mut self) {
-        self.generation += 1;
+        self.now.clear();
+        self.cursor = 0;
+        self.by_key = None;
     }
 
     /// Drops what this build did not use; `pinned`: the statements its keys were made from.
     pub fn end(&mut self, pinned: Vec<Arc<GreenNode>>) {
-        let now = self.generation;
-        self.entries.retain(|_, e| e.last_used == now);
+        self.last = std::mem::take(&mut self.now);
+        self.by_key = None;
         self.pinned = pinned;
     }
 
     pub fn get(&mut self, stmt: &Arc<GreenNode>, key: u64) -> Option<Arc<T>> {
-        let now = self.generation;
-        let e = self.entries.get_mut(&(address(stmt), key))?;
-        e.last_used = now;
-        Some(e.value.clone())
+        let address = address(stmt);
+        let ahead = self.cursor..self.last.len().min(self.cursor + LOOK_AHEAD);
+        let found = ahead
+            .into_iter()
+            .find(|&i| self.last[i].address == address && self.last[i].key == key)
+            .or_else(|| {
+                let last = &self.last;
+                let by_key = self.by_key.get_or_insert_with(|| {
+                    last.iter()
+                        .enumerate()
+                        .map(|(i, e)| ((e.address, e.key), i))
+                        .collect()
+                });
+                by_key.get(&(address, key)).copied()
+            })?;
+        self.cursor = found + 1;
+        let entry = self.last[found].clone();
+        let value = entry.value.clone();
+        self.now.push(entry);
+        Some(value)
     }
 
     pub fn keep(&mut self, stmt: &Arc<GreenNode>, key: u64, value: Arc<T>) {
-        let entry = KeptEntry {
+        self.now.push(KeptEntry {
+            address: address(stmt),
+            key,
             _pinned: stmt.clone(),
             value,
-            last_used: self.generation,
-        };
-        self.entries.insert((address(stmt), key), entry);
+        });
     }
 }
 

@@ -389,7 +389,7 @@ impl<'a> Checker<'a> {
         let kept = cache.statements().checks.get(green, key);
         if let Some(kept) = kept.filter(|k| self.reads_unchanged(tree, k)) {
             self.replay(tree, stmt, &kept);
-            env.exports(self.exported(&stmt, &kept.defs));
+            env.exports(kept.exports.iter().cloned());
             return Some(kept.errors.clone());
         }
         let (out_from, vendor_from, protos_before) =
@@ -417,6 +417,7 @@ impl<'a> Checker<'a> {
                     .collect();
                 let proto_reads = proto_statements(tree, self.index, &self.proto_reads.borrow());
                 Some(StatementCheck {
+                    exports: self.exported(&stmt, &defs).collect(),
                     errors: StatementCheck::errors_of(&stmt),
                     out,
                     vendor_bodies,
@@ -430,7 +431,7 @@ impl<'a> Checker<'a> {
         };
         match keep {
             Some(check) => {
-                env.exports(self.exported(&stmt, &check.defs));
+                env.exports(check.exports.iter().cloned());
                 let errors = check.errors.clone();
                 cache.statements().checks.keep(green, key, Arc::new(check));
                 Some(errors)

@@ -86,6 +86,9 @@ pub(super) struct StatementCheck {
     pub saw_coded: bool,
     /// The DEFs it registered: index into `Index::defs` and type.
     pub defs: Vec<(usize, DefType)>,
+    /// What later statements see of it (`StatementEnv::exports`): the same whenever it is
+    /// kept, since its DEFs' names come from its text and their indices from its key.
+    pub exports: Vec<String>,
     /// The DEF'd nodes of other statements its USEs made it read (index into `Index::defs`
     /// and the node's green node, which must be the same for the check to hold).
     pub reads: Vec<(usize, Arc<GreenNode>)>,
