@@ -271,13 +271,12 @@ struct Checker<'a> {
 
 const TOP_LEVEL: &str = "the top level of the scene";
 
-/// The node of `tree` that spans `span` exactly (the outermost, when several do).
-fn node_at(tree: &Tree, span: (u32, u32)) -> Option<SyntaxNode<'_>> {
+/// The node of `kind` in `tree` that spans `span` exactly (a DEF'd node, a PROTO statement).
+fn node_at(tree: &Tree, span: (u32, u32), kind: NodeKind) -> Option<SyntaxNode<'_>> {
     tree.root()
         .ancestors_at(span.0)
         .into_iter()
-        .skip(1)
-        .find(|n| (n.start(), n.end()) == span)
+        .find(|n| n.kind() == kind && (n.start(), n.end()) == span)
 }
 
 /// What a top-level statement that is not plain shows later statements, when that can be
@@ -313,7 +312,17 @@ fn proto_statements(
     read.sort_unstable();
     read.dedup();
     read.into_iter()
-        .filter_map(|p| Some((p, node_at(tree, index.protos[p].span)?.green().clone())))
+        .filter_map(|p| {
+            let kind = if index.protos[p].external {
+                NodeKind::ExternProto
+            } else {
+                NodeKind::Proto
+            };
+            Some((
+                p,
+                node_at(tree, index.protos[p].span, kind)?.green().clone(),
+            ))
+        })
         .collect()
 }
 
@@ -445,8 +454,12 @@ impl<'a> Checker<'a> {
 
     /// Whether the DEF'd nodes a kept check read through USEs are the same nodes now.
     fn reads_unchanged(&self, tree: &'a Tree, kept: &StatementCheck) -> bool {
+        // The same green node still spans the place (whatever else spans it too).
         let same = |span: (u32, u32), green: &Arc<wrl_syntax::GreenNode>| {
-            node_at(tree, span).is_some_and(|n| Arc::ptr_eq(n.green(), green))
+            tree.root()
+                .ancestors_at(span.0)
+                .into_iter()
+                .any(|n| (n.start(), n.end()) == span && Arc::ptr_eq(n.green(), green))
         };
         kept.reads.iter().all(|(i, green)| {
             self.index
@@ -501,7 +514,7 @@ impl<'a> Checker<'a> {
         self.vendor_bodies.extend(kept.vendor_bodies_at(at));
         self.saw_coded |= kept.saw_coded;
         for (i, ty) in &kept.defs {
-            let Some(node) = node_at(tree, self.index.defs[*i].node_span) else {
+            let Some(node) = node_at(tree, self.index.defs[*i].node_span, NodeKind::Node) else {
                 continue;
             };
             let ty = match ty {
