@@ -173,6 +173,17 @@ impl<T: ?Sized> Kept<T> {
     }
 
     pub fn get(&mut self, stmt: &Arc<GreenNode>, key: u64) -> Option<Arc<T>> {
+        self.get_if(stmt, key, |_| true)
+    }
+
+    /// The kept result of `stmt` under `key`, when `holds` says it still holds (a result
+    /// that does not is dropped, as if it had not been found).
+    pub fn get_if(
+        &mut self,
+        stmt: &Arc<GreenNode>,
+        key: u64,
+        holds: impl FnOnce(&T) -> bool,
+    ) -> Option<Arc<T>> {
         let address = address(stmt);
         let ahead = self.cursor..self.last.len().min(self.cursor + LOOK_AHEAD);
         let found = ahead
@@ -189,6 +200,9 @@ impl<T: ?Sized> Kept<T> {
                 by_key.get(&(address, key)).copied()
             })?;
         self.cursor = found + 1;
+        if !holds(&self.last[found].value) {
+            return None;
+        }
         let entry = self.last[found].clone();
         let value = entry.value.clone();
         self.now.push(entry);

@@ -395,8 +395,11 @@ impl<'a> Checker<'a> {
             return None;
         }
         let key = env.key();
-        let kept = cache.statements().checks.get(green, key);
-        if let Some(kept) = kept.filter(|k| self.reads_unchanged(tree, k)) {
+        let kept = cache
+            .statements()
+            .checks
+            .get_if(green, key, |k| self.reads_unchanged(tree, k));
+        if let Some(kept) = kept {
             self.replay(tree, stmt, &kept);
             env.exports(kept.exports.iter().cloned());
             return Some(kept.errors.clone());

@@ -162,9 +162,7 @@ impl Index {
             let key = env.key();
             let plain = is_plain(&stmt);
             if plain {
-                let kept = kept
-                    .get(green, key)
-                    .filter(|f| protos_unchanged(&root, &b, &f.proto_reads));
+                let kept = kept.get_if(green, key, |f| protos_unchanged(&root, &b, &f.proto_reads));
                 if let Some(fragment) = kept {
                     fragment.replay(&mut b, stmt.start());
                     env.exports(fragment.exported());
