@@ -222,3 +222,59 @@ impl<T: ?Sized> Kept<T> {
 fn address(green: &Arc<GreenNode>) -> usize {
     Arc::as_ptr(green) as usize
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Green nodes standing for statements (their addresses are what `Kept` keys by).
+    fn statements(n: usize) -> Vec<Arc<GreenNode>> {
+        (0..n)
+            .map(|_| Arc::new(GreenNode::new(NodeKind::Node, Vec::new(), None)))
+            .collect()
+    }
+
+    #[test]
+    fn results_are_found_in_order_past_insertions_and_dropped_when_unused() {
+        let old = statements(30);
+        let mut kept: Kept<usize> = Kept::default();
+        kept.begin();
+        for (i, s) in old.iter().enumerate() {
+            kept.keep(s, 7, Arc::new(i));
+        }
+        kept.end(Vec::new());
+        // The next version: 20 new statements in front (more than the look-ahead), the old
+        // ones after them, the 10th gone.
+        kept.begin();
+        for s in &statements(20) {
+            assert_eq!(kept.get(s, 7), None);
+        }
+        for (i, s) in old.iter().enumerate().filter(|(i, _)| *i != 10) {
+            assert_eq!(kept.get(s, 7).as_deref(), Some(&i), "statement {i}");
+            assert_eq!(kept.get(s, 8), None, "another key");
+        }
+        kept.end(Vec::new());
+        kept.begin();
+        assert_eq!(
+            kept.get(&old[10], 7),
+            None,
+            "not used by the last build: dropped"
+        );
+        assert_eq!(kept.get(&old[11], 7).as_deref(), Some(&11));
+    }
+
+    #[test]
+    fn a_result_that_no_longer_holds_gives_way_to_the_fresh_one() {
+        let s = statements(1).remove(0);
+        let mut kept: Kept<&str> = Kept::default();
+        kept.begin();
+        kept.keep(&s, 1, Arc::new("stale"));
+        kept.end(Vec::new());
+        kept.begin();
+        assert_eq!(kept.get_if(&s, 1, |v| *v != "stale"), None);
+        kept.keep(&s, 1, Arc::new("fresh"));
+        kept.end(Vec::new());
+        kept.begin();
+        assert_eq!(kept.get(&s, 1).as_deref(), Some(&"fresh"));
+    }
+}
