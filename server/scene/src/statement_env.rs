@@ -100,6 +100,48 @@ pub fn shown<'p>(
     }
 }
 
+/// `span` moved `by` bytes (a kept result's spans are relative to its statement's start).
+pub fn moved(span: (u32, u32), by: i64) -> (u32, u32) {
+    ((span.0 as i64 + by) as u32, (span.1 as i64 + by) as u32)
+}
+
+/// The top-level statements declaring the PROTOs `read` (indices into `protos`), each once,
+/// with their green nodes: what a kept result that met their instances depends on.
+pub fn declarations_read(
+    root: &SyntaxNode<'_>,
+    protos: &[crate::names::ProtoEntry],
+    read: &[usize],
+) -> Vec<(usize, Arc<GreenNode>)> {
+    let mut read = read.to_vec();
+    read.sort_unstable();
+    read.dedup();
+    read.into_iter()
+        .filter_map(|p| Some((p, statement_at(root, protos.get(p)?.span)?.green().clone())))
+        .collect()
+}
+
+/// Whether the declarations [`declarations_read`] gave are the very same nodes now.
+pub fn declarations_unchanged(
+    root: &SyntaxNode<'_>,
+    protos: &[crate::names::ProtoEntry],
+    reads: &[(usize, Arc<GreenNode>)],
+) -> bool {
+    reads.iter().all(|(p, green)| {
+        protos
+            .get(*p)
+            .and_then(|d| statement_at(root, d.span))
+            .is_some_and(|n| Arc::ptr_eq(n.green(), green))
+    })
+}
+
+/// The top-level statement spanning `span` exactly.
+fn statement_at<'a>(root: &SyntaxNode<'a>, span: (u32, u32)) -> Option<SyntaxNode<'a>> {
+    root.ancestors_at(span.0)
+        .into_iter()
+        .nth(1)
+        .filter(|n| (n.start(), n.end()) == span)
+}
+
 /// A node or a USE at the top level: the statements whose results are kept from one version
 /// to the next. The rest (the header, PROTOs, ROUTEs, X3D statements, errors) are read anew.
 pub fn is_plain(stmt: &SyntaxNode<'_>) -> bool {

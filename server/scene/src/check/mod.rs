@@ -302,30 +302,6 @@ fn declared(index: &Index, stmt: &SyntaxNode<'_>) -> Option<Vec<String>> {
     crate::statement_env::shown(stmt, protos, defs, scopes)
 }
 
-/// The top-level PROTO statements of the PROTOs `read`, with their green nodes.
-fn proto_statements(
-    tree: &Tree,
-    index: &Index,
-    read: &[usize],
-) -> Vec<(usize, Arc<wrl_syntax::GreenNode>)> {
-    let mut read = read.to_vec();
-    read.sort_unstable();
-    read.dedup();
-    read.into_iter()
-        .filter_map(|p| {
-            let kind = if index.protos[p].external {
-                NodeKind::ExternProto
-            } else {
-                NodeKind::Proto
-            };
-            Some((
-                p,
-                node_at(tree, index.protos[p].span, kind)?.green().clone(),
-            ))
-        })
-        .collect()
-}
-
 fn span(t: &SyntaxToken<'_>) -> (u32, u32) {
     (t.start(), t.end())
 }
@@ -427,7 +403,11 @@ impl<'a> Checker<'a> {
                     .into_iter()
                     .map(|i| (i, self.defs[&i].node.green().clone()))
                     .collect();
-                let proto_reads = proto_statements(tree, self.index, &self.proto_reads.borrow());
+                let proto_reads = crate::statement_env::declarations_read(
+                    &tree.root(),
+                    &self.index.protos,
+                    &self.proto_reads.borrow(),
+                );
                 Some(StatementCheck {
                     exports: self.exported(&stmt, &defs).collect(),
                     errors: StatementCheck::errors_of(&stmt),
@@ -455,7 +435,7 @@ impl<'a> Checker<'a> {
         }
     }
 
-    /// Whether the DEF'd nodes a kept check read through USEs are the same nodes now.
+    /// Whether the DEF'd nodes and PROTO declarations a kept check read are the same nodes now.
     fn reads_unchanged(&self, tree: &'a Tree, kept: &StatementCheck) -> bool {
         // The same green node still spans the place (whatever else spans it too).
         let same = |span: (u32, u32), green: &Arc<wrl_syntax::GreenNode>| {
@@ -469,12 +449,11 @@ impl<'a> Checker<'a> {
                 .defs
                 .get(*i)
                 .is_some_and(|d| same(d.node_span, green))
-        }) && kept.proto_reads.iter().all(|(p, green)| {
-            self.index
-                .protos
-                .get(*p)
-                .is_some_and(|d| same(d.span, green))
-        })
+        }) && crate::statement_env::declarations_unchanged(
+            &tree.root(),
+            &self.index.protos,
+            &kept.proto_reads,
+        )
     }
 
     /// What later statements see of a statement's DEFs: every DEF the index has in it (its

@@ -17,7 +17,7 @@ use super::members::Decl;
 use crate::diagnostic::Diagnostic;
 use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::node_table::NodeDef;
-use crate::statement_env::Kept;
+use crate::statement_env::{moved, Kept};
 
 /// What a DEF's node type was, in a form that outlives the check that found it (the checker's
 /// own types are reference counted within one check).
@@ -72,10 +72,6 @@ impl KeptDecl {
     }
 }
 
-fn moved(s: (u32, u32), by: i64) -> (u32, u32) {
-    ((s.0 as i64 + by) as u32, (s.1 as i64 + by) as u32)
-}
-
 /// One plain statement's check, with positions relative to its start.
 #[derive(Debug)]
 pub(super) struct StatementCheck {
@@ -108,8 +104,7 @@ pub(super) struct Statements {
 
 fn shift(d: &Diagnostic, by: i64) -> Diagnostic {
     let mut d = d.clone();
-    d.start = (d.start as i64 + by) as u32;
-    d.end = (d.end as i64 + by) as u32;
+    (d.start, d.end) = moved((d.start, d.end), by);
     d
 }
 

@@ -6,10 +6,12 @@
 
 use std::sync::{Arc, Mutex};
 
-use wrl_syntax::{GreenNode, SyntaxNode, Tree};
+use wrl_syntax::{GreenNode, Tree};
 
-use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, Span, TypeRef};
-use crate::statement_env::{is_plain, Kept, StatementEnv};
+use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, TypeRef};
+use crate::statement_env::{
+    declarations_read, declarations_unchanged, is_plain, moved, Kept, StatementEnv,
+};
 
 /// What one plain statement added to the index, with spans relative to its start.
 struct Fragment {
@@ -32,10 +34,6 @@ impl std::fmt::Debug for IndexCache {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str("IndexCache")
     }
-}
-
-fn moved(s: Span, by: i64) -> Span {
-    ((s.0 as i64 + by) as u32, (s.1 as i64 + by) as u32)
 }
 
 impl Fragment {
@@ -115,40 +113,6 @@ impl Fragment {
     }
 }
 
-/// The top-level node spanning `span` exactly.
-fn statement_at<'a>(root: &SyntaxNode<'a>, span: Span) -> Option<SyntaxNode<'a>> {
-    root.ancestors_at(span.0)
-        .into_iter()
-        .skip(1)
-        .find(|n| (n.start(), n.end()) == span)
-}
-
-/// The declarations of the PROTOs the statement just walked named, with their green nodes.
-fn proto_statements(root: &SyntaxNode<'_>, b: &Builder) -> Vec<(usize, Arc<GreenNode>)> {
-    let mut read = b.proto_reads.clone();
-    read.sort_unstable();
-    read.dedup();
-    read.into_iter()
-        .filter_map(|p| {
-            Some((
-                p,
-                statement_at(root, b.index.protos[p].span)?.green().clone(),
-            ))
-        })
-        .collect()
-}
-
-/// Whether the PROTO declarations a fragment depends on are the same nodes now.
-fn protos_unchanged(root: &SyntaxNode<'_>, b: &Builder, reads: &[(usize, Arc<GreenNode>)]) -> bool {
-    reads.iter().all(|(p, green)| {
-        b.index
-            .protos
-            .get(*p)
-            .and_then(|d| statement_at(root, d.span))
-            .is_some_and(|n| Arc::ptr_eq(n.green(), green))
-    })
-}
-
 impl Index {
     /// [`Index::build`], reusing what `cache` kept of the last version's statements.
     pub fn build_kept(tree: &Tree, cache: &IndexCache) -> Index {
@@ -162,7 +126,9 @@ impl Index {
             let key = env.key();
             let plain = is_plain(&stmt);
             if plain {
-                let kept = kept.get_if(green, key, |f| protos_unchanged(&root, &b, &f.proto_reads));
+                let kept = kept.get_if(green, key, |f| {
+                    declarations_unchanged(&root, &b.index.protos, &f.proto_reads)
+                });
                 if let Some(fragment) = kept {
                     fragment.replay(&mut b, stmt.start());
                     env.exports(fragment.exported());
@@ -182,7 +148,7 @@ impl Index {
             let declares_nothing_else =
                 b.index.protos.len() == protos && b.index.scopes.len() == scopes;
             if plain && declares_nothing_else {
-                let reads = proto_statements(&root, &b);
+                let reads = declarations_read(&root, &b.index.protos, &b.proto_reads);
                 let fragment = Fragment::since(&b, marks, stmt.start(), reads);
                 env.exports(fragment.exported());
                 kept.keep(green, key, Arc::new(fragment));
