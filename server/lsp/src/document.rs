@@ -56,11 +56,41 @@ impl Document {
         Document::from_string(text.to_string(), version)
     }
 
-    /// A document that takes over the client's text without copying it.
+    /// A document made from the client's text. The text is copied once into a buffer with
+    /// headroom, so that when this version's buffer becomes a spare (the second edit after
+    /// the open patches it), an edit near the front has room to move into.
     pub fn from_string(text: String, version: i32) -> Document {
         let lines = LineMap::new(&text);
-        let tree = wrl_syntax::parse(text.into_bytes());
+        let tree = wrl_syntax::parse_buffer(buffer_holding(text.as_bytes(), Vec::new()));
         Document::from_parts(version, lines, tree, None, Arc::default())
+    }
+
+    /// A fresh copy of this version's text, as a spare for the next version: made where no
+    /// edit waits on it (after the open), so that the first keystroke patches it instead of
+    /// writing a whole new buffer.
+    pub fn spare_copy(&self) -> Spare {
+        Spare {
+            text: buffer_holding(self.tree.text(), Vec::new()),
+            holds: self.id,
+        }
+    }
+
+    /// This version's text buffer turned into a spare holding `next`'s text, when `next` was
+    /// made from this version and no other version shares the buffer: one patch, made while
+    /// the edits pause, keeps a spare at rest, so that the first keystroke after the pause
+    /// finds one (a fresh 50 MB buffer costs about 45 ms in page faults).
+    pub fn into_spare_for(self, next: &Document) -> Option<Spare> {
+        let (from, edit) = next.made_from?;
+        if from != self.id {
+            return None;
+        }
+        let mut text = self.tree.into_text_buffer()?;
+        let to = text.replace(edit.start, edit.old_end, edit.new_end - edit.start);
+        to.copy_from_slice(&next.tree.text()[edit.start..edit.new_end]);
+        Some(Spare {
+            text,
+            holds: next.id,
+        })
     }
 
     /// This version's text buffer, when no other version shares it (see
@@ -263,6 +293,13 @@ impl Document {
             );
         };
         let text = match (spare, self.made_from) {
+            (Some(mut spare), _) if spare.holds == self.id => {
+                let to = spare
+                    .text
+                    .replace(edit.start, edit.old_end, edit.new_end - edit.start);
+                copy_from_rope(&lines, edit.start..edit.new_end, to);
+                spare.text
+            }
             (Some(spare), Some((from, last))) if spare.holds == from => {
                 patched_text(spare.text, last, edit, &lines)
             }
@@ -290,6 +327,13 @@ impl Document {
 pub struct Spare {
     text: TextBuffer,
     holds: u64,
+}
+
+impl Spare {
+    /// Whether this spare holds `doc`'s text.
+    pub fn holds(&self, doc: &Document) -> bool {
+        self.holds == doc.id
+    }
 }
 
 /// `edit` (from the old text to the current one) followed by replacing `start..end` of the
@@ -388,6 +432,13 @@ fn copy_from_rope(lines: &LineMap, range: Range<usize>, to: &mut [u8]) {
         to[at..at + chunk.len()].copy_from_slice(chunk.as_bytes());
         at += chunk.len();
     }
+}
+
+/// A buffer of its own (made in `memory`'s allocation), with fresh headroom, holding `text`.
+fn buffer_holding(text: &[u8], memory: Vec<u8>) -> TextBuffer {
+    let mut buffer = TextBuffer::empty_in(memory, TextBuffer::headroom_for(text.len()), text.len());
+    buffer.extend_from_slice(text);
+    buffer
 }
 
 /// The new text in a buffer of its own (made in `memory`'s allocation), with fresh headroom:

@@ -19,7 +19,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
-use tokio::sync::{mpsc, watch};
+use tokio::sync::{mpsc, oneshot, watch};
 use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer, LspService};
@@ -27,7 +27,7 @@ use tower_lsp_server::{Client, LanguageServer, LspService};
 use crate::commands::Command;
 use crate::convert;
 use crate::deferred_action::Deferred;
-use crate::document::{Change, Document};
+use crate::document::{Change, Document, Spare};
 use crate::document_cache::DocumentCache;
 use crate::lines::Encoding;
 use crate::open_documents::{self, Changes, DocHandle, OpenDocuments};
@@ -392,6 +392,16 @@ fn cancelled() -> Error {
     }
 }
 
+/// A copy of `doc`'s text as a spare buffer, made on a blocking thread.
+fn copy_in_background(doc: &Arc<Document>) -> oneshot::Receiver<Spare> {
+    let (send, receive) = oneshot::channel();
+    let doc = doc.clone();
+    tokio::task::spawn_blocking(move || {
+        let _ = send.send(doc.spare_copy());
+    });
+    receive
+}
+
 /// The owner of one document: applies changes in order, publishes versions and diagnostics.
 async fn own_document(
     uri: Uri,
@@ -430,15 +440,27 @@ async fn own_document(
     publish(doc.clone());
     let mut dirty = false;
     // While edits come, the version before the current one is kept: once no request uses it,
-    // its text buffer takes the next version's text. It is let go when the edits pause.
+    // its text buffer takes the next version's text. When the edits pause, that buffer is
+    // patched to the current text and kept at rest, so that the first keystroke after the
+    // pause (or after the open, from a copy made meanwhile) patches a buffer instead of
+    // writing a fresh one: one more copy of the text resident, for no page faults while the
+    // user types.
     let mut retired: Option<Arc<Document>> = None;
+    let mut at_rest: Option<Spare> = None;
+    let mut copying = Some(copy_in_background(&doc));
     loop {
         let next = if dirty {
             tokio::select! {
                 m = changes.recv() => m,
                 () = tokio::time::sleep(DEBOUNCE) => {
                     dirty = false;
-                    retired = None;
+                    at_rest = retired
+                        .take()
+                        .and_then(|d| Arc::try_unwrap(d).ok())
+                        .and_then(|d| d.into_spare_for(&doc));
+                    if at_rest.is_none() {
+                        copying = Some(copy_in_background(&doc));
+                    }
                     publish(doc.clone());
                     continue;
                 }
@@ -455,10 +477,23 @@ async fn own_document(
             version = later;
             batch.extend(more);
         }
-        let spare = retired
+        if let Some(copy) = copying.as_mut() {
+            match copy.try_recv() {
+                Ok(spare) => (at_rest, copying) = (Some(spare), None),
+                Err(oneshot::error::TryRecvError::Closed) => copying = None,
+                Err(oneshot::error::TryRecvError::Empty) => {}
+            }
+        }
+        let from_retired = retired
             .take()
             .and_then(|d| Arc::try_unwrap(d).ok())
             .and_then(Document::into_spare);
+        // The spare that holds the current text takes one patch; otherwise the retired one
+        // takes two; a spare holding neither still lends its memory.
+        let spare = match (at_rest.take(), from_retired) {
+            (Some(rest), _) if rest.holds(&doc) => Some(rest),
+            (rest, retired) => retired.or(rest),
+        };
         let next = Arc::new(doc.apply_reusing(&batch, version, enc, spare));
         retired = Some(std::mem::replace(&mut doc, next));
         versions.send_replace(doc.clone());

@@ -1,5 +1,6 @@
 //! Property test: random edits applied the way the server applies them (each version's text
-//! written into the buffer of the version before last, patched in place) give every version
+//! written into the buffer of the version before last, patched in place; after a pause, into
+//! that buffer brought up to the current text, or into a fresh copy of it) give every version
 //! exactly the expected text and the tree a fresh parse of it gives.
 
 use proptest::prelude::*;
@@ -76,25 +77,43 @@ fn random_change() -> impl Strategy<Value = RandomChange> {
     })
 }
 
-/// One version: the changes of one `didChange` (a burst when there are several), whether the
-/// spare buffer is passed on (the server lets it go when edits pause), and now and then the
-/// whole text replaced.
+/// Which spare buffer a version is written into.
+#[derive(Clone, Copy, Debug)]
+enum SpareKind {
+    /// The version before last's, patched with the last two edits (edits coming fast).
+    Retired,
+    /// The version before last's, brought up to the current text while the edits paused.
+    AfterPause,
+    /// A fresh copy of the current text (made after the open).
+    Copy,
+    /// None: a fresh buffer.
+    Fresh,
+}
+
+/// One version: the changes of one `didChange` (a burst when there are several), the spare
+/// buffer it is written into, and now and then the whole text replaced.
 #[derive(Clone, Debug)]
 struct Step {
     changes: Vec<RandomChange>,
-    keep_spare: bool,
+    spare: SpareKind,
     whole: bool,
 }
 
 fn step() -> impl Strategy<Value = Step> {
+    let spare = prop_oneof![
+        14 => Just(SpareKind::Retired),
+        3 => Just(SpareKind::AfterPause),
+        2 => Just(SpareKind::Copy),
+        1 => Just(SpareKind::Fresh),
+    ];
     (
         prop::collection::vec(random_change(), 1..5),
-        prop::bool::weighted(0.9),
+        spare,
         prop::bool::weighted(0.03),
     )
-        .prop_map(|(changes, keep_spare, whole)| Step {
+        .prop_map(|(changes, spare, whole)| Step {
             changes,
-            keep_spare,
+            spare,
             whole,
         })
 }
@@ -153,8 +172,13 @@ fn check_versions(steps: &[Step]) -> Result<(), TestCaseError> {
                 text: change.text.clone(),
             });
         }
-        let spare = retired.take().and_then(Document::into_spare);
-        let spare = spare.filter(|_| step.keep_spare);
+        let previous = retired.take();
+        let spare = match step.spare {
+            SpareKind::Retired => previous.and_then(Document::into_spare),
+            SpareKind::AfterPause => previous.and_then(|r| r.into_spare_for(&doc)),
+            SpareKind::Copy => Some(doc.spare_copy()),
+            SpareKind::Fresh => None,
+        };
         let next = doc.apply_reusing(&changes, i as i32 + 2, Encoding::Utf8, spare);
         prop_assert!(
             next.text() == expected.as_bytes(),
