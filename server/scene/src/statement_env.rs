@@ -226,7 +226,30 @@ impl<T: ?Sized> Kept<T> {
         key: u64,
         holds: impl FnOnce(&T) -> bool,
     ) -> Option<Arc<T>> {
-        let address = address(stmt);
+        let found = self.find(address(stmt), key)?;
+        if !holds(&self.last[found].value) {
+            return None;
+        }
+        let entry = self.last[found].clone();
+        let value = entry.value.clone();
+        self.now.push(entry);
+        Some(value)
+    }
+
+    /// Carries the result kept under `address` and `key` into this build without using it
+    /// (a result inside one that is used whole); whether there was one.
+    pub fn carry(&mut self, address: usize, key: u64) -> bool {
+        let Some(found) = self.find(address, key) else {
+            return false;
+        };
+        let entry = self.last[found].clone();
+        self.now.push(entry);
+        true
+    }
+
+    /// Where in `last` the entry of `address` and `key` is: just after the last one found,
+    /// most of the time.
+    fn find(&mut self, address: usize, key: u64) -> Option<usize> {
         let ahead = self.cursor..self.last.len().min(self.cursor + LOOK_AHEAD);
         let found = ahead
             .into_iter()
@@ -242,13 +265,7 @@ impl<T: ?Sized> Kept<T> {
                 by_key.get(&(address, key)).copied()
             })?;
         self.cursor = found + 1;
-        if !holds(&self.last[found].value) {
-            return None;
-        }
-        let entry = self.last[found].clone();
-        let value = entry.value.clone();
-        self.now.push(entry);
-        Some(value)
+        Some(found)
     }
 
     pub fn keep(&mut self, stmt: &Arc<GreenNode>, key: u64, value: Arc<T>) {
@@ -261,7 +278,8 @@ impl<T: ?Sized> Kept<T> {
     }
 }
 
-fn address(green: &Arc<GreenNode>) -> usize {
+/// What [`Kept`] knows a green node by.
+pub fn address(green: &Arc<GreenNode>) -> usize {
     Arc::as_ptr(green) as usize
 }
 

@@ -35,10 +35,16 @@ struct EditChain<'n> {
 }
 
 impl<'n> EditChain<'n> {
-    fn open(name: &'n str, text: &[u8]) -> Result<EditChain<'n>, TestCaseError> {
+    /// `small_nodes`: the cache keeps the checks of nodes from 64 bytes long inside
+    /// statements, so that small files exercise them (2 KB otherwise).
+    fn open(name: &'n str, text: &[u8], small_nodes: bool) -> Result<EditChain<'n>, TestCaseError> {
         let chain = EditChain {
             name,
-            cache: CheckCache::default(),
+            cache: if small_nodes {
+                CheckCache::keeping_nodes_from(64)
+            } else {
+                CheckCache::default()
+            },
             tree: wrl_syntax::parse(text.to_vec()),
         };
         prop_assert_eq!(
@@ -131,11 +137,15 @@ fn cached_check_equals_fresh_check_through_edit_chains() {
         0usize..3,
         0..PIECES.len(),
     );
-    let strategy = (0..files.len(), prop::collection::vec(edit, 1..6));
+    let strategy = (
+        0..files.len(),
+        any::<bool>(),
+        prop::collection::vec(edit, 1..6),
+    );
     runner
-        .run(&strategy, |(file, edits)| {
+        .run(&strategy, |(file, small_nodes, edits)| {
             let (name, text) = &files[file];
-            let mut chain = EditChain::open(name, text)?;
+            let mut chain = EditChain::open(name, text, small_nodes)?;
             for (at, near_index, del, piece) in edits {
                 let t = chain.tree.text();
                 // Half the edits land just after an "Index [", inside a list the cache holds.
@@ -233,11 +243,15 @@ fn cached_check_follows_names_through_edit_chains() {
         0usize..6,
         0..NAME_PIECES.len(),
     );
-    let strategy = (0..files.len(), prop::collection::vec(edit, 1..8));
+    let strategy = (
+        0..files.len(),
+        any::<bool>(),
+        prop::collection::vec(edit, 1..8),
+    );
     runner
-        .run(&strategy, |(file, edits)| {
+        .run(&strategy, |(file, small_nodes, edits)| {
             let (name, text) = &files[file];
-            let mut chain = EditChain::open(name, text)?;
+            let mut chain = EditChain::open(name, text, small_nodes)?;
             for (at, place, del, piece) in edits {
                 let t = chain.tree.text();
                 // After a DEF, a USE, a line break or a PROTO, or anywhere.
@@ -251,4 +265,82 @@ fn cached_check_follows_names_through_edit_chains() {
             Ok(())
         })
         .unwrap();
+}
+
+/// `text`, then `text` with `from` replaced by `to`, checked through one cache that keeps the
+/// check of every node (so that the node after the edit is replayed if its key allows it),
+/// against fresh checks; returns the codes of the second check.
+fn edited(text: &str, from: &str, to: &str) -> Vec<&'static str> {
+    edited_in_turn(text, &[(from, to)])
+}
+
+/// [`edited`] with several edits, one version each, the kept check and index of each version
+/// compared with fresh ones.
+fn edited_in_turn(text: &str, edits: &[(&str, &str)]) -> Vec<&'static str> {
+    let mut chain = EditChain {
+        name: "inline scene",
+        cache: CheckCache::keeping_nodes_from(1),
+        tree: wrl_syntax::parse(text.as_bytes().to_vec()),
+    };
+    assert_eq!(check_cached(&chain.tree, &chain.cache), check(&chain.tree));
+    for (from, to) in edits {
+        let now = std::str::from_utf8(chain.tree.text()).unwrap();
+        let at = now.find(from).expect("the text to replace");
+        chain.edit(at, at + from.len(), to).unwrap();
+    }
+    check(&chain.tree).into_iter().map(|d| d.code).collect()
+}
+
+#[test]
+fn a_statement_walked_with_kept_nodes_still_sees_the_protos_they_name() {
+    // The first edit walks the Group again with its first branch replayed; the second
+    // changes the interface that branch's instance names fields of.
+    let text = "#VRML V2.0 utf8\nEXTERNPROTO P [ exposedField SFFloat a exposedField SFFloat b ] \"p.wrl\"\nGroup { children [\n  Transform { children P { b 1 } }\n  Transform { translation 0 0 0 }\n] }\n";
+    edited_in_turn(
+        text,
+        &[
+            ("translation 0 0 0", "translation 0 1 0"),
+            (
+                "exposedField SFFloat a",
+                "exposedField SFFloat c exposedField SFFloat a",
+            ),
+        ],
+    );
+}
+
+/// One statement whose second branch USEs what its first DEFs: the branch is unchanged by
+/// an edit in the first, but what its USE names is not.
+const ONE_STATEMENT: &str = "#VRML V2.0 utf8\nGroup { children [\n  DEF A Transform { children Shape { geometry Box { } } }\n  Transform { children [ Shape { geometry Sphere { } } USE A ] }\n] }\n";
+
+#[test]
+fn a_kept_node_sees_a_def_before_it_in_its_statement_renamed() {
+    assert_eq!(
+        edited(ONE_STATEMENT, "DEF A", "DEF B"),
+        vec!["use-undefined"]
+    );
+}
+
+#[test]
+fn a_kept_node_sees_a_def_before_it_in_its_statement_change_type() {
+    let codes = edited(
+        ONE_STATEMENT,
+        "DEF A Transform { children Shape { geometry Box { } } }",
+        "DEF A Material { }",
+    );
+    // The Material itself cannot stand in children either; the USE of it in the second
+    // branch is the one a kept check of that branch would miss.
+    assert_eq!(codes, vec!["node-context", "node-context"]);
+}
+
+#[test]
+fn a_kept_node_sees_the_nodes_between_a_use_and_the_def_around_it() {
+    // USE A inside A is a cycle through built-in nodes, and none through a PROTO instance,
+    // which may do anything with the nodes given to it.
+    let text = "#VRML V2.0 utf8\nPROTO P [ field MFNode children [ ] ] { Group { children IS children } }\nGroup { children [\n  DEF A Transform { children [\n    Shape { }\n    Group { children [ Transform { children [ USE A ] } ] }\n  ] }\n] }\n";
+    let codes: Vec<_> = check(&wrl_syntax::parse(text.as_bytes().to_vec()))
+        .into_iter()
+        .map(|d| d.code)
+        .collect();
+    assert_eq!(codes, vec!["use-cycle"]);
+    assert_eq!(edited(text, "    Group", "    P"), Vec::<&str>::new());
 }

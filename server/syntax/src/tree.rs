@@ -81,17 +81,30 @@ pub struct GreenNode {
     /// The message of an [`NodeKind::Error`] node. It never holds positions, so a reused
     /// subtree stays correct after text before it moves.
     pub message: Option<Box<str>>,
+    /// Whether an [`NodeKind::Error`] node is in this subtree (this one included): finding
+    /// the errors of a big statement then skips the subtrees without any.
+    has_errors: bool,
 }
 
 impl GreenNode {
     pub fn new(kind: NodeKind, children: Vec<GreenChild>, message: Option<Box<str>>) -> GreenNode {
         let len = children.iter().map(GreenChild::len).sum();
+        let has_errors = kind == NodeKind::Error
+            || children
+                .iter()
+                .any(|c| matches!(c, GreenChild::Node(n) if n.has_errors));
         GreenNode {
             kind,
             len,
             children: children.into_boxed_slice(),
             message,
+            has_errors,
         }
+    }
+
+    /// Whether an error node is in this subtree, this one included.
+    pub fn has_errors(&self) -> bool {
+        self.has_errors
     }
 }
 
@@ -197,6 +210,9 @@ pub struct SyntaxError {
 }
 
 fn collect_errors(node: SyntaxNode<'_>, out: &mut Vec<SyntaxError>) {
+    if !node.green.has_errors {
+        return;
+    }
     if node.kind() == NodeKind::Error {
         out.push(SyntaxError {
             start: node.start(),

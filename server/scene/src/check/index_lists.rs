@@ -278,6 +278,17 @@ impl CheckCache {
         self.lists.lock().unwrap_or_else(|e| e.into_inner())
     }
 
+    /// A cache that keeps the checks and index fragments of nodes from `bytes` long inside
+    /// statements (2 KB otherwise): for tests, which exercise them on small files.
+    pub fn keeping_nodes_from(bytes: usize) -> CheckCache {
+        let cache = CheckCache {
+            names: crate::names::IndexCache::keeping_nodes_from(bytes as u32),
+            ..CheckCache::default()
+        };
+        cache.statements().node_min = bytes;
+        cache
+    }
+
     /// The scene index of `tree`, built from what the last version's kept.
     pub fn index(&self, tree: &Tree) -> crate::names::Index {
         crate::names::Index::build_kept(tree, &self.names)

@@ -12,6 +12,7 @@ mod extrusion;
 mod geometry;
 mod index_lists;
 mod interpolators;
+mod kept;
 mod members;
 mod proto_names;
 mod statement_cache;
@@ -22,14 +23,13 @@ mod x3d_rules;
 
 use std::collections::HashMap;
 use std::rc::Rc;
-use std::sync::Arc;
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::field_type::{Access, FieldType, NodeClasses, Origin};
 use crate::header::{read_header, Dialect};
 use crate::names::{Index, TypeRef};
 use crate::node_table::{self, NodeDef};
-use crate::statement_env::{is_plain, StatementEnv};
+use crate::statement_env::StatementEnv;
 use crate::syntax_view::{
     is_target, text_of, use_name, DeclView, FieldView, NodeView, ProtoView, RouteView, Value,
 };
@@ -38,7 +38,6 @@ use wrl_syntax::{NodeKind, SyntaxNode, SyntaxToken, Tree};
 pub use index_lists::CheckCache;
 use index_lists::ListSource;
 pub use members::{Decl, Member, NodeType, ProtoType};
-use statement_cache::{DefType, KeptDecl, StatementCheck};
 pub use suggest::{one_edit_apart, suggest};
 
 /// Everything `wrlc check` reports for a parsed file, sorted by position, including a
@@ -100,6 +99,9 @@ fn check_with<'a>(
         vendor_bodies: Vec::new(),
         reads: Default::default(),
         proto_reads: Default::default(),
+        tree,
+        node_keys: None,
+        nested: Vec::new(),
     };
     let root = tree.root();
     let cache = match lists {
@@ -111,7 +113,7 @@ fn check_with<'a>(
         Some((cache, env)) => {
             for stmt in root.child_nodes() {
                 let kept = checker
-                    .statement_kept(tree, stmt, cache, env)
+                    .statement_kept(stmt, cache, env)
                     .unwrap_or_else(|| cache.statements().errors(&stmt));
                 let at = stmt.start();
                 errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
@@ -203,6 +205,9 @@ fn coded_node_types() -> HashMap<String, Rc<ProtoType>> {
         vendor_bodies: Vec::new(),
         reads: Default::default(),
         proto_reads: Default::default(),
+        tree: &prelude,
+        node_keys: None,
+        nested: Vec::new(),
     };
     for stmt in prelude.root().child_nodes() {
         checker.statement(stmt, NodeClasses::CHILD, "the coded node declarations");
@@ -267,6 +272,12 @@ struct Checker<'a> {
     reads: std::cell::RefCell<Vec<usize>>,
     /// The PROTOs whose instances the check met (the same, for their declarations).
     proto_reads: std::cell::RefCell<Vec<usize>>,
+    tree: &'a Tree,
+    /// Inside a plain statement checked anew: what keys the kept checks of its big nodes.
+    node_keys: Option<kept::NodeKeys>,
+    /// The kept node checks used or made, in order (address and key): what a kept check
+    /// around them carries into the next version.
+    nested: Vec<(usize, u64)>,
 }
 
 const TOP_LEVEL: &str = "the top level of the scene";
@@ -349,210 +360,6 @@ impl<'a> Checker<'a> {
 
     fn error(&mut self, code: &'static str, at: (u32, u32), message: String) {
         self.out.push(Diagnostic::error(code, at.0, at.1, message));
-    }
-
-    /// A top-level statement, its check kept from the last version when it and the statements
-    /// before it that declare something are unchanged (`statement_cache`). Returns its syntax
-    /// errors (relative to its start) when its kept check holds them.
-    fn statement_kept(
-        &mut self,
-        tree: &'a Tree,
-        stmt: SyntaxNode<'a>,
-        cache: &CheckCache,
-        env: &mut StatementEnv,
-    ) -> Option<Arc<[wrl_syntax::SyntaxError]>> {
-        let green = stmt.green();
-        if !is_plain(&stmt) {
-            self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
-            match declared(self.index, &stmt) {
-                Some(exports) => env.exports(exports.into_iter()),
-                None => env.declares(green),
-            }
-            return None;
-        }
-        let key = env.key();
-        let kept = cache
-            .statements()
-            .checks
-            .get_if(green, key, |k| self.reads_unchanged(tree, k));
-        if let Some(kept) = kept {
-            self.replay(tree, stmt, &kept);
-            env.exports(kept.exports.iter().cloned());
-            return Some(kept.errors.clone());
-        }
-        let (out_from, vendor_from, protos_before) =
-            (self.out.len(), self.vendor_bodies.len(), self.protos.len());
-        let saw_coded_before = std::mem::replace(&mut self.saw_coded, false);
-        self.reads.borrow_mut().clear();
-        self.proto_reads.borrow_mut().clear();
-        self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
-        let saw_coded = self.saw_coded;
-        self.saw_coded |= saw_coded_before;
-        let defs = self.defs_of(stmt);
-        let relative = StatementCheck::relative(
-            &stmt,
-            &self.out[out_from..],
-            &self.vendor_bodies[vendor_from..],
-        );
-        let keep = match (defs, relative) {
-            (Some(defs), Some((out, vendor_bodies))) if self.protos.len() == protos_before => {
-                let mut read: Vec<usize> = self.reads.borrow().clone();
-                read.sort_unstable();
-                read.dedup();
-                let reads = read
-                    .into_iter()
-                    .map(|i| (i, self.defs[&i].node.green().clone()))
-                    .collect();
-                let proto_reads = crate::statement_env::declarations_read(
-                    &tree.root(),
-                    &self.index.protos,
-                    &self.proto_reads.borrow(),
-                );
-                Some(StatementCheck {
-                    exports: self.exported(&stmt, &defs).collect(),
-                    errors: StatementCheck::errors_of(&stmt),
-                    out,
-                    vendor_bodies,
-                    saw_coded,
-                    defs,
-                    reads,
-                    proto_reads,
-                })
-            }
-            _ => None,
-        };
-        match keep {
-            Some(check) => {
-                env.exports(check.exports.iter().cloned());
-                let errors = check.errors.clone();
-                cache.statements().checks.keep(green, key, Arc::new(check));
-                Some(errors)
-            }
-            None => {
-                env.declares(green);
-                None
-            }
-        }
-    }
-
-    /// Whether the DEF'd nodes and PROTO declarations a kept check read are the same nodes now.
-    fn reads_unchanged(&self, tree: &'a Tree, kept: &StatementCheck) -> bool {
-        // The same green node still spans the place (whatever else spans it too).
-        let same = |span: (u32, u32), green: &Arc<wrl_syntax::GreenNode>| {
-            tree.root()
-                .ancestors_at(span.0)
-                .into_iter()
-                .any(|n| (n.start(), n.end()) == span && Arc::ptr_eq(n.green(), green))
-        };
-        kept.reads.iter().all(|(i, green)| {
-            self.index
-                .defs
-                .get(*i)
-                .is_some_and(|d| same(d.node_span, green))
-        }) && crate::statement_env::declarations_unchanged(
-            &tree.root(),
-            &self.index.protos,
-            &kept.proto_reads,
-        )
-    }
-
-    /// What later statements see of a statement's DEFs: every DEF the index has in it (its
-    /// name, and so the indices of the DEFs after it), and the type the check gave each it
-    /// registered.
-    fn exported<'d>(
-        &'d self,
-        stmt: &SyntaxNode<'_>,
-        defs: &'d [(usize, DefType)],
-    ) -> impl Iterator<Item = String> + 'd {
-        let from = self
-            .index
-            .defs
-            .partition_point(|d| d.node_span.0 < stmt.start());
-        let end = stmt.end();
-        let named = self.index.defs[from..]
-            .iter()
-            .take_while(move |d| d.node_span.0 < end)
-            .map(|d| format!("DEF {} {}", d.name, d.type_name));
-        let typed = defs.iter().map(|(i, ty)| match ty {
-            DefType::Builtin(d) => format!("{i} {}", d.name),
-            DefType::Proto(p) => format!("{i} proto {p}"),
-            DefType::Coded(c) => format!("{i} coded {c}"),
-            DefType::Script(decls) => {
-                let mut shown = format!("{i} Script");
-                for d in decls {
-                    shown.push_str(&format!(" {:?} {:?} {}", d.access, d.ty, d.name));
-                }
-                shown
-            }
-            DefType::Unknown => format!("{i} unknown"),
-        });
-        named.chain(typed)
-    }
-
-    /// What a kept statement check did, done again for the statement now at `stmt`.
-    fn replay(&mut self, tree: &'a Tree, stmt: SyntaxNode<'a>, kept: &StatementCheck) {
-        let at = stmt.start();
-        self.out.extend(kept.diagnostics_at(at));
-        self.vendor_bodies.extend(kept.vendor_bodies_at(at));
-        self.saw_coded |= kept.saw_coded;
-        for (i, ty) in &kept.defs {
-            let Some(node) = node_at(tree, self.index.defs[*i].node_span, NodeKind::Node) else {
-                continue;
-            };
-            let ty = match ty {
-                DefType::Builtin(d) => NodeType::Builtin(d),
-                DefType::Proto(p) => self
-                    .protos
-                    .get(p)
-                    .map_or(NodeType::Unknown, |p| NodeType::Proto(p.clone())),
-                DefType::Coded(name) => self
-                    .coded
-                    .get(name)
-                    .map_or(NodeType::Unknown, |p| NodeType::Proto(p.clone())),
-                DefType::Script(decls) => {
-                    NodeType::Script(Rc::new(decls.iter().map(|d| d.decl(at as i64)).collect()))
-                }
-                DefType::Unknown => NodeType::Unknown,
-            };
-            self.defs.insert(*i, Def { node, ty });
-        }
-    }
-
-    /// The DEFs inside `stmt` that the check registered, with their types; `None` when one
-    /// has a type that cannot be kept (a Script's, made from its own declarations).
-    fn defs_of(&self, stmt: SyntaxNode<'a>) -> Option<Vec<(usize, DefType)>> {
-        let defs = &self.index.defs;
-        let from = defs.partition_point(|d| d.node_span.0 < stmt.start());
-        let mut out = Vec::new();
-        for (i, d) in defs.iter().enumerate().skip(from) {
-            if d.node_span.0 >= stmt.end() {
-                break;
-            }
-            let Some(def) = self.defs.get(&i) else {
-                continue;
-            };
-            let ty = match &def.ty {
-                NodeType::Builtin(b) => DefType::Builtin(b),
-                NodeType::Unknown => DefType::Unknown,
-                NodeType::Script(decls) => DefType::Script(
-                    decls
-                        .iter()
-                        .map(|d| KeptDecl::kept(d, -(stmt.start() as i64)))
-                        .collect(),
-                ),
-                NodeType::Proto(p) => {
-                    if let Some((&at, _)) = self.protos.iter().find(|(_, q)| Rc::ptr_eq(p, q)) {
-                        DefType::Proto(at)
-                    } else if self.coded.get(&p.name).is_some_and(|q| Rc::ptr_eq(p, q)) {
-                        DefType::Coded(p.name.clone())
-                    } else {
-                        return None;
-                    }
-                }
-            };
-            out.push((i, ty));
-        }
-        Some(out)
     }
 
     fn statement(&mut self, stmt: SyntaxNode<'a>, accepts: NodeClasses, place: &str) {
@@ -700,7 +507,7 @@ impl<'a> Checker<'a> {
     }
 
     /// Checks a node and everything in it; returns its type.
-    fn node(&mut self, n: SyntaxNode<'a>, accepts: NodeClasses, place: &str) -> NodeType {
+    fn node_checked(&mut self, n: SyntaxNode<'a>, accepts: NodeClasses, place: &str) -> NodeType {
         let view = NodeView(n);
         let Some(type_tok) = view.type_name() else {
             return NodeType::Unknown;
@@ -1104,6 +911,14 @@ impl<'a> Checker<'a> {
             .map(|i| self.defs.get(&i).cloned());
         match found {
             Some(Some(def)) => {
+                if def.node.start() <= u.start() && u.end() <= def.node.end() {
+                    // A USE inside the node it names: whether that is a cycle depends on
+                    // the nodes between the two, which a kept check inside holds only while
+                    // they are unchanged.
+                    if let Some(i) = self.index.def_at(name_tok.start()) {
+                        self.reads.borrow_mut().push(i);
+                    }
+                }
                 self.check_context(&def.ty, span(&name_tok), accepts, place);
                 self.out
                     .extend(use_cycle::self_use(def.node, u, self.index));

@@ -72,40 +72,92 @@ impl KeptDecl {
     }
 }
 
-/// One plain statement's check, with positions relative to its start.
+/// What checking a statement or a node did, with positions relative to its start: what a
+/// kept check replays.
 #[derive(Debug)]
-pub(super) struct StatementCheck {
-    /// Its syntax errors.
-    pub errors: Arc<[SyntaxError]>,
+pub(super) struct Effects {
     pub out: Vec<Diagnostic>,
     pub vendor_bodies: Vec<VendorBody>,
     pub saw_coded: bool,
     /// The DEFs it registered: index into `Index::defs` and type.
     pub defs: Vec<(usize, DefType)>,
-    /// What later statements see of it (`StatementEnv::exports`): the same whenever it is
-    /// kept, since its DEFs' names come from its text and their indices from its key.
-    pub exports: Vec<String>,
-    /// The DEF'd nodes of other statements its USEs made it read (index into `Index::defs`
-    /// and the node's green node, which must be the same for the check to hold).
+    /// The DEF'd nodes outside it that its USEs made it read (index into `Index::defs` and the
+    /// node's green node, which must be the same for the check to hold).
     pub reads: Vec<(usize, Arc<GreenNode>)>,
     /// The PROTO declarations whose instances it met (index into `Index::protos` and the
     /// declaration's green node).
     pub proto_reads: Vec<(usize, Arc<GreenNode>)>,
+    /// The kept checks of nodes inside it (address and key in [`Statements::nodes`]): carried
+    /// into the next version with it, though not looked up while it is kept.
+    pub nested: Vec<(usize, u64)>,
 }
 
+/// One plain statement's check, with positions relative to its start.
+#[derive(Debug)]
+pub(super) struct StatementCheck {
+    /// Its syntax errors.
+    pub errors: Arc<[SyntaxError]>,
+    /// What later statements see of it (`StatementEnv::exports`): the same whenever it is
+    /// kept, since its DEFs' names come from its text and their indices from its key.
+    pub exports: Vec<String>,
+    pub done: Effects,
+}
+
+/// The check of a big node inside a statement that is checked again (an edit elsewhere in the
+/// statement): an avatar or a world written as one top-level Transform is then checked one
+/// branch at a time, not whole at every keystroke.
+#[derive(Debug)]
+pub(super) struct NodeCheck {
+    /// The type `Checker::node` gives it.
+    pub ty: DefType,
+    pub done: Effects,
+}
+
+/// The smallest node, in bytes, whose check is kept on its own inside a statement: below it,
+/// checking again costs less than the key.
+const NODE_MIN: usize = 2048;
+
 /// Kept checks and syntax errors of statements.
-#[derive(Default)]
 pub(super) struct Statements {
     pub checks: Kept<StatementCheck>,
+    /// Kept checks of big nodes inside statements, under keys that fold the statement's key
+    /// and the DEFs before the node (`Checker::node_key`).
+    pub nodes: Kept<NodeCheck>,
+    /// The smallest node kept in `nodes` ([`NODE_MIN`] but in tests).
+    pub node_min: usize,
     /// Relative to each statement's start; a pure function of the statement's text, so kept
     /// under the key 0 whatever comes before it.
     errors: Kept<[SyntaxError]>,
+}
+
+impl Default for Statements {
+    fn default() -> Statements {
+        Statements {
+            checks: Kept::default(),
+            nodes: Kept::default(),
+            node_min: NODE_MIN,
+            errors: Kept::default(),
+        }
+    }
 }
 
 fn shift(d: &Diagnostic, by: i64) -> Diagnostic {
     let mut d = d.clone();
     (d.start, d.end) = moved((d.start, d.end), by);
     d
+}
+
+impl Effects {
+    /// Its diagnostics for the statement or node starting at `start`.
+    pub fn diagnostics_at(&self, start: u32) -> impl Iterator<Item = Diagnostic> + '_ {
+        self.out.iter().map(move |d| shift(d, start as i64))
+    }
+
+    pub fn vendor_bodies_at(&self, start: u32) -> impl Iterator<Item = VendorBody> + '_ {
+        self.vendor_bodies
+            .iter()
+            .map(move |(s, e, what)| (s + start, e + start, what.clone()))
+    }
 }
 
 impl StatementCheck {
@@ -122,19 +174,9 @@ impl StatementCheck {
             .collect()
     }
 
-    /// Its diagnostics for the statement starting at `start`.
-    pub fn diagnostics_at(&self, start: u32) -> impl Iterator<Item = Diagnostic> + '_ {
-        self.out.iter().map(move |d| shift(d, start as i64))
-    }
-
-    pub fn vendor_bodies_at(&self, start: u32) -> impl Iterator<Item = VendorBody> + '_ {
-        self.vendor_bodies
-            .iter()
-            .map(move |(s, e, what)| (s + start, e + start, what.clone()))
-    }
-
-    /// `out` and `vendor_bodies` as the check of `stmt` wrote them, kept relative to its
-    /// start; `None` when one lies outside the statement (it could not be shifted with it).
+    /// `out` and `vendor_bodies` as the check of `stmt` (a statement or a node) wrote them,
+    /// kept relative to its start; `None` when one lies outside it (it could not be shifted
+    /// with it).
     pub fn relative(
         stmt: &SyntaxNode<'_>,
         out: &[Diagnostic],
@@ -159,11 +201,14 @@ impl StatementCheck {
 impl Statements {
     pub fn begin(&mut self) {
         self.checks.begin();
+        self.nodes.begin();
         self.errors.begin();
     }
 
     pub fn end(&mut self, pinned: Vec<Arc<GreenNode>>) {
         self.checks.end(pinned);
+        // The nodes' keys fold their statements' keys, whose statements `checks` pins.
+        self.nodes.end(Vec::new());
         self.errors.end(Vec::new());
     }
 

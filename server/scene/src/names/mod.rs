@@ -313,6 +313,8 @@ struct Builder {
     proto_stack: Vec<usize>,
     /// The PROTOs that node types named, in order (what a kept statement depends on).
     proto_reads: Vec<usize>,
+    /// While a kept index is built: the kept fragments of big nodes (`kept`).
+    nodes: Option<Box<kept::NodeFragments>>,
 }
 
 impl Builder {
@@ -330,6 +332,7 @@ impl Builder {
             protos: vec![(node_span(&root), HashMap::new())],
             proto_stack: Vec::new(),
             proto_reads: Vec::new(),
+            nodes: None,
         }
     }
 
@@ -375,7 +378,7 @@ impl Builder {
         }
     }
 
-    fn node(&mut self, n: SyntaxNode<'_>) -> TypeRef {
+    fn node_walked(&mut self, n: SyntaxNode<'_>) -> TypeRef {
         let view = NodeView(n);
         let Some(type_tok) = view.type_name() else {
             return TypeRef::Unknown;
@@ -552,6 +555,10 @@ impl Builder {
     }
 
     fn proto(&mut self, p: SyntaxNode<'_>, external: bool) {
+        if let Some(nodes) = self.nodes.as_mut() {
+            // A PROTO inside a statement changes what type names after it name.
+            nodes.declared();
+        }
         let view = ProtoView(p);
         let Some(name_tok) = view.name() else { return };
         let i = self.index.protos.len();
