@@ -15,7 +15,7 @@ use std::sync::Arc;
 use wrl_syntax::{NodeKind, SyntaxNode};
 
 use super::statement_cache::{DefType, Effects, KeptDecl, NodeCheck, StatementCheck};
-use super::{declared, node_at, Checker, Def, ListSource, NodeClasses, NodeType, TOP_LEVEL};
+use super::{declared, Checker, Def, ListSource, NodeClasses, NodeType, TOP_LEVEL};
 use crate::statement_env::{address, is_plain, StatementEnv};
 use crate::CheckCache;
 
@@ -65,7 +65,7 @@ impl<'a> Checker<'a> {
             .checks
             .get_if(green, key, |k| self.reads_unchanged(&k.done));
         if let Some(kept) = kept {
-            self.replay(stmt.start(), &kept.done, cache);
+            self.replay(stmt, &kept.done, cache);
             env.exports(kept.exports.iter().cloned());
             return Some(kept.errors.clone());
         }
@@ -135,7 +135,7 @@ impl<'a> Checker<'a> {
             .nodes
             .get_if(green, key, |k| self.reads_unchanged(&k.done));
         if let Some(kept) = kept {
-            self.replay(n.start(), &kept.done, cache);
+            self.replay(n, &kept.done, cache);
             self.nested.push((address(green), key));
             return self.live_type(&kept.ty, n.start());
         }
@@ -316,15 +316,20 @@ impl<'a> Checker<'a> {
 
     /// What a kept check did, done again for the statement or node now starting at `at`; the
     /// kept checks inside it are carried along.
-    fn replay(&mut self, at: u32, kept: &Effects, cache: &CheckCache) {
+    fn replay(&mut self, n: SyntaxNode<'a>, kept: &Effects, cache: &CheckCache) {
+        let at = n.start();
         self.out.extend(kept.diagnostics_at(at));
         self.vendor_bodies.extend(kept.vendor_bodies_at(at));
         self.saw_coded |= kept.saw_coded;
-        for (i, ty) in &kept.defs {
-            let Some(node) = node_at(self.tree, self.index.defs[*i].node_span, NodeKind::Node)
-            else {
-                continue;
-            };
+        let spans: Vec<(u32, u32)> = kept
+            .defs
+            .iter()
+            .map(|(i, _)| self.index.defs[*i].node_span)
+            .collect();
+        let mut nodes = Vec::with_capacity(spans.len());
+        nodes_spanning(n, &spans, &mut nodes);
+        for ((i, ty), node) in kept.defs.iter().zip(nodes) {
+            let Some(node) = node else { continue };
             let ty = self.live_type(ty, at);
             self.defs.insert(*i, Def { node, ty });
         }
@@ -402,5 +407,32 @@ impl<'a> Checker<'a> {
             out.push((i, self.kept_type(&def.ty, n.start())?));
         }
         Some(out)
+    }
+}
+
+/// The nodes inside `n` (itself included) that span each of `spans`, which are in text order:
+/// found in one walk down the branches that hold them, where looking each up from the root
+/// would walk the statement once per DEF.
+fn nodes_spanning<'a>(
+    n: SyntaxNode<'a>,
+    spans: &[(u32, u32)],
+    found: &mut Vec<Option<SyntaxNode<'a>>>,
+) {
+    let Some(&next) = spans.get(found.len()) else {
+        return;
+    };
+    if (n.start(), n.end()) == next && n.kind() == NodeKind::Node {
+        found.push(Some(n));
+    }
+    for child in n.child_nodes() {
+        // A span no node has (it cannot happen for a DEF of the index) is not found.
+        while spans.get(found.len()).is_some_and(|s| s.0 < child.start()) {
+            found.push(None);
+        }
+        match spans.get(found.len()) {
+            None => return,
+            Some(s) if s.0 < child.end() => nodes_spanning(child, spans, found),
+            Some(_) => {}
+        }
     }
 }

@@ -282,14 +282,6 @@ struct Checker<'a> {
 
 const TOP_LEVEL: &str = "the top level of the scene";
 
-/// The node of `kind` in `tree` that spans `span` exactly (a DEF'd node, a PROTO statement).
-fn node_at(tree: &Tree, span: (u32, u32), kind: NodeKind) -> Option<SyntaxNode<'_>> {
-    tree.root()
-        .ancestors_at(span.0)
-        .into_iter()
-        .find(|n| n.kind() == kind && (n.start(), n.end()) == span)
-}
-
 /// What a top-level statement that is not plain shows later statements, when that can be
 /// said without its identity (see `statement_env::Shown`).
 fn declared(index: &Index, stmt: &SyntaxNode<'_>) -> Option<Vec<String>> {
