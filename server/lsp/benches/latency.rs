@@ -18,8 +18,8 @@
 //!
 //! Each scene is written to a temporary file and measured in a child process of this binary,
 //! so that resident memory is the server's (with the client's small state), not what making
-//! the scene left behind. Memory is read after the edits have paused for a second, when the
-//! server has let go of the spare text buffer it keeps while edits come.
+//! the scene left behind. Memory is read after the edits have paused for a second, with the
+//! spare text buffer the server keeps at rest.
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -270,8 +270,8 @@ async fn run(label: &str, path: &std::path::Path) {
         );
     }
 
-    // The first keystroke after a pause: by then the server has let go of the spare text
-    // buffer it keeps while edits come, so the edit writes a fresh one.
+    // The first keystroke after a pause: the server has brought its spare text buffer up to
+    // the current text meanwhile, and the caches are cold.
     let mut times = Vec::new();
     for i in 0..PAUSED_EDITS {
         tokio::time::sleep(PAUSE).await;
