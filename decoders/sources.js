@@ -28,6 +28,12 @@ function interpolatorFiles(version3) {
   return ['shared-script.js', 'numbers.js'].concat(core, ['interpolators.js', 'interp-script.js']);
 }
 
+// The CodedPointSet: version 3 only, so one Script, with the range decoder and the vector
+// sections of the version 3 interpolators (interp-data.js).
+function pointFiles() {
+  return ['shared-script.js', 'numbers.js', 'entropy.js', 'keys.js', 'interp-data.js', 'points.js', 'points-script.js'];
+}
+
 // The Scripts, by the name of their dist/ file: the coded type each decodes and its files.
 var SCRIPTS = {
   CodedIndexedFaceSet: { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, false) },
@@ -36,6 +42,7 @@ var SCRIPTS = {
   'CodedIndexedFaceSet-v3': { type: 'CodedIndexedFaceSet', files: meshFiles.bind(null, true) },
   'CodedPositionInterpolator-v3': { type: 'CodedPositionInterpolator', files: interpolatorFiles.bind(null, true) },
   'CodedOrientationInterpolator-v3': { type: 'CodedOrientationInterpolator', files: interpolatorFiles.bind(null, true) },
+  CodedPointSet: { type: 'CodedPointSet', files: pointFiles },
 };
 
 // The three Scripts of the size budget (one for each coded type).
@@ -53,6 +60,7 @@ var TYPES = {
   CodedOrientationInterpolator: function () {
     return interpolatorFiles(true);
   },
+  CodedPointSet: pointFiles,
 };
 function scriptsOf(type) {
   return Object.keys(SCRIPTS).filter(function (n) {

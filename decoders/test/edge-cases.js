@@ -327,3 +327,32 @@ test('version 3 interpolators: the worked examples, and damaged data gives value
     assert.ok(errors > 4000, c[0] + ': ' + errors + ' errors of 5000');
   });
 });
+
+// CodedPointSet (docs/coded-format.md §15.4): the worked example decodes; damaged data gives
+// points or an Error, never more points than the text allows.
+var pointContext = vm.createContext({});
+var pointCore = new vm.Script(sources.enclosed(sources.coreFiles('CodedPointSet'), ['decodeCodedPointSet']), { filename: 'point-core.js' }).runInContext(pointContext);
+var PointError = new vm.Script('Error').runInContext(pointContext);
+var STARS = { version: 3, coord: [0, 0, 0], pos: 1, data: 'YhMFEAAAAA' };
+
+test('point sets: the worked example decodes, and damaged data gives points or an Error', function () {
+  assert.deepStrictEqual(Array.from(pointCore.decodeCodedPointSet(STARS).coord), [0, 0, 0, 1, 0, 0, 2, 1, 0, 3, 1, 1]);
+  var errors = 0;
+  for (var n = 0; n < 5000; n++) {
+    var d = STARS.data.split(''), op = rint(0, 2), k;
+    for (k = rint(1, 3); k-- > 0; ) {
+      if (op === 0) d.splice(rint(0, d.length), rint(0, 4));
+      else if (op === 1) d[rint(0, d.length - 1)] = BASE64.charAt(rint(0, 63));
+      else d.splice(rint(0, d.length), 0, BASE64.charAt(rint(0, 63)).repeat(rint(1, 300)));
+    }
+    var f = Object.assign({}, STARS, { data: d.join('') });
+    try {
+      var r = pointCore.decodeCodedPointSet(f);
+      assert.ok(r.coord.length % 3 === 0 && r.coord.length <= 3 + 1024 * f.data.length, JSON.stringify(f));
+    } catch (e) {
+      if (!(e instanceof PointError && typeof e.message === 'string' && e.message.length)) assert.fail(JSON.stringify(f) + ' threw ' + e);
+      errors++;
+    }
+  }
+  assert.ok(errors > 3000, errors + ' errors of 5000');
+});

@@ -118,6 +118,7 @@ var PROTO_DEFAULTS = {
   CodedIndexedFaceSet: { version: 1, coord: null, coordIndex: [], pos: 0, pred: 0, texCoord: null, texCoordIndex: [], tex: 0, iso: 0, dup: [], order: [], plain: [], color: null, colorIndex: [], colorPerVertex: true, normal: null, normalIndex: [], normalPerVertex: true, nrm: 0, data: '' },
   CodedPositionInterpolator: { version: 1, key: [], ks: 0, keyValue: [], pos: 0, data: '' },
   CodedOrientationInterpolator: { version: 1, key: [], ks: 0, keyValue: [], axs: 0, ang: 0, data: '' },
+  CodedPointSet: { version: 3, coord: null, pos: 0, data: '' },
 };
 var MESH_NODES = { coord: ['Coordinate', 'point', 'MFVec3f'], texCoord: ['TextureCoordinate', 'point', 'MFVec2f'], color: ['Color', 'color', 'MFColor'], normal: ['Normal', 'vector', 'MFVec3f'] };
 var MESH_MF = { coordIndex: 'MFInt32', texCoordIndex: 'MFInt32', dup: 'MFInt32', order: 'MFInt32', plain: 'MFString', colorIndex: 'MFInt32', normalIndex: 'MFInt32' };
@@ -146,6 +147,12 @@ function setUp(env, type, input) {
     g.coord = held.coord;
     g.ifs = env.node('IndexedFaceSet', { coord: 'SFNode', coordIndex: 'MFInt32', texCoord: 'SFNode', texCoordIndex: 'MFInt32', color: 'SFNode', colorIndex: 'MFInt32', normal: 'SFNode', normalIndex: 'MFInt32' }, { texCoord: held.texCoord, color: held.color, normal: held.normal });
     g.__held = held;
+  } else if (type === 'CodedPointSet') {
+    // The coded node's Coordinate, and the body's PointSet, which has none until the Script
+    // gives it that one.
+    g.coord = g.coord === null ? null : env.node('Coordinate', { point: 'MFVec3f' }, { point: g.coord });
+    g.__held = g.coord;
+    g.ps = env.node('PointSet', { coord: 'SFNode', color: 'SFNode' }, {});
   } else {
     var kv = type === 'CodedPositionInterpolator' ? 'MFVec3f' : 'MFRotation';
     g.key = env.mf('MFFloat', g.key);
@@ -159,6 +166,10 @@ function setUp(env, type, input) {
 // Rust decoder gives it). The attribute nodes must still be those the IndexedFaceSet held, and
 // its coord the coded node's Coordinate: the values are written in place.
 function results(env, type, g) {
+  if (type === 'CodedPointSet') {
+    if (g.ps.coord && g.ps.coord !== g.__held) env.problems.push('ps.coord is not the coded node\'s Coordinate');
+    return { coord: g.ps.coord ? env.values(g.ps.coord, 'point') : null };
+  }
   if (type !== 'CodedIndexedFaceSet') return { key: env.values(g.interp, 'key'), keyValue: env.values(g.interp, 'keyValue') };
   var ifs = g.ifs, r = {};
   r.coordIndex = env.values(ifs, 'coordIndex');
@@ -232,9 +243,11 @@ function isEmptyOut(out) {
 }
 
 // Whether a browser can hold the vector's fields at all: an MFVec3f (MFRotation) holds whole
-// triples (quadruples). Other vectors are checked on the core only.
+// triples (quadruples), and a point set's Coordinate whole points. Other vectors are checked on
+// the core only.
 var DIMS = { CodedPositionInterpolator: 3, CodedOrientationInterpolator: 4 };
 function representable(v) {
+  if (v.type === 'CodedPointSet') return !v.in.coord || v.in.coord.length % 3 === 0;
   return !DIMS[v.type] || !v.in.keyValue || v.in.keyValue.length % DIMS[v.type] === 0;
 }
 
@@ -258,7 +271,8 @@ function check(v, which, script) {
     return s.indexOf(prefix) === 0;
   });
   if (reports.length !== r.printed.length) return 'printed "' + r.printed[0] + '"';
-  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) ? 'version 3, and this Script does not read it' : undefined;
+  // (A CodedPointSet has version 3 only, and its one Script reads it.)
+  var refused = v.error !== undefined ? v.error : v.in.version === 3 && !/-v3$/.test(script) && v.type !== 'CodedPointSet' ? 'version 3, and this Script does not read it' : undefined;
   if (refused !== undefined) {
     if (reports.length !== 1) return 'expected one report "' + prefix + '...", printed ' + reports.length + ' (Rust says: ' + refused + ')';
     if (!isEmptyOut(r.out)) return 'reported the error but did not leave the node empty';

@@ -1,6 +1,6 @@
 //! Where the bytes of a coded corpus category go (issue 15 §4; docs/corpus-sizes.md): each
 //! file of animated/, meshes/ and cad/ coded as `wrlc encode --pos-bits 12 --tex-bits 10
-//! --decoders none` writes it, cut into the coded nodes, the meshes and interpolators left as
+//! --decoders none` writes it, cut into the coded nodes, the meshes, point sets and interpolators left as
 //! text, and everything else (the scene's structure: transforms, materials, line sets, ...).
 //! Each part is deflated -9 on its own, per category, next to gzip -9 of the originals; the
 //! parts do not add up exactly to the file's gzip, since deflate shares matches across them.
@@ -20,15 +20,17 @@ use wrl_scene::encode::{encode_tree, EncodeOptions};
 use wrl_scene::extract::find_nodes;
 
 const CATEGORIES: [&str; 3] = ["animated", "meshes", "cad"];
-const CODED: [&str; 3] = [
+const CODED: [&str; 4] = [
     "CodedIndexedFaceSet",
     "CodedPositionInterpolator",
     "CodedOrientationInterpolator",
+    "CodedPointSet",
 ];
-const PLAIN: [&str; 3] = [
+const PLAIN: [&str; 4] = [
     "IndexedFaceSet",
     "PositionInterpolator",
     "OrientationInterpolator",
+    "PointSet",
 ];
 
 fn deflate(bytes: &[u8]) -> usize {

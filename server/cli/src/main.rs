@@ -35,8 +35,8 @@ enum Command {
         #[arg(long)]
         strict: bool,
     },
-    /// Code every IndexedFaceSet, PositionInterpolator and OrientationInterpolator that can be
-    /// coded safely; everything else stays byte for byte.
+    /// Code every IndexedFaceSet, PointSet, PositionInterpolator and OrientationInterpolator
+    /// that can be coded safely; everything else stays byte for byte.
     Encode {
         #[command(flatten)]
         io: Io,
@@ -203,6 +203,7 @@ enum PredictorArg {
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 enum Only {
+    /// IndexedFaceSets and PointSets.
     Meshes,
     Interpolators,
 }

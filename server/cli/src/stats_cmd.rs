@@ -99,6 +99,10 @@ pub fn run(files: &[String], options: &EncodeOptions, json_out: bool) -> i32 {
                     "max_increment": o.max_increment, "projections": {"x": o.projections[0], "y": o.projections[1], "z": o.projections[2]},
                     "angle_range": o.angle_range.map(|(a, b)| [a, b]),
                 })).collect::<Vec<_>>(),
+                "point_sets": stats.point_sets.iter().map(|p| json!({
+                    "node": name(&p.def_name, p.line_offset), "points": p.points, "ranges": p.ranges,
+                    "refused": p.refused,
+                })).collect::<Vec<_>>(),
                 "summary": {
                     "bytes_plain": s.plain, "bytes_coded": s.coded, "gzip_plain": s.plain_gzip, "gzip_coded": s.coded_gzip,
                     "data_heavy_bytes": s.data, "data_heavy_gzip": s.data_gzip,
@@ -191,6 +195,27 @@ pub fn run(files: &[String], options: &EncodeOptions, json_out: bool) -> i32 {
                     o.projections[1],
                     o.projections[2],
                     opt(range)
+                );
+            }
+        }
+        if !stats.point_sets.is_empty() {
+            println!("  PointSets");
+            println!(
+                "  {:<24} {:>9} {:>10} {:>10} {:>10}",
+                "node", "points", "x range", "y range", "z range"
+            );
+            for p in &stats.point_sets {
+                println!(
+                    "  {:<24} {:>9} {:>10} {:>10} {:>10}{}",
+                    name(&p.def_name, p.line_offset),
+                    p.points,
+                    num(p.ranges[0]),
+                    num(p.ranges[1]),
+                    num(p.ranges[2]),
+                    p.refused
+                        .as_ref()
+                        .map(|r| format!("  (not codable: {r})"))
+                        .unwrap_or_default()
                 );
             }
         }

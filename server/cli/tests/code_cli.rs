@@ -330,10 +330,11 @@ fn the_decoder_file_declares_what_extern_names() {
         "CodedIndexedFaceSet",
         "CodedPositionInterpolator",
         "CodedOrientationInterpolator",
+        "CodedPointSet",
     ] {
         assert!(text.contains(&format!("PROTO {t} [")), "{t}");
     }
-    assert_eq!(text.matches("url \"javascript:").count(), 3);
+    assert_eq!(text.matches("url \"javascript:").count(), 4);
     let (code, out, stderr) = wrlc(&["check", file.to_str().unwrap()], b"");
     assert_eq!(code, 0, "{}{stderr}", String::from_utf8_lossy(&out));
     std::fs::remove_dir_all(dir).ok();

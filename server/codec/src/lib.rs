@@ -5,6 +5,7 @@
 pub mod entropy;
 pub mod interpolators;
 pub mod mesh;
+pub mod points;
 
 /// The largest |n| of an integer written into a float-typed field (SFFloat, MFFloat, MFVec2f,
 /// MFVec3f, MFColor, MFRotation): browsers hold those fields as f32, which holds every integer

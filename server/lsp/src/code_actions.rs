@@ -51,10 +51,11 @@ pub struct Action {
 pub const DEFER_ABOVE: usize = 1 << 20;
 
 /// The plain types encoding handles, in the order their actions are listed.
-pub const CODABLE_TYPES: [&str; 3] = [
+pub const CODABLE_TYPES: [&str; 4] = [
     "IndexedFaceSet",
     "PositionInterpolator",
     "OrientationInterpolator",
+    "PointSet",
 ];
 
 /// The actions for the byte range `range` (empty: the cursor), coding with `options`; with

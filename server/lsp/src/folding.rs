@@ -179,6 +179,7 @@ fn summarize(view: &NodeView<'_>) -> Option<String> {
     let mut parts = match h.kind {
         Kind::Mesh => vec![count(h.items, "polygons"), count(h.points, "points")],
         Kind::Position | Kind::Orientation => vec![count(h.items, "keys")],
+        Kind::Points => vec![count(h.points, "points")],
     };
     for q in &h.quantized {
         let what = match q.field {
@@ -311,6 +312,21 @@ mod tests {
             texts(cube("-12")),
             ["⟨8 points⟩", "⟨13 numbers⟩", "⟨2 colors⟩"]
         );
+    }
+
+    #[test]
+    fn a_coded_point_set_folds_to_its_count_and_bits() {
+        // docs/coded-format.md §15.4.
+        let src = "#VRML V2.0 utf8\nShape {\n  geometry DEF Stars CodedPointSet {\n    color Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 1 ] }\n    coord Coordinate { point [0.0 0.0 0.0] }\n    version 3\n    pos 1.0\n    data \"YhMFEAAAAA\"\n  }\n}\n";
+        let texts: Vec<String> = folding_ranges(&Document::new(src, 1))
+            .into_iter()
+            .filter_map(|f| f.collapsed_text)
+            .collect();
+        assert!(
+            texts.contains(&"⟨4 points · 2 bits⟩".to_string()),
+            "{texts:?}"
+        );
+        assert!(texts.contains(&"⟨4 colors⟩".to_string()), "{texts:?}");
     }
 
     #[test]

@@ -229,6 +229,17 @@ fn row_markdown(
             }
             Some(s)
         }
+        Kind::Points => {
+            let r = stats.point_sets.iter().find(|r| at(r.line_offset))?;
+            let mut s = format!(
+                "**PointSet**\n\n| points | x range | y range | z range |\n|---:|---:|---:|---:|\n| {} | {:.4} | {:.4} | {:.4} |",
+                r.points, r.ranges[0], r.ranges[1], r.ranges[2]
+            );
+            if coded {
+                s.push_str(&format!("\n\nDecodes to {} points.", r.points));
+            }
+            Some(s)
+        }
     }
 }
 
@@ -549,6 +560,34 @@ ROUTE Car.translation_changed TO Car.set_scale
             .unwrap()
             .markdown;
         assert!(h.starts_with("**BlendMode** (X_ITE extension node)"), "{h}");
+    }
+
+    #[test]
+    fn point_sets_show_their_row_plain_and_coded() {
+        let plain = "#VRML V2.0 utf8\nShape { geometry PointSet { coord Coordinate { point [ 0 0 0, 1 0 0, 2 1 0, 3 1 0.5 ] } } }\n";
+        let doc = Document::new(plain, 1);
+        let h = hover(&doc, plain.find("PointSet").unwrap() as u32 + 1)
+            .unwrap()
+            .markdown;
+        assert!(
+            h.contains("**PointSet**") && h.contains("| 4 | 3.0000 | 1.0000 | 0.5000 |"),
+            "{h}"
+        );
+        // docs/coded-format.md §15.4.
+        let coded = format!(
+            "#VRML V2.0 utf8\n{}\nShape {{ geometry CodedPointSet {{ coord Coordinate {{ point [0.0 0.0 0.0] }} version 3 pos 1.0 data \"YhMFEAAAAA\" }} }}\n",
+            wrl_scene::coded::protos::declaration("CodedPointSet", "\n", false).unwrap()
+        );
+        let doc = Document::new(&coded, 1);
+        let c = hover(&doc, coded.find("CodedPointSet {").unwrap() as u32 + 1)
+            .unwrap()
+            .markdown;
+        assert!(
+            c.contains("| 4 | 3.0000 | 1.0000 | 1.0000 |")
+                && c.contains("Decodes to 4 points.")
+                && c.contains("3 1 1"),
+            "{c}"
+        );
     }
 
     #[test]

@@ -171,6 +171,20 @@ pub fn preview_markdown(values: &Values) -> String {
             }
             s.push_str("]\n```");
         }
+        Values::Points(points) => {
+            s.push_str(&format!(
+                "**Decoded preview** (first {} of {} points)\n\n```vrml\ncoord Coordinate {{ point [\n",
+                points.len().min(PREVIEW),
+                thousands(points.len() as u64)
+            ));
+            for p in points.iter().take(PREVIEW) {
+                s.push_str(&format!("  {},\n", vector(p)));
+            }
+            if points.len() > PREVIEW {
+                s.push_str(&more(points.len() - PREVIEW, "points"));
+            }
+            s.push_str("] }\n```");
+        }
     }
     s
 }

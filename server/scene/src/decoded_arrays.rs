@@ -3,7 +3,7 @@
 //! this one value for value (server/cli/tests/js_decoders.rs checks the JavaScript decoders).
 
 use crate::coded::kind::CodedKind;
-use crate::decode::{coded_mesh, decoded_values, DecodeProblem};
+use crate::decode::{coded_mesh, decoded_points, decoded_values, DecodeProblem};
 use crate::syntax_view::{text_of, NodeView};
 use wrl_codec::mesh::{decode_mesh, Attribute};
 
@@ -34,6 +34,8 @@ pub enum DecodedArrays {
         key: Vec<f32>,
         key_value: Vec<f32>,
     },
+    /// The points of a PointSet, flat (3 numbers a point).
+    Points(Vec<f32>),
 }
 
 fn flat<const D: usize>(v: &[[f32; D]]) -> Vec<f32> {
@@ -47,8 +49,8 @@ fn split(a: Option<Attribute>) -> (Option<Vec<f32>>, Vec<i32>) {
     }
 }
 
-/// Decodes one coded node (CodedIndexedFaceSet, CodedPositionInterpolator or
-/// CodedOrientationInterpolator) to its arrays. The checks that only concern the text edits
+/// Decodes one coded node (CodedIndexedFaceSet, CodedPositionInterpolator,
+/// CodedOrientationInterpolator or CodedPointSet) to its arrays. The checks that only concern the text edits
 /// of `wrlc decode` (a field present to write into) are not made here: a node that
 /// [`crate::decode::decode_tree`] rejects may still give arrays.
 pub fn decoded_arrays(view: &NodeView<'_>) -> Result<DecodedArrays, DecodeProblem> {
@@ -88,6 +90,10 @@ pub fn decoded_arrays(view: &NodeView<'_>) -> Result<DecodedArrays, DecodeProble
                 normal,
                 normal_index,
             }))
+        }
+        Some(CodedKind::PointSet) => {
+            let fields = crate::coded::read::read_coded_point_set(view).map_err(from_read)?;
+            Ok(DecodedArrays::Points(flat(&decoded_points(view, &fields)?)))
         }
         Some(kind) => {
             let orientation = kind == CodedKind::OrientationInterpolator;

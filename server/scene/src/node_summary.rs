@@ -1,4 +1,4 @@
-//! One mesh or interpolator node on its own, coded or plain: what it decodes to, its text
+//! One mesh, point set or interpolator node on its own, coded or plain: what it decodes to, its text
 //! before and after coding, and how its values are quantized. Hovers, folds and inlay hints
 //! use this so that their cost is that of the node they are about, never the whole scene.
 
@@ -10,12 +10,13 @@ use crate::syntax_view::{text_of, NodeView, Value};
 use wrl_codec::mesh::decode_mesh;
 use wrl_syntax::Tree;
 
-/// The three node kinds the coder knows.
+/// The node kinds the coder knows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     Mesh,
     Position,
     Orientation,
+    Points,
 }
 
 impl Kind {
@@ -26,6 +27,7 @@ impl Kind {
             "IndexedFaceSet" => Kind::Mesh,
             "PositionInterpolator" => Kind::Position,
             "OrientationInterpolator" => Kind::Orientation,
+            "PointSet" => Kind::Points,
             _ => return None,
         };
         Some((kind, coded))
@@ -46,6 +48,8 @@ pub enum Values {
         values: Vec<f32>,
         dims: usize,
     },
+    /// `coord.point` of a PointSet.
+    Points(Vec<[f32; 3]>),
 }
 
 impl Values {
@@ -56,7 +60,7 @@ impl Values {
                 .split(|&i| i == -1)
                 .filter(|f| !f.is_empty())
                 .collect(),
-            Values::Interpolator { .. } => Vec::new(),
+            Values::Interpolator { .. } | Values::Points(_) => Vec::new(),
         }
     }
 }
@@ -117,8 +121,8 @@ pub use wrl_codec::mesh::normals::max_turn_degrees as normal_grid_turn_degrees;
 pub struct CodedNode {
     pub kind: Kind,
     pub values: Values,
-    /// `pos` (and `tex` when there are texture coordinates) for meshes, `pos` for positions,
-    /// `axs` and `ang` for orientations.
+    /// `pos` (and `tex` when there are texture coordinates) for meshes, `pos` for positions
+    /// and point sets, `axs` and `ang` for orientations.
     pub quantized: Vec<Quantized>,
     /// Number of entries in the coded `coordIndex` (meshes).
     pub code_words: usize,
@@ -235,6 +239,23 @@ pub fn decode_node(view: &NodeView<'_>) -> Result<CodedNode, DecodeProblem> {
                 normal_grid: 0,
             })
         }
+        Kind::Points => {
+            let f = crate::coded::read::read_coded_point_set(view).map_err(from_read)?;
+            let points = crate::decode::decoded_points(view, &f)?;
+            let flat: Vec<f32> = points.iter().flatten().copied().collect();
+            let pos = Grid::of_field(f.pos);
+            Ok(CodedNode {
+                kind,
+                values: Values::Points(points),
+                quantized: vec![Quantized {
+                    field: "pos",
+                    grid: pos,
+                    bits: pos.bits_for(range_of(&flat, 3, 0..3)),
+                }],
+                code_words: 0,
+                normal_grid: 0,
+            })
+        }
     }
 }
 
@@ -277,20 +298,27 @@ pub fn plain_values(view: &NodeView<'_>) -> Option<Values> {
         v.and_then(|v| floats_of(&v).ok())
             .map(|n| n.values.into_iter().map(|x| x as f32).collect::<Vec<f32>>())
     };
+    let points_of = |coord: NodeView<'_>| -> Vec<[f32; 3]> {
+        let flat = floats(coord.field("point").and_then(|f| f.value())).unwrap_or_default();
+        flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+    };
     match kind {
+        Kind::Points => match view.field("coord")?.value()? {
+            Value::Node(n) => Some(Values::Points(points_of(NodeView(n)))),
+            _ => None,
+        },
         Kind::Mesh => {
             let coord = match view.field("coord")?.value()? {
                 Value::Node(n) => NodeView(n),
                 _ => return None,
             };
-            let flat = floats(coord.field("point").and_then(|f| f.value())).unwrap_or_default();
             let coord_index = view
                 .field("coordIndex")
                 .and_then(|f| f.value())
                 .and_then(|v| ints_of(&v).ok())
                 .unwrap_or_default();
             Some(Values::Mesh {
-                points: flat.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect(),
+                points: points_of(coord),
                 coord_index,
             })
         }
@@ -417,9 +445,9 @@ pub fn plain_row_stats(
 #[derive(Clone, Debug, PartialEq)]
 pub struct Header {
     pub kind: Kind,
-    /// Faces (meshes) or keys (interpolators).
+    /// Faces (meshes), keys (interpolators) or points (point sets).
     pub items: usize,
-    /// Points of a mesh.
+    /// Points of a mesh or point set.
     pub points: usize,
     pub quantized: Vec<Quantized>,
     /// `nrm` of a mesh (0: plain normals or none).
@@ -432,6 +460,7 @@ pub fn header(view: &NodeView<'_>) -> Option<Header> {
     let (items, points) = match &node.values {
         Values::Mesh { points, .. } => (node.values.faces().len(), points.len()),
         Values::Interpolator { keys, .. } => (keys.len(), 0),
+        Values::Points(points) => (points.len(), points.len()),
     };
     Some(Header {
         kind: node.kind,

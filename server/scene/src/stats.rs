@@ -7,7 +7,7 @@ use crate::coded::kind::CodedKind;
 use crate::decode::decode_tree;
 use crate::edit::apply_edits;
 use crate::encode::{meshes, Context, EncodeOptions};
-use crate::extract::{extract_ifs, extract_interpolator, find_nodes};
+use crate::extract::{extract_ifs, extract_interpolator, extract_point_set, find_nodes};
 use crate::usage::Usage;
 use wrl_codec::mesh::encode_mesh_report;
 use wrl_syntax::Tree;
@@ -57,11 +57,24 @@ pub struct OrientationRow {
     pub angle_range: Option<(f64, f64)>,
 }
 
+/// One PointSet (docs/coded-format.md §15; the paper has no table for it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointSetRow {
+    pub line_offset: u32,
+    pub def_name: Option<String>,
+    pub points: usize,
+    /// The extent of the points along x, y and z.
+    pub ranges: [f64; 3],
+    /// Why the node cannot be coded, when it cannot.
+    pub refused: Option<String>,
+}
+
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SceneStats {
     pub meshes: Vec<MeshRow>,
     pub positions: Vec<PositionRow>,
     pub orientations: Vec<OrientationRow>,
+    pub point_sets: Vec<PointSetRow>,
     /// Bytes of the data-heavy nodes' text in the plain scene.
     pub data_bytes: usize,
     /// The data-heavy nodes' text, concatenated (for the caller to gzip).
@@ -197,6 +210,33 @@ pub fn scene_stats(tree: &Tree, options: &EncodeOptions) -> SceneStats {
                 });
             }
         }
+    }
+    for found in find_nodes(plain, CodedKind::PointSet.plain()) {
+        out.data_bytes += found.node.0.text().len();
+        out.data_text.extend_from_slice(found.node.0.text());
+        let mut row = PointSetRow {
+            line_offset: found.node.0.start(),
+            def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
+            points: 0,
+            ranges: [0.0; 3],
+            refused: None,
+        };
+        match extract_point_set(&found, &usage) {
+            Ok(a) => {
+                row.points = a.points.len();
+                for (c, r) in row.ranges.iter_mut().enumerate() {
+                    let (lo, hi) = a
+                        .points
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                            (l.min(p[c]), h.max(p[c]))
+                        });
+                    *r = hi - lo;
+                }
+            }
+            Err(r) => row.refused = Some(r.to_string()),
+        }
+        out.point_sets.push(row);
     }
     out
 }

@@ -121,6 +121,11 @@ pub fn spec_vectors() -> VectorFile {
         false,
     );
     v.add_case(
+        "spec §15.4 point set",
+        scene("Shape { geometry DEF Stars CodedPointSet { color Color { color [ 1 0 0, 0 1 0, 0 0 1, 1 1 1 ] } coord Coordinate { point [0.0 0.0 0.0] } version 3 pos 1.0 data \"YhMFEAAAAA\" } }").as_bytes(),
+        false,
+    );
+    v.add_case(
         "spec §7.4 position interpolator",
         scene("CodedPositionInterpolator { key [0.0 0 0 1 1.0] ks 5 keyValue [0.0 0.0 0.0 1 0 0 1 1 0 1 0 0 0 -1 0] pos 1.0 }").as_bytes(),
         false,

@@ -27,10 +27,11 @@ use wrl_scene::syntax_view::{FieldView, NodeView, Value};
 use wrl_syntax::{numbers, LineIndex, TokenKind, Tree};
 
 /// The coded node types and, for each, its fields with their VRML types.
-const CODED_TYPES: [&str; 3] = [
+const CODED_TYPES: [&str; 4] = [
     "CodedIndexedFaceSet",
     "CodedPositionInterpolator",
     "CodedOrientationInterpolator",
+    "CodedPointSet",
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,6 +88,11 @@ fn field_type(node_type: &str, field: &str) -> Option<FieldType> {
         (_, "data") => SfString,
         ("CodedPositionInterpolator", "pos") => SfFloat,
         ("CodedOrientationInterpolator", "axs" | "ang") => SfFloat,
+        ("CodedPointSet", "coord") => Node {
+            node_type: "Coordinate",
+            array: "point",
+        },
+        ("CodedPointSet", "pos") => SfFloat,
         _ => return None,
     })
 }
@@ -151,7 +157,8 @@ fn node_input(view: &NodeView<'_>, node_type: &str) -> Result<Map<String, Json>,
     for f in view.fields() {
         let Some(name) = f.name() else { continue };
         let name = name.text_lossy().into_owned();
-        if plain.contains(&name) {
+        // Passed through as written, by the decoder as by the PointSet it fills.
+        if plain.contains(&name) || (node_type == "CodedPointSet" && name == "color") {
             continue;
         }
         let Some(ty) = field_type(node_type, &name) else {
@@ -357,6 +364,7 @@ fn output(a: &DecodedArrays) -> Json {
         DecodedArrays::Interpolator { key, key_value } => {
             json!({"key": bits(key), "keyValue": bits(key_value)})
         }
+        DecodedArrays::Points(p) => json!({"coord": bits(p)}),
     }
 }
 

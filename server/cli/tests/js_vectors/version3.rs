@@ -174,6 +174,7 @@ pub fn add_cases(v: &mut VectorFile) {
         v.add_case(&format!("version 3: {name}"), text.as_bytes(), true);
     }
     add_interpolator_cases(v);
+    add_point_set_cases(v);
     // Plain version 3 streams for PLAIN_CUBE under every option set but format-3 itself (those
     // are in spec.jsonl): version 3 of each coded form.
     for (set, options) in option_sets() {
@@ -279,5 +280,112 @@ fn add_interpolator_cases(v: &mut VectorFile) {
         ] {
             v.add_case(&format!("version 3 {name}: {what}"), text.as_bytes(), true);
         }
+    }
+}
+
+const PS: &str = "CodedPointSet";
+
+/// A PointSet of `n` points spread over a few units, each with its colour.
+fn plain_points(n: usize, rng: &mut Rng) -> String {
+    let mut points = Vec::new();
+    let mut colors = Vec::new();
+    for _ in 0..n {
+        let c = |r: &mut Rng| (r.below(200_000) as f64 - 100_000.0) / 20_000.0;
+        points.push(format!("{} {} {}", c(rng), c(rng), c(rng) / 8.0));
+        colors.push(format!("{} 0.5 1", rng.below(11) as f64 / 10.0));
+    }
+    format!(
+        "#VRML V2.0 utf8\nShape {{ geometry DEF Stars PointSet {{\n  color Color {{ color [ {} ] }}\n  coord Coordinate {{ point [ {} ] }}\n}} }}\n",
+        colors.join(", "),
+        points.join(", ")
+    )
+}
+
+/// CodedPointSets (docs/coded-format.md §15): coded with each option set, then with `data`
+/// cut, extended and changed, and text fields that break §15.3.
+fn add_point_set_cases(v: &mut VectorFile) {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let plain = plain_points(60, &mut rng);
+    for (set, options) in option_sets() {
+        let coded = String::from_utf8(encode(plain.as_bytes(), &options)).unwrap();
+        if coded.contains(PS) {
+            v.add_scene("point set", set, coded.as_bytes(), false);
+        }
+    }
+    let base = String::from_utf8(encode(
+        plain.as_bytes(),
+        &wrl_scene::encode::EncodeOptions::default(),
+    ))
+    .unwrap();
+    assert!(base.contains(PS), "{base}");
+    let data = {
+        let start = base.find("data \"").expect("a data field") + 6;
+        let len = base[start..].find('"').expect("the string's end");
+        base[start..start + len].to_string()
+    };
+    let with = |d: &str| set_field(&base, PS, "data", &format!("\"{d}\""));
+    for cut in (0..data.len()).step_by(3) {
+        v.add_case(
+            &format!("point set: data cut to {cut} characters"),
+            with(&data[..cut]).as_bytes(),
+            true,
+        );
+    }
+    for extra in ["A", "AA", "AAAA", "/w"] {
+        v.add_case(
+            &format!("point set: data with {extra} added"),
+            with(&format!("{data}{extra}")).as_bytes(),
+            true,
+        );
+    }
+    let bytes = base64::decode(&data).expect("base64");
+    for k in 0..20 {
+        let mut b = bytes.clone();
+        let at = rng.below(b.len() as u64) as usize;
+        b[at] ^= 1 << rng.below(8);
+        v.add_case(
+            &format!("point set: data bytes changed #{k}"),
+            with(&base64::encode(&b)).as_bytes(),
+            true,
+        );
+    }
+    let keyed = base64::encode(&{
+        // An interpolator's stream: two key residuals, one value (interpolator-coding §10.2).
+        let text = set_field(
+            &format!("#VRML V2.0 utf8\n{SPEC_POSITIONS}\n"),
+            PI,
+            "version",
+            "3",
+        );
+        let start = text.find("data \"").unwrap() + 6;
+        let len = text[start..].find('"').unwrap();
+        base64::decode(&text[start..start + len]).unwrap()
+    });
+    for (what, text) in [
+        ("no data", remove_field(&base, PS, "data")),
+        ("empty data", with("")),
+        ("an empty stream", with("AAAAAA")),
+        ("an interpolator's stream with keys", with(&keyed)),
+        ("version 1", set_field(&base, PS, "version", "1")),
+        ("pos 0", set_field(&base, PS, "pos", "0")),
+        ("pos -3", set_field(&base, PS, "pos", "-3")),
+        ("pos 1e30", set_field(&base, PS, "pos", "1e30")),
+        ("no version", remove_field(&base, PS, "version")),
+    ] {
+        v.add_case(&format!("point set: {what}"), text.as_bytes(), true);
+    }
+    for (what, anchor) in [
+        ("two numbers", "[ 1 2 ]"),
+        ("two points", "[ 1 2 3, 4 5 6 ]"),
+        ("no points", "[ ]"),
+        ("a huge anchor", "[ 3e38 0 0 ]"),
+    ] {
+        let t = base.replacen(
+            &base[base.find("point [").unwrap()..]
+                [..base[base.find("point [").unwrap()..].find(']').unwrap() + 1],
+            &format!("point {anchor}"),
+            1,
+        );
+        v.add_case(&format!("point set: anchor of {what}"), t.as_bytes(), true);
     }
 }

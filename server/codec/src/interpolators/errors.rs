@@ -23,6 +23,9 @@ pub enum Refusal {
     ToleranceUnreachable { what: &'static str, tolerance: f64 },
     /// The values are too large for the integer grid (more than 2^53 steps from the anchor).
     OutOfRange { what: &'static str, index: usize },
+    /// `--lossless` and no decimal grid gives back every value's f32 (a CodedPointSet has no
+    /// raw form to fall back on).
+    NoLosslessGrid { what: &'static str },
 }
 
 impl fmt::Display for Refusal {
@@ -53,6 +56,9 @@ impl fmt::Display for Refusal {
                     f,
                     "{what} {index} is too far from the anchor for the integer grid"
                 )
+            }
+            Refusal::NoLosslessGrid { what } => {
+                write!(f, "no decimal grid gives back every {what} exactly")
             }
         }
     }

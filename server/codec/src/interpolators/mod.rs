@@ -26,9 +26,9 @@
 mod errors;
 mod key_scale;
 mod keys;
-mod lossless;
+pub(crate) mod lossless;
 pub mod packed;
-mod positions;
+pub(crate) mod positions;
 mod printed;
 mod quat;
 mod rotations;

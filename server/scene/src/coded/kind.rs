@@ -9,13 +9,16 @@ pub enum CodedKind {
     IndexedFaceSet,
     PositionInterpolator,
     OrientationInterpolator,
+    /// docs/coded-format.md §15.
+    PointSet,
 }
 
 impl CodedKind {
-    pub const ALL: [CodedKind; 3] = [
+    pub const ALL: [CodedKind; 4] = [
         CodedKind::IndexedFaceSet,
         CodedKind::PositionInterpolator,
         CodedKind::OrientationInterpolator,
+        CodedKind::PointSet,
     ];
 
     /// The two interpolators.
@@ -30,6 +33,7 @@ impl CodedKind {
             CodedKind::IndexedFaceSet => "IndexedFaceSet",
             CodedKind::PositionInterpolator => "PositionInterpolator",
             CodedKind::OrientationInterpolator => "OrientationInterpolator",
+            CodedKind::PointSet => "PointSet",
         }
     }
 
@@ -39,6 +43,7 @@ impl CodedKind {
             CodedKind::IndexedFaceSet => "CodedIndexedFaceSet",
             CodedKind::PositionInterpolator => "CodedPositionInterpolator",
             CodedKind::OrientationInterpolator => "CodedOrientationInterpolator",
+            CodedKind::PointSet => "CodedPointSet",
         }
     }
 
@@ -51,10 +56,10 @@ impl CodedKind {
     }
 
     /// Numbers per keyValue element of an interpolator (3 for positions, 4 for rotations);
-    /// `None` for meshes.
+    /// `None` for meshes and point sets.
     pub fn values_per_key(self) -> Option<usize> {
         match self {
-            CodedKind::IndexedFaceSet => None,
+            CodedKind::IndexedFaceSet | CodedKind::PointSet => None,
             CodedKind::PositionInterpolator => Some(3),
             CodedKind::OrientationInterpolator => Some(4),
         }

@@ -7,10 +7,11 @@ use crate::syntax_view::ProtoView;
 use wrl_syntax::{NodeKind, Tree};
 
 /// The coded node types.
-pub const CODED_TYPES: [&str; 3] = [
+pub const CODED_TYPES: [&str; 4] = [
     CodedKind::IndexedFaceSet.coded(),
     CodedKind::PositionInterpolator.coded(),
     CodedKind::OrientationInterpolator.coded(),
+    CodedKind::PointSet.coded(),
 ];
 
 /// How the coded PROTOs reach a browser (docs/coded-format.md, "Decoding in a browser").
@@ -46,7 +47,7 @@ impl Decoders {
 
 /// The declarations as the format defines them (interfaces normative), with the minimal
 /// bodies of `--decoders none`.
-const DECLARATIONS: [&str; 3] = [
+const DECLARATIONS: [&str; 4] = [
     "PROTO CodedIndexedFaceSet [
   field SFInt32  version         1
   field SFNode   coord           NULL
@@ -94,6 +95,13 @@ const DECLARATIONS: [&str; 3] = [
   field    SFString   data      \"\"
   eventOut SFRotation value_changed
 ] { OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed } }",
+    "PROTO CodedPointSet [
+  field SFInt32  version 3
+  field SFNode   coord   NULL
+  field SFFloat  pos     0
+  exposedField SFNode color NULL
+  field SFString data    \"\"
+] { PointSet { color IS color } }",
 ];
 
 /// Marks the block of declarations this tool writes, so decoding can remove it whole.
@@ -112,31 +120,35 @@ fn interface_lines(i: usize) -> impl Iterator<Item = &'static str> {
 
 /// The real node each decoder Script fills, and the Script's own fields (before the IS'd
 /// interface fields).
-const DECODED_BODIES: [(&str, &[(&str, &str)]); 3] = [
+const DECODED_BODIES: [(&str, &[(&str, &str)]); 4] = [
     (
         "DEF F IndexedFaceSet { ccw IS ccw  convex IS convex  solid IS solid  creaseAngle IS creaseAngle\n    colorPerVertex IS colorPerVertex  normalPerVertex IS normalPerVertex\n    texCoord IS texCoord  color IS color  normal IS normal }",
         &[("ifs", "USE F")],
     ),
     ("DEF I PositionInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
     ("DEF I OrientationInterpolator { set_fraction IS set_fraction  value_changed IS value_changed }", &[("interp", "USE I")]),
+    ("DEF P PointSet { color IS color }", &[("ps", "USE P")]),
 ];
 
 /// The minified decoders (decoders/dist, built by decoders/build.mjs from decoders/src): the
 /// CodedIndexedFaceSet one reads versions 1 and 2, the interpolator ones version 1 (within the
-/// size budget, decoders/README.md).
-const DECODER_SCRIPTS: [&str; 3] = [
+/// size budget, decoders/README.md). A CodedPointSet has version 3 only: its one Script is
+/// in both lists.
+const DECODER_SCRIPTS: [&str; 4] = [
     include_str!("../../../../decoders/dist/CodedIndexedFaceSet.js"),
     include_str!("../../../../decoders/dist/CodedPositionInterpolator.js"),
     include_str!("../../../../decoders/dist/CodedOrientationInterpolator.js"),
+    include_str!("../../../../decoders/dist/CodedPointSet.js"),
 ];
 
 /// The decoders that read version 3 too (the range decoder and the unpacking of `data`): a
 /// type's is embedded only in files with a version 3 node of that type, and in the decoder file
 /// of `extern:URL`.
-const SCRIPTS_WITH_VERSION_3: [&str; 3] = [
+const SCRIPTS_WITH_VERSION_3: [&str; 4] = [
     include_str!("../../../../decoders/dist/CodedIndexedFaceSet-v3.js"),
     include_str!("../../../../decoders/dist/CodedPositionInterpolator-v3.js"),
     include_str!("../../../../decoders/dist/CodedOrientationInterpolator-v3.js"),
+    include_str!("../../../../decoders/dist/CodedPointSet.js"),
 ];
 
 /// The decoder of a coded type as a VRML string's contents (`javascript:…`, with `\` and `"`
@@ -273,7 +285,7 @@ pub fn declaration(type_name: &str, line_end: &str, x3d: bool) -> Option<String>
     declaration_with(type_name, line_end, x3d, &Decoders::None)
 }
 
-/// All three declarations as one VRML text (for readers that meet coded nodes without them).
+/// All the declarations as one VRML text (for readers that meet coded nodes without them).
 pub fn all_declarations() -> String {
     CODED_TYPES
         .iter()
@@ -282,7 +294,7 @@ pub fn all_declarations() -> String {
         .join("\n")
 }
 
-/// The decoder file that `extern:URL` names: a VRML97 scene that declares the three coded
+/// The decoder file that `extern:URL` names: a VRML97 scene that declares the coded
 /// PROTOs with their decoders (`wrlc decoders`).
 pub fn decoder_file() -> String {
     let mut s = String::from("#VRML V2.0 utf8\n# The decoders of wrlc's coded nodes (docs/coded-format.md). Name them in a coded file with\n# EXTERNPROTO ... [ \"<this file's URL>#CodedIndexedFaceSet\" ] (wrlc encode --decoders extern:URL).\n\n");
@@ -332,6 +344,10 @@ pub fn allows_version_3_of(tree: &Tree, type_name: &str) -> bool {
     };
     if !declarations_of_have(tree, type_name, b"data") {
         return false;
+    }
+    // A type whose one Script reads version 3 (CodedPointSet) has no older one to find.
+    if DECODER_SCRIPTS[i] == SCRIPTS_WITH_VERSION_3[i] {
+        return true;
     }
     let without_version_3 = script_url(i, false);
     !tree
@@ -598,7 +614,7 @@ mod tests {
     }
 
     #[test]
-    fn the_decoder_file_declares_all_three() {
+    fn the_decoder_file_declares_them_all() {
         let tree = wrl_syntax::parse(decoder_file().into_bytes());
         assert_eq!(crate::check(&tree), vec![]);
         assert_eq!(declared(&tree), CODED_TYPES);

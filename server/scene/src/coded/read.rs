@@ -634,6 +634,52 @@ pub fn read_coded_interpolator(
     Ok(out)
 }
 
+/// The fields of a CodedPointSet as written (docs/coded-format.md §15).
+#[derive(Clone, Debug)]
+pub struct CodedPointSetFields<'a> {
+    pub version: i64,
+    pub coord: Option<PropertyNode<'a>>,
+    /// The numbers of `coord.point`: the anchor (the first point), raw.
+    pub anchor: Vec<f32>,
+    pub pos: f32,
+    /// `data`'s characters and the offset of the first.
+    pub data: Option<(String, u32)>,
+}
+
+/// Reads a CodedPointSet. `color` passes through as written (a node, a USE, NULL, or IS), as
+/// it does in the PointSet the node decodes to.
+pub fn read_coded_point_set<'a>(view: &NodeView<'a>) -> Result<CodedPointSetFields<'a>, ReadError> {
+    reject_is(view, &[b"color"])?;
+    let mut out = CodedPointSetFields {
+        version: wrl_codec::points::VERSION as i64,
+        coord: None,
+        anchor: Vec::new(),
+        pos: 0.0,
+        data: None,
+    };
+    for f in view.fields() {
+        let Some(name) = f.name() else { continue };
+        match name.text() {
+            b"version" => out.version = check_version(&f, &[wrl_codec::points::VERSION as i64])?,
+            b"coord" => out.coord = node_field(&f, "coord", "Coordinate")?,
+            b"pos" => out.pos = f32_field(&f, "pos")?,
+            b"data" => out.data = Some(string_field(&f, "data")?),
+            b"color" => {}
+            _ => {
+                return Err(err(
+                    name.start(),
+                    name.end(),
+                    format!("a CodedPointSet has no field '{}'", name.text_lossy()),
+                ))
+            }
+        }
+    }
+    if let Some(c) = &out.coord {
+        out.anchor = coded_array(c, "coord", "point", 0.0, 0)?.raw;
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,9 +5,11 @@
 
 mod interpolators;
 mod meshes;
+mod point_sets;
 
 pub(crate) use interpolators::decoded_values;
 pub(crate) use meshes::coded_mesh;
+pub(crate) use point_sets::decoded_points;
 
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
@@ -89,6 +91,9 @@ pub fn decode_selection_watched(
     meshes::decode_all(&ctx, &mut out);
     if !ctx.steps.stopped() {
         interpolators::decode_all(&ctx, &mut out);
+    }
+    if !ctx.steps.stopped() {
+        point_sets::decode_all(&ctx, &mut out);
     }
     ctx.steps.finish()?;
     out.nodes.sort_by_key(|n| n.start);

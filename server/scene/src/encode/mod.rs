@@ -4,6 +4,7 @@
 
 mod interpolators;
 pub(crate) mod meshes;
+mod point_sets;
 mod version_3;
 
 pub use meshes::Predictor;
@@ -19,6 +20,7 @@ use wrl_syntax::Tree;
 /// How to code. The CLI's and the language server's defaults are the same ([`Default`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct EncodeOptions {
+    /// IndexedFaceSets and PointSets.
     pub meshes: bool,
     pub interpolators: bool,
     /// Bits for positions (mesh coordinates and PositionInterpolator values); `None`: chosen
@@ -152,6 +154,9 @@ pub(crate) struct Context<'a> {
     pub steps: Steps<'a>,
     /// Format version 3 may be written: the file's declaration, if any, has `data`.
     pub version_3_declared: bool,
+    /// The file's CodedPointSet declaration, if any, has `data` (a PROTO of that name from
+    /// elsewhere may not).
+    pub point_sets_declared: bool,
     /// Version 3 may be written for CodedPositionInterpolator and CodedOrientationInterpolator
     /// (in this order): the file's declaration of the type, if any, has `data`.
     pub interpolators_version_3_declared: [bool; 2],
@@ -200,6 +205,10 @@ impl<'a> Context<'a> {
             version_2_declared: options.format != MeshFormat::Version1
                 && crate::coded::protos::allows_version_2(tree),
             version_3_declared: crate::coded::protos::allows_version_3(tree),
+            point_sets_declared: crate::coded::protos::allows_version_3_of(
+                tree,
+                CodedKind::PointSet.coded(),
+            ),
             interpolators_version_3_declared: CodedKind::INTERPOLATORS
                 .map(|k| crate::coded::protos::allows_version_3_of(tree, k.coded())),
             order_allowed,
@@ -247,6 +256,7 @@ pub fn encode_selection_watched(
         let mut types = Vec::new();
         if options.meshes {
             types.push(CodedKind::IndexedFaceSet.plain());
+            types.push(CodedKind::PointSet.plain());
         }
         if options.interpolators {
             types.extend(CodedKind::INTERPOLATORS.map(|k| k.plain()));
@@ -257,6 +267,10 @@ pub fn encode_selection_watched(
     let mut out = Encoded::default();
     if options.meshes {
         meshes::encode_all(&ctx, &mut out);
+    }
+    // Point sets are geometry: `--only meshes` codes them too.
+    if options.meshes && !ctx.steps.stopped() {
+        point_sets::encode_all(&ctx, &mut out);
     }
     if options.interpolators && !ctx.steps.stopped() {
         interpolators::encode_all(&ctx, &mut out);

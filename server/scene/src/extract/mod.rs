@@ -4,6 +4,7 @@
 mod ifs;
 mod interpolator;
 mod numbers;
+mod point_set;
 mod refusal;
 
 pub use ifs::{extract_ifs, extract_shared_coord_user, IfsArrays};
@@ -12,6 +13,7 @@ pub use numbers::{
     as_decoded, floats as floats_of, held_by_f32, ints as ints_of, not_held_by_f32, Numbers,
     NumbersError,
 };
+pub use point_set::{extract_point_set, PointSetArrays};
 pub use refusal::Refusal;
 
 use crate::syntax_view::NodeView;

@@ -75,6 +75,9 @@ pub enum Refusal {
         word: String,
         decoded: String,
     },
+    /// The coded node exists in format version 3 only (a CodedPointSet), and version 3 may
+    /// not be written: `--format 1` or `2`, or the file's declaration lacks `data`.
+    NeedsVersion3,
 }
 
 impl Refusal {
@@ -109,12 +112,14 @@ impl Refusal {
                 InterpolatorRefusal::NotFinite { .. } => "non-finite",
                 InterpolatorRefusal::ToleranceUnreachable { .. } => "tolerance",
                 InterpolatorRefusal::OutOfRange { .. } => "too-large",
+                InterpolatorRefusal::NoLosslessGrid { .. } => "lossless-grid",
                 InterpolatorRefusal::KeyTextMismatch { .. } | InterpolatorRefusal::BadOption(_) => {
                     "internal"
                 }
             },
             Refusal::MissingText(_) | Refusal::MissingArray { .. } => "internal",
             Refusal::DigitsBeyondFloat { .. } => "lossless-digits",
+            Refusal::NeedsVersion3 => "format",
         }
     }
 }
@@ -173,6 +178,10 @@ impl fmt::Display for Refusal {
             } => write!(
                 f,
                 "lossless: {field} holds {word}, which has more digits than a float holds and would decode as {decoded}"
+            ),
+            Refusal::NeedsVersion3 => write!(
+                f,
+                "its coded form exists in format version 3 only, which --format or the file's declaration (without data) rules out"
             ),
         }
     }
