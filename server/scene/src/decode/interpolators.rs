@@ -1,7 +1,7 @@
 //! CodedPositionInterpolator / CodedOrientationInterpolator back to the plain interpolators:
 //! the type name, `key` and `keyValue` are rewritten, `ks` and the steps removed.
 
-use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
+use super::{problem, Context, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::read::{
@@ -10,7 +10,7 @@ use crate::coded::read::{
 use crate::coded::write::{
     indent_at, plain_f32, remove_field, rename_type, replace_value, token_list, vector_list,
 };
-use crate::extract::{find_nodes, Found};
+use crate::extract::Found;
 use crate::syntax_view::NodeView;
 use wrl_codec::interpolators::{
     decode_orientation_interpolator, decode_position_interpolator, packed, CodedNumber,
@@ -19,37 +19,10 @@ use wrl_codec::interpolators::{
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
     for kind in CodedKind::INTERPOLATORS {
-        let (coded, plain, orientation) = (
-            kind.coded(),
-            kind.plain(),
-            kind == CodedKind::OrientationInterpolator,
-        );
-        for found in find_nodes(ctx.tree, coded)
-            .into_iter()
-            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-        {
-            if !ctx.steps.next() {
-                return;
-            }
-            let node = found.node.0;
-            let result =
-                decode_one(ctx, &found, plain, orientation).map(|edits| out.edits.extend(edits));
-            out.nodes.push(DecodeOutcome {
-                start: node.start(),
-                end: node.end(),
-                type_name: coded,
-                def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
-                result,
-            });
-        }
-    }
-}
-
-fn problem(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {
-    DecodeProblem {
-        start: at.0,
-        end: at.1,
-        message: message.into(),
+        let (plain, orientation) = (kind.plain(), kind == CodedKind::OrientationInterpolator);
+        ctx.decode_each(kind.coded(), out, |found| {
+            decode_one(ctx, found, plain, orientation)
+        });
     }
 }
 

@@ -2,7 +2,7 @@
 //! texture coordinates and their index, and permuted colors and normals are rewritten; the
 //! step, `pred`, `iso`, `dup` and `nrm` fields are removed.
 
-use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
+use super::{Context, DecodeProblem, Decoded};
 use crate::coded::format::INTS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::read::{float_token, read_coded_ifs, CodedArray, CodedIfsFields, PropertyNode};
@@ -10,28 +10,14 @@ use crate::coded::write::{
     indent_at, remove_field, rename_type, replace_value, set_index_list, token_list, vector_list,
 };
 use crate::edit::TextEdit;
-use crate::extract::{find_nodes, Found};
+use crate::extract::Found;
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::mesh::{decode_mesh, v3, Attribute, CodedMesh, CodedPoints, DecodeError};
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
-    for found in find_nodes(ctx.tree, CodedKind::IndexedFaceSet.coded())
-        .into_iter()
-        .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-    {
-        if !ctx.steps.next() {
-            return;
-        }
-        let node = found.node.0;
-        let result = decode_one(ctx, &found).map(|edits| out.edits.extend(edits));
-        out.nodes.push(DecodeOutcome {
-            start: node.start(),
-            end: node.end(),
-            type_name: CodedKind::IndexedFaceSet.coded(),
-            def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
-            result,
-        });
-    }
+    ctx.decode_each(CodedKind::IndexedFaceSet.coded(), out, |found| {
+        decode_one(ctx, found)
+    });
 }
 
 fn whole(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {

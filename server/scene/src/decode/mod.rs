@@ -13,6 +13,7 @@ pub(crate) use point_sets::decoded_points;
 
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
+use crate::extract::{find_nodes, Found};
 use crate::watch::{Steps, Stopped, Watch};
 use wrl_syntax::Tree;
 
@@ -54,6 +55,42 @@ pub(crate) struct Context<'a> {
 impl Context<'_> {
     pub(crate) fn selected(&self, start: u32, end: u32) -> bool {
         self.selection.is_none_or(|(a, b)| start <= b && a <= end)
+    }
+
+    /// Decodes each selected node of type `coded` with `decode_one`, keeping its edits and its
+    /// outcome; stops when the watcher says so.
+    fn decode_each(
+        &self,
+        coded: &'static str,
+        out: &mut Decoded,
+        mut decode_one: impl FnMut(&Found<'_>) -> Result<Vec<TextEdit>, DecodeProblem>,
+    ) {
+        for found in find_nodes(self.tree, coded)
+            .into_iter()
+            .filter(|f| self.selected(f.node.0.start(), f.node.0.end()))
+        {
+            if !self.steps.next() {
+                return;
+            }
+            let node = found.node.0;
+            let result = decode_one(&found).map(|edits| out.edits.extend(edits));
+            out.nodes.push(DecodeOutcome {
+                start: node.start(),
+                end: node.end(),
+                type_name: coded,
+                def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
+                result,
+            });
+        }
+    }
+}
+
+/// A problem at the byte range `at`.
+fn problem(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {
+    DecodeProblem {
+        start: at.0,
+        end: at.1,
+        message: message.into(),
     }
 }
 

@@ -1,42 +1,19 @@
 //! CodedPointSet back to PointSet (docs/coded-format.md §15): the type name and the
 //! Coordinate's `point` are rewritten, `version`, `pos` and `data` removed; `color` stays.
 
-use super::{Context, DecodeOutcome, DecodeProblem, Decoded};
+use super::{problem, Context, DecodeProblem, Decoded};
 use crate::coded::kind::CodedKind;
 use crate::coded::read::{read_coded_point_set, CodedPointSetFields};
 use crate::coded::write::{indent_at, remove_field, rename_type, replace_value, vector_list};
-use crate::extract::{find_nodes, Found};
+use crate::extract::Found;
 use crate::syntax_view::NodeView;
 use wrl_codec::interpolators::{CodedNumber, DecodeError};
 use wrl_codec::points::decode_point_set;
 
 pub(super) fn decode_all(ctx: &Context<'_>, out: &mut Decoded) {
-    let coded = CodedKind::PointSet.coded();
-    for found in find_nodes(ctx.tree, coded)
-        .into_iter()
-        .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-    {
-        if !ctx.steps.next() {
-            return;
-        }
-        let node = found.node.0;
-        let result = decode_one(ctx, &found).map(|edits| out.edits.extend(edits));
-        out.nodes.push(DecodeOutcome {
-            start: node.start(),
-            end: node.end(),
-            type_name: coded,
-            def_name: found.node.def_name().map(|t| t.text_lossy().into_owned()),
-            result,
-        });
-    }
-}
-
-fn problem(at: (u32, u32), message: impl Into<String>) -> DecodeProblem {
-    DecodeProblem {
-        start: at.0,
-        end: at.1,
-        message: message.into(),
-    }
+    ctx.decode_each(CodedKind::PointSet.coded(), out, |found| {
+        decode_one(ctx, found)
+    });
 }
 
 /// The points a CodedPointSet decodes to, each error on the field it is about: a character of
