@@ -57,9 +57,9 @@ impl StatementEnv {
     /// statement whose DEFs keep their names and types can change without the statements
     /// after it being walked again. (What of a DEF'd node's content a later check reads
     /// through a USE, that check verifies itself.)
-    pub fn exports(&mut self, defs: impl Iterator<Item = String>) {
+    pub fn exports(&mut self, defs: impl Iterator<Item = impl AsRef<str>>) {
         for d in defs {
-            self.hasher.write(d.as_bytes());
+            self.hasher.write(d.as_ref().as_bytes());
             self.hasher.write_u8(0xff);
         }
     }

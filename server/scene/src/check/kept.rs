@@ -66,7 +66,7 @@ impl<'a> Checker<'a> {
             .get_if(green, key, |k| self.reads_unchanged(&k.done));
         if let Some(kept) = kept {
             self.replay(stmt, &kept.done, cache);
-            env.exports(kept.exports.iter().cloned());
+            env.exports(kept.exports.iter());
             return Some(kept.errors.clone());
         }
         self.reads.borrow_mut().clear();
@@ -102,7 +102,7 @@ impl<'a> Checker<'a> {
         });
         match keep {
             Some(check) => {
-                env.exports(check.exports.iter().cloned());
+                env.exports(check.exports.iter());
                 let errors = check.errors.clone();
                 cache.statements().checks.keep(green, key, Arc::new(check));
                 Some(errors)

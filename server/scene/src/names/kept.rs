@@ -37,6 +37,8 @@ struct Fragment {
     /// The kept fragments of the nodes inside it (address and key): carried into the next
     /// build with it.
     nested: Vec<(usize, u64)>,
+    /// What later statements see of a statement's DEFs (`Fragment::exported`), made once.
+    exports: Vec<String>,
 }
 
 /// The fragments of the last build, kept for the next one.
@@ -118,6 +120,7 @@ impl Fragment {
             protos_named,
             ty,
             nested,
+            exports: Fragment::exported(&b.index.defs[marks.0..]),
             defs: b.index.defs[marks.0..]
                 .iter()
                 .map(|d| DefEntry {
@@ -145,12 +148,14 @@ impl Fragment {
 
     /// What later statements see of its DEFs: their names (and so their indices and what they
     /// hide) and types.
-    fn exported(&self) -> impl Iterator<Item = String> + '_ {
-        self.defs.iter().map(|d| match d.ty {
-            TypeRef::Builtin(def) => format!("{} {}", d.name, def.name),
-            TypeRef::Proto(p) => format!("{} proto {p}", d.name),
-            TypeRef::Unknown => format!("{} unknown {}", d.name, d.type_name),
-        })
+    fn exported(defs: &[DefEntry]) -> Vec<String> {
+        defs.iter()
+            .map(|d| match d.ty {
+                TypeRef::Builtin(def) => format!("{} {}", d.name, def.name),
+                TypeRef::Proto(p) => format!("{} proto {p}", d.name),
+                TypeRef::Unknown => format!("{} unknown {}", d.name, d.type_name),
+            })
+            .collect()
     }
 
     /// Adds it to `b` for the statement or node now at `start`, as walking it would; the
@@ -298,7 +303,7 @@ impl Index {
                 });
                 if let Some(fragment) = kept {
                     fragment.replay(&mut b, stmt.start());
-                    env.exports(fragment.exported());
+                    env.exports(fragment.exports.iter());
                     continue;
                 }
             }
@@ -330,7 +335,7 @@ impl Index {
                 let reads = declarations_read(&root, &b.index.protos, &b.proto_reads);
                 let fragment =
                     Fragment::since(&b, marks, stmt.start(), reads, TypeRef::Unknown, nested);
-                env.exports(fragment.exported());
+                env.exports(fragment.exports.iter());
                 kept.keep(green, key, Arc::new(fragment));
             } else if plain {
                 env.declares(green);
