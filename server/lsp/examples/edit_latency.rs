@@ -3,7 +3,9 @@
 //!
 //! cargo run --release -p wrl-lsp --example edit_latency -- SCENE.wrl [EDITS] [LINE]
 //!
-//! Edits go to random line starts, or all to the start of LINE when given.
+//! Edits go to random line starts, or all to the start of LINE when given. With
+//! `EDIT_PAUSE_MS` set, each edit comes that long after the last (the cost of cold caches,
+//! without the protocol's threads).
 
 use std::time::Instant;
 
@@ -32,12 +34,18 @@ fn main() {
     let mut reparse = Vec::with_capacity(edits);
     let mut by_outcome = std::collections::BTreeMap::new();
     let mut retired: Option<Document> = None;
+    let pause_ms: Option<u64> = std::env::var("EDIT_PAUSE_MS")
+        .ok()
+        .map(|ms| ms.parse().expect("a number of milliseconds"));
     for v in 0..edits {
         seed ^= seed << 13;
         seed ^= seed >> 7;
         seed ^= seed << 17;
         let line = at.map_or((seed % lines) as u32, |l| l.min(lines as u32 - 1));
         let p = LinePos { line, col: 0 };
+        if let Some(ms) = pause_ms {
+            std::thread::sleep(std::time::Duration::from_millis(ms));
+        }
         let t = Instant::now();
         // As the server does: the version before last gives its text buffer to the next one.
         let spare = retired.take().and_then(Document::into_spare);
