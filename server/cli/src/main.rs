@@ -129,8 +129,9 @@ struct CodingArgs {
     #[arg(long, default_value = "embed", value_parser = Decoders::parse)]
     decoders: Decoders,
     /// Coded format version of the meshes and interpolators: 1, 2, 3, or auto (per node the
-    /// smaller after gzip of its version 2 (interpolators: 1) and version 3 forms). The browser
-    /// decoders read every version.
+    /// smaller after gzip of its version 2 (interpolators: 1) and version 3 forms, unless the
+    /// whole file in version 2 or in version 3 is smaller still). The browser decoders read
+    /// every version.
     #[arg(long, default_value = "auto", value_parser = |s: &str| s.parse::<MeshFormat>())]
     format: MeshFormat,
 }

@@ -21,6 +21,14 @@ pub fn decompress_if_gzip(raw: Vec<u8>) -> std::io::Result<Vec<u8>> {
     Ok(out)
 }
 
+/// The size of `bytes` gzipped at `level` (0–9).
+pub fn gzip_size(bytes: &[u8], level: u32) -> usize {
+    use std::io::Write;
+    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
+    z.write_all(bytes).expect("writing to memory");
+    z.finish().expect("writing to memory").len()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

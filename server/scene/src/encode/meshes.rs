@@ -878,24 +878,49 @@ mod tests {
 
     #[test]
     fn auto_writes_version_3_where_it_is_smaller_with_or_without_decoders() {
-        // The browser decoders read version 3, so the decoders' travel changes nothing.
+        // The browser decoders read version 3, so each node's choice does not depend on how the
+        // decoders travel. The whole file's does: one mesh does not pay for the version 3
+        // decoder Script a file with decoders embedded then carries (about 1 KB gzipped).
         let big = format!("#VRML V2.0 utf8\n{}", bumpy_grid(30, 1.0, 0.0));
+        let tree = wrl_syntax::parse(big.as_bytes().to_vec());
+        let gzip = |e: &crate::encode::Encoded| {
+            crate::gzip::gzip_size(&crate::edit::apply_edits(tree.text(), &e.edits), 9)
+        };
         for decoders in [
             crate::coded::protos::Decoders::None,
             crate::coded::protos::Decoders::Embed,
             crate::coded::protos::Decoders::Extern("https://example.org/d.wrl".into()),
         ] {
-            let (coded, _) = code(
-                &big,
-                &EncodeOptions {
-                    decoders,
-                    ..EncodeOptions::default()
-                },
+            let options = EncodeOptions {
+                decoders: decoders.clone(),
+                ..EncodeOptions::default()
+            };
+            let per_node = crate::encode::encode_selection(
+                &tree,
+                &options,
+                Some((0, tree.text().len() as u32)),
             );
+            let per_node = crate::edit::apply_edits(tree.text(), &per_node.edits);
+            let per_node = String::from_utf8(per_node).unwrap();
             assert!(
-                coded.contains("{ version 3 ") && coded.contains(" data \""),
-                "{coded}"
+                per_node.contains("{ version 3 ") && per_node.contains(" data \""),
+                "{per_node}"
             );
+            let whole = encode_tree(&tree, &options);
+            let forced = |format| {
+                gzip(&encode_tree(
+                    &tree,
+                    &EncodeOptions {
+                        format,
+                        ..options.clone()
+                    },
+                ))
+            };
+            let (v2, v3) = (forced(MeshFormat::Version2), forced(MeshFormat::Version3));
+            assert_eq!(gzip(&whole), v2.min(v3), "{decoders:?}");
+            if decoders == crate::coded::protos::Decoders::None {
+                assert!(v3 < v2, "no Script to pay for: version 3 wins");
+            }
         }
     }
 

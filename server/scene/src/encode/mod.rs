@@ -61,7 +61,8 @@ pub enum MeshFormat {
     Version2,
     /// Version 3 for every coded mesh.
     Version3,
-    /// Per node, the smaller after gzip of its version 2 and version 3 forms.
+    /// Per node, the smaller after gzip of its version 2 and version 3 forms; for a whole file,
+    /// all nodes in one of them instead when that file is smaller still.
     Auto,
 }
 
@@ -166,6 +167,8 @@ pub(crate) struct Context<'a> {
     /// A mesh may keep attribute nodes bound with IS as written (field `plain`): as
     /// `order_allowed`, with a declaration, if any, that has `plain`.
     pub plain_allowed: bool,
+    /// With `--format auto`, which of a node's two forms to write.
+    pub prefer: Prefer,
 }
 
 /// A node's edits are kept only when they make its text shorter (coding-spec §8.6: a tiny
@@ -214,6 +217,7 @@ impl<'a> Context<'a> {
             order_allowed,
             plain_allowed: order_allowed && crate::coded::protos::allows_plain(tree),
             steps: Steps::unwatched(),
+            prefer: Prefer::Smaller,
         }
     }
 
@@ -244,14 +248,71 @@ pub fn encode_selection(
 
 /// [`encode_selection`], with `watch` told before each candidate node how many are done and
 /// asked whether to go on; stopped, nothing is returned.
+///
+/// With `--format auto` on a whole file, the per-node choice is then checked against the whole
+/// file with every node in version 2 and with every node in version 3, each where that form
+/// makes the node shorter (docs/coded-format.md §14.8): a node judged on its own text
+/// cannot see that gzip codes a small mesh's version 2 text as matches against its neighbours',
+/// so files of many small meshes (CAD exports) come out smaller in version 2 throughout, and
+/// files of a few large ones in version 3. The smallest of the three after gzip is kept; ties
+/// keep the per-node choice. The two extra passes are not watched (the watch has counted the
+/// nodes once) and are skipped above [`WHOLE_FILE_GZIP9_LIMIT`], where three passes and their
+/// gzips would triple a long wait.
 pub fn encode_selection_watched(
     tree: &Tree,
     options: &EncodeOptions,
     selection: Option<(u32, u32)>,
     watch: Option<&dyn Watch>,
 ) -> Result<Encoded, Stopped> {
+    let per_node = encode_pass(tree, options, selection, watch, Prefer::Smaller)?;
+    let len = tree.text().len();
+    if options.format != MeshFormat::Auto
+        || selection.is_some()
+        || per_node.edits.is_empty()
+        || len > WHOLE_FILE_GZIP9_LIMIT
+    {
+        return Ok(per_node);
+    }
+    let level = whole_file_gzip_level(len);
+    let size = |e: &Encoded| {
+        crate::gzip::gzip_size(&crate::edit::apply_edits(tree.text(), &e.edits), level)
+    };
+    let mut best = (size(&per_node), per_node);
+    for prefer in [Prefer::Plain, Prefer::Packed] {
+        let other = encode_pass(tree, options, None, None, prefer)?;
+        let other_size = size(&other);
+        if other_size < best.0 {
+            best = (other_size, other);
+        }
+    }
+    Ok(best.1)
+}
+
+/// How `--format auto` picks between a node's version 1–2 and version 3 forms
+/// (version_3::smaller_form). In every case a form that does not make the node's text shorter
+/// is taken only when the other does not either, so all three code the same nodes.
+#[derive(Clone, Copy, PartialEq, Debug)]
+pub(crate) enum Prefer {
+    /// The smaller after gzip of the node's own text.
+    Smaller,
+    /// Version 1–2 (the whole file as `--format 2` codes it, and what only version 3 shortens
+    /// in version 3).
+    Plain,
+    /// Version 3 (the whole file as `--format 3` codes it).
+    Packed,
+}
+
+/// One pass of [`encode_selection_watched`].
+fn encode_pass(
+    tree: &Tree,
+    options: &EncodeOptions,
+    selection: Option<(u32, u32)>,
+    watch: Option<&dyn Watch>,
+    prefer: Prefer,
+) -> Result<Encoded, Stopped> {
     let mut ctx = Context::new(tree, options);
     ctx.selection = selection;
+    ctx.prefer = prefer;
     if watch.is_some() {
         let mut types = Vec::new();
         if options.meshes {

@@ -3,7 +3,7 @@
 //! node type knows, and with `auto` the smaller of the node's two forms after gzip. Meshes and
 //! interpolators decide alike.
 
-use super::{shrinks, Context, MeshFormat};
+use super::{shrinks, Context, MeshFormat, Prefer};
 use crate::edit::TextEdit;
 use crate::syntax_view::NodeView;
 
@@ -29,7 +29,7 @@ impl Version3 {
 }
 
 /// `--format auto`: of a node's `plain` (version 1–2) and `packed` (version 3) edits, the
-/// smaller after gzip of the node's own text, among those that make the text shorter (the rule
+/// smaller after gzip of the node's own text (or the form `ctx.prefer` names), among those that make the text shorter (the rule
 /// `encode_all` applies after): else a node that version 3 alone shrinks would be left as it
 /// is, where `--format 3` codes it. True when the packed form wins.
 pub(super) fn smaller_form(
@@ -42,8 +42,13 @@ pub(super) fn smaller_form(
     let text = ctx.tree.text();
     let shrinks = |e: &[TextEdit]| shrinks(ctx, e).is_ok();
     let smaller_gzip =
-        gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain));
-    if shrinks(&packed) && (smaller_gzip || !shrinks(&plain)) {
+        || gzip_size(&edited(text, span, &packed)) < gzip_size(&edited(text, span, &plain));
+    let use_packed = match ctx.prefer {
+        Prefer::Smaller => shrinks(&packed) && (!shrinks(&plain) || smaller_gzip()),
+        Prefer::Plain => shrinks(&packed) && !shrinks(&plain),
+        Prefer::Packed => shrinks(&packed),
+    };
+    if use_packed {
         (packed, true)
     } else {
         (plain, false)
