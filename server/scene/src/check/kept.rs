@@ -92,13 +92,10 @@ impl<'a> Checker<'a> {
         let mark = self.mark();
         self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
         self.node_keys = None;
-        let keep = self.effects_since(stmt, mark).map(|done| {
-            let defs: Vec<(usize, DefType)> = done.defs.clone();
-            StatementCheck {
-                exports: self.exported(&stmt, &defs).collect(),
-                errors: StatementCheck::errors_of(&stmt),
-                done,
-            }
+        let keep = self.effects_since(stmt, mark).map(|done| StatementCheck {
+            exports: self.exported(&stmt, &done.defs).collect(),
+            errors: StatementCheck::errors_of(&stmt),
+            done,
         });
         match keep {
             Some(check) => {
