@@ -1,14 +1,18 @@
-//! Language-server latency through the protocol, with an in-process client (the protocol
-//! tests' client over a duplex pipe): open to first diagnostics, one-character edits to
-//! diagnostics at each kind of place (inside number lists, between top-level statements, in
-//! a PROTO interface, the header, the last line, the end of the file), a burst of 100
-//! keystrokes then diagnostics or a hover, hover on a coded node, code actions at random
-//! places, semantic tokens of the whole document and of a screenful, and resident memory with
-//! the scene open.
+//! Language-server latency through the protocol, as an editor sees it: the server in a
+//! process of its own (this binary with `--serve`, which runs `wrlc lsp`'s loop,
+//! `wrl_lsp::run_stdio`) on pipes, driven by the protocol tests' client: open to first
+//! diagnostics, one-character edits to diagnostics at each kind of place (inside number lists,
+//! between top-level statements, in a PROTO interface, the header, the last line, the end of
+//! the file), the same after a pause, a burst of 100 keystrokes then diagnostics or a hover,
+//! hover on a coded node, code actions at random places, semantic tokens of the whole document
+//! and of a screenful, and the server's resident memory with the scene open.
 //!
 //! cargo bench -p wrl-lsp --bench latency            # every scene
 //! cargo bench -p wrl-lsp --bench latency -- 5M      # one scene only (50K, 5M, 50M, 50M-coded,
 //!                                                   # cad-largest, animated-largest)
+//! LATENCY_TRANSPORT=in-process cargo bench ...      # the server in the client's process, over
+//!                                                   # an in-process pipe (no stdin/stdout)
+//! LATENCY_PAUSED_EDITS=40 cargo bench ...           # more edits after a pause (10)
 //!
 //! Scenes: `wrl_scenegen::ifs_scene` of that size (a few huge meshes), or the largest corpus
 //! file of a category (a real file's statements), with the sample scene's nodes in front of it,
@@ -16,10 +20,10 @@
 //! coded nodes to hover in a document of that size. Edits use pull diagnostics (an edit, then
 //! `textDocument/diagnostic`), which a client gets without the push path's 200 ms debounce.
 //!
-//! Each scene is written to a temporary file and measured in a child process of this binary,
-//! so that resident memory is the server's (with the client's small state), not what making
-//! the scene left behind. Memory is read after the edits have paused for a second, with the
-//! spare text buffer the server keeps at rest.
+//! Each scene is written to a temporary file and measured in a child process of this binary
+//! (the client), so that what making the scene left behind is in neither the client nor the
+//! server. Memory is read after the edits have paused for a second, with the spare text buffer
+//! the server keeps at rest.
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -68,14 +72,31 @@ fn scene(bulk: &Bulk, all_coded: bool) -> String {
     String::from_utf8(coded).expect("generated scenes are ASCII")
 }
 
-fn rss_bytes() -> usize {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+/// Resident memory of the server: its process, or this one when it runs in here.
+fn rss_bytes(c: &TestClient) -> usize {
+    let pid = c.child.as_ref().and_then(tokio::process::Child::id);
+    let path = pid.map_or("/proc/self/status".to_string(), |p| {
+        format!("/proc/{p}/status")
+    });
+    let status = std::fs::read_to_string(path).unwrap_or_default();
     status
         .lines()
         .find_map(|l| l.strip_prefix("VmRSS:"))
         .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<usize>().ok())
         .unwrap_or(0)
         * 1024
+}
+
+/// The server a run measures: `wrlc lsp`'s own loop in a process of its own on pipes, as an
+/// editor starts it (the default), or with `LATENCY_TRANSPORT=in-process` in this process
+/// over an in-process pipe (without the costs of standard input and output).
+fn server() -> TestClient {
+    if std::env::var("LATENCY_TRANSPORT").is_ok_and(|t| t == "in-process") {
+        return TestClient::start();
+    }
+    let mut command = tokio::process::Command::new(std::env::current_exe().expect("this binary"));
+    command.arg("--serve");
+    TestClient::spawn(command)
 }
 
 /// The start of a line picked by a xorshift step of `seed`.
@@ -221,14 +242,14 @@ async fn run(label: &str, path: &std::path::Path) {
         .rfind(" IndexedFaceSet {")
         .map(|at| pos_at(&text, at + 1 + 2));
     let uri = format!("file:///bench-{label}.wrl");
-    let mut c = TestClient::start();
+    let mut c = server();
     c.initialize(json!({"textDocument": {
         "diagnostic": {},
         "hover": {"contentFormat": ["markdown", "plaintext"]},
         "codeAction": {"dataSupport": true, "resolveSupport": {"properties": ["edit"]}}
     }}))
     .await;
-    let rss_before = rss_bytes();
+    let rss_before = rss_bytes(&c);
 
     // Open to first diagnostics (pulled: the first request waits for the parse).
     let open = frame(
@@ -273,7 +294,11 @@ async fn run(label: &str, path: &std::path::Path) {
     // The first keystroke after a pause: the server has brought its spare text buffer up to
     // the current text meanwhile, and the caches are cold.
     let mut times = Vec::new();
-    for i in 0..PAUSED_EDITS {
+    let paused_edits = std::env::var("LATENCY_PAUSED_EDITS")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(PAUSED_EDITS);
+    for i in 0..paused_edits {
         tokio::time::sleep(PAUSE).await;
         version += 1;
         let p = places[0].at(EDITS_PER_PLACE + i);
@@ -281,9 +306,10 @@ async fn run(label: &str, path: &std::path::Path) {
     }
     times.sort_by(f64::total_cmp);
     println!(
-        "{label}: {PAUSED_EDITS} one-character edits at random line starts, each after a {} ms pause, to diagnostics: p50 {:.2} ms, max {:.2} ms",
+        "{label}: {paused_edits} one-character edits at random line starts, each after a {} ms pause, to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
         PAUSE.as_millis(),
         quantile(&times, 0.5),
+        quantile(&times, 0.95),
         times[times.len() - 1]
     );
 
@@ -437,7 +463,7 @@ async fn run(label: &str, path: &std::path::Path) {
     );
 
     tokio::time::sleep(Duration::from_secs(1)).await;
-    let rss = rss_bytes();
+    let rss = rss_bytes(&c);
     println!(
         "{label}: resident memory {:.0} MB with the scene open ({:.2}x its size; {:.0} MB before the open)",
         rss as f64 / 1e6,
@@ -453,6 +479,9 @@ async fn run(label: &str, path: &std::path::Path) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|a| a == "--serve") {
+        std::process::exit(wrl_lsp::run_stdio());
+    }
     if let [flag, label, path] = args.as_slice() {
         if flag == "--measure" {
             let runtime = tokio::runtime::Builder::new_multi_thread()

@@ -3,7 +3,9 @@
 //! The server owns one per open document and lets it go when the document is closed; each
 //! part is bounded ([`HOVER_CAP`], [`SUMMARY_CAP`]).
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
+use std::time::Duration;
 
 use crate::bounded_cache::BoundedCache;
 
@@ -22,6 +24,8 @@ pub struct DocumentCache {
     hovers: Mutex<BoundedCache<u64, String>>,
     /// By the coded node's text, on which alone a summary depends (`None`: it does not decode).
     summaries: Mutex<BoundedCache<TextKey, Option<String>>>,
+    /// How long the last diagnostics took to make, in nanoseconds (`u64::MAX`: not yet made).
+    last_diagnostics: AtomicU64,
 }
 
 impl Default for DocumentCache {
@@ -29,6 +33,7 @@ impl Default for DocumentCache {
         DocumentCache {
             hovers: Mutex::new(BoundedCache::new(HOVER_CAP.0, HOVER_CAP.1)),
             summaries: Mutex::new(BoundedCache::new(SUMMARY_CAP.0, SUMMARY_CAP.1)),
+            last_diagnostics: AtomicU64::new(u64::MAX),
         }
     }
 }
@@ -54,6 +59,21 @@ impl DocumentCache {
         let bytes = std::mem::size_of::<TextKey>() + made.as_ref().map_or(0, String::len);
         lock(&self.summaries).insert(key, made.clone(), bytes);
         made
+    }
+
+    /// How long the last diagnostics of this document took to make (`None` before the first).
+    pub fn last_diagnostics(&self) -> Option<Duration> {
+        match self.last_diagnostics.load(Ordering::Relaxed) {
+            u64::MAX => None,
+            nanos => Some(Duration::from_nanos(nanos)),
+        }
+    }
+
+    /// Notes how long diagnostics just took to make.
+    pub fn made_diagnostics(&self, took: Duration) {
+        let nanos = u64::try_from(took.as_nanos()).unwrap_or(u64::MAX - 1);
+        self.last_diagnostics
+            .store(nanos.min(u64::MAX - 1), Ordering::Relaxed);
     }
 
     /// How many hovers and summaries are kept.

@@ -57,6 +57,8 @@ pub mod selection;
 pub mod semantic_tokens;
 pub mod server;
 pub mod settings;
+#[cfg(unix)]
+pub mod stdio;
 pub mod symbols;
 pub mod transport;
 pub mod workspace_symbols;

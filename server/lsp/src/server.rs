@@ -52,6 +52,11 @@ pub fn run_stdio() -> i32 {
         .enable_all()
         .build()
         .expect("a tokio runtime");
+    // Made inside the runtime: pipes and sockets are registered with its reactor.
+    #[cfg(unix)]
+    let shut_down =
+        runtime.block_on(async { serve(crate::stdio::input(), crate::stdio::output()).await });
+    #[cfg(not(unix))]
     let shut_down = runtime.block_on(serve(tokio::io::stdin(), tokio::io::stdout()));
     if shut_down {
         0
@@ -179,11 +184,7 @@ impl Backend {
         let started = std::time::Instant::now();
         let result = tokio::task::spawn_blocking(move || f(&doc, enc)).await;
         crate::memory::after_work(started.elapsed());
-        result.map_err(|e| {
-            let mut err = Error::internal_error();
-            err.message = format!("the request failed inside the server: {e}").into();
-            err
-        })
+        result.map_err(|e| failed_inside(&e.to_string()))
     }
 
     /// Reads the `wrlc` settings from the client, when it answers `workspace/configuration`.
@@ -383,6 +384,20 @@ impl Backend {
     }
 }
 
+/// Diagnostics that took at most this long last time are made in a task of the runtime, which
+/// the thread that asked usually runs next (a cached check after a keystroke takes 0.1-0.3 ms
+/// on 5 to 50 MB); longer ones go to the blocking pool, which costs two thread hand-offs but
+/// never holds an async thread for long. A check that turns out slow after a quick one holds
+/// one async thread once; the others keep reading and answering.
+pub const INLINE_AT_MOST: Duration = Duration::from_millis(2);
+
+/// The answer to a request whose work panicked.
+fn failed_inside(what: &str) -> Error {
+    let mut err = Error::internal_error();
+    err.message = format!("the request failed inside the server: {what}").into();
+    err
+}
+
 /// The answer to work the user cancelled (LSP's RequestCancelled).
 fn cancelled() -> Error {
     Error {
@@ -397,7 +412,11 @@ fn copy_in_background(doc: &Arc<Document>) -> oneshot::Receiver<Spare> {
     let (send, receive) = oneshot::channel();
     let doc = doc.clone();
     tokio::task::spawn_blocking(move || {
-        let _ = send.send(doc.spare_copy());
+        let spare = doc.spare_copy();
+        // Let go of the version first: the owner, once it has the copy, reuses that
+        // version's own buffer only when nothing else holds it.
+        drop(doc);
+        let _ = send.send(spare);
     });
     receive
 }
@@ -488,6 +507,14 @@ async fn own_document(
             .take()
             .and_then(|d| Arc::try_unwrap(d).ok())
             .and_then(Document::into_spare);
+        // Without any spare, a copy under way is awaited rather than a fresh one made: it
+        // is the same work, begun earlier (and it holds the version the copier was given,
+        // which keeps the retired one from being reused meanwhile).
+        if at_rest.is_none() && from_retired.is_none() {
+            if let Some(copy) = copying.take() {
+                at_rest = copy.await.ok();
+            }
+        }
         // The spare that holds the current text takes one patch; otherwise the retired one
         // takes two; a spare holding neither still lends its memory.
         let spare = match (at_rest.take(), from_retired) {
@@ -887,12 +914,31 @@ impl LanguageServer for Backend {
         &self,
         params: DocumentDiagnosticParams,
     ) -> Result<DocumentDiagnosticReportResult> {
-        let (state, uri) = (self.state.clone(), params.text_document.uri.clone());
-        let items = self
-            .run(&params.text_document.uri, move |doc, _| {
-                state.diagnostics(&uri, doc)
-            })
-            .await?;
+        let uri = params.text_document.uri;
+        let cache = self.cache(&uri)?;
+        let doc = self.document(&uri).await?;
+        let state = self.state.clone();
+        let made = cache.clone();
+        let asked = uri.clone();
+        let work = move |doc: &Document| {
+            let started = std::time::Instant::now();
+            let items = state.diagnostics(&asked, doc);
+            made.made_diagnostics(started.elapsed());
+            items
+        };
+        let items = if cache
+            .last_diagnostics()
+            .is_some_and(|t| t <= INLINE_AT_MOST)
+        {
+            // As quick as the last one, most likely: a task of the runtime, which the thread
+            // that asked runs next, without the two thread hand-offs of the blocking pool
+            // (after a pause, these cost more than the work).
+            tokio::spawn(async move { work(&doc) })
+                .await
+                .map_err(|e| failed_inside(&e.to_string()))?
+        } else {
+            self.run(&uri, move |doc, _| work(doc)).await?
+        };
         Ok(DocumentDiagnosticReportResult::Report(
             DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
                 related_documents: None,

@@ -31,11 +31,14 @@ impl TextBuffer {
     }
 
     /// An empty text in `memory`'s allocation (its contents dropped), with `headroom` bytes
-    /// of room in front and space for `capacity` bytes of text.
+    /// of room in front and space for `capacity` bytes of text, and as much again as the
+    /// headroom behind it: without room there, the first byte typed in the back half of a
+    /// fresh buffer would move the whole text into a new allocation (3.5 ms of page faults on
+    /// 5 MB).
     pub fn empty_in(memory: Vec<u8>, headroom: usize, capacity: usize) -> TextBuffer {
         let mut bytes = memory;
         bytes.clear();
-        bytes.reserve_exact(headroom + capacity);
+        bytes.reserve_exact(headroom + capacity + TextBuffer::headroom_for(capacity));
         bytes.resize(headroom, 0);
         TextBuffer {
             bytes,
@@ -118,8 +121,14 @@ impl TextBuffer {
         let tail = self.start + end..self.bytes.len();
         let to = self.start + end - old_len + new_len;
         if new_len > old_len {
-            // Amortised growth: typing at the end lengthens the text a byte at a time.
-            self.bytes.resize(self.bytes.len() + new_len - old_len, 0);
+            // Out of room at the back: room for as much typing again as the front gets, so
+            // that the move is as rare there (and the allocation does not double).
+            let grow = new_len - old_len;
+            if self.bytes.len() + grow > self.bytes.capacity() {
+                self.bytes
+                    .reserve_exact(grow + TextBuffer::headroom_for(self.len()));
+            }
+            self.bytes.resize(self.bytes.len() + grow, 0);
             self.bytes.copy_within(tail, to);
         } else {
             self.bytes.copy_within(tail, to);

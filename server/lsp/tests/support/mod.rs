@@ -4,16 +4,19 @@
 use std::time::Duration;
 
 use serde_json::{json, Value};
-use tokio::io::{
-    AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader, DuplexStream, ReadHalf, WriteHalf,
-};
+use tokio::io::{AsyncBufReadExt, AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt, BufReader};
+
+type Reader = Box<dyn AsyncRead + Unpin + Send>;
+type Writer = Box<dyn AsyncWrite + Unpin + Send>;
 
 pub struct TestClient {
-    write: WriteHalf<DuplexStream>,
-    read: BufReader<ReadHalf<DuplexStream>>,
+    write: Writer,
+    read: BufReader<Reader>,
     next_id: i64,
     /// Notifications received while waiting for a response.
     pub notifications: Vec<Value>,
+    /// The server's process, when it runs in one of its own.
+    pub child: Option<tokio::process::Child>,
 }
 
 /// A JSON-RPC message with its `Content-Length` header.
@@ -25,16 +28,36 @@ pub fn frame(msg: &Value) -> Vec<u8> {
 }
 
 impl TestClient {
+    /// A client of a server in this process, over an in-process pipe.
     pub fn start() -> TestClient {
         let (client_end, server_end) = tokio::io::duplex(1 << 20);
         let (server_read, server_write) = tokio::io::split(server_end);
         tokio::spawn(wrl_lsp::serve(server_read, server_write));
         let (read, write) = tokio::io::split(client_end);
+        TestClient::over(Box::new(read), Box::new(write), None)
+    }
+
+    /// A client of `command`, a server on its standard input and output (pipes), as an
+    /// editor runs one.
+    pub fn spawn(mut command: tokio::process::Command) -> TestClient {
+        let mut child = command
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .kill_on_drop(true)
+            .spawn()
+            .expect("the server's process");
+        let write = child.stdin.take().expect("its standard input");
+        let read = child.stdout.take().expect("its standard output");
+        TestClient::over(Box::new(read), Box::new(write), Some(child))
+    }
+
+    fn over(read: Reader, write: Writer, child: Option<tokio::process::Child>) -> TestClient {
         TestClient {
             write,
             read: BufReader::new(read),
             next_id: 1,
             notifications: Vec::new(),
+            child,
         }
     }
 

@@ -17,7 +17,7 @@ use wrl_syntax::{numbers, Edit, GreenNode, NodeKind, SyntaxNode, Tree};
 use crate::syntax_view::{FieldView, Value};
 
 /// Text per chunk before it ends at the next `-1`.
-const CHUNK_TEXT: u32 = 32 * 1024;
+const CHUNK_TEXT: u32 = 8 * 1024;
 
 /// The base of the face-length fingerprint (odd, so powers never vanish mod 2^64).
 const PRINT_BASE: u64 = 0x9e37_79b9_7f4a_7c15;
