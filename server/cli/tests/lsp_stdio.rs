@@ -1,5 +1,7 @@
-//! `wrlc lsp` on each kind of standard stream it may be given: pipes (Emacs, Vim), one socket
-//! pair for both (Node.js and libuv, so VS Code and Neovim), and input from a file. The server drives pipes and sockets itself, without blocking
+//! `wrlc lsp` as a process: on each kind of standard stream it may be given (pipes, as Emacs
+//! and Vim give them; one socket pair for both, as Node.js and libuv do, so VS Code and
+//! Neovim; input from a file), and its exit code (0 on `exit` after `shutdown`, 1 on an
+//! `exit` without one, as the protocol asks). The server drives pipes and sockets itself, without blocking
 //! threads; a message much bigger than a pipe's buffer must arrive whole both ways.
 
 use std::io::{BufRead, BufReader, Write};
@@ -10,24 +12,29 @@ fn frame(body: &str) -> Vec<u8> {
     format!("Content-Length: {}\r\n\r\n{body}", body.len()).into_bytes()
 }
 
-/// The next response's body (notifications are skipped).
+/// The next message from the server.
+fn message(out: &mut impl BufRead) -> serde_json::Value {
+    let mut length = 0;
+    loop {
+        let mut line = String::new();
+        assert!(out.read_line(&mut line).unwrap() > 0, "the server closed");
+        let line = line.trim_end();
+        if line.is_empty() {
+            break;
+        }
+        if let Some(n) = line.strip_prefix("Content-Length: ") {
+            length = n.parse().unwrap();
+        }
+    }
+    let mut body = vec![0; length];
+    out.read_exact(&mut body).unwrap();
+    serde_json::from_slice(&body).unwrap()
+}
+
+/// The next response (notifications are skipped).
 fn response(out: &mut impl BufRead) -> serde_json::Value {
     loop {
-        let mut length = 0;
-        loop {
-            let mut line = String::new();
-            assert!(out.read_line(&mut line).unwrap() > 0, "the server closed");
-            let line = line.trim_end();
-            if line.is_empty() {
-                break;
-            }
-            if let Some(n) = line.strip_prefix("Content-Length: ") {
-                length = n.parse().unwrap();
-            }
-        }
-        let mut body = vec![0; length];
-        out.read_exact(&mut body).unwrap();
-        let message: serde_json::Value = serde_json::from_slice(&body).unwrap();
+        let message = message(out);
         if message.get("id").is_some() {
             return message;
         }
@@ -178,7 +185,41 @@ fn input_from_a_file_is_read_too() {
     // server at once, so the requests still running are answered as cancelled: what counts
     // is that a file, which the reactor cannot wait on, is read at all.
     let mut reader = &out.stdout[..];
-    assert_eq!(response(&mut reader)["id"], 1);
-    assert_eq!(response(&mut reader)["id"], 2);
+    let mut answered = [
+        response(&mut reader)["id"].clone(),
+        response(&mut reader)["id"].clone(),
+    ];
+    answered.sort_by_key(|id| id.as_i64());
+    assert_eq!(answered, [1, 2], "each request answered");
     assert_eq!(out.status.code(), Some(0));
+}
+
+/// Initialize, then `shutdown` when asked, then `exit` with the input left open: the exit code.
+fn exit_code(shutdown: bool) -> i32 {
+    let mut child = server()
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .expect("wrlc lsp starts");
+    let mut input = child.stdin.take().unwrap();
+    let mut output = BufReader::new(child.stdout.take().unwrap());
+    let mut send = |body: &str| input.write_all(&frame(body)).unwrap();
+    send(r#"{"jsonrpc":"2.0","id":1,"method":"initialize","params":{"capabilities":{}}}"#);
+    assert!(response(&mut output)["result"]["capabilities"].is_object());
+    send(r#"{"jsonrpc":"2.0","method":"initialized","params":{}}"#);
+    if shutdown {
+        send(r#"{"jsonrpc":"2.0","id":2,"method":"shutdown"}"#);
+        assert_eq!(response(&mut output)["id"], 2);
+    }
+    send(r#"{"jsonrpc":"2.0","method":"exit"}"#);
+    // The input stays open: `exit` alone ends the process.
+    let status = child.wait().unwrap();
+    drop(input);
+    status.code().expect("an exit code")
+}
+
+#[test]
+fn exit_code_says_whether_shutdown_came_first() {
+    assert_eq!(exit_code(true), 0);
+    assert_eq!(exit_code(false), 1);
 }
