@@ -7,17 +7,11 @@
 //!
 //! Results: docs/codec-benchmarks.md.
 
-use std::io::Write as _;
 use std::time::Instant;
 
 use wrl_scene::edit::apply_edits;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
-
-fn gzip_len(bytes: &[u8], level: u32) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
-    enc.write_all(bytes).unwrap();
-    enc.finish().unwrap().len()
-}
+use wrl_scene::gzip::gzip_size;
 
 fn main() {
     let path = std::env::args()
@@ -70,10 +64,10 @@ fn main() {
 
     for level in [9, 6, 1] {
         let t = Instant::now();
-        let a = gzip_len(tree.text(), level);
+        let a = gzip_size(tree.text(), level);
         let ta = t.elapsed().as_secs_f64();
         let t = Instant::now();
-        let b = gzip_len(&coded, level);
+        let b = gzip_size(&coded, level);
         let tb = t.elapsed().as_secs_f64();
         println!(
             "gzip -{level} (flate2): original {ta:6.3} s ({a} bytes), coded {tb:6.3} s ({b} bytes)"

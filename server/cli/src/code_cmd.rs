@@ -5,9 +5,10 @@ use serde_json::json;
 use wrl_scene::decode::decode_tree;
 use wrl_scene::edit::apply_edits;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
+use wrl_scene::gzip::gzip_size;
 use wrl_syntax::{LineIndex, Tree};
 
-use crate::batch::{self, gzip_at, Outputs, Transformed};
+use crate::batch::{self, Outputs, Transformed};
 
 /// How reports are printed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -43,10 +44,6 @@ fn syntax_errors(path: &str, tree: &Tree) -> Vec<String> {
 /// dominate the command). `wrlc stats` always measures gzip -9.
 fn summary_level(len: usize) -> u32 {
     wrl_scene::encode::whole_file_gzip_level(len)
-}
-
-fn gzip_len(bytes: &[u8], level: u32) -> usize {
-    gzip_at(bytes, level).len()
 }
 
 /// The summary's sizes at one level, so the two are comparable.
@@ -94,7 +91,7 @@ fn code_scene(
     let encoded = encode_tree(&tree, options);
     let coded = apply_edits(tree.text(), &encoded.edits);
     // Nothing coded: the text is the original, whose size the caller measures.
-    let gzip_after = (!encoded.edits.is_empty()).then(|| gzip_len(&coded, level));
+    let gzip_after = (!encoded.edits.is_empty()).then(|| gzip_size(&coded, level));
     Ok((tree, encoded, coded, gzip_after))
 }
 
@@ -118,7 +115,7 @@ pub fn encode(
         let level = summary_level(bytes.len());
         // The original's gzip size needs only the input: it is measured while the file is coded.
         let (coded_result, gzip_before) = std::thread::scope(|s| {
-            let before = s.spawn(|| gzip_len(bytes, level));
+            let before = s.spawn(|| gzip_size(bytes, level));
             let result = code_scene(path, bytes, options, force, level);
             (result, before.join().expect("gzip does not panic"))
         });

@@ -2,11 +2,10 @@
 //! coded and decoded (bytes and gzip -9 bytes), its quantization error, a preview of the
 //! decoded values and, for meshes, a thumbnail. Only the hovered node is decoded or coded.
 
-use std::io::Write;
-
 use base64::Engine;
 use wrl_scene::coded::write::plain_f32;
 use wrl_scene::encode::EncodeOptions;
+use wrl_scene::gzip::gzip_size;
 use wrl_scene::node_summary::{self, CodedNode, Grid, Kind, Values};
 use wrl_scene::syntax_view::NodeView;
 
@@ -15,13 +14,6 @@ use crate::document::Document;
 
 /// How many values the preview shows.
 pub const PREVIEW: usize = 8;
-
-/// The gzip size of `bytes` at a deflate level (9 is what `wrlc stats` measures).
-pub fn gzip_len(bytes: &[u8], level: u32) -> usize {
-    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::new(level));
-    enc.write_all(bytes).expect("writing to memory");
-    enc.finish().expect("writing to memory").len()
-}
 
 /// Texts up to this size are measured with gzip -9. A hover must come back at once, and level
 /// 9 deflates text of numbers at about 10 MB/s, so bigger nodes are measured at level 6
@@ -39,7 +31,7 @@ fn gzip_lens(texts: &[&[u8]]) -> (Vec<usize>, u32) {
     let lens = std::thread::scope(|scope| {
         let jobs: Vec<_> = texts
             .iter()
-            .map(|b| scope.spawn(move || gzip_len(b, level)))
+            .map(|b| scope.spawn(move || gzip_size(b, level)))
             .collect();
         jobs.into_iter()
             .map(|j| j.join().expect("gzip in memory"))
@@ -311,8 +303,8 @@ mod tests {
 
     #[test]
     fn gzip_of_nothing_is_the_header_and_trailer() {
-        assert_eq!(gzip_len(b"", 9), 20);
-        assert!(gzip_len(&[b'a'; 10_000], 9) < 100);
+        assert_eq!(gzip_size(b"", 9), 20);
+        assert!(gzip_size(&[b'a'; 10_000], 9) < 100);
         let big = vec![b'7'; HOVER_GZIP9_LIMIT + 1];
         assert_eq!(
             gzip_lens(&[b"small", &big]).1,

@@ -55,12 +55,9 @@ pub(super) fn smaller_form(
     }
 }
 
-/// The gzip size of a node's text, by which `--format auto` compares its two forms.
+/// The gzip -9 size of a node's text, by which `--format auto` compares its two forms.
 fn gzip_size(text: &[u8]) -> usize {
-    use std::io::Write;
-    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
-    z.write_all(text).expect("writing to memory");
-    z.finish().expect("writing to memory").len()
+    crate::gzip::gzip_size(text, 9)
 }
 
 /// The text of `span` with `edits` (all inside it) applied.
