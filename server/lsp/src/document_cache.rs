@@ -71,9 +71,9 @@ impl DocumentCache {
 
     /// Notes how long diagnostics just took to make.
     pub fn made_diagnostics(&self, took: Duration) {
-        let nanos = u64::try_from(took.as_nanos()).unwrap_or(u64::MAX - 1);
-        self.last_diagnostics
-            .store(nanos.min(u64::MAX - 1), Ordering::Relaxed);
+        // u64::MAX stays "not yet made".
+        let nanos = u64::try_from(took.as_nanos()).map_or(u64::MAX - 1, |n| n.min(u64::MAX - 1));
+        self.last_diagnostics.store(nanos, Ordering::Relaxed);
     }
 
     /// How many hovers and summaries are kept.

@@ -180,6 +180,15 @@ impl Backend {
         F: FnOnce(&Document, Encoding) -> T + Send + 'static,
     {
         let doc = self.document(uri).await?;
+        self.run_on(doc, f).await
+    }
+
+    /// [`Backend::run`] on a version already in hand.
+    async fn run_on<T, F>(&self, doc: Arc<Document>, f: F) -> Result<T>
+    where
+        T: Send + 'static,
+        F: FnOnce(&Document, Encoding) -> T + Send + 'static,
+    {
         let enc = self.state.encoding();
         let started = std::time::Instant::now();
         let result = tokio::task::spawn_blocking(move || f(&doc, enc)).await;
@@ -937,7 +946,7 @@ impl LanguageServer for Backend {
                 .await
                 .map_err(|e| failed_inside(&e.to_string()))?
         } else {
-            self.run(&uri, move |doc, _| work(doc)).await?
+            self.run_on(doc, move |doc, _| work(doc)).await?
         };
         Ok(DocumentDiagnosticReportResult::Report(
             DocumentDiagnosticReport::Full(RelatedFullDocumentDiagnosticReport {
