@@ -70,9 +70,11 @@ fn driven_by_the_reactor(pid: u32) -> bool {
     })
 }
 
-/// Initialize, open `scene`, pull its diagnostics, shutdown, exit: the number of diagnostics.
-/// `input`/`output` are the client's ends, `pid` the server's.
-fn session(mut input: impl Write, mut output: impl BufRead, scene: &str, pid: u32) -> usize {
+/// Initialize, open a big scene with [`ERRORS`] unknown nodes, pull its diagnostics (one for
+/// each at least), shutdown, exit (code 0). `input`/`output` are the client's ends.
+fn session(mut input: impl Write, mut output: impl BufRead, mut child: std::process::Child) {
+    let (pid, scene) = (child.id(), big_scene(ERRORS));
+    let scene = &scene;
     let send = |input: &mut dyn Write, body: serde_json::Value| {
         input.write_all(&frame(&body.to_string())).unwrap();
     };
@@ -115,7 +117,11 @@ fn session(mut input: impl Write, mut output: impl BufRead, scene: &str, pid: u3
         &mut input,
         serde_json::json!({"jsonrpc": "2.0", "method": "exit"}),
     );
-    items
+    assert!(
+        items >= ERRORS,
+        "{items} diagnostics for {ERRORS} unknown nodes"
+    );
+    assert_eq!(child.wait().unwrap().code(), Some(0));
 }
 
 fn server() -> Command {
@@ -135,30 +141,20 @@ fn pipes_carry_big_messages_both_ways() {
         .expect("wrlc lsp starts");
     let input = child.stdin.take().unwrap();
     let output = BufReader::new(child.stdout.take().unwrap());
-    let items = session(input, output, &big_scene(ERRORS), child.id());
-    assert!(
-        items >= ERRORS,
-        "{items} diagnostics for {ERRORS} unknown nodes"
-    );
-    assert_eq!(child.wait().unwrap().code(), Some(0));
+    session(input, output, child);
 }
 
 #[test]
 fn one_socket_for_both_streams_as_libuv_gives_it() {
     let (ours, theirs) = UnixStream::pair().unwrap();
     let theirs_too = theirs.try_clone().unwrap();
-    let mut child = server()
+    let child = server()
         .stdin(Stdio::from(std::os::fd::OwnedFd::from(theirs)))
         .stdout(Stdio::from(std::os::fd::OwnedFd::from(theirs_too)))
         .spawn()
         .expect("wrlc lsp starts");
     let reading = BufReader::new(ours.try_clone().unwrap());
-    let items = session(&ours, reading, &big_scene(ERRORS), child.id());
-    assert!(
-        items >= ERRORS,
-        "{items} diagnostics for {ERRORS} unknown nodes"
-    );
-    assert_eq!(child.wait().unwrap().code(), Some(0));
+    session(&ours, reading, child);
 }
 
 #[test]

@@ -6,7 +6,7 @@
 //! between versions, so a summary keyed by that subtree stays valid until the field is edited.
 //! The key holds the subtree, so its address cannot be reused while the entry lives.
 //!
-//! A list's summary is kept in chunks of whole faces (about 32 KB of text each). When an edit
+//! A list's summary is kept in chunks of whole faces (about 8 KB of text each). When an edit
 //! falls inside a list, [`CheckCache::carry_over`] re-reads only the chunk it touched and shifts
 //! the others, so typing inside a 10 MB `coordIndex` costs a chunk, not the list.
 

@@ -29,8 +29,8 @@ impl Version3 {
 }
 
 /// `--format auto`: of a node's `plain` (version 1–2) and `packed` (version 3) edits, the
-/// smaller after gzip of the node's own text (or the form `ctx.prefer` names), among those that make the text shorter (the rule
-/// `encode_all` applies after): else a node that version 3 alone shrinks would be left as it
+/// smaller after gzip of the node's own text (or the form `ctx.prefer` names), among those
+/// that make the text shorter (the rule `encode_all` applies after): else a node that version 3 alone shrinks would be left as it
 /// is, where `--format 3` codes it. True when the packed form wins.
 pub(super) fn smaller_form(
     ctx: &Context<'_>,
