@@ -73,8 +73,6 @@ fn driven_by_the_reactor(pid: u32) -> bool {
 /// Initialize, open a big scene with [`ERRORS`] unknown nodes, pull its diagnostics (one for
 /// each at least), shutdown, exit (code 0). `input`/`output` are the client's ends.
 fn session(mut input: impl Write, mut output: impl BufRead, mut child: std::process::Child) {
-    let (pid, scene) = (child.id(), big_scene(ERRORS));
-    let scene = &scene;
     let send = |input: &mut dyn Write, body: serde_json::Value| {
         input.write_all(&frame(&body.to_string())).unwrap();
     };
@@ -85,7 +83,7 @@ fn session(mut input: impl Write, mut output: impl BufRead, mut child: std::proc
     );
     assert!(response(&mut output)["result"]["capabilities"].is_object());
     assert!(
-        driven_by_the_reactor(pid),
+        driven_by_the_reactor(child.id()),
         "the server's standard streams are non-blocking"
     );
     send(
@@ -96,7 +94,7 @@ fn session(mut input: impl Write, mut output: impl BufRead, mut child: std::proc
         &mut input,
         serde_json::json!({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {
             "textDocument": {"uri": "file:///big.wrl", "languageId": "vrml", "version": 1,
-            "text": scene}}}),
+            "text": big_scene(ERRORS)}}}),
     );
     send(
         &mut input,
