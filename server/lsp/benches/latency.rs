@@ -3,7 +3,8 @@
 //! `wrl_lsp::run_stdio`) on pipes, driven by the protocol tests' client: open to first
 //! diagnostics, one-character edits to diagnostics at each kind of place (inside number lists,
 //! between top-level statements, in a PROTO interface, the header, the last line, the end of
-//! the file), the same after a pause, a burst of 100 keystrokes then diagnostics or a hover,
+//! the file), the same after a pause (and, as its floor, a request answered without work after
+//! the same pause), a burst of 100 keystrokes then diagnostics or a hover,
 //! hover on a coded node, code actions at random places, semantic tokens of the whole document
 //! and of a screenful, and the server's resident memory with the scene open.
 //!
@@ -313,6 +314,26 @@ async fn run(label: &str, path: &std::path::Path) {
         times[times.len() - 1]
     );
 
+    // The floor under that: after the same pause, a request the server answers without any
+    // work (the transport answers a `$/` request with MethodNotFound), so what the pause costs
+    // the pipes, the threads and the JSON on both sides.
+    let mut times = Vec::new();
+    for _ in 0..paused_edits {
+        tokio::time::sleep(PAUSE).await;
+        let t = Instant::now();
+        let r = c.request("$/wrlc/nothing", json!({})).await;
+        times.push(ms(t.elapsed()));
+        assert!(r["error"].is_object(), "{r}");
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "{label}: {paused_edits} requests answered without work, each after a {} ms pause: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        PAUSE.as_millis(),
+        quantile(&times, 0.5),
+        quantile(&times, 0.95),
+        times[times.len() - 1]
+    );
+
     // A burst: 100 keystrokes typing at the end of the file, sent without waiting, then
     // diagnostics and a hover; measured from the last keystroke.
     // After the last place's typing, on a line of its own.
@@ -484,7 +505,9 @@ fn main() {
     }
     if let [flag, label, path] = args.as_slice() {
         if flag == "--measure" {
-            let runtime = tokio::runtime::Builder::new_multi_thread()
+            // One thread, as an editor's event loop is (Node's in VS Code, libuv's in
+            // Neovim): the client's own thread hand-offs are not the server's latency.
+            let runtime = tokio::runtime::Builder::new_current_thread()
                 .enable_all()
                 .build()
                 .expect("a runtime");

@@ -47,8 +47,15 @@ pub const DEBOUNCE: Duration = Duration::from_millis(200);
 
 /// Runs the server on standard input and output until the client says `exit`; the process's
 /// exit code: 0 when `shutdown` came first, else 1, as the protocol asks.
+///
+/// The runtime has one thread, which waits on the streams and runs the server: the server is
+/// one task anyway ([`crate::transport`]), with a task per open document and big work on the
+/// blocking pool. On a multi-thread runtime every message crossed two or three threads (the
+/// one waiting on the stream, the one running the server, the document's owner), and after a
+/// pause each crossing wakes an idle CPU: an edit after a 400 ms pause took 0.87–0.93 ms
+/// (p50, 50 KB scene) against 0.78–0.79 ms on one thread (docs/language-server.md).
 pub fn run_stdio() -> i32 {
-    let runtime = tokio::runtime::Builder::new_multi_thread()
+    let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .expect("a tokio runtime");
@@ -173,7 +180,7 @@ impl Backend {
         Ok(doc.clone())
     }
 
-    /// Runs a feature on the document off the async threads; a panic becomes an error.
+    /// Runs a feature on the document off the runtime's threads; a panic becomes an error.
     async fn run<T, F>(&self, uri: &Uri, f: F) -> Result<T>
     where
         T: Send + 'static,
@@ -396,8 +403,8 @@ impl Backend {
 /// Diagnostics that took at most this long last time are made in a task of the runtime, which
 /// the thread that asked usually runs next (a cached check after a keystroke takes 0.1-0.3 ms
 /// on 5 to 50 MB); longer ones go to the blocking pool, which costs two thread hand-offs but
-/// never holds an async thread for long. A check that turns out slow after a quick one holds
-/// one async thread once; the others keep reading and answering.
+/// never holds the runtime's thread for long. A check that turns out slow after a quick one
+/// holds that thread once (`run_stdio`'s runtime has one: nothing is read meanwhile).
 pub const INLINE_AT_MOST: Duration = Duration::from_millis(2);
 
 /// The answer to a request whose work panicked.
