@@ -49,7 +49,8 @@ impl<'a> Checker<'a> {
         stmt: SyntaxNode<'a>,
         cache: &CheckCache,
         env: &mut StatementEnv,
-    ) -> Option<Arc<[wrl_syntax::SyntaxError]>> {
+        errors: &mut Vec<wrl_syntax::SyntaxError>,
+    ) {
         let green = stmt.green();
         if !is_plain(&stmt) {
             self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
@@ -57,7 +58,7 @@ impl<'a> Checker<'a> {
                 Some(exports) => env.exports(exports.into_iter()),
                 None => env.declares(green),
             }
-            return None;
+            return add_errors(errors, &cache.statements().errors(&stmt), &stmt);
         }
         let key = env.key();
         let kept = cache
@@ -67,7 +68,9 @@ impl<'a> Checker<'a> {
         if let Some(kept) = kept {
             self.replay(stmt, &kept.done, cache);
             env.exports(kept.exports.iter());
-            return Some(kept.errors.clone());
+            // Borrowed, not cloned: most statements have none, and a clone per statement is
+            // an atomic on a cache line of its own (measurable on files of thousands).
+            return add_errors(errors, &kept.errors, &stmt);
         }
         self.reads.borrow_mut().clear();
         self.proto_reads.borrow_mut().clear();
@@ -100,13 +103,12 @@ impl<'a> Checker<'a> {
         match keep {
             Some(check) => {
                 env.exports(check.exports.iter());
-                let errors = check.errors.clone();
+                add_errors(errors, &check.errors, &stmt);
                 cache.statements().checks.keep(green, key, Arc::new(check));
-                Some(errors)
             }
             None => {
                 env.declares(green);
-                None
+                add_errors(errors, &cache.statements().errors(&stmt), &stmt);
             }
         }
     }
@@ -432,4 +434,18 @@ fn nodes_spanning<'a>(
             Some(_) => {}
         }
     }
+}
+
+/// A statement's syntax errors, kept relative to its start, added to `errors` where they are.
+fn add_errors(
+    errors: &mut Vec<wrl_syntax::SyntaxError>,
+    kept: &[wrl_syntax::SyntaxError],
+    stmt: &SyntaxNode<'_>,
+) {
+    let at = stmt.start();
+    errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
+        start: e.start + at,
+        end: e.end + at,
+        message: e.message.clone(),
+    }));
 }

@@ -112,15 +112,7 @@ fn check_with<'a>(
     match cache {
         Some((cache, env)) => {
             for stmt in root.child_nodes() {
-                let kept = checker
-                    .statement_kept(stmt, cache, env)
-                    .unwrap_or_else(|| cache.statements().errors(&stmt));
-                let at = stmt.start();
-                errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
-                    start: e.start + at,
-                    end: e.end + at,
-                    message: e.message.clone(),
-                }));
+                checker.statement_kept(stmt, cache, env, &mut errors);
             }
         }
         None => {
