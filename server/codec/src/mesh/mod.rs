@@ -10,6 +10,7 @@
 // The algorithms stay inside the crate: callers see the entry points and types re-exported
 // below, and `normals` for the angle of a normal grid.
 mod attributes;
+pub mod degree_duality;
 mod edges;
 mod error;
 mod facefixer_decode;
