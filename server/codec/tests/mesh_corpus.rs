@@ -579,3 +579,61 @@ fn per_face_indices_become_values_in_face_order_on_the_fish() {
         "meshes stored with values per face (colours, normals)"
     );
 }
+
+/// The degree-duality coder (an experiment, not in the coded format) on every IndexedFaceSet
+/// of the corpus: each one it accepts decodes to the same faces (same cyclic order of vertices,
+/// same orientation) under the permutation the encoder returns; the others are refused with a
+/// reason. Fails, not skips, without the corpus when CI is set.
+#[test]
+fn degree_duality_round_trips_every_corpus_mesh_it_accepts() {
+    use std::collections::BTreeSet;
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let canonical = |ci: &[i32], map: &dyn Fn(u32) -> u32| -> BTreeSet<Vec<u32>> {
+        ci.split(|&i| i == -1)
+            .filter(|f| !f.is_empty())
+            .map(|f| {
+                let f: Vec<u32> = f.iter().map(|&i| map(i as u32)).collect();
+                let k = (0..f.len()).min_by_key(|&i| f[i]).unwrap();
+                (0..f.len()).map(|j| f[(k + j) % f.len()]).collect()
+            })
+            .collect()
+    };
+    let (mut accepted, mut refused, mut faces) = (0, 0, 0);
+    for (name, path) in wrl_corpus::scene_paths(&root) {
+        let Ok(bytes) = wrl_corpus::read_maybe_gzip(&path) else {
+            continue;
+        };
+        let text = String::from_utf8_lossy(&bytes);
+        for (n, ifs) in extract(&text).iter().enumerate() {
+            let Some(ci) = ifs.ints.get("coordIndex") else {
+                continue;
+            };
+            if ifs.bad || ci.is_empty() {
+                continue;
+            }
+            let e = match degree_duality::encode(ci) {
+                Ok(e) => e,
+                Err(why) => {
+                    assert!(!why.0.is_empty());
+                    refused += 1;
+                    continue;
+                }
+            };
+            let back = degree_duality::decode(&e.bytes)
+                .unwrap_or_else(|why| panic!("{name} #{n}: its own stream: {why}"));
+            let original = canonical(ci, &|v| v);
+            faces += original.len();
+            assert_eq!(
+                canonical(&back, &|v| e.new_to_old[v as usize]),
+                original,
+                "{name} #{n}"
+            );
+            accepted += 1;
+        }
+    }
+    eprintln!("degree duality: {accepted} meshes ({faces} faces) round trip, {refused} refused");
+    assert!(accepted > 1000, "{accepted}");
+}

@@ -194,6 +194,21 @@ pub fn pack(s: &Symbols) -> String {
     base64::encode(&e.finish())
 }
 
+/// The label section alone (its count and the labels), range coded as [`pack`] codes it, as
+/// a stream of its own: what Face Fixer's connectivity costs in version 3 before base64.
+pub fn label_section(labels: &[i32]) -> Vec<u8> {
+    let mut e = RangeEncoder::new();
+    let labels: Vec<Label> = LabelReader::new(labels)
+        .map(|r| r.expect("a valid label stream").1)
+        .collect();
+    UnsignedModel::default().encode(&mut e, labels.len() as u32);
+    let mut lm = LabelModels::new();
+    for &l in &labels {
+        lm.encode(&mut e, l);
+    }
+    e.finish()
+}
+
 fn stream_error(e: StreamError) -> DecodeError {
     DecodeError::whole("data", e.to_string())
 }

@@ -1,0 +1,249 @@
+//! Degree-duality connectivity (wrl_codec::mesh::degree_duality, an experiment) against the
+//! Face Fixer labels of format version 3, on the meshes `wrlc encode` codes in the corpus's
+//! animated/, meshes/ and cad/ (the meshes draco_compare gives Draco: coded by wrlc and
+//! extracted). For each mesh the Face Fixer figure is the range-coded label section alone (its
+//! count and labels, `v3::label_section`), the degree-duality figure its whole range-coded
+//! stream, both in bytes before base64. The degree-duality coder is given exactly the
+//! connectivity that the labels code (the Face Fixer decoder's faces), so both code the same
+//! faces. docs/codec-benchmarks.md has the figures.
+//!
+//! `cargo run --release -p wrlc --example connectivity_compare`
+
+use std::collections::BTreeMap;
+use std::time::Instant;
+
+use wrl_codec::mesh::{decode_connectivity, degree_duality};
+use wrl_scene::coded::protos::Decoders;
+use wrl_scene::encode::{encode_tree, EncodeOptions};
+use wrl_scene::extract::{extract_ifs, find_nodes};
+use wrl_scene::syntax_view::{NodeView, Value};
+use wrl_scene::usage::Usage;
+
+#[allow(dead_code)] // only category_files
+mod gzip_sizes;
+
+const CATEGORIES: [&str; 3] = ["animated", "meshes", "cad"];
+
+fn field_text<'a>(view: &NodeView<'a>, name: &str) -> &'a [u8] {
+    view.field(name)
+        .and_then(|f| f.value())
+        .map(|v| value_text(view, v))
+        .unwrap_or_default()
+}
+
+fn value_text<'a>(view: &NodeView<'a>, v: Value<'a>) -> &'a [u8] {
+    let base = view.0.start();
+    let text = view.0.text();
+    &text[(v.start() - base) as usize..(v.end() - base) as usize]
+}
+
+/// The stored label stream of a coded node: in `data` (version 3) or `coordIndex`.
+fn labels(view: &NodeView<'_>) -> Option<Vec<i32>> {
+    let data = field_text(view, "data");
+    if let Some(inner) = data.strip_prefix(b"\"").and_then(|d| d.strip_suffix(b"\"")) {
+        return wrl_codec::mesh::v3::unpack(std::str::from_utf8(inner).ok()?)
+            .ok()
+            .map(|s| s.labels);
+    }
+    let text = std::str::from_utf8(field_text(view, "coordIndex")).ok()?;
+    text.trim_matches(|c| c == '[' || c == ']')
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|t| !t.is_empty())
+        .map(|t| t.parse().ok())
+        .collect()
+}
+
+#[derive(Default)]
+struct Totals {
+    meshes: usize,
+    refused: usize,
+    raw_refused: usize,
+    vertices: usize,
+    faces: usize,
+    ff_bytes: usize,
+    dd_bytes: usize,
+    splits: u64,
+    merges: u64,
+    dd_encode_s: f64,
+    dd_decode_s: f64,
+}
+
+struct PerMesh {
+    name: String,
+    vertices: usize,
+    faces: usize,
+    ff: usize,
+    dd: usize,
+    splits: u32,
+    merges: u32,
+}
+
+fn main() {
+    let Some(corpus) = wrl_corpus::corpus_dir() else {
+        eprintln!("no corpus at ../shared/corpus");
+        std::process::exit(1);
+    };
+    let options = EncodeOptions {
+        pos_bits: Some(12),
+        tex_bits: Some(10),
+        angle_tolerance: 1.0,
+        decoders: Decoders::None,
+        ..EncodeOptions::default()
+    };
+    let mut totals: BTreeMap<String, Totals> = BTreeMap::new();
+    let mut reasons: BTreeMap<String, usize> = BTreeMap::new();
+    let mut raw_reasons: BTreeMap<String, usize> = BTreeMap::new();
+    let mut largest: Vec<PerMesh> = Vec::new();
+    for (category, name, text) in gzip_sizes::category_files(&corpus, &CATEGORIES) {
+        let tree = wrl_syntax::parse(text.clone());
+        if wrl_scene::check(&tree).iter().any(|d| d.code == "syntax") {
+            continue;
+        }
+        let encoded = encode_tree(&tree, &options);
+        let coded = wrl_scene::edit::apply_edits(&text, &encoded.edits);
+        let usage = Usage::of_tree(&tree);
+        let originals = find_nodes(&tree, "IndexedFaceSet");
+        let coded_tree = wrl_syntax::parse(coded);
+        let coded_nodes = find_nodes(&coded_tree, "CodedIndexedFaceSet");
+        let coded_meshes: Vec<_> = encoded
+            .nodes
+            .iter()
+            .filter(|n| n.type_name == "IndexedFaceSet" && n.result.is_ok())
+            .collect();
+        assert_eq!(coded_meshes.len(), coded_nodes.len(), "{name}");
+        let t = totals.entry(category.clone()).or_default();
+        for (outcome, coded_node) in coded_meshes.iter().zip(&coded_nodes) {
+            let found = originals
+                .iter()
+                .find(|f| f.node.0.start() == outcome.start)
+                .expect("the coded node's original");
+            // The meshes draco_compare hands to Draco: those it can extract.
+            let Ok(ifs) = extract_ifs(found, &usage) else {
+                continue;
+            };
+            let Some(labels) = labels(&coded_node.node) else {
+                eprintln!("{name}: no label stream read from a coded node");
+                continue;
+            };
+            let conn = decode_connectivity(&labels).expect("wrlc's own labels decode");
+            let mut ci = Vec::new();
+            for f in conn.faces() {
+                ci.extend(f.iter().map(|&v| v as i32));
+                ci.push(-1);
+            }
+            t.meshes += 1;
+            if let Err(e) = degree_duality::encode(&ifs.coord_index) {
+                t.raw_refused += 1;
+                *raw_reasons.entry(e.0).or_default() += 1;
+            }
+            let start = Instant::now();
+            let dd = match degree_duality::encode(&ci) {
+                Ok(dd) => dd,
+                Err(e) => {
+                    t.refused += 1;
+                    *reasons.entry(e.0).or_default() += 1;
+                    continue;
+                }
+            };
+            t.dd_encode_s += start.elapsed().as_secs_f64();
+            let start = Instant::now();
+            let back = degree_duality::decode(&dd.bytes).expect("its own stream decodes");
+            t.dd_decode_s += start.elapsed().as_secs_f64();
+            assert_eq!(back.len(), ci.len(), "{name}");
+            let ff = wrl_codec::mesh::v3::label_section(&labels).len();
+            let vertices = dd.new_to_old.len();
+            let faces = conn.num_faces();
+            t.vertices += vertices;
+            t.faces += faces;
+            t.ff_bytes += ff;
+            t.dd_bytes += dd.bytes.len();
+            t.splits += dd.splits as u64;
+            t.merges += dd.merges as u64;
+            if category == "meshes" {
+                largest.push(PerMesh {
+                    name: name.clone(),
+                    vertices,
+                    faces,
+                    ff,
+                    dd: dd.bytes.len(),
+                    splits: dd.splits,
+                    merges: dd.merges,
+                });
+            }
+        }
+    }
+    println!("Bytes are range-coded bytes before base64 (base64 adds a third to both).");
+    println!();
+    println!("| category | meshes | refused | vertices | faces | Face Fixer v3 labels: bytes (bits/vertex) | degree duality: bytes (bits/vertex) | dd ÷ ff | splits / merges | dd encode, decode (s) |");
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let mut all = Totals::default();
+    let row = |cat: &str, t: &Totals| {
+        let bpv = |b: usize| 8.0 * b as f64 / t.vertices.max(1) as f64;
+        println!(
+            "| {cat} | {} | {} | {} | {} | {} ({:.3}) | {} ({:.3}) | {:.3} | {} / {} | {:.2}, {:.2} |",
+            t.meshes,
+            t.refused,
+            t.vertices,
+            t.faces,
+            t.ff_bytes,
+            bpv(t.ff_bytes),
+            t.dd_bytes,
+            bpv(t.dd_bytes),
+            t.dd_bytes as f64 / t.ff_bytes.max(1) as f64,
+            t.splits,
+            t.merges,
+            t.dd_encode_s,
+            t.dd_decode_s
+        );
+    };
+    for (cat, t) in &totals {
+        row(cat, t);
+        all.meshes += t.meshes;
+        all.refused += t.refused;
+        all.raw_refused += t.raw_refused;
+        all.vertices += t.vertices;
+        all.faces += t.faces;
+        all.ff_bytes += t.ff_bytes;
+        all.dd_bytes += t.dd_bytes;
+        all.splits += t.splits;
+        all.merges += t.merges;
+        all.dd_encode_s += t.dd_encode_s;
+        all.dd_decode_s += t.dd_decode_s;
+    }
+    row("all", &all);
+    println!();
+    println!("The 5 largest meshes of meshes/ (by vertices):");
+    println!();
+    println!("| file | vertices | faces | Face Fixer bytes (bits/vertex) | degree duality bytes (bits/vertex) | splits / merges |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    largest.sort_by_key(|m| std::cmp::Reverse(m.vertices));
+    for m in largest.iter().take(5) {
+        let bpv = |b: usize| 8.0 * b as f64 / m.vertices.max(1) as f64;
+        println!(
+            "| {} | {} | {} | {} ({:.3}) | {} ({:.3}) | {} / {} |",
+            m.name,
+            m.vertices,
+            m.faces,
+            m.ff,
+            bpv(m.ff),
+            m.dd,
+            bpv(m.dd),
+            m.splits,
+            m.merges
+        );
+    }
+    println!();
+    println!("Refused (the connectivity the labels code):");
+    for (why, n) in &reasons {
+        println!("  {n} × {why}");
+    }
+    println!(
+        "Refused if given the IndexedFaceSet's own coordIndex instead ({} meshes):",
+        all.raw_refused
+    );
+    let mut raw: Vec<_> = raw_reasons.into_iter().collect();
+    raw.sort_by_key(|r| std::cmp::Reverse(r.1));
+    for (why, n) in raw {
+        println!("  {n} × {why}");
+    }
+}
