@@ -637,3 +637,66 @@ fn degree_duality_round_trips_every_corpus_mesh_it_accepts() {
     eprintln!("degree duality: {accepted} meshes ({faces} faces) round trip, {refused} refused");
     assert!(accepted > 1000, "{accepted}");
 }
+
+/// Sizes for tuning the degree-duality contexts (ignored):
+/// `cargo test --release -p wrl-codec --test mesh_corpus degree_duality_sizes -- --ignored --nocapture`.
+/// Per category, over the extracted IndexedFaceSets whose Face Fixer connectivity the
+/// degree-duality coder accepts: the Face Fixer version 3 label section and the degree-duality
+/// stream in bytes (before base64), and where the degree-duality bytes go.
+#[test]
+#[ignore]
+fn degree_duality_sizes() {
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    for cat in ["animated", "cad", "meshes"] {
+        let (mut meshes, mut vertices, mut ff, mut dd) = (0usize, 0usize, 0usize, 0usize);
+        let mut classes = vec![0usize; degree_duality::CLASSES.len()];
+        for (name, path) in wrl_corpus::scene_paths(&root) {
+            if !name.starts_with(cat) {
+                continue;
+            }
+            let Ok(bytes) = wrl_corpus::read_maybe_gzip(&path) else {
+                continue;
+            };
+            let text = String::from_utf8_lossy(&bytes);
+            for ifs in extract(&text) {
+                let (Some(ci), Some(points)) = (ifs.ints.get("coordIndex"), &ifs.points) else {
+                    continue;
+                };
+                if ifs.bad {
+                    continue;
+                }
+                let Ok(code) = encode_connectivity(points.len() / 3, ci, false) else {
+                    continue;
+                };
+                let mut faces = Vec::new();
+                for f in code.conn.faces() {
+                    faces.extend(f.iter().map(|&v| v as i32));
+                    faces.push(-1);
+                }
+                let Ok((e, c)) = degree_duality::encode_profiled(&faces, true) else {
+                    continue;
+                };
+                meshes += 1;
+                vertices += e.new_to_old.len();
+                ff += v3::label_section(&code.stream).len();
+                dd += e.bytes.len();
+                for (t, x) in classes.iter_mut().zip(c) {
+                    *t += x - 4;
+                }
+            }
+        }
+        let bpv = |b: usize| 8.0 * b as f64 / vertices as f64;
+        eprintln!(
+            "{cat}: {meshes} meshes, {vertices} vertices; Face Fixer {ff} ({:.3} b/v), degree duality {dd} ({:.3} b/v), {:.3}",
+            bpv(ff),
+            bpv(dd),
+            dd as f64 / ff as f64
+        );
+        for (k, x) in degree_duality::CLASSES.iter().zip(&classes) {
+            eprintln!("    {k}: {x} ({:.3} b/v)", bpv(*x));
+        }
+    }
+}

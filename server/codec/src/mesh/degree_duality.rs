@@ -21,11 +21,18 @@
 //! Encoder and decoder run the same conquest ([`Conquest`]); the encoder answers its questions
 //! from the mesh and codes the answers, the decoder reads them.
 //!
-//! Contexts (the degree duality): a face degree is coded in the context of the focus vertex's
-//! degree (3, 4, 5, 6, 7+) and its remaining faces `r` (1, 2, 3, 4+), a vertex degree in the
-//! context of the degree of the face that brings it (3, 4, 5, 6+) and of the focus vertex's
-//! degree. High-degree vertices sit among triangles and degree-4 vertices among quads, so each
-//! predicts the other.
+//! The stream holds no counts: after each component a flag says whether another follows.
+//!
+//! Contexts (the degree duality; measured on the corpus, docs/codec-benchmarks.md): a face
+//! degree is coded in the context of the focus vertex's degree (3, 4, 5, 6, 7+) and its
+//! remaining faces `r` (1, 2, 3, 4+), a vertex degree in the context of the degree of the face
+//! that brings it (3, 4, 5, 6+) and of the degree of the vertex before it in that face (2 … 8+).
+//! High-degree vertices sit among triangles and degree-4 vertices among quads, so each predicts
+//! the other. A fine context codes only once it has seen 16 symbols; until then a coarse one
+//! codes (for face degrees one model, for vertex degrees the face degree alone) and both learn:
+//! the corpus is mostly triangles in small meshes, where cold fine contexts cost more than they
+//! predict. Tried and dropped: the focus degree as the vertex-degree context (1–2% larger),
+//! the previous face degree for face degrees, contexts for the hole flag (no gain).
 
 use std::collections::{BinaryHeap, HashMap};
 
@@ -230,19 +237,27 @@ impl Mesh {
     }
 }
 
+/// After this many symbols a fine context codes its own symbols; before, they are coded in
+/// the coarse context (both learn from every symbol). Small meshes (CAD files hold thousands of
+/// a few dozen vertices) would pay too much for cold fine contexts.
+const FINE_AFTER: u32 = 16;
+
 /// The adaptive models.
 struct Models {
-    counts: [UnsignedModel; 2],
-    /// [focus degree class × r class].
+    /// Face degree − 3, fine: [focus degree class × r class] ([`face_ctx`]); coarse: one.
     face: Vec<UnsignedModel>,
+    face_seen: Vec<u32>,
+    face_coarse: UnsignedModel,
     hole: Bit,
     hole_degree: UnsignedModel,
     /// Whether a free face vertex is on a list already (split or merge).
     existing: Bit,
     merge: Bit,
-    /// [face degree class × focus degree class].
+    /// Vertex degree − 2, fine: [face degree class × degree class of the face's vertex before
+    /// it] ([`vertex_ctx`]); coarse: [face degree class].
     vertex: Vec<UnsignedModel>,
-    first_face: UnsignedModel,
+    vertex_seen: Vec<u32>,
+    vertex_coarse: Vec<UnsignedModel>,
     offset: UnsignedModel,
     stack: UnsignedModel,
     gap: UnsignedModel,
@@ -252,14 +267,16 @@ struct Models {
 impl Models {
     fn new() -> Self {
         Models {
-            counts: Default::default(),
-            face: vec![UnsignedModel::default(); 5 * 4],
+            face: vec![UnsignedModel::default(); 20],
+            face_seen: vec![0; 20],
+            face_coarse: UnsignedModel::default(),
             hole: Bit::default(),
             hole_degree: UnsignedModel::default(),
             existing: Bit::default(),
             merge: Bit::default(),
-            vertex: vec![UnsignedModel::default(); 4 * 6],
-            first_face: UnsignedModel::default(),
+            vertex: vec![UnsignedModel::default(); 28],
+            vertex_seen: vec![0; 28],
+            vertex_coarse: vec![UnsignedModel::default(); 4],
             offset: UnsignedModel::default(),
             stack: UnsignedModel::default(),
             gap: UnsignedModel::default(),
@@ -268,34 +285,77 @@ impl Models {
     }
 }
 
+/// The fine context of a face degree: the focus vertex's degree (3, 4, 5, 6, 7+) and its
+/// remaining faces `r` (1, 2, 3, 4+).
 fn face_ctx(focus_degree: u32, r: u32) -> usize {
     (focus_degree.clamp(3, 7) - 3) as usize * 4 + (r.clamp(1, 4) - 1) as usize
 }
 
-/// `focus_degree` 0 for a component's first face.
-fn vertex_ctx(face_degree: u32, focus_degree: u32) -> usize {
-    let f = (face_degree.clamp(3, 6) - 3) as usize;
-    let v = if focus_degree == 0 {
-        0
-    } else {
-        (focus_degree.clamp(3, 7) - 2) as usize
-    };
-    f * 6 + v
+fn face_class(face_degree: u32) -> usize {
+    (face_degree.clamp(3, 6) - 3) as usize
 }
 
-enum Coder<'a> {
+/// The fine context of a vertex degree: the degree of the face that brings the vertex (3, 4,
+/// 5, 6+) and the degree of the vertex before it in that face (2 … 8+).
+fn vertex_ctx(face_degree: u32, prev_vertex_degree: u32) -> usize {
+    face_class(face_degree) * 7 + (prev_vertex_degree.clamp(2, 8) - 2) as usize
+}
+
+/// Codes `value` with the fine model once it has seen [`FINE_AFTER`] symbols, else with the
+/// coarse one; the other learns the value too.
+fn two_level(
+    coder: &mut Coder<'_>,
+    fine: &mut UnsignedModel,
+    seen: &mut u32,
+    coarse: &mut UnsignedModel,
+    value: u32,
+    max: u32,
+) -> Result<u32, DdError> {
+    let (a, b) = if *seen >= FINE_AFTER {
+        (fine, coarse)
+    } else {
+        *seen += 1;
+        (coarse, fine)
+    };
+    let v = coder.uint(a, value, max)?;
+    b.encode(&mut RangeEncoder::new(), v);
+    Ok(v)
+}
+
+enum Io<'a> {
     Enc(RangeEncoder),
     Dec(RangeDecoder<'a>),
 }
 
+/// Symbol classes of [`encode_profiled`].
+pub const CLASSES: [&str; 7] = [
+    "first faces",
+    "hole flags",
+    "face degrees",
+    "new/existing flags",
+    "vertex degrees",
+    "splits and merges",
+    "component flags",
+];
+
+struct Coder<'a> {
+    io: Io<'a>,
+    class: usize,
+    /// Per class, the same symbols with copies of the same contexts: their cost alone.
+    profile: Option<Vec<RangeEncoder>>,
+}
+
 impl Coder<'_> {
     fn uint(&mut self, m: &mut UnsignedModel, value: u32, max: u32) -> Result<u32, DdError> {
-        match self {
-            Coder::Enc(e) => {
+        match &mut self.io {
+            Io::Enc(e) => {
+                if let Some(p) = &mut self.profile {
+                    m.clone().encode(&mut p[self.class], value);
+                }
                 m.encode(e, value);
                 Ok(value)
             }
-            Coder::Dec(d) => {
+            Io::Dec(d) => {
                 let v = m.decode(d, max)?;
                 if d.truncated() {
                     return Err(StreamError::Truncated.into());
@@ -305,12 +365,15 @@ impl Coder<'_> {
         }
     }
     fn bit(&mut self, c: &mut Bit, value: bool) -> Result<bool, DdError> {
-        match self {
-            Coder::Enc(e) => {
+        match &mut self.io {
+            Io::Enc(e) => {
+                if let Some(p) = &mut self.profile {
+                    p[self.class].bit(&mut c.clone(), value);
+                }
                 e.bit(c, value);
                 Ok(value)
             }
-            Coder::Dec(d) => {
+            Io::Dec(d) => {
                 let b = d.bit(c);
                 if d.truncated() {
                     return Err(StreamError::Truncated.into());
@@ -432,6 +495,25 @@ impl<'a> Conquest<'a> {
         Ok(self.degree.len() as u32 - 1)
     }
 
+    /// A vertex degree, in the fine context `fine` (or, for a component's first face, in
+    /// the coarse one alone).
+    fn vertex_degree(&mut self, d: u32, n: u32, fine: Option<usize>) -> Result<u32, DdError> {
+        let m = &mut self.models;
+        let coarse = &mut m.vertex_coarse[face_class(n)];
+        let v = match fine {
+            Some(f) => two_level(
+                &mut self.coder,
+                &mut m.vertex[f],
+                &mut m.vertex_seen[f],
+                coarse,
+                d.wrapping_sub(2),
+                self.max_faces,
+            )?,
+            None => self.coder.uint(coarse, d.wrapping_sub(2), self.max_faces)?,
+        };
+        Ok(v + 2)
+    }
+
     fn new_slot(&mut self, v: u32, r: u32) -> u32 {
         let s = self.next.len() as u32;
         self.next.push(s);
@@ -528,8 +610,9 @@ impl<'a> Conquest<'a> {
         if self.face_no >= self.max_faces {
             return err("more faces than the stream declares");
         }
+        self.coder.class = 0;
         let n = self.coder.uint(
-            &mut self.models.first_face,
+            &mut self.models.face_coarse,
             n.wrapping_sub(3),
             self.max_vertices,
         )? + 3;
@@ -545,11 +628,8 @@ impl<'a> Conquest<'a> {
                 }
                 None => 0,
             };
-            let d = self.coder.uint(
-                &mut self.models.vertex[vertex_ctx(n, 0)],
-                d.wrapping_sub(2),
-                self.max_faces,
-            )? + 2;
+            self.coder.class = 0;
+            let d = self.vertex_degree(d, n, None)?;
             let v = self.new_vertex(d)?;
             if let Some(o) = &mut self.oracle {
                 let m = o.cur[j];
@@ -641,14 +721,21 @@ impl<'a> Conquest<'a> {
         } else {
             (0, false)
         };
+        self.coder.class = 1;
         let hole = self.coder.bit(&mut self.models.hole, hole)?;
         let max = self.max_vertices;
+        self.coder.class = 2;
         let n = if hole {
             self.coder
                 .uint(&mut self.models.hole_degree, n.wrapping_sub(3), max)?
         } else {
-            self.coder.uint(
-                &mut self.models.face[face_ctx(fdeg, rv)],
+            let f = face_ctx(fdeg, rv);
+            let m = &mut self.models;
+            two_level(
+                &mut self.coder,
+                &mut m.face[f],
+                &mut m.face_seen[f],
+                &mut m.face_coarse,
                 n.wrapping_sub(3),
                 max,
             )?
@@ -748,18 +835,16 @@ impl<'a> Conquest<'a> {
                 None => Free::New(0),
             };
             let is_existing = matches!(answer, Free::Existing { .. });
+            self.coder.class = 3;
             let is_existing = self.coder.bit(&mut self.models.existing, is_existing)?;
-            let fd = self.degree[self.vertex[v as usize] as usize];
             if !is_existing {
                 let d = match answer {
                     Free::New(d) => d,
                     _ => 0,
                 };
-                let d = self.coder.uint(
-                    &mut self.models.vertex[vertex_ctx(n as u32, fd)],
-                    d.wrapping_sub(2),
-                    self.max_faces,
-                )? + 2;
+                self.coder.class = 4;
+                let fine = vertex_ctx(n as u32, self.degree[vert[j] as usize]);
+                let d = self.vertex_degree(d, n as u32, Some(fine))?;
                 let x = self.new_vertex(d)?;
                 if let Some(o) = &mut self.oracle {
                     let m = o.cur[j + 1];
@@ -783,6 +868,7 @@ impl<'a> Conquest<'a> {
             } else {
                 (false, 0, 0)
             };
+            self.coder.class = 5;
             let is_merge = self.coder.bit(&mut self.models.merge, is_merge)?;
             let s = if is_merge {
                 let smax = self.stack.len() as u32;
@@ -950,6 +1036,15 @@ impl<'a> Conquest<'a> {
 
 /// Codes the connectivity of `coord_index` (faces separated by -1, any degree ≥ 3).
 pub fn encode(coord_index: &[i32]) -> Result<Encoded, DdError> {
+    encode_profiled(coord_index, false).map(|(e, _)| e)
+}
+
+/// [`encode`], and with `profile` the bytes each class of symbols ([`CLASSES`]) costs, each
+/// coded alone with the same contexts (every such stream includes the coder's 4 bytes of flush).
+pub fn encode_profiled(
+    coord_index: &[i32],
+    profile: bool,
+) -> Result<(Encoded, Vec<usize>), DdError> {
     let mesh = Mesh::parse(coord_index)?;
     let nv = mesh.degree.len();
     let mut half_edge = HashMap::with_capacity(mesh.verts.len());
@@ -971,12 +1066,14 @@ pub fn encode(coord_index: &[i32]) -> Result<Encoded, DdError> {
         half_edge,
         mesh,
     };
-    let mut c = Conquest::new(Coder::Enc(RangeEncoder::new()), Some(oracle));
+    let coder = Coder {
+        io: Io::Enc(RangeEncoder::new()),
+        class: 0,
+        profile: profile.then(|| (0..CLASSES.len()).map(|_| RangeEncoder::new()).collect()),
+    };
+    let mut c = Conquest::new(coder, Some(oracle));
     c.max_vertices = nv as u32;
     c.max_faces = faces_total as u32;
-    c.coder.uint(&mut c.models.counts[0], nv as u32, u32::MAX)?;
-    c.coder
-        .uint(&mut c.models.counts[1], faces_total as u32, u32::MAX)?;
     loop {
         c.component()?;
         let o = c.oracle.as_mut().unwrap();
@@ -984,6 +1081,7 @@ pub fn encode(coord_index: &[i32]) -> Result<Encoded, DdError> {
             o.next_face += 1;
         }
         let more = o.next_face < real;
+        c.coder.class = 6;
         c.coder.bit(&mut c.models.more, more)?;
         if !more {
             break;
@@ -994,35 +1092,47 @@ pub fn encode(coord_index: &[i32]) -> Result<Encoded, DdError> {
     if o.conquered.iter().any(|&x| !x) || o.to_mesh.len() != nv {
         return err("internal: faces or vertices left after the conquest");
     }
-    let Coder::Enc(e) = c.coder else {
+    let Io::Enc(e) = c.coder.io else {
         unreachable!()
     };
-    Ok(Encoded {
-        bytes: e.finish(),
-        new_to_old: o.to_mesh,
-        splits,
-        merges,
-    })
+    let classes = c
+        .coder
+        .profile
+        .map(|p| p.into_iter().map(|e| e.finish().len()).collect())
+        .unwrap_or_default();
+    Ok((
+        Encoded {
+            bytes: e.finish(),
+            new_to_old: o.to_mesh,
+            splits,
+            merges,
+        },
+        classes,
+    ))
 }
 
 /// Decodes a stream of [`encode`]: the faces as `coordIndex` with -1 after each, in the
 /// decoder's vertex numbering.
 pub fn decode(bytes: &[u8]) -> Result<Vec<i32>, DdError> {
-    let mut c = Conquest::new(Coder::Dec(RangeDecoder::new(bytes)), None);
-    let nv = c.coder.uint(&mut c.models.counts[0], 0, u32::MAX)?;
-    let nf = c.coder.uint(&mut c.models.counts[1], 0, u32::MAX)?;
-    c.max_vertices = nv;
-    c.max_faces = nf;
+    let coder = Coder {
+        io: Io::Dec(RangeDecoder::new(bytes)),
+        class: 0,
+        profile: None,
+    };
+    let mut c = Conquest::new(coder, None);
+    // No counts are coded: the mesh ends with the component flag. Every vertex and face costs
+    // some of a bit at least (a context never gives a bit more than 4070/4096, §14.2), which
+    // bounds what a stream of this length can hold.
+    let bound = (bytes.len() as u32).saturating_add(1).saturating_mul(1024);
+    c.max_vertices = bound;
+    c.max_faces = bound;
     loop {
         c.component()?;
         if !c.coder.bit(&mut c.models.more, false)? {
             break;
         }
     }
-    if c.degree.len() as u32 != nv || c.face_no != nf {
-        return err("the stream's counts do not match its faces");
-    }
-    let Coder::Dec(d) = c.coder else {
+    let Io::Dec(d) = c.coder.io else {
         unreachable!()
     };
     d.finish()?;
