@@ -37,20 +37,21 @@ fn value_text<'a>(view: &NodeView<'a>, v: Value<'a>) -> &'a [u8] {
     &text[(v.start() - base) as usize..(v.end() - base) as usize]
 }
 
-/// The stored label stream of a coded node: in `data` (version 3) or `coordIndex`.
-fn labels(view: &NodeView<'_>) -> Option<Vec<i32>> {
+/// The stored label stream of a coded node: in `data` (version 3, `true`) or `coordIndex`.
+fn labels(view: &NodeView<'_>) -> Option<(Vec<i32>, bool)> {
     let data = field_text(view, "data");
     if let Some(inner) = data.strip_prefix(b"\"").and_then(|d| d.strip_suffix(b"\"")) {
         return wrl_codec::mesh::v3::unpack(std::str::from_utf8(inner).ok()?)
             .ok()
-            .map(|s| s.labels);
+            .map(|s| (s.labels, true));
     }
     let text = std::str::from_utf8(field_text(view, "coordIndex")).ok()?;
     text.trim_matches(|c| c == '[' || c == ']')
         .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|t| !t.is_empty())
         .map(|t| t.parse().ok())
-        .collect()
+        .collect::<Option<Vec<i32>>>()
+        .map(|l| (l, false))
 }
 
 #[derive(Default)]
@@ -62,6 +63,11 @@ struct Totals {
     faces: usize,
     ff_bytes: usize,
     dd_bytes: usize,
+    /// The same over the meshes that `wrlc encode` writes in version 3 (the others are
+    /// version 2, their labels text that gzip compresses with the rest of the file).
+    v3_meshes: usize,
+    v3_ff_bytes: usize,
+    v3_dd_bytes: usize,
     splits: u64,
     merges: u64,
     dd_encode_s: f64,
@@ -76,6 +82,8 @@ struct PerMesh {
     dd: usize,
     splits: u32,
     merges: u32,
+    /// Degree-duality decode time, best of 5.
+    decode_ms: f64,
 }
 
 fn main() {
@@ -121,7 +129,7 @@ fn main() {
             let Ok(ifs) = extract_ifs(found, &usage) else {
                 continue;
             };
-            let Some(labels) = labels(&coded_node.node) else {
+            let Some((labels, v3)) = labels(&coded_node.node) else {
                 eprintln!("{name}: no label stream read from a coded node");
                 continue;
             };
@@ -157,10 +165,23 @@ fn main() {
             t.faces += faces;
             t.ff_bytes += ff;
             t.dd_bytes += dd.bytes.len();
+            if v3 {
+                t.v3_meshes += 1;
+                t.v3_ff_bytes += ff;
+                t.v3_dd_bytes += dd.bytes.len();
+            }
             t.splits += dd.splits as u64;
             t.merges += dd.merges as u64;
             if category == "meshes" {
+                let decode_ms = (0..5)
+                    .map(|_| {
+                        let start = Instant::now();
+                        std::hint::black_box(degree_duality::decode(&dd.bytes).unwrap());
+                        start.elapsed().as_secs_f64() * 1e3
+                    })
+                    .fold(f64::INFINITY, f64::min);
                 largest.push(PerMesh {
+                    decode_ms,
                     name: name.clone(),
                     vertices,
                     faces,
@@ -205,6 +226,9 @@ fn main() {
         all.faces += t.faces;
         all.ff_bytes += t.ff_bytes;
         all.dd_bytes += t.dd_bytes;
+        all.v3_meshes += t.v3_meshes;
+        all.v3_ff_bytes += t.v3_ff_bytes;
+        all.v3_dd_bytes += t.v3_dd_bytes;
         all.splits += t.splits;
         all.merges += t.merges;
         all.dd_encode_s += t.dd_encode_s;
@@ -212,15 +236,32 @@ fn main() {
     }
     row("all", &all);
     println!();
+    println!("Of these, the meshes `wrlc encode` writes in version 3 (a `data` field):");
+    println!();
+    println!("| category | meshes | Face Fixer bytes | degree duality bytes | difference |");
+    println!("|---|---:|---:|---:|---:|");
+    for (cat, t) in totals
+        .iter()
+        .chain(std::iter::once((&"all".to_string(), &all)))
+    {
+        println!(
+            "| {cat} | {} | {} | {} | {} |",
+            t.v3_meshes,
+            t.v3_ff_bytes,
+            t.v3_dd_bytes,
+            t.v3_dd_bytes as i64 - t.v3_ff_bytes as i64
+        );
+    }
+    println!();
     println!("The 5 largest meshes of meshes/ (by vertices):");
     println!();
-    println!("| file | vertices | faces | Face Fixer bytes (bits/vertex) | degree duality bytes (bits/vertex) | splits / merges |");
-    println!("|---|---:|---:|---:|---:|---:|");
+    println!("| file | vertices | faces | Face Fixer bytes (bits/vertex) | degree duality bytes (bits/vertex) | splits / merges | dd decode ms (M faces/s) |");
+    println!("|---|---:|---:|---:|---:|---:|---:|");
     largest.sort_by_key(|m| std::cmp::Reverse(m.vertices));
     for m in largest.iter().take(5) {
         let bpv = |b: usize| 8.0 * b as f64 / m.vertices.max(1) as f64;
         println!(
-            "| {} | {} | {} | {} ({:.3}) | {} ({:.3}) | {} / {} |",
+            "| {} | {} | {} | {} ({:.3}) | {} ({:.3}) | {} / {} | {:.2} ({:.2}) |",
             m.name,
             m.vertices,
             m.faces,
@@ -229,7 +270,9 @@ fn main() {
             m.dd,
             bpv(m.dd),
             m.splits,
-            m.merges
+            m.merges,
+            m.decode_ms,
+            m.faces as f64 / m.decode_ms / 1e3
         );
     }
     println!();

@@ -31,7 +31,7 @@
 //! the other. A fine context codes only once it has seen 16 symbols; until then a coarse one
 //! codes (for face degrees one model, for vertex degrees the face degree alone) and both learn:
 //! the corpus is mostly triangles in small meshes, where cold fine contexts cost more than they
-//! predict. Tried and dropped: the focus degree as the vertex-degree context (1–2% larger),
+//! predict. Tried and dropped: the focus degree as the vertex-degree context (up to 1% larger),
 //! the previous face degree for face degrees, contexts for the hole flag (no gain).
 
 use std::collections::{BinaryHeap, HashMap};

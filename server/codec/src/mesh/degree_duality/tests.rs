@@ -215,6 +215,10 @@ proptest! {
         let ci = ci_of(&random_mesh(w, h, &splits, &[false], wrap));
         round_trip(&ci);
     }
+}
+
+// The robustness properties take PROPTEST_CASES (256 by default) for longer runs.
+proptest! {
 
     /// Random bytes decode to faces or an error, never a panic or a hang.
     #[test]
