@@ -700,3 +700,40 @@ fn degree_duality_sizes() {
         }
     }
 }
+
+/// Degree-duality decode speed on meshes/WAIST.wrl, the corpus's largest mesh (ignored):
+/// `cargo test --release -p wrl-codec --test mesh_corpus degree_duality_decode_speed -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn degree_duality_decode_speed() {
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let bytes = wrl_corpus::read_maybe_gzip(&root.join("meshes/WAIST.wrl")).unwrap();
+    let ifs = extract(&String::from_utf8_lossy(&bytes)).remove(0);
+    let ci = &ifs.ints["coordIndex"];
+    let code = encode_connectivity(ifs.points.as_ref().unwrap().len() / 3, ci, false).unwrap();
+    let mut faces = Vec::new();
+    for f in code.conn.faces() {
+        faces.extend(f.iter().map(|&v| v as i32));
+        faces.push(-1);
+    }
+    let n = code.conn.num_faces() as f64;
+    let start = std::time::Instant::now();
+    let e = degree_duality::encode(&faces).unwrap();
+    let enc = start.elapsed().as_secs_f64();
+    let mut best = f64::INFINITY;
+    for _ in 0..20 {
+        let start = std::time::Instant::now();
+        std::hint::black_box(degree_duality::decode(&e.bytes).unwrap());
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    eprintln!(
+        "WAIST: {n} faces; encode {:.1} ms ({:.2} M faces/s), decode {:.1} ms ({:.2} M faces/s)",
+        enc * 1e3,
+        n / enc / 1e6,
+        best * 1e3,
+        n / best / 1e6
+    );
+}

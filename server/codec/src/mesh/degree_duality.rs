@@ -34,7 +34,7 @@
 //! predict. Tried and dropped: the focus degree as the vertex-degree context (up to 1% larger),
 //! the previous face degree for face degrees, contexts for the hole flag (no gain).
 
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 
 use crate::entropy::integers::UnsignedModel;
 use crate::entropy::{Bit, RangeDecoder, RangeEncoder, StreamError};
@@ -420,6 +420,21 @@ enum Free {
 
 const NONE: u32 = u32::MAX;
 
+/// Focus buckets by remaining faces.
+const BUCKETS: usize = 32;
+
+/// Per-face scratch arrays, kept between faces.
+#[derive(Default)]
+struct Bufs {
+    slot: Vec<u32>,
+    vert: Vec<u32>,
+    gpos: Vec<u32>,
+    before: Vec<u32>,
+    after: Vec<u32>,
+    old_prev: Vec<u32>,
+    touched: Vec<u32>,
+}
+
 struct Conquest<'a> {
     coder: Coder<'a>,
     models: Models,
@@ -441,8 +456,13 @@ struct Conquest<'a> {
     current: u32,
     loops: u32,
     stack: Vec<(u32, u32)>,
-    heap: BinaryHeap<std::cmp::Reverse<(u32, u64, u32, u32)>>,
-    seq: u64,
+    /// Focus candidates `(slot, gen)` by `r` (the last bucket: `r` ≥ [`BUCKETS`] − 1), last
+    /// in first out; stale entries are skipped when they come up.
+    buckets: Vec<std::collections::VecDeque<(u32, u32)>>,
+    lowest: usize,
+    /// Per vertex, the last face that holds it.
+    vstamp: Vec<u32>,
+    bufs: Bufs,
     face_no: u32,
     // Output.
     faces: Vec<i32>,
@@ -472,8 +492,10 @@ impl<'a> Conquest<'a> {
             current: 0,
             loops: 0,
             stack: Vec::new(),
-            heap: BinaryHeap::new(),
-            seq: 0,
+            buckets: vec![std::collections::VecDeque::new(); BUCKETS],
+            lowest: BUCKETS,
+            vstamp: Vec::new(),
+            bufs: Bufs::default(),
             face_no: 0,
             faces: Vec::new(),
             splits: 0,
@@ -491,6 +513,7 @@ impl<'a> Conquest<'a> {
             return err("a vertex of degree below 2");
         }
         self.degree.push(degree);
+        self.vstamp.push(0);
         self.vslots.push(Vec::new());
         Ok(self.degree.len() as u32 - 1)
     }
@@ -538,21 +561,22 @@ impl<'a> Conquest<'a> {
 
     fn push(&mut self, s: u32) {
         self.gen[s as usize] += 1;
-        self.seq += 1;
-        self.heap.push(std::cmp::Reverse((
-            self.r[s as usize],
-            self.seq,
-            s,
-            self.gen[s as usize],
-        )));
+        let b = (self.r[s as usize] as usize).min(BUCKETS - 1);
+        self.buckets[b].push_back((s, self.gen[s as usize]));
+        self.lowest = self.lowest.min(b);
     }
 
+    /// The slot of the current list with the fewest faces left (among equals the one last
+    /// changed).
     fn focus(&mut self) -> Option<u32> {
-        while let Some(std::cmp::Reverse((_, _, s, g))) = self.heap.pop() {
-            let i = s as usize;
-            if self.alive[i] && self.gen[i] == g && self.loop_id[i] == self.current {
-                return Some(s);
+        while self.lowest < BUCKETS {
+            while let Some((s, g)) = self.buckets[self.lowest].pop_front() {
+                let i = s as usize;
+                if self.alive[i] && self.gen[i] == g && self.loop_id[i] == self.current {
+                    return Some(s);
+                }
             }
+            self.lowest += 1;
         }
         None
     }
@@ -696,6 +720,13 @@ impl<'a> Conquest<'a> {
     }
 
     fn add_face(&mut self, v: u32) -> Result<(), DdError> {
+        let mut bufs = std::mem::take(&mut self.bufs);
+        let r = self.add_face_with(v, &mut bufs);
+        self.bufs = bufs;
+        r
+    }
+
+    fn add_face_with(&mut self, v: u32, bufs: &mut Bufs) -> Result<(), DdError> {
         if self.face_no >= self.max_faces {
             return err("more faces than the stream declares");
         }
@@ -745,9 +776,21 @@ impl<'a> Conquest<'a> {
         }
         let n = n as usize;
         // Per position: slot (or NONE for a new vertex), vertex, gap position.
-        let mut slot = vec![NONE; n];
-        let mut vert = vec![NONE; n];
-        let mut gpos = vec![0u32; n];
+        let Bufs {
+            slot,
+            vert,
+            gpos,
+            before,
+            after,
+            old_prev,
+            touched,
+        } = bufs;
+        for b in [&mut *slot, &mut *vert, &mut *before, &mut *after] {
+            b.clear();
+            b.resize(n, NONE);
+        }
+        gpos.clear();
+        gpos.resize(n, 0);
         slot[0] = v;
         vert[0] = self.vertex[v as usize];
         gpos[0] = 1;
@@ -916,27 +959,22 @@ impl<'a> Conquest<'a> {
             self.stack.retain(|&(l, _)| !merged.contains(&l));
         }
         // A vertex repeated in the face (through two of its slots) is corrupt data.
-        {
-            let mut vs = vert.clone();
-            vs.sort_unstable();
-            if vs.windows(2).any(|p| p[0] == p[1]) {
+        for &x in vert.iter() {
+            if self.vstamp[x as usize] == stamp {
                 return err("a face with a repeated vertex");
             }
+            self.vstamp[x as usize] = stamp;
         }
-        self.record_face(&vert, hole);
+        self.record_face(vert, hole);
         // Surgery: before and after parts of every slot of the face.
-        let mut before = vec![NONE; n];
-        let mut after = vec![NONE; n];
-        let old_prev: Vec<u32> = slot
-            .iter()
-            .map(|&s| {
-                if s == NONE {
-                    NONE
-                } else {
-                    self.prev[s as usize]
-                }
-            })
-            .collect();
+        old_prev.clear();
+        for &s in slot.iter() {
+            old_prev.push(if s == NONE {
+                NONE
+            } else {
+                self.prev[s as usize]
+            });
+        }
         for j in 0..n {
             let c = slot[j];
             if c == NONE {
@@ -983,14 +1021,14 @@ impl<'a> Conquest<'a> {
                 _ => return err("a face edge that is half on the boundary"),
             }
         }
-        let touched: Vec<u32> = before
-            .iter()
-            .chain(after.iter())
-            .copied()
-            .filter(|&s| s != NONE && self.alive[s as usize])
-            .collect();
+        touched.clear();
+        for &s in before.iter().chain(after.iter()) {
+            if s != NONE && self.alive[s as usize] {
+                touched.push(s);
+            }
+        }
         if !references {
-            for &s in &touched {
+            for &s in touched.iter() {
                 self.loop_id[s as usize] = self.current;
                 self.push(s);
             }
@@ -999,7 +1037,7 @@ impl<'a> Conquest<'a> {
         // Lists changed shape: find the lists through the face's slots.
         let mut first = true;
         let mark = u32::MAX - stamp;
-        for &s in &touched {
+        for &s in touched.iter() {
             if self.stamp[s as usize] == mark {
                 continue;
             }
