@@ -70,6 +70,13 @@ struct Totals {
     v3_dd_bytes: usize,
     splits: u64,
     merges: u64,
+    /// Position residual bytes (12 bits over the largest extent, v3 position coding) with
+    /// delta and parallelogram, in Face Fixer's vertex order and in degree duality's, over the
+    /// meshes whose Face Fixer connectivity re-encodes to the coded node's labels.
+    geometry_meshes: usize,
+    /// Delta, parallelogram, the smaller of the two per mesh.
+    ff_positions: [usize; 3],
+    dd_positions: [usize; 3],
     dd_encode_s: f64,
     dd_decode_s: f64,
 }
@@ -84,6 +91,28 @@ struct PerMesh {
     merges: u32,
     /// Degree-duality decode time, best of 5.
     decode_ms: f64,
+}
+
+/// Uniform quantization with `bits` bits over the largest extent (as `pos` bits do, §6.3).
+fn quantize(points: &[[f64; 3]], bits: u32) -> Vec<[i32; 3]> {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let extent = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+    let step = if extent > 0.0 {
+        extent / ((1u64 << bits) - 1) as f64
+    } else {
+        1.0
+    };
+    points
+        .iter()
+        .map(|p| std::array::from_fn(|k| ((p[k] - lo[k]) / step).round() as i32))
+        .collect()
 }
 
 fn main() {
@@ -172,6 +201,45 @@ fn main() {
             }
             t.splits += dd.splits as u64;
             t.merges += dd.merges as u64;
+            // Positions in both vertex orders.
+            if let Ok(cc) =
+                wrl_codec::mesh::encode_connectivity(ifs.points.len(), &ifs.coord_index, false)
+            {
+                if cc.stream == labels && cc.conn.vertex_count as usize == vertices {
+                    let q = quantize(&ifs.points, 12);
+                    let src = cc.vertex_source();
+                    let ff_q: Vec<[i32; 3]> = (0..vertices).map(|v| q[src[v] as usize]).collect();
+                    // Degree duality: conquest order reversed (the points decode from the last
+                    // id down), so a vertex is predicted from those conquered before it.
+                    let n = vertices as u32;
+                    let dd_q: Vec<[i32; 3]> = (0..n)
+                        .map(|v| ff_q[dd.new_to_old[(n - 1 - v) as usize] as usize])
+                        .collect();
+                    let mut conn = wrl_codec::mesh::Connectivity {
+                        vertex_count: n,
+                        face_start: vec![0],
+                        hole_start: vec![0],
+                        components: 1,
+                        ..Default::default()
+                    };
+                    for &x in &back {
+                        if x < 0 {
+                            conn.face_start.push(conn.face_verts.len() as u32);
+                        } else {
+                            conn.face_verts.push(n - 1 - x as u32);
+                        }
+                    }
+                    let a = wrl_codec::mesh::experimental_position_bytes(&cc.conn, &ff_q);
+                    let b = wrl_codec::mesh::experimental_position_bytes(&conn, &dd_q);
+                    t.geometry_meshes += 1;
+                    for k in 0..2 {
+                        t.ff_positions[k] += a[k];
+                        t.dd_positions[k] += b[k];
+                    }
+                    t.ff_positions[2] += a[0].min(a[1]);
+                    t.dd_positions[2] += b[0].min(b[1]);
+                }
+            }
             if category == "meshes" {
                 let decode_ms = (0..5)
                     .map(|_| {
@@ -232,6 +300,11 @@ fn main() {
         all.splits += t.splits;
         all.merges += t.merges;
         all.dd_encode_s += t.dd_encode_s;
+        all.geometry_meshes += t.geometry_meshes;
+        for k in 0..3 {
+            all.ff_positions[k] += t.ff_positions[k];
+            all.dd_positions[k] += t.dd_positions[k];
+        }
         all.dd_decode_s += t.dd_decode_s;
     }
     row("all", &all);
@@ -250,6 +323,23 @@ fn main() {
             t.v3_ff_bytes,
             t.v3_dd_bytes,
             t.v3_dd_bytes as i64 - t.v3_ff_bytes as i64
+        );
+    }
+    println!();
+    println!("Positions in the two vertex orders (12 bits over the largest extent, the version 3 position coding, bytes before base64):");
+    println!();
+    println!("| category | meshes | Face Fixer order: delta, parallelogram, smaller per mesh | degree-duality order: delta, parallelogram, smaller per mesh | smaller per mesh, dd ÷ ff |");
+    println!("|---|---:|---:|---:|---:|");
+    for (cat, t) in totals
+        .iter()
+        .chain(std::iter::once((&"all".to_string(), &all)))
+    {
+        let [a, b, c] = t.ff_positions;
+        let [x, y, z] = t.dd_positions;
+        println!(
+            "| {cat} | {} | {a}, {b}, {c} | {x}, {y}, {z} | {:.3} |",
+            t.geometry_meshes,
+            z as f64 / c.max(1) as f64
         );
     }
     println!();

@@ -1484,3 +1484,28 @@ fn without_copies<T: Copy>(values: &[T], is_copy: &[bool]) -> Vec<T> {
         .map(|(x, _)| *x)
         .collect()
 }
+
+/// For experiments (the degree-duality measurement, `connectivity_compare`): the bytes of the
+/// version 3 position section (residuals range coded as `v3::pack` codes them, as a stream of
+/// its own, without count and anchor) of grid points `q` in the numbering of `conn`, decoded
+/// from the last vertex down to 0, with delta and with multi-parallelogram prediction.
+#[doc(hidden)]
+pub fn experimental_position_bytes(conn: &Connectivity, q: &[[i32; 3]]) -> [usize; 2] {
+    let code = |r: Option<Vec<[i32; 3]>>| {
+        let mut e = crate::entropy::RangeEncoder::new();
+        let mut m = crate::entropy::vectors::VectorModels::<3>::new();
+        for v in r.unwrap_or_default() {
+            m.encode(&mut e, v);
+        }
+        e.finish().len()
+    };
+    let edges = edges::OutEdges::build(conn);
+    let par = Parallelogram {
+        edges: &edges,
+        connected: conn.vertex_count,
+    };
+    [
+        code(predict::residuals(q, &Delta)),
+        code(predict::residuals(q, &par)),
+    ]
+}
