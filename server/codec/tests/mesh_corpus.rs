@@ -617,7 +617,11 @@ fn degree_duality_round_trips_every_corpus_mesh_it_accepts() {
             let e = match degree_duality::encode(ci) {
                 Ok(e) => e,
                 Err(why) => {
-                    assert!(!why.0.is_empty());
+                    // Only meshes it cannot code: no internal error, no exhausted budget.
+                    assert!(
+                        !why.0.contains("internal") && !why.0.contains("list steps"),
+                        "{name} #{n}: {why}"
+                    );
                     refused += 1;
                     continue;
                 }

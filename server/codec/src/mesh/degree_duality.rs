@@ -420,6 +420,12 @@ enum Free {
 
 const NONE: u32 = u32::MAX;
 
+/// The list steps allowed: this many, and [`WALK_PER_SLOT`] more for every slot made. The
+/// encoder runs the same walks, so a mesh beyond it is refused (the corpus test requires that
+/// none of the corpus is).
+const WALK_BASE: u64 = 1 << 20;
+const WALK_PER_SLOT: u64 = 64;
+
 /// Focus buckets by remaining faces.
 const BUCKETS: usize = 32;
 
@@ -470,6 +476,7 @@ struct Conquest<'a> {
     merges: u32,
     max_vertices: u32,
     max_faces: u32,
+    walk_budget: u64,
 }
 
 impl<'a> Conquest<'a> {
@@ -502,6 +509,7 @@ impl<'a> Conquest<'a> {
             merges: 0,
             max_vertices: 0,
             max_faces: 0,
+            walk_budget: WALK_BASE,
         }
     }
 
@@ -549,7 +557,19 @@ impl<'a> Conquest<'a> {
         self.stamp.push(0);
         self.vslots[v as usize].push(s);
         self.live += 1;
+        self.walk_budget += WALK_PER_SLOT;
         s
+    }
+
+    /// Takes `steps` list steps from the budget: list walks (references, lists that change
+    /// shape) are the only work not bounded by the symbols read, and a stream built to make
+    /// them long would otherwise take quadratic time.
+    fn walk(&mut self, steps: u64) -> Result<(), DdError> {
+        if steps > self.walk_budget {
+            return err("too many boundary list steps for the stream's size");
+        }
+        self.walk_budget -= steps;
+        Ok(())
     }
 
     fn kill(&mut self, s: u32) {
@@ -598,6 +618,7 @@ impl<'a> Conquest<'a> {
                 return err("a broken boundary list");
             }
         }
+        self.walk(n as u64)?;
         Ok(())
     }
 
@@ -619,18 +640,17 @@ impl<'a> Conquest<'a> {
 
     fn component(&mut self) -> Result<(), DdError> {
         // The first face.
-        let (n, f0) = if let Some(o) = &mut self.oracle {
+        let n = if let Some(o) = &mut self.oracle {
             while o.conquered[o.next_face] {
                 o.next_face += 1;
             }
             let f = o.next_face;
             let first = o.mesh.face(f)[0];
             o.take_face(f as u32, first)?;
-            (o.cur.len() as u32, f)
+            o.cur.len() as u32
         } else {
-            (0, 0)
+            0
         };
-        let _ = f0;
         if self.face_no >= self.max_faces {
             return err("more faces than the stream declares");
         }
@@ -921,6 +941,7 @@ impl<'a> Conquest<'a> {
                 let t = self.coder.uint(&mut self.models.stack, t, smax - 1)?;
                 let k = self.coder.uint(&mut self.models.offset, k, self.live)?;
                 let mut s = self.stack[(smax - 1 - t) as usize].1;
+                self.walk(k as u64)?;
                 for _ in 0..k {
                     s = self.prev[s as usize];
                 }
@@ -928,6 +949,7 @@ impl<'a> Conquest<'a> {
             } else {
                 let k = self.coder.uint(&mut self.models.offset, k, self.live)?;
                 let mut s = v;
+                self.walk(k as u64)?;
                 for _ in 0..k {
                     s = self.next[s as usize];
                 }
@@ -1057,6 +1079,7 @@ impl<'a> Conquest<'a> {
                     return err("a broken boundary list");
                 }
             }
+            self.walk(count as u64)?;
             if first {
                 first = false;
                 self.make_current(id, s)?;
