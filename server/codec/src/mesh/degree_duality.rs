@@ -426,6 +426,10 @@ const NONE: u32 = u32::MAX;
 const WALK_BASE: u64 = 1 << 20;
 const WALK_PER_SLOT: u64 = 64;
 
+/// The most vertices a face may bring that are not on the lists yet (a mesh with a larger one
+/// is refused): it bounds what a corrupt face degree makes the decoder allocate.
+const MAX_NEW_PER_FACE: u64 = 1 << 16;
+
 /// Focus buckets by remaining faces.
 const BUCKETS: usize = 32;
 
@@ -660,7 +664,10 @@ impl<'a> Conquest<'a> {
             n.wrapping_sub(3),
             self.max_vertices,
         )? + 3;
-        let mut vs = Vec::with_capacity(n.min(1 << 16) as usize);
+        if n as u64 > MAX_NEW_PER_FACE {
+            return err("a face with more new vertices than a face may have (2^16)");
+        }
+        let mut vs = Vec::with_capacity(n as usize);
         for j in 0..n as usize {
             let d = match &self.oracle {
                 Some(o) => {
@@ -791,8 +798,10 @@ impl<'a> Conquest<'a> {
                 max,
             )?
         } + 3;
-        if n > self.max_vertices {
-            return err("a face larger than the mesh");
+        // A face's positions are slots already on the lists or new vertices, at most
+        // MAX_NEW_PER_FACE of them: the arrays below are never larger than the lists and that.
+        if n > self.max_vertices || n as u64 > self.live as u64 + MAX_NEW_PER_FACE {
+            return err("a face with more new vertices than a face may have (2^16)");
         }
         let n = n as usize;
         // Per position: slot (or NONE for a new vertex), vertex, gap position.
