@@ -579,3 +579,165 @@ fn per_face_indices_become_values_in_face_order_on_the_fish() {
         "meshes stored with values per face (colours, normals)"
     );
 }
+
+/// The degree-duality coder (an experiment, not in the coded format) on every IndexedFaceSet
+/// of the corpus: each one it accepts decodes to the same faces (same cyclic order of vertices,
+/// same orientation) under the permutation the encoder returns; the others are refused with a
+/// reason. Fails, not skips, without the corpus when CI is set.
+#[test]
+fn degree_duality_round_trips_every_corpus_mesh_it_accepts() {
+    use std::collections::BTreeSet;
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let canonical = |ci: &[i32], map: &dyn Fn(u32) -> u32| -> BTreeSet<Vec<u32>> {
+        ci.split(|&i| i == -1)
+            .filter(|f| !f.is_empty())
+            .map(|f| {
+                let f: Vec<u32> = f.iter().map(|&i| map(i as u32)).collect();
+                let k = (0..f.len()).min_by_key(|&i| f[i]).unwrap();
+                (0..f.len()).map(|j| f[(k + j) % f.len()]).collect()
+            })
+            .collect()
+    };
+    let (mut accepted, mut refused, mut faces) = (0, 0, 0);
+    for (name, path) in wrl_corpus::scene_paths(&root) {
+        let Ok(bytes) = wrl_corpus::read_maybe_gzip(&path) else {
+            continue;
+        };
+        let text = String::from_utf8_lossy(&bytes);
+        for (n, ifs) in extract(&text).iter().enumerate() {
+            let Some(ci) = ifs.ints.get("coordIndex") else {
+                continue;
+            };
+            if ifs.bad || ci.is_empty() {
+                continue;
+            }
+            let e = match degree_duality::encode(ci) {
+                Ok(e) => e,
+                Err(why) => {
+                    // Only meshes it cannot code: no internal error, no exhausted budget.
+                    assert!(
+                        !why.0.contains("internal") && !why.0.contains("list steps"),
+                        "{name} #{n}: {why}"
+                    );
+                    refused += 1;
+                    continue;
+                }
+            };
+            let back = degree_duality::decode(&e.bytes)
+                .unwrap_or_else(|why| panic!("{name} #{n}: its own stream: {why}"));
+            let original = canonical(ci, &|v| v);
+            faces += original.len();
+            assert_eq!(
+                canonical(&back, &|v| e.new_to_old[v as usize]),
+                original,
+                "{name} #{n}"
+            );
+            accepted += 1;
+        }
+    }
+    eprintln!("degree duality: {accepted} meshes ({faces} faces) round trip, {refused} refused");
+    assert!(accepted > 1000, "{accepted}");
+}
+
+/// Sizes for tuning the degree-duality contexts (ignored):
+/// `cargo test --release -p wrl-codec --test mesh_corpus degree_duality_sizes -- --ignored --nocapture`.
+/// Per category, over the extracted IndexedFaceSets whose Face Fixer connectivity the
+/// degree-duality coder accepts: the Face Fixer version 3 label section and the degree-duality
+/// stream in bytes (before base64), and where the degree-duality bytes go.
+#[test]
+#[ignore]
+fn degree_duality_sizes() {
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    for cat in ["animated", "cad", "meshes"] {
+        let (mut meshes, mut vertices, mut ff, mut dd) = (0usize, 0usize, 0usize, 0usize);
+        let mut classes = vec![0usize; degree_duality::CLASSES.len()];
+        for (name, path) in wrl_corpus::scene_paths(&root) {
+            if !name.starts_with(cat) {
+                continue;
+            }
+            let Ok(bytes) = wrl_corpus::read_maybe_gzip(&path) else {
+                continue;
+            };
+            let text = String::from_utf8_lossy(&bytes);
+            for ifs in extract(&text) {
+                let (Some(ci), Some(points)) = (ifs.ints.get("coordIndex"), &ifs.points) else {
+                    continue;
+                };
+                if ifs.bad {
+                    continue;
+                }
+                let Ok(code) = encode_connectivity(points.len() / 3, ci, false) else {
+                    continue;
+                };
+                let mut faces = Vec::new();
+                for f in code.conn.faces() {
+                    faces.extend(f.iter().map(|&v| v as i32));
+                    faces.push(-1);
+                }
+                let Ok((e, c)) = degree_duality::encode_profiled(&faces, true) else {
+                    continue;
+                };
+                meshes += 1;
+                vertices += e.new_to_old.len();
+                ff += v3::label_section(&code.stream).len();
+                dd += e.bytes.len();
+                for (t, x) in classes.iter_mut().zip(c) {
+                    *t += x - 4;
+                }
+            }
+        }
+        let bpv = |b: usize| 8.0 * b as f64 / vertices as f64;
+        eprintln!(
+            "{cat}: {meshes} meshes, {vertices} vertices; Face Fixer {ff} ({:.3} b/v), degree duality {dd} ({:.3} b/v), {:.3}",
+            bpv(ff),
+            bpv(dd),
+            dd as f64 / ff as f64
+        );
+        for (k, x) in degree_duality::CLASSES.iter().zip(&classes) {
+            eprintln!("    {k}: {x} ({:.3} b/v)", bpv(*x));
+        }
+    }
+}
+
+/// Degree-duality decode speed on meshes/WAIST.wrl, the corpus's largest mesh (ignored):
+/// `cargo test --release -p wrl-codec --test mesh_corpus degree_duality_decode_speed -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn degree_duality_decode_speed() {
+    use wrl_codec::mesh::degree_duality;
+    let Some(root) = wrl_corpus::corpus_for_test() else {
+        return;
+    };
+    let bytes = wrl_corpus::read_maybe_gzip(&root.join("meshes/WAIST.wrl")).unwrap();
+    let ifs = extract(&String::from_utf8_lossy(&bytes)).remove(0);
+    let ci = &ifs.ints["coordIndex"];
+    let code = encode_connectivity(ifs.points.as_ref().unwrap().len() / 3, ci, false).unwrap();
+    let mut faces = Vec::new();
+    for f in code.conn.faces() {
+        faces.extend(f.iter().map(|&v| v as i32));
+        faces.push(-1);
+    }
+    let n = code.conn.num_faces() as f64;
+    let start = std::time::Instant::now();
+    let e = degree_duality::encode(&faces).unwrap();
+    let enc = start.elapsed().as_secs_f64();
+    let mut best = f64::INFINITY;
+    for _ in 0..20 {
+        let start = std::time::Instant::now();
+        std::hint::black_box(degree_duality::decode(&e.bytes).unwrap());
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    eprintln!(
+        "WAIST: {n} faces; encode {:.1} ms ({:.2} M faces/s), decode {:.1} ms ({:.2} M faces/s)",
+        enc * 1e3,
+        n / enc / 1e6,
+        best * 1e3,
+        n / best / 1e6
+    );
+}
