@@ -16,26 +16,16 @@ use wrl_codec::mesh::{decode_connectivity, degree_duality};
 use wrl_scene::coded::protos::Decoders;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
 use wrl_scene::extract::{extract_ifs, find_nodes};
-use wrl_scene::syntax_view::{NodeView, Value};
+use wrl_scene::syntax_view::NodeView;
+
+mod node_text;
+use node_text::field_text;
 use wrl_scene::usage::Usage;
 
 #[allow(dead_code)] // only category_files
 mod gzip_sizes;
 
 const CATEGORIES: [&str; 3] = ["animated", "meshes", "cad"];
-
-fn field_text<'a>(view: &NodeView<'a>, name: &str) -> &'a [u8] {
-    view.field(name)
-        .and_then(|f| f.value())
-        .map(|v| value_text(view, v))
-        .unwrap_or_default()
-}
-
-fn value_text<'a>(view: &NodeView<'a>, v: Value<'a>) -> &'a [u8] {
-    let base = view.0.start();
-    let text = view.0.text();
-    &text[(v.start() - base) as usize..(v.end() - base) as usize]
-}
 
 /// The stored label stream of a coded node: in `data` (version 3, `true`) or `coordIndex`.
 fn labels(view: &NodeView<'_>) -> Option<(Vec<i32>, bool)> {

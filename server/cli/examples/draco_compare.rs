@@ -20,6 +20,9 @@ use wrl_scene::edit::{apply_edits, TextEdit};
 use wrl_scene::encode::{encode_tree, whole_file_gzip_level, EncodeOptions};
 use wrl_scene::extract::{extract_ifs, find_nodes};
 use wrl_scene::syntax_view::{NodeView, Value};
+
+mod node_text;
+use node_text::field_text;
 use wrl_scene::usage::Usage;
 
 const CATEGORIES: [&str; 3] = ["animated", "meshes", "cad"];
@@ -90,19 +93,6 @@ struct Totals {
     draco_positions_only: usize,
     /// Meshes coded by ours that Draco was not given (why in the output).
     not_given: usize,
-}
-
-fn field_text<'a>(view: &NodeView<'a>, name: &str) -> &'a [u8] {
-    view.field(name)
-        .and_then(|f| f.value())
-        .map(|v| value_text(view, v))
-        .unwrap_or_default()
-}
-
-fn value_text<'a>(view: &NodeView<'a>, v: Value<'a>) -> &'a [u8] {
-    let base = view.0.start();
-    let text = view.0.text();
-    &text[(v.start() - base) as usize..(v.end() - base) as usize]
 }
 
 /// The position array of a coded node's Coordinate.
