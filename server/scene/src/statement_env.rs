@@ -155,14 +155,16 @@ pub fn is_plain(stmt: &SyntaxNode<'_>) -> bool {
 /// same order, so the entries are kept in that order and looked for just after the last one
 /// found; only when that fails does a build index them by key (once).
 pub struct Kept<T: ?Sized> {
-    /// The last build's entries, in the order it used or made them.
-    last: Vec<KeptEntry<T>>,
+    /// The last build's entries, in the order it used or made them; one this build used has
+    /// been moved into `now` (a move, where a clone and a drop cost four atomic counts a
+    /// statement: about a tenth of an edit's check on a file of 3,000 statements).
+    last: Vec<Option<KeptEntry<T>>>,
     /// Where in `last` the next statement's entry most likely is.
     cursor: usize,
     /// `last` by address and key, made the first time a build's look-ahead misses.
     by_key: Option<foldhash::HashMap<(usize, u64), usize>>,
     /// This build's entries, in order.
-    now: Vec<KeptEntry<T>>,
+    now: Vec<Option<KeptEntry<T>>>,
     /// The statements the kept keys were made from.
     pinned: Vec<Arc<GreenNode>>,
 }
@@ -172,17 +174,6 @@ struct KeptEntry<T: ?Sized> {
     key: u64,
     _pinned: Arc<GreenNode>,
     value: Arc<T>,
-}
-
-impl<T: ?Sized> Clone for KeptEntry<T> {
-    fn clone(&self) -> Self {
-        KeptEntry {
-            address: self.address,
-            key: self.key,
-            _pinned: self._pinned.clone(),
-            value: self.value.clone(),
-        }
-    }
 }
 
 impl<T: ?Sized> Default for Kept<T> {
@@ -227,12 +218,13 @@ impl<T: ?Sized> Kept<T> {
         holds: impl FnOnce(&T) -> bool,
     ) -> Option<Arc<T>> {
         let found = self.find(address(stmt), key)?;
-        if !holds(&self.last[found].value) {
+        let entry = self.last[found].as_ref()?;
+        if !holds(&entry.value) {
             return None;
         }
-        let entry = self.last[found].clone();
+        let entry = self.last[found].take()?;
         let value = entry.value.clone();
-        self.now.push(entry);
+        self.now.push(Some(entry));
         Some(value)
     }
 
@@ -242,8 +234,10 @@ impl<T: ?Sized> Kept<T> {
         let Some(found) = self.find(address, key) else {
             return false;
         };
-        let entry = self.last[found].clone();
-        self.now.push(entry);
+        let Some(entry) = self.last[found].take() else {
+            return false;
+        };
+        self.now.push(Some(entry));
         true
     }
 
@@ -253,13 +247,17 @@ impl<T: ?Sized> Kept<T> {
         let ahead = self.cursor..self.last.len().min(self.cursor + LOOK_AHEAD);
         let found = ahead
             .into_iter()
-            .find(|&i| self.last[i].address == address && self.last[i].key == key)
+            .find(|&i| {
+                self.last[i]
+                    .as_ref()
+                    .is_some_and(|e| e.address == address && e.key == key)
+            })
             .or_else(|| {
                 let last = &self.last;
                 let by_key = self.by_key.get_or_insert_with(|| {
                     last.iter()
                         .enumerate()
-                        .map(|(i, e)| ((e.address, e.key), i))
+                        .filter_map(|(i, e)| Some(((e.as_ref()?.address, e.as_ref()?.key), i)))
                         .collect()
                 });
                 by_key.get(&(address, key)).copied()
@@ -269,12 +267,12 @@ impl<T: ?Sized> Kept<T> {
     }
 
     pub fn keep(&mut self, stmt: &Arc<GreenNode>, key: u64, value: Arc<T>) {
-        self.now.push(KeptEntry {
+        self.now.push(Some(KeptEntry {
             address: address(stmt),
             key,
             _pinned: stmt.clone(),
             value,
-        });
+        }));
     }
 }
 
