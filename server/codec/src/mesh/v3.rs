@@ -158,14 +158,7 @@ impl LabelModels {
 pub fn pack(s: &Symbols) -> String {
     let mut e = RangeEncoder::new();
     let mut counts: [UnsignedModel; 5] = Default::default();
-    let labels: Vec<Label> = LabelReader::new(&s.labels)
-        .map(|r| r.expect("the encoder writes valid label streams").1)
-        .collect();
-    counts[0].encode(&mut e, labels.len() as u32);
-    let mut lm = LabelModels::new();
-    for &l in &labels {
-        lm.encode(&mut e, l);
-    }
+    encode_labels(&mut e, &mut counts[0], &s.labels);
     counts[1].encode(&mut e, s.positions.len() as u32);
     let mut pm = VectorModels::<3>::new();
     for &r in &s.positions {
@@ -198,15 +191,20 @@ pub fn pack(s: &Symbols) -> String {
 /// a stream of its own: what Face Fixer's connectivity costs in version 3 before base64.
 pub fn label_section(labels: &[i32]) -> Vec<u8> {
     let mut e = RangeEncoder::new();
-    let labels: Vec<Label> = LabelReader::new(labels)
-        .map(|r| r.expect("a valid label stream").1)
+    encode_labels(&mut e, &mut UnsignedModel::default(), labels);
+    e.finish()
+}
+
+/// The label section (§14.4, section 1): the number of labels, then the labels.
+fn encode_labels(e: &mut RangeEncoder, count: &mut UnsignedModel, stream: &[i32]) {
+    let labels: Vec<Label> = LabelReader::new(stream)
+        .map(|r| r.expect("the encoder writes valid label streams").1)
         .collect();
-    UnsignedModel::default().encode(&mut e, labels.len() as u32);
+    count.encode(e, labels.len() as u32);
     let mut lm = LabelModels::new();
     for &l in &labels {
-        lm.encode(&mut e, l);
+        lm.encode(e, l);
     }
-    e.finish()
 }
 
 fn stream_error(e: StreamError) -> DecodeError {
