@@ -15,10 +15,12 @@ use std::time::Instant;
 use wrl_codec::mesh::{decode_connectivity, degree_duality};
 use wrl_scene::coded::protos::Decoders;
 use wrl_scene::encode::{encode_tree, EncodeOptions};
-use wrl_scene::extract::{extract_ifs, find_nodes};
+use wrl_scene::extract::extract_ifs;
 use wrl_scene::syntax_view::NodeView;
 
+mod coded_meshes;
 mod node_text;
+use coded_meshes::coded_meshes;
 use node_text::field_text;
 use wrl_scene::usage::Usage;
 
@@ -129,23 +131,11 @@ fn main() {
         let encoded = encode_tree(&tree, &options);
         let coded = wrl_scene::edit::apply_edits(&text, &encoded.edits);
         let usage = Usage::of_tree(&tree);
-        let originals = find_nodes(&tree, "IndexedFaceSet");
         let coded_tree = wrl_syntax::parse(coded);
-        let coded_nodes = find_nodes(&coded_tree, "CodedIndexedFaceSet");
-        let coded_meshes: Vec<_> = encoded
-            .nodes
-            .iter()
-            .filter(|n| n.type_name == "IndexedFaceSet" && n.result.is_ok())
-            .collect();
-        assert_eq!(coded_meshes.len(), coded_nodes.len(), "{name}");
         let t = totals.entry(category.clone()).or_default();
-        for (outcome, coded_node) in coded_meshes.iter().zip(&coded_nodes) {
-            let found = originals
-                .iter()
-                .find(|f| f.node.0.start() == outcome.start)
-                .expect("the coded node's original");
+        for (_, found, coded_node) in coded_meshes(&name, &tree, &encoded, &coded_tree) {
             // The meshes draco_compare hands to Draco: those it can extract.
-            let Ok(ifs) = extract_ifs(found, &usage) else {
+            let Ok(ifs) = extract_ifs(&found, &usage) else {
                 continue;
             };
             let Some((labels, v3)) = labels(&coded_node.node) else {

@@ -18,10 +18,12 @@ use std::io::Write;
 use wrl_scene::coded::protos::{insert_missing, Decoders};
 use wrl_scene::edit::{apply_edits, TextEdit};
 use wrl_scene::encode::{encode_tree, whole_file_gzip_level, EncodeOptions};
-use wrl_scene::extract::{extract_ifs, find_nodes};
+use wrl_scene::extract::extract_ifs;
 use wrl_scene::syntax_view::{NodeView, Value};
 
+mod coded_meshes;
 mod node_text;
+use coded_meshes::coded_meshes;
 use node_text::field_text;
 use wrl_scene::usage::Usage;
 
@@ -195,23 +197,10 @@ fn main() {
 
         // The meshes ours coded, in text order, and their coded nodes in the same order.
         let usage = Usage::of_tree(&tree);
-        let originals = find_nodes(&tree, "IndexedFaceSet");
         let coded_tree = wrl_syntax::parse(coded);
-        // In text order, like the outcomes (inside PROTO bodies too).
-        let coded_nodes = find_nodes(&coded_tree, "CodedIndexedFaceSet");
-        let coded_meshes: Vec<_> = encoded
-            .nodes
-            .iter()
-            .filter(|n| n.type_name == "IndexedFaceSet" && n.result.is_ok())
-            .collect();
-        assert_eq!(coded_meshes.len(), coded_nodes.len(), "{name}");
         let mut replacements = Vec::new();
-        for (outcome, coded_node) in coded_meshes.iter().zip(&coded_nodes) {
-            let found = originals
-                .iter()
-                .find(|f| f.node.0.start() == outcome.start)
-                .expect("the coded node's original");
-            let input = extract_ifs(found, &usage)
+        for (outcome, found, coded_node) in coded_meshes(&name, &tree, &encoded, &coded_tree) {
+            let input = extract_ifs(&found, &usage)
                 .map_err(|e| e.to_string())
                 .and_then(|ifs| draco::mesh::draco_input(&ifs));
             let input = match input {
