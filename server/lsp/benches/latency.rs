@@ -203,6 +203,17 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * q).round() as usize]
 }
 
+/// "p50 …, p95 …, max …" of some times in milliseconds.
+fn spread(mut times: Vec<f64>) -> String {
+    times.sort_by(f64::total_cmp);
+    format!(
+        "p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        quantile(&times, 0.5),
+        quantile(&times, 0.95),
+        times[times.len() - 1]
+    )
+}
+
 /// Inserts `typed` at `p` as version `version`, then pulls the diagnostics; the time between.
 async fn edit_to_diagnostics(
     c: &mut TestClient,
@@ -282,13 +293,10 @@ async fn run(label: &str, path: &std::path::Path) {
                 edit_to_diagnostics(&mut c, &uri, version, place.at(i), place.typed(i)).await,
             );
         }
-        times.sort_by(f64::total_cmp);
         println!(
-            "{label}: {EDITS_PER_PLACE} one-character edits {}, to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+            "{label}: {EDITS_PER_PLACE} one-character edits {}, to diagnostics: {}",
             place.name,
-            quantile(&times, 0.5),
-            quantile(&times, 0.95),
-            times[times.len() - 1]
+            spread(times)
         );
     }
 
@@ -305,13 +313,10 @@ async fn run(label: &str, path: &std::path::Path) {
         let p = places[0].at(EDITS_PER_PLACE + i);
         times.push(edit_to_diagnostics(&mut c, &uri, version, p, " ").await);
     }
-    times.sort_by(f64::total_cmp);
     println!(
-        "{label}: {paused_edits} one-character edits at random line starts, each after a {} ms pause, to diagnostics: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        "{label}: {paused_edits} one-character edits at random line starts, each after a {} ms pause, to diagnostics: {}",
         PAUSE.as_millis(),
-        quantile(&times, 0.5),
-        quantile(&times, 0.95),
-        times[times.len() - 1]
+        spread(times)
     );
 
     // The floor under that: after the same pause, a request the server answers without any
@@ -325,13 +330,10 @@ async fn run(label: &str, path: &std::path::Path) {
         times.push(ms(t.elapsed()));
         assert!(r["error"].is_object(), "{r}");
     }
-    times.sort_by(f64::total_cmp);
     println!(
-        "{label}: {paused_edits} requests answered without work, each after a {} ms pause: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms",
+        "{label}: {paused_edits} requests answered without work, each after a {} ms pause: {}",
         PAUSE.as_millis(),
-        quantile(&times, 0.5),
-        quantile(&times, 0.95),
-        times[times.len() - 1]
+        spread(times)
     );
 
     // A burst: 100 keystrokes typing at the end of the file, sent without waiting, then
