@@ -210,7 +210,8 @@ impl<T: ?Sized> Kept<T> {
     }
 
     /// The kept result of `stmt` under `key`, when `holds` says it still holds (a result
-    /// that does not is dropped, as if it had not been found).
+    /// that does not is dropped, as if it had not been found). A result serves one lookup a
+    /// build: it moves into this build, so asking again in the same build finds nothing.
     pub fn get_if(
         &mut self,
         stmt: &Arc<GreenNode>,
