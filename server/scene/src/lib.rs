@@ -17,6 +17,7 @@ pub mod node_summary;
 pub mod node_table;
 mod shared_coord;
 mod statement_env;
+mod statement_runs;
 pub mod stats;
 pub mod syntax_view;
 pub mod usage;

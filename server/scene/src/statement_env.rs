@@ -169,11 +169,22 @@ pub struct Kept<T: ?Sized> {
     pinned: Vec<Arc<GreenNode>>,
 }
 
-struct KeptEntry<T: ?Sized> {
-    address: usize,
-    key: u64,
-    _pinned: Arc<GreenNode>,
-    value: Arc<T>,
+pub(crate) struct KeptEntry<T: ?Sized> {
+    pub(crate) address: usize,
+    pub(crate) key: u64,
+    pub(crate) pinned: Arc<GreenNode>,
+    pub(crate) value: Arc<T>,
+}
+
+impl<T: ?Sized> Clone for KeptEntry<T> {
+    fn clone(&self) -> Self {
+        KeptEntry {
+            address: self.address,
+            key: self.key,
+            pinned: self.pinned.clone(),
+            value: self.value.clone(),
+        }
+    }
 }
 
 impl<T: ?Sized> Default for Kept<T> {
@@ -271,9 +282,54 @@ impl<T: ?Sized> Kept<T> {
         self.now.push(Some(KeptEntry {
             address: address(stmt),
             key,
-            _pinned: stmt.clone(),
+            pinned: stmt.clone(),
             value,
         }));
+    }
+
+    /// The last build's entry of `address` and `key`, taken out of it (not kept by this build
+    /// unless [`Kept::push`] gives it back).
+    pub(crate) fn take(&mut self, address: usize, key: u64) -> Option<KeptEntry<T>> {
+        let found = self.find(address, key)?;
+        self.last[found].take()
+    }
+
+    /// Keeps `entry` in this build.
+    pub(crate) fn push(&mut self, entry: KeptEntry<T>) {
+        self.now.push(Some(entry));
+    }
+
+    /// Adds `entries` to those this build may look up, after the last build's.
+    pub(crate) fn offer(&mut self, entries: impl IntoIterator<Item = KeptEntry<T>>) {
+        self.last.extend(entries.into_iter().map(Some));
+        self.by_key = None;
+    }
+
+    /// The first entry of the last build not used yet after the last one found, taken out.
+    pub(crate) fn take_next(&mut self) -> Option<KeptEntry<T>> {
+        let at = (self.cursor..self.last.len()).find(|&i| self.last[i].is_some())?;
+        // What `peek_next` showed.
+        self.cursor = at + 1;
+        self.last[at].take()
+    }
+
+    /// The first entry of the last build not used yet after the last one found.
+    pub(crate) fn peek_next(&self) -> Option<&KeptEntry<T>> {
+        self.last.get(self.cursor..)?.iter().flatten().next()
+    }
+
+    /// Whether an entry of the last build after the last one found is still unused.
+    pub(crate) fn any_ahead(&self) -> bool {
+        self.last[self.cursor.min(self.last.len())..]
+            .iter()
+            .any(Option::is_some)
+    }
+
+    /// Forgets the last build's entries (none can be looked up any more).
+    pub(crate) fn forget(&mut self) {
+        self.last.clear();
+        self.cursor = 0;
+        self.by_key = None;
     }
 }
 

@@ -41,7 +41,7 @@ impl<'n> EditChain<'n> {
         let chain = EditChain {
             name,
             cache: if small_nodes {
-                CheckCache::keeping_nodes_from(64)
+                CheckCache::keeping(64, 2)
             } else {
                 CheckCache::default()
             },
@@ -279,7 +279,7 @@ fn edited(text: &str, from: &str, to: &str) -> Vec<&'static str> {
 fn edited_in_turn(text: &str, edits: &[(&str, &str)]) -> Vec<&'static str> {
     let mut chain = EditChain {
         name: "inline scene",
-        cache: CheckCache::keeping_nodes_from(1),
+        cache: CheckCache::keeping(1, 2),
         tree: wrl_syntax::parse(text.as_bytes().to_vec()),
     };
     assert_eq!(check_cached(&chain.tree, &chain.cache), check(&chain.tree));

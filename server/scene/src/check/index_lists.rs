@@ -279,13 +279,15 @@ impl CheckCache {
     }
 
     /// A cache that keeps the checks and index fragments of nodes from `bytes` long inside
-    /// statements (2 KB otherwise): for tests, which exercise them on small files.
-    pub fn keeping_nodes_from(bytes: usize) -> CheckCache {
+    /// statements (2 KB otherwise), and of runs of about `statements` top-level statements (32
+    /// otherwise): for tests, which exercise them on small files.
+    pub fn keeping(bytes: usize, statements: usize) -> CheckCache {
         let cache = CheckCache {
-            names: crate::names::IndexCache::keeping_nodes_from(bytes as u32),
+            names: crate::names::IndexCache::keeping(bytes as u32, statements),
             ..CheckCache::default()
         };
         cache.statements().node_min = bytes;
+        cache.statements().checks = crate::statement_runs::Runs::with_target(statements);
         cache
     }
 

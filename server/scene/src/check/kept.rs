@@ -41,36 +41,58 @@ struct Mark {
 }
 
 impl<'a> Checker<'a> {
-    /// A top-level statement, its check kept from the last version when it and the statements
-    /// before it that declare something are unchanged (`statement_cache`). Returns its syntax
-    /// errors (relative to its start) when its kept check holds them.
-    pub(super) fn statement_kept(
+    /// The top-level statement `stmts[0]`, its check kept from the last version when it and
+    /// the statements before it that declare something are unchanged (`statement_cache`), and
+    /// with it the statements after it that were kept in one run with it; how many statements
+    /// it took. Adds their syntax errors to `errors`.
+    pub(super) fn statements_kept(
         &mut self,
-        stmt: SyntaxNode<'a>,
+        stmts: &[SyntaxNode<'a>],
         cache: &CheckCache,
         env: &mut StatementEnv,
         errors: &mut Vec<wrl_syntax::SyntaxError>,
-    ) {
+    ) -> usize {
+        let stmt = stmts[0];
         let green = stmt.green();
         if !is_plain(&stmt) {
+            cache.statements().checks.interrupt();
             self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
             match declared(self.index, &stmt) {
                 Some(exports) => env.exports(exports.into_iter()),
                 None => env.declares(green),
             }
-            return add_errors(errors, &cache.statements().errors(&stmt), &stmt);
+            add_errors(errors, &cache.statements().errors(&stmt), stmt.start());
+            return 1;
         }
         let key = env.key();
-        let kept = cache
-            .statements()
+        let mut statements = cache.statements();
+        let run = statements
             .checks
-            .get_if(green, key, |k| self.reads_unchanged(&k.done));
+            .whole(stmts, key, |k| self.reads_unchanged(&k.done));
+        let (kept, took) = match run {
+            Some(run) => (None, Some(run)),
+            None => (
+                statements
+                    .checks
+                    .statement(stmts, key, |k| self.reads_unchanged(&k.done)),
+                None,
+            ),
+        };
+        drop(statements);
+        if let Some(run) = took {
+            let kept = run.joined();
+            self.replay(&stmts[..run.len()], &kept.done, cache);
+            env.exports(kept.exports.iter());
+            add_errors(errors, &kept.errors, stmt.start());
+            return run.len();
+        }
         if let Some(kept) = kept {
-            self.replay(stmt, &kept.done, cache);
+            self.replay(&stmts[..1], &kept.done, cache);
             env.exports(kept.exports.iter());
             // Borrowed, not cloned: most statements have none, and a clone per statement is
             // an atomic on a cache line of its own (measurable on files of thousands).
-            return add_errors(errors, &kept.errors, &stmt);
+            add_errors(errors, &kept.errors, stmt.start());
+            return 1;
         }
         self.reads.borrow_mut().clear();
         self.proto_reads.borrow_mut().clear();
@@ -103,14 +125,17 @@ impl<'a> Checker<'a> {
         match keep {
             Some(check) => {
                 env.exports(check.exports.iter());
-                add_errors(errors, &check.errors, &stmt);
-                cache.statements().checks.keep(green, key, Arc::new(check));
+                add_errors(errors, &check.errors, stmt.start());
+                cache.statements().checks.keep(&stmt, key, Arc::new(check));
             }
             None => {
+                let mut statements = cache.statements();
+                statements.checks.interrupt();
                 env.declares(green);
-                add_errors(errors, &cache.statements().errors(&stmt), &stmt);
+                add_errors(errors, &statements.errors(&stmt), stmt.start());
             }
         }
+        1
     }
 
     /// `Checker::node_checked`, kept when `n` is big and inside a statement being checked
@@ -134,7 +159,7 @@ impl<'a> Checker<'a> {
             .nodes
             .get_if(green, key, |k| self.reads_unchanged(&k.done));
         if let Some(kept) = kept {
-            self.replay(n, &kept.done, cache);
+            self.replay(std::slice::from_ref(&n), &kept.done, cache);
             self.nested.push((address(green), key));
             return self.live_type(&kept.ty, n.start());
         }
@@ -313,10 +338,10 @@ impl<'a> Checker<'a> {
         named.chain(typed)
     }
 
-    /// What a kept check did, done again for the statement or node now starting at `at`; the
-    /// kept checks inside it are carried along.
-    fn replay(&mut self, n: SyntaxNode<'a>, kept: &Effects, cache: &CheckCache) {
-        let at = n.start();
+    /// What a kept check did, done again for the statements (or the node) `ns`, relative to
+    /// the first's start; the kept checks inside them are carried along.
+    fn replay(&mut self, ns: &[SyntaxNode<'a>], kept: &Effects, cache: &CheckCache) {
+        let at = ns[0].start();
         self.out.extend(kept.diagnostics_at(at));
         self.vendor_bodies.extend(kept.vendor_bodies_at(at));
         self.saw_coded |= kept.saw_coded;
@@ -326,7 +351,12 @@ impl<'a> Checker<'a> {
             .map(|(i, _)| self.index.defs[*i].node_span)
             .collect();
         let mut nodes = Vec::with_capacity(spans.len());
-        nodes_spanning(n, &spans, &mut nodes);
+        for n in ns {
+            if nodes.len() == spans.len() {
+                break;
+            }
+            nodes_spanning(*n, &spans, &mut nodes);
+        }
         for ((i, ty), node) in kept.defs.iter().zip(nodes) {
             let Some(node) = node else { continue };
             let ty = self.live_type(ty, at);
@@ -436,13 +466,12 @@ fn nodes_spanning<'a>(
     }
 }
 
-/// A statement's syntax errors, kept relative to its start, added to `errors` where they are.
+/// Syntax errors kept relative to `at`, added to `errors` where they are.
 fn add_errors(
     errors: &mut Vec<wrl_syntax::SyntaxError>,
     kept: &[wrl_syntax::SyntaxError],
-    stmt: &SyntaxNode<'_>,
+    at: u32,
 ) {
-    let at = stmt.start();
     errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
         start: e.start + at,
         end: e.end + at,

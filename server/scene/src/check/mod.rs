@@ -111,8 +111,10 @@ fn check_with<'a>(
     let mut errors = Vec::new();
     match cache {
         Some((cache, env)) => {
-            for stmt in root.child_nodes() {
-                checker.statement_kept(stmt, cache, env, &mut errors);
+            let stmts: Vec<SyntaxNode<'_>> = root.child_nodes().collect();
+            let mut next = 0;
+            while next < stmts.len() {
+                next += checker.statements_kept(&stmts[next..], cache, env, &mut errors);
             }
         }
         None => {

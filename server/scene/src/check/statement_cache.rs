@@ -18,6 +18,7 @@ use crate::diagnostic::Diagnostic;
 use crate::field_type::{Access, FieldType, NodeClasses};
 use crate::node_table::NodeDef;
 use crate::statement_env::{moved, Kept};
+use crate::statement_runs::{Joinable, Runs};
 
 /// What a DEF's node type was, in a form that outlives the check that found it (the checker's
 /// own types are reference counted within one check).
@@ -119,7 +120,7 @@ const NODE_MIN: usize = 2048;
 
 /// Kept checks and syntax errors of statements.
 pub(super) struct Statements {
-    pub checks: Kept<StatementCheck>,
+    pub checks: Runs<StatementCheck>,
     /// Kept checks of big nodes inside statements, under keys that fold the statement's key
     /// and the DEFs before the node (`Checker::node_key`).
     pub nodes: Kept<NodeCheck>,
@@ -133,7 +134,7 @@ pub(super) struct Statements {
 impl Default for Statements {
     fn default() -> Statements {
         Statements {
-            checks: Kept::default(),
+            checks: Runs::default(),
             nodes: Kept::default(),
             node_min: NODE_MIN,
             errors: Kept::default(),
@@ -157,6 +158,68 @@ impl Effects {
         self.vendor_bodies
             .iter()
             .map(move |(s, e, what)| (s + start, e + start, what.clone()))
+    }
+}
+
+impl DefType {
+    /// The type again, a Script's declarations moved `by` bytes.
+    fn moved(&self, by: i64) -> DefType {
+        match self {
+            DefType::Script(decls) => DefType::Script(
+                decls
+                    .iter()
+                    .map(|d| KeptDecl {
+                        span: moved(d.span, by),
+                        ..d.clone()
+                    })
+                    .collect(),
+            ),
+            other => other.clone(),
+        }
+    }
+}
+
+impl Joinable for StatementCheck {
+    fn joined(parts: &[(u32, &StatementCheck)]) -> StatementCheck {
+        let mut errors = Vec::new();
+        let mut exports = Vec::new();
+        let mut done = Effects {
+            out: Vec::new(),
+            vendor_bodies: Vec::new(),
+            saw_coded: false,
+            defs: Vec::new(),
+            reads: Vec::new(),
+            proto_reads: Vec::new(),
+            nested: Vec::new(),
+        };
+        for &(at, part) in parts {
+            let by = at as i64;
+            errors.extend(part.errors.iter().map(|e| SyntaxError {
+                start: e.start + at,
+                end: e.end + at,
+                message: e.message.clone(),
+            }));
+            exports.extend(part.exports.iter().cloned());
+            let kept = &part.done;
+            done.out.extend(kept.diagnostics_at(at));
+            done.vendor_bodies.extend(kept.vendor_bodies_at(at));
+            done.saw_coded |= kept.saw_coded;
+            done.defs
+                .extend(kept.defs.iter().map(|(i, ty)| (*i, ty.moved(by))));
+            done.reads.extend(kept.reads.iter().cloned());
+            done.proto_reads.extend(kept.proto_reads.iter().cloned());
+            done.nested.extend_from_slice(&kept.nested);
+        }
+        // Read by many members (every Shape of a KiCad model USEs one of a few Materials).
+        for reads in [&mut done.reads, &mut done.proto_reads] {
+            reads.sort_by_key(|(i, _)| *i);
+            reads.dedup_by_key(|(i, _)| *i);
+        }
+        StatementCheck {
+            errors: errors.into(),
+            exports,
+            done,
+        }
     }
 }
 

@@ -18,6 +18,7 @@ use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, TypeRef};
 use crate::statement_env::{
     address, declarations_read, declarations_unchanged, is_plain, moved, Kept, StatementEnv,
 };
+use crate::statement_runs::{Joinable, Runs};
 
 /// What one plain statement, or one big node in a statement, added to the index, with spans
 /// relative to its start.
@@ -44,7 +45,7 @@ struct Fragment {
 /// The fragments of the last build, kept for the next one.
 pub struct IndexCache {
     /// Held for a whole build: two builds at once would each drop what the other keeps.
-    fragments: Mutex<Kept<Fragment>>,
+    fragments: Mutex<Runs<Fragment>>,
     /// The big nodes' fragments.
     nodes: Mutex<Kept<Fragment>>,
     /// The smallest node kept in `nodes` ([`NODE_MIN`] but in tests).
@@ -53,15 +54,16 @@ pub struct IndexCache {
 
 impl Default for IndexCache {
     fn default() -> IndexCache {
-        IndexCache::keeping_nodes_from(NODE_MIN)
+        IndexCache::keeping(NODE_MIN, crate::statement_runs::TARGET)
     }
 }
 
 impl IndexCache {
-    /// A cache that keeps the fragments of nodes from `bytes` long inside statements.
-    pub fn keeping_nodes_from(bytes: u32) -> IndexCache {
+    /// A cache that keeps the fragments of nodes from `bytes` long inside statements, and of
+    /// runs of about `statements` statements.
+    pub fn keeping(bytes: u32, statements: usize) -> IndexCache {
         IndexCache {
-            fragments: Mutex::default(),
+            fragments: Mutex::new(Runs::with_target(statements)),
             nodes: Mutex::default(),
             node_min: bytes,
         }
@@ -198,6 +200,49 @@ impl Fragment {
     }
 }
 
+impl Joinable for Fragment {
+    /// Consecutive statements' fragments as one (a statement's `ty` is not used).
+    fn joined(parts: &[(u32, &Fragment)]) -> Fragment {
+        let mut joined = Fragment {
+            defs: Vec::new(),
+            occurrences: Vec::new(),
+            routes: Vec::new(),
+            proto_reads: Vec::new(),
+            protos_named: Vec::new(),
+            ty: TypeRef::Unknown,
+            nested: Vec::new(),
+            exports: Vec::new(),
+        };
+        for &(at, part) in parts {
+            let by = at as i64;
+            joined.defs.extend(part.defs.iter().map(|d| DefEntry {
+                name_span: moved(d.name_span, by),
+                node_span: moved(d.node_span, by),
+                ..d.clone()
+            }));
+            joined
+                .occurrences
+                .extend(part.occurrences.iter().map(|o| Occurrence {
+                    span: moved(o.span, by),
+                    ..*o
+                }));
+            joined.routes.extend(part.routes.iter().map(|r| RouteEntry {
+                span: moved(r.span, by),
+                ..r.clone()
+            }));
+            joined.proto_reads.extend(part.proto_reads.iter().cloned());
+            joined.protos_named.extend_from_slice(&part.protos_named);
+            joined.nested.extend_from_slice(&part.nested);
+            joined.exports.extend(part.exports.iter().cloned());
+        }
+        joined.proto_reads.sort_by_key(|(p, _)| *p);
+        joined.proto_reads.dedup_by_key(|(p, _)| *p);
+        joined.protos_named.sort_unstable();
+        joined.protos_named.dedup();
+        joined
+    }
+}
+
 impl Builder {
     /// `Builder::node_walked`, kept when `n` is big and inside a statement walked anew.
     pub(super) fn node(&mut self, n: SyntaxNode<'_>) -> TypeRef {
@@ -293,15 +338,24 @@ impl Index {
             min: cache.node_min,
         }));
         let root = tree.root();
-        for stmt in root.child_nodes() {
+        let stmts: Vec<SyntaxNode<'_>> = root.child_nodes().collect();
+        let mut next = 0;
+        while next < stmts.len() {
+            let (stmt, from) = (stmts[next], &stmts[next..]);
+            next += 1;
             let green = stmt.green();
             let key = env.key();
             let plain = is_plain(&stmt);
             if plain {
-                let kept = kept.get_if(green, key, |f| {
-                    declarations_unchanged(&root, &b.index.protos, &f.proto_reads)
-                });
-                if let Some(fragment) = kept {
+                let protos = &b.index.protos;
+                let holds = |f: &Fragment| declarations_unchanged(&root, protos, &f.proto_reads);
+                if let Some(run) = kept.whole(from, key, holds) {
+                    run.joined().replay(&mut b, stmt.start());
+                    env.exports(run.joined().exports.iter());
+                    next += run.len() - 1;
+                    continue;
+                }
+                if let Some(fragment) = kept.statement(from, key, holds) {
                     fragment.replay(&mut b, stmt.start());
                     env.exports(fragment.exports.iter());
                     continue;
@@ -336,8 +390,11 @@ impl Index {
                 let fragment =
                     Fragment::since(&b, marks, stmt.start(), reads, TypeRef::Unknown, nested);
                 env.exports(fragment.exports.iter());
-                kept.keep(green, key, Arc::new(fragment));
-            } else if plain {
+                kept.keep(&stmt, key, Arc::new(fragment));
+                continue;
+            }
+            kept.interrupt();
+            if plain {
                 env.declares(green);
             } else {
                 let shown = crate::statement_env::shown(
