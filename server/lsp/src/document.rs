@@ -39,13 +39,21 @@ pub struct Document {
     /// The whole document coded, with the options it was coded with: code actions offer
     /// "Encode all" on every request, which must not code a big file again each time.
     encoded_all: std::sync::Mutex<Option<(EncodeOptions, Arc<Encoded>)>>,
-    /// Shared by all versions of the document: what the checks learnt about unchanged lists.
-    check_cache: Arc<wrl_scene::CheckCache>,
+    /// Shared by all versions of the document: what the checks learnt about unchanged lists,
+    /// and what measuring the scene's extent did.
+    kept: KeptAcrossVersions,
     /// This version's identity, and the version it was made from with the byte edit that
     /// made it: the previous version's text buffer then becomes this one's next by patching
     /// the two edits in place, instead of copying the whole text.
     id: u64,
     made_from: Option<(u64, Edit)>,
+}
+
+/// What every version of a document shares: each version's work, kept for the next.
+#[derive(Clone, Debug, Default)]
+struct KeptAcrossVersions {
+    check: Arc<wrl_scene::CheckCache>,
+    extents: Arc<wrl_scene::encode::ExtentCache>,
 }
 
 /// Identities of document versions, unique within the process.
@@ -62,7 +70,7 @@ impl Document {
     pub fn from_string(text: String, version: i32) -> Document {
         let lines = LineMap::new(&text);
         let tree = wrl_syntax::parse_buffer(buffer_holding(text.as_bytes(), Vec::new()));
-        Document::from_parts(version, lines, tree, None, Arc::default())
+        Document::from_parts(version, lines, tree, None, KeptAcrossVersions::default())
     }
 
     /// A fresh copy of this version's text, as a spare for the next version: made where no
@@ -114,7 +122,7 @@ impl Document {
         lines: LineMap,
         tree: Tree,
         outcome: Option<ReparseOutcome>,
-        check_cache: Arc<wrl_scene::CheckCache>,
+        kept: KeptAcrossVersions,
     ) -> Document {
         Document {
             version,
@@ -127,7 +135,7 @@ impl Document {
             decoded: OnceLock::new(),
             diagonal: OnceLock::new(),
             encoded_all: std::sync::Mutex::new(None),
-            check_cache,
+            kept,
             id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             made_from: None,
         }
@@ -155,8 +163,7 @@ impl Document {
 
     /// DEF, PROTO and declaration names and every reference to them.
     pub fn index(&self) -> &Index {
-        self.index
-            .get_or_init(|| self.check_cache.index(&self.tree))
+        self.index.get_or_init(|| self.kept.check.index(&self.tree))
     }
 
     /// What `wrlc check` reports for this text: the same checks (`wrl_scene::check_cached`,
@@ -168,7 +175,7 @@ impl Document {
                 wrl_scene::check::check_cached_with_index(
                     &self.tree,
                     self.index(),
-                    &self.check_cache,
+                    &self.kept.check,
                 )
                 .into()
             })
@@ -215,7 +222,7 @@ impl Document {
     pub fn coding_options(&self, options: &EncodeOptions) -> EncodeOptions {
         let diagonal = *self
             .diagonal
-            .get_or_init(|| wrl_scene::encode::scene_diagonal(&self.tree));
+            .get_or_init(|| wrl_scene::encode::scene_diagonal_kept(&self.tree, &self.kept.extents));
         EncodeOptions {
             scene_diagonal: Some(diagonal),
             ..options.clone()
@@ -281,7 +288,7 @@ impl Document {
         if whole {
             let tree = wrl_syntax::parse(lines.bytes());
             let outcome = Some(ReparseOutcome::Full);
-            return Document::from_parts(version, lines, tree, outcome, self.check_cache.clone());
+            return Document::from_parts(version, lines, tree, outcome, self.kept.clone());
         }
         let Some(edit) = edit else {
             return Document::from_parts(
@@ -289,7 +296,7 @@ impl Document {
                 lines,
                 self.tree.clone(),
                 self.outcome,
-                self.check_cache.clone(),
+                self.kept.clone(),
             );
         };
         let text = match (spare, self.made_from) {
@@ -313,10 +320,9 @@ impl Document {
         let (tree, how) = wrl_syntax::reparse_buffer(&self.tree, &edit, text);
         if matches!(how, ReparseOutcome::ArrayWords | ReparseOutcome::Array) {
             // An edit inside one list: its summary is patched instead of read again.
-            self.check_cache.carry_over(&self.tree, &edit, &tree);
+            self.kept.check.carry_over(&self.tree, &edit, &tree);
         }
-        let mut next =
-            Document::from_parts(version, lines, tree, Some(how), self.check_cache.clone());
+        let mut next = Document::from_parts(version, lines, tree, Some(how), self.kept.clone());
         next.made_from = Some((self.id, edit));
         next
     }

@@ -13,7 +13,7 @@ pub(crate) use point_sets::decoded_points;
 
 use crate::coded::protos::{self, CODED_TYPES};
 use crate::edit::TextEdit;
-use crate::extract::{find_nodes, Found};
+use crate::extract::{find_nodes_in, Found};
 use crate::watch::{Steps, Stopped, Watch};
 use wrl_syntax::Tree;
 
@@ -65,10 +65,7 @@ impl Context<'_> {
         out: &mut Decoded,
         mut decode_one: impl FnMut(&Found<'_>) -> Result<Vec<TextEdit>, DecodeProblem>,
     ) {
-        for found in find_nodes(self.tree, coded)
-            .into_iter()
-            .filter(|f| self.selected(f.node.0.start(), f.node.0.end()))
-        {
+        for found in find_nodes_in(self.tree, coded, self.selection) {
             if !self.steps.next() {
                 return;
             }
@@ -134,12 +131,13 @@ pub fn decode_selection_watched(
     }
     ctx.steps.finish()?;
     out.nodes.sort_by_key(|n| n.start);
-    let remaining = CODED_TYPES
-        .iter()
-        .map(|t| crate::extract::find_nodes(tree, t).len())
-        .sum::<usize>()
-        - out.nodes.iter().filter(|n| n.result.is_ok()).count();
-    if remaining == 0 {
+    // Every coded node overlapping the selection was tried; one outside it, or one that
+    // failed, keeps the declarations (and a selection with none decodes nothing).
+    let remaining = out.nodes.iter().any(|n| n.result.is_err())
+        || (selection.is_some()
+            && (out.nodes.is_empty()
+                || crate::extract::has_node_of(tree, &CODED_TYPES, selection)));
+    if !remaining {
         out.edits.extend(protos::remove_all(tree));
     }
     Ok(out)

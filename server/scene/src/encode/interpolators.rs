@@ -9,7 +9,7 @@ use crate::coded::format::CODED_TOKENS_PER_LINE;
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{insert_field_after, rename_type, replace_value, token_list};
 use crate::extract::{
-    extract_interpolator, find_nodes, not_held_by_f32, Found, InterpolatorArrays, Refusal,
+    extract_interpolator, find_nodes_in, not_held_by_f32, Found, InterpolatorArrays, Refusal,
 };
 use crate::syntax_view::FieldView;
 use wrl_codec::interpolators::{
@@ -25,10 +25,7 @@ pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
             kind.coded(),
             kind.values_per_key().expect("an interpolator"),
         );
-        for found in find_nodes(ctx.tree, plain)
-            .into_iter()
-            .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-        {
+        for found in find_nodes_in(ctx.tree, plain, ctx.selection) {
             if !ctx.steps.next() {
                 return;
             }

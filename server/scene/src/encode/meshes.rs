@@ -12,7 +12,8 @@ use crate::coded::write::{
 };
 use crate::edit::TextEdit;
 use crate::extract::{
-    extract_ifs, extract_shared_coord_user, find_nodes, not_held_by_f32, Found, IfsArrays, Refusal,
+    extract_ifs, extract_shared_coord_user, find_nodes_in, not_held_by_f32, Found, IfsArrays,
+    Refusal,
 };
 use crate::syntax_view::{FieldView, NodeView, Value};
 use wrl_codec::interpolators::format_f32;
@@ -47,10 +48,7 @@ pub enum Predictor {
 }
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
-    for found in find_nodes(ctx.tree, CodedKind::IndexedFaceSet.plain())
-        .into_iter()
-        .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-    {
+    for found in find_nodes_in(ctx.tree, CodedKind::IndexedFaceSet.plain(), ctx.selection) {
         if !ctx.steps.next() {
             return;
         }

@@ -2,11 +2,13 @@
 //! edits confined to its own text, the coded-node PROTO declarations are added once, and every
 //! node left as it is comes back with the reason.
 
+mod extent;
 mod interpolators;
 pub(crate) mod meshes;
 mod point_sets;
 mod version_3;
 
+pub use extent::{scene_diagonal, scene_diagonal_kept, ExtentCache};
 pub use meshes::Predictor;
 
 use crate::coded::kind::CodedKind;
@@ -141,7 +143,7 @@ pub(crate) struct Context<'a> {
     pub tree: &'a Tree,
     pub usage: Usage,
     /// The scene's names, for resolving `coord USE C` (docs/coded-format.md §7.3).
-    pub names: crate::names::Index,
+    pub names: std::borrow::Cow<'a, crate::names::Index>,
     pub options: &'a EncodeOptions,
     /// Diagonal of the bounding box of every coordinate and position value in the file.
     pub diagonal: f64,
@@ -191,12 +193,21 @@ pub(crate) fn shrinks(ctx: &Context<'_>, edits: &[TextEdit]) -> Result<(), Refus
 
 impl<'a> Context<'a> {
     pub(crate) fn new(tree: &'a Tree, options: &'a EncodeOptions) -> Context<'a> {
+        let names = crate::names::Index::build(tree);
+        Context::with_names(tree, std::borrow::Cow::Owned(names), options)
+    }
+
+    /// [`Context::new`] with the scene's names built already.
+    fn with_names(
+        tree: &'a Tree,
+        names: std::borrow::Cow<'a, crate::names::Index>,
+        options: &'a EncodeOptions,
+    ) -> Context<'a> {
         let diagonal = options
             .scene_diagonal
             .unwrap_or_else(|| scene_diagonal(tree));
         let order_allowed =
             options.format != MeshFormat::Version1 && crate::coded::protos::allows_order(tree);
-        let names = crate::names::Index::build(tree);
         Context {
             tree,
             usage: Usage::of_index(&names),
@@ -264,7 +275,7 @@ pub fn encode_selection_watched(
     selection: Option<(u32, u32)>,
     watch: Option<&dyn Watch>,
 ) -> Result<Encoded, Stopped> {
-    let per_node = encode_pass(tree, options, selection, watch, Prefer::Smaller)?;
+    let per_node = encode_pass(tree, None, options, selection, watch, Prefer::Smaller)?;
     let len = tree.text().len();
     if options.format != MeshFormat::Auto
         || selection.is_some()
@@ -279,7 +290,7 @@ pub fn encode_selection_watched(
     };
     let mut best = (size(&per_node), per_node);
     for prefer in [Prefer::Plain, Prefer::Packed] {
-        let other = encode_pass(tree, options, None, None, prefer)?;
+        let other = encode_pass(tree, None, options, None, None, prefer)?;
         let other_size = size(&other);
         if other_size < best.0 {
             best = (other_size, other);
@@ -303,14 +314,40 @@ pub(crate) enum Prefer {
 }
 
 /// One pass of [`encode_selection_watched`].
+/// Codes the codable nodes overlapping `selection`, as [`encode_selection`] does, with the
+/// scene's names `index` made already (a language server keeps one per version): building
+/// them again costs more than coding the node under a cursor.
+pub fn encode_selection_indexed(
+    tree: &Tree,
+    index: &crate::names::Index,
+    options: &EncodeOptions,
+    selection: (u32, u32),
+) -> Encoded {
+    match encode_pass(
+        tree,
+        Some(index),
+        options,
+        Some(selection),
+        None,
+        Prefer::Smaller,
+    ) {
+        Ok(encoded) => encoded,
+        Err(Stopped) => unreachable!("nobody watches, so nobody stops it"),
+    }
+}
+
 fn encode_pass(
     tree: &Tree,
+    index: Option<&crate::names::Index>,
     options: &EncodeOptions,
     selection: Option<(u32, u32)>,
     watch: Option<&dyn Watch>,
     prefer: Prefer,
 ) -> Result<Encoded, Stopped> {
-    let mut ctx = Context::new(tree, options);
+    let mut ctx = match index {
+        Some(index) => Context::with_names(tree, std::borrow::Cow::Borrowed(index), options),
+        None => Context::new(tree, options),
+    };
     ctx.selection = selection;
     ctx.prefer = prefer;
     if watch.is_some() {
@@ -390,51 +427,6 @@ pub fn keep_if_smaller_after_gzip(
         encoded.edits.clear();
     }
     false
-}
-
-/// The diagonal of the box around all Coordinate points and PositionInterpolator values of
-/// plain nodes (transforms are not applied: the tolerance is a fraction of the scene's size, not a
-/// promise in world units).
-pub fn scene_diagonal(tree: &Tree) -> f64 {
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    let mut add = |values: &[f64]| {
-        for p in values.chunks_exact(3) {
-            for i in 0..3 {
-                lo[i] = lo[i].min(p[i]);
-                hi[i] = hi[i].max(p[i]);
-            }
-        }
-    };
-    // The Coordinates of coded meshes hold residuals, not positions: a file coded in part
-    // (one node at a time from the editor, or `--only`) must not measure them.
-    let coded_coords: Vec<u32> =
-        crate::extract::find_nodes(tree, CodedKind::IndexedFaceSet.coded())
-            .iter()
-            .filter_map(|f| match f.node.field("coord").and_then(|c| c.value()) {
-                Some(crate::syntax_view::Value::Node(n)) => Some(n.end()),
-                _ => None,
-            })
-            .collect();
-    for (ty, field) in [
-        ("Coordinate", "point"),
-        (CodedKind::PositionInterpolator.plain(), "keyValue"),
-    ] {
-        for found in crate::extract::find_nodes(tree, ty)
-            .into_iter()
-            .filter(|f| !coded_coords.contains(&f.node.0.end()))
-        {
-            if let Some(v) = found.node.field(field).and_then(|f| f.value()) {
-                if let Ok(n) = crate::extract::floats_of(&v) {
-                    add(&n.values);
-                }
-            }
-        }
-    }
-    if lo[0] > hi[0] {
-        return 0.0;
-    }
-    ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt()
 }
 
 #[cfg(test)]

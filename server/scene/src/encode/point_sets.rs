@@ -6,16 +6,13 @@ use super::meshes::{step_text, OWN_SIZE_TOLERANCE};
 use super::{Coded, Context, Encoded, MeshFormat, NodeOutcome};
 use crate::coded::kind::CodedKind;
 use crate::coded::write::{insert_field_after, rename_type, replace_value};
-use crate::extract::{extract_point_set, find_nodes, not_held_by_f32, Found, Refusal};
+use crate::extract::{extract_point_set, find_nodes_in, not_held_by_f32, Found, Refusal};
 use wrl_codec::interpolators::{format_f32, PositionValues};
 use wrl_codec::points::{encode_point_set, VERSION};
 
 pub(super) fn encode_all(ctx: &Context<'_>, out: &mut Encoded) {
     let kind = CodedKind::PointSet;
-    for found in find_nodes(ctx.tree, kind.plain())
-        .into_iter()
-        .filter(|f| ctx.selected(f.node.0.start(), f.node.0.end()))
-    {
+    for found in find_nodes_in(ctx.tree, kind.plain(), ctx.selection) {
         if !ctx.steps.next() {
             return;
         }

@@ -29,13 +29,58 @@ pub struct Found<'a> {
 /// Every node whose type is `type_name`, in text order (inside PROTO bodies and default
 /// values too).
 pub fn find_nodes<'a>(tree: &'a Tree, type_name: &str) -> Vec<Found<'a>> {
+    find_nodes_in(tree, type_name, None)
+}
+
+/// [`find_nodes`], of the nodes whose span overlaps `selection` (both ends included; every node
+/// with `None`): only the branches that overlap it are walked, so a cursor in a file of
+/// thousands of shapes costs a walk down to it, not a walk of the file.
+pub fn find_nodes_in<'a>(
+    tree: &'a Tree,
+    type_name: &str,
+    selection: Option<(u32, u32)>,
+) -> Vec<Found<'a>> {
     let mut out = Vec::new();
-    walk(tree.root(), type_name.as_bytes(), false, &mut out);
+    walk(
+        tree.root(),
+        type_name.as_bytes(),
+        selection,
+        false,
+        &mut out,
+    );
     out
 }
 
-fn walk<'a>(n: SyntaxNode<'a>, type_name: &[u8], in_proto: bool, out: &mut Vec<Found<'a>>) {
+/// [`find_nodes`] in the top-level statement `stmt` (itself included).
+pub(crate) fn find_nodes_of_statement<'a>(stmt: SyntaxNode<'a>, type_name: &str) -> Vec<Found<'a>> {
+    let mut out = Vec::new();
+    let view = NodeView(stmt);
+    if stmt.kind() == NodeKind::Node
+        && view
+            .type_name()
+            .is_some_and(|t| t.text() == type_name.as_bytes())
+    {
+        out.push(Found {
+            node: view,
+            in_proto: false,
+        });
+    }
+    walk(stmt, type_name.as_bytes(), None, false, &mut out);
+    out
+}
+
+fn walk<'a>(
+    n: SyntaxNode<'a>,
+    type_name: &[u8],
+    selection: Option<(u32, u32)>,
+    in_proto: bool,
+    out: &mut Vec<Found<'a>>,
+) {
     for child in n.child_nodes() {
+        // What lies inside a node that does not overlap the selection does not either.
+        if selection.is_some_and(|(a, b)| child.start() > b || child.end() < a) {
+            continue;
+        }
         let inside = in_proto || matches!(child.kind(), NodeKind::ProtoBody | NodeKind::Interface);
         if child.kind() == NodeKind::Node {
             let view = NodeView(child);
@@ -46,8 +91,36 @@ fn walk<'a>(n: SyntaxNode<'a>, type_name: &[u8], in_proto: bool, out: &mut Vec<F
                 });
             }
         }
-        walk(child, type_name, inside, out);
+        walk(child, type_name, selection, inside, out);
     }
+}
+
+/// Whether `tree` has a node of one of `type_names` that does not overlap `except` (any such
+/// node with `None`; both ends included, as in [`find_nodes_in`]). The text is searched for the
+/// names first (all in one pass), so a file without them is not walked; the walk stops at the
+/// first node found.
+pub fn has_node_of(tree: &Tree, type_names: &[&str], except: Option<(u32, u32)>) -> bool {
+    let named = aho_corasick::AhoCorasick::new(type_names)
+        .ok()
+        .is_none_or(|names| names.is_match(tree.text()));
+    let names: Vec<&[u8]> = type_names.iter().map(|t| t.as_bytes()).collect();
+    named && any_node(tree.root(), &names, except)
+}
+
+fn any_node(n: SyntaxNode<'_>, type_names: &[&[u8]], except: Option<(u32, u32)>) -> bool {
+    n.child_nodes().any(|child| {
+        let (start, end) = (child.start(), child.end());
+        // Every node inside one wholly inside `except` overlaps it.
+        if except.is_some_and(|(a, b)| a <= start && end <= b) {
+            return false;
+        }
+        let counts = child.kind() == NodeKind::Node
+            && except.is_none_or(|(a, b)| start > b || end < a)
+            && NodeView(child)
+                .type_name()
+                .is_some_and(|t| type_names.contains(&t.text()));
+        counts || any_node(child, type_names, except)
+    })
 }
 
 /// Whether `n` or a node below it is of `kind` (an error, an IS, ...).
