@@ -5,7 +5,8 @@
 //! between top-level statements, in a PROTO interface, the header, the last line, the end of
 //! the file), the same after a pause (and, as its floor, a request answered without work after
 //! the same pause), a burst of 100 keystrokes then diagnostics or a hover,
-//! hover on a coded node, code actions at random places, semantic tokens of the whole document
+//! hover on a coded node, code actions at random places (and at each of 20 edits, the first
+//! request of the new version), semantic tokens of the whole document
 //! and of a screenful, and the server's resident memory with the scene open.
 //!
 //! cargo bench -p wrl-lsp --bench latency            # every scene
@@ -436,21 +437,34 @@ async fn run(label: &str, path: &std::path::Path) {
     }
 
     // Code actions at 20 random line starts, as a client asks on cursor moves (it resolves
-    // edits, so big ones come without them).
-    let mut actions = Vec::new();
-    for _ in 0..20 {
-        let p = random_line_start(&mut seed, lines);
-        let t = Instant::now();
-        let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": uri}, "range": {"start": p, "end": p}, "context": {"diagnostics": []}})).await;
-        actions.push(ms(t.elapsed()));
-        assert!(r["result"].is_array(), "{r}");
+    // edits, so big ones come without them); then, as a client asks after each keystroke, at
+    // the place of each of 20 edits, of the new version (its first request, which measures
+    // what a version measures once).
+    for after_edits in [false, true] {
+        let mut actions = Vec::new();
+        for _ in 0..20 {
+            let p = random_line_start(&mut seed, lines);
+            if after_edits {
+                version += 1;
+                edit_to_diagnostics(&mut c, &uri, version, p.clone(), " ").await;
+            }
+            let t = Instant::now();
+            let r = c.request("textDocument/codeAction", json!({"textDocument": {"uri": uri}, "range": {"start": p, "end": p}, "context": {"diagnostics": []}})).await;
+            actions.push(ms(t.elapsed()));
+            assert!(r["result"].is_array(), "{r}");
+        }
+        actions.sort_by(f64::total_cmp);
+        let what = if after_edits {
+            "at the place of each of 20 edits, the version's first request"
+        } else {
+            "at 20 random places"
+        };
+        println!(
+            "{label}: code actions {what}: p50 {:.2} ms, max {:.2} ms",
+            quantile(&actions, 0.5),
+            actions[actions.len() - 1]
+        );
     }
-    actions.sort_by(f64::total_cmp);
-    println!(
-        "{label}: code actions at 20 random places: p50 {:.2} ms, max {:.2} ms",
-        quantile(&actions, 0.5),
-        actions[actions.len() - 1]
-    );
 
     // Semantic tokens: the whole document (names only, so its numbers cost nothing), then a
     // screenful of 60 lines at 20 random places, as a client asks while scrolling.

@@ -50,6 +50,12 @@ pub struct Action {
 /// that resolve actions. Below it, making the edits costs under about 50 ms.
 pub const DEFER_ABOVE: usize = 1 << 20;
 
+/// A document over this size gets its whole-document actions ("Encode all", "Decode all")
+/// without their edits, for clients that resolve actions: coding a whole document costs about
+/// 200 ms a megabyte (`--format auto` compares three codings after gzip), and a client asks
+/// again after every keystroke, each time of a new version.
+pub const DEFER_ALL_ABOVE: usize = 64 << 10;
+
 /// The plain types encoding handles, in the order their actions are listed.
 pub const CODABLE_TYPES: [&str; 4] = [
     "IndexedFaceSet",
@@ -95,7 +101,7 @@ pub fn code_actions(
     } else if let Some(d) = decode_here(doc, range) {
         out.push(d);
     }
-    let big = defer && doc.text().len() > DEFER_ABOVE;
+    let big = defer && doc.text().len() > DEFER_ALL_ABOVE;
     if big && !doc.encoded_all_ready(options) {
         if has_node_of(tree, &CODABLE_TYPES, None) {
             out.push(deferred("Encode all".to_string(), ActionKind::EncodeAll));
