@@ -76,7 +76,12 @@ impl StatementEnv {
 ///   the key from the start);
 /// - a PROTO or EXTERNPROTO: the names of the PROTOs it declares, and how many DEFs, name
 ///   spaces and PROTOs its body holds (they take up indices that later ones follow). What an
-///   instance reads of a declaration, its check verifies itself.
+///   instance reads of a declaration, its check verifies itself;
+/// - an X3D statement of tokens only (PROFILE, COMPONENT, META, UNIT, IMPORT, EXPORT): its
+///   tokens, whatever the whitespace and comments between and after them. (By identity, a
+///   space typed at the start of the line after a META, which becomes that statement's
+///   trailing whitespace, made every statement after it checked again: 27 ms an edit on
+///   animated/Horten_index.wrl.)
 ///
 /// The counts come from the caller's `protos`, `defs` and `scopes` (the PROTOs, DEFs and name
 /// spaces inside the statement).
@@ -88,6 +93,13 @@ pub fn shown<'p>(
 ) -> Option<Vec<String>> {
     match stmt.kind() {
         NodeKind::Route | NodeKind::Error | NodeKind::Header => Some(Vec::new()),
+        NodeKind::X3dStatement if stmt.child_nodes().next().is_none() => {
+            let tokens: Vec<String> = stmt
+                .significant_tokens()
+                .map(|t| t.text_lossy().into_owned())
+                .collect();
+            Some(vec![format!("X3D {}", tokens.join(" "))])
+        }
         NodeKind::Proto | NodeKind::ExternProto => {
             let mut shown: Vec<String> = protos()
                 .into_iter()
@@ -376,6 +388,29 @@ mod tests {
             "not used by the last build: dropped"
         );
         assert_eq!(kept.get(&old[11], 7).as_deref(), Some(&11));
+    }
+
+    #[test]
+    fn an_x3d_statement_shows_its_tokens_not_its_whitespace() {
+        let shown_of = |text: &str| {
+            let tree = wrl_syntax::parse(text.as_bytes().to_vec());
+            let stmt = tree
+                .root()
+                .child_nodes()
+                .find(|n| n.kind() == NodeKind::X3dStatement)
+                .expect("an X3D statement");
+            shown(&stmt, Vec::new, || 0, || 0)
+        };
+        let meta = shown_of("#X3D V3.0 utf8\nMETA \"title\" \"Horten\"\n\nShape { }\n");
+        assert_eq!(meta, Some(vec![r#"X3D META "title" "Horten""#.to_string()]));
+        assert_eq!(
+            shown_of("#X3D V3.0 utf8\nMETA  \"title\" # why\n \"Horten\"\n \nShape { }\n"),
+            meta
+        );
+        assert_ne!(
+            shown_of("#X3D V3.0 utf8\nMETA \"title\" \"Horten 2\"\n\nShape { }\n"),
+            meta
+        );
     }
 
     #[test]
