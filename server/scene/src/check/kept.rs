@@ -12,7 +12,7 @@ use std::hash::Hasher;
 use std::rc::Rc;
 use std::sync::Arc;
 
-use wrl_syntax::{NodeKind, SyntaxNode};
+use wrl_syntax::SyntaxNode;
 
 use super::statement_cache::{DefType, Effects, KeptDecl, NodeCheck, StatementCheck};
 use super::{declared, Checker, Def, ListSource, NodeClasses, NodeType, TOP_LEVEL};
@@ -263,10 +263,11 @@ impl<'a> Checker<'a> {
         let mut read: Vec<usize> = self.reads.borrow()[mark.reads..].to_vec();
         read.sort_unstable();
         read.dedup();
+        // (A read whose node is not found cannot be verified later: nothing is kept then.)
         let reads = read
             .into_iter()
-            .map(|i| (i, self.defs[&i].node.green().clone()))
-            .collect();
+            .map(|i| Some((i, self.def_node(i)?.green().clone())))
+            .collect::<Option<Vec<_>>>()?;
         let proto_reads = crate::statement_env::declarations_read(
             &self.tree.root(),
             &self.index.protos,
@@ -345,22 +346,10 @@ impl<'a> Checker<'a> {
         self.out.extend(kept.diagnostics_at(at));
         self.vendor_bodies.extend(kept.vendor_bodies_at(at));
         self.saw_coded |= kept.saw_coded;
-        let spans: Vec<(u32, u32)> = kept
-            .defs
-            .iter()
-            .map(|(i, _)| self.index.defs[*i].node_span)
-            .collect();
-        let mut nodes = Vec::with_capacity(spans.len());
-        for n in ns {
-            if nodes.len() == spans.len() {
-                break;
-            }
-            nodes_spanning(*n, &spans, &mut nodes);
-        }
-        for ((i, ty), node) in kept.defs.iter().zip(nodes) {
-            let Some(node) = node else { continue };
+        for (i, ty) in &kept.defs {
             let ty = self.live_type(ty, at);
-            self.defs.insert(*i, Def { node, ty });
+            // The node is found when a USE needs it (`Checker::def_node`).
+            self.defs.insert(*i, Def { node: None, ty });
         }
         // Whatever holds this check holds only while what it read is unchanged.
         self.reads
@@ -436,33 +425,6 @@ impl<'a> Checker<'a> {
             out.push((i, self.kept_type(&def.ty, n.start())?));
         }
         Some(out)
-    }
-}
-
-/// The nodes inside `n` (itself included) that span each of `spans`, which are in text order:
-/// found in one walk down the branches that hold them, where looking each up from the root
-/// would walk the statement once per DEF.
-fn nodes_spanning<'a>(
-    n: SyntaxNode<'a>,
-    spans: &[(u32, u32)],
-    found: &mut Vec<Option<SyntaxNode<'a>>>,
-) {
-    let Some(&next) = spans.get(found.len()) else {
-        return;
-    };
-    if (n.start(), n.end()) == next && n.kind() == NodeKind::Node {
-        found.push(Some(n));
-    }
-    for child in n.child_nodes() {
-        // A span no node has (it cannot happen for a DEF of the index) is not found.
-        while spans.get(found.len()).is_some_and(|s| s.0 < child.start()) {
-            found.push(None);
-        }
-        match spans.get(found.len()) {
-            None => return,
-            Some(s) if s.0 < child.end() => nodes_spanning(child, spans, found),
-            Some(_) => {}
-        }
     }
 }
 

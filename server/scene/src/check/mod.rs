@@ -237,7 +237,10 @@ pub fn has_errors(diags: &[Diagnostic]) -> bool {
 
 #[derive(Clone)]
 struct Def<'a> {
-    node: SyntaxNode<'a>,
+    /// `None` for a DEF of a kept check that was replayed: found from the index's span when a
+    /// USE needs it (finding every replayed DEF's node was most of a replay: 15% of an edit
+    /// on an avatar of 554 DEFs).
+    node: Option<SyntaxNode<'a>>,
     ty: NodeType,
 }
 
@@ -517,7 +520,7 @@ impl<'a> Checker<'a> {
             self.defs.insert(
                 i,
                 Def {
-                    node: n,
+                    node: Some(n),
                     ty: ty.clone(),
                 },
             );
@@ -531,7 +534,7 @@ impl<'a> Checker<'a> {
                     self.defs.insert(
                         i,
                         Def {
-                            node: n,
+                            node: Some(n),
                             ty: ty.clone(),
                         },
                     );
@@ -611,15 +614,28 @@ impl<'a> Checker<'a> {
         }
     }
 
+    /// The node of the DEF `i` (an index into `Index::defs`) the check has registered.
+    fn def_node(&self, i: usize) -> Option<SyntaxNode<'a>> {
+        let def = self.defs.get(&i)?;
+        def.node.or_else(|| {
+            let span = self.index.defs.get(i)?.node_span;
+            self.tree
+                .root()
+                .ancestors_at(span.0)
+                .into_iter()
+                .find(|n| n.kind() == NodeKind::Node && (n.start(), n.end()) == span)
+        })
+    }
+
     /// The node a value stands for: the node itself, or the node its USE names.
     fn resolve_node(&self, v: &Value<'a>) -> Option<NodeView<'a>> {
         match v {
             Value::Node(n) => Some(NodeView(*n)),
             Value::Use(u) => {
                 let i = self.index.def_at(use_name(*u)?.start())?;
-                let def = self.defs.get(&i)?;
+                let node = self.def_node(i)?;
                 self.reads.borrow_mut().push(i);
-                Some(NodeView(def.node))
+                Some(NodeView(node))
             }
             _ => None,
         }
@@ -894,22 +910,23 @@ impl<'a> Checker<'a> {
         let found = self
             .index
             .def_at(name_tok.start())
-            .map(|i| self.defs.get(&i).cloned());
+            .map(|i| (i, self.defs.get(&i).map(|d| d.ty.clone())));
         match found {
-            Some(Some(def)) => {
-                if def.node.start() <= u.start() && u.end() <= def.node.end() {
+            Some((i, Some(ty))) => {
+                let (start, end) = self.index.defs[i].node_span;
+                let inside = start <= u.start() && u.end() <= end;
+                if inside {
                     // A USE inside the node it names: whether that is a cycle depends on
                     // the nodes between the two, which a kept check inside holds only while
                     // they are unchanged.
-                    if let Some(i) = self.index.def_at(name_tok.start()) {
-                        self.reads.borrow_mut().push(i);
-                    }
+                    self.reads.borrow_mut().push(i);
                 }
-                self.check_context(&def.ty, span(&name_tok), accepts, place);
-                self.out
-                    .extend(use_cycle::self_use(def.node, u, self.index));
+                self.check_context(&ty, span(&name_tok), accepts, place);
+                if let Some(node) = self.def_node(i).filter(|_| inside) {
+                    self.out.extend(use_cycle::self_use(node, u, self.index));
+                }
             }
-            Some(None) => {}
+            Some((_, None)) => {}
             None => {
                 let elsewhere = self.index.defined_outside(&name, name_tok.start());
                 let why = if elsewhere {
