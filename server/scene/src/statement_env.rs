@@ -255,13 +255,10 @@ impl<T: ?Sized> Kept<T> {
     /// Carries the result kept under `address` and `key` into this build without using it
     /// (a result inside one that is used whole); whether there was one.
     pub fn carry(&mut self, address: usize, key: u64) -> bool {
-        let Some(found) = self.find(address, key) else {
+        let Some(entry) = self.take(address, key) else {
             return false;
         };
-        let Some(entry) = self.last[found].take() else {
-            return false;
-        };
-        self.now.push(Some(entry));
+        self.push(entry);
         true
     }
 
@@ -320,7 +317,6 @@ impl<T: ?Sized> Kept<T> {
     /// The first entry of the last build not used yet after the last one found, taken out.
     pub(crate) fn take_next(&mut self) -> Option<KeptEntry<T>> {
         let at = (self.cursor..self.last.len()).find(|&i| self.last[i].is_some())?;
-        // What `peek_next` showed.
         self.cursor = at + 1;
         self.last[at].take()
     }
@@ -328,13 +324,6 @@ impl<T: ?Sized> Kept<T> {
     /// The first entry of the last build not used yet after the last one found.
     pub(crate) fn peek_next(&self) -> Option<&KeptEntry<T>> {
         self.last.get(self.cursor..)?.iter().flatten().next()
-    }
-
-    /// Whether an entry of the last build after the last one found is still unused.
-    pub(crate) fn any_ahead(&self) -> bool {
-        self.last[self.cursor.min(self.last.len())..]
-            .iter()
-            .any(Option::is_some)
     }
 
     /// Forgets the last build's entries (none can be looked up any more).

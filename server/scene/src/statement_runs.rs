@@ -139,7 +139,7 @@ impl<T: Joinable> Runs<T> {
         let stmt = stmts.first()?;
         let at = address(stmt.green());
         let mut entry = self.loose.take(at, key);
-        if entry.is_none() && !self.loose.any_ahead() {
+        if entry.is_none() && self.loose.peek_next().is_none() {
             // An edit in the first statement of a run, or a statement inserted before one:
             // that run's first member is gone, but the others may follow. Unless the next
             // statement starts it, and it may hold whole.

@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use wrl_syntax::SyntaxNode;
 
-use super::statement_cache::{DefType, Effects, KeptDecl, NodeCheck, StatementCheck};
+use super::statement_cache::{add_errors, DefType, Effects, KeptDecl, NodeCheck, StatementCheck};
 use super::{declared, Checker, Def, ListSource, NodeClasses, NodeType, TOP_LEVEL};
 use crate::statement_env::{address, is_plain, StatementEnv};
 use crate::CheckCache;
@@ -66,20 +66,14 @@ impl<'a> Checker<'a> {
         }
         let key = env.key();
         let mut statements = cache.statements();
-        let run = statements
-            .checks
-            .whole(stmts, key, |k| self.reads_unchanged(&k.done));
-        let (kept, took) = match run {
-            Some(run) => (None, Some(run)),
-            None => (
-                statements
-                    .checks
-                    .statement(stmts, key, |k| self.reads_unchanged(&k.done)),
-                None,
-            ),
+        let holds = |k: &StatementCheck| self.reads_unchanged(&k.done);
+        let run = statements.checks.whole(stmts, key, holds);
+        let kept = match run {
+            Some(_) => None,
+            None => statements.checks.statement(stmts, key, holds),
         };
         drop(statements);
-        if let Some(run) = took {
+        if let Some(run) = run {
             let kept = run.joined();
             self.replay(&stmts[..run.len()], &kept.done, cache);
             env.exports(kept.exports.iter());
@@ -426,17 +420,4 @@ impl<'a> Checker<'a> {
         }
         Some(out)
     }
-}
-
-/// Syntax errors kept relative to `at`, added to `errors` where they are.
-fn add_errors(
-    errors: &mut Vec<wrl_syntax::SyntaxError>,
-    kept: &[wrl_syntax::SyntaxError],
-    at: u32,
-) {
-    errors.extend(kept.iter().map(|e| wrl_syntax::SyntaxError {
-        start: e.start + at,
-        end: e.end + at,
-        message: e.message.clone(),
-    }));
 }

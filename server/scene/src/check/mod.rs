@@ -922,7 +922,8 @@ impl<'a> Checker<'a> {
                     self.reads.borrow_mut().push(i);
                 }
                 self.check_context(&ty, span(&name_tok), accepts, place);
-                if let Some(node) = self.def_node(i).filter(|_| inside) {
+                // (Only then is the node needed: a replayed DEF's is found from the root.)
+                if let Some(node) = inside.then(|| self.def_node(i)).flatten() {
                     self.out.extend(use_cycle::self_use(node, u, self.index));
                 }
             }

@@ -194,11 +194,7 @@ impl Joinable for StatementCheck {
         };
         for &(at, part) in parts {
             let by = at as i64;
-            errors.extend(part.errors.iter().map(|e| SyntaxError {
-                start: e.start + at,
-                end: e.end + at,
-                message: e.message.clone(),
-            }));
+            add_errors(&mut errors, &part.errors, at);
             exports.extend(part.exports.iter().cloned());
             let kept = &part.done;
             done.out.extend(kept.diagnostics_at(at));
@@ -285,4 +281,13 @@ impl Statements {
         self.errors.keep(stmt.green(), 0, errors.clone());
         errors
     }
+}
+
+/// Syntax errors kept relative to `at`, added to `errors` where they are.
+pub(super) fn add_errors(errors: &mut Vec<SyntaxError>, kept: &[SyntaxError], at: u32) {
+    errors.extend(kept.iter().map(|e| SyntaxError {
+        start: e.start + at,
+        end: e.end + at,
+        message: e.message.clone(),
+    }));
 }

@@ -313,7 +313,6 @@ pub(crate) enum Prefer {
     Packed,
 }
 
-/// One pass of [`encode_selection_watched`].
 /// Codes the codable nodes overlapping `selection`, as [`encode_selection`] does, with the
 /// scene's names `index` made already (a language server keeps one per version): building
 /// them again costs more than coding the node under a cursor.
@@ -336,6 +335,8 @@ pub fn encode_selection_indexed(
     }
 }
 
+/// One pass of [`encode_selection_watched`] (with the scene's names `index` when they are made
+/// already).
 fn encode_pass(
     tree: &Tree,
     index: Option<&crate::names::Index>,

@@ -54,14 +54,9 @@ pub fn find_nodes_in<'a>(
 /// [`find_nodes`] in the top-level statement `stmt` (itself included).
 pub(crate) fn find_nodes_of_statement<'a>(stmt: SyntaxNode<'a>, type_name: &str) -> Vec<Found<'a>> {
     let mut out = Vec::new();
-    let view = NodeView(stmt);
-    if stmt.kind() == NodeKind::Node
-        && view
-            .type_name()
-            .is_some_and(|t| t.text() == type_name.as_bytes())
-    {
+    if type_of(stmt) == Some(type_name.as_bytes()) {
         out.push(Found {
-            node: view,
+            node: NodeView(stmt),
             in_proto: false,
         });
     }
@@ -82,14 +77,11 @@ fn walk<'a>(
             continue;
         }
         let inside = in_proto || matches!(child.kind(), NodeKind::ProtoBody | NodeKind::Interface);
-        if child.kind() == NodeKind::Node {
-            let view = NodeView(child);
-            if view.type_name().is_some_and(|t| t.text() == type_name) {
-                out.push(Found {
-                    node: view,
-                    in_proto: inside,
-                });
-            }
+        if type_of(child) == Some(type_name) {
+            out.push(Found {
+                node: NodeView(child),
+                in_proto: inside,
+            });
         }
         walk(child, type_name, selection, inside, out);
     }
@@ -114,13 +106,18 @@ fn any_node(n: SyntaxNode<'_>, type_names: &[&[u8]], except: Option<(u32, u32)>)
         if except.is_some_and(|(a, b)| a <= start && end <= b) {
             return false;
         }
-        let counts = child.kind() == NodeKind::Node
-            && except.is_none_or(|(a, b)| start > b || end < a)
-            && NodeView(child)
-                .type_name()
-                .is_some_and(|t| type_names.contains(&t.text()));
+        let counts = except.is_none_or(|(a, b)| start > b || end < a)
+            && type_of(child).is_some_and(|t| type_names.contains(&t));
         counts || any_node(child, type_names, except)
     })
+}
+
+/// The type name of `n`, when it is a node.
+fn type_of<'a>(n: SyntaxNode<'a>) -> Option<&'a [u8]> {
+    if n.kind() != NodeKind::Node {
+        return None;
+    }
+    NodeView(n).type_name().map(|t| t.text())
 }
 
 /// Whether `n` or a node below it is of `kind` (an error, an IS, ...).

@@ -125,25 +125,15 @@ impl Fragment {
             exports: Fragment::exported(&b.index.defs[marks.0..]),
             defs: b.index.defs[marks.0..]
                 .iter()
-                .map(|d| DefEntry {
-                    name_span: moved(d.name_span, by),
-                    node_span: moved(d.node_span, by),
-                    ..d.clone()
-                })
+                .map(|d| def_moved(d, by))
                 .collect(),
             occurrences: b.index.occurrences[marks.1..]
                 .iter()
-                .map(|o| Occurrence {
-                    span: moved(o.span, by),
-                    ..*o
-                })
+                .map(|o| occurrence_moved(o, by))
                 .collect(),
             routes: b.index.routes[marks.2..]
                 .iter()
-                .map(|r| RouteEntry {
-                    span: moved(r.span, by),
-                    ..r.clone()
-                })
+                .map(|r| route_moved(r, by))
                 .collect(),
         }
     }
@@ -179,24 +169,37 @@ impl Fragment {
                 .expect("a DEF scope")
                 .1
                 .insert(d.name.clone(), i);
-            b.index.defs.push(DefEntry {
-                name_span: moved(d.name_span, by),
-                node_span: moved(d.node_span, by),
-                ..d.clone()
-            });
+            b.index.defs.push(def_moved(d, by));
         }
         b.index
             .occurrences
-            .extend(self.occurrences.iter().map(|o| Occurrence {
-                span: moved(o.span, by),
-                ..*o
-            }));
+            .extend(self.occurrences.iter().map(|o| occurrence_moved(o, by)));
         b.index
             .routes
-            .extend(self.routes.iter().map(|r| RouteEntry {
-                span: moved(r.span, by),
-                ..r.clone()
-            }));
+            .extend(self.routes.iter().map(|r| route_moved(r, by)));
+    }
+}
+
+/// `d` with its spans moved `by` bytes (a fragment's spans are relative to its start).
+fn def_moved(d: &DefEntry, by: i64) -> DefEntry {
+    DefEntry {
+        name_span: moved(d.name_span, by),
+        node_span: moved(d.node_span, by),
+        ..d.clone()
+    }
+}
+
+fn occurrence_moved(o: &Occurrence, by: i64) -> Occurrence {
+    Occurrence {
+        span: moved(o.span, by),
+        ..*o
+    }
+}
+
+fn route_moved(r: &RouteEntry, by: i64) -> RouteEntry {
+    RouteEntry {
+        span: moved(r.span, by),
+        ..r.clone()
     }
 }
 
@@ -215,21 +218,15 @@ impl Joinable for Fragment {
         };
         for &(at, part) in parts {
             let by = at as i64;
-            joined.defs.extend(part.defs.iter().map(|d| DefEntry {
-                name_span: moved(d.name_span, by),
-                node_span: moved(d.node_span, by),
-                ..d.clone()
-            }));
+            joined
+                .defs
+                .extend(part.defs.iter().map(|d| def_moved(d, by)));
             joined
                 .occurrences
-                .extend(part.occurrences.iter().map(|o| Occurrence {
-                    span: moved(o.span, by),
-                    ..*o
-                }));
-            joined.routes.extend(part.routes.iter().map(|r| RouteEntry {
-                span: moved(r.span, by),
-                ..r.clone()
-            }));
+                .extend(part.occurrences.iter().map(|o| occurrence_moved(o, by)));
+            joined
+                .routes
+                .extend(part.routes.iter().map(|r| route_moved(r, by)));
             joined.proto_reads.extend(part.proto_reads.iter().cloned());
             joined.protos_named.extend_from_slice(&part.protos_named);
             joined.nested.extend_from_slice(&part.nested);
