@@ -30,6 +30,8 @@ const hooks = ["clock.js", "preview-hooks.js"].map((f) => fs.readFileSync(path.j
 /** The preview's status bar, below its canvas: the page is this much taller than the frame. */
 const STATUS_HEIGHT = 20;
 const LOAD_TIMEOUT_MS = 30000;
+/** How many frames the page gets to show the edited scene after its reload. */
+const EDITED_ATTEMPTS = 4;
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
@@ -113,12 +115,26 @@ try {
         if (!text.includes(p.edit.find)) throw new Error(`${p.file} has no "${p.edit.find}"`);
         fs.writeFileSync(p.file, text.replace(p.edit.find, p.edit.replace));
         r.states.push(await loaded(page, 2));
-        await settle(page);
-        shot = await frame(page, FRAME_BASE + 3600, spec.time);
+        await reference("edited-reference");
+        // The first frame after a reload can still be the old world's teardown (seen once in CI:
+        // every pixel differed). A user sees the next one, so the page gets a few frames to show
+        // the edited scene; each miss is reported, and the last frame taken is the one compared.
+        const want = frames[`${p.label}:edited-reference`];
+        r.editedAttempts = [];
+        for (let attempt = 0; attempt < EDITED_ATTEMPTS; attempt++) {
+          if (attempt > 0) {
+            await page.evaluate(() => wrlcClock.run());
+            await sleep(250);
+          }
+          await settle(page);
+          shot = await frame(page, FRAME_BASE + 3600 + 60 * attempt, spec.time);
+          const differing = want ? compare(want, shot.png, 0).changed : null;
+          r.editedAttempts.push(differing);
+          if (differing === 0) break;
+        }
         r.restarted.push(shot.restarted);
         keep(`${p.label}:edited-preview`, shot.png);
         r.states.push(await page.evaluate(() => ({ ...wrlcPreview })));
-        await reference("edited-reference");
         if (p.broken) {
           // A save that breaks the file: loaded again, and the status line says it failed.
           const before = r.console.length;

@@ -332,6 +332,14 @@ fn preview_page_renders_the_scene_like_the_test_page_and_follows_saves() {
         for e in p["errors"].as_array().unwrap() {
             failures.push(format!("{label}: {e}"));
         }
+        // Pixels that differed from the edited reference in each frame taken after the reload
+        // (the driver takes up to four, until one matches).
+        if !p["editedAttempts"].is_null() {
+            eprintln!(
+                "{label}: after the reload, frames differing by {}",
+                p["editedAttempts"]
+            );
+        }
         // One load, then one more after the edit, each shown as loaded; the plain scene's
         // page then loads the broken file and says that it could not.
         let mut states = p["states"].as_array().unwrap().clone();
