@@ -350,11 +350,13 @@ fn rescan_words(
         we += 1;
     }
     let (old_count, old_fraction, old_bad) = scan_words(&old_text[ws..we])?;
-    if old_fraction || old_bad {
-        return None; // the flag may have come from these words alone
-    }
     let new_we = (we as i64 + edit.delta()) as usize;
     let (new_count, new_fraction, new_bad) = scan_words(&new_text[ws..new_we])?;
+    // A flag the old words set may have come from them alone: only when the new words set it
+    // again is the array's flag known without the rest (a space typed before a fraction).
+    if (old_fraction && !new_fraction) || (old_bad && !new_bad) {
+        return None;
+    }
     Some(ArrayInfo {
         count: tok.info.count - old_count + new_count,
         has_fraction: tok.info.has_fraction || new_fraction,

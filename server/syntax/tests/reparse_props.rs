@@ -114,6 +114,34 @@ fn edits_inside_arrays_and_small_nodes_stay_local() {
     assert!(tree.green() == parse(new).green());
 }
 
+#[test]
+fn a_space_before_a_fraction_recounts_words_and_removing_the_only_fraction_rescans() {
+    let text = b"#VRML V2.0 utf8\nShape { geometry IndexedFaceSet { color Color { color [ 0.5 1 0\n0 0.25 1 ] } } }\n".to_vec();
+    let old = parse(text.clone());
+    // A space typed before the fraction on the second line: the word it touches still has one.
+    let at = text.windows(7).position(|w| w == b"\n0 0.25").unwrap() + 1;
+    let (edit, new) = Edit::apply(&text, at + 2, at + 2, b" ");
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
+    assert_eq!(outcome, ReparseOutcome::ArrayWords);
+    assert!(tree.green() == parse(new).green());
+
+    // A fraction made whole, then the other: the flag clears only with the last, and only a
+    // rescan of the whole array can tell which one that is.
+    let once = text.windows(4).position(|w| w == b"0.25").unwrap();
+    let (edit, new) = Edit::apply(&text, once, once + 4, b"2");
+    let (tree, outcome) = reparse(&old, &edit, new.clone());
+    assert!(tree.green() == parse(new.clone()).green());
+    let old = tree;
+    let once = new.windows(3).position(|w| w == b"0.5").unwrap();
+    let (edit, new) = Edit::apply(&new, once, once + 3, b"5");
+    let (tree, outcome2) = reparse(&old, &edit, new.clone());
+    assert_eq!(
+        (outcome, outcome2),
+        (ReparseOutcome::Array, ReparseOutcome::Array)
+    );
+    assert!(tree.green() == parse(new).green());
+}
+
 /// A scene whose last statement before the edits is big, as a 50 MB export is.
 fn big_scene() -> Vec<u8> {
     let mut text = b"#VRML V2.0 utf8\nPROTO P [ field SFFloat size 1 ] { Group {} }\nDEF T Transform { children [ Shape { geometry IndexedFaceSet { coord Coordinate { point [".to_vec();
