@@ -34,6 +34,7 @@ fn main() {
     let mut seed = 0x9e3779b97f4a7c15u64;
     let mut times = Vec::with_capacity(requests);
     let mut actions = 0;
+    let mut slowest = (0.0, 0);
     for _ in 0..requests {
         seed ^= seed << 13;
         seed ^= seed >> 7;
@@ -41,15 +42,23 @@ fn main() {
         let at = starts[(seed % starts.len() as u64) as usize];
         let t = Instant::now();
         actions += code_actions(&doc, (at, at), &options, true).len();
-        times.push(t.elapsed().as_secs_f64() * 1e3);
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        if ms > slowest.0 {
+            slowest = (
+                ms,
+                doc.lines().position(at as usize, Encoding::Utf16).line + 1,
+            );
+        }
+        times.push(ms);
     }
     times.sort_by(f64::total_cmp);
     let q = |v: &[f64], f: f64| v[((v.len() - 1) as f64 * f) as usize];
     println!(
-        "{path}: {requests} code action requests at random line starts: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms ({actions} actions)",
+        "{path}: {requests} code action requests at random line starts: p50 {:.2} ms, p95 {:.2} ms, max {:.2} ms at line {} ({actions} actions)",
         q(&times, 0.5),
         q(&times, 0.95),
-        q(&times, 1.0)
+        q(&times, 1.0),
+        slowest.1
     );
     // As an editor asks: a keystroke, then the code actions at the cursor, of the new version.
     let mut doc = doc;

@@ -16,6 +16,7 @@ use wrl_scene::encode::{
     encode_selection_indexed, encode_selection_watched, EncodeOptions, Encoded, NodeOutcome,
 };
 use wrl_scene::extract::{find_nodes_in, has_node_of};
+use wrl_scene::syntax_view::NodeView;
 use wrl_scene::watch::{Stopped, Watch};
 
 use crate::document::Document;
@@ -74,17 +75,17 @@ pub fn code_actions(
 ) -> Vec<Action> {
     let tree = doc.tree();
     let mut out = quick_fixes(doc, range, &options.decoders);
-    let overlapping = |types: &[&'static str]| -> Vec<(&'static str, usize)> {
+    let overlapping = |types: &[&'static str], weight: fn(&NodeView<'_>) -> usize| {
         types
             .iter()
             .flat_map(|&ty| {
                 find_nodes_in(tree, ty, Some(range))
                     .into_iter()
-                    .map(move |f| (ty, f.node.0.text().len()))
+                    .map(move |f| (ty, weight(&f.node)))
             })
-            .collect()
+            .collect::<Vec<(&'static str, usize)>>()
     };
-    let plain_here = overlapping(&CODABLE_TYPES);
+    let plain_here = overlapping(&CODABLE_TYPES, |node| node.0.text().len());
     if defer && plain_here.iter().map(|(_, len)| len).sum::<usize>() > DEFER_ABOVE {
         for ty in CODABLE_TYPES {
             let n = plain_here.iter().filter(|(t, _)| *t == ty).count();
@@ -95,7 +96,7 @@ pub fn code_actions(
     } else {
         out.extend(encode_here(doc, range, options));
     }
-    let coded_here = overlapping(&protos::CODED_TYPES);
+    let coded_here = overlapping(&protos::CODED_TYPES, decode_weight);
     if defer && coded_here.iter().map(|(_, len)| len).sum::<usize>() > DEFER_ABOVE {
         out.push(deferred(decode_title(coded_here.len()), ActionKind::Decode));
     } else if let Some(d) = decode_here(doc, range) {
@@ -117,6 +118,18 @@ pub fn code_actions(
         out.push(all);
     }
     out
+}
+
+/// A version 3 node's `data` decodes to about this many bytes of text a character (WAIST 27,
+/// Beethoven 17, the latency bench's generated sphere 45): decoding costs what it writes.
+const DATA_EXPANSION: usize = 32;
+
+/// What decoding `node` costs, as the bytes of plain text it is worth against [`DEFER_ABOVE`]:
+/// its text, with its `data` string counted [`DATA_EXPANSION`] times (a 275 KB `data` holds
+/// a million triangles, which took 166 ms to decode for one request).
+fn decode_weight(node: &NodeView<'_>) -> usize {
+    let data = node.field("data").map_or(0, |f| f.0.text().len());
+    node.0.text().len() + data * (DATA_EXPANSION - 1)
 }
 
 fn deferred(title: String, kind: ActionKind) -> Action {

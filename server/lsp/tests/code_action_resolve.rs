@@ -108,3 +108,46 @@ async fn big_actions_are_resolved_to_the_edits_given_at_once_otherwise() {
     let stale = lazy.request("codeAction/resolve", encode.clone()).await;
     assert_eq!(stale["error"]["code"], -32801, "{stale}");
 }
+
+/// A version 3 mesh is small text for what it decodes to: the decode of a mesh whose `data`
+/// alone is far under 1 MB still comes deferred (it made one request take 166 ms), and
+/// resolves to the edit a client that does not resolve gets at once.
+#[tokio::test]
+async fn a_dense_version_3_mesh_is_decoded_when_resolved() {
+    let plain = wrl_scenegen::ifs_scene(5_000_000, 3);
+    let tree = wrl_syntax::parse(plain);
+    let options = wrl_scene::encode::EncodeOptions {
+        format: wrl_scene::encode::MeshFormat::Version3,
+        ..Default::default()
+    };
+    let encoded = wrl_scene::encode::encode_selection(&tree, &options, None);
+    let text = String::from_utf8(wrl_scene::edit::apply_edits(tree.text(), &encoded.edits))
+        .expect("ASCII");
+    let first = text.find("CodedIndexedFaceSet {").expect("a coded mesh");
+    let node_len = text[first + 1..]
+        .find("CodedIndexedFaceSet {")
+        .map_or(text.len() - first, |n| n + 1);
+    assert!(
+        node_len < wrl_lsp::code_actions::DEFER_ABOVE,
+        "the first coded mesh is under the limit as text: {node_len} bytes"
+    );
+
+    let mut lazy = TestClient::start();
+    lazy.initialize(json!({"textDocument": {"codeAction": {"dataSupport": true, "resolveSupport": {"properties": ["edit"]}}}})).await;
+    lazy.open(URI, &text).await;
+    let offered = actions_at(&mut lazy, &text, "CodedIndexedFaceSet {").await;
+    let decode = titled(&offered, "Decode node");
+    assert!(
+        decode.get("edit").is_none() && decode["data"]["wrlc"]["kind"] == "decode",
+        "{decode}"
+    );
+
+    let mut eager = TestClient::start();
+    eager.initialize(json!({})).await;
+    eager.open(URI, &text).await;
+    let given = actions_at(&mut eager, &text, "CodedIndexedFaceSet {").await;
+    let given_edit = &titled(&given, "Decode node")["edit"];
+    assert!(given_edit.is_object(), "{given:?}");
+    let resolved = lazy.request("codeAction/resolve", decode.clone()).await;
+    assert_eq!(&resolved["result"]["edit"], given_edit);
+}
