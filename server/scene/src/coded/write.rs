@@ -36,7 +36,7 @@ pub fn token_list<T: std::fmt::Display>(
                 out.push(' ');
             }
         }
-        out.push_str(&v.to_string());
+        push_display(&mut out, v);
     }
     out.push(']');
     out
@@ -66,7 +66,7 @@ pub fn vector_list(
             if j > 0 {
                 out.push(' ');
             }
-            out.push_str(&plain_f32(*x));
+            push_plain_f32(&mut out, *x);
         }
     }
     out.push(']');
@@ -75,12 +75,25 @@ pub fn vector_list(
 
 /// A decoded number as a plain VRML file would print it: shortest f32 round trip, no `.0`.
 pub fn plain_f32(x: f32) -> String {
-    let s = wrl_codec::interpolators::format_f32(x);
-    match s.strip_suffix(".0") {
-        Some(int) if int != "-0" => int.to_string(),
-        Some(_) => "0".to_string(),
-        None => s,
+    let mut s = String::new();
+    push_plain_f32(&mut s, x);
+    s
+}
+
+/// [`plain_f32`] written onto `out`: a decoded mesh prints millions of them, and a String each
+/// took a third of the time.
+pub fn push_plain_f32(out: &mut String, x: f32) {
+    // Display is the shortest round trip and never writes an exponent; -0 prints as 0.
+    if x == 0.0 {
+        out.push('0');
+    } else {
+        push_display(out, &x);
     }
+}
+
+fn push_display(out: &mut String, v: &impl std::fmt::Display) {
+    use std::fmt::Write;
+    write!(out, "{v}").expect("writing to a String");
 }
 
 /// Renames the node's type.
@@ -180,5 +193,27 @@ mod tests {
         assert_eq!(out, "#VRML V2.0 utf8\nDEF P CodedPositionInterpolator {\n  key [0.0 1.0]\n  ks 1 # two keys\n}\n");
         assert_eq!(indent_at(b"a\n\t  x", 5), "\t  ");
         assert_eq!(token_list(&[1, 2, 3], 2, "  ", "\n"), "[1 2\n  3]");
+        let printed: Vec<String> = [1.0, -0.0, 0.0, 0.5, -2.0, 1e-7, 3e9]
+            .map(plain_f32)
+            .to_vec();
+        assert_eq!(
+            printed,
+            ["1", "0", "0", "0.5", "-2", "0.0000001", "3000000000"]
+        );
+    }
+
+    proptest::proptest! {
+        /// The format_f32 text without its `.0` (and -0 as 0), as decoded numbers were printed.
+        #[test]
+        fn plain_f32_is_format_f32_without_the_point_zero(bits in proptest::prelude::any::<u32>()) {
+            let x = f32::from_bits(bits);
+            let long = wrl_codec::interpolators::format_f32(x);
+            let want = match long.strip_suffix(".0") {
+                Some("-0") => "0".to_string(),
+                Some(int) => int.to_string(),
+                None => long,
+            };
+            proptest::prop_assert_eq!(plain_f32(x), want);
+        }
     }
 }
