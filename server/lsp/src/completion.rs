@@ -106,9 +106,9 @@ pub fn completions(doc: &Document, offset: u32) -> Completions {
             for i in index.visible_defs(word_start) {
                 let d = &index.defs[i];
                 out.entries.push(CompletionEntry {
-                    label: d.name.clone(),
+                    label: d.name.to_string(),
                     kind: CompletionKind::DefName,
-                    detail: Some(d.type_name.clone()),
+                    detail: Some(d.type_name.to_string()),
                     doc: Some(format!("DEF at line {}", doc.line_number(d.name_span.0))),
                     snippet: None,
                 });
@@ -383,7 +383,7 @@ fn events(
     let Some(i) = index
         .visible_defs(node_tok.start() + 1)
         .into_iter()
-        .find(|&i| index.defs[i].name == text_of(&node_tok))
+        .find(|&i| *index.defs[i].name == *text_of(&node_tok))
     else {
         return;
     };

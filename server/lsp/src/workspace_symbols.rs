@@ -63,9 +63,9 @@ fn collect(document: usize, index: &Index, query: &[char], out: &mut Vec<Found>)
         if let Some(rank) = rank(&d.name, query) {
             out.push(Found {
                 document,
-                name: d.name.clone(),
+                name: d.name.to_string(),
                 kind: SymbolKind::Node,
-                detail: Some(d.type_name.clone()),
+                detail: Some(d.type_name.to_string()),
                 container: container(d.name_span.0),
                 span: d.name_span,
                 rank,

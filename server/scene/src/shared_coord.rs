@@ -20,7 +20,7 @@ pub(crate) fn coordinate_of_use<'a>(
     let view = NodeView(node);
     view.type_name()
         .is_some_and(|t| t.text() == b"Coordinate")
-        .then(|| (view, def.name.clone()))
+        .then(|| (view, def.name.to_string()))
 }
 
 fn node_at(n: SyntaxNode<'_>, start: u32) -> Option<SyntaxNode<'_>> {

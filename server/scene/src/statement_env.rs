@@ -18,9 +18,20 @@ use std::sync::Arc;
 
 use wrl_syntax::{GreenNode, NodeKind, SyntaxNode};
 
+/// The hasher of every key kept from one version to the next: foldhash's, since an edit to an
+/// avatar folds the names and types of hundreds of DEFs into keys, where SipHash took a tenth
+/// of the edit. Keys are 64 bits either way, and only ever compared with this process's own.
+pub type KeyHasher = foldhash::quality::FoldHasher<'static>;
+
+/// A fresh [`KeyHasher`], the same in every build.
+pub fn key_hasher() -> KeyHasher {
+    use std::hash::BuildHasher;
+    foldhash::quality::FixedState::default().build_hasher()
+}
+
 /// The key of the statements before a point in the file.
 pub struct StatementEnv {
-    hasher: std::collections::hash_map::DefaultHasher,
+    hasher: KeyHasher,
     pinned: Vec<Arc<GreenNode>>,
 }
 
@@ -29,7 +40,7 @@ impl StatementEnv {
     /// that the statements depend on (the dialect and version).
     pub fn new(header: &str) -> StatementEnv {
         let mut env = StatementEnv {
-            hasher: Default::default(),
+            hasher: key_hasher(),
             pinned: Vec::new(),
         };
         env.exports(std::iter::once(header.to_string()));
@@ -64,9 +75,44 @@ impl StatementEnv {
         }
     }
 
+    /// Plain statements' DEFs as [`shown_digest`] folded them: the same key as
+    /// [`StatementEnv::exports`] of the words would give for the same words.
+    pub fn exports_digests(&mut self, digests: impl Iterator<Item = u64>) {
+        for d in digests {
+            self.hasher.write_u64(d);
+        }
+    }
+
     /// The statements folded in: kept alive as long as keys made from them are.
     pub fn into_pinned(self) -> Vec<Arc<GreenNode>> {
         self.pinned
+    }
+}
+
+/// What a plain statement shows the statements after it (its DEFs' names and types), folded
+/// into one number as `write` writes it, item after item, without a String for each: on an
+/// avatar of 554 DEFs, formatting them took a tenth of every edit. Kept with the statement and
+/// given to [`StatementEnv::exports_digests`].
+pub fn shown_digest(write: impl FnOnce(&mut ShownWriter)) -> u64 {
+    let mut w = ShownWriter(key_hasher());
+    write(&mut w);
+    w.0.finish()
+}
+
+/// Writes the items of a [`shown_digest`]: `write!` each, then [`ShownWriter::end_item`].
+pub struct ShownWriter(KeyHasher);
+
+impl ShownWriter {
+    /// Ends one item, so that `ab` `c` and `a` `bc` differ.
+    pub fn end_item(&mut self) {
+        self.0.write_u8(0xff);
+    }
+}
+
+impl std::fmt::Write for ShownWriter {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        self.0.write(s.as_bytes());
+        Ok(())
     }
 }
 

@@ -35,7 +35,7 @@ impl Usage {
             .defs
             .iter()
             .map(|d| NodeUsage {
-                name: d.name.clone(),
+                name: d.name.to_string(),
                 ..NodeUsage::default()
             })
             .collect();

@@ -16,7 +16,7 @@ use wrl_syntax::SyntaxNode;
 
 use super::statement_cache::{add_errors, DefType, Effects, KeptDecl, NodeCheck, StatementCheck};
 use super::{declared, Checker, Def, ListSource, NodeClasses, NodeType, TOP_LEVEL};
-use crate::statement_env::{address, is_plain, StatementEnv};
+use crate::statement_env::{address, is_plain, key_hasher, shown_digest, KeyHasher, StatementEnv};
 use crate::CheckCache;
 
 /// While a plain statement is checked anew: what the keys of the nodes in it fold.
@@ -24,7 +24,7 @@ pub(super) struct NodeKeys {
     /// The statement's own start: the statement is kept as a statement, not as a node.
     statement_start: u32,
     /// The statement's key, then each DEF before the place reached.
-    hasher: std::collections::hash_map::DefaultHasher,
+    hasher: KeyHasher,
     /// The next DEF of the index to fold in.
     next_def: usize,
 }
@@ -76,13 +76,13 @@ impl<'a> Checker<'a> {
         if let Some(run) = run {
             let kept = run.joined();
             self.replay(&stmts[..run.len()], &kept.done, cache);
-            env.exports(kept.exports.iter());
+            env.exports_digests(kept.exports.iter().copied());
             add_errors(errors, &kept.errors, stmt.start());
             return run.len();
         }
         if let Some(kept) = kept {
             self.replay(&stmts[..1], &kept.done, cache);
-            env.exports(kept.exports.iter());
+            env.exports_digests(kept.exports.iter().copied());
             // Borrowed, not cloned: most statements have none, and a clone per statement is
             // an atomic on a cache line of its own (measurable on files of thousands).
             add_errors(errors, &kept.errors, stmt.start());
@@ -100,7 +100,7 @@ impl<'a> Checker<'a> {
             .iter()
             .any(|p| start <= p.span.0 && p.span.1 <= end);
         self.node_keys = (!declares).then(|| {
-            let mut keys = std::collections::hash_map::DefaultHasher::default();
+            let mut keys = key_hasher();
             keys.write_u64(key);
             NodeKeys {
                 statement_start: start,
@@ -112,13 +112,13 @@ impl<'a> Checker<'a> {
         self.statement(stmt, NodeClasses::CHILD, TOP_LEVEL);
         self.node_keys = None;
         let keep = self.effects_since(stmt, mark).map(|done| StatementCheck {
-            exports: self.exported(&stmt, &done.defs).collect(),
+            exports: vec![self.exported(&stmt, &done.defs)],
             errors: StatementCheck::errors_of(&stmt),
             done,
         });
         match keep {
             Some(check) => {
-                env.exports(check.exports.iter());
+                env.exports_digests(check.exports.iter().copied());
                 add_errors(errors, &check.errors, stmt.start());
                 cache.statements().checks.keep(&stmt, key, Arc::new(check));
             }
@@ -303,34 +303,38 @@ impl<'a> Checker<'a> {
     /// What later statements see of a statement's DEFs: every DEF the index has in it (its
     /// name, and so the indices of the DEFs after it), and the type the check gave each it
     /// registered.
-    fn exported<'d>(
-        &'d self,
-        stmt: &SyntaxNode<'_>,
-        defs: &'d [(usize, DefType)],
-    ) -> impl Iterator<Item = String> + 'd {
+    fn exported(&self, stmt: &SyntaxNode<'_>, defs: &[(usize, DefType)]) -> u64 {
+        use std::fmt::Write;
         let from = self
             .index
             .defs
             .partition_point(|d| d.node_span.0 < stmt.start());
         let end = stmt.end();
-        let named = self.index.defs[from..]
-            .iter()
-            .take_while(move |d| d.node_span.0 < end)
-            .map(|d| format!("DEF {} {}", d.name, d.type_name));
-        let typed = defs.iter().map(|(i, ty)| match ty {
-            DefType::Builtin(d) => format!("{i} {}", d.name),
-            DefType::Proto(p) => format!("{i} proto {p}"),
-            DefType::Coded(c) => format!("{i} coded {c}"),
-            DefType::Script(decls) => {
-                let mut shown = format!("{i} Script");
-                for d in decls {
-                    shown.push_str(&format!(" {:?} {:?} {}", d.access, d.ty, d.name));
-                }
-                shown
+        shown_digest(|w| {
+            for d in self.index.defs[from..]
+                .iter()
+                .take_while(|d| d.node_span.0 < end)
+            {
+                let _ = write!(w, "DEF {} {}", d.name, d.type_name);
+                w.end_item();
             }
-            DefType::Unknown => format!("{i} unknown"),
-        });
-        named.chain(typed)
+            for (i, ty) in defs {
+                let _ = match ty {
+                    DefType::Builtin(d) => write!(w, "{i} {}", d.name),
+                    DefType::Proto(p) => write!(w, "{i} proto {p}"),
+                    DefType::Coded(c) => write!(w, "{i} coded {c}"),
+                    DefType::Script(decls) => {
+                        let _ = write!(w, "{i} Script");
+                        for d in decls {
+                            let _ = write!(w, " {:?} {:?} {}", d.access, d.ty, d.name);
+                        }
+                        Ok(())
+                    }
+                    DefType::Unknown => write!(w, "{i} unknown"),
+                };
+                w.end_item();
+            }
+        })
     }
 
     /// What a kept check did, done again for the statements (or the node) `ns`, relative to

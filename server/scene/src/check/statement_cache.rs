@@ -99,8 +99,9 @@ pub(super) struct StatementCheck {
     /// Its syntax errors.
     pub errors: Arc<[SyntaxError]>,
     /// What later statements see of it (`StatementEnv::exports`): the same whenever it is
-    /// kept, since its DEFs' names come from its text and their indices from its key.
-    pub exports: Vec<String>,
+    /// kept, since its DEFs' names come from its text and their indices from its key
+    /// (`statement_env::shown_digest`; a run's, those of its statements in turn).
+    pub exports: Vec<u64>,
     pub done: Effects,
 }
 
@@ -195,7 +196,7 @@ impl Joinable for StatementCheck {
         for &(at, part) in parts {
             let by = at as i64;
             add_errors(&mut errors, &part.errors, at);
-            exports.extend(part.exports.iter().cloned());
+            exports.extend_from_slice(&part.exports);
             let kept = &part.done;
             done.out.extend(kept.diagnostics_at(at));
             done.vendor_bodies.extend(kept.vendor_bodies_at(at));

@@ -16,7 +16,8 @@ use wrl_syntax::{GreenNode, NodeKind, SyntaxNode, Tree};
 
 use super::{Builder, DefEntry, Index, Occurrence, RouteEntry, TypeRef};
 use crate::statement_env::{
-    address, declarations_read, declarations_unchanged, is_plain, moved, Kept, StatementEnv,
+    address, declarations_read, declarations_unchanged, is_plain, key_hasher, moved, shown_digest,
+    Kept, KeyHasher, StatementEnv,
 };
 use crate::statement_runs::{Joinable, Runs};
 
@@ -38,8 +39,9 @@ struct Fragment {
     /// The kept fragments of the nodes inside it (address and key): carried into the next
     /// build with it.
     nested: Vec<(usize, u64)>,
-    /// What later statements see of a statement's DEFs (`Fragment::exported`), made once.
-    exports: Vec<String>,
+    /// What later statements see of a statement's DEFs (`Fragment::exported`), made once; a
+    /// run's, those of its statements in turn.
+    exports: Vec<u64>,
 }
 
 /// The fragments of the last build, kept for the next one.
@@ -83,7 +85,7 @@ pub(super) struct NodeFragments {
     /// Inside a plain statement walked anew: its start, the fold so far (its key, then each
     /// DEF before the place reached), and the next DEF to fold. `None` elsewhere, and after a
     /// PROTO declared inside the statement.
-    open: Option<(u32, std::collections::hash_map::DefaultHasher, usize)>,
+    open: Option<(u32, KeyHasher, usize)>,
     /// The fragments used or made, in order.
     used: Vec<(usize, u64)>,
     /// The smallest node kept.
@@ -140,14 +142,18 @@ impl Fragment {
 
     /// What later statements see of its DEFs: their names (and so their indices and what they
     /// hide) and types.
-    fn exported(defs: &[DefEntry]) -> Vec<String> {
-        defs.iter()
-            .map(|d| match d.ty {
-                TypeRef::Builtin(def) => format!("{} {}", d.name, def.name),
-                TypeRef::Proto(p) => format!("{} proto {p}", d.name),
-                TypeRef::Unknown => format!("{} unknown {}", d.name, d.type_name),
-            })
-            .collect()
+    fn exported(defs: &[DefEntry]) -> Vec<u64> {
+        use std::fmt::Write;
+        vec![shown_digest(|w| {
+            for d in defs {
+                let _ = match d.ty {
+                    TypeRef::Builtin(def) => write!(w, "{} {}", d.name, def.name),
+                    TypeRef::Proto(p) => write!(w, "{} proto {p}", d.name),
+                    TypeRef::Unknown => write!(w, "{} unknown {}", d.name, d.type_name),
+                };
+                w.end_item();
+            }
+        })]
     }
 
     /// Adds it to `b` for the statement or node now at `start`, as walking it would; the
@@ -230,7 +236,7 @@ impl Joinable for Fragment {
             joined.proto_reads.extend(part.proto_reads.iter().cloned());
             joined.protos_named.extend_from_slice(&part.protos_named);
             joined.nested.extend_from_slice(&part.nested);
-            joined.exports.extend(part.exports.iter().cloned());
+            joined.exports.extend_from_slice(&part.exports);
         }
         joined.proto_reads.sort_by_key(|(p, _)| *p);
         joined.proto_reads.dedup_by_key(|(p, _)| *p);
@@ -307,7 +313,7 @@ impl Builder {
 /// The identity of `tree`'s top-level PROTO declarations (nested ones are part of theirs),
 /// and the declarations.
 fn declarations(tree: &Tree) -> (u64, Vec<Arc<GreenNode>>) {
-    let mut hasher = std::collections::hash_map::DefaultHasher::default();
+    let mut hasher = key_hasher();
     let mut greens = Vec::new();
     for stmt in tree.root().child_nodes() {
         if matches!(stmt.kind(), NodeKind::Proto | NodeKind::ExternProto) {
@@ -348,13 +354,13 @@ impl Index {
                 let holds = |f: &Fragment| declarations_unchanged(&root, protos, &f.proto_reads);
                 if let Some(run) = kept.whole(from, key, holds) {
                     run.joined().replay(&mut b, stmt.start());
-                    env.exports(run.joined().exports.iter());
+                    env.exports_digests(run.joined().exports.iter().copied());
                     next += run.len() - 1;
                     continue;
                 }
                 if let Some(fragment) = kept.statement(from, key, holds) {
                     fragment.replay(&mut b, stmt.start());
-                    env.exports(fragment.exports.iter());
+                    env.exports_digests(fragment.exports.iter().copied());
                     continue;
                 }
             }
@@ -369,7 +375,7 @@ impl Index {
             let nodes = b.nodes.as_mut().expect("kept nodes");
             let used = nodes.used.len();
             if plain {
-                let mut hasher = std::collections::hash_map::DefaultHasher::default();
+                let mut hasher = key_hasher();
                 hasher.write_u64(key);
                 hasher.write_u64(nodes.protos.0);
                 nodes.open = Some((stmt.start(), hasher, marks.0));
@@ -386,7 +392,7 @@ impl Index {
                 let reads = declarations_read(&root, &b.index.protos, &b.proto_reads);
                 let fragment =
                     Fragment::since(&b, marks, stmt.start(), reads, TypeRef::Unknown, nested);
-                env.exports(fragment.exports.iter());
+                env.exports_digests(fragment.exports.iter().copied());
                 kept.keep(&stmt, key, Arc::new(fragment));
                 continue;
             }

@@ -11,6 +11,7 @@
 mod kept;
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 pub use kept::IndexCache;
 
@@ -75,10 +76,12 @@ pub enum TypeRef {
 
 #[derive(Clone, Debug)]
 pub struct DefEntry {
-    pub name: String,
+    /// Shared, as the type name is: every edit copies the entries of the statements it keeps
+    /// (an avatar has hundreds), and a String each was a fifth of its time.
+    pub name: Arc<str>,
     pub name_span: Span,
     pub node_span: Span,
-    pub type_name: String,
+    pub type_name: Arc<str>,
     pub ty: TypeRef,
     /// Index into [`Index::scopes`].
     pub scope: usize,
@@ -203,7 +206,7 @@ impl Index {
         self.defs.iter().any(|d| {
             let s = self.scopes[d.scope].span;
             d.scope != scope
-                && d.name == name
+                && *d.name == *name
                 && d.name_span.1 <= offset
                 && s.0 <= offset
                 && offset <= s.1
@@ -306,7 +309,7 @@ impl Index {
 struct Builder {
     index: Index,
     /// DEF name spaces, innermost last: scope index and names.
-    defs: Vec<(usize, HashMap<String, usize>)>,
+    defs: Vec<(usize, HashMap<Arc<str>, usize>)>,
     /// PROTO scopes, innermost last: where they are and their names.
     protos: Vec<(Span, HashMap<String, usize>)>,
     /// PROTOs whose body is being walked, innermost last.
@@ -395,7 +398,7 @@ impl Builder {
                 .map_or(TypeRef::Unknown, TypeRef::Builtin),
         };
         if let Some(name_tok) = view.def_name() {
-            let name = text_of(&name_tok);
+            let name: Arc<str> = text_of(&name_tok).into();
             let (scope, names) = self.defs.last().expect("a DEF scope");
             let (scope, hides) = (*scope, names.get(&name).copied());
             let i = self.index.defs.len();
@@ -403,7 +406,7 @@ impl Builder {
                 name: name.clone(),
                 name_span: span(&name_tok),
                 node_span: node_span(&n),
-                type_name: type_name.into_owned(),
+                type_name: type_name.into(),
                 ty,
                 scope,
                 hides,
@@ -675,7 +678,7 @@ ROUTE T.translation_changed TO T.set_translation
         let inner: Vec<_> = idx
             .defs
             .iter()
-            .filter(|d| d.name == "Inner")
+            .filter(|d| &*d.name == "Inner")
             .map(|d| d.scope)
             .collect();
         assert_eq!(inner.len(), 2);
@@ -703,7 +706,7 @@ ROUTE T.translation_changed TO T.set_translation
         );
         assert_eq!(idx.protos[0].decls[0].accepts, NodeClasses::ANY);
         let r = &idx.routes[0];
-        let t = idx.defs.iter().position(|d| d.name == "T");
+        let t = idx.defs.iter().position(|d| &*d.name == "T");
         assert_eq!((r.from, r.to), (t, t));
         assert_eq!(
             (r.from_event.as_str(), r.to_event.as_str()),
@@ -723,7 +726,7 @@ ROUTE T.translation_changed TO T.set_translation
         let names = |offset: u32| {
             idx.visible_defs(offset)
                 .into_iter()
-                .map(|i| idx.defs[i].name.clone())
+                .map(|i| idx.defs[i].name.to_string())
                 .collect::<Vec<_>>()
         };
         assert_eq!(names(at("ROUTE", 0)), ["B", "Inner", "T"]);
