@@ -319,8 +319,9 @@ fn rescan_array(
     ))
 }
 
-/// Re-counts only the words that touch the edit. Gives up (for a whole rescan) when comments,
-/// line ends or fractions make the local view unsafe.
+/// Re-counts only the words that touch the edit. Gives up (for a whole rescan) when comments
+/// or brackets make the local view unsafe, or when the array's fraction or bad-word flag may
+/// have come from the words replaced alone.
 fn rescan_words(
     old_text: &[u8],
     tok: &GreenToken,
