@@ -31,6 +31,17 @@ fn titled<'a>(actions: &'a [Value], title: &str) -> &'a Value {
         .unwrap_or_else(|| panic!("no {title:?} in {actions:?}"))
 }
 
+/// The edit of the action `title` at `needle`, as a client that does not resolve gets it.
+async fn given_at_once(text: &str, needle: &str, title: &str) -> Value {
+    let mut eager = TestClient::start();
+    eager.initialize(json!({})).await;
+    eager.open(URI, text).await;
+    let given = actions_at(&mut eager, text, needle).await;
+    let edit = titled(&given, title)["edit"].clone();
+    assert!(edit.is_object(), "{given:?}");
+    edit
+}
+
 #[tokio::test]
 async fn big_actions_are_resolved_to_the_edits_given_at_once_otherwise() {
     let text = big_scene();
@@ -59,12 +70,7 @@ async fn big_actions_are_resolved_to_the_edits_given_at_once_otherwise() {
     );
     assert!(titled(&offered, "Encode all").get("edit").is_none());
 
-    let mut eager = TestClient::start();
-    eager.initialize(json!({})).await;
-    eager.open(URI, &text).await;
-    let given = actions_at(&mut eager, &text, "IndexedFaceSet {").await;
-    let given_edit = &titled(&given, "Encode IndexedFaceSet")["edit"];
-    assert!(given_edit.is_object(), "{given:?}");
+    let given_edit = &given_at_once(&text, "IndexedFaceSet {", "Encode IndexedFaceSet").await;
 
     let resolved = lazy.request("codeAction/resolve", encode.clone()).await;
     assert_eq!(
@@ -142,12 +148,7 @@ async fn a_dense_version_3_mesh_is_decoded_when_resolved() {
         "{decode}"
     );
 
-    let mut eager = TestClient::start();
-    eager.initialize(json!({})).await;
-    eager.open(URI, &text).await;
-    let given = actions_at(&mut eager, &text, "CodedIndexedFaceSet {").await;
-    let given_edit = &titled(&given, "Decode node")["edit"];
-    assert!(given_edit.is_object(), "{given:?}");
+    let given_edit = &given_at_once(&text, "CodedIndexedFaceSet {", "Decode node").await;
     let resolved = lazy.request("codeAction/resolve", decode.clone()).await;
     assert_eq!(&resolved["result"]["edit"], given_edit);
 }
