@@ -99,10 +99,23 @@ pub fn shown_digest(write: impl FnOnce(&mut ShownWriter)) -> u64 {
     w.0.finish()
 }
 
-/// Writes the items of a [`shown_digest`]: `write!` each, then [`ShownWriter::end_item`].
+/// Writes the items of a [`shown_digest`]: [`ShownWriter::item`] each, or an item in
+/// [`ShownWriter::part`]s and then [`ShownWriter::end_item`].
 pub struct ShownWriter(KeyHasher);
 
 impl ShownWriter {
+    /// One whole item.
+    pub fn item(&mut self, args: std::fmt::Arguments<'_>) {
+        self.part(args);
+        self.end_item();
+    }
+
+    /// Part of an item.
+    pub fn part(&mut self, args: std::fmt::Arguments<'_>) {
+        // Hashing cannot fail (`write_str` below always returns Ok).
+        let _ = std::fmt::Write::write_fmt(self, args);
+    }
+
     /// Ends one item, so that `ab` `c` and `a` `bc` differ.
     pub fn end_item(&mut self) {
         self.0.write_u8(0xff);

@@ -304,7 +304,6 @@ impl<'a> Checker<'a> {
     /// name, and so the indices of the DEFs after it), and the type the check gave each it
     /// registered.
     fn exported(&self, stmt: &SyntaxNode<'_>, defs: &[(usize, DefType)]) -> u64 {
-        use std::fmt::Write;
         let from = self
             .index
             .defs
@@ -315,24 +314,22 @@ impl<'a> Checker<'a> {
                 .iter()
                 .take_while(|d| d.node_span.0 < end)
             {
-                let _ = write!(w, "DEF {} {}", d.name, d.type_name);
-                w.end_item();
+                w.item(format_args!("DEF {} {}", d.name, d.type_name));
             }
             for (i, ty) in defs {
-                let _ = match ty {
-                    DefType::Builtin(d) => write!(w, "{i} {}", d.name),
-                    DefType::Proto(p) => write!(w, "{i} proto {p}"),
-                    DefType::Coded(c) => write!(w, "{i} coded {c}"),
+                match ty {
+                    DefType::Builtin(d) => w.item(format_args!("{i} {}", d.name)),
+                    DefType::Proto(p) => w.item(format_args!("{i} proto {p}")),
+                    DefType::Coded(c) => w.item(format_args!("{i} coded {c}")),
                     DefType::Script(decls) => {
-                        let _ = write!(w, "{i} Script");
+                        w.part(format_args!("{i} Script"));
                         for d in decls {
-                            let _ = write!(w, " {:?} {:?} {}", d.access, d.ty, d.name);
+                            w.part(format_args!(" {:?} {:?} {}", d.access, d.ty, d.name));
                         }
-                        Ok(())
+                        w.end_item();
                     }
-                    DefType::Unknown => write!(w, "{i} unknown"),
-                };
-                w.end_item();
+                    DefType::Unknown => w.item(format_args!("{i} unknown")),
+                }
             }
         })
     }

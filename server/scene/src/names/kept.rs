@@ -143,15 +143,13 @@ impl Fragment {
     /// What later statements see of its DEFs: their names (and so their indices and what they
     /// hide) and types.
     fn exported(defs: &[DefEntry]) -> Vec<u64> {
-        use std::fmt::Write;
         vec![shown_digest(|w| {
             for d in defs {
-                let _ = match d.ty {
-                    TypeRef::Builtin(def) => write!(w, "{} {}", d.name, def.name),
-                    TypeRef::Proto(p) => write!(w, "{} proto {p}", d.name),
-                    TypeRef::Unknown => write!(w, "{} unknown {}", d.name, d.type_name),
-                };
-                w.end_item();
+                match d.ty {
+                    TypeRef::Builtin(def) => w.item(format_args!("{} {}", d.name, def.name)),
+                    TypeRef::Proto(p) => w.item(format_args!("{} proto {p}", d.name)),
+                    TypeRef::Unknown => w.item(format_args!("{} unknown {}", d.name, d.type_name)),
+                }
             }
         })]
     }
